@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(ltlc VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Compile multi-robot LTL motion tasks into correct-by-construction controllers")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(LTLC_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(LTLC_BUILD_BENCH "Build the benchmarks" OFF)
+option(LTLC_WERROR "Treat warnings as errors on project code" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(BuDDy REQUIRED)
+find_package(SuiteSparse REQUIRED COMPONENTS SPQR CHOLMOD)
+
+include(LtlcWarnings)
+
+# One library per pipeline stage; each may use only the stages before it
+# (frontend < automata < synthesis < control; verify uses frontend+automata).
+foreach(stage IN ITEMS frontend automata synthesis control verify)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt")
+    add_subdirectory(${stage})
+  endif()
+endforeach()
+add_subdirectory(cli)
+
+if(LTLC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LTLC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

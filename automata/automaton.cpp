@@ -1,0 +1,291 @@
+#include "automata/automaton.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <stdexcept>
+
+namespace ltlc::automata {
+
+const char* to_string(ApRole r) {
+  switch (r) {
+    case ApRole::Unspecified: return "unspecified";
+    case ApRole::Observation: return "observation";
+    case ApRole::Controller: return "controller";
+    case ApRole::Global: return "global";
+  }
+  return "unspecified";
+}
+
+namespace {
+
+void bdd_error_handler(int code) {
+  throw BddError(std::string("BDD package error: ") + bdd_errstring(code));
+}
+
+void quiet_gbc(int, bddGbcStat*) {}
+
+}  // namespace
+
+void ensure_bdd_initialized() {
+  static bool done = [] {
+    if (!bdd_isrunning()) {
+      bdd_init(1 << 18, 1 << 15);
+      bdd_setmaxincrease(1 << 22);
+      bdd_setcacheratio(32);
+      bdd_setvarnum(8);
+    }
+    bdd_error_hook(bdd_error_handler);
+    bdd_gbc_hook(quiet_gbc);
+    return true;
+  }();
+  (void)done;
+}
+
+// Variables are taken from a process-wide counter so that several
+// dictionaries never share a BDD variable.
+namespace {
+int next_bdd_var = 0;
+
+int allocate_var() {
+  int v = next_bdd_var++;
+  if (v >= bdd_varnum()) bdd_extvarnum(std::max(8, bdd_varnum()));
+  return v;
+}
+}  // namespace
+
+PropDict::PropDict() { ensure_bdd_initialized(); }
+
+std::size_t PropDict::intern(std::string_view name, ApRole role) {
+  if (auto i = find(name)) {
+    if (roles_[*i] == ApRole::Unspecified) roles_[*i] = role;
+    return *i;
+  }
+  names_.emplace_back(name);
+  roles_.push_back(role);
+  vars_.push_back(allocate_var());
+  return names_.size() - 1;
+}
+
+std::optional<std::size_t> PropDict::find(std::string_view name) const {
+  for (std::size_t i = 0; i < names_.size(); ++i)
+    if (names_[i] == name) return i;
+  return std::nullopt;
+}
+
+std::optional<std::size_t> PropDict::index_of_var(int v) const {
+  for (std::size_t i = 0; i < vars_.size(); ++i)
+    if (vars_[i] == v) return i;
+  return std::nullopt;
+}
+
+bdd PropDict::literal(std::size_t index) const { return bdd_ithvar(vars_.at(index)); }
+bdd PropDict::literal(std::string_view name) { return literal(intern(name)); }
+
+bdd PropDict::varset(ApRole r) const {
+  bdd s = bddtrue;
+  for (std::size_t i = 0; i < names_.size(); ++i)
+    if (roles_[i] == r) s &= bdd_ithvar(vars_[i]);
+  return s;
+}
+
+bdd PropDict::varset(std::span<const std::size_t> indices) const {
+  bdd s = bddtrue;
+  for (std::size_t i : indices) s &= bdd_ithvar(vars_.at(i));
+  return s;
+}
+
+// ---------------------------------------------------------------------------
+
+Automaton::Automaton(std::shared_ptr<PropDict> dict) : dict_(std::move(dict)) {
+  if (!dict_) throw std::invalid_argument("Automaton: null PropDict");
+}
+
+StateId Automaton::new_state() {
+  out_.emplace_back();
+  return static_cast<StateId>(out_.size() - 1);
+}
+
+StateId Automaton::new_states(std::size_t n) {
+  StateId first = static_cast<StateId>(out_.size());
+  out_.resize(out_.size() + n);
+  return first;
+}
+
+EdgeId Automaton::new_edge(StateId src, StateId dst, bdd cond, AccMarks acc) {
+  if (src >= out_.size() || dst >= out_.size())
+    throw std::out_of_range("Automaton::new_edge: no such state");
+  EdgeId id = static_cast<EdgeId>(edges_.size());
+  edges_.push_back({src, dst, std::move(cond), acc});
+  out_[src].push_back(id);
+  return id;
+}
+
+void Automaton::add_initial(StateId s) {
+  if (std::find(initial_.begin(), initial_.end(), s) == initial_.end()) initial_.push_back(s);
+}
+
+void Automaton::set_num_acc_sets(unsigned n) {
+  if (n > kMaxAccSets) throw std::invalid_argument("Automaton: more than 32 acceptance sets");
+  num_acc_sets_ = n;
+}
+
+bool Automaton::is_state_based() const {
+  for (const auto& o : out_) {
+    for (std::size_t i = 1; i < o.size(); ++i)
+      if (edges_[o[i]].acc != edges_[o[0]].acc) return false;
+  }
+  return true;
+}
+
+std::size_t Automaton::add_ap(std::size_t dict_index) {
+  auto it = std::find(aps_.begin(), aps_.end(), dict_index);
+  if (it != aps_.end()) return static_cast<std::size_t>(it - aps_.begin());
+  aps_.push_back(dict_index);
+  return aps_.size() - 1;
+}
+
+bdd Automaton::ap_varset() const { return dict_->varset(aps_); }
+
+bool Automaton::is_deterministic() const {
+  if (initial_.size() > 1) return false;
+  for (const auto& o : out_) {
+    bdd seen = bddfalse;
+    for (EdgeId e : o) {
+      if ((seen & edges_[e].cond) != bddfalse) return false;
+      seen |= edges_[e].cond;
+    }
+  }
+  return true;
+}
+
+bool Automaton::is_complete() const {
+  if (initial_.empty()) return false;
+  for (const auto& o : out_) {
+    bdd all = bddfalse;
+    for (EdgeId e : o) all |= edges_[e].cond;
+    if (all != bddtrue) return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+
+namespace {
+
+// Enumerates the cubes of a BDD (disjoint paths) in a fixed order: low
+// branch before high branch.  Each cube is a list of (var, positive).
+void collect_cubes(const bdd& b, std::vector<std::pair<int, bool>>& path,
+                   std::vector<std::vector<std::pair<int, bool>>>& out) {
+  if (b == bddfalse) return;
+  if (b == bddtrue) {
+    out.push_back(path);
+    return;
+  }
+  int v = bdd_var(b);
+  path.push_back({v, false});
+  collect_cubes(bdd_low(b), path, out);
+  path.back().second = true;
+  collect_cubes(bdd_high(b), path, out);
+  path.pop_back();
+}
+
+}  // namespace
+
+std::string guard_to_string(const PropDict& dict, const bdd& guard) {
+  if (guard == bddtrue) return "true";
+  if (guard == bddfalse) return "false";
+  std::vector<std::pair<int, bool>> path;
+  std::vector<std::vector<std::pair<int, bool>>> cubes;
+  collect_cubes(guard, path, cubes);
+  std::string out;
+  for (std::size_t c = 0; c < cubes.size(); ++c) {
+    if (c) out += " | ";
+    // Literals of a cube ordered by proposition index for readability.
+    std::vector<std::pair<std::size_t, bool>> lits;
+    for (auto [v, pos] : cubes[c]) {
+      auto idx = dict.index_of_var(v);
+      lits.push_back({idx ? *idx : static_cast<std::size_t>(v), pos});
+    }
+    std::sort(lits.begin(), lits.end());
+    for (std::size_t i = 0; i < lits.size(); ++i) {
+      if (i) out += " & ";
+      if (!lits[i].second) out += "!";
+      out += lits[i].first < dict.size() ? dict.name(lits[i].first)
+                                         : "v" + std::to_string(lits[i].first);
+    }
+  }
+  return out;
+}
+
+std::string guard_to_string(const Automaton& aut, const bdd& guard) {
+  return guard_to_string(aut.props(), guard);
+}
+
+std::vector<StateId> reachable_states(const Automaton& aut) {
+  std::vector<bool> seen(aut.num_states(), false);
+  std::vector<StateId> order;
+  std::deque<StateId> queue;
+  for (StateId s : aut.initial_states()) {
+    if (s < aut.num_states() && !seen[s]) {
+      seen[s] = true;
+      queue.push_back(s);
+    }
+  }
+  while (!queue.empty()) {
+    StateId s = queue.front();
+    queue.pop_front();
+    order.push_back(s);
+    for (EdgeId e : aut.out(s)) {
+      StateId d = aut.edge(e).dst;
+      if (!seen[d]) {
+        seen[d] = true;
+        queue.push_back(d);
+      }
+    }
+  }
+  return order;
+}
+
+namespace {
+
+Automaton rebuild(const Automaton& aut, const std::vector<StateId>& old_of_new,
+                  std::vector<StateId>* out_map) {
+  Automaton res(aut.dict());
+  for (std::size_t ap : aut.aps()) res.add_ap(ap);
+  res.set_num_acc_sets(aut.num_acc_sets());
+  res.prefer_state_acc = aut.prefer_state_acc;
+  res.name = aut.name;
+  constexpr StateId kNone = ~StateId{0};
+  std::vector<StateId> new_of_old(aut.num_states(), kNone);
+  for (std::size_t i = 0; i < old_of_new.size(); ++i) new_of_old[old_of_new[i]] = static_cast<StateId>(i);
+  res.new_states(old_of_new.size());
+  if (!aut.state_names.empty()) {
+    for (StateId o : old_of_new) res.state_names.push_back(aut.state_names[o]);
+  }
+  for (StateId s : aut.initial_states())
+    if (s < new_of_old.size() && new_of_old[s] != kNone) res.add_initial(new_of_old[s]);
+  for (StateId o : old_of_new) {
+    for (EdgeId e : aut.out(o)) {
+      const Edge& ed = aut.edge(e);
+      if (new_of_old[ed.dst] == kNone) continue;
+      res.new_edge(new_of_old[o], new_of_old[ed.dst], ed.cond, ed.acc);
+    }
+  }
+  if (out_map) *out_map = old_of_new;
+  return res;
+}
+
+}  // namespace
+
+Automaton restrict_states(const Automaton& aut, const std::vector<bool>& keep,
+                          std::vector<StateId>* old_of_new) {
+  std::vector<StateId> order;
+  for (StateId s = 0; s < aut.num_states(); ++s)
+    if (s < keep.size() && keep[s]) order.push_back(s);
+  return rebuild(aut, order, old_of_new);
+}
+
+Automaton canonicalize(const Automaton& aut) { return rebuild(aut, reachable_states(aut), nullptr); }
+
+}  // namespace ltlc::automata

@@ -1,0 +1,13 @@
+// The list of subcommands, in pipeline order.
+#include "cli/common.h"
+
+namespace ltlc::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> kCommands = {
+      {"parse", add_parse_command},
+  };
+  return kCommands;
+}
+
+}  // namespace ltlc::cli

@@ -1,0 +1,45 @@
+#pragma once
+/// \file
+/// Shared plumbing of the `ltlc` subcommands: input reading, atomic output,
+/// diagnostic rendering and exit codes.
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "frontend/diagnostic.h"
+
+namespace ltlc::cli {
+
+/// Exit codes of every subcommand (docs/cli.md).
+inline constexpr int kExitOk = 0;        ///< yes / pass / realizable
+inline constexpr int kExitNegative = 1;  ///< a negative answer (unrealizable, violated, rejected)
+inline constexpr int kExitError = 2;     ///< bad input or usage
+
+/// Reads a file, or standard input for "-".  On failure returns nullptr and
+/// appends an `io-error` diagnostic.
+std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags);
+
+/// Writes `content` to `path` atomically: a temporary file in the same
+/// directory, fsync, then rename.  Returns an error message or empty.
+std::string write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+/// Renders diagnostics to stderr: JSON if `json`, else text (coloured on a tty).
+void print_diagnostics(const Diagnostics& diags, bool json);
+
+/// Each subcommand registers itself on the app; `exit_code` receives its result.
+struct Command {
+  const char* name;
+  void (*add)(CLI::App& app, int& exit_code);
+};
+
+/// All subcommands, in pipeline order (cli/commands.cpp).
+const std::vector<Command>& commands();
+
+void add_parse_command(CLI::App& app, int& exit_code);
+
+}  // namespace ltlc::cli

@@ -1,0 +1,22 @@
+# ltlc_set_warnings(<target>): the project's warning policy for its own code.
+function(ltlc_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
+                         -Wnon-virtual-dtor -Wimplicit-fallthrough)
+  if(LTLC_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# ltlc_add_library(<name> SOURCES ... DEPS ...): one library per folder, alias ltlc::<name>.
+function(ltlc_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(ltlc_${name} STATIC ${ARG_SOURCES})
+  add_library(ltlc::${name} ALIAS ltlc_${name})
+  target_include_directories(ltlc_${name} PUBLIC
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+      $<INSTALL_INTERFACE:include/ltlc>)
+  target_link_libraries(ltlc_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(ltlc_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                        EXPORT_NAME ${name})
+  ltlc_set_warnings(ltlc_${name})
+endfunction()

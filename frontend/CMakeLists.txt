@@ -1,0 +1,8 @@
+ltlc_add_library(frontend
+  SOURCES
+    diagnostic.cpp
+    formula.cpp
+    formula_parse.cpp
+    formula_print.cpp
+  DEPS
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs dependencies, builds ltlc (release, warnings as errors) and runs
+# every test with ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+cmake --preset release >/dev/null
+cmake --build --preset release
+ctest --preset release

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# ltlc_add_test(<name> SOURCES ... DEPS ... [LABELS ...]): one gtest executable.
+function(ltlc_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+      LTLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      LTLC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+      LTLC_BINARY="$<TARGET_FILE:ltlc>")
+  ltlc_set_warnings(${name})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(stage IN ITEMS frontend automata synthesis control verify cli)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt")
+    add_subdirectory(${stage})
+  endif()
+endforeach()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/golden/CMakeLists.txt")
+  add_subdirectory(golden)
+endif()
