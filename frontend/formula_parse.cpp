@@ -353,15 +353,26 @@ class Parser {
                  found(cur_));
       }
       Formula rhs = parse_binary(right_assoc(level) ? level : level + 1);
-      lhs = combine(binary_op(op_tok), std::move(lhs), std::move(rhs));
+      if (op_tok == Tok::And || op_tok == Tok::Or) {
+        // Collect a whole chain "a & b & c ..." before building the n-ary
+        // node once: folding pairwise would cost quadratic time.
+        std::vector<Formula> operands{std::move(lhs), std::move(rhs)};
+        while (cur_.kind == op_tok) {
+          advance();
+          if (cur_.kind == Tok::End || cur_.kind == Tok::RParen || binary_level(cur_.kind) >= 0) {
+            fail(range(cur_), "missing-operand",
+                 std::string("expected a formula after ") + describe(op_tok) + ", found " +
+                     found(cur_));
+          }
+          operands.push_back(parse_binary(level + 1));
+        }
+        lhs = Formula::multop(binary_op(op_tok), std::move(operands));
+        continue;
+      }
+      lhs = Formula::binop(binary_op(op_tok), std::move(lhs), std::move(rhs));
     }
     --depth_;
     return lhs;
-  }
-
-  static Formula combine(Op op, Formula a, Formula b) {
-    if (op == Op::And || op == Op::Or) return Formula::multop(op, {std::move(a), std::move(b)});
-    return Formula::binop(op, std::move(a), std::move(b));
   }
 
   Formula parse_unary() {

@@ -4,6 +4,9 @@ include(GoogleTest)
 # ltlc_add_test(<name> SOURCES ... DEPS ... [LABELS ...]): one gtest executable.
 function(ltlc_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    return()  # a folder whose tests are not written yet
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
