@@ -249,11 +249,11 @@ TEST(Property, NnfPreservesMeaningOnRandomLassos) {
     ASSERT_TRUE(n.is_nnf()) << to_string(f) << " -> " << to_string(n);
     // NNF may simplify further (e.g. p xor !p becomes true), so its class
     // can only be more specific.
-    if (f.is_syntactic_safety()) EXPECT_TRUE(n.is_syntactic_safety()) << to_string(f);
-    if (f.is_syntactic_guarantee()) EXPECT_TRUE(n.is_syntactic_guarantee()) << to_string(f);
-    if (f.is_syntactic_obligation()) EXPECT_TRUE(n.is_syntactic_obligation()) << to_string(f);
-    if (f.is_syntactic_recurrence()) EXPECT_TRUE(n.is_syntactic_recurrence()) << to_string(f);
-    if (f.is_syntactic_persistence()) EXPECT_TRUE(n.is_syntactic_persistence()) << to_string(f);
+    EXPECT_TRUE(!f.is_syntactic_safety() || n.is_syntactic_safety()) << to_string(f);
+    EXPECT_TRUE(!f.is_syntactic_guarantee() || n.is_syntactic_guarantee()) << to_string(f);
+    EXPECT_TRUE(!f.is_syntactic_obligation() || n.is_syntactic_obligation()) << to_string(f);
+    EXPECT_TRUE(!f.is_syntactic_recurrence() || n.is_syntactic_recurrence()) << to_string(f);
+    EXPECT_TRUE(!f.is_syntactic_persistence() || n.is_syntactic_persistence()) << to_string(f);
     for (int k = 0; k < 8; ++k) {
       testing::Lasso w = testing::random_lasso(rng, 3);
       ASSERT_EQ(testing::holds(f, w, 0), testing::holds(n, w, 0))
