@@ -37,3 +37,31 @@ endif()
 if(LTLC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# ---------------------------------------------------------------------------
+# Installation: the ltlc executable, the libraries and their headers, and a
+# CMake package (find_package(ltlc CONFIG) + ltlc_generate()).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(LTLC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ltlc)
+set(LTLC_EXPORTED_TARGETS ltlc)
+foreach(stage IN ITEMS frontend automata synthesis control verify)
+  if(TARGET ltlc_${stage})
+    list(APPEND LTLC_EXPORTED_TARGETS ltlc_${stage})
+    install(DIRECTORY ${stage}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ltlc/${stage}
+            FILES_MATCHING PATTERN "*.h")
+  endif()
+endforeach()
+install(TARGETS ${LTLC_EXPORTED_TARGETS} EXPORT ltlcTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT ltlcTargets NAMESPACE ltlc:: DESTINATION ${LTLC_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/ltlcConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/ltlcConfig.cmake INSTALL_DESTINATION ${LTLC_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ltlcConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ltlcConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/ltlcConfigVersion.cmake
+              cmake/FindBuDDy.cmake cmake/FindSuiteSparse.cmake cmake/LtlcGenerate.cmake
+        DESTINATION ${LTLC_INSTALL_CMAKEDIR})
