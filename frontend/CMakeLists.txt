@@ -4,5 +4,6 @@ ltlc_add_library(frontend
     formula.cpp
     formula_parse.cpp
     formula_print.cpp
+    lasso.cpp
   DEPS
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -1,0 +1,221 @@
+#include "automata/emptiness.h"
+
+#include <algorithm>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/strong_components.hpp>
+#include <deque>
+#include <map>
+
+#include "frontend/diagnostic.h"
+
+namespace ltlc::automata {
+
+// ---------------------------------------------------------------------------
+// SCCs through Boost.Graph
+
+std::size_t strongly_connected_components(const Automaton& aut, std::vector<std::size_t>& comp) {
+  // The adaptor: a BGL adjacency list mirroring the automaton's live edges,
+  // in the automaton's edge order (so Tarjan's traversal is deterministic).
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+  Graph g(aut.num_states());
+  for (const Edge& e : aut.edges())
+    if (e.cond != bddfalse) boost::add_edge(e.src, e.dst, g);
+  comp.assign(aut.num_states(), 0);
+  if (aut.num_states() == 0) return 0;
+  return static_cast<std::size_t>(boost::strong_components(
+      g, boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, g))));
+}
+
+// ---------------------------------------------------------------------------
+// Product
+
+Automaton product(const Automaton& a, const Automaton& b) {
+  if (a.dict() != b.dict()) throw InvalidArgument("product: automata use different PropDicts");
+  if (a.num_acc_sets() + b.num_acc_sets() > kMaxAccSets)
+    throw InvalidArgument("product: more than 32 acceptance sets");
+  Automaton res(a.dict());
+  for (std::size_t ap : a.aps()) res.add_ap(ap);
+  for (std::size_t ap : b.aps()) res.add_ap(ap);
+  const unsigned shift = a.num_acc_sets();
+  res.set_num_acc_sets(a.num_acc_sets() + b.num_acc_sets());
+  std::map<std::pair<StateId, StateId>, StateId> index;
+  std::deque<std::pair<StateId, StateId>> queue;
+  auto get = [&](StateId x, StateId y) {
+    auto [it, fresh] = index.emplace(std::make_pair(x, y), 0);
+    if (fresh) {
+      it->second = res.new_state();
+      queue.emplace_back(x, y);
+    }
+    return it->second;
+  };
+  for (StateId x : a.initial_states())
+    for (StateId y : b.initial_states()) res.add_initial(get(x, y));
+  while (!queue.empty()) {
+    auto [x, y] = queue.front();
+    queue.pop_front();
+    StateId src = index.at({x, y});
+    for (EdgeId ea : a.out(x)) {
+      const Edge& e1 = a.edge(ea);
+      if (e1.cond == bddfalse) continue;
+      for (EdgeId eb : b.out(y)) {
+        const Edge& e2 = b.edge(eb);
+        bdd c = e1.cond & e2.cond;
+        if (c == bddfalse) continue;
+        StateId dst = get(e1.dst, e2.dst);
+        res.new_edge(src, dst, c, e1.acc | (shift >= 32 ? 0 : (e2.acc << shift)));
+      }
+    }
+  }
+  return res;
+}
+
+// ---------------------------------------------------------------------------
+// Emptiness
+
+namespace {
+
+// Shortest path (BFS, edges in out() order) from `from` to a state satisfying
+// `target_edge(e)` on its last edge, restricted to edges with allowed(e).
+// Returns the edges of the path (the last edge satisfies target_edge), or
+// nullopt.
+template <typename Allowed, typename Target>
+std::optional<std::vector<EdgeId>> bfs_path(const Automaton& aut, StateId from, Allowed allowed,
+                                            Target target_edge) {
+  constexpr EdgeId kNone = ~EdgeId{0};
+  std::vector<EdgeId> via(aut.num_states(), kNone);
+  std::vector<bool> seen(aut.num_states(), false);
+  std::deque<StateId> queue{from};
+  seen[from] = true;
+  while (!queue.empty()) {
+    StateId s = queue.front();
+    queue.pop_front();
+    for (EdgeId e : aut.out(s)) {
+      const Edge& ed = aut.edge(e);
+      if (ed.cond == bddfalse || !allowed(ed)) continue;
+      if (target_edge(ed)) {
+        std::vector<EdgeId> path{e};
+        for (StateId t = s; t != from;) {
+          path.push_back(via[t]);
+          t = aut.edge(via[t]).src;
+        }
+        std::reverse(path.begin(), path.end());
+        return path;
+      }
+      if (!seen[ed.dst]) {
+        seen[ed.dst] = true;
+        via[ed.dst] = e;
+        queue.push_back(ed.dst);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<AcceptingRun> find_accepting_run(const Automaton& aut) {
+  std::vector<StateId> order = reachable_states(aut);
+  if (order.empty()) return std::nullopt;
+  std::vector<std::size_t> comp;
+  std::size_t ncomp = strongly_connected_components(aut, comp);
+  std::vector<AccMarks> marks(ncomp, 0);
+  std::vector<bool> has_cycle(ncomp, false);
+  for (const Edge& e : aut.edges()) {
+    if (e.cond == bddfalse || comp[e.src] != comp[e.dst]) continue;
+    has_cycle[comp[e.src]] = true;
+    marks[comp[e.src]] |= e.acc;
+  }
+  const AccMarks all = aut.all_acc();
+  // The first reachable state (BFS order) whose SCC is accepting.
+  std::optional<StateId> entry;
+  for (StateId s : order) {
+    std::size_t c = comp[s];
+    if (has_cycle[c] && (marks[c] & all) == all) {
+      entry = s;
+      break;
+    }
+  }
+  if (!entry) return std::nullopt;
+  const std::size_t c = comp[*entry];
+  AcceptingRun run;
+  // Prefix: shortest path from an initial state to the entry.
+  bool found_prefix = false;
+  for (StateId i : aut.initial_states()) {
+    if (i == *entry) {
+      found_prefix = true;
+      break;
+    }
+    auto p = bfs_path(aut, i, [](const Edge&) { return true; },
+                      [&](const Edge& e) { return e.dst == *entry; });
+    if (p) {
+      run.prefix = std::move(*p);
+      found_prefix = true;
+      break;
+    }
+  }
+  if (!found_prefix) throw InvalidArgument("find_accepting_run: internal error (no prefix)");
+  // Cycle: greedily visit an edge of each missing set, then come back.
+  auto inside = [&](const Edge& e) { return comp[e.src] == c && comp[e.dst] == c; };
+  StateId cur = *entry;
+  AccMarks missing = all;
+  while (missing) {
+    auto p = bfs_path(aut, cur, inside, [&](const Edge& e) { return (e.acc & missing) != 0; });
+    if (!p) throw InvalidArgument("find_accepting_run: internal error (mark)");
+    for (EdgeId e : *p) missing &= ~aut.edge(e).acc;
+    cur = aut.edge(p->back()).dst;
+    run.cycle.insert(run.cycle.end(), p->begin(), p->end());
+  }
+  if (run.cycle.empty() || cur != *entry) {
+    StateId target = *entry;
+    auto p = bfs_path(aut, cur, inside, [&](const Edge& e) { return e.dst == target; });
+    if (!p) throw InvalidArgument("find_accepting_run: internal error (return)");
+    run.cycle.insert(run.cycle.end(), p->begin(), p->end());
+  }
+  return run;
+}
+
+bool is_empty(const Automaton& aut) { return !find_accepting_run(aut).has_value(); }
+
+bool included_given_complement(const Automaton& a, const Automaton& not_b) {
+  return is_empty(product(a, not_b));
+}
+
+// ---------------------------------------------------------------------------
+// Lasso words
+
+Automaton lasso_automaton(const ltl::Lasso& word, const std::shared_ptr<PropDict>& dict,
+                          const std::vector<std::size_t>& also) {
+  if (word.cycle.empty()) throw InvalidArgument("lasso_automaton: empty cycle");
+  Automaton res(dict);
+  std::vector<std::size_t> idx;
+  for (const std::string& n : word.aps) idx.push_back(dict->intern(n));
+  for (std::size_t i : idx) res.add_ap(i);
+  std::vector<std::size_t> extra;
+  for (std::size_t i : also)
+    if (std::find(idx.begin(), idx.end(), i) == idx.end()) {
+      extra.push_back(i);
+      res.add_ap(i);
+    }
+  const std::size_t n = word.size();
+  res.new_states(n);
+  res.set_initial(0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const ltl::Valuation& v = word.at(k);
+    if (v.size() != idx.size()) throw InvalidArgument("lasso_automaton: bad valuation size");
+    bdd letter = bddtrue;
+    for (std::size_t j = 0; j < idx.size(); ++j) {
+      bdd lit = dict->literal(idx[j]);
+      letter &= v[j] ? lit : !lit;
+    }
+    for (std::size_t j : extra) letter &= !dict->literal(j);
+    res.new_edge(static_cast<StateId>(k), static_cast<StateId>(word.next(k)), letter);
+  }
+  return res;
+}
+
+bool accepts_lasso(const Automaton& aut, const ltl::Lasso& word) {
+  Automaton w = lasso_automaton(word, aut.dict(), aut.aps());
+  return !is_empty(product(w, aut));
+}
+
+}  // namespace ltlc::automata
