@@ -10,6 +10,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(LTLC_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(LTLC_BUILD_BENCH "Build the benchmarks" OFF)
+option(LTLC_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 option(LTLC_WERROR "Treat warnings as errors on project code" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -36,6 +37,9 @@ if(LTLC_BUILD_TESTS)
 endif()
 if(LTLC_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(LTLC_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---------------------------------------------------------------------------

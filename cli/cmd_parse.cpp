@@ -25,6 +25,18 @@ ltl::Syntax syntax_of(const std::string& s) {
   return ltl::Syntax::Spot;
 }
 
+// The NNF of nested <-> / xor is a DAG whose printed (tree) form can be
+// exponentially long; print it only up to a size.
+constexpr std::size_t kMaxPrintedNnf = 100000;
+
+std::string nnf_text(const ltl::Formula& f, ltl::Syntax syn) {
+  ltl::Formula n = ltl::to_nnf(f);
+  if (n.tree_size() > kMaxPrintedNnf) {
+    return "(not printed: " + std::to_string(n.tree_size()) + " nodes as a tree)";
+  }
+  return ltl::to_string(n, syn);
+}
+
 struct Item {
   std::shared_ptr<const SourceFile> file;
   std::size_t begin, end;
@@ -70,7 +82,7 @@ int run(const ParseOptions& o) {
         j["line"] = it.line;
       }
       j["formula"] = printed;
-      j["nnf"] = ltl::to_string(ltl::to_nnf(f), syn);
+      j["nnf"] = nnf_text(f, syn);
       j["class"] = cls;
       j["safety"] = f.is_syntactic_safety();
       j["guarantee"] = f.is_syntactic_guarantee();
@@ -81,7 +93,7 @@ int run(const ParseOptions& o) {
       out.push_back(j);
     } else {
       std::cout << printed << "\t" << cls << "\n";
-      if (o.nnf) std::cout << "  nnf: " << ltl::to_string(ltl::to_nnf(f), syn) << "\n";
+      if (o.nnf) std::cout << "  nnf: " << nnf_text(f, syn) << "\n";
     }
   }
   if (o.json) std::cout << out.dump(2) << "\n";

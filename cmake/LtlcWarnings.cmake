@@ -1,7 +1,10 @@
 # ltlc_set_warnings(<target>): the project's warning policy for its own code.
 function(ltlc_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
                          -Wnon-virtual-dtor -Wimplicit-fallthrough)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wshadow=local)
+  endif()
   if(LTLC_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace ltlc::ltl {
@@ -544,16 +545,26 @@ Formula map(const Formula& f, const std::function<Formula(const Formula&)>& fn) 
 
 namespace {
 
-Formula nnf(const Formula& f, bool neg);
+// Note [memoised NNF]: the negation normal form of a formula with nested
+// <-> or xor needs both polarities of each operand, so its syntax tree can be
+// exponentially larger than the input.  With hash-consing it is a DAG of
+// linear size, provided each (subformula, polarity) is computed once: hence
+// the memo table.
+struct NnfMemo {
+  std::unordered_map<std::size_t, Formula> pos, neg;
+  std::vector<Formula> keep_alive;  // the keys' nodes must outlive the map
+};
 
-Formula nnf_all(Op op, const Formula& f, bool neg) {
+Formula nnf(const Formula& f, bool neg, NnfMemo& memo);
+
+Formula nnf_all(Op op, const Formula& f, bool neg, NnfMemo& memo) {
   std::vector<Formula> cs;
   cs.reserve(f.arity());
-  for (const Formula& c : f.children()) cs.push_back(nnf(c, neg));
+  for (const Formula& c : f.children()) cs.push_back(nnf(c, neg, memo));
   return Formula::make(op, std::move(cs));
 }
 
-Formula nnf(const Formula& f, bool neg) {
+Formula nnf_uncached(const Formula& f, bool neg, NnfMemo& memo) {
   switch (f.op()) {
     case Op::False:
     case Op::True:
@@ -561,48 +572,62 @@ Formula nnf(const Formula& f, bool neg) {
     case Op::Ap:
       return neg ? Formula::Not(f) : f;
     case Op::Not:
-      return nnf(f[0], !neg);
+      return nnf(f[0], !neg, memo);
     case Op::Next:
-      return Formula::X(nnf(f[0], neg));
+      return Formula::X(nnf(f[0], neg, memo));
     case Op::Eventually:
-      return neg ? Formula::G(nnf(f[0], true)) : Formula::F(nnf(f[0], false));
+      return neg ? Formula::G(nnf(f[0], true, memo)) : Formula::F(nnf(f[0], false, memo));
     case Op::Always:
-      return neg ? Formula::F(nnf(f[0], true)) : Formula::G(nnf(f[0], false));
+      return neg ? Formula::F(nnf(f[0], true, memo)) : Formula::G(nnf(f[0], false, memo));
     case Op::And:
-      return nnf_all(neg ? Op::Or : Op::And, f, neg);
+      return nnf_all(neg ? Op::Or : Op::And, f, neg, memo);
     case Op::Or:
-      return nnf_all(neg ? Op::And : Op::Or, f, neg);
+      return nnf_all(neg ? Op::And : Op::Or, f, neg, memo);
     case Op::Implies:  // a -> b = !a | b
-      return neg ? Formula::And({nnf(f[0], false), nnf(f[1], true)})
-                 : Formula::Or({nnf(f[0], true), nnf(f[1], false)});
+      return neg ? Formula::And({nnf(f[0], false, memo), nnf(f[1], true, memo)})
+                 : Formula::Or({nnf(f[0], true, memo), nnf(f[1], false, memo)});
     case Op::Equiv:
     case Op::Xor: {
       // a <-> b = (a & b) | (!a & !b);  a xor b = !(a <-> b).
       bool equiv = (f.op() == Op::Equiv) != neg;
-      Formula a = nnf(f[0], false), na = nnf(f[0], true);
-      Formula b = nnf(f[1], false), nb = nnf(f[1], true);
+      Formula a = nnf(f[0], false, memo), na = nnf(f[0], true, memo);
+      Formula b = nnf(f[1], false, memo), nb = nnf(f[1], true, memo);
       if (equiv) return Formula::Or({Formula::And({a, b}), Formula::And({na, nb})});
       return Formula::Or({Formula::And({a, nb}), Formula::And({na, b})});
     }
     case Op::Until:
-      return neg ? Formula::R(nnf(f[0], true), nnf(f[1], true))
-                 : Formula::U(nnf(f[0], false), nnf(f[1], false));
+      return neg ? Formula::R(nnf(f[0], true, memo), nnf(f[1], true, memo))
+                 : Formula::U(nnf(f[0], false, memo), nnf(f[1], false, memo));
     case Op::WeakUntil:
-      return neg ? Formula::M(nnf(f[0], true), nnf(f[1], true))
-                 : Formula::W(nnf(f[0], false), nnf(f[1], false));
+      return neg ? Formula::M(nnf(f[0], true, memo), nnf(f[1], true, memo))
+                 : Formula::W(nnf(f[0], false, memo), nnf(f[1], false, memo));
     case Op::Release:
-      return neg ? Formula::U(nnf(f[0], true), nnf(f[1], true))
-                 : Formula::R(nnf(f[0], false), nnf(f[1], false));
+      return neg ? Formula::U(nnf(f[0], true, memo), nnf(f[1], true, memo))
+                 : Formula::R(nnf(f[0], false, memo), nnf(f[1], false, memo));
     case Op::StrongRelease:
-      return neg ? Formula::W(nnf(f[0], true), nnf(f[1], true))
-                 : Formula::M(nnf(f[0], false), nnf(f[1], false));
+      return neg ? Formula::W(nnf(f[0], true, memo), nnf(f[1], true, memo))
+                 : Formula::M(nnf(f[0], false, memo), nnf(f[1], false, memo));
   }
   return f;
 }
 
+Formula nnf(const Formula& f, bool neg, NnfMemo& memo) {
+  if (f.arity() == 0) return nnf_uncached(f, neg, memo);
+  auto& table = neg ? memo.neg : memo.pos;
+  auto it = table.find(f.id());
+  if (it != table.end()) return it->second;
+  Formula r = nnf_uncached(f, neg, memo);
+  memo.keep_alive.push_back(f);
+  table.emplace(f.id(), r);
+  return r;
+}
+
 }  // namespace
 
-Formula to_nnf(const Formula& f) { return nnf(f, false); }
+Formula to_nnf(const Formula& f) {
+  NnfMemo memo;
+  return nnf(f, false, memo);
+}
 
 bool eval_boolean(const Formula& f, const std::function<bool(const std::string&)>& value) {
   switch (f.op()) {

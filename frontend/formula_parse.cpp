@@ -251,8 +251,7 @@ class Parser {
  public:
   Parser(const std::shared_ptr<const SourceFile>& file, std::size_t begin, std::size_t end,
          Diagnostics& diags, const ParseOptions& opt, std::vector<ApOccurrence>& aps)
-      : file_(file), lex_(file->text(), begin, end), diags_(diags), opt_(opt), aps_(aps),
-        begin_(begin) {
+      : file_(file), lex_(file->text(), begin, end), diags_(diags), opt_(opt), aps_(aps) {
     advance();
   }
 
@@ -439,7 +438,6 @@ class Parser {
   Diagnostics& diags_;
   const ParseOptions& opt_;
   std::vector<ApOccurrence>& aps_;
-  std::size_t begin_;
   Token cur_;
   std::uint32_t depth_ = 0;
 };

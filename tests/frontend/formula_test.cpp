@@ -198,6 +198,18 @@ TEST(Parser, DeepNestingIsAnErrorNotAStackOverflow) {
   }
 }
 
+TEST(Formula, NnfOfNestedXorStaysLinearAsADag) {
+  // Regression (fuzz_formula timeout): the NNF tree of nested xor doubles at
+  // every level; memoisation keeps the DAG linear.
+  Formula f = a();
+  for (int i = 0; i < 60; ++i) f = Formula::Xor(Formula::ap("x" + std::to_string(i)), f);
+  std::size_t before = Formula::live_nodes();
+  Formula n = to_nnf(f);
+  EXPECT_TRUE(n.is_nnf());
+  EXPECT_LT(Formula::live_nodes() - before, 1000u);
+  EXPECT_GT(n.tree_size(), std::size_t{1} << 40);  // the tree would be astronomically large
+}
+
 TEST(Parser, LongFlatChainsAreLinear) {
   std::string text = "p0";
   for (int i = 1; i < 200000; ++i) text += " & p" + std::to_string(i % 5000);

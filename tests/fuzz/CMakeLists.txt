@@ -1,0 +1,16 @@
+# libFuzzer harnesses (clang only): configure with the `fuzz` preset and run
+# scripts/fuzz.sh. Each harness is a real oracle where one exists (round trips).
+file(GLOB LTLC_FUZZ_HARNESSES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src IN LISTS LTLC_FUZZ_HARNESSES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ltlc::frontend)
+  foreach(stage IN ITEMS automata synthesis control verify)
+    if(TARGET ltlc_${stage})
+      target_link_libraries(${name} PRIVATE ltlc::${stage})
+    endif()
+  endforeach()
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  ltlc_set_warnings(${name})
+endforeach()
