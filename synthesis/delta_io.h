@@ -1,0 +1,23 @@
+#pragma once
+/// \file
+/// Deterministic text forms of Δ: `delta.json` (schema "ltlc-delta/1",
+/// documented in docs/synthesis.md) and `delta.md` (a table like the paper's).
+
+#include <string>
+
+#include "frontend/diagnostic.h"
+#include "synthesis/delta_table.h"
+#include "synthesis/nonblocking.h"
+
+namespace ltlc::synthesis {
+
+inline constexpr const char* kDeltaSchema = "ltlc-delta/1";
+
+/// The delta.json document (2-space indented, trailing newline).
+std::string delta_to_json(const NonBlocking& nb, const DeltaTable& table,
+                          const Diagnostics& warnings = {});
+/// The delta.md document: one row per state, one column per observation
+/// valuation (up to 6 observations; beyond, one line per state and read valuation).
+std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& table);
+
+}  // namespace ltlc::synthesis

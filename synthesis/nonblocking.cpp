@@ -1,0 +1,612 @@
+#include "synthesis/nonblocking.h"
+
+#include <algorithm>
+#include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/strong_components.hpp>
+#include <deque>
+#include <limits>
+#include <map>
+#include <utility>
+
+#include "frontend/diagnostic.h"
+#include "synthesis/guard_walk.h"
+
+namespace ltlc::synthesis {
+
+using automata::AccMarks;
+using automata::Automaton;
+using automata::Edge;
+
+const char* to_string(Mode m) { return m == Mode::Game ? "game" : "paper"; }
+
+const char* to_string(RemovalReason r) {
+  switch (r) {
+    case RemovalReason::CannotReachAcceptance: return "cannot-reach-acceptance";
+    case RemovalReason::Blocked: return "blocked";
+    case RemovalReason::Losing: return "losing";
+  }
+  return "blocked";
+}
+
+namespace {
+
+constexpr std::uint32_t kUnranked = std::numeric_limits<std::uint32_t>::max();
+
+// The automaton seen as a game arena: guards with G := 1, the edges that can
+// still be enabled, their predecessors, and (game mode) which edges accept.
+struct Arena {
+  const Automaton* aut = nullptr;
+  std::vector<bdd> guard;
+  std::vector<bool> live;
+  std::vector<bool> acc;
+  std::vector<std::vector<EdgeId>> in;
+
+  Arena(const Automaton& a, const Signature& sig) : aut(&a) {
+    guard.reserve(a.num_edges());
+    live.assign(a.num_edges(), false);
+    in.resize(a.num_states());
+    for (EdgeId e = 0; e < a.num_edges(); ++e) {
+      const Edge& ed = a.edge(e);
+      guard.push_back(sig.globals.empty() ? ed.cond : bdd_restrict(ed.cond, sig.global_cube));
+      live[e] = guard.back() != bddfalse;
+      if (live[e]) in[ed.dst].push_back(e);
+    }
+  }
+  std::size_t num_states() const { return aut->num_states(); }
+};
+
+// ∀O ∃C ∨ guards of the edges of `s` selected by `good`: true, or the first
+// valuation of the observations that blocks.
+template <typename Good>
+std::optional<ObservationBits> blocking_valuation(const Arena& ar, const Signature& sig,
+                                                  const detail::VarMap& vm, StateId s, Good good) {
+  bdd f = bddfalse;
+  for (EdgeId e : ar.aut->out(s))
+    if (ar.live[e] && good(e)) f |= ar.guard[e];
+  bdd ex = bdd_exist(f, sig.controller_vars);
+  if (bdd_forall(ex, sig.observation_vars) == bddtrue) return std::nullopt;
+  return detail::first_observation(!ex, vm);
+}
+
+// Note [acceptance reachability]: a state can reach acceptance when it
+// reaches a strongly connected component whose internal edges carry every
+// acceptance set (for 0 sets: any component with an internal edge, i.e. a
+// cycle).  Boost.Graph computes the components and the reverse reachability
+// on CSR copies of the live subgraph; no BGL type leaves this file.
+using CsrGraph = boost::compressed_sparse_row_graph<boost::directedS>;
+
+std::vector<bool> reaches_acceptance(const Arena& ar, const std::vector<bool>& alive,
+                                     AccMarks all_acc, const std::vector<bool>* edge_ok = nullptr) {
+  const Automaton& aut = *ar.aut;
+  std::size_t n = aut.num_states();
+  std::vector<std::pair<std::size_t, std::size_t>> fwd, bwd;
+  std::vector<EdgeId> ids;
+  for (EdgeId e = 0; e < aut.num_edges(); ++e) {
+    const Edge& ed = aut.edge(e);
+    if (!ar.live[e] || !alive[ed.src] || !alive[ed.dst]) continue;
+    if (edge_ok && !(*edge_ok)[e]) continue;
+    fwd.emplace_back(ed.src, ed.dst);
+    bwd.emplace_back(ed.dst, ed.src);
+    ids.push_back(e);
+  }
+  CsrGraph g(boost::edges_are_unsorted_multi_pass, fwd.begin(), fwd.end(), n);
+  std::vector<std::size_t> comp(n);
+  boost::strong_components(g, boost::make_iterator_property_map(comp.begin(),
+                                                                 get(boost::vertex_index, g)));
+  std::vector<AccMarks> marks(n, 0);
+  std::vector<bool> has_cycle(n, false);
+  for (EdgeId e : ids) {
+    const Edge& ed = aut.edge(e);
+    if (comp[ed.src] != comp[ed.dst]) continue;
+    has_cycle[comp[ed.src]] = true;
+    marks[comp[ed.src]] |= ed.acc;
+  }
+  CsrGraph rg(boost::edges_are_unsorted_multi_pass, bwd.begin(), bwd.end(), n);
+  std::vector<boost::default_color_type> color(n, boost::white_color);
+  auto cmap = boost::make_iterator_property_map(color.begin(), get(boost::vertex_index, rg));
+  boost::queue<std::size_t> buffer;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (!alive[s] || !has_cycle[comp[s]] || (marks[comp[s]] & all_acc) != all_acc) continue;
+    if (color[s] != boost::white_color) continue;
+    boost::breadth_first_visit(rg, s, buffer, boost::default_bfs_visitor(), cmap);
+  }
+  std::vector<bool> reach(n, false);
+  for (std::size_t s = 0; s < n; ++s) reach[s] = alive[s] && color[s] != boost::white_color;
+  return reach;
+}
+
+std::string state_label(const Automaton& aut, StateId s) {
+  if (s < aut.state_names.size() && !aut.state_names[s].empty()) return aut.state_names[s];
+  return std::to_string(s);
+}
+
+// Paper-mode progress: Σ_i distance (in edges) to the next edge of set i.
+std::vector<std::uint32_t> distance_progress(const Arena& ar, const Automaton& aut) {
+  std::vector<std::uint32_t> prog(aut.num_edges(), 0);
+  unsigned n = aut.num_acc_sets();
+  constexpr std::uint32_t kFar = 1u << 20;
+  for (unsigned i = 0; i < n; ++i) {
+    std::vector<std::uint32_t> d(aut.num_states(), kFar);
+    std::deque<StateId> q;
+    for (StateId s = 0; s < aut.num_states(); ++s)
+      for (EdgeId e : aut.out(s))
+        if (ar.live[e] && (aut.edge(e).acc >> i & 1u) && d[s] != 0) {
+          d[s] = 0;
+          q.push_back(s);
+        }
+    while (!q.empty()) {
+      StateId s = q.front();
+      q.pop_front();
+      for (EdgeId e : ar.in[s]) {
+        StateId p = aut.edge(e).src;
+        if (d[p] == kFar) {
+          d[p] = d[s] + 1;
+          q.push_back(p);
+        }
+      }
+    }
+    for (EdgeId e = 0; e < aut.num_edges(); ++e) {
+      const Edge& ed = aut.edge(e);
+      std::uint32_t de = (ed.acc >> i & 1u) ? 0 : std::min(kFar, d[ed.dst] + 1);
+      prog[e] = std::min<std::uint32_t>(prog[e] + de, std::numeric_limits<std::uint32_t>::max() / 2);
+    }
+  }
+  return prog;
+}
+
+void fill_names(Automaton& kept, const Automaton& src, const std::vector<StateId>& old_of_new) {
+  kept.state_names.clear();
+  for (StateId o : old_of_new) kept.state_names.push_back(state_label(src, o));
+}
+
+// ---------------------------------------------------------------------------
+// Paper mode.
+
+void explain_paper(const Arena& ar, const Signature& sig, const detail::VarMap& vm,
+                   const std::vector<bool>& alive, const std::vector<Removal>& removed,
+                   StateId s0, Explanation& ex) {
+  const Automaton& aut = *ar.aut;
+  std::size_t n = aut.num_states();
+  // Note [forcing depth]: rank 0 = removed because no accepting cycle is
+  // reachable; rank j+1 = some valuation makes every enabled edge lead to
+  // rank ≤ j (an environment attractor inside the removed set).  Every
+  // removed state gets a rank: by induction on the removal order, a state
+  // blocked in some round had a valuation whose enabled edges all led to
+  // states removed before it.
+  std::vector<std::uint32_t> rank(n, kUnranked);
+  std::vector<ObservationBits> witness(n, 0);
+  for (const Removal& r : removed)
+    if (r.reason == RemovalReason::CannotReachAcceptance) rank[r.state] = 0;
+  for (std::uint32_t layer = 1;; ++layer) {
+    std::vector<std::pair<StateId, ObservationBits>> joined;
+    for (StateId s = 0; s < n; ++s) {
+      if (alive[s] || rank[s] != kUnranked) continue;
+      auto o = blocking_valuation(ar, sig, vm, s, [&](EdgeId e) {
+        StateId d = aut.edge(e).dst;
+        return alive[d] || rank[d] == kUnranked;
+      });
+      if (o) joined.emplace_back(s, *o);
+    }
+    if (joined.empty()) break;
+    for (auto [s, o] : joined) {
+      rank[s] = layer;
+      witness[s] = o;
+    }
+  }
+  ex.forcing_depth = rank[s0] == kUnranked ? 0 : rank[s0];
+  std::vector<bool> all(aut.num_edges(), true);
+  std::vector<detail::Candidate> cands;
+  StateId s = s0;
+  while (rank[s] != kUnranked && rank[s] > 0) {
+    ForcingStep st;
+    st.state = s;
+    st.observation = witness[s];
+    detail::enabled_candidates(aut, ar.guard, ar.live, {}, s, witness[s], vm, cands);
+    if (cands.empty()) {
+      ex.prefix.push_back(st);
+      ex.ends_in = RemovalReason::Blocked;
+      ex.end_state = s;
+      return;
+    }
+    // ltlc's most resistant answer: the successor of highest rank.
+    const detail::Candidate* best = &cands.front();
+    for (const detail::Candidate& c : cands)
+      if (rank[c.successor] != kUnranked &&
+          (rank[best->successor] == kUnranked || rank[c.successor] > rank[best->successor]))
+        best = &c;
+    st.edge = best->edge;
+    st.controllers = best->controllers;
+    ex.prefix.push_back(st);
+    s = best->successor;
+  }
+  ex.ends_in = RemovalReason::CannotReachAcceptance;
+  ex.end_state = s;
+}
+
+NonBlocking prune_paper(const Automaton& aut, Signature sig) {
+  NonBlocking nb(Automaton(aut.dict()));
+  nb.mode = Mode::Paper;
+  nb.signature = std::move(sig);
+  const Signature& sg = nb.signature;
+  Arena ar(aut, sg);
+  detail::VarMap vm(sg, aut.props());
+  std::size_t n = aut.num_states();
+  std::vector<bool> alive(n, true);
+  unsigned round = 0;
+
+  auto acceptance_round = [&](std::vector<StateId>& fell) {
+    std::vector<bool> reach = reaches_acceptance(ar, alive, aut.all_acc());
+    for (StateId s = 0; s < n; ++s)
+      if (alive[s] && !reach[s]) {
+        alive[s] = false;
+        fell.push_back(s);
+        nb.removed.push_back({s, round, RemovalReason::CannotReachAcceptance, std::nullopt});
+      }
+  };
+
+  std::vector<StateId> fell;
+  acceptance_round(fell);
+  std::deque<StateId> work;
+  std::vector<bool> queued(n, false);
+  auto push = [&](StateId s) {
+    if (alive[s] && !queued[s]) {
+      queued[s] = true;
+      work.push_back(s);
+    }
+  };
+  auto push_preds = [&](StateId s) {
+    for (EdgeId e : ar.in[s]) push(aut.edge(e).src);
+  };
+  for (StateId s = 0; s < n; ++s) push(s);
+  for (;;) {
+    ++round;  // a blocking round, to its fixpoint
+    bool any = false;
+    while (!work.empty()) {
+      StateId s = work.front();
+      work.pop_front();
+      queued[s] = false;
+      if (!alive[s]) continue;
+      auto o = blocking_valuation(ar, sg, vm, s, [&](EdgeId e) { return alive[aut.edge(e).dst]; });
+      if (!o) continue;
+      alive[s] = false;
+      any = true;
+      nb.removed.push_back({s, round, RemovalReason::Blocked, o});
+      push_preds(s);
+    }
+    if (!any) break;
+    ++round;  // an acceptance round inside what is left
+    fell.clear();
+    acceptance_round(fell);
+    if (fell.empty()) break;
+    for (StateId s : fell) push_preds(s);
+  }
+  nb.rounds = round + 1;
+
+  std::vector<StateId> old_of_new;
+  nb.automaton = automata::restrict_states(aut, alive, &old_of_new);
+  fill_names(nb.automaton, aut, old_of_new);
+  nb.original_state = old_of_new;
+  nb.level.assign(old_of_new.size(), 0);
+  nb.kept = alive;
+  nb.strategy_edge.assign(nb.automaton.num_edges(), true);
+  Arena kept_arena(nb.automaton, sg);
+  nb.progress = distance_progress(kept_arena, nb.automaton);
+  nb.status = nb.automaton.initial_states().empty() ? Realizability::MustRefine
+                                                    : Realizability::Realizable;
+  if (nb.status == Realizability::MustRefine && !aut.initial_states().empty()) {
+    Explanation ex;
+    explain_paper(ar, sg, vm, alive, nb.removed, aut.initial_states().front(), ex);
+    nb.explanation = std::move(ex);
+  }
+  return nb;
+}
+
+// ---------------------------------------------------------------------------
+// Game mode.
+
+// Note [Büchi game]: W = νZ. μY. CPre((acc ∧ Z) ∨ Y) with
+// CPre(T)(s) = ∀O ∃C ∃e: guard_e(O, C, G=1) ∧ T(e), the classic nested
+// fixpoint for Büchi games (e.g. Grädel, Thomas, Wilke, "Automata, Logics,
+// and Infinite Games", ch. 2).  The inner attractor is computed in layers;
+// the layer (rank) of each winning state defines the memoryless strategy:
+// take an accepting edge into W, or an edge to a smaller rank.
+struct BuchiSolution {
+  std::vector<bool> win;
+  std::vector<std::uint32_t> rank;  // 1.. for winning states, 0 otherwise
+  unsigned iterations = 0;
+};
+
+BuchiSolution solve_buchi(const Arena& ar, const Signature& sig, const detail::VarMap& vm) {
+  const Automaton& aut = *ar.aut;
+  std::size_t n = aut.num_states();
+  BuchiSolution sol;
+  std::vector<bool> z(n, true);
+  for (;;) {
+    ++sol.iterations;
+    std::vector<std::uint32_t> rank(n, 0);
+    std::vector<StateId> check;
+    for (StateId s = 0; s < n; ++s)
+      if (z[s]) check.push_back(s);
+    std::vector<bool> mark(n, false);
+    for (std::uint32_t layer = 1; !check.empty(); ++layer) {
+      std::vector<StateId> joined;
+      for (StateId s : check) {
+        auto o = blocking_valuation(ar, sig, vm, s, [&](EdgeId e) {
+          StateId d = aut.edge(e).dst;
+          return z[d] && (ar.acc[e] || rank[d] != 0);
+        });
+        if (!o) joined.push_back(s);
+      }
+      for (StateId s : joined) rank[s] = layer;
+      std::vector<StateId> next;
+      for (StateId s : joined)
+        for (EdgeId e : ar.in[s]) {
+          StateId p = aut.edge(e).src;
+          if (z[p] && rank[p] == 0 && !mark[p]) {
+            mark[p] = true;
+            next.push_back(p);
+          }
+        }
+      for (StateId p : next) mark[p] = false;
+      std::sort(next.begin(), next.end());
+      check = std::move(next);
+    }
+    std::vector<bool> nz(n);
+    for (StateId s = 0; s < n; ++s) nz[s] = rank[s] != 0;
+    if (nz == z) {
+      sol.win = std::move(z);
+      sol.rank = std::move(rank);
+      return sol;
+    }
+    z = std::move(nz);
+  }
+}
+
+// Note [counter-strategy]: the environment's winning region of the co-Büchi
+// objective is μX. νY. EPre(X ∨ (¬acc ∧ Y)) with EPre(T)(s) = ∃O ∀C ∀e
+// enabled: T(e).  Its witnesses give a memoryless strategy; played against
+// ltlc's default answers (fewest controllers, ...) from the initial state it
+// yields a lasso whose cycle has no accepting edge, or a block.
+void explain_game(const Arena& ar, const Signature& sig, const detail::VarMap& vm,
+                  const std::vector<StateId>& orig, const std::vector<unsigned>& lvl,
+                  const std::vector<EdgeId>& orig_edge, StateId s0, Explanation& ex) {
+  const Automaton& aut = *ar.aut;
+  std::size_t n = aut.num_states();
+  std::vector<bool> x(n, false);
+  std::vector<ObservationBits> strat(n, 0);
+  for (unsigned layer = 1;; ++layer) {
+    std::vector<bool> y(n);
+    for (StateId s = 0; s < n; ++s) y[s] = !x[s];
+    std::vector<ObservationBits> w(n, 0);
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (StateId s = 0; s < n; ++s) {
+        if (!y[s]) continue;
+        auto o = blocking_valuation(ar, sig, vm, s, [&](EdgeId e) {
+          StateId d = aut.edge(e).dst;
+          return !(x[d] || (!ar.acc[e] && y[d]));
+        });
+        if (o) {
+          w[s] = *o;
+        } else {
+          y[s] = false;
+          changed = true;
+        }
+      }
+    }
+    bool any = false;
+    for (StateId s = 0; s < n; ++s)
+      if (y[s]) {
+        x[s] = true;
+        strat[s] = w[s];
+        any = true;
+      }
+    if (!any) break;
+    ex.forcing_depth = layer;
+  }
+  std::map<StateId, std::size_t> seen;
+  std::vector<ForcingStep> play;
+  std::vector<detail::Candidate> cands;
+  StateId s = s0;
+  for (;;) {
+    if (auto it = seen.find(s); it != seen.end()) {
+      ex.prefix.assign(play.begin(), play.begin() + static_cast<std::ptrdiff_t>(it->second));
+      ex.cycle.assign(play.begin() + static_cast<std::ptrdiff_t>(it->second), play.end());
+      ex.ends_in = RemovalReason::Losing;
+      ex.end_state = orig[s];
+      ex.end_level = lvl[s];
+      return;
+    }
+    seen.emplace(s, play.size());
+    ForcingStep st;
+    st.state = orig[s];
+    st.level = lvl[s];
+    st.observation = strat[s];
+    detail::enabled_candidates(aut, ar.guard, ar.live, {}, s, strat[s], vm, cands);
+    detail::best_choices(cands);
+    if (cands.empty() || !x[s]) {
+      play.push_back(st);
+      ex.prefix = std::move(play);
+      ex.ends_in = RemovalReason::Blocked;
+      ex.end_state = orig[s];
+      ex.end_level = lvl[s];
+      return;
+    }
+    st.edge = orig_edge[cands.front().edge];
+    st.controllers = cands.front().controllers;
+    play.push_back(st);
+    s = cands.front().successor;
+  }
+}
+
+NonBlocking prune_game(const Automaton& aut, Signature sig) {
+  NonBlocking nb(Automaton(aut.dict()));
+  nb.mode = Mode::Game;
+  nb.signature = std::move(sig);
+  const Signature& sg = nb.signature;
+  std::vector<StateId> orig;
+  std::vector<unsigned> lvl;
+  std::vector<EdgeId> orig_edge;
+  Automaton arena_aut = aut.num_acc_sets() >= 2 ? degeneralize(aut, &orig, &lvl, &orig_edge) : aut;
+  if (aut.num_acc_sets() < 2) {
+    for (StateId s = 0; s < aut.num_states(); ++s) orig.push_back(s);
+    lvl.assign(aut.num_states(), 0);
+    for (EdgeId e = 0; e < aut.num_edges(); ++e) orig_edge.push_back(e);
+  }
+  Arena ar(arena_aut, sg);
+  ar.acc.resize(arena_aut.num_edges());
+  for (EdgeId e = 0; e < arena_aut.num_edges(); ++e)
+    ar.acc[e] = arena_aut.num_acc_sets() == 0 || (arena_aut.edge(e).acc & 1u);
+  detail::VarMap vm(sg, aut.props());
+  BuchiSolution sol = solve_buchi(ar, sg, vm);
+  nb.rounds = sol.iterations;
+
+  std::vector<StateId> old_of_new;
+  nb.automaton = automata::restrict_states(arena_aut, sol.win, &old_of_new);
+  fill_names(nb.automaton, arena_aut, old_of_new);
+  std::vector<StateId> new_of_old(arena_aut.num_states(), kUnranked);
+  for (std::size_t i = 0; i < old_of_new.size(); ++i) {
+    new_of_old[old_of_new[i]] = static_cast<StateId>(i);
+    nb.original_state.push_back(orig[old_of_new[i]]);
+    nb.level.push_back(lvl[old_of_new[i]]);
+  }
+  // Strategy edges and progress on the kept automaton.  restrict_states keeps
+  // the edges between kept states in source order, as we enumerate them here.
+  for (StateId o : old_of_new)
+    for (EdgeId e : arena_aut.out(o)) {
+      StateId d = arena_aut.edge(e).dst;
+      if (new_of_old[d] == kUnranked) continue;
+      bool ok = ar.live[e] && ((ar.acc[e]) || sol.rank[d] < sol.rank[o]);
+      nb.strategy_edge.push_back(ok);
+      nb.progress.push_back(ar.acc[e] ? 0 : sol.rank[d]);
+    }
+  nb.kept.assign(aut.num_states(), false);
+  for (StateId p = 0; p < arena_aut.num_states(); ++p)
+    if (lvl[p] == 0) {
+      if (sol.win[p]) nb.kept[orig[p]] = true;
+      else nb.removed.push_back({orig[p], 0, RemovalReason::Losing, std::nullopt});
+    }
+  std::sort(nb.removed.begin(), nb.removed.end(),
+            [](const Removal& a, const Removal& b) { return a.state < b.state; });
+  nb.status = nb.automaton.initial_states().empty() ? Realizability::MustRefine
+                                                    : Realizability::Realizable;
+  if (nb.status == Realizability::MustRefine && !arena_aut.initial_states().empty()) {
+    Explanation ex;
+    explain_game(ar, sg, vm, orig, lvl, orig_edge, arena_aut.initial_states().front(), ex);
+    nb.explanation = std::move(ex);
+  }
+  return nb;
+}
+
+}  // namespace
+
+Automaton degeneralize(const Automaton& aut, std::vector<StateId>* original,
+                       std::vector<unsigned>* level, std::vector<EdgeId>* original_edge) {
+  unsigned n = aut.num_acc_sets();
+  if (n < 2) throw InvalidArgument("degeneralize: the automaton has fewer than 2 acceptance sets");
+  Automaton res(aut.dict());
+  for (std::size_t ap : aut.aps()) res.add_ap(ap);
+  res.set_num_acc_sets(1);
+  res.name = aut.name;
+  std::map<std::pair<StateId, unsigned>, StateId> id;
+  std::vector<std::pair<StateId, unsigned>> pairs;
+  std::deque<StateId> q;
+  auto get = [&](StateId s, unsigned l) {
+    auto [it, fresh] = id.emplace(std::make_pair(s, l), static_cast<StateId>(pairs.size()));
+    if (fresh) {
+      pairs.emplace_back(s, l);
+      res.new_state();
+      res.state_names.push_back(state_label(aut, s) + "#" + std::to_string(l));
+      q.push_back(it->second);
+    }
+    return it->second;
+  };
+  std::vector<EdgeId> emap;
+  for (StateId s : aut.initial_states()) res.add_initial(get(s, 0));
+  while (!q.empty()) {
+    StateId p = q.front();
+    q.pop_front();
+    auto [s, l] = pairs[p];
+    for (EdgeId e : aut.out(s)) {
+      const Edge& ed = aut.edge(e);
+      unsigned j = l;
+      while (j < n && (ed.acc >> j & 1u)) ++j;
+      bool accepting = j == n;
+      StateId d = get(ed.dst, accepting ? 0 : j);
+      res.new_edge(p, d, ed.cond, accepting ? 1u : 0u);
+      emap.push_back(e);
+    }
+  }
+  if (original) {
+    original->clear();
+    for (auto [s, l] : pairs) original->push_back(s);
+  }
+  if (level) {
+    level->clear();
+    for (auto [s, l] : pairs) level->push_back(l);
+  }
+  if (original_edge) *original_edge = std::move(emap);
+  return res;
+}
+
+NonBlocking prune(const Automaton& aut, const PruneOptions& options) {
+  Signature sig = signature_of(aut, options.unspecified_as);
+  return options.mode == Mode::Game ? prune_game(aut, std::move(sig))
+                                    : prune_paper(aut, std::move(sig));
+}
+
+std::string explain(const Automaton& aut, const NonBlocking& nb) {
+  if (nb.status == Realizability::Realizable) return {};
+  const Signature& sig = nb.signature;
+  std::string out = "the specification must be refined: ";
+  out += nb.mode == Mode::Paper ? "the largest non-blocking sub-automaton has no initial state\n"
+                                : "the environment wins the game from the initial state\n";
+  for (const Removal& r : nb.removed) {
+    out += "  state " + state_label(aut, r.state) + ": ";
+    switch (r.reason) {
+      case RemovalReason::CannotReachAcceptance:
+        out += "cannot reach an accepting cycle";
+        break;
+      case RemovalReason::Blocked:
+        out += "blocked under " + observation_to_string(sig, *r.blocking_observation) +
+               " (no controller vector enables an edge into the kept states)";
+        break;
+      case RemovalReason::Losing: out += "losing (the environment can prevent acceptance)"; break;
+    }
+    if (nb.mode == Mode::Paper) out += " [round " + std::to_string(r.round) + "]";
+    out += "\n";
+  }
+  if (!nb.explanation) return out;
+  const Explanation& ex = *nb.explanation;
+  auto step_text = [&](const ForcingStep& st) {
+    std::string t = "    at " + state_label(aut, st.state);
+    if (nb.mode == Mode::Game && aut.num_acc_sets() >= 2) t += "#" + std::to_string(st.level);
+    t += " the environment plays " + observation_to_string(sig, st.observation);
+    if (st.edge) {
+      const Edge& ed = aut.edge(*st.edge);
+      t += "; ltlc answers " + controllers_to_string(sig, st.controllers) + " to " +
+           state_label(aut, ed.dst);
+    } else {
+      t += "; no controller vector enables any edge";
+    }
+    return t + "\n";
+  };
+  if (nb.mode == Mode::Paper) {
+    out += "  the environment forces this in " + std::to_string(ex.forcing_depth) +
+           " observation(s), e.g.:\n";
+    for (const ForcingStep& st : ex.prefix) out += step_text(st);
+    if (ex.ends_in == RemovalReason::CannotReachAcceptance)
+      out += "    from " + state_label(aut, ex.end_state) + " no accepting cycle is reachable\n";
+  } else {
+    out += "  the environment's counter-strategy, played against ltlc's default answers:\n";
+    for (const ForcingStep& st : ex.prefix) out += step_text(st);
+    if (!ex.cycle.empty()) {
+      out += "  then forever (no accepting edge):\n";
+      for (const ForcingStep& st : ex.cycle) out += step_text(st);
+    }
+  }
+  return out;
+}
+
+}  // namespace ltlc::synthesis
