@@ -1,0 +1,79 @@
+#pragma once
+/// \file
+/// Plain parameter structs of the control layer (paper Sec. IV-V, mrnf.md §9).
+/// They are independent of the spec language; the front end fills them in.
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ltlc::control {
+
+/// The robots: disk radii r_i and goal centres g_i (paper eq. 1, "G(g)").
+struct Team {
+  std::vector<double> radii;          ///< r_i > 0, one per robot
+  std::vector<Eigen::Vector2d> goals; ///< g_i, collision-free and inside the workspace
+  std::size_t size() const { return radii.size(); }
+};
+
+/// The workspace: a disk (mrnf.md §1; the paper gives none).
+struct Workspace {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 1.5;  ///< R_W
+};
+
+/// Which navigation function φ to use (mrnf.md §3, §5 and docs/control.md).
+enum class NavKind : std::uint8_t {
+  Printed,     ///< refs [7],[8] as printed: raw β_ij, RVF over all relations, β_0, no scaling
+  Normalised,  ///< the default: saturated β̂_ij, G/G_far, w_i, γ̂ = γ/γ_ref (mrnf.md §5)
+  Pairwise,    ///< product of saturated pairwise RVF terms; grid neighbour search, large teams
+};
+const char* to_string(NavKind kind);
+
+/// Parameters of φ (mrnf.md §9 gives the defaults used for the paper's example).
+struct NavParams {
+  NavKind kind = NavKind::Normalised;
+  double k = 4.0;          ///< NF exponent k_nf (errata E9), k ≥ 1
+  double lambda = 1.0;     ///< RVF λ > 0
+  double h = 0.5;          ///< RVF h > 0
+  double d_s = 0.15;       ///< saturation distance of centres (Normalised, Pairwise)
+  double gamma_ref = 1.0;  ///< γ_ref > 0 (Normalised, Pairwise); usually γ_d(x_0)
+};
+
+/// Parameters of the blended global controller, eq. (5)-(7).
+struct BlendParams {
+  double k1 = 2.0;     ///< global gain
+  double eps1 = 0.01;  ///< c1 cut-off: secondary control off where k1‖∇φ‖² ≤ ε1
+  double eps2 = 1e-3;  ///< width of the c2± ramps
+  double eps3 = 0.5;   ///< fading time (s)
+};
+
+/// A secondary controller u = −gain·(A x + B) (paper Sec. IV). A and B act on the
+/// robot coordinates x ∈ R^{2m} (not on virtual timer states).
+struct LinearController {
+  std::string name;
+  Eigen::SparseMatrix<double> A;  ///< 2m × 2m
+  Eigen::VectorXd B;              ///< 2m
+  double gain = 6.0;              ///< k_lin
+  /// Robots whose rows of A or B are non-zero (filled by make_linear_controller).
+  std::vector<std::uint32_t> moved_robots;
+};
+
+/// Builds a LinearController from a dense A and B (the paper prints dense matrices),
+/// scaling B by `b_scale` (s_B, errata E14) and recording the robots it moves.
+/// Throws InvalidArgument if the sizes are not 2m × 2m and 2m for m = rows/2.
+LinearController make_linear_controller(std::string name, const Eigen::MatrixXd& A,
+                                        const Eigen::VectorXd& B, double gain,
+                                        double b_scale = 1.0);
+
+/// γ_d(x) = Σ_i ‖x_i − g_i‖² (mrnf.md 3.1), e.g. for γ_ref = γ_d(x_0).
+double goal_distance_squared(const Team& team, const Eigen::VectorXd& x);
+
+/// Throws InvalidArgument unless the team, workspace and parameters are usable:
+/// positive radii, one goal per robot, goals free and inside, k ≥ 1, λ, h, γ_ref > 0,
+/// d_s > r_i + r_j for every pair (saturated kinds).
+void validate(const Team& team, const Workspace& ws, const NavParams& params);
+
+}  // namespace ltlc::control

@@ -1,0 +1,273 @@
+#include "control/simulate.h"
+
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <limits>
+
+#include "frontend/diagnostic.h"
+
+namespace ltlc::control {
+
+// Note [hybrid time model]: the supervisor runs only at t_k = k·T_s (mrnf.md §8.12), so
+// the right-hand side is smooth in t between samples except at the corners of the ramps
+// (c1, c2±, c3, fading). Dormand–Prince error control handles those by shrinking the
+// step; below `min_step` a step is forced without error control (mrnf.md §8.10) so that a
+// corner cannot stall the run. A trial step whose stages or end point leave the open free
+// space is rejected and halved (mrnf.md §8.6); if that reaches the floor the run stops
+// with a Collision / Infeasible error rather than stepping through an obstacle.
+
+const char* to_string(StopReason reason) {
+  switch (reason) {
+    case StopReason::Converged: return "converged";
+    case StopReason::Horizon: return "horizon";
+    case StopReason::Collision: return "collision";
+    case StopReason::Infeasible: return "infeasible";
+    case StopReason::NotFinite: return "not-finite";
+  }
+  return "?";
+}
+
+namespace {
+
+using State = std::vector<double>;
+
+struct Clearance {
+  double pair = std::numeric_limits<double>::infinity();
+  double wall = std::numeric_limits<double>::infinity();
+  std::uint32_t pi = 0, pj = 0, wi = 0;
+  bool finite = true;
+};
+
+Clearance clearance(const NavigationFunction& nf, const Eigen::VectorXd& x) {
+  Clearance c;
+  const auto& team = nf.team();
+  const std::size_t m = team.size();
+  for (Eigen::Index a = 0; a < static_cast<Eigen::Index>(2 * m); ++a) {
+    if (!std::isfinite(x(a))) c.finite = false;
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    const Eigen::Vector2d xi = x.segment<2>(static_cast<Eigen::Index>(2 * i));
+    const double w = nf.workspace().radius - team.radii[i] - (xi - nf.workspace().centre).norm();
+    if (w < c.wall) {
+      c.wall = w;
+      c.wi = static_cast<std::uint32_t>(i);
+    }
+    // O(m²): clearance is diagnostics at samples only.
+    for (std::size_t j = i + 1; j < m; ++j) {
+      const double d = (xi - x.segment<2>(static_cast<Eigen::Index>(2 * j))).norm() -
+                       team.radii[i] - team.radii[j];
+      if (d < c.pair) {
+        c.pair = d;
+        c.pi = static_cast<std::uint32_t>(i);
+        c.pj = static_cast<std::uint32_t>(j);
+      }
+    }
+  }
+  return c;
+}
+
+/// The closed-loop right-hand side for a held controller set.
+struct ClosedLoop {
+  const NavigationFunction* nf;
+  const BlendParams* blend;
+  const SecondaryBank* bank;
+  const Fader* fader;
+  ControllerBits active = 0;
+  bool infeasible_seen = false;
+  std::uint64_t* evaluations;
+
+  /// u and the diagnostics at one state.
+  Eigen::VectorXd control(const Eigen::VectorXd& x, double t, NavEval* nav_out,
+                          BlendWeights* w) const {
+    const auto n = static_cast<Eigen::Index>(nf->dimension());
+    NavEval nav = nf->evaluate(x.head(n));
+    Eigen::VectorXd u2 = fader->apply(t, bank->signal(x, active));
+    Eigen::VectorXd u = global_control(nav.grad, u2, *blend, w);
+    if (nav_out != nullptr) *nav_out = std::move(nav);
+    return u;
+  }
+
+  void operator()(const State& xs, State& dxdt, double t) {
+    ++*evaluations;
+    const Eigen::Map<const Eigen::VectorXd> x(xs.data(), static_cast<Eigen::Index>(xs.size()));
+    const auto n = static_cast<Eigen::Index>(nf->dimension());
+    NavEval nav;
+    BlendWeights w;
+    const Eigen::VectorXd u = control(x, t, &nav, &w);
+    if (!nav.feasible) infeasible_seen = true;
+    dxdt.resize(xs.size());
+    Eigen::Map<Eigen::VectorXd> dx(dxdt.data(), static_cast<Eigen::Index>(dxdt.size()));
+    dx.head(n) = u;
+    if (dx.size() > n) dx.tail(dx.size() - n) = bank->timer_rates(active);
+  }
+};
+
+StopReason classify(const Clearance& c) {
+  if (!c.finite) return StopReason::NotFinite;
+  if (c.pair <= 0.0) return StopReason::Collision;
+  return StopReason::Infeasible;
+}
+
+std::string describe(const Clearance& c, double t) {
+  char buf[160];
+  if (!c.finite) {
+    std::snprintf(buf, sizeof buf, "non-finite state at t = %.6g", t);
+  } else if (c.pair <= 0.0) {
+    std::snprintf(buf, sizeof buf, "robots %u and %u collide at t = %.6g", c.pi + 1, c.pj + 1, t);
+  } else {
+    std::snprintf(buf, sizeof buf, "robot %u leaves the workspace at t = %.6g", c.wi + 1, t);
+  }
+  return buf;
+}
+
+}  // namespace
+
+Trace simulate(const NavigationFunction& nf, const BlendParams& blend, SecondaryBank bank,
+               const std::vector<Observer>& observers, const Supervisor& supervisor,
+               const Eigen::VectorXd& x0, const SimulationParams& params) {
+  namespace odeint = boost::numeric::odeint;
+  const auto n = static_cast<Eigen::Index>(nf.dimension());
+  if (bank.robots() != nf.robots()) {
+    throw InvalidArgument("simulate: the controller bank and the navigation function differ in m");
+  }
+  if (x0.size() != n + static_cast<Eigen::Index>(bank.timers())) {
+    throw InvalidArgument("simulate: the initial state must have 2m + timers entries");
+  }
+  if (!(params.sample_period > 0.0) || !(params.horizon >= 0.0) || !(params.min_step > 0.0)) {
+    throw InvalidArgument("simulate: sample period and step floor must be > 0");
+  }
+  if (observers.size() > 64) throw InvalidArgument("simulate: at most 64 observers");
+
+  Trace trace;
+  Fader fader(blend.eps3);
+  std::uint64_t evaluations = 0;
+  ClosedLoop loop{&nf, &blend, &bank, &fader, 0, false, &evaluations};
+  Eigen::VectorXd x = x0;
+  {
+    const Clearance c = clearance(nf, x);
+    trace.min_pair_clearance = c.pair;
+    trace.min_wall_clearance = c.wall;
+    if (!c.finite || c.pair <= 0.0 || c.wall <= 0.0) {
+      trace.reason = classify(c);
+      trace.message = "initial state outside the free space: " + describe(c, 0.0);
+      return trace;
+    }
+  }
+  const Eigen::VectorXd goal = nf.goal();
+  odeint::runge_kutta_dopri5<State> rk;
+  auto stepper = odeint::make_controlled(params.abs_tol, params.rel_tol, rk);
+  const auto samples =
+      static_cast<std::uint32_t>(std::floor(params.horizon / params.sample_period + 1e-9)) + 1;
+  double dt = params.sample_period / 4.0;
+  for (std::uint32_t k = 0; k < samples; ++k) {
+    const double tk = k * params.sample_period;
+    // Observers and supervisor at the sample (zero-order hold on the controller set).
+    ObservationBits obs = 0;
+    for (std::size_t o = 0; o < observers.size(); ++o) {
+      if (observers[o].holds(x)) obs |= ObservationBits{1} << o;
+    }
+    SupervisorOutput sup = supervisor ? supervisor(k, x, obs) : SupervisorOutput{};
+    if (k == 0) {
+      bank.on_switch(0, sup.controllers, x);
+      fader.set_active(sup.controllers, tk, Eigen::VectorXd::Zero(n));
+    } else if (sup.controllers != loop.active) {
+      // u⁻ = the u2* applied just before the switch (errata E12).
+      const Eigen::VectorXd before = fader.apply(tk, bank.signal(x, loop.active));
+      bank.on_switch(loop.active, sup.controllers, x);
+      fader.set_active(sup.controllers, tk, before);
+      ++trace.controller_switches;
+    }
+    loop.active = sup.controllers;
+    TraceSample row;
+    row.t = tk;
+    row.x = x;
+    row.state = sup.state;
+    row.observations = obs;
+    row.controllers = sup.controllers;
+    {
+      NavEval nav;
+      BlendWeights w;
+      const Eigen::VectorXd u = loop.control(x, tk, &nav, &w);
+      row.phi = nav.phi;
+      row.beta = w.beta;
+      row.u_norm = u.norm();
+    }
+    trace.samples.push_back(std::move(row));
+    const Clearance c = clearance(nf, x);
+    trace.min_pair_clearance = std::min(trace.min_pair_clearance, c.pair);
+    trace.min_wall_clearance = std::min(trace.min_wall_clearance, c.wall);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < nf.robots(); ++i) {
+      const auto s = static_cast<Eigen::Index>(2 * i);
+      worst = std::max(worst, (x.segment<2>(s) - goal.segment<2>(s)).norm());
+    }
+    if (worst <= params.goal_tolerance) {
+      if (trace.converged_at < 0.0) trace.converged_at = tk;
+      if (params.stop_at_convergence) {
+        trace.reason = StopReason::Converged;
+        break;
+      }
+    }
+    if (k + 1 == samples) {
+      trace.reason = trace.converged_at >= 0.0 ? StopReason::Converged : StopReason::Horizon;
+      break;
+    }
+    // Integrate to the next sample.
+    const double t_next = (k + 1) * params.sample_period;
+    State xs(x.data(), x.data() + x.size());
+    double t = tk;
+    while (t < t_next) {
+      double h = std::min(dt, t_next - t);
+      const bool last = h == t_next - t;
+      State trial = xs;
+      double t_trial = t;
+      loop.infeasible_seen = false;
+      bool accepted = false;
+      if (h <= params.min_step) {
+        rk.do_step(loop, trial, t_trial, h);
+        t_trial += h;
+        accepted = true;
+        ++trace.forced_steps;
+      } else {
+        double h_io = h;
+        accepted = stepper.try_step(loop, trial, t_trial, h_io) == odeint::success;
+        if (accepted) {
+          dt = std::max(h_io, params.min_step);
+        } else {
+          dt = h_io;
+        }
+      }
+      const Eigen::Map<const Eigen::VectorXd> xt(trial.data(), static_cast<Eigen::Index>(trial.size()));
+      const bool free = !loop.infeasible_seen && nf.evaluate(xt.head(n)).feasible;
+      if (accepted && free) {
+        xs = std::move(trial);
+        t = last ? t_next : t_trial;
+        continue;
+      }
+      ++trace.rejected_steps;
+      if (!free) {
+        if (h <= params.min_step) {
+          const Clearance cc = clearance(nf, xt);
+          trace.reason = cc.finite && cc.pair > 0.0 && cc.wall > 0.0 ? StopReason::Collision
+                                                                      : classify(cc);
+          trace.message = "cannot stay in the free space: " + describe(cc, t_trial);
+          trace.rhs_evaluations = evaluations;
+          return trace;
+        }
+        dt = std::max(h / 2.0, params.min_step);
+      }
+    }
+    x = Eigen::Map<const Eigen::VectorXd>(xs.data(), static_cast<Eigen::Index>(xs.size()));
+    if (!x.allFinite()) {
+      trace.reason = StopReason::NotFinite;
+      trace.message = "non-finite state at t = " + std::to_string(t_next);
+      trace.rhs_evaluations = evaluations;
+      return trace;
+    }
+  }
+  trace.rhs_evaluations = evaluations;
+  return trace;
+}
+
+}  // namespace ltlc::control

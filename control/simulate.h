@@ -1,0 +1,90 @@
+#pragma once
+/// \file
+/// The hybrid closed loop (paper Sec. IV-V, DESIGN.md decision 7): at each sampling
+/// instant t_k = k·T_s the observers are evaluated and the supervisor (the synthesised
+/// Δ stepping function) chooses the active secondary controllers, which are then held
+/// until t_{k+1}; in between, ẋ = u (eq. 1) with u = −k1∇φ + β·u2* (eq. 7) is integrated
+/// with an adaptive Dormand–Prince 5(4) method (Boost.Odeint).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "control/blend.h"
+#include "control/navigation_function.h"
+#include "control/secondary.h"
+
+namespace ltlc::control {
+
+/// An observer: a predicate over the full state (robots and timers).
+struct Observer {
+  std::string name;
+  std::function<bool(const Eigen::VectorXd& state)> holds;
+};
+
+/// What the supervisor decides at one sample.
+struct SupervisorOutput {
+  ControllerBits controllers = 0;  ///< bit c = secondary controller c of the bank
+  std::int32_t state = -1;         ///< automaton state id, for the trace (−1 = none)
+};
+/// Called once per sample with the sample index, the state x(t_k) and the observation
+/// bits (bit o = observers[o] holds). The synthesis stepping function plugs in here.
+using Supervisor =
+    std::function<SupervisorOutput(std::uint32_t sample, const Eigen::VectorXd& state,
+                                   ObservationBits observations)>;
+
+struct SimulationParams {
+  double sample_period = 0.01;  ///< T_s
+  double horizon = 30.0;        ///< stop at t ≥ horizon
+  double abs_tol = 1e-9;        ///< Dormand–Prince error tolerances
+  double rel_tol = 1e-7;
+  double min_step = 1e-9;       ///< step floor (mrnf.md §8.10); forced steps below it
+  double goal_tolerance = 1e-2; ///< converged when every ‖x_i − g_i‖ ≤ this
+  bool stop_at_convergence = true;
+};
+
+/// One row of the trace (at a sampling instant, after the supervisor's decision).
+struct TraceSample {
+  double t = 0.0;
+  Eigen::VectorXd x;  ///< full state (2m robot coordinates, then timers)
+  std::int32_t state = -1;
+  ObservationBits observations = 0;
+  ControllerBits controllers = 0;
+  double phi = 1.0;
+  double beta = 0.0;
+  double u_norm = 0.0;
+};
+
+enum class StopReason : std::uint8_t {
+  Converged,   ///< every robot within goal_tolerance of its goal
+  Horizon,     ///< reached the horizon
+  Collision,   ///< a step could not avoid robot contact (error)
+  Infeasible,  ///< left the workspace or started outside the free space (error)
+  NotFinite,   ///< a NaN or infinity appeared (error)
+};
+const char* to_string(StopReason reason);
+
+struct Trace {
+  std::vector<TraceSample> samples;
+  StopReason reason = StopReason::Horizon;
+  std::string message;  ///< empty unless an error stopped the run
+  double converged_at = -1.0;       ///< first sample time at which converged (−1: never)
+  double min_pair_clearance = 0.0;  ///< min over samples of ‖x_i − x_j‖ − r_i − r_j
+  double min_wall_clearance = 0.0;  ///< min over samples of R_W − r_i − ‖x_i − c‖
+  std::uint64_t rhs_evaluations = 0;
+  std::uint64_t rejected_steps = 0;  ///< error-control and free-space rejections
+  std::uint64_t forced_steps = 0;    ///< steps taken at the floor without error control
+  std::uint32_t controller_switches = 0;
+  bool ok() const { return reason == StopReason::Converged || reason == StopReason::Horizon; }
+};
+
+/// Runs the closed loop from `x0` (2m robot coordinates followed by bank.timers() timers).
+/// A null supervisor keeps every secondary controller off (pure NF flow with gain k1).
+/// Throws InvalidArgument on size mismatches; problems of the run are in Trace::reason.
+Trace simulate(const NavigationFunction& nf, const BlendParams& blend, SecondaryBank bank,
+               const std::vector<Observer>& observers, const Supervisor& supervisor,
+               const Eigen::VectorXd& x0, const SimulationParams& params);
+
+}  // namespace ltlc::control
