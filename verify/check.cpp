@@ -1,0 +1,544 @@
+#include "verify/check.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "automata/emptiness.h"
+#include "automata/translate.h"
+#include "frontend/formula_print.h"
+#include "frontend/lasso.h"
+#include "verify/format.h"
+#include "verify/ltlf.h"
+#include "verify/monitor.h"
+
+namespace ltlc::verify {
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Satisfied: return "satisfied";
+    case Verdict::Violated: return "violated";
+    case Verdict::Inconclusive: return "inconclusive";
+    case Verdict::Error: return "error";
+  }
+  return "error";
+}
+
+const char* to_string(Semantics s) { return s == Semantics::Ltlf ? "ltlf" : "ltl3"; }
+
+struct Checker::Prepared {
+  TemporalSpec spec;
+  std::shared_ptr<automata::PropDict> dict;
+  std::optional<automata::Automaton> pos_storage, neg_storage;
+  const automata::Automaton* pos = nullptr;
+  const automata::Automaton* neg = nullptr;
+  std::vector<std::string> aps;
+  std::unique_ptr<Ltl3Monitor> monitor;
+  std::unique_ptr<Progressor> progressor;
+  std::string error;  ///< non-empty: the property cannot be checked
+};
+
+namespace {
+
+std::string at_step(std::uint64_t step, double time) {
+  return "step " + std::to_string(step) + " (t=" + fmt(time) + ")";
+}
+
+// Note [temporal checker]: one streaming pass.  Under LTL3 each sample moves
+// the monitor's macro-state; the first ⊥ is the violation (sticky: the
+// checker stops looking), the first ⊤ a good prefix.  Alongside, when the
+// property is a formula, formula progression keeps the residual obligation
+// for the report.  Under LTLf only progression runs (Note [ltlf verdict]).
+// For a lasso word the samples are also kept (a word is small) and the
+// exact ω-verdict is computed at the end.
+class TemporalChecker final : public PropertyChecker {
+ public:
+  TemporalChecker(Checker::Prepared& p, Semantics sem) : p_(p), sem_(sem) {}
+  std::string name() const override { return p_.spec.name; }
+
+  void request(std::vector<Field>& fields) override {
+    idx_.clear();
+    for (const std::string& a : p_.aps) idx_.push_back(add_field(fields, a, FieldKind::Boolean, true));
+  }
+  void bound(const std::vector<Field>& fields, const TraceReader& reader) override {
+    for (auto& i : idx_) i = slot(fields, i);
+    loop_start_ = reader.loop_start();
+    if (p_.monitor) m_ = p_.monitor->initial();
+    if (p_.progressor) residual_ = p_.progressor->initial();
+    if (p_.monitor && sem_ == Semantics::Ltl3 && !loop_start_) {
+      Ltl3 v = p_.monitor->verdict(m_);
+      if (v != Ltl3::Unknown) decide_initial(v);
+    }
+  }
+
+  void observe(const Sample& s) override {
+    Letter a = 0;
+    for (std::size_t i = 0; i < idx_.size(); ++i) a |= Letter{s.bools[idx_[i]] != 0} << i;
+    ++samples_;
+    last_sample_ = s;
+    if (loop_start_) {
+      letters_.push_back(a);
+      return;
+    }
+    if (decided_) return;
+    if (sem_ == Semantics::Ltlf) return observe_ltlf(s, a);
+    Ltl3Monitor& mon = *p_.monitor;
+    Ltl3Monitor::MacroId before = m_;
+    m_ = mon.step(m_, a);
+    Ltl3 v = mon.verdict(m_);
+    if (v == Ltl3::Bottom) {
+      violation(s, before, a, residual_);
+      return;
+    }
+    if (p_.progressor) residual_ = p_.progressor->progress(residual_, a);
+    if (v == Ltl3::Top) {
+      decided_ = true;
+      result_.verdict = Verdict::Satisfied;
+      result_.decided_at = s.step;
+      result_.summary = "satisfied at " + at_step(s.step, s.time) +
+                        ": a good prefix, every continuation satisfies the property";
+    }
+  }
+
+  bool decided() const override { return decided_; }
+  bool violated() const override { return decided_ && result_.verdict == Verdict::Violated; }
+
+  PropertyResult finish() override {
+    result_.property = name();
+    if (loop_start_) return finish_lasso();
+    if (sem_ == Semantics::Ltlf) return finish_ltlf();
+    if (decided_) return result_;
+    result_.verdict = Verdict::Inconclusive;
+    result_.summary = "inconclusive after " + std::to_string(samples_) +
+                      " samples: no violation, but some continuation could still fail";
+    add_pending();
+    return result_;
+  }
+
+ private:
+  void add_pending() {
+    const Ltl3Monitor& mon = *p_.monitor;
+    std::string states;
+    for (automata::StateId q : mon.pos_states(m_)) {
+      states += (states.empty() ? "" : ", ") + mon.state_label(q);
+    }
+    result_.pending.push_back("automaton state" + std::string(mon.pos_states(m_).size() > 1 ? "s " : " ") +
+                              states);
+    if (p_.progressor) result_.pending.push_back("residual obligation: " + ltl::to_string(residual_));
+    if (!mon.top_detectable()) {
+      result_.pending.push_back("(without the automaton of the negation, 'satisfied' cannot be detected)");
+    }
+  }
+
+  void decide_initial(Ltl3 v) {
+    decided_ = true;
+    result_.decided_at = std::nullopt;
+    if (v == Ltl3::Bottom) {
+      result_.verdict = Verdict::Violated;
+      result_.summary = "violated before the first sample: the property is unsatisfiable";
+      Witness w;
+      w.details.push_back("no infinite word satisfies the property");
+      result_.witness = w;
+    } else {
+      result_.verdict = Verdict::Satisfied;
+      result_.summary = "satisfied before the first sample: the property is valid";
+    }
+  }
+
+  void fill_letter(Witness& w, Letter a) const {
+    for (std::size_t i = 0; i < p_.aps.size(); ++i) w.valuation.emplace_back(p_.aps[i], (a >> i) & 1);
+  }
+
+  void violation(const Sample& s, Ltl3Monitor::MacroId before, Letter a, const ltl::Formula& residual) {
+    decided_ = true;
+    const Ltl3Monitor& mon = *p_.monitor;
+    Witness w;
+    w.step = s.step;
+    w.time = s.time;
+    w.line = s.line;
+    for (automata::StateId q : mon.pos_states(before)) w.states.push_back(mon.state_label(q));
+    fill_letter(w, a);
+    for (const Ltl3Monitor::Allowed& al : mon.allowed(before)) {
+      w.allowed.push_back("from " + std::to_string(al.state) + ": " + al.guard);
+    }
+    if (auto near = mon.nearest(before, a)) {
+      w.nearest = near->first.guard;
+      for (std::size_t b : near->second.flips) {
+        bool got = (a >> b) & 1;
+        w.differences.push_back({p_.aps[b], !got, got});
+      }
+    }
+    if (p_.progressor) w.details.push_back("obligation before this step: " + ltl::to_string(residual));
+    result_.verdict = Verdict::Violated;
+    result_.decided_at = s.step;
+    result_.summary = "violated at " + at_step(s.step, s.time);
+    if (!w.differences.empty()) {
+      std::string d;
+      for (const Difference& x : w.differences) {
+        d += (d.empty() ? "" : ", ") + std::string("expected ") + x.predicate + "=" + (x.expected ? "1" : "0") +
+             ", got " + x.predicate + "=" + (x.got ? "1" : "0");
+      }
+      result_.summary += ": " + d;
+    }
+    result_.witness = std::move(w);
+  }
+
+  // Note [ltlf verdict]: with ψ the obligation before sample k (letter a),
+  // the trace ending at k satisfies φ iff holds_at_last(ψ, a), and every
+  // longer trace is judged by ψ' = prog(ψ, a) on the rest.  So ψ' = false
+  // and ¬holds_at_last decides "violated at k"; ψ' = false alone decides
+  // "violated if the trace goes on", reported at the next sample (the
+  // formula required the trace to end); ψ' = true with holds_at_last
+  // decides "satisfied".  Otherwise the verdict is holds_at_last at the end.
+  void observe_ltlf(const Sample& s, Letter a) {
+    Progressor& pr = *p_.progressor;
+    if (must_end_) {
+      decided_ = true;
+      Witness w;
+      w.step = s.step;
+      w.time = s.time;
+      w.line = s.line;
+      fill_letter(w, a);
+      w.details.push_back("the formula required the trace to end after step " + std::to_string(s.step - 1));
+      result_.verdict = Verdict::Violated;
+      result_.decided_at = s.step;
+      result_.summary = "violated at " + at_step(s.step, s.time) + ": the trace should have ended";
+      result_.witness = std::move(w);
+      return;
+    }
+    bool ends_ok = pr.holds_at_last(residual_, a);
+    ltl::Formula next = pr.progress(residual_, a);
+    if (next.is_false() && !ends_ok) {
+      decided_ = true;
+      Witness w;
+      w.step = s.step;
+      w.time = s.time;
+      w.line = s.line;
+      fill_letter(w, a);
+      w.details.push_back("obligation before this step: " + ltl::to_string(residual_));
+      result_.verdict = Verdict::Violated;
+      result_.decided_at = s.step;
+      result_.summary = "violated at " + at_step(s.step, s.time) + " (no finite continuation can satisfy it)";
+      result_.witness = std::move(w);
+      return;
+    }
+    if (next.is_true() && ends_ok) {
+      decided_ = true;
+      result_.verdict = Verdict::Satisfied;
+      result_.decided_at = s.step;
+      result_.summary = "satisfied at " + at_step(s.step, s.time) + ": every finite continuation satisfies it";
+      return;
+    }
+    must_end_ = next.is_false();
+    last_ok_ = ends_ok;
+    prev_residual_ = residual_;
+    residual_ = next;
+  }
+
+  PropertyResult finish_ltlf() {
+    if (decided_) return result_;
+    if (samples_ == 0) {
+      result_.verdict = Verdict::Inconclusive;
+      result_.summary = "empty trace: LTLf is defined on non-empty traces";
+      result_.pending.push_back("no samples were read");
+      return result_;
+    }
+    const Sample& s = last_sample_;
+    if (last_ok_) {
+      result_.verdict = Verdict::Satisfied;
+      result_.summary = "satisfied: the finite trace of " + std::to_string(samples_) + " samples is a model (LTLf)";
+    } else {
+      Witness w;
+      w.step = s.step;
+      w.time = s.time;
+      w.line = s.line;
+      Letter a = 0;
+      for (std::size_t i = 0; i < idx_.size(); ++i) a |= Letter{s.bools[idx_[i]] != 0} << i;
+      fill_letter(w, a);
+      w.details.push_back("the trace ends here with an open obligation: " + ltl::to_string(prev_residual_));
+      result_.verdict = Verdict::Violated;
+      result_.decided_at = s.step;
+      result_.summary = "violated at the end of the trace, " + at_step(s.step, s.time) + " (LTLf)";
+      result_.witness = std::move(w);
+    }
+    return result_;
+  }
+
+  // Exact ω-verdict on u·v^ω, plus the first bad or good prefix of the
+  // infinite word (the monitor's macro-state and the cycle position repeat
+  // after finitely many steps, so the search terminates).
+  PropertyResult finish_lasso() {
+    result_.witness.reset();
+    std::size_t loop = static_cast<std::size_t>(*loop_start_);
+    std::size_t n = letters_.size();
+    if (n == 0 || loop >= n) {
+      result_.verdict = Verdict::Error;
+      result_.summary = "empty cycle";
+      return result_;
+    }
+    ltl::Lasso word;
+    word.aps = p_.aps;
+    for (std::size_t i = 0; i < n; ++i) {
+      ltl::Valuation v(p_.aps.size());
+      for (std::size_t b = 0; b < p_.aps.size(); ++b) v[b] = (letters_[i] >> b) & 1;
+      (i < loop ? word.prefix : word.cycle).push_back(std::move(v));
+    }
+    bool accepted = p_.spec.formula ? ltl::holds(*p_.spec.formula, word) : automata::accepts_lasso(*p_.pos, word);
+    Ltl3Monitor& mon = *p_.monitor;
+    Ltl3Monitor::MacroId m = mon.initial();
+    std::set<std::pair<Ltl3Monitor::MacroId, std::size_t>> seen;
+    std::optional<std::uint64_t> bad, good;
+    Ltl3Monitor::MacroId bad_before = m;
+    std::uint64_t k = 0;
+    std::size_t pos = 0;
+    for (;;) {
+      if (pos >= loop && !seen.insert({m, pos}).second) break;
+      Ltl3Monitor::MacroId next = mon.step(m, letters_[pos]);
+      if (mon.verdict(next) == Ltl3::Bottom) {
+        bad = k;
+        bad_before = m;
+        break;
+      }
+      if (mon.verdict(next) == Ltl3::Top) {
+        good = k;
+        break;
+      }
+      m = next;
+      ++k;
+      pos = pos + 1 < n ? pos + 1 : loop;
+    }
+    std::string word_text = ltl::to_string(word);
+    if (accepted) {
+      result_.verdict = Verdict::Satisfied;
+      result_.summary = "satisfied: the lasso word u.v^w is a model (exact)";
+      if (good) result_.decided_at = *good;
+      return result_;
+    }
+    result_.verdict = Verdict::Violated;
+    Witness w;
+    if (bad) {
+      std::size_t p = *bad < n ? static_cast<std::size_t>(*bad)
+                               : loop + static_cast<std::size_t>((*bad - loop) % (n - loop));
+      w.step = *bad;
+      w.time = static_cast<double>(*bad);
+      Letter a = letters_[p];
+      for (automata::StateId q : mon.pos_states(bad_before)) w.states.push_back(mon.state_label(q));
+      fill_letter(w, a);
+      for (const Ltl3Monitor::Allowed& al : mon.allowed(bad_before)) {
+        w.allowed.push_back("from " + std::to_string(al.state) + ": " + al.guard);
+      }
+      if (auto near = mon.nearest(bad_before, a)) {
+        w.nearest = near->first.guard;
+        for (std::size_t b : near->second.flips) {
+          bool got = (a >> b) & 1;
+          w.differences.push_back({p_.aps[b], !got, got});
+        }
+      }
+      if (p != *bad) {
+        w.details.push_back("step " + std::to_string(*bad) + " is position " + std::to_string(p) +
+                            " of the word (in a repetition of the cycle)");
+      }
+      result_.decided_at = *bad;
+      result_.summary = "violated at step " + std::to_string(*bad) + " of the lasso word (exact)";
+    } else {
+      w.details.push_back("no finite prefix is bad: the violation is in the infinite repetition of the cycle");
+      result_.summary = "violated: the lasso word u.v^w is not a model (exact; no finite bad prefix)";
+    }
+    w.details.push_back("word: " + word_text);
+    result_.witness = std::move(w);
+    return result_;
+  }
+
+  Checker::Prepared& p_;
+  Semantics sem_;
+  std::vector<std::size_t> idx_;
+  std::optional<std::uint64_t> loop_start_;
+  std::vector<Letter> letters_;
+  Ltl3Monitor::MacroId m_ = 0;
+  ltl::Formula residual_, prev_residual_;
+  bool decided_ = false, must_end_ = false, last_ok_ = false;
+  std::uint64_t samples_ = 0;
+  Sample last_sample_;
+  PropertyResult result_;
+};
+
+PropertyResult error_result(const std::string& property, const std::string& why) {
+  PropertyResult r;
+  r.property = property;
+  r.verdict = Verdict::Error;
+  r.summary = why;
+  return r;
+}
+
+}  // namespace
+
+Checker::Checker(CheckConfig config, Diagnostics& diags) : config_(std::move(config)) {
+  for (const TemporalSpec& ts : config_.temporal) {
+    auto p = std::make_unique<Prepared>();
+    p->spec = ts;
+    if (ts.formula) {
+      p->dict = std::make_shared<automata::PropDict>();
+      automata::TranslateOptions opt;
+      opt.max_states = config_.max_states;
+      p->aps = ts.formula->atomic_propositions();
+      if (p->aps.size() > kMaxLetterAps) {
+        p->error = "more than 64 propositions";
+      } else {
+        automata::TranslateResult pos = automata::translate(*ts.formula, p->dict, opt);
+        automata::TranslateResult neg = automata::translate(ltl::Formula::Not(*ts.formula), p->dict, opt);
+        if (!pos.ok() || !neg.ok()) {
+          const automata::TranslateResult& bad = pos.ok() ? neg : pos;
+          p->error = bad.diagnostics.empty() ? std::string("translation failed: ") + automata::to_string(bad.status)
+                                             : bad.diagnostics.items().front().message;
+        } else {
+          p->pos_storage = std::move(*pos.automaton);
+          p->neg_storage = std::move(*neg.automaton);
+          p->pos = &*p->pos_storage;
+          p->neg = &*p->neg_storage;
+        }
+      }
+      if (p->error.empty()) {
+        p->monitor = std::make_unique<Ltl3Monitor>(*p->pos, p->neg, p->aps);
+        p->progressor = std::make_unique<Progressor>(*ts.formula, p->aps);
+      }
+    } else if (ts.automaton) {
+      p->pos = ts.automaton.get();
+      for (std::size_t ap : p->pos->aps()) p->aps.push_back(p->pos->props().name(ap));
+      if (p->aps.size() > kMaxLetterAps) p->error = "more than 64 propositions";
+      else p->monitor = std::make_unique<Ltl3Monitor>(*p->pos, nullptr, p->aps);
+      if (config_.semantics == Semantics::Ltlf && p->error.empty()) {
+        p->error = "--semantics ltlf needs a formula (an omega-automaton has no finite-trace semantics)";
+      }
+    } else {
+      throw InvalidArgument("TemporalSpec '" + ts.name + "' has neither a formula nor an automaton");
+    }
+    if (!p->error.empty()) {
+      diags.error("property-error", {}, "property '" + ts.name + "' (" + ts.source + "): " + p->error);
+    }
+    temporal_.push_back(std::move(p));
+  }
+}
+
+Checker::~Checker() = default;
+
+std::vector<std::string> Checker::property_names(TraceFormat format) const {
+  std::vector<std::string> out;
+  for (const auto& p : temporal_) out.push_back(p->spec.name);
+  if (format != TraceFormat::Word) {
+    for (const auto& c : physical_checkers(config_.physical)) out.push_back(c->name());
+  }
+  if (config_.delta) out.push_back("delta_conformance");
+  return out;
+}
+
+TraceResult Checker::check(TraceReader& reader) {
+  TraceResult result;
+  result.trace = reader.name();
+  result.format = to_string(reader.format());
+  result.semantics = reader.loop_start() ? "lasso" : to_string(config_.semantics);
+  std::vector<std::unique_ptr<PropertyChecker>> checkers;
+  std::vector<std::string> names;
+  std::vector<std::size_t> failed;  // indices into names of properties that cannot run
+  for (const auto& p : temporal_) {
+    names.push_back(p->spec.name);
+    if (p->error.empty()) checkers.push_back(std::make_unique<TemporalChecker>(*p, config_.semantics));
+    else checkers.push_back(nullptr);
+  }
+  if (reader.format() != TraceFormat::Word) {
+    for (auto& c : physical_checkers(config_.physical)) {
+      names.push_back(c->name());
+      checkers.push_back(std::move(c));
+    }
+  }
+  if (config_.delta) {
+    names.push_back("delta_conformance");
+    checkers.push_back(delta_checker(*config_.delta));
+  }
+  std::vector<Field> fields;
+  for (auto& c : checkers) {
+    if (c) c->request(fields);
+  }
+  if (!reader.bind(fields, result.diagnostics)) {
+    result.complete = false;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      result.properties.push_back(error_result(names[i], "the trace lacks a column this property needs"));
+    }
+    return result;
+  }
+  for (auto& c : checkers) {
+    if (c) c->bound(fields, reader);
+  }
+  Sample s;
+  bool stopped = false;
+  while (reader.next(s, result.diagnostics)) {
+    ++result.steps;
+    bool all_decided = true;
+    bool any_violation = false;
+    for (auto& c : checkers) {
+      if (!c) continue;
+      if (!c->decided()) c->observe(s);
+      all_decided = all_decided && c->decided();
+      any_violation = any_violation || c->violated();
+    }
+    if (config_.stop_on_violation && any_violation) {
+      stopped = true;
+      break;
+    }
+    if (all_decided && !reader.loop_start()) {
+      stopped = true;
+      break;
+    }
+  }
+  bool read_error = result.diagnostics.has_errors();
+  result.complete = !stopped && !read_error;
+  for (std::size_t i = 0; i < checkers.size(); ++i) {
+    if (!checkers[i]) {
+      result.properties.push_back(error_result(names[i], temporal_[i]->error));
+      continue;
+    }
+    PropertyResult r = checkers[i]->finish();
+    // After a read error only verdicts decided on the prefix before it stand.
+    bool final_verdict = r.verdict == Verdict::Violated || (r.verdict == Verdict::Satisfied && r.decided_at);
+    if (read_error && !final_verdict) r = error_result(names[i], "the trace has an error before a verdict was reached");
+    result.properties.push_back(std::move(r));
+  }
+  return result;
+}
+
+TraceResult Checker::check_file(const std::string& path, TraceFormat format, const ReaderOptions& opt) {
+  Diagnostics diags;
+  std::unique_ptr<TraceReader> reader = open_trace(path, format, diags, opt);
+  if (!reader) {
+    TraceResult r;
+    r.trace = path;
+    r.format = to_string(format);
+    r.semantics = to_string(config_.semantics);
+    r.complete = false;
+    r.diagnostics = diags;
+    for (const std::string& n : property_names(format)) r.properties.push_back(error_result(n, "the trace cannot be read"));
+    return r;
+  }
+  TraceResult r = check(*reader);
+  Diagnostics all = diags;
+  all.append(r.diagnostics);
+  r.diagnostics = all;
+  return r;
+}
+
+int exit_status(const std::vector<TraceResult>& results, bool strict) {
+  bool error = false, violated = false, inconclusive = false;
+  for (const TraceResult& t : results) {
+    if (t.diagnostics.has_errors()) error = true;
+    for (const PropertyResult& p : t.properties) {
+      error = error || p.verdict == Verdict::Error;
+      violated = violated || p.verdict == Verdict::Violated;
+      inconclusive = inconclusive || p.verdict == Verdict::Inconclusive;
+    }
+  }
+  if (error) return 2;
+  if (violated) return 1;
+  if (strict && inconclusive) return 3;
+  return 0;
+}
+
+}  // namespace ltlc::verify

@@ -1,0 +1,85 @@
+#pragma once
+/// \file
+/// Formula progression and finite-trace (LTLf) evaluation.
+///
+/// Letters are bit masks over a fixed list of propositions (bit i = aps[i]),
+/// so at most 64 propositions.  Progression (Bacchus & Kabanza, "Using
+/// temporal logics to express search control knowledge for planning", AIJ
+/// 2000) rewrites the obligation ψ on the suffix at position k into the
+/// obligation on the suffix at k+1 after reading letter a_k:
+///   prog(X f) = f,  prog(f U g) = prog(g) | (prog(f) & f U g),  ...
+/// It serves two purposes: the readable residual obligation of an
+/// inconclusive LTL3 verdict ("pending: G g & G pf2"), and the streaming
+/// engine of `--semantics ltlf`, where the verdict on a trace of length n is
+/// holds_at_last(ψ_{n-1}, a_{n-1}) (De Giacomo & Vardi, IJCAI 2013; X is the
+/// strong next: false at the last position).
+///
+/// ltlf_holds() is the independent reference: the textbook dynamic program
+/// over positions n-1 .. 0 on the formula as written (no NNF, no
+/// progression), used by the tests as the second opinion.
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "frontend/formula.h"
+
+namespace ltlc::verify {
+
+using Letter = std::uint64_t;
+inline constexpr std::size_t kMaxLetterAps = 64;
+
+class Progressor {
+ public:
+  /// `aps` must contain every proposition of `f` (else InvalidArgument);
+  /// more than 64 propositions throws InvalidArgument.
+  Progressor(const ltl::Formula& f, std::vector<std::string> aps);
+
+  const std::vector<std::string>& aps() const { return aps_; }
+  /// The formula itself: the obligation before any letter.
+  const ltl::Formula& initial() const { return initial_; }
+  /// The obligation after reading `a` at the current position.  Memoised;
+  /// the memo is cleared when it exceeds `max_cache` entries, so memory stays bounded.
+  ltl::Formula progress(const ltl::Formula& psi, Letter a);
+  /// LTLf truth of ψ at the last position of a trace, `a` being that letter.
+  bool holds_at_last(const ltl::Formula& psi, Letter a);
+
+  std::size_t max_cache = 1 << 20;
+
+ private:
+  ltl::Formula prog(const ltl::Formula& psi, Letter a);
+  bool last(const ltl::Formula& psi, Letter a);
+  bool bit(const ltl::Formula& ap, Letter a) const;
+
+  std::vector<std::string> aps_;
+  std::unordered_map<std::string, unsigned> bit_of_;
+  ltl::Formula initial_;
+  struct Key {
+    std::size_t id;
+    Letter letter;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const noexcept {
+      return k.id * 0x9e3779b97f4a7c15ULL ^ (k.letter + (k.id << 7));
+    }
+  };
+  // Values keep their formulas alive; keys refer to formulas kept alive by
+  // `keep_` (ids are only unique among live nodes).
+  std::unordered_map<Key, ltl::Formula, KeyHash> memo_;
+  std::unordered_map<Key, bool, KeyHash> last_memo_;
+  std::vector<ltl::Formula> keep_;
+  // One-entry cache in front of the memo: traces repeat letters.
+  ltl::Formula last_in_, last_out_;
+  Letter last_letter_ = 0;
+  bool have_last_ = false;
+};
+
+/// LTLf truth of `f` on the finite, non-empty trace `trace` (letters over
+/// `aps`), by backward dynamic programming.  Throws InvalidArgument for an
+/// empty trace or a proposition of `f` missing from `aps`.
+bool ltlf_holds(const ltl::Formula& f, const std::vector<std::string>& aps,
+                const std::vector<Letter>& trace);
+
+}  // namespace ltlc::verify
