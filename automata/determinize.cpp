@@ -1,0 +1,402 @@
+#include "automata/determinize.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <tuple>
+
+#include "automata/emptiness.h"
+#include "automata/simplify.h"
+#include "frontend/diagnostic.h"
+
+namespace ltlc::automata {
+
+namespace {
+
+Automaton same_frame(const Automaton& aut) {
+  Automaton res(aut.dict());
+  for (std::size_t ap : aut.aps()) res.add_ap(ap);
+  res.name = aut.name;
+  return res;
+}
+
+// Edges of `s` merged per destination (OR of guards), in first-occurrence order.
+std::vector<std::pair<StateId, bdd>> merged_out(const Automaton& aut, StateId s) {
+  std::vector<std::pair<StateId, bdd>> out;
+  for (EdgeId e : aut.out(s)) {
+    const Edge& ed = aut.edge(e);
+    if (ed.cond == bddfalse) continue;
+    auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == ed.dst; });
+    if (it == out.end()) out.emplace_back(ed.dst, ed.cond);
+    else it->second |= ed.cond;
+  }
+  return out;
+}
+
+// Shortest path from `from` along edges satisfying `allowed`, ending with an
+// edge into `to` (a non-empty path; a cycle when from == to).
+template <typename Allowed>
+std::vector<EdgeId> shortest_path(const Automaton& aut, StateId from, StateId to, Allowed allowed) {
+  constexpr EdgeId kNone = ~EdgeId{0};
+  std::vector<EdgeId> via(aut.num_states(), kNone);
+  std::vector<bool> seen(aut.num_states(), false);
+  std::deque<StateId> queue{from};
+  seen[from] = true;
+  while (!queue.empty()) {
+    StateId s = queue.front();
+    queue.pop_front();
+    for (EdgeId e : aut.out(s)) {
+      const Edge& ed = aut.edge(e);
+      if (ed.cond == bddfalse || !allowed(ed)) continue;
+      if (ed.dst == to) {
+        std::vector<EdgeId> path{e};
+        for (StateId t = s; t != from; t = aut.edge(via[t]).src) path.push_back(via[t]);
+        std::reverse(path.begin(), path.end());
+        return path;
+      }
+      if (!seen[ed.dst]) {
+        seen[ed.dst] = true;
+        via[ed.dst] = e;
+        queue.push_back(ed.dst);
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::optional<Automaton> powerset(const Automaton& aut, std::size_t max_states,
+                                  std::vector<std::vector<StateId>>* subsets) {
+  Automaton res = same_frame(aut);
+  std::map<std::vector<StateId>, StateId> index;
+  std::vector<std::vector<StateId>> sets;
+  std::deque<StateId> queue;
+  bool overflow = false;
+  auto get = [&](std::vector<StateId> set) -> StateId {
+    auto it = index.find(set);
+    if (it != index.end()) return it->second;
+    if (sets.size() >= max_states) {
+      overflow = true;
+      return 0;
+    }
+    StateId id = res.new_state();
+    index.emplace(set, id);
+    sets.push_back(std::move(set));
+    queue.push_back(id);
+    return id;
+  };
+  std::vector<StateId> init(aut.initial_states().begin(), aut.initial_states().end());
+  std::sort(init.begin(), init.end());
+  init.erase(std::unique(init.begin(), init.end()), init.end());
+  res.set_initial(get(init));
+  while (!queue.empty() && !overflow) {
+    StateId id = queue.front();
+    queue.pop_front();
+    const std::vector<StateId> set = sets[id];
+    // Partition of the letters by the set of destinations they lead to.
+    std::vector<std::pair<bdd, std::vector<StateId>>> parts{{bddtrue, {}}};
+    for (StateId s : set) {
+      for (EdgeId e : aut.out(s)) {
+        const Edge& ed = aut.edge(e);
+        if (ed.cond == bddfalse) continue;
+        std::vector<std::pair<bdd, std::vector<StateId>>> next;
+        next.reserve(parts.size() * 2);
+        for (auto& [c, d] : parts) {
+          bdd in = c & ed.cond;
+          bdd rest = c & !ed.cond;
+          if (in != bddfalse) {
+            std::vector<StateId> d2 = d;
+            if (std::find(d2.begin(), d2.end(), ed.dst) == d2.end()) d2.push_back(ed.dst);
+            next.emplace_back(in, std::move(d2));
+          }
+          if (rest != bddfalse) next.emplace_back(rest, std::move(d));
+        }
+        parts = std::move(next);
+      }
+    }
+    std::vector<std::pair<std::vector<StateId>, bdd>> grouped;
+    for (auto& [c, d] : parts) {
+      if (d.empty()) continue;
+      std::sort(d.begin(), d.end());
+      auto it = std::find_if(grouped.begin(), grouped.end(),
+                             [&](const auto& g) { return g.first == d; });
+      if (it == grouped.end()) grouped.emplace_back(std::move(d), c);
+      else it->second |= c;
+    }
+    for (auto& [d, c] : grouped) {
+      StateId dst = get(d);
+      if (overflow) break;
+      res.new_edge(id, dst, c);
+    }
+  }
+  if (overflow) return std::nullopt;
+  if (subsets) *subsets = std::move(sets);
+  return res;
+}
+
+// Note [Moore minimisation]:
+// Partition refinement (Moore 1956) with BDD-labelled edges: the signature of
+// a state is its current class and, for each destination class, the OR of
+// the guards leading there (letters missing from a trimmed automaton lead to
+// the explicit sink added here).  Equal signatures stay together; the loop
+// stops when the number of classes is stable, which yields the coarsest
+// language equivalence of the DFA.
+Automaton minimize_dfa(const Automaton& det, const std::vector<bool>& final,
+                       std::vector<bool>* final_out) {
+  if (!det.is_deterministic()) throw InvalidArgument("minimize_dfa: automaton not deterministic");
+  const std::size_t n = det.num_states();
+  const std::size_t sink = n;
+  std::vector<std::vector<std::pair<StateId, bdd>>> succ(n + 1);
+  for (StateId s = 0; s < n; ++s) {
+    succ[s] = merged_out(det, s);
+    bdd any = bddfalse;
+    for (auto& p : succ[s]) any |= p.second;
+    if (any != bddtrue) succ[s].emplace_back(static_cast<StateId>(sink), !any);
+  }
+  succ[sink].emplace_back(static_cast<StateId>(sink), bddtrue);
+  std::vector<std::size_t> cls(n + 1);
+  {
+    // Initial partition: final / non-final (the sink is non-final).
+    std::map<bool, std::size_t> first;
+    for (std::size_t s = 0; s <= n; ++s) {
+      bool f = s < n && s < final.size() && final[s];
+      auto it = first.emplace(f, first.size()).first;
+      cls[s] = it->second;
+    }
+  }
+  std::size_t num_classes = 0;
+  for (;;) {
+    using Sig = std::pair<std::size_t, std::vector<std::pair<std::size_t, int>>>;
+    std::map<Sig, std::size_t> index;
+    std::vector<std::size_t> next(n + 1);
+    std::vector<bdd> keep_alive;
+    for (std::size_t s = 0; s <= n; ++s) {
+      std::vector<std::pair<std::size_t, bdd>> byc;
+      for (auto& [d, g] : succ[s]) {
+        auto it = std::find_if(byc.begin(), byc.end(), [&](const auto& p) { return p.first == cls[d]; });
+        if (it == byc.end()) byc.emplace_back(cls[d], g);
+        else it->second |= g;
+      }
+      std::sort(byc.begin(), byc.end(),
+                [](const auto& a, const auto& b) { return a.first < b.first; });
+      Sig sig{cls[s], {}};
+      for (auto& [c, g] : byc) {
+        sig.second.emplace_back(c, g.id());
+        keep_alive.push_back(g);
+      }
+      next[s] = index.emplace(std::move(sig), index.size()).first->second;
+    }
+    // Renumber by first occurrence.
+    std::vector<std::size_t> renum(index.size(), ~std::size_t{0});
+    std::size_t k = 0;
+    for (std::size_t s = 0; s <= n; ++s) {
+      if (renum[next[s]] == ~std::size_t{0}) renum[next[s]] = k++;
+      next[s] = renum[next[s]];
+    }
+    cls = std::move(next);
+    if (index.size() == num_classes) break;
+    num_classes = index.size();
+  }
+  Automaton res = same_frame(det);
+  std::vector<bool> fin;
+  const std::size_t sink_cls = cls[sink];
+  if (det.initial_states().empty() || cls[det.initial()] == sink_cls) {
+    res.new_state();
+    res.set_initial(0);
+    if (final_out) *final_out = {false};
+    return res;
+  }
+  // New ids: classes except the sink's, by first occurrence in state order.
+  std::vector<StateId> new_id(num_classes, ~StateId{0});
+  std::vector<std::size_t> rep;
+  for (std::size_t s = 0; s < n; ++s) {
+    std::size_t c = cls[s];
+    if (c == sink_cls || new_id[c] != ~StateId{0}) continue;
+    new_id[c] = res.new_state();
+    rep.push_back(s);
+    fin.push_back(s < final.size() && final[s]);
+  }
+  res.set_initial(new_id[cls[det.initial()]]);
+  for (std::size_t i = 0; i < rep.size(); ++i) {
+    std::vector<std::pair<std::size_t, bdd>> byc;
+    for (auto& [d, g] : succ[rep[i]]) {
+      if (cls[d] == sink_cls) continue;
+      auto it = std::find_if(byc.begin(), byc.end(), [&](const auto& p) { return p.first == cls[d]; });
+      if (it == byc.end()) byc.emplace_back(cls[d], g);
+      else it->second |= g;
+    }
+    for (auto& [c, g] : byc) res.new_edge(static_cast<StateId>(i), new_id[c], g);
+  }
+  if (final_out) *final_out = std::move(fin);
+  return res;
+}
+
+std::optional<Automaton> determinize_safety(const Automaton& aut, std::size_t max_states) {
+  if (aut.num_acc_sets() != 0)
+    throw InvalidArgument("determinize_safety: the automaton has acceptance sets");
+  Automaton pruned = prune(aut);
+  auto p = powerset(pruned, max_states);
+  if (!p) return std::nullopt;
+  Automaton res = minimize_dfa(*p, std::vector<bool>(p->num_states(), true));
+  res.name = aut.name;
+  return res;
+}
+
+// Note [WDBA colouring]:
+// Dax, Eisinger & Klaedtke (ATVA 2007, Sec. 3-4): in the powerset automaton
+// P of A, label an SCC accepting iff A accepts one lasso u·v^ω where u leads
+// to a state q of the SCC and v loops on q inside it; if L(A) is an
+// obligation (WDBA-recognisable) language all such lassos agree, and P with
+// this labelling is a weak DBA for L(A).  Minimising a weak DBA needs
+// Löding's normal form (IPL 2001): with k even and larger than the number of
+// SCCs, process the SCC DAG bottom-up; m = min(k, colours of successor SCCs,
+// k-1 for the implicit rejecting sink); a transient SCC gets m, an accepting
+// SCC the largest even number <= m, a rejecting one the largest odd <= m.
+// States with even colours are final, and DFA minimisation of P with those
+// final states yields the minimal WDBA.
+std::optional<Automaton> minimize_wdba(const Automaton& aut, std::size_t max_states) {
+  auto p_opt = powerset(aut, max_states);
+  if (!p_opt) return std::nullopt;
+  const Automaton& p = *p_opt;
+  const std::size_t n = p.num_states();
+  std::vector<std::size_t> comp;
+  std::size_t ncomp = strongly_connected_components(p, comp);
+  std::vector<bool> has_cycle(ncomp, false);
+  std::vector<std::vector<std::size_t>> comp_succ(ncomp);
+  std::vector<bool> to_sink(ncomp, false);
+  for (StateId s = 0; s < n; ++s) {
+    bdd any = bddfalse;
+    for (EdgeId e : p.out(s)) {
+      const Edge& ed = p.edge(e);
+      any |= ed.cond;
+      if (comp[ed.dst] == comp[s]) has_cycle[comp[s]] = true;
+      else comp_succ[comp[s]].push_back(comp[ed.dst]);
+    }
+    if (any != bddtrue) to_sink[comp[s]] = true;
+  }
+  // Acceptance of each SCC with a cycle, by one lasso word through its first state.
+  std::vector<StateId> first_state(ncomp, ~StateId{0});
+  for (StateId s = 0; s < n; ++s)
+    if (first_state[comp[s]] == ~StateId{0}) first_state[comp[s]] = s;
+  const bdd vars = aut.ap_varset();
+  std::vector<bool> accepting(ncomp, false);
+  for (std::size_t c = 0; c < ncomp; ++c) {
+    if (!has_cycle[c]) continue;
+    StateId q = first_state[c];
+    std::vector<EdgeId> prefix;
+    if (q != p.initial()) prefix = shortest_path(p, p.initial(), q, [](const Edge&) { return true; });
+    std::vector<EdgeId> cycle =
+        shortest_path(p, q, q, [&](const Edge& e) { return comp[e.src] == c && comp[e.dst] == c; });
+    if (cycle.empty() || (q != p.initial() && prefix.empty()))
+      throw InvalidArgument("minimize_wdba: internal error (lasso)");
+    Automaton word = same_frame(aut);
+    const std::size_t len = prefix.size() + cycle.size();
+    word.new_states(len);
+    word.set_initial(0);
+    for (std::size_t i = 0; i < len; ++i) {
+      EdgeId e = i < prefix.size() ? prefix[i] : cycle[i - prefix.size()];
+      bdd letter = bdd_satoneset(p.edge(e).cond, vars, bddfalse);
+      StateId next = static_cast<StateId>(i + 1 < len ? i + 1 : prefix.size());
+      word.new_edge(static_cast<StateId>(i), next, letter);
+    }
+    accepting[c] = !is_empty(product(word, aut));
+  }
+  // Colours, bottom-up over the SCC DAG (Kahn's order on reversed edges).
+  std::vector<std::size_t> pending(ncomp, 0);
+  std::vector<std::vector<std::size_t>> comp_pred(ncomp);
+  for (std::size_t c = 0; c < ncomp; ++c) {
+    std::sort(comp_succ[c].begin(), comp_succ[c].end());
+    comp_succ[c].erase(std::unique(comp_succ[c].begin(), comp_succ[c].end()), comp_succ[c].end());
+    pending[c] = comp_succ[c].size();
+    for (std::size_t d : comp_succ[c]) comp_pred[d].push_back(c);
+  }
+  const std::size_t k = 2 * (ncomp + 2);
+  std::vector<std::size_t> color(ncomp, 0);
+  std::deque<std::size_t> ready;
+  for (std::size_t c = 0; c < ncomp; ++c)
+    if (pending[c] == 0) ready.push_back(c);
+  std::size_t done = 0;
+  while (!ready.empty()) {
+    std::size_t c = ready.front();
+    ready.pop_front();
+    ++done;
+    std::size_t m = to_sink[c] ? k - 1 : k;
+    for (std::size_t d : comp_succ[c]) m = std::min(m, color[d]);
+    if (!has_cycle[c]) color[c] = m;
+    else if (accepting[c]) color[c] = m % 2 == 0 ? m : m - 1;
+    else color[c] = m % 2 == 1 ? m : m - 1;
+    for (std::size_t pc : comp_pred[c])
+      if (--pending[pc] == 0) ready.push_back(pc);
+  }
+  if (done != ncomp) throw InvalidArgument("minimize_wdba: internal error (SCC DAG)");
+  std::vector<bool> final(n);
+  for (StateId s = 0; s < n; ++s) final[s] = color[comp[s]] % 2 == 0;
+  std::vector<bool> fin;
+  Automaton m = minimize_dfa(p, final, &fin);
+  // Acceptance: state-based, edges leaving final states; 0 sets if no
+  // non-final state lies on a cycle.
+  std::vector<std::size_t> mcomp;
+  strongly_connected_components(m, mcomp);
+  bool rejecting_cycle = false;
+  for (const Edge& e : m.edges())
+    if (mcomp[e.src] == mcomp[e.dst] && !fin[e.src]) rejecting_cycle = true;
+  if (rejecting_cycle) {
+    m.set_num_acc_sets(1);
+    for (EdgeId e = 0; e < m.num_edges(); ++e) m.edge(e).acc = fin[m.edge(e).src] ? 1u : 0u;
+    m.prefer_state_acc = true;
+  }
+  m.name = aut.name;
+  return m;
+}
+
+Automaton complement_deterministic_weak(const Automaton& det) {
+  if (!det.is_deterministic())
+    throw InvalidArgument("complement_deterministic_weak: automaton not deterministic");
+  if (!is_weak(det)) throw InvalidArgument("complement_deterministic_weak: automaton not weak");
+  Automaton res = same_frame(det);
+  res.new_states(det.num_states());
+  if (det.initial_states().empty()) {
+    res.new_state();
+    res.set_initial(0);
+    res.new_edge(0, 0, bddtrue);
+    return res;
+  }
+  res.set_initial(det.initial());
+  for (const Edge& e : det.edges())
+    if (e.cond != bddfalse) res.new_edge(e.src, e.dst, e.cond, e.acc);
+  std::optional<StateId> sink;
+  for (StateId s = 0; s < det.num_states(); ++s) {
+    bdd any = bddfalse;
+    for (EdgeId e : det.out(s)) any |= det.edge(e).cond;
+    if (any != bddtrue) {
+      if (!sink) {
+        sink = res.new_state();
+      }
+      res.new_edge(s, *sink, !any);
+    }
+  }
+  if (sink) res.new_edge(*sink, *sink, bddtrue);
+  std::vector<std::size_t> comp;
+  std::size_t ncomp = strongly_connected_components(res, comp);
+  const AccMarks all = det.all_acc();
+  std::vector<bool> has_cycle(ncomp, false);
+  std::vector<AccMarks> marks(ncomp, 0);
+  for (const Edge& e : res.edges())
+    if (comp[e.src] == comp[e.dst]) {
+      has_cycle[comp[e.src]] = true;
+      marks[comp[e.src]] |= e.acc;
+    }
+  std::vector<bool> acc_comp(ncomp, false);
+  for (std::size_t c = 0; c < ncomp; ++c) acc_comp[c] = has_cycle[c] && (marks[c] & all) == all;
+  if (sink) acc_comp[comp[*sink]] = false;
+  res.set_num_acc_sets(1);
+  for (EdgeId e = 0; e < res.num_edges(); ++e) {
+    Edge& ed = res.edge(e);
+    bool internal = comp[ed.src] == comp[ed.dst];
+    ed.acc = internal && !acc_comp[comp[ed.src]] ? 1u : 0u;
+  }
+  return res;
+}
+
+}  // namespace ltlc::automata

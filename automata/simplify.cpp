@@ -1,0 +1,314 @@
+#include "automata/simplify.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <tuple>
+
+#include "automata/emptiness.h"
+
+namespace ltlc::automata {
+
+namespace {
+
+struct SccInfo {
+  std::vector<std::size_t> comp;
+  std::vector<bool> has_cycle;
+  std::vector<AccMarks> marks;  // union of the marks of internal edges
+  std::size_t count = 0;
+  bool accepting(std::size_t c, AccMarks all) const {
+    return has_cycle[c] && (marks[c] & all) == all;
+  }
+};
+
+SccInfo scc_info(const Automaton& aut) {
+  SccInfo info;
+  info.count = strongly_connected_components(aut, info.comp);
+  info.has_cycle.assign(info.count, false);
+  info.marks.assign(info.count, 0);
+  for (const Edge& e : aut.edges()) {
+    if (e.cond == bddfalse || info.comp[e.src] != info.comp[e.dst]) continue;
+    info.has_cycle[info.comp[e.src]] = true;
+    info.marks[info.comp[e.src]] |= e.acc;
+  }
+  return info;
+}
+
+Automaton empty_like(const Automaton& aut) {
+  Automaton res(aut.dict());
+  for (std::size_t ap : aut.aps()) res.add_ap(ap);
+  res.name = aut.name;
+  res.prefer_state_acc = aut.prefer_state_acc;
+  res.new_state();
+  res.set_initial(0);
+  if (!aut.state_names.empty() && !aut.initial_states().empty())
+    res.state_names.push_back(aut.state_names[aut.initial()]);
+  return res;
+}
+
+}  // namespace
+
+// Note [acceptance-set reduction]:
+// After pruning, every remaining SCC with a cycle is either accepting (its
+// internal edges cover all sets) or rejecting.  Marks only matter on
+// internal edges of accepting SCCs: clearing them elsewhere cannot create an
+// accepting cycle (a rejecting SCC stays missing every set) nor destroy one.
+// A set i present on every internal edge of every accepting SCC is satisfied
+// by every cycle there, so it can be dropped, unless it is the last set and
+// a rejecting SCC with a cycle exists (with 0 sets every cycle accepts).  A
+// set equal to an earlier kept one on all those edges is redundant.
+Automaton prune(const Automaton& aut, bool reduce_marks) {
+  if (aut.initial_states().empty()) return aut;
+  const AccMarks all = aut.all_acc();
+  SccInfo info = scc_info(aut);
+  std::vector<StateId> reach = reachable_states(aut);
+  std::vector<bool> reachable(aut.num_states(), false);
+  for (StateId s : reach) reachable[s] = true;
+  // Backward reachability from accepting SCCs.
+  std::vector<std::vector<StateId>> preds(aut.num_states());
+  for (const Edge& e : aut.edges())
+    if (e.cond != bddfalse) preds[e.dst].push_back(e.src);
+  std::vector<bool> useful(aut.num_states(), false);
+  std::deque<StateId> queue;
+  for (StateId s : reach)
+    if (info.accepting(info.comp[s], all)) {
+      useful[s] = true;
+      queue.push_back(s);
+    }
+  while (!queue.empty()) {
+    StateId s = queue.front();
+    queue.pop_front();
+    for (StateId p : preds[s])
+      if (!useful[p] && reachable[p]) {
+        useful[p] = true;
+        queue.push_back(p);
+      }
+  }
+  bool any = false;
+  for (StateId i : aut.initial_states()) any = any || useful[i];
+  if (!any) return empty_like(aut);
+
+  std::vector<StateId> old_of_new;
+  Automaton res = restrict_states(aut, useful, &old_of_new);
+  if (!reduce_marks) return res;
+  // SCCs are unchanged by the restriction (an SCC is useful as a whole).
+  auto comp_of = [&](StateId s) { return info.comp[old_of_new[s]]; };
+  bool rejecting_cycle = false;
+  std::vector<bool> seen_comp(info.count, false);
+  for (StateId s = 0; s < res.num_states(); ++s) {
+    std::size_t c = comp_of(s);
+    if (!seen_comp[c]) {
+      seen_comp[c] = true;
+      if (info.has_cycle[c] && !info.accepting(c, all)) rejecting_cycle = true;
+    }
+  }
+  auto internal_accepting = [&](const Edge& e) {
+    return comp_of(e.src) == comp_of(e.dst) && info.accepting(comp_of(e.src), all);
+  };
+  for (EdgeId id = 0; id < res.num_edges(); ++id) {
+    Edge& e = res.edge(id);
+    if (!internal_accepting(e)) e.acc = 0;
+  }
+  const unsigned n = aut.num_acc_sets();
+  std::vector<unsigned> kept;
+  for (unsigned i = 0; i < n; ++i) {
+    bool everywhere = true;
+    for (const Edge& e : res.edges())
+      if (internal_accepting(e) && !(e.acc >> i & 1u)) everywhere = false;
+    if (everywhere) continue;
+    bool duplicate = false;
+    for (unsigned j : kept) {
+      bool same = true;
+      for (const Edge& e : res.edges())
+        if (internal_accepting(e) && ((e.acc >> i & 1u) != (e.acc >> j & 1u))) same = false;
+      if (same) duplicate = true;
+    }
+    if (!duplicate) kept.push_back(i);
+  }
+  if (kept.empty() && rejecting_cycle) {
+    // One set, on every internal edge of the accepting SCCs.
+    for (EdgeId id = 0; id < res.num_edges(); ++id) {
+      Edge& e = res.edge(id);
+      e.acc = internal_accepting(e) ? 1u : 0u;
+    }
+    res.set_num_acc_sets(1);
+    return res;
+  }
+  for (EdgeId id = 0; id < res.num_edges(); ++id) {
+    Edge& e = res.edge(id);
+    AccMarks m = 0;
+    for (unsigned k = 0; k < kept.size(); ++k)
+      if (e.acc >> kept[k] & 1u) m |= AccMarks{1} << k;
+    e.acc = m;
+  }
+  res.set_num_acc_sets(static_cast<unsigned>(kept.size()));
+  return res;
+}
+
+Automaton merge_parallel_edges(const Automaton& aut) {
+  Automaton res(aut.dict());
+  for (std::size_t ap : aut.aps()) res.add_ap(ap);
+  res.set_num_acc_sets(aut.num_acc_sets());
+  res.prefer_state_acc = aut.prefer_state_acc;
+  res.name = aut.name;
+  res.state_names = aut.state_names;
+  res.new_states(aut.num_states());
+  for (StateId s : aut.initial_states()) res.add_initial(s);
+  for (StateId s = 0; s < aut.num_states(); ++s) {
+    std::vector<std::tuple<StateId, AccMarks, bdd>> merged;
+    for (EdgeId e : aut.out(s)) {
+      const Edge& ed = aut.edge(e);
+      if (ed.cond == bddfalse) continue;
+      auto it = std::find_if(merged.begin(), merged.end(), [&](const auto& t) {
+        return std::get<0>(t) == ed.dst && std::get<1>(t) == ed.acc;
+      });
+      if (it == merged.end()) merged.emplace_back(ed.dst, ed.acc, ed.cond);
+      else std::get<2>(*it) |= ed.cond;
+    }
+    for (auto& [d, m, g] : merged) res.new_edge(s, d, g, m);
+  }
+  return res;
+}
+
+// Note [bisimulation]:
+// Signature-based partition refinement (as in Spot's "simulation" module,
+// restricted to bisimulation): the signature of s is its current class and,
+// for each (class of destination, marks), the OR of the guards of its edges
+// with that destination class and marks.  States with equal signatures stay
+// together; iterate until the number of classes is stable.  Guards are
+// compared by BDD identity (canonical), and classes are numbered by first
+// occurrence in state order, so the result is deterministic.
+Automaton merge_bisimilar(const Automaton& aut) {
+  const std::size_t n = aut.num_states();
+  if (n == 0) return aut;
+  std::vector<std::size_t> cls(n, 0);
+  std::size_t num_classes = 1;
+  using Sig = std::vector<std::tuple<std::size_t, AccMarks, int>>;
+  std::vector<std::vector<std::tuple<std::size_t, AccMarks, bdd>>> edges_of(n);
+  for (;;) {
+    std::map<std::pair<std::size_t, Sig>, std::size_t> index;
+    std::vector<std::size_t> next(n);
+    for (StateId s = 0; s < n; ++s) {
+      auto& m = edges_of[s];
+      m.clear();
+      for (EdgeId e : aut.out(s)) {
+        const Edge& ed = aut.edge(e);
+        if (ed.cond == bddfalse) continue;
+        std::size_t c = cls[ed.dst];
+        auto it = std::find_if(m.begin(), m.end(), [&](const auto& t) {
+          return std::get<0>(t) == c && std::get<1>(t) == ed.acc;
+        });
+        if (it == m.end()) m.emplace_back(c, ed.acc, ed.cond);
+        else std::get<2>(*it) |= ed.cond;
+      }
+      std::sort(m.begin(), m.end(), [](const auto& a, const auto& b) {
+        return std::tie(std::get<0>(a), std::get<1>(a)) < std::tie(std::get<0>(b), std::get<1>(b));
+      });
+      Sig sig;
+      for (auto& [c, acc, g] : m) sig.emplace_back(c, acc, g.id());
+      auto [it, fresh] = index.emplace(std::make_pair(cls[s], std::move(sig)), index.size());
+      next[s] = it->second;
+    }
+    std::size_t count = index.size();
+    // Renumber by first occurrence for determinism.
+    std::vector<std::size_t> renum(count, ~std::size_t{0});
+    std::size_t k = 0;
+    for (StateId s = 0; s < n; ++s) {
+      if (renum[next[s]] == ~std::size_t{0}) renum[next[s]] = k++;
+      next[s] = renum[next[s]];
+    }
+    cls = std::move(next);
+    if (count == num_classes) break;
+    num_classes = count;
+  }
+  if (num_classes == n) return aut;
+  Automaton res(aut.dict());
+  for (std::size_t ap : aut.aps()) res.add_ap(ap);
+  res.set_num_acc_sets(aut.num_acc_sets());
+  res.prefer_state_acc = aut.prefer_state_acc;
+  res.name = aut.name;
+  res.new_states(num_classes);
+  std::vector<StateId> rep(num_classes, ~StateId{0});
+  for (StateId s = 0; s < n; ++s)
+    if (rep[cls[s]] == ~StateId{0}) rep[cls[s]] = s;
+  if (!aut.state_names.empty())
+    for (std::size_t c = 0; c < num_classes; ++c) res.state_names.push_back(aut.state_names[rep[c]]);
+  for (StateId s : aut.initial_states()) res.add_initial(static_cast<StateId>(cls[s]));
+  // Edges of each class from its representative, in its out() order.
+  for (std::size_t c = 0; c < num_classes; ++c) {
+    StateId s = rep[c];
+    std::vector<std::tuple<StateId, AccMarks, bdd>> merged;
+    for (EdgeId e : aut.out(s)) {
+      const Edge& ed = aut.edge(e);
+      if (ed.cond == bddfalse) continue;
+      StateId d = static_cast<StateId>(cls[ed.dst]);
+      auto it = std::find_if(merged.begin(), merged.end(), [&](const auto& t) {
+        return std::get<0>(t) == d && std::get<1>(t) == ed.acc;
+      });
+      if (it == merged.end()) merged.emplace_back(d, ed.acc, ed.cond);
+      else std::get<2>(*it) |= ed.cond;
+    }
+    for (auto& [d, m, g] : merged) res.new_edge(static_cast<StateId>(c), d, g, m);
+  }
+  return res;
+}
+
+Automaton canonical(const Automaton& aut) {
+  Automaton sorted(aut.dict());
+  for (std::size_t ap : aut.aps()) sorted.add_ap(ap);
+  sorted.set_num_acc_sets(aut.num_acc_sets());
+  sorted.prefer_state_acc = aut.prefer_state_acc;
+  sorted.name = aut.name;
+  sorted.state_names = aut.state_names;
+  sorted.new_states(aut.num_states());
+  for (StateId s : aut.initial_states()) sorted.add_initial(s);
+  for (StateId s = 0; s < aut.num_states(); ++s) {
+    struct Key {
+      std::string guard;
+      AccMarks acc;
+      std::string dst_name;
+      EdgeId id;
+    };
+    std::vector<Key> keys;
+    for (EdgeId e : aut.out(s)) {
+      const Edge& ed = aut.edge(e);
+      if (ed.cond == bddfalse) continue;
+      keys.push_back({guard_to_string(aut, ed.cond), ed.acc,
+                      aut.state_names.empty() ? std::string() : aut.state_names[ed.dst], e});
+    }
+    std::stable_sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+      return std::tie(a.guard, a.acc, a.dst_name) < std::tie(b.guard, b.acc, b.dst_name);
+    });
+    for (const Key& k : keys) {
+      const Edge& ed = aut.edge(k.id);
+      sorted.new_edge(s, ed.dst, ed.cond, ed.acc);
+    }
+  }
+  return canonicalize(sorted);
+}
+
+Automaton simplify(const Automaton& aut) {
+  Automaton cur = aut;
+  for (int round = 0; round < 16; ++round) {
+    std::size_t ns = cur.num_states(), ne = cur.num_edges();
+    unsigned na = cur.num_acc_sets();
+    cur = merge_parallel_edges(merge_bisimilar(prune(cur)));
+    if (cur.num_states() == ns && cur.num_edges() == ne && cur.num_acc_sets() == na) break;
+  }
+  return canonical(cur);
+}
+
+bool is_weak(const Automaton& aut) {
+  SccInfo info = scc_info(aut);
+  const AccMarks all = aut.all_acc();
+  std::vector<bool> all_edges_full(info.count, true);
+  for (const Edge& e : aut.edges()) {
+    if (e.cond == bddfalse || info.comp[e.src] != info.comp[e.dst]) continue;
+    if ((e.acc & all) != all) all_edges_full[info.comp[e.src]] = false;
+  }
+  for (std::size_t c = 0; c < info.count; ++c)
+    if (info.has_cycle[c] && (info.marks[c] & all) == all && !all_edges_full[c]) return false;
+  return true;
+}
+
+}  // namespace ltlc::automata

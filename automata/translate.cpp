@@ -1,0 +1,506 @@
+#include "automata/translate.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <unordered_map>
+
+#include "automata/degeneralize.h"
+#include "automata/determinize.h"
+#include "automata/emptiness.h"
+#include "automata/simplify.h"
+#include "frontend/formula_print.h"
+
+namespace ltlc::automata {
+
+const char* to_string(TranslateStatus s) {
+  switch (s) {
+    case TranslateStatus::Ok: return "ok";
+    case TranslateStatus::TooManyStates: return "too-many-states";
+    case TranslateStatus::NoDeterministic: return "no-deterministic-automaton";
+    case TranslateStatus::TooManyAccSets: return "too-many-acceptance-sets";
+  }
+  return "ok";
+}
+
+namespace {
+
+using ltl::Formula;
+using ltl::Op;
+
+// Note [scratch variables]:
+// The symbolic expansion needs BDD variables for "next" obligations and
+// "promises".  They come from one process-wide pool (a private PropDict whose
+// variables are never used by any automaton), reused by every translation:
+// the library is single-threaded and no BDD mentioning them survives a
+// translation (edge guards only keep the proposition literals).  Reusing the
+// pool keeps the number of BuDDy variables bounded however many formulas are
+// translated.
+int scratch_var(std::size_t k) {
+  static PropDict pool;
+  while (pool.size() <= k) pool.intern("#" + std::to_string(pool.size()));
+  return pool.var(k);
+}
+
+// Minato–Morreale irredundant sum-of-products (S. Minato, "Fast generation of
+// prime-irredundant covers from binary decision diagrams", IEICE 1993):
+// returns a cover C with lower <= C <= upper and appends its cubes.
+class Isop {
+ public:
+  struct Result {
+    bdd cover;
+    std::vector<bdd> cubes;
+  };
+
+  const Result& run(const bdd& lower, const bdd& upper) {
+    auto key = std::make_pair(lower.id(), upper.id());
+    auto it = memo_.find(key);
+    if (it != memo_.end()) return it->second.res;
+    Result r;
+    if (lower == bddfalse) {
+      r.cover = bddfalse;
+    } else if (upper == bddtrue) {
+      r.cover = bddtrue;
+      r.cubes.push_back(bddtrue);
+    } else {
+      int lv = lower == bddtrue ? bdd_varnum() : bdd_var2level(bdd_var(lower));
+      int uv = bdd_var2level(bdd_var(upper));
+      int level = std::min(lv, uv);
+      int v = bdd_level2var(level);
+      bdd l0 = cof(lower, v, false), l1 = cof(lower, v, true);
+      bdd u0 = cof(upper, v, false), u1 = cof(upper, v, true);
+      Result r0 = run(l0 & !u1, u0);
+      Result r1 = run(l1 & !u0, u1);
+      bdd lnew = (l0 & !r0.cover) | (l1 & !r1.cover);
+      Result rs = run(lnew, u0 & u1);
+      bdd x = bdd_ithvar(v);
+      r.cover = (bdd_nithvar(v) & r0.cover) | (x & r1.cover) | rs.cover;
+      for (const bdd& c : r0.cubes) r.cubes.push_back(bdd_nithvar(v) & c);
+      for (const bdd& c : r1.cubes) r.cubes.push_back(x & c);
+      for (const bdd& c : rs.cubes) r.cubes.push_back(c);
+    }
+    auto [pos, fresh] = memo_.emplace(key, Entry{lower, upper, std::move(r)});
+    (void)fresh;
+    return pos->second.res;
+  }
+
+ private:
+  static bdd cof(const bdd& f, int v, bool high) {
+    if (f == bddtrue || f == bddfalse || bdd_var(f) != v) return f;
+    return high ? bdd_high(f) : bdd_low(f);
+  }
+  struct Entry {
+    bdd lower, upper;  // keep the keys' nodes alive
+    Result res;
+  };
+  std::map<std::pair<int, int>, Entry> memo_;
+};
+
+// Conservative syntactic implication x => y (used only to drop redundant
+// conjuncts of successor states; a `false` answer is always safe).
+bool implies(const Formula& x, const Formula& y, int depth = 0) {
+  if (x == y || y.is_true() || x.is_false()) return true;
+  if (depth > 8) return false;
+  ++depth;
+  if (y.is(Op::And)) {
+    for (const Formula& c : y.children())
+      if (!implies(x, c, depth)) return false;
+    return true;
+  }
+  if (x.is(Op::Or)) {
+    for (const Formula& c : x.children())
+      if (!implies(c, y, depth)) return false;
+    return true;
+  }
+  if (x.is(Op::And))
+    for (const Formula& c : x.children())
+      if (implies(c, y, depth)) return true;
+  if (y.is(Op::Or))
+    for (const Formula& c : y.children())
+      if (implies(x, c, depth)) return true;
+  switch (x.op()) {
+    case Op::Always:  // G a => a, G a => G b if a => b
+      if (implies(x[0], y, depth)) return true;
+      if (y.is(Op::Always) && implies(x[0], y[0], depth)) return true;
+      break;
+    case Op::Release:        // a R b => b
+    case Op::StrongRelease:  // a M b => b
+      if (implies(x[1], y, depth)) return true;
+      break;
+    case Op::Until:  // a U b => F b
+      if (y.is(Op::Eventually) && implies(x[1], y[0], depth)) return true;
+      break;
+    default: break;
+  }
+  switch (y.op()) {
+    case Op::Eventually:  // b => F b
+      return implies(x, y[0], depth);
+    case Op::Until:
+    case Op::WeakUntil:  // b => a U b, b => a W b
+      return implies(x, y[1], depth);
+    default: return false;
+  }
+}
+
+Formula make_conjunction(std::vector<Formula> parts) {
+  Formula f = Formula::And(std::move(parts));
+  if (!f.is(Op::And)) return f;
+  const auto& cs = f.children();
+  std::vector<bool> dropped(cs.size(), false);
+  bool any = false;
+  for (std::size_t i = 0; i < cs.size(); ++i)
+    for (std::size_t j = 0; j < cs.size() && !dropped[i]; ++j)
+      if (j != i && !dropped[j] && implies(cs[j], cs[i])) {
+        dropped[i] = true;
+        any = true;
+      }
+  if (!any) return f;
+  std::vector<Formula> kept;
+  for (std::size_t i = 0; i < cs.size(); ++i)
+    if (!dropped[i]) kept.push_back(cs[i]);
+  return Formula::And(std::move(kept));
+}
+
+enum class TableauError { None, TooManyStates, TooManyAccSets };
+
+// Note [symbolic expansion]:
+// For a formula in negation normal form, tr(f) is a BDD over proposition
+// variables, next variables N(g) ("g must hold in the next state") and
+// promise variables P(e) ("the eventuality e is postponed"):
+//   tr(X g)   = N(g)
+//   tr(F b)   = tr(b) | N(F b) & P(F b)
+//   tr(G b)   = tr(b) & N(G b)
+//   tr(a U b) = tr(b) | tr(a) & N(a U b) & P(a U b)
+//   tr(a W b) = tr(b) | tr(a) & N(a W b)
+//   tr(a R b) = tr(b) & (tr(a) | N(a R b))
+//   tr(a M b) = tr(b) & (tr(a) | N(a M b) & P(a M b))
+// (Couvreur FM'99, Sec. 3; Duret-Lutz & Poitrenaud MASCOTS'04).  tr is
+// monotone in the N and P variables, so each cube of an irredundant cover,
+// read as "letters of its proposition part, go to the conjunction of the g
+// with N(g) in the cube, postponing the e with P(e) in the cube", is a
+// transition, and every model is covered by a transition with no more
+// obligations and no more postponements.  The edge belongs to the
+// acceptance set of e iff it does not postpone e: a run is accepting iff no
+// eventuality is postponed forever.
+class Tableau {
+ public:
+  Tableau(std::shared_ptr<PropDict> dict, std::size_t max_states)
+      : dict_(std::move(dict)), max_states_(max_states), aut_(dict_) {}
+
+  TableauError build(const Formula& original) {
+    for (const std::string& ap : original.atomic_propositions()) aut_.add_ap(ap);
+    aut_.name = ltl::to_string(original);
+    Formula init = ltl::to_nnf(original);
+    StateId s0 = state_of(init);
+    aut_.set_initial(s0);
+    std::vector<std::tuple<StateId, StateId, AccMarks, bdd>> edges;  // promised marks
+    while (!queue_.empty()) {
+      if (error_ != TableauError::None) return error_;
+      StateId s = queue_.front();
+      queue_.pop_front();
+      bdd e = tr(formulas_[s]);
+      if (error_ != TableauError::None) return error_;
+      std::vector<std::tuple<StateId, AccMarks, bdd>> out;
+      for (const auto& [guard, cof] : letter_classes(e)) {
+        Isop isop;
+        const Isop::Result& cover = isop.run(cof, cof);
+        for (const bdd& cube : cover.cubes) {
+          std::vector<Formula> next;
+          AccMarks promised = 0;
+          for (bdd c = cube; c != bddtrue;) {
+            int v = bdd_var(c);
+            bool positive = bdd_low(c) == bddfalse;
+            auto it = scratch_of_var_.find(v);
+            if (it == scratch_of_var_.end())
+              throw InvalidArgument("translate: internal error (proposition in a cofactor)");
+            if (positive) {
+              const Scratch& sc = scratch_[it->second];
+              if (sc.is_promise) promised |= AccMarks{1} << sc.acc;
+              else next.push_back(sc.f);
+            }
+            c = positive ? bdd_high(c) : bdd_low(c);
+          }
+          StateId d = state_of(make_conjunction(std::move(next)));
+          if (error_ != TableauError::None) return error_;
+          auto it = std::find_if(out.begin(), out.end(), [&](const auto& t) {
+            return std::get<0>(t) == d && std::get<1>(t) == promised;
+          });
+          if (it == out.end()) out.emplace_back(d, promised, guard);
+          else std::get<2>(*it) |= guard;
+        }
+      }
+      for (auto& [d, p, g] : out) edges.emplace_back(s, d, p, g);
+    }
+    aut_.set_num_acc_sets(num_eventualities_);
+    const AccMarks all = aut_.all_acc();
+    for (auto& [s, d, p, g] : edges) aut_.new_edge(s, d, g, all & ~p);
+    return TableauError::None;
+  }
+
+  Automaton& automaton() { return aut_; }
+
+ private:
+  struct Scratch {
+    Formula f;
+    bool is_promise = false;
+    unsigned acc = 0;
+  };
+
+  StateId state_of(const Formula& f) {
+    auto it = state_index_.find(f);
+    if (it != state_index_.end()) return it->second;
+    if (formulas_.size() >= max_states_) {
+      error_ = TableauError::TooManyStates;
+      return 0;
+    }
+    StateId s = aut_.new_state();
+    state_index_.emplace(f, s);
+    formulas_.push_back(f);
+    aut_.state_names.push_back(ltl::to_string(f));
+    queue_.push_back(s);
+    return s;
+  }
+
+  bdd scratch(const Formula& f, bool promise) {
+    auto& table = promise ? promise_var_ : next_var_;
+    auto it = table.find(f);
+    if (it != table.end()) return bdd_ithvar(it->second);
+    Scratch sc{f, promise, 0};
+    if (promise) {
+      if (num_eventualities_ >= kMaxAccSets) {
+        error_ = TableauError::TooManyAccSets;
+        return bddfalse;
+      }
+      sc.acc = num_eventualities_++;
+    }
+    int v = scratch_var(scratch_.size());
+    scratch_of_var_.emplace(v, scratch_.size());
+    scratch_.push_back(sc);
+    table.emplace(f, v);
+    return bdd_ithvar(v);
+  }
+
+  // Note [letter classes]:
+  // The letters are partitioned by the cofactor of the expansion they
+  // induce (Spot's "exprop" mode): splitting on the proposition variables in
+  // the support, in level order, with memoisation on the BDD node, and
+  // merging the letter sets that give the same cofactor.  Expanding each
+  // class separately avoids overlapping guards (e.g. G F p gets the
+  // deterministic edges p / !p instead of p / true).
+  const std::vector<std::pair<bdd, bdd>>& letter_classes(const bdd& e) {
+    auto it = classes_memo_.find(e.id());
+    if (it != classes_memo_.end()) return it->second.second;
+    std::vector<std::pair<bdd, bdd>> res;
+    int split = -1;
+    for (bdd sup = bdd_support(e); sup != bddtrue && sup != bddfalse; sup = bdd_high(sup)) {
+      int v = bdd_var(sup);
+      if (!scratch_of_var_.count(v)) {
+        split = v;
+        break;
+      }
+    }
+    if (split < 0) {
+      res.emplace_back(bddtrue, e);
+    } else {
+      bdd pos = bdd_ithvar(split), neg = bdd_nithvar(split);
+      std::vector<std::pair<bdd, bdd>> hi = letter_classes(bdd_restrict(e, pos));
+      std::vector<std::pair<bdd, bdd>> lo = letter_classes(bdd_restrict(e, neg));
+      for (auto& [g, c] : hi) res.emplace_back(pos & g, c);
+      for (auto& [g, c] : lo) {
+        auto same = std::find_if(res.begin(), res.end(), [&](const auto& p) { return p.second == c; });
+        if (same == res.end()) res.emplace_back(neg & g, c);
+        else same->first |= neg & g;
+      }
+      std::erase_if(res, [](const auto& p) { return p.second == bddfalse; });
+    }
+    auto [pos_it, fresh] = classes_memo_.emplace(e.id(), std::make_pair(e, std::move(res)));
+    (void)fresh;
+    return pos_it->second.second;
+  }
+
+  bdd tr(const Formula& f) {
+    auto it = memo_.find(f);
+    if (it != memo_.end()) return it->second;
+    bdd r;
+    switch (f.op()) {
+      case Op::False: r = bddfalse; break;
+      case Op::True: r = bddtrue; break;
+      case Op::Ap: r = dict_->literal(dict_->intern(f.ap_name())); break;
+      case Op::Not:
+        if (!f[0].is(Op::Ap)) throw InvalidArgument("translate: formula not in NNF");
+        r = !dict_->literal(dict_->intern(f[0].ap_name()));
+        break;
+      case Op::And:
+        r = bddtrue;
+        for (const Formula& c : f.children()) r &= tr(c);
+        break;
+      case Op::Or:
+        r = bddfalse;
+        for (const Formula& c : f.children()) r |= tr(c);
+        break;
+      case Op::Next: r = scratch(f[0], false); break;
+      case Op::Eventually: r = tr(f[0]) | (scratch(f, false) & scratch(f, true)); break;
+      case Op::Always: r = tr(f[0]) & scratch(f, false); break;
+      case Op::Until: r = tr(f[1]) | (tr(f[0]) & scratch(f, false) & scratch(f, true)); break;
+      case Op::WeakUntil: r = tr(f[1]) | (tr(f[0]) & scratch(f, false)); break;
+      case Op::Release: r = tr(f[1]) & (tr(f[0]) | scratch(f, false)); break;
+      case Op::StrongRelease:
+        r = tr(f[1]) & (tr(f[0]) | (scratch(f, false) & scratch(f, true)));
+        break;
+      default: throw InvalidArgument("translate: formula not in NNF");
+    }
+    memo_.emplace(f, r);
+    return r;
+  }
+
+  std::shared_ptr<PropDict> dict_;
+  std::size_t max_states_;
+  Automaton aut_;
+  std::unordered_map<Formula, StateId> state_index_;
+  std::vector<Formula> formulas_;
+  std::deque<StateId> queue_;
+  std::unordered_map<Formula, bdd> memo_;
+  std::map<int, std::pair<bdd, std::vector<std::pair<bdd, bdd>>>> classes_memo_;
+  std::unordered_map<Formula, int> next_var_, promise_var_;
+  std::map<int, std::size_t> scratch_of_var_;
+  std::vector<Scratch> scratch_;
+  unsigned num_eventualities_ = 0;
+  TableauError error_ = TableauError::None;
+};
+
+void fail(TranslateResult& res, TranslateStatus st, std::string message) {
+  res.status = st;
+  res.diagnostics.error(to_string(st), SourceRange{}, std::move(message));
+}
+
+}  // namespace
+
+std::optional<Automaton> translate_tableau(const ltl::Formula& f,
+                                           const std::shared_ptr<PropDict>& dict,
+                                           std::size_t max_states) {
+  if (!dict) throw InvalidArgument("translate: null PropDict");
+  Tableau t(dict, max_states);
+  if (t.build(f) != TableauError::None) return std::nullopt;
+  return std::move(t.automaton());
+}
+
+// Note [determinization policy]:
+//  * 0 acceptance sets after simplification means every infinite run
+//    accepts: the language is a safety language, and the subset construction
+//    of the pruned automaton, with every subset accepting, recognises it
+//    exactly (König's lemma: a word has an infinite run iff all its prefixes
+//    have runs).  Moore minimisation then gives one state per non-empty
+//    residual, a lower bound for any deterministic automaton: minimal.
+//  * Otherwise, for syntactic obligation formulas (and for every formula when
+//    determinism is requested), the WDBA construction of Dax, Eisinger &
+//    Klaedtke (ATVA 2007) is applied and its result is kept only if it is
+//    equivalent to the TGBA, checked by two emptiness tests: W x A(!f) and
+//    A(f) x complement(W).  The construction is correct whenever the language
+//    is WDBA-recognisable, so a failed check *proves* that the language is
+//    not an obligation; it does not prove that no deterministic Büchi
+//    automaton exists (recurrence languages such as G F p have one).
+TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>& dict,
+                          const TranslateOptions& opt) {
+  if (!dict) throw InvalidArgument("translate: null PropDict");
+  TranslateResult res;
+  const std::string text = ltl::to_string(f);
+  try {
+    Tableau t(dict, opt.max_states);
+    switch (t.build(f)) {
+      case TableauError::None: break;
+      case TableauError::TooManyStates:
+        fail(res, TranslateStatus::TooManyStates,
+             "the automaton of '" + text + "' has more than " + std::to_string(opt.max_states) +
+                 " states (raise --max-states)");
+        return res;
+      case TableauError::TooManyAccSets:
+        fail(res, TranslateStatus::TooManyAccSets,
+             "'" + text + "' has more than 32 eventualities (U, F, M subformulas)");
+        return res;
+    }
+    Automaton tgba = opt.simplify ? simplify(t.automaton()) : canonical(t.automaton());
+    res.method = "tableau";
+    Automaton out = tgba;
+    const ltl::FormulaClass cls = f.syntactic_class();
+    if (opt.determinism != Determinism::Nondeterministic) {
+      if (tgba.num_acc_sets() == 0) {
+        auto det = determinize_safety(tgba, opt.max_states);
+        if (!det) {
+          fail(res, TranslateStatus::TooManyStates,
+               "the deterministic automaton of the safety formula '" + text +
+                   "' has more than " + std::to_string(opt.max_states) +
+                   " states (raise --max-states)");
+          res.automaton = tgba;
+          return res;
+        }
+        out = std::move(*det);
+        out.name = tgba.name;
+        res.minimal_deterministic = true;
+        res.method = "safety: minimal deterministic (subset construction + Moore minimisation)";
+      } else {
+        bool try_wdba = opt.determinism == Determinism::Deterministic ||
+                        cls <= ltl::FormulaClass::Obligation;
+        bool wdba_ok = false;
+        bool wdba_too_big = false;
+        if (try_wdba) {
+          auto w = minimize_wdba(tgba, opt.max_states);
+          if (!w) {
+            wdba_too_big = true;
+          } else {
+            Tableau neg(dict, opt.max_states);
+            if (neg.build(ltl::Formula::Not(f)) == TableauError::None) {
+              Automaton an = simplify(neg.automaton());
+              wdba_ok = is_empty(product(*w, an)) &&
+                        is_empty(product(tgba, complement_deterministic_weak(*w)));
+            } else {
+              wdba_too_big = true;
+            }
+            if (wdba_ok) {
+              out = std::move(*w);
+              out.name = tgba.name;
+              res.minimal_deterministic = true;
+              res.method = "obligation: minimal weak deterministic (WDBA minimisation)";
+            }
+          }
+        }
+        if (!wdba_ok && opt.determinism == Determinism::Deterministic) {
+          if (tgba.is_deterministic()) {
+            res.method = "the simplified TGBA is deterministic";
+          } else {
+            std::string why;
+            if (wdba_too_big) {
+              why = "the weak deterministic construction exceeded " +
+                    std::to_string(opt.max_states) + " states";
+            } else {
+              why = "its language is not an obligation property (the weak deterministic "
+                    "automaton built by powerset construction is not equivalent), and the "
+                    "translation is not deterministic";
+              if (cls == ltl::FormulaClass::Persistence)
+                why += "; the formula is in the syntactic persistence class, like F G p, "
+                       "whose languages have no deterministic Büchi automaton unless they are "
+                       "also recurrence properties";
+              else
+                why += "; ltlc does not determinize recurrence properties";
+            }
+            fail(res, TranslateStatus::NoDeterministic,
+                 "no deterministic automaton for '" + text + "': " + why);
+            res.automaton = tgba;
+            return res;
+          }
+        }
+      }
+    }
+    if (opt.buchi) {
+      out = degeneralize(out);
+      res.method += " + degeneralization";
+    }
+    res.automaton = canonical(out);
+  } catch (const BddError& e) {
+    res = TranslateResult{};
+    fail(res, TranslateStatus::TooManyStates,
+         std::string("translation of '") + text + "' ran out of BDD resources: " + e.what());
+  }
+  return res;
+}
+
+}  // namespace ltlc::automata

@@ -1,0 +1,105 @@
+#pragma once
+/// \file
+/// LTL → transition-based generalized Büchi automata (TGBA), simplified, and
+/// deterministic and minimal where the language allows it.
+///
+/// Algorithm (docs/automata.md):
+///  1. The formula is put in negation normal form; each state of the
+///     automaton is a formula (a conjunction of obligations), so state
+///     identity is pointer identity of hash-consed formulas.
+///  2. Each state formula is expanded symbolically into a BDD over the
+///     propositions, one "next" variable per X-obligation and one "promise"
+///     variable per postponed eventuality (U, F, M), following Couvreur,
+///     "On-the-fly verification of linear temporal logic", FM 1999, and the
+///     BDD-based variant of Duret-Lutz & Poitrenaud, "SPOT: an extensible
+///     model checking library using transition-based generalized Büchi
+///     automata", MASCOTS 2004 (Spot's ltl2tgba_fm).  An irredundant
+///     sum-of-products cover (Minato 1992) of that BDD gives the edges.
+///     One acceptance set per eventuality: an edge belongs to the set of e
+///     iff it does not postpone e.
+///  3. Simplifications (simplify.h): pruning of states that cannot reach an
+///     accepting cycle, useless-acceptance-set removal, quotient by the
+///     coarsest bisimulation that respects acceptance marks, parallel edge
+///     merging, canonical numbering.
+///  4. Determinization (determinize.h): safety → minimal deterministic
+///     automaton (subset construction + Moore minimisation), obligation →
+///     minimal weak DBA (Dax, Eisinger & Klaedtke, ATVA 2007), checked for
+///     equivalence against the translation of the negation.
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "automata/automaton.h"
+#include "frontend/diagnostic.h"
+#include "frontend/formula.h"
+
+namespace ltlc::automata {
+
+enum class Determinism : std::uint8_t {
+  /// Safety and obligation formulas (syntactic classes) get their minimal
+  /// deterministic automaton; others get the simplified TGBA (DESIGN.md 4).
+  Auto,
+  /// As Auto, and additionally: the WDBA construction is tried for every
+  /// formula; if the result is not deterministic, the status is
+  /// NoDeterministic (with the reason in the diagnostic).
+  Deterministic,
+  /// The simplified TGBA, never determinized (for comparisons and tests).
+  Nondeterministic,
+};
+
+struct TranslateOptions {
+  Determinism determinism = Determinism::Auto;
+  /// Degeneralize to a state-based Büchi automaton (1 acceptance set,
+  /// prefer_state_acc set) at the end.
+  bool buchi = false;
+  /// Run the simplifications of step 3 (off only for testing).
+  bool simplify = true;
+  /// Upper bound on the states of any intermediate automaton (tableau,
+  /// powerset); exceeding it gives status TooManyStates.
+  std::size_t max_states = 100000;
+};
+
+enum class TranslateStatus : std::uint8_t {
+  Ok,
+  TooManyStates,    ///< diagnostic code `too-many-states`
+  NoDeterministic,  ///< diagnostic code `no-deterministic-automaton`
+  TooManyAccSets,   ///< diagnostic code `too-many-acceptance-sets` (> 32 eventualities)
+};
+const char* to_string(TranslateStatus s);
+
+struct TranslateResult {
+  TranslateStatus status = TranslateStatus::Ok;
+  /// The automaton when status is Ok; for NoDeterministic, the
+  /// (nondeterministic) simplified TGBA is still provided.
+  std::optional<Automaton> automaton;
+  /// Empty when Ok; otherwise one error diagnostic (no source range; the
+  /// caller may attach one) with the code named above.
+  Diagnostics diagnostics;
+  /// True if the automaton is deterministic and minimal for its class
+  /// (safety: minimal DBA; obligation: minimal WDBA).
+  bool minimal_deterministic = false;
+  /// Human-readable summary of how the automaton was obtained, e.g.
+  /// "safety: minimal deterministic (subset construction + Moore)".
+  std::string method;
+  bool ok() const { return status == TranslateStatus::Ok; }
+};
+
+/// Translates `f` over the propositions of `dict` (its propositions are
+/// interned with role Unspecified unless already registered).  Never throws
+/// for any formula; problems are reported through the result.  The
+/// automaton's aps() are the formula's propositions in order of occurrence,
+/// `name` is the formula in Spot syntax, and, for the TGBA, state_names are
+/// the state formulas.  Output is canonical: the same formula and options
+/// give the same automaton (numbering, edge order) in every process.
+TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>& dict,
+                          const TranslateOptions& opt = {});
+
+/// The unsimplified tableau TGBA of step 2 (for tests); nullopt if more
+/// than `max_states` states or more than 32 eventualities.
+std::optional<Automaton> translate_tableau(const ltl::Formula& f,
+                                           const std::shared_ptr<PropDict>& dict,
+                                           std::size_t max_states = 100000);
+
+}  // namespace ltlc::automata

@@ -1,0 +1,102 @@
+// Unit tests of the translation and its simplifications: sizes of known
+// automata (cross-checked with Spot's ltl2tgba where stated), determinism,
+// status codes.
+#include "automata/translate.h"
+
+#include <gtest/gtest.h>
+
+#include "automata/degeneralize.h"
+#include "automata/emptiness.h"
+#include "automata/simplify.h"
+#include "frontend/formula_parse.h"
+
+namespace ltlc::automata {
+namespace {
+
+struct Size {
+  std::size_t states, edges;
+  unsigned acc;
+  bool det;
+};
+
+Size size_of(const std::string& text, Determinism d = Determinism::Auto) {
+  auto dict = std::make_shared<PropDict>();
+  TranslateOptions opt;
+  opt.determinism = d;
+  auto r = translate(ltl::parse_formula_or_throw(text), dict, opt);
+  EXPECT_TRUE(r.ok()) << text;
+  if (!r.ok()) return {0, 0, 0, false};
+  const Automaton& a = *r.automaton;
+  return {a.num_states(), a.num_edges(), a.num_acc_sets(), a.is_deterministic()};
+}
+
+#define EXPECT_SIZE(F, D, S, E, A) \
+  do {                              \
+    Size z_ = size_of(F, D);        \
+    EXPECT_EQ(z_.states, S) << F;   \
+    EXPECT_EQ(z_.edges, E) << F;    \
+    EXPECT_EQ(z_.acc, A) << F;      \
+  } while (0)
+
+constexpr auto kNd = Determinism::Nondeterministic;
+constexpr auto kAuto = Determinism::Auto;
+
+TEST(Translate, KnownTgbaSizes) {
+  // Sizes as given by Spot 2.x `ltl2tgba` (default options) for these formulas.
+  EXPECT_SIZE("a U b", kNd, 2u, 3u, 1u);
+  EXPECT_SIZE("G F a", kNd, 1u, 2u, 1u);
+  EXPECT_SIZE("F G a", kNd, 2u, 3u, 1u);
+  EXPECT_SIZE("G a", kNd, 1u, 1u, 0u);
+  EXPECT_SIZE("G F a & G F b", kNd, 1u, 4u, 2u);
+  EXPECT_SIZE("true", kNd, 1u, 1u, 0u);
+  EXPECT_SIZE("false", kNd, 1u, 0u, 0u);
+  EXPECT_SIZE("a", kNd, 2u, 2u, 0u);
+  EXPECT_SIZE("X a", kNd, 3u, 3u, 0u);
+}
+
+TEST(Translate, SafetyIsDeterministicAndMinimal) {
+  EXPECT_SIZE("G a", kAuto, 1u, 1u, 0u);
+  EXPECT_SIZE("a W b", kAuto, 2u, 3u, 0u);
+  EXPECT_SIZE("G(a -> X b)", kAuto, 2u, 4u, 0u);
+  Size z = size_of("G(a | X b) & G(c -> X X !a)");
+  EXPECT_TRUE(z.det);
+}
+
+TEST(Translate, ObligationGetsMinimalWdba) {
+  // F a: 2 states, weak; F a | G b: 3 states.
+  Size z = size_of("F a");
+  EXPECT_TRUE(z.det);
+  EXPECT_EQ(z.states, 2u);
+  z = size_of("F a | G b");
+  EXPECT_TRUE(z.det);
+  EXPECT_EQ(z.states, 3u);
+}
+
+TEST(Translate, NoDeterministicForFGp) {
+  auto dict = std::make_shared<PropDict>();
+  TranslateOptions opt;
+  opt.determinism = Determinism::Deterministic;
+  auto r = translate(ltl::parse_formula_or_throw("F G p"), dict, opt);
+  EXPECT_EQ(r.status, TranslateStatus::NoDeterministic);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics.items()[0].code, "no-deterministic-automaton");
+  ASSERT_TRUE(r.automaton.has_value());  // the TGBA is still given
+  // G F p has a deterministic TGBA.
+  auto r2 = translate(ltl::parse_formula_or_throw("G F p"), dict, opt);
+  EXPECT_TRUE(r2.ok());
+  EXPECT_TRUE(r2.automaton->is_deterministic());
+}
+
+TEST(Translate, MaxStatesGuard) {
+  auto dict = std::make_shared<PropDict>();
+  TranslateOptions opt;
+  opt.max_states = 3;
+  auto r = translate(ltl::parse_formula_or_throw("X X X X a"), dict, opt);
+  EXPECT_EQ(r.status, TranslateStatus::TooManyStates);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics.items()[0].code, "too-many-states");
+  EXPECT_FALSE(r.automaton.has_value());
+}
+
+}  // namespace
+}  // namespace ltlc::automata
