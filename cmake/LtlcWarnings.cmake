@@ -3,7 +3,10 @@ function(ltlc_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
                          -Wnon-virtual-dtor -Wimplicit-fallthrough)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(${target} PRIVATE -Wshadow=local)
+    # GCC 12 at -O2/-O3 reports -Wmaybe-uninitialized false positives from
+    # inlined nlohmann-json and Eigen code; uninitialised reads are caught by
+    # the ASan/UBSan preset and valgrind instead.
+    target_compile_options(${target} PRIVATE -Wshadow=local -Wno-maybe-uninitialized)
   endif()
   if(LTLC_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
