@@ -74,7 +74,8 @@ std::string label_of(const bdd& guard, const std::vector<bdd>& vars, const bdd& 
   if (guard == bddfalse) return "f";
   bdd rest = bdd_exist(guard, ap_set);
   if (rest != bddtrue && rest != bddfalse)
-    throw InvalidArgument("to_hoa: a guard uses a proposition that is not in the automaton's AP list");
+    throw InvalidArgument(
+        "to_hoa: a guard uses a proposition that is not in the automaton's AP list");
   std::vector<Cube> cubes;
   Cube prefix;
   isop(guard, guard, 0, vars, prefix, cubes);
@@ -191,7 +192,7 @@ enum class Tok : std::uint8_t {
   Identifier,
   Boolean,  // "t" or "f"
   Int,
-  String,  // unescaped text
+  String,     // unescaped text
   AliasName,  // text without '@'
   LBracket,
   RBracket,
@@ -215,9 +216,7 @@ struct Token {
   std::size_t begin = 0, end = 0;
 };
 
-bool is_ident_start(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-}
+bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_ident_char(char c) {
   return is_ident_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
 }
@@ -245,16 +244,26 @@ class Lexer {
       return t;
     };
     switch (c) {
-      case '[': return single(Tok::LBracket);
-      case ']': return single(Tok::RBracket);
-      case '{': return single(Tok::LBrace);
-      case '}': return single(Tok::RBrace);
-      case '(': return single(Tok::LParen);
-      case ')': return single(Tok::RParen);
-      case '!': return single(Tok::Not);
-      case '&': return single(Tok::And);
-      case '|': return single(Tok::Or);
-      default: break;
+      case '[':
+        return single(Tok::LBracket);
+      case ']':
+        return single(Tok::RBracket);
+      case '{':
+        return single(Tok::LBrace);
+      case '}':
+        return single(Tok::RBrace);
+      case '(':
+        return single(Tok::LParen);
+      case ')':
+        return single(Tok::RParen);
+      case '!':
+        return single(Tok::Not);
+      case '&':
+        return single(Tok::And);
+      case '|':
+        return single(Tok::Or);
+      default:
+        break;
     }
     if (c == '"') return lex_string();
     if (c == '@') {
@@ -456,8 +465,7 @@ class Parser {
         skip_to_end();
         if (tok_.begin == start && tok_.kind != Tok::Eof) advance();  // ensure progress
       } catch (const Aborted&) {
-        diags_.warning("hoa-aborted", range(tok_),
-                       "automaton aborted by --ABORT--; it is ignored");
+        diags_.warning("hoa-aborted", range(tok_), "automaton aborted by --ABORT--; it is ignored");
         advance();
       }
     }
@@ -491,10 +499,17 @@ class Parser {
   [[noreturn]] void unexpected(const std::string& expected) {
     std::string found;
     switch (tok_.kind) {
-      case Tok::Eof: found = "end of input"; break;
-      case Tok::HeaderName: found = "'" + tok_.text + ":'"; break;
-      case Tok::String: found = "a string"; break;
-      default: found = "'" + file_->text().substr(tok_.begin, tok_.end - tok_.begin) + "'";
+      case Tok::Eof:
+        found = "end of input";
+        break;
+      case Tok::HeaderName:
+        found = "'" + tok_.text + ":'";
+        break;
+      case Tok::String:
+        found = "a string";
+        break;
+      default:
+        found = "'" + file_->text().substr(tok_.begin, tok_.end - tok_.begin) + "'";
     }
     fail("hoa-syntax", range(tok_), "expected " + expected + ", found " + found);
   }
@@ -575,8 +590,8 @@ class Parser {
       }
       case Tok::Boolean:
         advance();
-        return add_label({t.text == "t" ? LabelNode::True : LabelNode::False, 0, -1, -1, t.begin,
-                          t.end});
+        return add_label(
+            {t.text == "t" ? LabelNode::True : LabelNode::False, 0, -1, -1, t.begin, t.end});
       case Tok::Int:
         advance();
         return add_label({LabelNode::Ap, t.value, -1, -1, t.begin, t.end});
@@ -587,7 +602,8 @@ class Parser {
         advance();
         return it->second;
       }
-      default: unexpected("a label expression (t, f, an AP number, @alias, '!' or '(')");
+      default:
+        unexpected("a label expression (t, f, an AP number, @alias, '!' or '(')");
     }
   }
   int add_label(LabelNode n) {
@@ -597,17 +613,22 @@ class Parser {
   bdd label_bdd(int i) {
     const LabelNode& n = labels_[static_cast<std::size_t>(i)];
     switch (n.kind) {
-      case LabelNode::True: return bddtrue;
-      case LabelNode::False: return bddfalse;
+      case LabelNode::True:
+        return bddtrue;
+      case LabelNode::False:
+        return bddfalse;
       case LabelNode::Ap:
         if (n.ap >= ap_literals_.size())
           fail("hoa-bad-ap", range(n.begin, n.end),
                "atomic proposition " + std::to_string(n.ap) + " is not declared (AP: has " +
                    std::to_string(ap_literals_.size()) + ")");
         return ap_literals_[n.ap];
-      case LabelNode::Not: return !label_bdd(n.lhs);
-      case LabelNode::And: return label_bdd(n.lhs) & label_bdd(n.rhs);
-      case LabelNode::Or: return label_bdd(n.lhs) | label_bdd(n.rhs);
+      case LabelNode::Not:
+        return !label_bdd(n.lhs);
+      case LabelNode::And:
+        return label_bdd(n.lhs) & label_bdd(n.rhs);
+      case LabelNode::Or:
+        return label_bdd(n.lhs) | label_bdd(n.rhs);
     }
     return bddfalse;
   }
@@ -638,8 +659,8 @@ class Parser {
     Token t = tok_;
     if (t.kind == Tok::Boolean) {
       advance();
-      return add_acc({t.text == "t" ? AccNode::True : AccNode::False, 0, false, -1, -1, t.begin,
-                      t.end});
+      return add_acc(
+          {t.text == "t" ? AccNode::True : AccNode::False, 0, false, -1, -1, t.begin, t.end});
     }
     if (t.kind == Tok::LParen) {
       advance();
@@ -673,8 +694,8 @@ class Parser {
       return add_acc({t.text == "Inf" ? AccNode::Inf : AccNode::Fin, v, neg, -1, -1, t.begin, end});
     }
     if (t.kind == Tok::Identifier)
-      fail("hoa-syntax", range(t), "unknown acceptance primitive '" + t.text +
-                                       "' (HOA v1 has Inf and Fin)");
+      fail("hoa-syntax", range(t),
+           "unknown acceptance primitive '" + t.text + "' (HOA v1 has Inf and Fin)");
     unexpected("an acceptance condition (t, f, Inf(n), Fin(n) or '(')");
   }
   int add_acc(AccNode n) {
@@ -725,9 +746,12 @@ class Parser {
     const AccNode& n = accs_[static_cast<std::size_t>(i)];
     const std::size_t kMaxClauses = 4096;
     switch (n.kind) {
-      case AccNode::True: return {};
-      case AccNode::False: return {Clause{}};
-      case AccNode::Inf: return {Clause{{n.set, n.complemented}}};
+      case AccNode::True:
+        return {};
+      case AccNode::False:
+        return {Clause{}};
+      case AccNode::Inf:
+        return {Clause{{n.set, n.complemented}}};
       case AccNode::Fin: {
         AccMarks bit = AccMarks{1} << n.set;
         bool trivially_true = n.complemented ? (all_edges_in & bit) != 0 : (used & bit) == 0;
@@ -768,8 +792,8 @@ class Parser {
     check();
     if (tok_.kind != Tok::Identifier) unexpected("a format version such as v1");
     if (tok_.text != "v1" && tok_.text.rfind("v1.", 0) != 0)
-      fail("hoa-bad-version", range(tok_), "unsupported HOA version '" + tok_.text +
-                                               "' (ltlc reads v1)");
+      fail("hoa-bad-version", range(tok_),
+           "unsupported HOA version '" + tok_.text + "' (ltlc reads v1)");
     advance();
 
     std::optional<std::uint64_t> num_states;
@@ -812,8 +836,8 @@ class Parser {
           check();
           if (tok_.kind != Tok::String) break;
           if (std::find(ap_names.begin(), ap_names.end(), tok_.text) != ap_names.end())
-            fail("hoa-bad-ap", range(tok_), "atomic proposition \"" + tok_.text +
-                                                "\" is declared twice");
+            fail("hoa-bad-ap", range(tok_),
+                 "atomic proposition \"" + tok_.text + "\" is declared twice");
           ap_names.push_back(tok_.text);
           advance();
         }
@@ -834,8 +858,8 @@ class Parser {
         acceptance_tok = h;
         acc_count_ = expect_int("the number of acceptance sets");
         if (acc_count_ > kMaxAccSets)
-          fail("unsupported-acceptance", range(h), "too many acceptance sets (" +
-                                                       std::to_string(acc_count_) + ")");
+          fail("unsupported-acceptance", range(h),
+               "too many acceptance sets (" + std::to_string(acc_count_) + ")");
         acceptance = acc_or();
       } else if (hn == "acc-name") {
         acc_name_tok = h;
@@ -904,15 +928,15 @@ class Parser {
     }
     for (auto& [ap, t] : controllable)
       if (ap >= ap_names.size())
-        fail("hoa-bad-ap", range(t), "controllable-AP: proposition " + std::to_string(ap) +
-                                         " is not declared");
+        fail("hoa-bad-ap", range(t),
+             "controllable-AP: proposition " + std::to_string(ap) + " is not declared");
     // Register the propositions.
     Automaton aut(dict_);
     std::vector<bool> is_controllable(ap_names.size(), false);
     for (auto& [ap, t] : controllable) is_controllable[ap] = true;
     for (std::size_t i = 0; i < ap_names.size(); ++i) {
-      std::size_t idx = dict_->intern(ap_names[i], is_controllable[i] ? ApRole::Controller
-                                                                      : ApRole::Unspecified);
+      std::size_t idx =
+          dict_->intern(ap_names[i], is_controllable[i] ? ApRole::Controller : ApRole::Unspecified);
       aut.add_ap(idx);
       ap_literals_[i] = dict_->literal(idx);
     }
@@ -925,9 +949,9 @@ class Parser {
     std::vector<RawState> states;
     auto state_slot = [&](std::uint64_t s, const Token& t) -> std::uint64_t {
       if (num_states && s >= *num_states)
-        fail("hoa-bad-state", range(t), "state " + std::to_string(s) +
-                                            " is out of range (States: " +
-                                            std::to_string(*num_states) + ")");
+        fail("hoa-bad-state", range(t),
+             "state " + std::to_string(s) +
+                 " is out of range (States: " + std::to_string(*num_states) + ")");
       if (s >= (std::uint64_t{1} << 26))
         fail("hoa-bad-state", range(t), "state number " + std::to_string(s) + " is too large");
       if (states.size() <= s) states.resize(s + 1);
@@ -945,8 +969,11 @@ class Parser {
           fail("hoa-bad-acc-set", range(t),
                "acceptance set " + std::to_string(v) + " is not declared (Acceptance: declares " +
                    std::to_string(acc_count_) + ")");
-        if (v < kMaxAccSets) m |= AccMarks{1} << v;
-        else fail("unsupported-acceptance", range(t), "acceptance set numbers above 31 are not supported");
+        if (v < kMaxAccSets)
+          m |= AccMarks{1} << v;
+        else
+          fail("unsupported-acceptance", range(t),
+               "acceptance set numbers above 31 are not supported");
       }
       advance();  // '}'
       return m;
@@ -971,8 +998,8 @@ class Parser {
       std::uint64_t s = state_slot(expect_int("a state number"), num);
       RawState& rs = states[s];
       if (rs.defined)
-        fail("hoa-duplicate-state", range(num), "state " + std::to_string(s) +
-                                                    " is described twice");
+        fail("hoa-duplicate-state", range(num),
+             "state " + std::to_string(s) + " is described twice");
       rs.defined = true;
       rs.label = state_label;
       rs.begin = st.begin;
@@ -1051,7 +1078,8 @@ class Parser {
         fail("hoa-implicit-labels", range(rs.begin, rs.end),
              "state " + std::to_string(s) + " has " + std::to_string(rs.edges.size()) +
                  " unlabelled edges; implicit labels need exactly 2^" + std::to_string(nap) +
-                 " = " + (nap >= 20 ? std::string("too many") : std::to_string(std::size_t{1} << nap)));
+                 " = " +
+                 (nap >= 20 ? std::string("too many") : std::to_string(std::size_t{1} << nap)));
       bdd state_guard = rs.label ? label_bdd(*rs.label) : bddtrue;
       for (std::size_t i = 0; i < rs.edges.size(); ++i) {
         const RawEdge& e = rs.edges[i];

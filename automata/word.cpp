@@ -14,13 +14,16 @@ using UnknownValues = std::map<std::string, bool>;
 bdd to_bdd(const ltl::Formula& f, const PropDict& dict, const UnknownValues& unknown) {
   using ltl::Op;
   switch (f.op()) {
-    case Op::True: return bddtrue;
-    case Op::False: return bddfalse;
+    case Op::True:
+      return bddtrue;
+    case Op::False:
+      return bddfalse;
     case Op::Ap: {
       if (auto i = dict.find(f.ap_name())) return dict.literal(*i);
       return unknown.at(f.ap_name()) ? bddtrue : bddfalse;
     }
-    case Op::Not: return bdd_not(to_bdd(f[0], dict, unknown));
+    case Op::Not:
+      return bdd_not(to_bdd(f[0], dict, unknown));
     case Op::And: {
       bdd r = bddtrue;
       for (const ltl::Formula& c : f.children()) r &= to_bdd(c, dict, unknown);
@@ -31,10 +34,14 @@ bdd to_bdd(const ltl::Formula& f, const PropDict& dict, const UnknownValues& unk
       for (const ltl::Formula& c : f.children()) r |= to_bdd(c, dict, unknown);
       return r;
     }
-    case Op::Xor: return to_bdd(f[0], dict, unknown) ^ to_bdd(f[1], dict, unknown);
-    case Op::Implies: return bdd_imp(to_bdd(f[0], dict, unknown), to_bdd(f[1], dict, unknown));
-    case Op::Equiv: return bdd_biimp(to_bdd(f[0], dict, unknown), to_bdd(f[1], dict, unknown));
-    default: break;
+    case Op::Xor:
+      return to_bdd(f[0], dict, unknown) ^ to_bdd(f[1], dict, unknown);
+    case Op::Implies:
+      return bdd_imp(to_bdd(f[0], dict, unknown), to_bdd(f[1], dict, unknown));
+    case Op::Equiv:
+      return bdd_biimp(to_bdd(f[0], dict, unknown), to_bdd(f[1], dict, unknown));
+    default:
+      break;
   }
   throw InvalidArgument("letter_bdd: letter is not a Boolean formula: " + std::to_string(f.id()));
 }
@@ -66,8 +73,7 @@ Automaton word_automaton(const ltl::Word& w, const std::shared_ptr<PropDict>& di
   a.new_states(n);
   a.set_initial(0);
   for (std::size_t i = 0; i < n; ++i) {
-    const ltl::Formula& letter =
-        i < w.prefix.size() ? w.prefix[i] : w.cycle[i - w.prefix.size()];
+    const ltl::Formula& letter = i < w.prefix.size() ? w.prefix[i] : w.cycle[i - w.prefix.size()];
     for (const std::string& ap : letter.atomic_propositions())
       if (auto idx = dict->find(ap)) a.add_ap(*idx);
     StateId next = static_cast<StateId>(i + 1 < n ? i + 1 : w.prefix.size());

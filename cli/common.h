@@ -41,5 +41,6 @@ struct Command {
 const std::vector<Command>& commands();
 
 void add_parse_command(CLI::App& app, int& exit_code);
+void add_automaton_command(CLI::App& app, int& exit_code);
 
 }  // namespace ltlc::cli

@@ -5,5 +5,6 @@ ltlc_add_library(frontend
     formula_parse.cpp
     formula_print.cpp
     lasso.cpp
+    word.cpp
   DEPS
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -115,8 +115,10 @@ class WordParser {
     while (p < end_) {
       char c = text_[p];
       if (quoted) {
-        if (c == '\\' && p + 1 < end_) ++p;
-        else if (c == '"') quoted = false;
+        if (c == '\\' && p + 1 < end_)
+          ++p;
+        else if (c == '"')
+          quoted = false;
       } else if (c == '"') {
         quoted = true;
       } else if (c == ';' || c == '{' || c == '}') {
