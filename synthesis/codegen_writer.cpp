@@ -23,6 +23,12 @@ void Writer::close(std::string_view s) {
   line(s);
 }
 
+void Writer::mid(std::string_view s) {
+  if (indent_ > 0) --indent_;
+  line(s);
+  ++indent_;
+}
+
 void Writer::comment(std::string_view text) {
   std::size_t start = 0;
   while (start <= text.size()) {

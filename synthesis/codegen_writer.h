@@ -36,6 +36,8 @@ class Writer {
   void open(std::string_view s);
   /// Ends a block with `s` (e.g. "}", "};").
   void close(std::string_view s = "}");
+  /// Ends a block and opens the next at the same level ("} else {").
+  void mid(std::string_view s);
   /// A `//` comment block, one per line of `text`.
   void comment(std::string_view text);
   void table(const Table& t);

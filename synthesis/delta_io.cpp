@@ -148,9 +148,7 @@ std::string cell_text(const DeltaTable& t, StateId s, ObservationBits o) {
   if (best.empty()) return "blocked";
   const Choice& c = best.front();
   const Signature& sig = t.signature;
-  std::string v = (c.controllers == 0 && c.free == sig.all_controllers())
-                      ? "∅"
-                      : controllers_to_string(sig, c.controllers);
+  std::string v = c.controllers == 0 ? "∅" : controllers_to_string(sig, c.controllers);
   return v + " → " + t.state_names[c.successor];
 }
 
@@ -183,7 +181,7 @@ std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t) {
   out += "Controller vectors are ordered (";
   for (std::size_t i = 0; i < sig.controller_names.size(); ++i)
     out += (i ? ", " : "") + sig.controller_names[i];
-  out += "); `∅` means the label requires no controller (all free, applied as off); "
+  out += "); `∅` means no controller is required (the set of active controllers is empty); "
          "`→ X` is the successor state.";
   if (t.initial) out += " Initial state: " + md_escape(t.state_names[*t.initial]) + ".";
   out += "\n\n";
