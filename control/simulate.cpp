@@ -216,32 +216,34 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     // Integrate to the next sample.
     const double t_next = (k + 1) * params.sample_period;
     State xs(x.data(), x.data() + x.size());
+    // The right-hand side changed at the sample (new controller set): the FSAL derivative
+    // of the previous interval is stale, so start from a fresh one and pass it explicitly.
+    State dxs(xs.size()), trial(xs.size()), dtrial(xs.size());
     double t = tk;
+    loop.infeasible_seen = false;
+    loop(xs, dxs, t);
     while (t < t_next) {
-      double h = std::min(dt, t_next - t);
+      const double h = std::min(dt, t_next - t);
       const bool last = h == t_next - t;
-      State trial = xs;
       double t_trial = t;
       loop.infeasible_seen = false;
       bool accepted = false;
       if (h <= params.min_step) {
-        rk.do_step(loop, trial, t_trial, h);
+        rk.do_step(loop, xs, dxs, t_trial, trial, dtrial, h);
         t_trial += h;
         accepted = true;
         ++trace.forced_steps;
       } else {
         double h_io = h;
-        accepted = stepper.try_step(loop, trial, t_trial, h_io) == odeint::success;
-        if (accepted) {
-          dt = std::max(h_io, params.min_step);
-        } else {
-          dt = h_io;
-        }
+        accepted = stepper.try_step(loop, xs, dxs, t_trial, trial, dtrial, h_io) ==
+                   odeint::success;
+        dt = accepted ? std::max(h_io, params.min_step) : h_io;
       }
       const Eigen::Map<const Eigen::VectorXd> xt(trial.data(), static_cast<Eigen::Index>(trial.size()));
-      const bool free = !loop.infeasible_seen && nf.evaluate(xt.head(n)).feasible;
+      const bool free = !accepted || (!loop.infeasible_seen && nf.evaluate(xt.head(n)).feasible);
       if (accepted && free) {
-        xs = std::move(trial);
+        std::swap(xs, trial);
+        std::swap(dxs, dtrial);
         t = last ? t_next : t_trial;
         continue;
       }
