@@ -1,0 +1,179 @@
+// Unit tests of the simplifications, determinization and degeneralization on
+// hand-built automata with known results.
+#include "automata/simplify.h"
+
+#include <gtest/gtest.h>
+
+#include "automata/degeneralize.h"
+#include "automata/determinize.h"
+#include "automata/emptiness.h"
+#include "frontend/diagnostic.h"
+
+namespace ltlc::automata {
+namespace {
+
+struct Fixture {
+  std::shared_ptr<PropDict> dict = std::make_shared<PropDict>();
+  bdd a, b;
+  Fixture() {
+    a = dict->literal("a");
+    b = dict->literal("b");
+  }
+  Automaton make(std::size_t states, unsigned sets) {
+    Automaton aut(dict);
+    aut.add_ap("a");
+    aut.add_ap("b");
+    aut.new_states(states);
+    aut.set_initial(0);
+    aut.set_num_acc_sets(sets);
+    return aut;
+  }
+};
+
+TEST(Prune, RemovesStatesThatCannotReachAcceptingCycles) {
+  Fixture fx;
+  Automaton aut = fx.make(4, 1);
+  aut.new_edge(0, 1, fx.a);      // 1: dead end
+  aut.new_edge(0, 2, fx.b);      // 2: rejecting loop only
+  aut.new_edge(2, 2, bddtrue);
+  aut.new_edge(0, 3, !fx.a);     // 3: accepting loop
+  aut.new_edge(3, 3, fx.a, 1);
+  aut.new_edge(3, 3, !fx.a, 0);
+  Automaton p = prune(aut);
+  EXPECT_EQ(p.num_states(), 2u);
+  EXPECT_EQ(p.num_acc_sets(), 1u);
+  // The edge 0 -> 3 is between SCCs: its marks are cleared.
+  EXPECT_EQ(p.edge(p.out(0)[0]).acc, 0u);
+}
+
+TEST(Prune, EmptyLanguageGivesOneStateWithoutEdges) {
+  Fixture fx;
+  Automaton aut = fx.make(2, 1);
+  aut.new_edge(0, 1, fx.a, 1);
+  aut.new_edge(1, 1, fx.a);
+  Automaton p = prune(aut);
+  EXPECT_EQ(p.num_states(), 1u);
+  EXPECT_EQ(p.num_edges(), 0u);
+  EXPECT_TRUE(is_empty(p));
+}
+
+TEST(Prune, DropsUselessAndDuplicateSets) {
+  Fixture fx;
+  Automaton aut = fx.make(1, 3);
+  // Set 0 on every edge (useless), sets 1 and 2 identical (duplicate).
+  aut.new_edge(0, 0, fx.a, 0b111);
+  aut.new_edge(0, 0, !fx.a, 0b001);
+  Automaton p = prune(aut);
+  EXPECT_EQ(p.num_acc_sets(), 1u);
+  // No rejecting SCC and the only set is on every edge: 0 sets would
+  // accept !a forever, so one set must stay.
+  EXPECT_TRUE(accepts_lasso(p, ltl::Lasso{{"a"}, {}, {{true}}}));
+  EXPECT_FALSE(accepts_lasso(p, ltl::Lasso{{"a"}, {}, {{false}}}));
+  // With all cycles accepting, every set goes.
+  Automaton all = fx.make(1, 2);
+  all.new_edge(0, 0, bddtrue, 0b11);
+  EXPECT_EQ(prune(all).num_acc_sets(), 0u);
+}
+
+TEST(Bisimulation, MergesEquivalentStatesAndKeepsMarks) {
+  Fixture fx;
+  Automaton aut = fx.make(3, 1);
+  aut.new_edge(0, 1, fx.a, 1);
+  aut.new_edge(0, 2, !fx.a);
+  aut.new_edge(1, 1, fx.a, 1);
+  aut.new_edge(1, 2, !fx.a);
+  aut.new_edge(2, 1, fx.a, 1);
+  aut.new_edge(2, 2, !fx.a);
+  Automaton m = merge_bisimilar(aut);
+  EXPECT_EQ(m.num_states(), 1u);
+  EXPECT_EQ(m.num_edges(), 2u);
+  // Different marks prevent merging.
+  Automaton d = fx.make(2, 1);
+  d.new_edge(0, 1, bddtrue, 1);
+  d.new_edge(1, 0, bddtrue, 0);
+  EXPECT_EQ(merge_bisimilar(d).num_states(), 2u);
+}
+
+TEST(MergeParallelEdges, OrsGuardsWithSameDestinationAndMarks) {
+  Fixture fx;
+  Automaton aut = fx.make(2, 1);
+  aut.new_edge(0, 1, fx.a);
+  aut.new_edge(0, 1, fx.b);
+  aut.new_edge(0, 1, !fx.a, 1);
+  aut.new_edge(1, 1, bddtrue, 1);
+  Automaton m = merge_parallel_edges(aut);
+  EXPECT_EQ(m.num_edges(), 3u);
+  EXPECT_EQ(m.edge(m.out(0)[0]).cond, fx.a | fx.b);
+}
+
+TEST(Determinize, SafetySubsetConstructionIsMinimal) {
+  Fixture fx;
+  // Nondeterministic "G a | X G b"-like automaton with redundant states.
+  Automaton aut = fx.make(4, 0);
+  aut.new_edge(0, 1, fx.a);
+  aut.new_edge(0, 2, bddtrue);
+  aut.new_edge(1, 1, fx.a);
+  aut.new_edge(2, 3, fx.b);
+  aut.new_edge(3, 3, fx.b);
+  auto det = determinize_safety(aut, 100);
+  ASSERT_TRUE(det);
+  EXPECT_TRUE(det->is_deterministic());
+  // Residuals: L, G a | G b (after one a&... letter), G a, G b.
+  EXPECT_EQ(det->num_states(), 4u);
+  EXPECT_THROW(determinize_safety(fx.make(1, 1), 10), InvalidArgument);
+  EXPECT_FALSE(determinize_safety(aut, 2).has_value());  // max_states
+}
+
+TEST(Determinize, WdbaOfFaIsTwoStates) {
+  Fixture fx;
+  Automaton aut = fx.make(2, 1);  // F a, nondeterministically
+  aut.new_edge(0, 0, bddtrue);
+  aut.new_edge(0, 1, fx.a);
+  aut.new_edge(1, 1, bddtrue, 1);
+  auto w = minimize_wdba(aut, 100);
+  ASSERT_TRUE(w);
+  EXPECT_TRUE(w->is_deterministic());
+  EXPECT_EQ(w->num_states(), 2u);
+  EXPECT_TRUE(is_weak(*w));
+  EXPECT_TRUE(is_empty(product(aut, complement_deterministic_weak(*w))));
+}
+
+TEST(Degeneralize, TwoSetsNeedTwoLevels) {
+  Fixture fx;
+  Automaton aut = fx.make(1, 2);  // G F a & G F b
+  aut.new_edge(0, 0, fx.a & fx.b, 0b11);
+  aut.new_edge(0, 0, fx.a & !fx.b, 0b01);
+  aut.new_edge(0, 0, (!fx.a) & fx.b, 0b10);
+  aut.new_edge(0, 0, (!fx.a) & !fx.b, 0);
+  Automaton ba = degeneralize(aut);
+  EXPECT_TRUE(ba.is_state_based());
+  EXPECT_TRUE(ba.prefer_state_acc);
+  EXPECT_EQ(ba.num_acc_sets(), 1u);
+  EXPECT_TRUE(ba.is_deterministic());
+  EXPECT_EQ(merge_bisimilar(ba).num_states(), 3u);
+  ltl::Lasso both{{"a", "b"}, {}, {{true, false}, {false, true}}};
+  ltl::Lasso only_a{{"a", "b"}, {}, {{true, false}}};
+  EXPECT_TRUE(accepts_lasso(ba, both));
+  EXPECT_FALSE(accepts_lasso(ba, only_a));
+}
+
+TEST(Canonical, IndependentOfInsertionOrder) {
+  Fixture fx;
+  Automaton x = fx.make(2, 0), y = fx.make(2, 0);
+  x.new_edge(0, 1, fx.a);
+  x.new_edge(0, 0, !fx.a);
+  x.new_edge(1, 1, bddtrue);
+  y.new_edge(0, 0, !fx.a);
+  y.new_edge(0, 1, fx.a);
+  y.new_edge(1, 1, bddtrue);
+  Automaton cx = canonical(x), cy = canonical(y);
+  ASSERT_EQ(cx.num_edges(), cy.num_edges());
+  for (EdgeId e = 0; e < cx.num_edges(); ++e) {
+    EXPECT_EQ(cx.edge(e).src, cy.edge(e).src);
+    EXPECT_EQ(cx.edge(e).dst, cy.edge(e).dst);
+    EXPECT_EQ(cx.edge(e).cond, cy.edge(e).cond);
+  }
+}
+
+}  // namespace
+}  // namespace ltlc::automata
