@@ -6,7 +6,9 @@ function(ltlc_set_warnings target)
     # GCC 12 at -O2/-O3 reports -Wmaybe-uninitialized false positives from
     # inlined nlohmann-json and Eigen code; uninitialised reads are caught by
     # the ASan/UBSan preset and valgrind instead.
-    target_compile_options(${target} PRIVATE -Wshadow=local -Wno-maybe-uninitialized)
+    # Likewise -Wrestrict inside libstdc++'s std::string (GCC bug 105329).
+    target_compile_options(${target} PRIVATE -Wshadow=local -Wno-maybe-uninitialized
+                           -Wno-restrict)
   endif()
   if(LTLC_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
