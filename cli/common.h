@@ -42,5 +42,6 @@ const std::vector<Command>& commands();
 
 void add_parse_command(CLI::App& app, int& exit_code);
 void add_automaton_command(CLI::App& app, int& exit_code);
+void add_translate_command(CLI::App& app, int& exit_code);
 
 }  // namespace ltlc::cli

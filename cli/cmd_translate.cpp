@@ -1,0 +1,143 @@
+// `ltlc translate`: LTL formulas to Büchi automata (HOA, DOT, stats, words).
+#include <chrono>
+
+#include "automata/translate.h"
+#include "cli/automaton_output.h"
+#include "cli/common.h"
+#include "frontend/formula_parse.h"
+#include "frontend/formula_print.h"
+
+namespace ltlc::cli {
+
+namespace {
+
+struct TranslateCommandOptions {
+  std::vector<std::string> formulas;  // -f and positional
+  std::vector<std::string> files;     // -F
+  bool ba = false;
+  bool deterministic = false;
+  std::size_t max_states = 100000;
+  AutomatonOutputOptions out;
+};
+
+struct Source {
+  std::shared_ptr<const SourceFile> file;
+  std::size_t begin, end;
+  std::uint32_t line;  // 0 for -f formulas
+};
+
+std::vector<Source> collect_sources(const TranslateCommandOptions& o, Diagnostics& diags) {
+  std::vector<Source> items;
+  for (std::size_t i = 0; i < o.formulas.size(); ++i) {
+    auto file = std::make_shared<const SourceFile>(
+        o.formulas.size() == 1 ? "<formula>" : "<formula " + std::to_string(i + 1) + ">",
+        o.formulas[i]);
+    items.push_back({file, 0, file->text().size(), 0});
+  }
+  for (const std::string& path : o.files) {
+    auto file = read_source(path, diags);
+    if (!file) continue;
+    for (std::uint32_t l = 1; l <= file->line_count(); ++l) {
+      std::string_view line = file->line_text(l);
+      std::size_t first = line.find_first_not_of(" \t");
+      if (first == std::string_view::npos || line[first] == '#') continue;
+      std::size_t begin = static_cast<std::size_t>(line.data() - file->text().data());
+      items.push_back({file, begin, begin + line.size(), l});
+    }
+  }
+  return items;
+}
+
+int run(const TranslateCommandOptions& o) {
+  Diagnostics diags;
+  std::vector<Source> sources = collect_sources(o, diags);
+  if (sources.empty() && !diags.has_errors())
+    diags.error("usage", {}, "no formula given (use -f FORMULA, -F FILE or -F - for stdin)");
+  std::optional<ltl::Word> word = parse_accept_word(o.out, diags);
+  // Parse everything first: a bad formula anywhere means no output at all.
+  std::vector<ltl::Formula> formulas;
+  for (const Source& s : sources) {
+    ltl::ParsedFormula p = ltl::parse_formula(s.file, s.begin, s.end, diags);
+    formulas.push_back(p.formula);
+  }
+  if (diags.has_errors()) {
+    print_diagnostics(diags, o.out.json);
+    return kExitError;
+  }
+
+  auto dict = std::make_shared<automata::PropDict>();
+  automata::TranslateOptions topt;
+  topt.buchi = o.ba;
+  topt.max_states = o.max_states;
+  if (o.deterministic) topt.determinism = automata::Determinism::Deterministic;
+  std::vector<OutputItem> items;
+  bool negative = false;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    const Source& s = sources[i];
+    auto t0 = std::chrono::steady_clock::now();
+    automata::TranslateResult r = automata::translate(formulas[i], dict, topt);
+    auto t1 = std::chrono::steady_clock::now();
+    double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    std::string input = s.file->text().substr(s.begin, s.end - s.begin);
+    if (!r.ok()) {
+      for (Diagnostic d : r.diagnostics) {
+        if (!d.range.valid()) d.range = {s.file, s.begin, s.end};
+        // No deterministic automaton is an answer, not an input error.
+        if (r.status == automata::TranslateStatus::NoDeterministic) {
+          d.severity = Severity::Warning;
+          negative = true;
+        }
+        diags.add(std::move(d));
+      }
+      continue;
+    }
+    items.push_back({input, std::move(*r.automaton), ms, r.method});
+  }
+  if (diags.has_errors()) {
+    print_diagnostics(diags, o.out.json);
+    return kExitError;
+  }
+  int rc = emit_automata(o.out, items, word, diags);
+  print_diagnostics(diags, o.out.json);
+  if (rc == kExitOk && negative) rc = kExitNegative;
+  return rc;
+}
+
+}  // namespace
+
+void add_translate_command(CLI::App& app, int& exit_code) {
+  auto opt = std::make_shared<TranslateCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "translate", "Translate LTL formulas into Buchi automata (HOA, DOT, statistics)");
+  auto* in = sub->add_option_group("Input");
+  in->add_option("-f,--formula", opt->formulas, "Formula to translate (repeatable)")
+      ->type_name("FORMULA");
+  in->add_option("formulas", opt->formulas, "More formulas")->type_name("FORMULA");
+  in->add_option("-F,--file", opt->files, "Read one formula per line from FILE ('-' for stdin; "
+                                          "blank lines and lines starting with # are skipped)")
+      ->type_name("FILE");
+  auto* proc = sub->add_option_group("Processing");
+  proc->add_flag("--ba", opt->ba, "State-based Buchi automaton (degeneralized, one set)");
+  proc->add_flag("--deterministic", opt->deterministic,
+                 "Require a deterministic automaton; formulas that have none are reported "
+                 "and make the exit status 1");
+  proc->add_option("--max-states", opt->max_states,
+                   "Give up (error too-many-states) when an intermediate automaton exceeds N "
+                   "states")
+      ->type_name("N")
+      ->default_val(100000)
+      ->check(CLI::PositiveNumber);
+  add_automaton_output_options(sub, opt->out);
+  sub->footer(
+      "Safety and obligation formulas get their minimal deterministic automaton; other\n"
+      "formulas a simplified transition-based generalized Buchi automaton (docs/automata.md).\n"
+      "Exit status: 0 success (and every automaton accepts the --accept-word word),\n"
+      "1 a negative answer (the word is rejected, or --deterministic and some formula has no\n"
+      "deterministic Buchi automaton), 2 bad formula, too many states, or usage error.");
+  sub->callback([opt, sub, &exit_code] {
+    opt->out.word_given = sub->count("--accept-word") > 0;
+    exit_code = run(*opt);
+  });
+}
+
+}  // namespace ltlc::cli
