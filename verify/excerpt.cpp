@@ -86,7 +86,7 @@ std::string shift_location(std::string rendered, const SourceRange& r, bool colo
 
 }  // namespace
 
-std::string render_text(const Diagnostics& ds, bool color) {
+std::string render_diagnostics_text(const Diagnostics& ds, bool color) {
   std::string out;
   for (const Diagnostic& d : ds) {
     // Render the main message and each note separately so that each one's
@@ -105,7 +105,7 @@ std::string render_text(const Diagnostics& ds, bool color) {
   return out;
 }
 
-std::string render_json(const Diagnostics& ds) {
+std::string render_diagnostics_json(const Diagnostics& ds) {
   nlohmann::ordered_json arr = nlohmann::ordered_json::parse(ltlc::render_json(ds));
   std::size_t i = 0;
   for (const Diagnostic& d : ds) {

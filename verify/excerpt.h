@@ -36,7 +36,7 @@ Diagnostic excerpt_error(std::string code, const std::string& file_name,
 
 /// Like ltlc::render_text / render_json, but excerpts print their real line
 /// numbers.  Ordinary diagnostics render exactly as frontend's renderers do.
-std::string render_text(const Diagnostics& ds, bool color = false);
-std::string render_json(const Diagnostics& ds);
+std::string render_diagnostics_text(const Diagnostics& ds, bool color = false);
+std::string render_diagnostics_json(const Diagnostics& ds);
 
 }  // namespace ltlc::verify

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "frontend/formula_parse.h"
+#include "frontend/word.h"
 #include "verify/excerpt.h"
 
 namespace ltlc::verify {
@@ -773,6 +774,9 @@ std::unique_ptr<TraceReader> open_trace_text(std::string name, std::string text,
 // ---------------------------------------------------------------------------
 // Word parser
 
+// A word without cycle{} (a finite trace), scanned here.
+std::optional<Word> parse_finite_word(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags);
+
 namespace {
 
 // Collects the literals of a cube; false if `f` is not a conjunction of literals.
@@ -795,7 +799,72 @@ bool cube_literals(const ltl::Formula& f, std::vector<std::pair<std::string, boo
 
 }  // namespace
 
+namespace {
+
+// Turns parsed letters into concrete valuations (each must be a cube).
+std::optional<Word> concrete_word(const std::shared_ptr<const SourceFile>& file,
+                                  const std::vector<ltl::Formula>& prefix,
+                                  const std::vector<ltl::Formula>& cycle,
+                                  const std::vector<SourceRange>& ranges, Diagnostics& diags) {
+  Word w;
+  w.has_cycle = !cycle.empty();
+  std::size_t errors_before = diags.error_count();
+  std::map<std::string, std::size_t> index;
+  std::vector<std::vector<std::pair<std::string, bool>>> letters;
+  std::vector<ltl::Formula> all(prefix);
+  all.insert(all.end(), cycle.begin(), cycle.end());
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    SourceRange r = k < ranges.size() ? ranges[k] : SourceRange{file, 0, 0};
+    std::vector<std::pair<std::string, bool>> lits;
+    if (!cube_literals(all[k], lits)) {
+      bool f = all[k].is_false();
+      diags.error(f ? "word-contradiction" : "word-letter-not-concrete", r,
+                  f ? "this letter is unsatisfiable (false, or a proposition both set and negated)"
+                    : "a trace letter must be a conjunction of literals (a concrete valuation)");
+      letters.emplace_back();
+      continue;
+    }
+    std::sort(lits.begin(), lits.end());
+    bool contradiction = false;
+    for (std::size_t i = 1; i < lits.size(); ++i) {
+      if (lits[i].first == lits[i - 1].first && lits[i].second != lits[i - 1].second) contradiction = true;
+    }
+    if (contradiction) {
+      diags.error("word-contradiction", r, "a proposition is both set and negated in this letter");
+    }
+    for (const std::string& name : all[k].atomic_propositions()) {
+      if (!index.count(name)) {
+        index[name] = w.lasso.aps.size();
+        w.lasso.aps.push_back(name);
+      }
+    }
+    letters.push_back(std::move(lits));
+  }
+  if (diags.error_count() > errors_before) return std::nullopt;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    ltl::Valuation v(w.lasso.aps.size(), false);
+    for (const auto& [name, value] : letters[k]) v[index[name]] = value;
+    (k < prefix.size() ? w.lasso.prefix : w.lasso.cycle).push_back(std::move(v));
+  }
+  w.letter_ranges = ranges;
+  return w;
+}
+
+}  // namespace
+
 std::optional<Word> parse_word(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags) {
+  // Words with a cycle use Spot's syntax through frontend/word.h (the same
+  // parser as `ltlc automaton --accept-word`); a word without `cycle{}` is
+  // a finite trace, split here with the same letter syntax.
+  if (file->text().find("cycle") != std::string::npos) {
+    ltl::ParsedWord pw = ltl::parse_word(file, diags);
+    if (!pw.ok) return std::nullopt;
+    return concrete_word(file, pw.word.prefix, pw.word.cycle, pw.letter_ranges, diags);
+  }
+  return parse_finite_word(file, diags);
+}
+
+std::optional<Word> parse_finite_word(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags) {
   const std::string& text = file->text();
   std::size_t errors_before = diags.error_count();
   struct Piece {
