@@ -6,6 +6,7 @@ namespace ltlc::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> kCommands = {
       {"parse", add_parse_command},
+      {"spec", add_spec_command},
       {"translate", add_translate_command},
       {"automaton", add_automaton_command},
   };

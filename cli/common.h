@@ -41,6 +41,7 @@ struct Command {
 const std::vector<Command>& commands();
 
 void add_parse_command(CLI::App& app, int& exit_code);
+void add_spec_command(CLI::App& app, int& exit_code);
 void add_automaton_command(CLI::App& app, int& exit_code);
 void add_translate_command(CLI::App& app, int& exit_code);
 

@@ -4,6 +4,9 @@ ltlc_add_library(frontend
     formula.cpp
     formula_parse.cpp
     formula_print.cpp
+    spec.cpp
+    spec_json.cpp
+    spec_parse.cpp
     lasso.cpp
     word.cpp
   DEPS

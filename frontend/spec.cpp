@@ -1,0 +1,361 @@
+#include "frontend/spec.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace ltlc::spec {
+
+void ParameterRanges::set(std::string_view name, SourceRange r) {
+  for (auto& [n, range] : items) {
+    if (n == name) {
+      range = std::move(r);
+      return;
+    }
+  }
+  items.emplace_back(std::string(name), std::move(r));
+}
+
+SourceRange ParameterRanges::find(std::string_view name, const SourceRange& fallback) const {
+  for (const auto& [n, range] : items) {
+    if (n == name) return range;
+  }
+  return fallback;
+}
+
+const char* to_string(Role r) {
+  switch (r) {
+    case Role::Observation: return "observation";
+    case Role::Controller: return "controller";
+    case Role::Global: return "global";
+  }
+  return "observation";
+}
+
+const char* to_string(NavigationKind k) {
+  switch (k) {
+    case NavigationKind::Normalized: return "normalized";
+    case NavigationKind::Printed: return "printed";
+    case NavigationKind::Pairwise: return "pairwise";
+  }
+  return "normalized";
+}
+
+std::optional<NavigationKind> navigation_kind_from_string(std::string_view s) {
+  if (s == "normalized") return NavigationKind::Normalized;
+  if (s == "printed") return NavigationKind::Printed;
+  if (s == "pairwise") return NavigationKind::Pairwise;
+  return std::nullopt;
+}
+
+const char* to_string(Comparison c) {
+  switch (c) {
+    case Comparison::Less: return "<";
+    case Comparison::LessEqual: return "<=";
+    case Comparison::Greater: return ">";
+    case Comparison::GreaterEqual: return ">=";
+  }
+  return ">=";
+}
+
+const Robot* Spec::find_robot(std::string_view n) const {
+  for (const Robot& r : robots) {
+    if (r.name == n) return &r;
+  }
+  return nullptr;
+}
+
+std::optional<std::size_t> Spec::robot_index(std::string_view n) const {
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].name == n) return i;
+  }
+  return std::nullopt;
+}
+
+const Predicate* Spec::find_predicate(std::string_view n) const {
+  for (const Predicate& p : predicates) {
+    if (p.name == n) return &p;
+  }
+  return nullptr;
+}
+
+std::optional<Role> Spec::role_of(std::string_view n) const {
+  const Predicate* p = find_predicate(n);
+  if (!p) return std::nullopt;
+  return p->role;
+}
+
+const ControllerLaw* Spec::find_controller(std::string_view n) const {
+  for (const ControllerLaw& c : controllers) {
+    if (c.predicate == n) return &c;
+  }
+  return nullptr;
+}
+
+const Observer* Spec::find_observer(std::string_view n) const {
+  for (const Observer& o : observers) {
+    if (o.predicate == n) return &o;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> Spec::predicates_with_role(Role r) const {
+  std::vector<std::string> out;
+  for (const Predicate& p : predicates) {
+    if (p.role == r) out.push_back(p.name);
+  }
+  return out;
+}
+
+std::vector<double> Spec::start_state() const {
+  std::vector<double> x;
+  x.reserve(dimension());
+  for (const Robot& r : robots) {
+    x.push_back(r.start.x);
+    x.push_back(r.start.y);
+  }
+  return x;
+}
+
+std::vector<double> Spec::goal_state() const {
+  std::vector<double> x;
+  x.reserve(dimension());
+  for (const Robot& r : robots) {
+    x.push_back(r.goal.x);
+    x.push_back(r.goal.y);
+  }
+  return x;
+}
+
+LinearLaw controller_matrix(const Spec& spec, std::string_view predicate) {
+  const ControllerLaw* law = spec.find_controller(predicate);
+  if (!law) throw InvalidArgument("controller_matrix: no controller '" + std::string(predicate) + "'");
+  const std::size_t n = spec.dimension();
+  LinearLaw out;
+  out.dimension = n;
+  out.a.assign(n * n, 0.0);
+  out.b.assign(n, 0.0);
+  out.gain = law->gain;
+  if (law->rows_a.size() != law->row_coordinates.size() * n ||
+      law->rows_b.size() != law->row_coordinates.size()) {
+    throw InvalidArgument("controller_matrix: controller '" + law->predicate +
+                          "' is not resolved (run check_spec first)");
+  }
+  for (std::size_t r = 0; r < law->row_coordinates.size(); ++r) {
+    std::size_t row = law->row_coordinates[r];
+    if (row >= n) throw InvalidArgument("controller_matrix: row coordinate out of range");
+    for (std::size_t c = 0; c < n; ++c) out.a[row * n + c] += law->rows_a[r * n + c];
+    out.b[row] += law->offset_scale * law->rows_b[r];
+  }
+  return out;
+}
+
+LinearLaw combined_law(const Spec& spec, const std::vector<std::string>& active) {
+  const std::size_t n = spec.dimension();
+  LinearLaw out;
+  out.dimension = n;
+  out.a.assign(n * n, 0.0);
+  out.b.assign(n, 0.0);
+  out.gain = 1;
+  for (const std::string& name : active) {
+    LinearLaw l = controller_matrix(spec, name);
+    for (std::size_t i = 0; i < n * n; ++i) out.a[i] += l.gain * l.a[i];
+    for (std::size_t i = 0; i < n; ++i) out.b[i] += l.gain * l.b[i];
+  }
+  return out;
+}
+
+std::vector<double> apply(const LinearLaw& law, std::span<const double> x) {
+  if (x.size() != law.dimension) throw InvalidArgument("apply: state has the wrong dimension");
+  std::vector<double> u(law.dimension, 0.0);
+  for (std::size_t r = 0; r < law.dimension; ++r) {
+    double s = law.b[r];
+    for (std::size_t c = 0; c < law.dimension; ++c) s += law.a[r * law.dimension + c] * x[c];
+    u[r] = -law.gain * s;
+  }
+  return u;
+}
+
+namespace {
+
+void collect_timers(const ObserverExpr& e, std::vector<bool>& used) {
+  if (e.kind == ObserverExpr::Kind::Constraint) {
+    for (const Constraint::Term& t : e.constraint.terms) {
+      if (t.variable.kind == Variable::Kind::Timer && t.variable.controller_index < used.size()) {
+        used[t.variable.controller_index] = true;
+      }
+    }
+    return;
+  }
+  for (const ObserverExpr& c : e.children) collect_timers(c, used);
+}
+
+double coord(std::span<const double> x, std::size_t i) {
+  if (i >= x.size()) throw InvalidArgument("evaluate: state too short for the observer");
+  return x[i];
+}
+
+}  // namespace
+
+std::vector<std::string> timed_controllers(const Spec& spec) {
+  std::vector<bool> used(spec.controllers.size(), false);
+  for (const Observer& o : spec.observers) collect_timers(o.expr, used);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    if (used[i]) out.push_back(spec.controllers[i].predicate);
+  }
+  return out;
+}
+
+double evaluate(const Variable& v, std::span<const double> x, std::span<const double> timers) {
+  switch (v.kind) {
+    case Variable::Kind::Coordinate: return coord(x, v.coordinate.stacked_index());
+    case Variable::Kind::RobotDistance: {
+      std::size_t i = 2 * v.coordinate.robot.index, j = 2 * v.other.index;
+      return std::hypot(coord(x, i) - coord(x, j), coord(x, i + 1) - coord(x, j + 1));
+    }
+    case Variable::Kind::PointDistance: {
+      std::size_t i = 2 * v.coordinate.robot.index;
+      return std::hypot(coord(x, i) - v.point.x, coord(x, i + 1) - v.point.y);
+    }
+    case Variable::Kind::Timer:
+      if (v.controller_index >= timers.size()) {
+        throw InvalidArgument("evaluate: no timer value for controller '" + v.controller + "'");
+      }
+      return timers[v.controller_index];
+  }
+  return 0;
+}
+
+double constraint_value(const Constraint& c, std::span<const double> x,
+                        std::span<const double> timers) {
+  double s = c.constant;
+  for (const Constraint::Term& t : c.terms) s += t.coefficient * evaluate(t.variable, x, timers);
+  return s;
+}
+
+bool evaluate(const Constraint& c, std::span<const double> x, std::span<const double> timers) {
+  double v = constraint_value(c, x, timers);
+  switch (c.op) {
+    case Comparison::Less: return v < 0;
+    case Comparison::LessEqual: return v <= 0;
+    case Comparison::Greater: return v > 0;
+    case Comparison::GreaterEqual: return v >= 0;
+  }
+  return false;
+}
+
+bool evaluate(const ObserverExpr& e, std::span<const double> x, std::span<const double> timers) {
+  switch (e.kind) {
+    case ObserverExpr::Kind::Constraint: return evaluate(e.constraint, x, timers);
+    case ObserverExpr::Kind::Not: return !evaluate(e.children.at(0), x, timers);
+    case ObserverExpr::Kind::And:
+      for (const ObserverExpr& c : e.children) {
+        if (!evaluate(c, x, timers)) return false;
+      }
+      return true;
+    case ObserverExpr::Kind::Or:
+      for (const ObserverExpr& c : e.children) {
+        if (evaluate(c, x, timers)) return true;
+      }
+      return false;
+  }
+  return false;
+}
+
+std::string format_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (v == 0) return "0";  // also -0
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+namespace {
+
+std::string coordinate_string(const CoordinateRef& c) {
+  return std::string(c.axis == Axis::X ? "x(" : "y(") + c.robot.name + ")";
+}
+
+// "a·v" terms joined with + and -, then the constant; `lead` is whether the
+// first printed term needs no sign.
+template <class Term, class Name>
+std::string linear_string(const std::vector<Term>& terms, double constant, Name name) {
+  std::string out;
+  for (const Term& t : terms) {
+    double c = t.coefficient;
+    if (out.empty()) {
+      if (c < 0) out += "-";
+    } else {
+      out += c < 0 ? " - " : " + ";
+    }
+    double mag = std::fabs(c);
+    if (mag != 1) out += format_number(mag) + " ";
+    out += name(t);
+  }
+  if (constant != 0 || out.empty()) {
+    if (out.empty()) {
+      out += format_number(constant);
+    } else {
+      out += constant < 0 ? " - " : " + ";
+      out += format_number(std::fabs(constant));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string to_string(const Variable& v) {
+  switch (v.kind) {
+    case Variable::Kind::Coordinate: return coordinate_string(v.coordinate);
+    case Variable::Kind::RobotDistance:
+      return "dist(" + v.coordinate.robot.name + ", " + v.other.name + ")";
+    case Variable::Kind::PointDistance:
+      return "dist(" + v.coordinate.robot.name + ", (" + format_number(v.point.x) + ", " +
+             format_number(v.point.y) + "))";
+    case Variable::Kind::Timer: return "timer(" + v.controller + ")";
+  }
+  return "?";
+}
+
+std::string to_string(const Constraint& c) {
+  // Print as "terms OP -constant" to read like the source (x(R1) - x(R4) >= 0.3).
+  std::string lhs = linear_string(c.terms, 0.0, [](const Constraint::Term& t) {
+    return to_string(t.variable);
+  });
+  return lhs + " " + to_string(c.op) + " " + format_number(c.constant == 0 ? 0.0 : -c.constant);
+}
+
+std::string to_string(const ObserverExpr& e) {
+  switch (e.kind) {
+    case ObserverExpr::Kind::Constraint: return to_string(e.constraint);
+    case ObserverExpr::Kind::Not: {
+      const ObserverExpr& c = e.children.at(0);
+      std::string inner = to_string(c);
+      return c.kind == ObserverExpr::Kind::Not ? "!" + inner : "!(" + inner + ")";
+    }
+    case ObserverExpr::Kind::And:
+    case ObserverExpr::Kind::Or: {
+      std::string out;
+      const char* sep = e.kind == ObserverExpr::Kind::And ? " & " : " | ";
+      for (std::size_t i = 0; i < e.children.size(); ++i) {
+        if (i) out += sep;
+        const ObserverExpr& c = e.children[i];
+        bool paren = c.kind == ObserverExpr::Kind::And || c.kind == ObserverExpr::Kind::Or;
+        out += paren ? "(" + to_string(c) + ")" : to_string(c);
+      }
+      return out;
+    }
+  }
+  return "?";
+}
+
+std::string to_string(const Equation& e) {
+  std::string lhs = linear_string(e.terms, 0.0, [](const Equation::Term& t) {
+    return coordinate_string(t.coordinate);
+  });
+  return lhs + " = " + format_number(e.constant == 0 ? 0.0 : -e.constant);
+}
+
+}  // namespace ltlc::spec

@@ -1,0 +1,329 @@
+#pragma once
+/// \file
+/// The task specification: robots, workspace, typed predicates, control laws,
+/// observers, simulation settings and the LTL formula (Loizou & Kyriakopoulos
+/// 2004, Sections II and IV).  Plain, documented structs; later stages read
+/// them directly.  A Spec is produced by parse_spec() (frontend/spec_parse.h)
+/// or spec_from_json() (frontend/spec_json.h), both of which run
+/// check_spec() so that a Spec handed to later stages is resolved (every
+/// robot/controller reference has its index) and consistent.
+///
+/// Conventions used throughout:
+/// * The stacked state is x = (x1, y1, x2, y2, ..., xm, ym) (paper Sec. IV),
+///   so robot i (0-based) owns the coordinates 2i (x) and 2i+1 (y).
+/// * Dense matrices are std::vector<double>, row-major.
+/// * SourceRange members locate the element in the text (or JSON) it came
+///   from; they may be invalid for elements built in code.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "frontend/diagnostic.h"
+#include "frontend/formula.h"
+
+namespace ltlc::spec {
+
+/// Where each named parameter's value was written, for diagnostics
+/// ("gain" -> the range of its number).  Empty for specs built in code.
+struct ParameterRanges {
+  std::vector<std::pair<std::string, SourceRange>> items;
+  void set(std::string_view name, SourceRange r);
+  /// The range of `name`, or `fallback` if it was not written.
+  SourceRange find(std::string_view name, const SourceRange& fallback) const;
+};
+
+/// A point of the plane.
+struct Point {
+  double x = 0;
+  double y = 0;
+  friend bool operator==(const Point&, const Point&) = default;
+};
+
+/// The workspace W: a disk (paper Sec. IV; the centre and radius are not in
+/// the paper, mrnf.md §9 uses R_W = 1.5 centred at the origin).
+struct Workspace {
+  Point center;
+  double radius = 0;
+  SourceRange range;  ///< the `workspace` declaration
+  ParameterRanges value_ranges;  ///< "center", "radius"
+};
+
+/// A disk-shaped robot R_i = {q : |q - x_i| <= r_i} (paper Sec. IV).
+struct Robot {
+  std::string name;
+  double radius = 0;
+  Point start;  ///< x_0 restricted to this robot
+  Point goal;   ///< g restricted to this robot (the global controller's target)
+  SourceRange range;         ///< the robot's name
+  SourceRange radius_range;  ///< the radius value
+  SourceRange start_range;   ///< the start point
+  SourceRange goal_range;    ///< the goal point
+};
+
+/// Predicate roles: P = O ∪ C ∪ {G} (paper Sec. II, DESIGN.md decision 2).
+enum class Role : std::uint8_t {
+  Observation,  ///< uncontrollable, computed by an observer from the state
+  Controller,   ///< controllable: true iff its control law is active
+  Global,       ///< the global controller; always true (□G is implied)
+};
+const char* to_string(Role r);
+
+/// A declared atomic proposition.
+struct Predicate {
+  std::string name;
+  Role role = Role::Observation;
+  SourceRange range;  ///< the name in its declaration
+};
+
+/// Multi-robot navigation function used by the global controller
+/// (DESIGN.md decision 8, mrnf.md §3-§5).
+enum class NavigationKind : std::uint8_t {
+  Normalized,  ///< normalised, saturated MRNF (mrnf.md §5), the default
+  Printed,     ///< the literal construction of refs [7],[8] (mrnf.md §3)
+  Pairwise,    ///< product of pairwise terms only; scales to large teams
+};
+const char* to_string(NavigationKind k);
+std::optional<NavigationKind> navigation_kind_from_string(std::string_view s);
+
+/// The global controller u = -k1 ∇φ + β u2* (paper eq. 5/7).  Defaults are
+/// those of mrnf.md §9 (the paper gives none, errata E20).
+struct GlobalController {
+  std::string predicate;  ///< the global predicate's name (e.g. "g")
+  NavigationKind kind = NavigationKind::Normalized;
+  double k = 4;                       ///< NF exponent k (errata E9: `k_nf`)
+  double lambda = 1;                  ///< RVF λ (mrnf.md 3.5)
+  double h = 0.5;                     ///< RVF h (mrnf.md 3.5)
+  double saturation_distance = 0.15;  ///< d_s, centre distance where β̂ saturates (mrnf.md §5)
+  double gain = 2;                    ///< k1 of eq. 5
+  double eps1 = 0.01;                 ///< ε1 of c1
+  double eps2 = 1e-3;                 ///< ε2 of c2±
+  double eps3 = 0.5;                  ///< ε3, fading time of eq. 6 (seconds)
+  SourceRange range;                  ///< the global predicate's name in its declaration
+  ParameterRanges value_ranges;       ///< by parameter name ("k", "gain", "navigation", ...)
+};
+
+/// One coordinate of the stacked state: x(R) or y(R).
+enum class Axis : std::uint8_t { X = 0, Y = 1 };
+
+/// A reference to a robot by name; `index` is filled by check_spec().
+struct RobotRef {
+  std::string name;
+  std::size_t index = 0;
+  SourceRange range;
+};
+
+/// `x(R)` or `y(R)`; its stacked index is 2*robot.index + axis.
+struct CoordinateRef {
+  RobotRef robot;
+  Axis axis = Axis::X;
+  std::size_t stacked_index() const { return 2 * robot.index + static_cast<std::size_t>(axis); }
+};
+
+/// One linear equation of a control law, as written: Σ coeff·coord + constant = 0
+/// (the written `lhs = rhs` moved to one side).  The first coordinate written
+/// on the left-hand side is the one the equation drives: it becomes the row of
+/// A for that coordinate's velocity (paper Sec. IV: row i of A drives u_i and
+/// has a non-negative diagonal element).
+struct Equation {
+  struct Term {
+    double coefficient = 0;
+    CoordinateRef coordinate;
+  };
+  std::vector<Term> terms;  ///< in source order, may repeat a coordinate
+  double constant = 0;
+  std::size_t driven = 0;  ///< index into `terms` of the driven coordinate (the first one)
+  SourceRange range;
+};
+
+/// How a control law was written.
+enum class LawForm : std::uint8_t {
+  None,       ///< no law given (an error reported by check_spec)
+  Matrix,     ///< A and B over the stacked state, as the paper prints them
+  Equations,  ///< equations over named coordinates
+};
+
+/// A secondary controller u = -k(Ax + s_B·B) (paper Sec. IV), attached to a
+/// controller predicate.  Controllers active together add their signals.
+struct ControllerLaw {
+  std::string predicate;
+  std::vector<RobotRef> moves;  ///< the robots whose velocities this law sets
+  double gain = 6;              ///< k of u = -k(Ax+B) (errata E9: `k_lin`; mrnf.md §9: 6)
+  /// s_B: the offset B is multiplied by this (errata E14: the paper's
+  /// formations are ten times the robots' spacing; s_B = 0.1 makes them fit).
+  double offset_scale = 1;
+  LawForm form = LawForm::None;
+
+  // ---- as written, Matrix form ----
+  /// A has `matrix_rows` rows and 2m columns.  Either 2m rows (the whole
+  /// stacked state) or 2·|moves| rows: the rows of the moved robots, in the
+  /// order of `moves` (errata E18: the paper's pf1 ∧ pst4 matrix is rows 1-6
+  /// of pf1 and rows 7-8 of pst4).
+  std::size_t matrix_rows = 0;
+  std::size_t matrix_cols = 0;
+  std::vector<double> a;  ///< matrix_rows × matrix_cols, row-major
+  std::vector<double> b;  ///< B as printed (before offset_scale), matrix_rows entries
+  SourceRange a_range, b_range;
+
+  // ---- as written, Equations form ----
+  std::vector<Equation> equations;
+
+  // ---- resolved by check_spec() (both forms) ----
+  /// Stacked index of the coordinate each row drives.
+  std::vector<std::size_t> row_coordinates;
+  /// One row of A per entry of row_coordinates, over the full stacked state (2m columns).
+  std::vector<double> rows_a;
+  /// B entries per row, as written (not yet multiplied by offset_scale).
+  std::vector<double> rows_b;
+
+  SourceRange range;  ///< the predicate name in the `controller` declaration
+  ParameterRanges value_ranges;  ///< "gain", "offset_scale", "moves"
+};
+
+/// A real-valued quantity an observer can read (paper Sec. IV: linear
+/// observing functions and virtual timer states x_virt).
+struct Variable {
+  enum class Kind : std::uint8_t {
+    Coordinate,     ///< x(R) or y(R)
+    RobotDistance,  ///< dist(R, S) = |x_R - x_S| (centres)
+    PointDistance,  ///< dist(R, (px, py)) = |x_R - p|
+    Timer,          ///< timer(c): total time controller c has been active (ẋ_virt = 1 while on)
+  };
+  Kind kind = Kind::Coordinate;
+  CoordinateRef coordinate;  ///< Coordinate; its robot is also the first robot of a distance
+  RobotRef other;            ///< RobotDistance: the second robot
+  Point point;               ///< PointDistance
+  std::string controller;    ///< Timer: the controller predicate
+  std::size_t controller_index = 0;  ///< Timer: index into Spec::controllers (check_spec)
+  SourceRange range;
+};
+
+/// Comparison of an atomic constraint.
+enum class Comparison : std::uint8_t { Less, LessEqual, Greater, GreaterEqual };
+const char* to_string(Comparison c);
+
+/// An atomic observer constraint: Σ coeff·var + constant  OP  0.
+struct Constraint {
+  struct Term {
+    double coefficient = 0;
+    Variable variable;
+  };
+  std::vector<Term> terms;
+  double constant = 0;
+  Comparison op = Comparison::GreaterEqual;
+  SourceRange range;
+};
+
+/// Boolean combination of constraints (& | !).  Nesting depth is bounded by
+/// the parsers (SpecParseOptions::max_depth).
+struct ObserverExpr {
+  enum class Kind : std::uint8_t { Constraint, Not, And, Or };
+  Kind kind = Kind::Constraint;
+  spec::Constraint constraint;          ///< Kind::Constraint
+  std::vector<ObserverExpr> children;   ///< Not: one; And/Or: two or more
+  SourceRange range;
+};
+
+/// The observer of an observation predicate: the predicate is true at a
+/// sampling instant iff `expr` holds in the current state (DESIGN.md decision 7).
+struct Observer {
+  std::string predicate;
+  ObserverExpr expr;
+  SourceRange range;  ///< the predicate name in its declaration
+};
+
+/// Closed-loop simulation settings (DESIGN.md decision 7; mrnf.md §9).
+struct SimulationSettings {
+  double sampling_period = 0.01;  ///< T_s: the automaton steps at t_k = k·T_s (seconds)
+  double horizon = 30;            ///< simulated time (seconds)
+  double rtol = 1e-6;             ///< relative tolerance of the adaptive integrator
+  double atol = 1e-9;             ///< absolute tolerance of the adaptive integrator
+  double goal_tolerance = 0.01;   ///< a robot is "at its goal" within this distance
+  SourceRange range;              ///< the `simulation` declaration (invalid if absent)
+  ParameterRanges value_ranges;   ///< by parameter name ("sampling_period", ...)
+};
+
+/// A whole task.
+struct Spec {
+  std::string name;
+  Workspace workspace;
+  std::vector<Robot> robots;          ///< in declaration order = stacked-state order
+  std::vector<Predicate> predicates;  ///< in declaration order
+  GlobalController global;
+  std::vector<ControllerLaw> controllers;  ///< one per controller predicate, declaration order
+  std::vector<Observer> observers;         ///< one per observation predicate, declaration order
+  SimulationSettings sim;
+  ltl::Formula formula;   ///< the formula as the user wrote it
+  ltl::Formula task;      ///< G global & formula (the compiled task formula)
+  std::string formula_text;  ///< the formula's source text
+  SourceRange name_range;
+  SourceRange formula_range;
+
+  /// Dimension of the stacked state, 2m.
+  std::size_t dimension() const { return 2 * robots.size(); }
+  const Robot* find_robot(std::string_view name) const;
+  std::optional<std::size_t> robot_index(std::string_view name) const;
+  const Predicate* find_predicate(std::string_view name) const;
+  std::optional<Role> role_of(std::string_view name) const;
+  const ControllerLaw* find_controller(std::string_view predicate) const;
+  const Observer* find_observer(std::string_view predicate) const;
+  /// Names of the predicates with the given role, in declaration order.
+  std::vector<std::string> predicates_with_role(Role r) const;
+  std::vector<std::string> observation_predicates() const {
+    return predicates_with_role(Role::Observation);
+  }
+  std::vector<std::string> controller_predicates() const {
+    return predicates_with_role(Role::Controller);
+  }
+  /// Stacked start configuration x_0 and goal g.
+  std::vector<double> start_state() const;
+  std::vector<double> goal_state() const;
+};
+
+/// A linear law u = -gain·(A x + B) over the full stacked state.
+struct LinearLaw {
+  std::size_t dimension = 0;  ///< 2m
+  std::vector<double> a;      ///< dimension × dimension, row-major
+  std::vector<double> b;      ///< dimension entries; offset_scale already applied
+  double gain = 1;
+};
+
+/// The law of controller predicate `predicate` expanded to the full stacked
+/// state: rows of robots it does not move are zero; B is multiplied by the
+/// law's offset_scale.  Throws InvalidArgument for an unknown predicate.
+LinearLaw controller_matrix(const Spec& spec, std::string_view predicate);
+
+/// The sum of the laws of several active controllers (paper Sec. IV: "their
+/// control signals are added"): returns gain 1 and A = Σ k_i A_i, B = Σ k_i s_B,i B_i.
+LinearLaw combined_law(const Spec& spec, const std::vector<std::string>& active);
+
+/// u = -gain (A x + B) for state `x` (size dimension).
+std::vector<double> apply(const LinearLaw& law, std::span<const double> x);
+
+/// Controllers that have a virtual timer (referenced by some timer(c)), in
+/// Spec::controllers order; the timer vector passed to evaluate() is indexed
+/// like Spec::controllers (entries of controllers without timers are ignored).
+std::vector<std::string> timed_controllers(const Spec& spec);
+
+/// Value of an observer variable at stacked state `x` with timer values
+/// `timers` (indexed like Spec::controllers; may be empty if no timers).
+double evaluate(const Variable& v, std::span<const double> x, std::span<const double> timers);
+/// Σ coeff·var + constant (the constraint holds iff this value compares to 0 with op).
+double constraint_value(const Constraint& c, std::span<const double> x,
+                        std::span<const double> timers);
+bool evaluate(const Constraint& c, std::span<const double> x, std::span<const double> timers);
+bool evaluate(const ObserverExpr& e, std::span<const double> x, std::span<const double> timers);
+
+/// Human-readable forms (also used by the spec printer and `ltlc spec`).
+std::string format_number(double v);
+std::string to_string(const Variable& v);
+std::string to_string(const Constraint& c);
+std::string to_string(const ObserverExpr& e);
+std::string to_string(const Equation& e);
+
+}  // namespace ltlc::spec

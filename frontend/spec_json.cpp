@@ -1,0 +1,803 @@
+#include "frontend/spec_json.h"
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "frontend/formula_parse.h"
+#include "frontend/formula_print.h"
+
+namespace ltlc::spec {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// ---------------------------------------------------------------- writing
+
+Json point_json(Point p) { return Json::array({p.x, p.y}); }
+
+std::string coordinate_name(const CoordinateRef& c) {
+  return std::string(c.axis == Axis::X ? "x(" : "y(") + c.robot.name + ")";
+}
+
+Json variable_json(const Variable& v) {
+  Json j;
+  switch (v.kind) {
+    case Variable::Kind::Coordinate:
+      j["kind"] = v.coordinate.axis == Axis::X ? "x" : "y";
+      j["robot"] = v.coordinate.robot.name;
+      break;
+    case Variable::Kind::RobotDistance:
+      j["kind"] = "dist";
+      j["robot"] = v.coordinate.robot.name;
+      j["other"] = v.other.name;
+      break;
+    case Variable::Kind::PointDistance:
+      j["kind"] = "dist";
+      j["robot"] = v.coordinate.robot.name;
+      j["point"] = point_json(v.point);
+      break;
+    case Variable::Kind::Timer:
+      j["kind"] = "timer";
+      j["controller"] = v.controller;
+      break;
+  }
+  return j;
+}
+
+// Iterative over the expression tree would be overkill: depth is bounded by
+// the readers (SpecParseOptions::max_depth).
+Json expr_json(const ObserverExpr& e) {
+  Json j;
+  switch (e.kind) {
+    case ObserverExpr::Kind::Constraint: {
+      j["op"] = to_string(e.constraint.op);
+      Json terms = Json::array();
+      for (const Constraint::Term& t : e.constraint.terms) {
+        terms.push_back(Json{{"coefficient", t.coefficient}, {"variable", variable_json(t.variable)}});
+      }
+      j["terms"] = terms;
+      j["constant"] = e.constraint.constant;
+      break;
+    }
+    case ObserverExpr::Kind::Not: j["not"] = expr_json(e.children.at(0)); break;
+    case ObserverExpr::Kind::And:
+    case ObserverExpr::Kind::Or: {
+      Json arr = Json::array();
+      for (const ObserverExpr& c : e.children) arr.push_back(expr_json(c));
+      j[e.kind == ObserverExpr::Kind::And ? "and" : "or"] = arr;
+      break;
+    }
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string spec_to_json(const Spec& s) {
+  Json j;
+  j["format"] = "ltlc-spec";
+  j["version"] = kSpecJsonVersion;
+  j["name"] = s.name;
+  j["workspace"] = Json{{"shape", "disk"},
+                        {"center", point_json(s.workspace.center)},
+                        {"radius", s.workspace.radius}};
+  Json robots = Json::array();
+  for (const Robot& r : s.robots) {
+    robots.push_back(Json{{"name", r.name},
+                          {"radius", r.radius},
+                          {"start", point_json(r.start)},
+                          {"goal", point_json(r.goal)}});
+  }
+  j["robots"] = robots;
+  Json preds = Json::array();
+  for (const Predicate& p : s.predicates) preds.push_back(Json{{"name", p.name}, {"role", to_string(p.role)}});
+  j["predicates"] = preds;
+  const GlobalController& g = s.global;
+  j["global"] = Json{{"predicate", g.predicate},      {"navigation", to_string(g.kind)},
+                     {"k", g.k},                      {"lambda", g.lambda},
+                     {"h", g.h},                      {"saturation_distance", g.saturation_distance},
+                     {"gain", g.gain},                {"eps1", g.eps1},
+                     {"eps2", g.eps2},                {"eps3", g.eps3}};
+  Json ctrls = Json::array();
+  for (const ControllerLaw& c : s.controllers) {
+    Json cj;
+    cj["predicate"] = c.predicate;
+    Json moves = Json::array();
+    for (const RobotRef& r : c.moves) moves.push_back(r.name);
+    cj["moves"] = moves;
+    cj["gain"] = c.gain;
+    cj["offset_scale"] = c.offset_scale;
+    if (c.form == LawForm::Matrix) {
+      cj["form"] = "matrix";
+      Json a = Json::array();
+      for (std::size_t r = 0; r < c.matrix_rows; ++r) {
+        Json row = Json::array();
+        for (std::size_t col = 0; col < c.matrix_cols && r * c.matrix_cols + col < c.a.size(); ++col) {
+          row.push_back(c.a[r * c.matrix_cols + col]);
+        }
+        a.push_back(row);
+      }
+      cj["A"] = a;
+      cj["B"] = c.b;
+    } else if (c.form == LawForm::Equations) {
+      cj["form"] = "equations";
+      Json eqs = Json::array();
+      for (const Equation& e : c.equations) {
+        Json terms = Json::array();
+        for (const Equation::Term& t : e.terms) {
+          terms.push_back(Json{{"coefficient", t.coefficient}, {"coordinate", coordinate_name(t.coordinate)}});
+        }
+        eqs.push_back(Json{{"text", to_string(e)}, {"terms", terms}, {"constant", e.constant}});
+      }
+      cj["equations"] = eqs;
+    } else {
+      cj["form"] = "none";
+    }
+    // Resolved rows over the stacked state (informational; not read back).
+    Json rows = Json::array();
+    std::size_t n = s.dimension();
+    for (std::size_t r = 0; r < c.row_coordinates.size(); ++r) {
+      Json row = Json::array();
+      for (std::size_t col = 0; col < n && r * n + col < c.rows_a.size(); ++col) {
+        row.push_back(c.rows_a[r * n + col]);
+      }
+      rows.push_back(Json{{"coordinate", c.row_coordinates[r]},
+                          {"a", row},
+                          {"b", r < c.rows_b.size() ? c.rows_b[r] : 0.0}});
+    }
+    cj["rows"] = rows;
+    ctrls.push_back(cj);
+  }
+  j["controllers"] = ctrls;
+  Json obs = Json::array();
+  for (const Observer& o : s.observers) {
+    obs.push_back(Json{{"predicate", o.predicate}, {"text", to_string(o.expr)}, {"expr", expr_json(o.expr)}});
+  }
+  j["observers"] = obs;
+  j["simulation"] = Json{{"sampling_period", s.sim.sampling_period},
+                         {"horizon", s.sim.horizon},
+                         {"rtol", s.sim.rtol},
+                         {"atol", s.sim.atol},
+                         {"goal_tolerance", s.sim.goal_tolerance}};
+  j["formula"] = ltl::to_string(s.formula);
+  j["task"] = ltl::to_string(s.task);
+  return j.dump(2);
+}
+
+// ---------------------------------------------------------------- reading
+
+namespace {
+
+// Note [json spans]: nlohmann-json does not keep source positions, so a small
+// scanner of our own maps every JSON pointer ("/robots/0/radius") to the byte
+// range of its value in the (already validated) text.  It recurses at most
+// `max_depth` levels and skips deeper values by bracket counting, so deeply
+// nested input cannot overflow the stack.
+class JsonSpans {
+ public:
+  JsonSpans(const std::string& text, std::uint32_t max_depth) : s_(text), max_depth_(max_depth) {
+    value("", 0);
+  }
+
+  std::optional<std::pair<std::size_t, std::size_t>> find(const std::string& ptr) const {
+    auto it = spans_.find(ptr);
+    if (it == spans_.end()) return std::nullopt;
+    return it->second;
+  }
+
+ private:
+  void ws() {
+    while (p_ < s_.size() && (s_[p_] == ' ' || s_[p_] == '\t' || s_[p_] == '\n' || s_[p_] == '\r')) ++p_;
+  }
+
+  std::string string_token() {
+    // At '"'; returns the unescaped content (only the escapes that matter for keys).
+    std::string out;
+    ++p_;
+    while (p_ < s_.size() && s_[p_] != '"') {
+      if (s_[p_] == '\\' && p_ + 1 < s_.size()) {
+        char e = s_[p_ + 1];
+        out += e == 'n' ? '\n' : e == 't' ? '\t' : e;
+        p_ += 2;
+        if (e == 'u') p_ += 4;
+        continue;
+      }
+      out += s_[p_++];
+    }
+    if (p_ < s_.size()) ++p_;
+    return out;
+  }
+
+  static std::string escape(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+      if (c == '~') out += "~0";
+      else if (c == '/') out += "~1";
+      else out += c;
+    }
+    return out;
+  }
+
+  void skip_nested() {
+    int depth = 0;
+    while (p_ < s_.size()) {
+      char c = s_[p_];
+      if (c == '"') {
+        string_token();
+        continue;
+      }
+      if (c == '[' || c == '{') ++depth;
+      if (c == ']' || c == '}') {
+        if (--depth == 0) {
+          ++p_;
+          return;
+        }
+      }
+      ++p_;
+    }
+  }
+
+  void value(const std::string& ptr, std::uint32_t depth) {
+    ws();
+    if (p_ >= s_.size()) return;
+    std::size_t b = p_;
+    char c = s_[p_];
+    if ((c == '[' || c == '{') && depth >= max_depth_) {
+      skip_nested();
+    } else if (c == '{') {
+      ++p_;
+      for (;;) {
+        ws();
+        if (p_ >= s_.size()) break;
+        if (s_[p_] == '}') {
+          ++p_;
+          break;
+        }
+        if (s_[p_] == ',') {
+          ++p_;
+          continue;
+        }
+        if (s_[p_] != '"') break;  // not valid JSON; nlohmann rejected it already
+        std::string key = string_token();
+        ws();
+        if (p_ < s_.size() && s_[p_] == ':') ++p_;
+        value(ptr + "/" + escape(key), depth + 1);
+      }
+    } else if (c == '[') {
+      ++p_;
+      std::size_t index = 0;
+      for (;;) {
+        ws();
+        if (p_ >= s_.size()) break;
+        if (s_[p_] == ']') {
+          ++p_;
+          break;
+        }
+        if (s_[p_] == ',') {
+          ++p_;
+          continue;
+        }
+        std::size_t before = p_;
+        value(ptr + "/" + std::to_string(index++), depth + 1);
+        if (p_ == before) ++p_;  // never loop on garbage
+      }
+    } else if (c == '"') {
+      string_token();
+    } else {
+      while (p_ < s_.size() && s_[p_] != ',' && s_[p_] != ']' && s_[p_] != '}' && s_[p_] != ' ' &&
+             s_[p_] != '\n' && s_[p_] != '\r' && s_[p_] != '\t') {
+        ++p_;
+      }
+    }
+    spans_[ptr] = {b, p_};
+  }
+
+  const std::string& s_;
+  std::uint32_t max_depth_;
+  std::size_t p_ = 0;
+  std::map<std::string, std::pair<std::size_t, std::size_t>> spans_;
+};
+
+class JsonReader {
+ public:
+  JsonReader(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags,
+             const SpecParseOptions& opt)
+      : file_(file), diags_(diags), opt_(opt), spans_(file->text(), opt.max_depth + 8) {}
+
+  std::optional<Spec> read(const Json& root) {
+    if (!root.is_object()) {
+      schema("", "expected a JSON object with the fields of a spec");
+      return std::nullopt;
+    }
+    if (!root.contains("format") || root["format"] != "ltlc-spec") {
+      schema("/format", "expected \"format\": \"ltlc-spec\"");
+    }
+    if (!root.contains("version") || !root["version"].is_number_integer() ||
+        root["version"].get<long long>() != kSpecJsonVersion) {
+      schema("/version", "expected \"version\": " + std::to_string(kSpecJsonVersion));
+    }
+    Spec s;
+    string_field(root, "", "name", s.name, true);
+    s.name_range = at("/name");
+    if (const Json* w = object_field(root, "", "workspace", true)) {
+      s.workspace.range = at("/workspace");
+      if (w->contains("shape") && (*w)["shape"] != "disk") {
+        schema("/workspace/shape", "the only workspace shape is \"disk\"");
+      }
+      point_field(*w, "/workspace", "center", s.workspace.center, false);
+      s.workspace.value_ranges.set("center", at("/workspace/center"));
+      number_field(*w, "/workspace", "radius", s.workspace.radius, true);
+      s.workspace.value_ranges.set("radius", at("/workspace/radius"));
+    }
+    if (const Json* rs = array_field(root, "", "robots", true)) {
+      if (rs->empty()) schema("/robots", "expected at least one robot");
+      for (std::size_t i = 0; i < rs->size(); ++i) {
+        const std::string p = "/robots/" + std::to_string(i);
+        const Json& rj = (*rs)[i];
+        if (!rj.is_object()) {
+          schema(p, "expected a robot object");
+          continue;
+        }
+        if (s.robots.size() >= opt_.max_robots) {
+          schema(p, "more than " + std::to_string(opt_.max_robots) + " robots");
+          break;
+        }
+        Robot r;
+        string_field(rj, p, "name", r.name, true);
+        r.range = at(p + "/name");
+        number_field(rj, p, "radius", r.radius, true);
+        r.radius_range = at(p + "/radius");
+        point_field(rj, p, "start", r.start, true);
+        r.start_range = at(p + "/start");
+        point_field(rj, p, "goal", r.goal, true);
+        r.goal_range = at(p + "/goal");
+        s.robots.push_back(std::move(r));
+      }
+    }
+    if (const Json* ps = array_field(root, "", "predicates", true)) {
+      for (std::size_t i = 0; i < ps->size(); ++i) {
+        const std::string p = "/predicates/" + std::to_string(i);
+        const Json& pj = (*ps)[i];
+        if (!pj.is_object()) {
+          schema(p, "expected a predicate object");
+          continue;
+        }
+        Predicate pr;
+        string_field(pj, p, "name", pr.name, true);
+        pr.range = at(p + "/name");
+        std::string role;
+        if (string_field(pj, p, "role", role, true)) {
+          if (role == "observation") pr.role = Role::Observation;
+          else if (role == "controller") pr.role = Role::Controller;
+          else if (role == "global") pr.role = Role::Global;
+          else {
+            schema(p + "/role", "unknown role \"" + role + "\"; expected \"observation\", "
+                                "\"controller\" or \"global\"");
+            continue;
+          }
+        }
+        s.predicates.push_back(std::move(pr));
+      }
+    }
+    for (const Predicate& p : s.predicates) {
+      if (p.role == Role::Global && s.global.predicate.empty()) s.global.predicate = p.name;
+    }
+    if (const Json* g = object_field(root, "", "global", false)) {
+      GlobalController& gc = s.global;
+      std::string pred;
+      if (string_field(*g, "/global", "predicate", pred, false) && pred != gc.predicate) {
+        schema("/global/predicate", "\"" + pred + "\" is not the predicate with role \"global\"");
+      }
+      gc.range = at("/global");
+      for (const Predicate& p : s.predicates) {
+        if (p.role == Role::Global && p.name == gc.predicate) gc.range = p.range;
+      }
+      std::string kind;
+      if (string_field(*g, "/global", "navigation", kind, false)) {
+        if (auto k = navigation_kind_from_string(kind)) gc.kind = *k;
+        else schema("/global/navigation", "unknown navigation kind \"" + kind +
+                                              "\"; expected \"normalized\", \"printed\" or \"pairwise\"");
+      }
+      static const char* const kNames[] = {"k", "lambda", "h", "saturation_distance", "gain", "eps1",
+                                           "eps2", "eps3"};
+      double* fields[] = {&gc.k, &gc.lambda, &gc.h, &gc.saturation_distance, &gc.gain, &gc.eps1,
+                          &gc.eps2, &gc.eps3};
+      for (std::size_t i = 0; i < 8; ++i) {
+        number_field(*g, "/global", kNames[i], *fields[i], false);
+        gc.value_ranges.set(kNames[i], at(std::string("/global/") + kNames[i]));
+      }
+    }
+    if (const Json* cs = array_field(root, "", "controllers", false)) {
+      for (std::size_t i = 0; i < cs->size(); ++i) {
+        const std::string p = "/controllers/" + std::to_string(i);
+        if (!(*cs)[i].is_object()) {
+          schema(p, "expected a controller object");
+          continue;
+        }
+        s.controllers.push_back(controller((*cs)[i], p));
+      }
+    }
+    if (const Json* os = array_field(root, "", "observers", false)) {
+      for (std::size_t i = 0; i < os->size(); ++i) {
+        const std::string p = "/observers/" + std::to_string(i);
+        const Json& oj = (*os)[i];
+        if (!oj.is_object()) {
+          schema(p, "expected an observer object");
+          continue;
+        }
+        Observer o;
+        string_field(oj, p, "predicate", o.predicate, true);
+        o.range = at(p + "/predicate");
+        if (!oj.contains("expr")) {
+          schema(p, "missing field \"expr\"");
+          continue;
+        }
+        bool ok = true;
+        o.expr = expr(oj["expr"], p + "/expr", 0, ok);
+        if (ok) s.observers.push_back(std::move(o));
+      }
+    }
+    if (const Json* sim = object_field(root, "", "simulation", false)) {
+      s.sim.range = at("/simulation");
+      static const char* const kNames[] = {"sampling_period", "horizon", "rtol", "atol",
+                                           "goal_tolerance"};
+      double* fields[] = {&s.sim.sampling_period, &s.sim.horizon, &s.sim.rtol, &s.sim.atol,
+                          &s.sim.goal_tolerance};
+      for (std::size_t i = 0; i < 5; ++i) {
+        number_field(*sim, "/simulation", kNames[i], *fields[i], false);
+        s.sim.value_ranges.set(kNames[i], at(std::string("/simulation/") + kNames[i]));
+      }
+    }
+    std::vector<ltl::ApOccurrence> aps;
+    bool formula_ok = false;
+    std::string ftext;
+    if (string_field(root, "", "formula", ftext, true)) formula_ok = formula(ftext, s, aps);
+    std::size_t before = diags_.error_count();
+    check_spec(s, formula_ok ? &aps : nullptr, diags_, opt_);
+    if (diags_.error_count() > 0 || before > 0) return std::nullopt;
+    return s;
+  }
+
+ private:
+  SourceRange at(const std::string& ptr) const {
+    if (auto sp = spans_.find(ptr)) return {file_, sp->first, sp->second};
+    // The closest enclosing value that exists.
+    std::string p = ptr;
+    while (!p.empty()) {
+      p = p.substr(0, p.rfind('/'));
+      if (auto sp = spans_.find(p)) return {file_, sp->first, std::min(sp->second, sp->first + 1)};
+    }
+    return {file_, 0, 0};
+  }
+
+  void schema(const std::string& ptr, const std::string& msg) {
+    diags_.error("json-schema", at(ptr), msg + " (at " + (ptr.empty() ? "/" : ptr) + ")");
+  }
+
+  const Json* field(const Json& obj, const std::string& ptr, const char* key, bool required) {
+    if (!obj.is_object() || !obj.contains(key)) {
+      if (required) schema(ptr, std::string("missing field \"") + key + "\"");
+      return nullptr;
+    }
+    return &obj[key];
+  }
+
+  bool string_field(const Json& obj, const std::string& ptr, const char* key, std::string& out,
+                    bool required) {
+    const Json* v = field(obj, ptr, key, required);
+    if (!v) return false;
+    if (!v->is_string()) {
+      schema(ptr + "/" + key, std::string("\"") + key + "\" must be a string");
+      return false;
+    }
+    out = v->get<std::string>();
+    return true;
+  }
+
+  bool number_field(const Json& obj, const std::string& ptr, const char* key, double& out,
+                    bool required) {
+    const Json* v = field(obj, ptr, key, required);
+    if (!v) return false;
+    if (!v->is_number()) {
+      schema(ptr + "/" + key, std::string("\"") + key + "\" must be a number");
+      return false;
+    }
+    out = v->get<double>();
+    return true;
+  }
+
+  bool number_value(const Json& v, const std::string& ptr, double& out) {
+    if (!v.is_number()) {
+      schema(ptr, "expected a number");
+      return false;
+    }
+    out = v.get<double>();
+    return true;
+  }
+
+  bool point_value(const Json& v, const std::string& ptr, Point& out) {
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
+      schema(ptr, "expected a point [x, y]");
+      return false;
+    }
+    out = {v[0].get<double>(), v[1].get<double>()};
+    return true;
+  }
+
+  bool point_field(const Json& obj, const std::string& ptr, const char* key, Point& out,
+                   bool required) {
+    const Json* v = field(obj, ptr, key, required);
+    return v && point_value(*v, ptr + "/" + key, out);
+  }
+
+  const Json* object_field(const Json& obj, const std::string& ptr, const char* key, bool required) {
+    const Json* v = field(obj, ptr, key, required);
+    if (v && !v->is_object()) {
+      schema(ptr + "/" + key, std::string("\"") + key + "\" must be an object");
+      return nullptr;
+    }
+    return v;
+  }
+
+  const Json* array_field(const Json& obj, const std::string& ptr, const char* key, bool required) {
+    const Json* v = field(obj, ptr, key, required);
+    if (v && !v->is_array()) {
+      schema(ptr + "/" + key, std::string("\"") + key + "\" must be an array");
+      return nullptr;
+    }
+    return v;
+  }
+
+  bool coordinate_value(const std::string& text, const std::string& ptr, CoordinateRef& c) {
+    // "x(R1)" / "y(R1)"
+    if (text.size() < 4 || (text[0] != 'x' && text[0] != 'y') || text[1] != '(' ||
+        text.back() != ')') {
+      schema(ptr, "expected a coordinate \"x(R)\" or \"y(R)\", found \"" + text + "\"");
+      return false;
+    }
+    c.axis = text[0] == 'x' ? Axis::X : Axis::Y;
+    c.robot = {text.substr(2, text.size() - 3), 0, at(ptr)};
+    return true;
+  }
+
+  ControllerLaw controller(const Json& cj, const std::string& p) {
+    ControllerLaw c;
+    string_field(cj, p, "predicate", c.predicate, true);
+    c.range = at(p + "/predicate");
+    if (const Json* mv = array_field(cj, p, "moves", true)) {
+      for (std::size_t i = 0; i < mv->size(); ++i) {
+        const std::string mp = p + "/moves/" + std::to_string(i);
+        if (!(*mv)[i].is_string()) {
+          schema(mp, "expected a robot name");
+          continue;
+        }
+        c.moves.push_back({(*mv)[i].get<std::string>(), 0, at(mp)});
+      }
+      c.value_ranges.set("moves", at(p + "/moves"));
+    }
+    number_field(cj, p, "gain", c.gain, false);
+    c.value_ranges.set("gain", at(p + "/gain"));
+    number_field(cj, p, "offset_scale", c.offset_scale, false);
+    c.value_ranges.set("offset_scale", at(p + "/offset_scale"));
+    std::string form;
+    string_field(cj, p, "form", form, true);
+    if (form == "matrix") {
+      c.form = LawForm::Matrix;
+      if (const Json* a = array_field(cj, p, "A", true)) {
+        c.a_range = at(p + "/A");
+        c.matrix_rows = a->size();
+        c.matrix_cols = a->empty() || !(*a)[0].is_array() ? 0 : (*a)[0].size();
+        for (std::size_t r = 0; r < a->size(); ++r) {
+          const std::string rp = p + "/A/" + std::to_string(r);
+          const Json& row = (*a)[r];
+          if (!row.is_array() || row.size() != c.matrix_cols) {
+            schema(rp, "expected a row of " + std::to_string(c.matrix_cols) + " numbers");
+            c.a.clear();
+            c.matrix_rows = 0;
+            break;
+          }
+          for (std::size_t k = 0; k < row.size(); ++k) {
+            double v = 0;
+            number_value(row[k], rp + "/" + std::to_string(k), v);
+            c.a.push_back(v);
+          }
+        }
+      }
+      if (const Json* b = array_field(cj, p, "B", true)) {
+        c.b_range = at(p + "/B");
+        for (std::size_t k = 0; k < b->size(); ++k) {
+          double v = 0;
+          number_value((*b)[k], p + "/B/" + std::to_string(k), v);
+          c.b.push_back(v);
+        }
+      }
+    } else if (form == "equations") {
+      c.form = LawForm::Equations;
+      if (const Json* eqs = array_field(cj, p, "equations", true)) {
+        for (std::size_t i = 0; i < eqs->size(); ++i) {
+          const std::string ep = p + "/equations/" + std::to_string(i);
+          const Json& ej = (*eqs)[i];
+          Equation e;
+          e.range = at(ep);
+          number_field(ej, ep, "constant", e.constant, true);
+          if (const Json* ts = array_field(ej, ep, "terms", true)) {
+            for (std::size_t k = 0; k < ts->size(); ++k) {
+              const std::string tp = ep + "/terms/" + std::to_string(k);
+              Equation::Term t;
+              std::string coord;
+              number_field((*ts)[k], tp, "coefficient", t.coefficient, true);
+              if (string_field((*ts)[k], tp, "coordinate", coord, true) &&
+                  coordinate_value(coord, tp + "/coordinate", t.coordinate)) {
+                e.terms.push_back(std::move(t));
+              }
+            }
+          }
+          if (e.terms.empty()) {
+            schema(ep, "an equation needs at least one term");
+            continue;
+          }
+          c.equations.push_back(std::move(e));
+        }
+      }
+    } else if (form != "none" && !form.empty()) {
+      schema(p + "/form", "unknown form \"" + form + "\"; expected \"matrix\" or \"equations\"");
+    }
+    return c;
+  }
+
+  ObserverExpr expr(const Json& j, const std::string& p, std::uint32_t depth, bool& ok) {
+    ObserverExpr e;
+    e.range = at(p);
+    if (depth > opt_.max_depth) {
+      diags_.error("nesting-too-deep", at(p),
+                   "observer expression nested deeper than " + std::to_string(opt_.max_depth) +
+                       " levels");
+      ok = false;
+      return e;
+    }
+    if (!j.is_object()) {
+      schema(p, "expected an observer expression object");
+      ok = false;
+      return e;
+    }
+    if (j.contains("not")) {
+      e.kind = ObserverExpr::Kind::Not;
+      e.children.push_back(expr(j["not"], p + "/not", depth + 1, ok));
+      return e;
+    }
+    for (const char* key : {"and", "or"}) {
+      if (!j.contains(key)) continue;
+      e.kind = key[0] == 'a' ? ObserverExpr::Kind::And : ObserverExpr::Kind::Or;
+      const Json& arr = j[key];
+      if (!arr.is_array() || arr.size() < 2) {
+        schema(p + "/" + key, std::string("\"") + key + "\" must be an array of two or more expressions");
+        ok = false;
+        return e;
+      }
+      for (std::size_t i = 0; i < arr.size(); ++i) {
+        e.children.push_back(expr(arr[i], p + "/" + key + "/" + std::to_string(i), depth + 1, ok));
+      }
+      return e;
+    }
+    e.kind = ObserverExpr::Kind::Constraint;
+    Constraint& c = e.constraint;
+    c.range = e.range;
+    std::string op;
+    if (string_field(j, p, "op", op, true)) {
+      if (op == "<") c.op = Comparison::Less;
+      else if (op == "<=") c.op = Comparison::LessEqual;
+      else if (op == ">") c.op = Comparison::Greater;
+      else if (op == ">=") c.op = Comparison::GreaterEqual;
+      else {
+        schema(p + "/op", "unknown comparison \"" + op + "\"; expected \"<\", \"<=\", \">\" or \">=\"");
+        ok = false;
+      }
+    } else {
+      ok = false;
+    }
+    if (!number_field(j, p, "constant", c.constant, true)) ok = false;
+    if (const Json* ts = array_field(j, p, "terms", true)) {
+      for (std::size_t i = 0; i < ts->size(); ++i) {
+        const std::string tp = p + "/terms/" + std::to_string(i);
+        Constraint::Term t;
+        if (!number_field((*ts)[i], tp, "coefficient", t.coefficient, true)) ok = false;
+        const Json* vj = object_field((*ts)[i], tp, "variable", true);
+        if (!vj || !variable(*vj, tp + "/variable", t.variable)) {
+          ok = false;
+          continue;
+        }
+        c.terms.push_back(std::move(t));
+      }
+    } else {
+      ok = false;
+    }
+    return e;
+  }
+
+  bool variable(const Json& vj, const std::string& p, Variable& v) {
+    std::string kind;
+    if (!string_field(vj, p, "kind", kind, true)) return false;
+    v.range = at(p);
+    if (kind == "x" || kind == "y") {
+      v.kind = Variable::Kind::Coordinate;
+      v.coordinate.axis = kind == "x" ? Axis::X : Axis::Y;
+      if (!string_field(vj, p, "robot", v.coordinate.robot.name, true)) return false;
+      v.coordinate.robot.range = at(p + "/robot");
+      return true;
+    }
+    if (kind == "dist") {
+      if (!string_field(vj, p, "robot", v.coordinate.robot.name, true)) return false;
+      v.coordinate.robot.range = at(p + "/robot");
+      if (vj.contains("point")) {
+        v.kind = Variable::Kind::PointDistance;
+        return point_value(vj["point"], p + "/point", v.point);
+      }
+      v.kind = Variable::Kind::RobotDistance;
+      if (!string_field(vj, p, "other", v.other.name, true)) return false;
+      v.other.range = at(p + "/other");
+      return true;
+    }
+    if (kind == "timer") {
+      v.kind = Variable::Kind::Timer;
+      if (!string_field(vj, p, "controller", v.controller, true)) return false;
+      v.range = at(p + "/controller");
+      return true;
+    }
+    schema(p + "/kind", "unknown variable kind \"" + kind + "\"; expected \"x\", \"y\", \"dist\" or \"timer\"");
+    return false;
+  }
+
+  // The formula string is parsed in place when it has no escapes (so its
+  // diagnostics point into the JSON file), else from a copy.
+  bool formula(const std::string& text, Spec& s, std::vector<ltl::ApOccurrence>& aps) {
+    SourceRange r = at("/formula");
+    s.formula_text = text;
+    std::shared_ptr<const SourceFile> src = file_;
+    std::size_t b = r.begin + 1, e = r.end > 0 ? r.end - 1 : 0;
+    if (e < b || file_->text().compare(b, e - b, text) != 0) {
+      src = std::make_shared<const SourceFile>(file_->name() + ":/formula", text);
+      b = 0;
+      e = text.size();
+    }
+    s.formula_range = {src, b, e};
+    ltl::ParseOptions po;
+    po.max_depth = opt_.max_depth;
+    ltl::ParsedFormula pf = ltl::parse_formula(src, b, e, diags_, po);
+    if (!pf.ok()) return false;
+    s.formula = pf.formula;
+    aps = std::move(pf.aps);
+    return true;
+  }
+
+  std::shared_ptr<const SourceFile> file_;
+  Diagnostics& diags_;
+  const SpecParseOptions& opt_;
+  JsonSpans spans_;
+};
+
+}  // namespace
+
+std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file,
+                                   Diagnostics& diags, const SpecParseOptions& opt) {
+  if (!file) throw InvalidArgument("spec_from_json: null file");
+  Json root;
+  try {
+    root = Json::parse(file->text());
+  } catch (const Json::parse_error& e) {
+    std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    std::string msg = e.what();
+    // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
+    auto colon = msg.find(": ");
+    if (colon != std::string::npos) msg = msg.substr(colon + 2);
+    diags.error("json-syntax", {file, std::min(at, file->text().size()),
+                                std::min(at + 1, file->text().size())},
+                "invalid JSON: " + msg);
+    return std::nullopt;
+  }
+  JsonReader r(file, diags, opt);
+  return r.read(root);
+}
+
+}  // namespace ltlc::spec
