@@ -75,7 +75,7 @@ void BM_PairwiseGrad(benchmark::State& st) { BM_Evaluate(st, NavKind::Pairwise, 
 BENCHMARK(BM_NormalisedGrad)->DenseRange(2, 6)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NormalisedValue)->DenseRange(2, 6)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PrintedGrad)->DenseRange(2, 6)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PairwiseGrad)->RangeMultiplier(2)->Range(4, 1024)->Unit(benchmark::kMicrosecond)
+BENCHMARK(BM_PairwiseGrad)->RangeMultiplier(2)->Range(4, 4096)->Unit(benchmark::kMicrosecond)
     ->Complexity();
 
 /// The paper's example (Sec. V, mrnf.md §9 parameters) end to end, Δ hand-coded as in

@@ -14,7 +14,7 @@ namespace ltlc::control {
 namespace {
 
 #ifdef NDEBUG
-constexpr int kFlowStarts = 24;
+constexpr int kFlowStarts = 40;
 #else
 constexpr int kFlowStarts = 6;
 #endif
@@ -134,6 +134,12 @@ TEST(Simulate, PaperExample) {
   }
   EXPECT_LE(max_increase, 1e-9);
   RecordProperty("max_phi_increase", std::to_string(max_increase));
+  RecordProperty("min_pair_clearance", std::to_string(tr.min_pair_clearance));
+  RecordProperty("min_wall_clearance", std::to_string(tr.min_wall_clearance));
+  RecordProperty("rhs_evaluations", std::to_string(tr.rhs_evaluations));
+  RecordProperty("rejected_steps", std::to_string(tr.rejected_steps));
+  RecordProperty("forced_steps", std::to_string(tr.forced_steps));
+  RecordProperty("final_phi", std::to_string(tr.samples.back().phi));
 }
 
 TEST(Simulate, ErrorsAreReported) {
