@@ -9,6 +9,10 @@ const std::vector<Command>& commands() {
       {"spec", add_spec_command},
       {"translate", add_translate_command},
       {"automaton", add_automaton_command},
+      {"compile", add_compile_command},
+      {"simulate", add_simulate_command},
+      {"codegen", add_codegen_command},
+      {"check", add_check_command},
   };
   return kCommands;
 }

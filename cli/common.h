@@ -41,8 +41,12 @@ struct Command {
 const std::vector<Command>& commands();
 
 void add_parse_command(CLI::App& app, int& exit_code);
+void add_simulate_command(CLI::App& app, int& exit_code);
 void add_spec_command(CLI::App& app, int& exit_code);
-void add_automaton_command(CLI::App& app, int& exit_code);
 void add_translate_command(CLI::App& app, int& exit_code);
+void add_automaton_command(CLI::App& app, int& exit_code);
+void add_compile_command(CLI::App& app, int& exit_code);
+void add_codegen_command(CLI::App& app, int& exit_code);
+void add_check_command(CLI::App& app, int& exit_code);
 
 }  // namespace ltlc::cli
