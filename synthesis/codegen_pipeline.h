@@ -1,0 +1,53 @@
+#pragma once
+/// \file
+/// The chain spec → automaton → non-blocking sub-automaton → Δ that
+/// `ltlc codegen` (and its tests) run before emitting code: paper Sec. III
+/// end to end.  The spec's predicates are interned with their declared roles
+/// (Sec. II: P = O ⊎ C ⊎ {G}); the task formula G g ∧ φ is translated to its
+/// minimal deterministic automaton (DESIGN.md 4), pruned (DESIGN.md 5) and
+/// tabulated (DESIGN.md 6).
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "automata/automaton.h"
+#include "frontend/diagnostic.h"
+#include "frontend/spec.h"
+#include "synthesis/delta_table.h"
+#include "synthesis/nonblocking.h"
+
+namespace ltlc::synthesis {
+
+struct PipelineOptions {
+  Mode mode = Mode::Paper;
+  Policy policy = Policy::FewestFirst;
+};
+
+/// Everything later stages need: the input automaton, its pruned
+/// sub-automaton and Δ (with `table.initial` unset: the initial state
+/// depends on the first observations, paper S_{0,f}).
+struct CompiledTask {
+  automata::Automaton input;
+  NonBlocking nb;
+  DeltaTable table;
+};
+
+enum class PipelineStatus : std::uint8_t {
+  Ok,
+  Unrealizable,  ///< no initial state survives pruning: "the specification must be refined"
+  Error,         ///< translation failed (diagnostics say why)
+};
+
+struct PipelineResult {
+  PipelineStatus status = PipelineStatus::Error;
+  std::optional<CompiledTask> task;  ///< set for Ok and Unrealizable (then `table` is empty)
+  std::string explanation;           ///< Unrealizable: synthesis::explain()
+};
+
+/// Runs the chain.  Translation problems are appended to `diags` (error
+/// severity); an unrealizable task is a result, not a diagnostic.
+PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& options,
+                            Diagnostics& diags);
+
+}  // namespace ltlc::synthesis
