@@ -153,7 +153,9 @@ std::string render_json(const Diagnostics& ds) {
     nlohmann::ordered_json j;
     j["code"] = d.code;
     j["severity"] = to_string(d.severity);
-    for (auto& [k, v] : location_json(d.range).items()) j[k] = v;
+    // Keep the location object alive: items() of a temporary would dangle.
+    nlohmann::ordered_json loc = location_json(d.range);
+    for (auto& [k, v] : loc.items()) j[k] = v;
     j["message"] = d.message;
     nlohmann::ordered_json notes = nlohmann::ordered_json::array();
     for (const Note& n : d.notes) {
