@@ -105,19 +105,42 @@ std::string render_diagnostics_text(const Diagnostics& ds, bool color) {
   return out;
 }
 
+namespace {
+
+// The same fields as frontend's render_json, with excerpt line numbers.
+nlohmann::ordered_json location_json(const SourceRange& r) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  if (!r.valid()) return j;
+  std::uint64_t offset = excerpt_line_offset(*r.file);
+  auto b = r.file->position(r.begin);
+  auto e = r.file->position(r.end);
+  j["file"] = r.file->name();
+  j["line"] = b.line + offset;
+  j["column"] = b.column;
+  j["end_line"] = e.line + offset;
+  j["end_column"] = e.column;
+  return j;
+}
+
+}  // namespace
+
 std::string render_diagnostics_json(const Diagnostics& ds) {
-  nlohmann::ordered_json arr = nlohmann::ordered_json::parse(ltlc::render_json(ds));
-  std::size_t i = 0;
+  nlohmann::ordered_json arr = nlohmann::ordered_json::array();
   for (const Diagnostic& d : ds) {
-    auto fix = [](nlohmann::ordered_json& j, const SourceRange& r) {
-      if (!r.valid() || !j.contains("line")) return;
-      std::uint64_t offset = excerpt_line_offset(*r.file);
-      j["line"] = j["line"].get<std::uint64_t>() + offset;
-      j["end_line"] = j["end_line"].get<std::uint64_t>() + offset;
-    };
-    fix(arr[i], d.range);
-    for (std::size_t k = 0; k < d.notes.size(); ++k) fix(arr[i]["notes"][k], d.notes[k].range);
-    ++i;
+    nlohmann::ordered_json j;
+    j["code"] = d.code;
+    j["severity"] = to_string(d.severity);
+    nlohmann::ordered_json loc = location_json(d.range);
+    for (auto it = loc.begin(); it != loc.end(); ++it) j[it.key()] = it.value();
+    j["message"] = d.message;
+    nlohmann::ordered_json notes = nlohmann::ordered_json::array();
+    for (const Note& n : d.notes) {
+      nlohmann::ordered_json nj = location_json(n.range);
+      nj["message"] = n.message;
+      notes.push_back(nj);
+    }
+    j["notes"] = notes;
+    arr.push_back(j);
   }
   return arr.dump(2);
 }
