@@ -201,32 +201,15 @@ class Tableau {
       bdd e = tr(formulas_[s]);
       if (error_ != TableauError::None) return error_;
       std::vector<std::tuple<StateId, AccMarks, bdd>> out;
+      std::map<std::pair<StateId, AccMarks>, std::size_t> out_index;
       for (const auto& [guard, cof] : letter_classes(e)) {
-        Isop isop;
-        const Isop::Result& cover = isop.run(cof, cof);
+        const Isop::Result& cover = isop_.run(cof, cof);
         for (const bdd& cube : cover.cubes) {
-          std::vector<Formula> next;
-          AccMarks promised = 0;
-          for (bdd c = cube; c != bddtrue;) {
-            int v = bdd_var(c);
-            bool positive = bdd_low(c) == bddfalse;
-            auto it = scratch_of_var_.find(v);
-            if (it == scratch_of_var_.end())
-              throw InvalidArgument("translate: internal error (proposition in a cofactor)");
-            if (positive) {
-              const Scratch& sc = scratch_[it->second];
-              if (sc.is_promise) promised |= AccMarks{1} << sc.acc;
-              else next.push_back(sc.f);
-            }
-            c = positive ? bdd_high(c) : bdd_low(c);
-          }
-          StateId d = state_of(make_conjunction(std::move(next)));
+          auto [d, promised] = resolve_cube(cube);
           if (error_ != TableauError::None) return error_;
-          auto it = std::find_if(out.begin(), out.end(), [&](const auto& t) {
-            return std::get<0>(t) == d && std::get<1>(t) == promised;
-          });
-          if (it == out.end()) out.emplace_back(d, promised, guard);
-          else std::get<2>(*it) |= guard;
+          auto [it, fresh] = out_index.emplace(std::make_pair(d, promised), out.size());
+          if (fresh) out.emplace_back(d, promised, guard);
+          else std::get<2>(out[it->second]) |= guard;
         }
       }
       for (auto& [d, p, g] : out) edges.emplace_back(s, d, p, g);
@@ -245,6 +228,31 @@ class Tableau {
     bool is_promise = false;
     unsigned acc = 0;
   };
+
+  // Destination and postponed eventualities of a cube over scratch variables.
+  std::pair<StateId, AccMarks> resolve_cube(const bdd& cube) {
+    auto memo = cube_memo_.find(cube.id());
+    if (memo != cube_memo_.end()) return memo->second.second;
+    std::vector<Formula> next;
+    AccMarks promised = 0;
+    for (bdd c = cube; c != bddtrue;) {
+      int v = bdd_var(c);
+      bool positive = bdd_low(c) == bddfalse;
+      auto it = scratch_of_var_.find(v);
+      if (it == scratch_of_var_.end())
+        throw InvalidArgument("translate: internal error (proposition in a cofactor)");
+      if (positive) {
+        const Scratch& sc = scratch_[it->second];
+        if (sc.is_promise) promised |= AccMarks{1} << sc.acc;
+        else next.push_back(sc.f);
+      }
+      c = positive ? bdd_high(c) : bdd_low(c);
+    }
+    StateId d = state_of(make_conjunction(std::move(next)));
+    auto result = std::make_pair(d, promised);
+    if (error_ == TableauError::None) cube_memo_.emplace(cube.id(), std::make_pair(cube, result));
+    return result;
+  }
 
   StateId state_of(const Formula& f) {
     auto it = state_index_.find(f);
@@ -282,36 +290,43 @@ class Tableau {
 
   // Note [letter classes]:
   // The letters are partitioned by the cofactor of the expansion they
-  // induce (Spot's "exprop" mode): splitting on the proposition variables in
-  // the support, in level order, with memoisation on the BDD node, and
-  // merging the letter sets that give the same cofactor.  Expanding each
-  // class separately avoids overlapping guards (e.g. G F p gets the
-  // deterministic edges p / !p instead of p / true).
+  // induce (as Spot's "exprop" mode does by enumeration), and each class is
+  // expanded separately, which avoids overlapping guards (G F p gets the
+  // deterministic edges p / !p instead of p / true).  The partition is
+  // computed bottom-up on the BDD, memoised per node, independently of the
+  // variable order: at a proposition node the classes of both children are
+  // taken with the literal added; at a scratch node x the classes of the two
+  // children are intersected pairwise, with cofactor ite(x, c1, c0).  Classes
+  // with the same cofactor are merged, so the work is bounded by the number
+  // of distinct cofactors rather than by the number of letters.
   const std::vector<std::pair<bdd, bdd>>& letter_classes(const bdd& e) {
     auto it = classes_memo_.find(e.id());
     if (it != classes_memo_.end()) return it->second.second;
     std::vector<std::pair<bdd, bdd>> res;
-    int split = -1;
-    for (bdd sup = bdd_support(e); sup != bddtrue && sup != bddfalse; sup = bdd_high(sup)) {
-      int v = bdd_var(sup);
-      if (!scratch_of_var_.count(v)) {
-        split = v;
-        break;
-      }
-    }
-    if (split < 0) {
+    auto add = [&res](const bdd& g, const bdd& c) {
+      if (g == bddfalse) return;
+      auto same = std::find_if(res.begin(), res.end(), [&](const auto& p) { return p.second == c; });
+      if (same == res.end()) res.emplace_back(g, c);
+      else same->first |= g;
+    };
+    if (e == bddtrue || e == bddfalse) {
       res.emplace_back(bddtrue, e);
     } else {
-      bdd pos = bdd_ithvar(split), neg = bdd_nithvar(split);
-      std::vector<std::pair<bdd, bdd>> hi = letter_classes(bdd_restrict(e, pos));
-      std::vector<std::pair<bdd, bdd>> lo = letter_classes(bdd_restrict(e, neg));
-      for (auto& [g, c] : hi) res.emplace_back(pos & g, c);
-      for (auto& [g, c] : lo) {
-        auto same = std::find_if(res.begin(), res.end(), [&](const auto& p) { return p.second == c; });
-        if (same == res.end()) res.emplace_back(neg & g, c);
-        else same->first |= neg & g;
+      int v = bdd_var(e);
+      std::vector<std::pair<bdd, bdd>> hi = letter_classes(bdd_high(e));
+      std::vector<std::pair<bdd, bdd>> lo = letter_classes(bdd_low(e));
+      if (!scratch_of_var_.count(v)) {
+        bdd pos = bdd_ithvar(v), neg = bdd_nithvar(v);
+        for (auto& [g, c] : hi) add(pos & g, c);
+        for (auto& [g, c] : lo) add(neg & g, c);
+      } else {
+        bdd x = bdd_ithvar(v);
+        for (auto& [g1, c1] : hi)
+          for (auto& [g0, c0] : lo) {
+            bdd g = g1 & g0;
+            if (g != bddfalse) add(g, bdd_ite(x, c1, c0));
+          }
       }
-      std::erase_if(res, [](const auto& p) { return p.second == bddfalse; });
     }
     auto [pos_it, fresh] = classes_memo_.emplace(e.id(), std::make_pair(e, std::move(res)));
     (void)fresh;
@@ -361,6 +376,8 @@ class Tableau {
   std::deque<StateId> queue_;
   std::unordered_map<Formula, bdd> memo_;
   std::map<int, std::pair<bdd, std::vector<std::pair<bdd, bdd>>>> classes_memo_;
+  std::unordered_map<int, std::pair<bdd, std::pair<StateId, AccMarks>>> cube_memo_;
+  Isop isop_;
   std::unordered_map<Formula, int> next_var_, promise_var_;
   std::map<int, std::size_t> scratch_of_var_;
   std::vector<Scratch> scratch_;

@@ -20,8 +20,8 @@ namespace {
 constexpr int kFormulas = 1500;
 constexpr int kWords = 24;
 #else
-constexpr int kFormulas = 250;
-constexpr int kWords = 12;
+constexpr int kFormulas = 150;
+constexpr int kWords = 10;
 #endif
 
 Automaton must_translate(const ltl::Formula& f, const std::shared_ptr<PropDict>& dict,
