@@ -168,6 +168,10 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       if (observers[o].holds(x)) obs |= ObservationBits{1} << o;
     }
     SupervisorOutput sup = supervisor ? supervisor(k, x, obs) : SupervisorOutput{};
+    if (bank.size() < 64 && (sup.controllers >> bank.size()) != 0) {
+      throw InvalidArgument("simulate: the supervisor activated controller bits beyond the " +
+                            std::to_string(bank.size()) + " controllers of the bank");
+    }
     if (k == 0) {
       bank.on_switch(0, sup.controllers, x);
       fader.set_active(sup.controllers, tk, Eigen::VectorXd::Zero(n));

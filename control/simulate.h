@@ -82,7 +82,8 @@ struct Trace {
 
 /// Runs the closed loop from `x0` (2m robot coordinates followed by bank.timers() timers).
 /// A null supervisor keeps every secondary controller off (pure NF flow with gain k1).
-/// Throws InvalidArgument on size mismatches; problems of the run are in Trace::reason.
+/// Throws InvalidArgument on size mismatches and on supervisor bits naming no controller;
+/// problems of the run itself are in Trace::reason / Trace::message.
 Trace simulate(const NavigationFunction& nf, const BlendParams& blend, SecondaryBank bank,
                const std::vector<Observer>& observers, const Supervisor& supervisor,
                const Eigen::VectorXd& x0, const SimulationParams& params);

@@ -41,7 +41,7 @@ void ranges(const char* label, const NavigationFunction& nf) {
               quantile(grad, 0.5), quantile(grad, 1), 100.0 * tiny / 2000, 100.0 * one / 2000);
 }
 
-void flows(const char* label, const NavigationFunction& nf) {
+void flows(const char* label, const NavigationFunction& nf, int starts = 40) {
   std::mt19937_64 rng(40);
   SimulationParams sp;
   sp.sample_period = 0.1;
@@ -52,7 +52,7 @@ void flows(const char* label, const NavigationFunction& nf) {
   int ok = 0, errors = 0;
   double worst_final = 0, min_clear = 1e9, t_sum = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int s = 0; s < 40; ++s) {
+  for (int s = 0; s < starts; ++s) {
     const Eigen::VectorXd x0 = testing::random_free(nf, rng, 0.02);
     const Trace tr = simulate(nf, BlendParams{}, SecondaryBank(nf.robots()), {}, nullptr, x0, sp);
     if (!tr.ok()) ++errors;
@@ -70,7 +70,7 @@ void flows(const char* label, const NavigationFunction& nf) {
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("| %-22s | %2d/40 | %6s | %9.3g | %6.4f | %d | %5.1f s |\n", label, ok,
+  std::printf("| %-22s | %2d/%d | %6s | %9.3g | %6.4f | %d | %5.1f s |\n", label, ok, starts,
               ok ? std::to_string(static_cast<int>(t_sum / ok + 0.5)).c_str() : "-", worst_final,
               min_clear, errors, wall);
 }
@@ -119,6 +119,21 @@ int main() {
     const auto la = a.log_terms(x), lb = b.log_terms(x);
     std::printf("| %zu | %zu | %.2f | %.2f |\n", m, a.relation_count(), la.ln_G - la.ln_G_far,
                 lb.ln_G - lb.ln_G_far);
+  }
+  std::printf("\n## pure gradient flow, m = 5 (goals (-0.4..0.4, 0.4) spacing 0.2, gamma_ref 10), 10 starts\n\n");
+  std::printf("| form | reached (err<1e-3) | mean t | worst final err (failures) | min clearance | errors | wall |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  {
+    Team t5;
+    for (int i = 0; i < 5; ++i) {
+      t5.radii.push_back(0.05);
+      t5.goals.emplace_back(-0.4 + 0.2 * i, 0.4);
+    }
+    NavParams p = testing::paper_params();
+    p.gamma_ref = 10;
+    flows("normalised m=5 k=4", NavigationFunction(t5, ws, p), 10);
+    p.kind = NavKind::Pairwise;
+    flows("pairwise m=5 k=4", NavigationFunction(t5, ws, p), 10);
   }
   return 0;
 }

@@ -157,6 +157,13 @@ TEST(Simulate, ErrorsAreReported) {
   EXPECT_THROW(simulate(nf, BlendParams{}, SecondaryBank(4), {}, nullptr, Eigen::VectorXd(3),
                         SimulationParams{}),
                InvalidArgument);
+  // A supervisor naming a controller the bank does not have is API misuse.
+  EXPECT_THROW(simulate(nf, BlendParams{}, SecondaryBank(4), {},
+                        [](std::uint32_t, const Eigen::VectorXd&, ObservationBits) {
+                          return SupervisorOutput{0b10, 0};
+                        },
+                        testing::paper_start(), SimulationParams{}),
+               InvalidArgument);
   // A secondary controller pushing robot 1 into the wall at huge gain: the blend keeps φ
   // decreasing, so the run stays in the free space.
   SecondaryBank bank(4);
