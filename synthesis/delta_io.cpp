@@ -42,7 +42,46 @@ std::string role_name(const Signature& sig, std::size_t ap) {
 
 }  // namespace
 
-std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diagnostics& warnings) {
+namespace {
+
+std::string input_name(const automata::Automaton* input, StateId s) {
+  if (input && s < input->state_names.size() && !input->state_names[s].empty())
+    return input->state_names[s];
+  return std::to_string(s);
+}
+
+Json observations_json(const Signature& sig, ObservationBits o) {
+  Json obs = Json::object();
+  for (std::size_t b = 0; b < sig.observations.size(); ++b)
+    obs[sig.observation_names[b]] = static_cast<bool>(o >> b & 1u);
+  return obs;
+}
+
+Json steps_json(const NonBlocking& nb, const std::vector<ForcingStep>& steps,
+                const automata::Automaton* input) {
+  Json a = Json::array();
+  for (const ForcingStep& st : steps) {
+    Json x;
+    x["state"] = st.state;
+    x["name"] = input_name(input, st.state);
+    if (nb.mode == Mode::Game) x["level"] = st.level;
+    x["observations"] = observations_json(nb.signature, st.observation);
+    if (st.edge) {
+      x["edge"] = *st.edge;
+      x["controllers"] = vector_json(nb.signature, st.controllers);
+    } else {
+      x["edge"] = nullptr;
+      x["controllers"] = nullptr;
+    }
+    a.push_back(x);
+  }
+  return a;
+}
+
+}  // namespace
+
+std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diagnostics& warnings,
+                          const automata::Automaton* input) {
   const Signature& sig = t.signature;
   const automata::Automaton& aut = nb.automaton;
   Json j;
@@ -130,6 +169,31 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diag
     edges.push_back(x);
   }
   j["edges"] = edges;
+  Json removed = Json::array();
+  for (const Removal& r : nb.removed) {
+    Json x;
+    x["state"] = r.state;
+    x["name"] = input_name(input, r.state);
+    x["round"] = r.round;
+    x["reason"] = to_string(r.reason);
+    if (r.blocking_observation)
+      x["blocking_observations"] = observations_json(sig, *r.blocking_observation);
+    removed.push_back(x);
+  }
+  j["removed"] = removed;
+  if (nb.explanation) {
+    const Explanation& ex = *nb.explanation;
+    Json x;
+    x["forcing_depth"] = ex.forcing_depth;
+    x["ends_in"] = to_string(ex.ends_in);
+    x["end_state"] = ex.end_state;
+    x["end_name"] = input_name(input, ex.end_state);
+    x["prefix"] = steps_json(nb, ex.prefix, input);
+    x["cycle"] = steps_json(nb, ex.cycle, input);
+    j["explanation"] = x;
+  } else {
+    j["explanation"] = nullptr;
+  }
   Json ws = Json::array();
   for (const Diagnostic& d : warnings) {
     Json w;
@@ -180,7 +244,10 @@ std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t) {
   out += "Mode `" + std::string(to_string(nb.mode)) + "`, policy `" + to_string(t.policy) + "`. ";
   out += "Controller vectors are ordered (";
   for (std::size_t i = 0; i < sig.controller_names.size(); ++i)
-    out += (i ? ", " : "") + sig.controller_names[i];
+    {
+    if (i) out += ", ";
+    out += sig.controller_names[i];
+  }
   out += "); `∅` means no controller is required (the set of active controllers is empty); "
          "`→ X` is the successor state.";
   if (t.initial) out += " Initial state: " + md_escape(t.state_names[*t.initial]) + ".";

@@ -13,9 +13,12 @@ namespace ltlc::synthesis {
 
 inline constexpr const char* kDeltaSchema = "ltlc-delta/1";
 
-/// The delta.json document (2-space indented, trailing newline).
+/// The delta.json document (2-space indented, trailing newline).  With
+/// `input` (the automaton given to prune), the removed states and the
+/// explanation of a MustRefine result are included with their names.
 std::string delta_to_json(const NonBlocking& nb, const DeltaTable& table,
-                          const Diagnostics& warnings = {});
+                          const Diagnostics& warnings = {},
+                          const automata::Automaton* input = nullptr);
 /// The delta.md document: one row per state, one column per observation
 /// valuation (up to 6 observations; beyond, one line per state and read valuation).
 std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& table);

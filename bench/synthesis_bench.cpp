@@ -1,0 +1,132 @@
+// Pruning (paper and game mode) and Δ construction on generated automata of
+// 10^4 .. 10^6 states with 8 observations and 8 controllers.
+// Build: cmake --preset bench && cmake --build --preset bench --target synthesis_bench
+// Run:   build/bench/bench/synthesis_bench --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "automata/automaton.h"
+#include "synthesis/delta_table.h"
+#include "synthesis/nonblocking.h"
+
+namespace {
+
+using ltlc::automata::ApRole;
+using ltlc::automata::Automaton;
+using ltlc::automata::PropDict;
+
+// A random automaton with `n` states and 3 edges per state.  Guards come from
+// a pool of 256 random cubes (as translations share guards); each reads 1
+// observation and 1-2 controllers.  About 2% of the states block under some
+// observation, so pruning has work to do; with acc = true one acceptance set
+// is put on a quarter of the edges.
+Automaton generate(std::size_t n, bool acc) {
+  auto d = std::make_shared<PropDict>();
+  Automaton a(d);
+  a.add_ap(d->intern("g", ApRole::Global));
+  std::vector<bdd> obs, ctl;
+  for (int i = 0; i < 8; ++i) {
+    a.add_ap(d->intern("o" + std::to_string(i), ApRole::Observation));
+    a.add_ap(d->intern("c" + std::to_string(i), ApRole::Controller));
+    obs.push_back(d->literal("o" + std::to_string(i)));
+    ctl.push_back(d->literal("c" + std::to_string(i)));
+  }
+  std::mt19937 rng(1);
+  auto r = [&](unsigned m) { return static_cast<unsigned>(rng() % m); };
+  std::vector<bdd> pool;
+  for (int k = 0; k < 256; ++k) {
+    bdd c = d->literal("g") & ctl[r(8)];
+    if (r(2)) c &= !ctl[r(8)];
+    pool.push_back(c);
+  }
+  a.new_states(n);
+  a.set_initial(0);
+  if (acc) a.set_num_acc_sets(1);
+  for (std::size_t s = 0; s < n; ++s) {
+    bdd o = obs[r(8)];
+    bool blocking = r(50) == 0;
+    // Two edges split on one observation, a third one free of observations
+    // (unless the state is to block under that observation).
+    a.new_edge(static_cast<unsigned>(s), r(static_cast<unsigned>(n)), o & pool[r(256)],
+               acc && r(4) == 0 ? 1u : 0u);
+    a.new_edge(static_cast<unsigned>(s), r(static_cast<unsigned>(n)), !o & pool[r(256)],
+               acc && r(4) == 0 ? 1u : 0u);
+    a.new_edge(static_cast<unsigned>(s), static_cast<unsigned>((s + 1) % n),
+               blocking ? (o & pool[r(256)]) : pool[r(256)], acc && r(4) == 0 ? 1u : 0u);
+  }
+  return a;
+}
+
+void BM_PrunePaper(benchmark::State& st) {
+  Automaton a = generate(static_cast<std::size_t>(st.range(0)), true);
+  std::size_t kept = 0;
+  for (auto _ : st) {
+    auto nb = ltlc::synthesis::prune(a);
+    kept = nb.automaton.num_states();
+    benchmark::DoNotOptimize(kept);
+  }
+  st.counters["states"] = static_cast<double>(a.num_states());
+  st.counters["edges"] = static_cast<double>(a.num_edges());
+  st.counters["kept"] = static_cast<double>(kept);
+  st.counters["ns/edge"] = benchmark::Counter(static_cast<double>(a.num_edges()),
+                                              benchmark::Counter::kIsIterationInvariantRate |
+                                                  benchmark::Counter::kInvert);
+}
+
+void BM_PruneGame(benchmark::State& st) {
+  Automaton a = generate(static_cast<std::size_t>(st.range(0)), true);
+  std::size_t kept = 0;
+  for (auto _ : st) {
+    auto nb = ltlc::synthesis::prune(a, {.mode = ltlc::synthesis::Mode::Game});
+    kept = nb.automaton.num_states();
+    benchmark::DoNotOptimize(kept);
+  }
+  st.counters["states"] = static_cast<double>(a.num_states());
+  st.counters["kept"] = static_cast<double>(kept);
+  st.counters["ns/edge"] = benchmark::Counter(static_cast<double>(a.num_edges()),
+                                              benchmark::Counter::kIsIterationInvariantRate |
+                                                  benchmark::Counter::kInvert);
+}
+
+void BM_BuildDelta(benchmark::State& st) {
+  Automaton a = generate(static_cast<std::size_t>(st.range(0)), true);
+  auto nb = ltlc::synthesis::prune(a);
+  std::size_t cells = 0;
+  for (auto _ : st) {
+    auto t = ltlc::synthesis::build_delta(nb);
+    cells = t.cells.size();
+    benchmark::DoNotOptimize(cells);
+  }
+  st.counters["kept"] = static_cast<double>(nb.automaton.num_states());
+  st.counters["cells"] = static_cast<double>(cells);
+  st.counters["ns/edge"] = benchmark::Counter(static_cast<double>(nb.automaton.num_edges()),
+                                              benchmark::Counter::kIsIterationInvariantRate |
+                                                  benchmark::Counter::kInvert);
+}
+
+void BM_Step(benchmark::State& st) {
+  Automaton a = generate(10000, false);
+  auto nb = ltlc::synthesis::prune(a);
+  auto t = ltlc::synthesis::build_delta(nb);
+  ltlc::synthesis::StateId s = 0;
+  ltlc::synthesis::ControllerBits v = 0;
+  std::uint32_t o = 0x5a;
+  for (auto _ : st) {
+    auto r = ltlc::synthesis::step(t, s, o, v);
+    s = r.next;
+    v = r.controllers;
+    o = o * 1103515245u + 12345u;
+    benchmark::DoNotOptimize(r);
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_PrunePaper)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PruneGame)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildDelta)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Step);
+BENCHMARK_MAIN();

@@ -1,0 +1,212 @@
+// `ltlc compile`: spec → automaton → largest non-blocking sub-automaton → Δ,
+// written as automaton.hoa, nonblocking.hoa, automaton.dot, delta.json and
+// delta.md (docs/synthesis.md).
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "automata/dot.h"
+#include "automata/hoa.h"
+#include "automata/translate.h"
+#include "cli/common.h"
+#include "frontend/spec.h"
+#include "frontend/spec_parse.h"
+#include "synthesis/delta_io.h"
+#include "synthesis/delta_table.h"
+#include "synthesis/nonblocking.h"
+
+namespace ltlc::cli {
+
+namespace {
+
+struct CompileOptions {
+  std::string spec;
+  std::string out_dir;
+  std::string mode = "paper";
+  std::string policy = "fewest-first";
+  bool json = false;
+};
+
+automata::ApRole role_of(spec::Role r) {
+  switch (r) {
+    case spec::Role::Observation: return automata::ApRole::Observation;
+    case spec::Role::Controller: return automata::ApRole::Controller;
+    case spec::Role::Global: return automata::ApRole::Global;
+  }
+  return automata::ApRole::Unspecified;
+}
+
+// Paper Sec. III: the initial observation vector O_0 is the observers
+// evaluated at the start configuration (all controller timers at 0).
+synthesis::ObservationBits initial_observations(const spec::Spec& sp,
+                                                const synthesis::Signature& sig) {
+  std::vector<double> x = sp.start_state();
+  std::vector<double> timers(sp.controllers.size(), 0.0);
+  synthesis::ObservationBits o = 0;
+  for (std::size_t i = 0; i < sig.observation_names.size(); ++i)
+    if (const spec::Observer* ob = sp.find_observer(sig.observation_names[i]))
+      if (spec::evaluate(ob->expr, x, timers)) o |= synthesis::ObservationBits{1} << i;
+  return o;
+}
+
+// Writes every file to a temporary in `dir` first, then renames them all, so
+// that a failure leaves no partial set of artifacts.
+std::string write_set(const std::filesystem::path& dir,
+                      const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create " + dir.string() + ": " + ec.message();
+  std::vector<std::filesystem::path> temps;
+  auto cleanup = [&] {
+    for (const auto& t : temps) std::filesystem::remove(t, ec);
+  };
+  for (const auto& [name, content] : files) {
+    std::filesystem::path tmp = dir / (".ltlc-compile." + name + ".tmp");
+    std::string err = write_file_atomic(tmp, content);
+    if (!err.empty()) {
+      cleanup();
+      return err;
+    }
+    temps.push_back(tmp);
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::filesystem::rename(temps[i], dir / files[i].first, ec);
+    if (ec) {
+      cleanup();
+      return "cannot write " + (dir / files[i].first).string() + ": " + ec.message();
+    }
+  }
+  return {};
+}
+
+int run(const CompileOptions& o) {
+  Diagnostics diags;
+  auto file = read_source(o.spec, diags);
+  if (!file) {
+    print_diagnostics(diags, o.json);
+    return kExitError;
+  }
+  std::optional<spec::Spec> sp = spec::parse_spec(file, diags);
+  if (!sp) {
+    print_diagnostics(diags, o.json);
+    return kExitError;
+  }
+  // Hook [formation checks]: the zero-set checks of the linear controllers
+  // (DESIGN.md item 9) belong to ltlc::control; they add their diagnostics
+  // to `diags` here, before any artifact is written.
+
+  auto dict = std::make_shared<automata::PropDict>();
+  for (const spec::Predicate& p : sp->predicates) dict->intern(p.name, role_of(p.role));
+  automata::TranslateResult tr = automata::translate(sp->task, dict);
+  diags.append(tr.diagnostics);
+  if (!tr.ok() || !tr.automaton) {
+    if (!diags.has_errors())
+      diags.error(std::string("translate-") + automata::to_string(tr.status), sp->formula_range,
+                  "the task formula could not be translated");
+    print_diagnostics(diags, o.json);
+    return kExitError;
+  }
+  automata::Automaton& aut = *tr.automaton;
+  for (const spec::Predicate& p : sp->predicates) aut.add_ap(dict->intern(p.name));
+
+  synthesis::PruneOptions popt;
+  popt.mode = o.mode == "game" ? synthesis::Mode::Game : synthesis::Mode::Paper;
+  synthesis::NonBlocking nb = synthesis::prune(aut, popt);
+  synthesis::DeltaOptions dopt;
+  dopt.policy = o.policy == "sticky" ? synthesis::Policy::Sticky : synthesis::Policy::FewestFirst;
+  synthesis::DeltaTable table = synthesis::build_delta(nb, dopt);
+  synthesis::ObservationBits o0 = initial_observations(*sp, nb.signature);
+  table.initial = synthesis::choose_initial(nb, table, o0);
+  Diagnostics warnings = synthesis::delta_warnings(aut, nb, table, table.initial);
+  bool realizable = nb.status == synthesis::Realizability::Realizable && table.initial;
+
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"automaton.hoa", automata::to_hoa(aut)},
+      {"nonblocking.hoa", automata::to_hoa(nb.automaton)},
+      {"automaton.dot", automata::to_dot(aut)},
+      {"delta.json", synthesis::delta_to_json(nb, table, warnings, &aut)},
+      {"delta.md", synthesis::delta_to_markdown(nb, table)},
+  };
+  if (std::string err = write_set(o.out_dir, files); !err.empty()) {
+    diags.error("io-error", {}, err);
+    print_diagnostics(diags, o.json);
+    return kExitError;
+  }
+  diags.append(warnings);
+
+  const synthesis::Signature& sig = nb.signature;
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["spec"] = sp->name;
+    j["status"] = realizable ? "realizable" : "must-refine";
+    j["mode"] = synthesis::to_string(nb.mode);
+    j["policy"] = synthesis::to_string(table.policy);
+    j["automaton"] = {{"states", aut.num_states()},
+                      {"edges", aut.num_edges()},
+                      {"acceptance_sets", aut.num_acc_sets()},
+                      {"deterministic", aut.is_deterministic()}};
+    j["kept_states"] = nb.automaton.num_states();
+    j["initial_observations"] = synthesis::observation_to_string(sig, o0);
+    if (table.initial) j["initial"] = table.state_names[*table.initial];
+    else j["initial"] = nullptr;
+    j["files"] = nlohmann::ordered_json::array();
+    for (const auto& f : files) j["files"].push_back(f.first);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "spec " << sp->name << ": automaton " << aut.num_states() << " states, "
+              << aut.num_edges() << " edges, " << aut.num_acc_sets() << " acceptance sets"
+              << (aut.is_deterministic() ? ", deterministic" : "") << "\n";
+    std::cout << synthesis::to_string(nb.mode) << " mode: " << nb.automaton.num_states() << " of "
+              << aut.num_states() << " states kept\n";
+    if (realizable) {
+      auto r = synthesis::step(table, *table.initial, o0, 0);
+      std::cout << "initial state " << table.state_names[*table.initial] << " under "
+                << synthesis::observation_to_string(sig, o0) << ": Δ = "
+                << synthesis::controllers_to_string(sig, r.controllers) << " over ("
+                << [&] {
+                     std::string s;
+                     for (std::size_t i = 0; i < sig.controller_names.size(); ++i)
+                       s += (i ? ", " : "") + sig.controller_names[i];
+                     return s;
+                   }()
+                << ")\n";
+    } else if (nb.status == synthesis::Realizability::Realizable) {
+      std::cout << "the specification must be refined: no initial state can activate a label "
+                   "under the initial observations "
+                << synthesis::observation_to_string(sig, o0) << "\n";
+    } else {
+      std::cout << synthesis::explain(aut, nb);
+    }
+    std::cout << "wrote";
+    for (const auto& f : files) std::cout << " " << f.first;
+    std::cout << " to " << o.out_dir << "\n";
+  }
+  print_diagnostics(diags, o.json);
+  return realizable ? kExitOk : kExitNegative;
+}
+
+}  // namespace
+
+void add_compile_command(CLI::App& app, int& exit_code) {
+  auto opt = std::make_shared<CompileOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "compile", "Compile a spec: automaton, largest non-blocking sub-automaton and Δ table");
+  sub->add_option("spec", opt->spec, "The spec file (ltlc spec language)")->required();
+  sub->add_option("-o,--output", opt->out_dir, "Output directory")->required();
+  sub->add_option("--mode", opt->mode, "paper: the paper's non-blocking pruning; game: solve the "
+                                       "Büchi game so that acceptance is guaranteed")
+      ->check(CLI::IsMember({"paper", "game"}))
+      ->default_str("paper");
+  sub->add_option("--policy", opt->policy,
+                  "Δ choice policy: fewest-first (DESIGN.md 6) or sticky (keep the current vector)")
+      ->check(CLI::IsMember({"fewest-first", "sticky"}))
+      ->default_str("fewest-first");
+  sub->add_flag("--json", opt->json, "Print the summary as JSON (diagnostics as JSON on stderr)");
+  sub->footer(
+      "Writes automaton.hoa, nonblocking.hoa, automaton.dot, delta.json (schema ltlc-delta/1)\n"
+      "and delta.md into the output directory, all or none.\n"
+      "Exit status: 0 realizable, 1 the specification must be refined, 2 bad input or usage.");
+  sub->callback([opt, &exit_code] { exit_code = run(*opt); });
+}
+
+}  // namespace ltlc::cli
