@@ -30,7 +30,12 @@ std::string pad(const std::string& s, std::size_t width) {
 std::string row_equation(const spec::Spec& s, const spec::ControllerLaw& c, std::size_t r) {
   spec::Equation e;
   const std::size_t n = s.dimension();
+  // The driven coordinate first, then the others in stacked order.
+  std::vector<std::size_t> cols{c.row_coordinates[r]};
   for (std::size_t col = 0; col < n; ++col) {
+    if (col != c.row_coordinates[r]) cols.push_back(col);
+  }
+  for (std::size_t col : cols) {
     double a = c.rows_a[r * n + col];
     if (a == 0) continue;
     spec::Equation::Term t;
@@ -80,7 +85,7 @@ std::string summary(const spec::Spec& s) {
       out << "moves";
       for (const spec::RobotRef& r : c->moves) out << " " << r.name;
       out << ", gain " << format_number(c->gain) << ", offset scale "
-          << format_number(c->offset_scale) << ", " << c->row_coordinates.size() << " rows ("
+          << format_number(c->offset_scale) << ", " << c->row_coordinates.size() << (c->row_coordinates.size() == 1 ? " row (" : " rows (")
           << (c->form == spec::LawForm::Matrix ? "matrix" : "equations") << ")\n";
       for (std::size_t r = 0; r < c->row_coordinates.size(); ++r) {
         std::size_t coord = c->row_coordinates[r];
@@ -118,7 +123,7 @@ int run(const SpecOptions& o) {
     if (o.json) std::cout << spec::spec_to_json(*s) << "\n";
     else std::cout << summary(*s);
   }
-  print_diagnostics(diags, o.json);
+  if (!diags.empty()) print_diagnostics(diags, o.json);
   return failed ? kExitError : kExitOk;
 }
 

@@ -164,8 +164,8 @@ LinearLaw combined_law(const Spec& spec, const std::vector<std::string>& active)
   return out;
 }
 
-std::vector<double> apply(const LinearLaw& law, std::span<const double> x) {
-  if (x.size() != law.dimension) throw InvalidArgument("apply: state has the wrong dimension");
+std::vector<double> apply_law(const LinearLaw& law, std::span<const double> x) {
+  if (x.size() != law.dimension) throw InvalidArgument("apply_law: state has the wrong dimension");
   std::vector<double> u(law.dimension, 0.0);
   for (std::size_t r = 0; r < law.dimension; ++r) {
     double s = law.b[r];

@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -169,6 +170,7 @@ struct ControllerLaw {
   std::vector<double> a;  ///< matrix_rows × matrix_cols, row-major
   std::vector<double> b;  ///< B as printed (before offset_scale), matrix_rows entries
   SourceRange a_range, b_range;
+  std::vector<SourceRange> a_row_ranges;  ///< each row of A as written (may be empty)
 
   // ---- as written, Equations form ----
   std::vector<Equation> equations;
@@ -263,6 +265,8 @@ struct Spec {
   std::string formula_text;  ///< the formula's source text
   SourceRange name_range;
   SourceRange formula_range;
+  /// The file the spec was read from (null for specs built in code).
+  std::shared_ptr<const SourceFile> source;
 
   /// Dimension of the stacked state, 2m.
   std::size_t dimension() const { return 2 * robots.size(); }
@@ -303,7 +307,7 @@ LinearLaw controller_matrix(const Spec& spec, std::string_view predicate);
 LinearLaw combined_law(const Spec& spec, const std::vector<std::string>& active);
 
 /// u = -gain (A x + B) for state `x` (size dimension).
-std::vector<double> apply(const LinearLaw& law, std::span<const double> x);
+std::vector<double> apply_law(const LinearLaw& law, std::span<const double> x);
 
 /// Controllers that have a virtual timer (referenced by some timer(c)), in
 /// Spec::controllers order; the timer vector passed to evaluate() is indexed

@@ -1,5 +1,6 @@
 #include "frontend/spec_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -73,6 +74,51 @@ Json expr_json(const ObserverExpr& e) {
   return j;
 }
 
+// Like Json::dump(2), but arrays of scalars (points, matrix rows, vectors)
+// stay on one line so that matrices read as matrices.
+void write_compact(const Json& j, std::string& out, int indent) {
+  auto scalar_array = [](const Json& a) {
+    return std::all_of(a.begin(), a.end(), [](const Json& e) { return !e.is_structured(); });
+  };
+  const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
+  if (j.is_object()) {
+    if (j.empty()) {
+      out += "{}";
+      return;
+    }
+    out += "{\n";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!first) out += ",\n";
+      first = false;
+      out += pad + Json(it.key()).dump() + ": ";
+      write_compact(it.value(), out, indent + 2);
+    }
+    out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "}";
+  } else if (j.is_array()) {
+    if (j.empty()) {
+      out += "[]";
+    } else if (scalar_array(j)) {
+      out += "[";
+      for (std::size_t i = 0; i < j.size(); ++i) {
+        if (i) out += ", ";
+        out += j[i].dump();
+      }
+      out += "]";
+    } else {
+      out += "[\n";
+      for (std::size_t i = 0; i < j.size(); ++i) {
+        if (i) out += ",\n";
+        out += pad;
+        write_compact(j[i], out, indent + 2);
+      }
+      out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "]";
+    }
+  } else {
+    out += j.dump();
+  }
+}
+
 }  // namespace
 
 std::string spec_to_json(const Spec& s) {
@@ -135,19 +181,20 @@ std::string spec_to_json(const Spec& s) {
     } else {
       cj["form"] = "none";
     }
-    // Resolved rows over the stacked state (informational; not read back).
-    Json rows = Json::array();
+    // Resolved rows over the stacked state (informational; not read back):
+    // row r of `A` drives stacked coordinate `coordinates[r]`.
+    Json coords = Json::array(), ra = Json::array(), rb = Json::array();
     std::size_t n = s.dimension();
     for (std::size_t r = 0; r < c.row_coordinates.size(); ++r) {
+      coords.push_back(c.row_coordinates[r]);
       Json row = Json::array();
       for (std::size_t col = 0; col < n && r * n + col < c.rows_a.size(); ++col) {
         row.push_back(c.rows_a[r * n + col]);
       }
-      rows.push_back(Json{{"coordinate", c.row_coordinates[r]},
-                          {"a", row},
-                          {"b", r < c.rows_b.size() ? c.rows_b[r] : 0.0}});
+      ra.push_back(row);
+      rb.push_back(r < c.rows_b.size() ? c.rows_b[r] : 0.0);
     }
-    cj["rows"] = rows;
+    cj["rows"] = Json{{"coordinates", coords}, {"A", ra}, {"B", rb}};
     ctrls.push_back(cj);
   }
   j["controllers"] = ctrls;
@@ -163,7 +210,9 @@ std::string spec_to_json(const Spec& s) {
                          {"goal_tolerance", s.sim.goal_tolerance}};
   j["formula"] = ltl::to_string(s.formula);
   j["task"] = ltl::to_string(s.task);
-  return j.dump(2);
+  std::string out;
+  write_compact(j, out, 0);
+  return out;
 }
 
 // ---------------------------------------------------------------- reading
@@ -319,6 +368,7 @@ class JsonReader {
       schema("/version", "expected \"version\": " + std::to_string(kSpecJsonVersion));
     }
     Spec s;
+    s.source = file_;
     string_field(root, "", "name", s.name, true);
     s.name_range = at("/name");
     if (const Json* w = object_field(root, "", "workspace", true)) {
@@ -795,9 +845,33 @@ std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file
                                 std::min(at + 1, file->text().size())},
                 "invalid JSON: " + msg);
     return std::nullopt;
+  } catch (const Json::exception& e) {
+    // E.g. out_of_range.406 "number overflow parsing '1e999'": locate the number.
+    std::string msg = e.what();
+    std::size_t at = 0, len = 0;
+    auto q1 = msg.find('\'');
+    auto q2 = q1 == std::string::npos ? q1 : msg.find('\'', q1 + 1);
+    if (q2 != std::string::npos) {
+      std::string lit = msg.substr(q1 + 1, q2 - q1 - 1);
+      if (auto p = file->text().find(lit); p != std::string::npos && !lit.empty()) {
+        at = p;
+        len = lit.size();
+      }
+    }
+    auto bracket = msg.find("] ");
+    if (bracket != std::string::npos) msg = msg.substr(bracket + 2);
+    diags.error(msg.find("overflow") != std::string::npos ? "non-finite-number" : "json-syntax",
+                {file, at, at + len}, "invalid JSON: " + msg);
+    return std::nullopt;
   }
   JsonReader r(file, diags, opt);
-  return r.read(root);
+  try {
+    return r.read(root);
+  } catch (const Json::exception& e) {
+    // The reader checks every type before converting; this is a safety net.
+    diags.error("json-schema", {file, 0, 0}, std::string("malformed spec JSON: ") + e.what());
+    return std::nullopt;
+  }
 }
 
 }  // namespace ltlc::spec

@@ -301,6 +301,7 @@ class SpecParser {
   SpecParser(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags,
              const SpecParseOptions& opt)
       : file_(file), lex_(file->text()), diags_(diags), opt_(opt) {
+    spec_.source = file;
     advance();
   }
 
@@ -799,16 +800,21 @@ class SpecParser {
   }
 
   // A matrix `[ r11 r12 ...; r21 ... ]`; rows are separated by ';' or line ends.
-  std::vector<std::vector<double>> matrix(const std::string& what, SourceRange& r) {
+  std::vector<std::vector<double>> matrix(const std::string& what, SourceRange& r,
+                                          std::vector<SourceRange>& row_ranges) {
     if (cur_.kind != Tok::LBracket) expected("'[' to start " + what);
     std::size_t b = cur_.begin;
     Token open = cur_;
     advance();
     std::vector<std::vector<double>> rows(1);
+    row_ranges.assign(1, SourceRange{});
     for (;;) {
       if (cur_.kind == Tok::RBracket) break;
       if (cur_.kind == Tok::Semicolon || cur_.kind == Tok::LineBreak) {
-        if (!rows.back().empty()) rows.emplace_back();
+        if (!rows.back().empty()) {
+          rows.emplace_back();
+          row_ranges.emplace_back();
+        }
         advance();
         continue;
       }
@@ -821,11 +827,24 @@ class SpecParser {
             .notes.push_back({range(open), "'[' opened here"});
         throw LineError{};
       }
-      rows.back().push_back(number("an entry of " + what).value);
+      if (cur_.kind != Tok::Number && cur_.kind != Tok::Minus && cur_.kind != Tok::Plus &&
+          !(cur_.kind == Tok::Ident && is_non_finite_word())) {
+        diags_.error(cur_.kind == Tok::Error ? "bad-character" : "unexpected-token", here(),
+                     "expected a number or ']' in " + what + ", found " + found())
+            .notes.push_back({range(open), "'[' opened here"});
+        throw LineError{};
+      }
+      Num v = number("an entry of " + what);
+      rows.back().push_back(v.value);
+      SourceRange& rr = row_ranges.back();
+      rr = rr.valid() ? range(rr.begin, v.range.end) : v.range;
     }
     r = range(b, cur_.end);
     advance();
-    if (rows.back().empty()) rows.pop_back();
+    if (rows.back().empty()) {
+      rows.pop_back();
+      row_ranges.pop_back();
+    }
     return rows;
   }
 
@@ -839,14 +858,34 @@ class SpecParser {
     law.range = n.range;
     SeenProps seen;
     bool has_matrix = false;
-    std::size_t errors_before = diags_.error_count();
     SourceRange first_equation;
+    bool law_line = false, law_failed = false;
     block([&] {
+      law_line = false;
+      try {
+        controller_line(law, seen, has_matrix, first_equation, law_line);
+      } catch (const LineError&) {
+        if (law_line) law_failed = true;
+        throw;
+      }
+    });
+    if (law_failed) {
+      // The law itself had syntax errors: drop it, and do not report it as missing.
+      suppress("missing-law", law.predicate);
+      return;
+    }
+    spec_.controllers.push_back(std::move(law));
+  }
+
+  void controller_line(ControllerLaw& law, SeenProps& seen, bool& has_matrix,
+                       SourceRange& first_equation, bool& law_line) {
+    {
       // An equation line starts with a coordinate, a number or a sign.
       bool equation_line =
           cur_.kind == Tok::Number || cur_.kind == Tok::Minus || cur_.kind == Tok::Plus ||
           ((is_word("x") || is_word("y")) && peek_is_lparen());
       if (equation_line) {
+        law_line = true;
         Equation e = equation();
         if (has_matrix) {
           fail(e.range, "mixed-law-forms",
@@ -885,14 +924,16 @@ class SpecParser {
           throw LineError{};
         }
         SourceRange mr;
-        auto rows = matrix("matrix " + what, mr);
+        std::vector<SourceRange> row_ranges;
+        law_line = true;
+        auto rows = matrix("matrix " + what, mr, row_ranges);
         has_matrix = true;
         law.form = LawForm::Matrix;
         if (k.text == "A") {
           std::size_t cols = rows.empty() ? 0 : rows[0].size();
           for (std::size_t i = 0; i < rows.size(); ++i) {
             if (rows[i].size() != cols) {
-              fail(mr, "matrix-size",
+              fail(row_ranges[i], "matrix-size",
                    "row " + std::to_string(i + 1) + " of A has " + std::to_string(rows[i].size()) +
                        " entries, row 1 has " + std::to_string(cols));
             }
@@ -902,6 +943,7 @@ class SpecParser {
           law.a.clear();
           for (auto& row : rows) law.a.insert(law.a.end(), row.begin(), row.end());
           law.a_range = mr;
+          law.a_row_ranges = row_ranges;
         } else {
           // B is a row or a column vector.
           law.b.clear();
@@ -914,12 +956,7 @@ class SpecParser {
           law.b_range = mr;
         }
       }
-    });
-    if (diags_.error_count() > errors_before) {
-      suppress("missing-law", law.predicate);  // the law had syntax errors
-      return;
     }
-    spec_.controllers.push_back(std::move(law));
   }
 
   bool peek_is_lparen() {
@@ -1324,23 +1361,27 @@ std::optional<Spec> parse_spec(const std::shared_ptr<const SourceFile>& file, Di
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
-  // Levenshtein distance with one row; inputs are short (identifiers), but
-  // cap them so that a pathological 1 MB identifier stays cheap.
+  // Optimal-string-alignment distance (Levenshtein plus adjacent
+  // transpositions, so "pd41" is one edit from "pd14").  Inputs are
+  // identifiers; cap them so that a pathological 1 MB name stays cheap.
   if (a.size() > 64) a = a.substr(0, 64);
   if (b.size() > 64) b = b.substr(0, 64);
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  const std::size_t n = b.size();
+  std::vector<std::size_t> prev2(n + 1), prev(n + 1), cur(n + 1);
+  for (std::size_t j = 0; j <= n; ++j) prev[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      std::size_t sub = diag + (a[i - 1] == b[j - 1] ? 0 : 1);
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, sub});
-      diag = up;
+    cur[0] = i;
+    for (std::size_t j = 1; j <= n; ++j) {
+      std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        cur[j] = std::min(cur[j], prev2[j - 2] + 1);
+      }
     }
+    prev2.swap(prev);
+    prev.swap(cur);
   }
-  return row[b.size()];
+  return prev[n];
 }
 
 std::optional<std::string> closest_match(std::string_view word,
@@ -1396,9 +1437,11 @@ class Checker {
   // NaN/inf can come from JSON (e.g. 1e999); the text parser rejects them earlier.
   void check_numbers() {
     const Workspace& w = spec_.workspace;
-    finite(w.center.x, w.value_ranges.find("center", w.range), "the workspace centre");
+    if (has_workspace()) {
+      finite(w.center.x, w.value_ranges.find("center", w.range), "the workspace centre");
     finite(w.center.y, w.value_ranges.find("center", w.range), "the workspace centre");
-    finite(w.radius, w.value_ranges.find("radius", w.range), "the workspace radius");
+      finite(w.radius, w.value_ranges.find("radius", w.range), "the workspace radius");
+    }
     for (const Robot& r : spec_.robots) {
       finite(r.radius, pick(r.radius_range, r.range), "the radius of robot '" + r.name + "'");
       finite(r.start.x, pick(r.start_range, r.range), "the start of robot '" + r.name + "'");
@@ -1420,8 +1463,13 @@ class Checker {
 
   static SourceRange pick(const SourceRange& a, const SourceRange& b) { return a.valid() ? a : b; }
 
+  // A workspace without a range was not declared (or its declaration had a
+  // syntax error): the reader has reported that already.
+  bool has_workspace() const { return spec_.workspace.range.valid(); }
+
   void check_workspace() {
     const Workspace& w = spec_.workspace;
+    if (!has_workspace()) return;
     if (std::isfinite(w.radius) && !(w.radius > 0)) {
       error("invalid-radius", w.value_ranges.find("radius", w.range),
             "the workspace radius is " + num(w.radius) + "; expected a positive number");
@@ -1432,7 +1480,7 @@ class Checker {
 
   void check_robots() {
     const Workspace& w = spec_.workspace;
-    bool ws_ok = std::isfinite(w.radius) && w.radius > 0 && std::isfinite(w.center.x) &&
+    bool ws_ok = has_workspace() && std::isfinite(w.radius) && w.radius > 0 && std::isfinite(w.center.x) &&
                  std::isfinite(w.center.y);
     for (std::size_t i = 0; i < spec_.robots.size(); ++i) {
       const Robot& r = spec_.robots[i];
@@ -1535,6 +1583,7 @@ class Checker {
   }
 
   std::shared_ptr<const SourceFile> first_file() const {
+    if (spec_.source) return spec_.source;
     if (spec_.name_range.valid()) return spec_.name_range.file;
     if (spec_.workspace.range.valid()) return spec_.workspace.range.file;
     if (spec_.formula_range.valid()) return spec_.formula_range.file;
@@ -1583,12 +1632,16 @@ class Checker {
         for (std::size_t j = i + 1; j < spec_.robots.size(); ++j) {
           double rr = spec_.robots[i].radius + spec_.robots[j].radius;
           if (std::isfinite(rr) && g.saturation_distance <= rr) {
+            bool given = pr.find("saturation_distance", SourceRange{}).valid();
             error("invalid-parameter", pr.find("saturation_distance", g.range),
-                  "'saturation_distance' " + num(g.saturation_distance) +
+                  std::string(given ? "" : "the default ") + "'saturation_distance' " +
+                      num(g.saturation_distance) +
                       " must exceed the sum of the radii of robots '" + spec_.robots[i].name +
                       "' and '" + spec_.robots[j].name + "' (" + num(rr) + ")")
-                .notes.push_back({{}, "the saturated proximity divides by d_s² - (r_i + r_j)² "
-                                      "(mrnf.md §5)"});
+                .notes.push_back({{}, std::string("the saturated proximity divides by d_s² - "
+                                                  "(r_i + r_j)² (mrnf.md §5)") +
+                                          (given ? "" : "; set 'saturation_distance' in the "
+                                                        "global block")});
             return;
           }
         }
@@ -1627,11 +1680,11 @@ class Checker {
       c.rows_b.clear();
       positive(c.gain, c.value_ranges, "gain", c.range, ctx);
       finite(c.offset_scale, c.value_ranges.find("offset_scale", c.range), "'offset_scale' of " + ctx);
+      bool moves_ok = !c.moves.empty();
       if (c.moves.empty()) {
         error("missing-property", c.range, ctx + " does not say which robots it moves")
             .notes.push_back({{}, "add an indented line such as 'moves R1 R2'"});
       }
-      bool moves_ok = true;
       std::vector<bool> moved(spec_.robots.size(), false);
       for (std::size_t i = 0; i < c.moves.size(); ++i) {
         RobotRef& r = c.moves[i];
@@ -1679,7 +1732,8 @@ class Checker {
       error("matrix-size", pick(c.a_range, c.range),
             "A of " + ctx + " has " + std::to_string(c.matrix_cols) + " columns; expected " +
                 std::to_string(n) + " (2 per robot: the stacked state x1 y1 ... of " +
-                std::to_string(spec_.robots.size()) + " robots)");
+                std::to_string(spec_.robots.size()) +
+                (spec_.robots.size() == 1 ? " robot)" : " robots)"));
       ok = false;
     }
     if (c.matrix_rows != n && c.matrix_rows != restricted) {
@@ -1688,7 +1742,8 @@ class Checker {
                 "A of " + ctx + " has " + std::to_string(c.matrix_rows) + " rows; expected " +
                     std::to_string(n) + " (the whole stacked state) or " +
                     std::to_string(restricted) + " (the rows of the " +
-                    std::to_string(c.moves.size()) + " robots it moves)");
+                    std::to_string(c.moves.size()) +
+                    (c.moves.size() == 1 ? " robot it moves)" : " robots it moves)"));
       d.notes.push_back({c.value_ranges.find("moves", c.range), "the moved robots are listed here"});
       ok = false;
     }
@@ -1708,7 +1763,8 @@ class Checker {
         if (moved[row / 2]) {
           coords.push_back(row);
         } else if (!zero) {
-          error("law-moves-unlisted-robot", pick(c.a_range, c.range),
+          SourceRange at = row < c.a_row_ranges.size() ? c.a_row_ranges[row] : SourceRange{};
+          error("law-moves-unlisted-robot", pick(at, pick(c.a_range, c.range)),
                 "row " + std::to_string(row + 1) + " of A/B of " + ctx + " drives " +
                     (row % 2 ? "y(" : "x(") + spec_.robots[row / 2].name +
                     "), but the controller does not move robot '" + spec_.robots[row / 2].name + "'")

@@ -43,7 +43,7 @@ std::optional<Spec> parse_spec(const std::shared_ptr<const SourceFile>& file, Di
 bool check_spec(Spec& spec, const std::vector<ltl::ApOccurrence>* aps, Diagnostics& diags,
                 const SpecParseOptions& opt = {});
 
-/// Levenshtein distance, for "did you mean" notes.
+/// Edit distance (Levenshtein with adjacent transpositions), for "did you mean" notes.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 /// The candidate closest to `word` if it is close enough to be a likely typo.
 std::optional<std::string> closest_match(std::string_view word,
