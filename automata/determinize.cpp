@@ -5,6 +5,7 @@
 #include <map>
 #include <tuple>
 
+#include "automata/bdd_partition.h"
 #include "automata/emptiness.h"
 #include "automata/simplify.h"
 #include "frontend/diagnostic.h"
@@ -94,35 +95,34 @@ std::optional<Automaton> powerset(const Automaton& aut, std::size_t max_states,
     StateId id = queue.front();
     queue.pop_front();
     const std::vector<StateId> set = sets[id];
-    // Partition of the letters by the set of destinations they lead to.
-    std::vector<std::pair<bdd, std::vector<StateId>>> parts{{bddtrue, {}}};
+    // Partition of the letters by the set of destinations they lead to:
+    // R = OR of guard & y(dst) with one scratch variable per destination;
+    // the letter classes of R have cofactors OR of y(d) for d in the set.
+    std::map<StateId, std::size_t> local;
+    std::vector<StateId> dst_of_local;
+    std::map<int, StateId> dst_of_var;
+    bdd rel = bddfalse;
     for (StateId s : set) {
       for (EdgeId e : aut.out(s)) {
         const Edge& ed = aut.edge(e);
         if (ed.cond == bddfalse) continue;
-        std::vector<std::pair<bdd, std::vector<StateId>>> next;
-        next.reserve(parts.size() * 2);
-        for (auto& [c, d] : parts) {
-          bdd in = c & ed.cond;
-          bdd rest = c & !ed.cond;
-          if (in != bddfalse) {
-            std::vector<StateId> d2 = d;
-            if (std::find(d2.begin(), d2.end(), ed.dst) == d2.end()) d2.push_back(ed.dst);
-            next.emplace_back(in, std::move(d2));
-          }
-          if (rest != bddfalse) next.emplace_back(rest, std::move(d));
+        auto [it, fresh] = local.emplace(ed.dst, dst_of_local.size());
+        if (fresh) {
+          dst_of_local.push_back(ed.dst);
+          dst_of_var.emplace(detail::scratch_var(it->second), ed.dst);
         }
-        parts = std::move(next);
+        rel |= ed.cond & bdd_ithvar(detail::scratch_var(it->second));
       }
     }
+    detail::LetterPartition partition;
     std::vector<std::pair<std::vector<StateId>, bdd>> grouped;
-    for (auto& [c, d] : parts) {
-      if (d.empty()) continue;
+    for (const auto& [c, cof] : partition.classes(rel)) {
+      if (cof == bddfalse) continue;
+      std::vector<StateId> d;
+      for (bdd sup = bdd_support(cof); sup != bddtrue && sup != bddfalse; sup = bdd_high(sup))
+        d.push_back(dst_of_var.at(bdd_var(sup)));
       std::sort(d.begin(), d.end());
-      auto it = std::find_if(grouped.begin(), grouped.end(),
-                             [&](const auto& g) { return g.first == d; });
-      if (it == grouped.end()) grouped.emplace_back(std::move(d), c);
-      else it->second |= c;
+      grouped.emplace_back(std::move(d), c);
     }
     for (auto& [d, c] : grouped) {
       StateId dst = get(d);

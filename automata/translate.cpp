@@ -5,6 +5,7 @@
 #include <map>
 #include <unordered_map>
 
+#include "automata/bdd_partition.h"
 #include "automata/degeneralize.h"
 #include "automata/determinize.h"
 #include "automata/emptiness.h"
@@ -27,20 +28,6 @@ namespace {
 
 using ltl::Formula;
 using ltl::Op;
-
-// Note [scratch variables]:
-// The symbolic expansion needs BDD variables for "next" obligations and
-// "promises".  They come from one process-wide pool (a private PropDict whose
-// variables are never used by any automaton), reused by every translation:
-// the library is single-threaded and no BDD mentioning them survives a
-// translation (edge guards only keep the proposition literals).  Reusing the
-// pool keeps the number of BuDDy variables bounded however many formulas are
-// translated.
-int scratch_var(std::size_t k) {
-  static PropDict pool;
-  while (pool.size() <= k) pool.intern("#" + std::to_string(pool.size()));
-  return pool.var(k);
-}
 
 // Minato–Morreale irredundant sum-of-products (S. Minato, "Fast generation of
 // prime-irredundant covers from binary decision diagrams", IEICE 1993):
@@ -202,7 +189,7 @@ class Tableau {
       if (error_ != TableauError::None) return error_;
       std::vector<std::tuple<StateId, AccMarks, bdd>> out;
       std::map<std::pair<StateId, AccMarks>, std::size_t> out_index;
-      for (const auto& [guard, cof] : letter_classes(e)) {
+      for (const auto& [guard, cof] : partition_.classes(e)) {
         const Isop::Result& cover = isop_.run(cof, cof);
         for (const bdd& cube : cover.cubes) {
           auto [d, promised] = resolve_cube(cube);
@@ -281,56 +268,11 @@ class Tableau {
       }
       sc.acc = num_eventualities_++;
     }
-    int v = scratch_var(scratch_.size());
+    int v = detail::scratch_var(scratch_.size());
     scratch_of_var_.emplace(v, scratch_.size());
     scratch_.push_back(sc);
     table.emplace(f, v);
     return bdd_ithvar(v);
-  }
-
-  // Note [letter classes]:
-  // The letters are partitioned by the cofactor of the expansion they
-  // induce (as Spot's "exprop" mode does by enumeration), and each class is
-  // expanded separately, which avoids overlapping guards (G F p gets the
-  // deterministic edges p / !p instead of p / true).  The partition is
-  // computed bottom-up on the BDD, memoised per node, independently of the
-  // variable order: at a proposition node the classes of both children are
-  // taken with the literal added; at a scratch node x the classes of the two
-  // children are intersected pairwise, with cofactor ite(x, c1, c0).  Classes
-  // with the same cofactor are merged, so the work is bounded by the number
-  // of distinct cofactors rather than by the number of letters.
-  const std::vector<std::pair<bdd, bdd>>& letter_classes(const bdd& e) {
-    auto it = classes_memo_.find(e.id());
-    if (it != classes_memo_.end()) return it->second.second;
-    std::vector<std::pair<bdd, bdd>> res;
-    auto add = [&res](const bdd& g, const bdd& c) {
-      if (g == bddfalse) return;
-      auto same = std::find_if(res.begin(), res.end(), [&](const auto& p) { return p.second == c; });
-      if (same == res.end()) res.emplace_back(g, c);
-      else same->first |= g;
-    };
-    if (e == bddtrue || e == bddfalse) {
-      res.emplace_back(bddtrue, e);
-    } else {
-      int v = bdd_var(e);
-      std::vector<std::pair<bdd, bdd>> hi = letter_classes(bdd_high(e));
-      std::vector<std::pair<bdd, bdd>> lo = letter_classes(bdd_low(e));
-      if (!scratch_of_var_.count(v)) {
-        bdd pos = bdd_ithvar(v), neg = bdd_nithvar(v);
-        for (auto& [g, c] : hi) add(pos & g, c);
-        for (auto& [g, c] : lo) add(neg & g, c);
-      } else {
-        bdd x = bdd_ithvar(v);
-        for (auto& [g1, c1] : hi)
-          for (auto& [g0, c0] : lo) {
-            bdd g = g1 & g0;
-            if (g != bddfalse) add(g, bdd_ite(x, c1, c0));
-          }
-      }
-    }
-    auto [pos_it, fresh] = classes_memo_.emplace(e.id(), std::make_pair(e, std::move(res)));
-    (void)fresh;
-    return pos_it->second.second;
   }
 
   bdd tr(const Formula& f) {
@@ -375,7 +317,7 @@ class Tableau {
   std::vector<Formula> formulas_;
   std::deque<StateId> queue_;
   std::unordered_map<Formula, bdd> memo_;
-  std::map<int, std::pair<bdd, std::vector<std::pair<bdd, bdd>>>> classes_memo_;
+  detail::LetterPartition partition_;
   std::unordered_map<int, std::pair<bdd, std::pair<StateId, AccMarks>>> cube_memo_;
   Isop isop_;
   std::unordered_map<Formula, int> next_var_, promise_var_;
@@ -460,7 +402,12 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
         bool wdba_ok = false;
         bool wdba_too_big = false;
         if (try_wdba) {
-          auto w = minimize_wdba(tgba, opt.max_states);
+          // Auto mode bounds the powerset (4096 subsets, as a default budget):
+          // beyond it the TGBA is kept.  Deterministic mode uses max_states.
+          std::size_t budget = opt.determinism == Determinism::Deterministic
+                                   ? opt.max_states
+                                   : std::min<std::size_t>(opt.max_states, 4096);
+          auto w = minimize_wdba(tgba, budget);
           if (!w) {
             wdba_too_big = true;
           } else {
@@ -480,6 +427,9 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
             }
           }
         }
+        if (try_wdba && !wdba_ok)
+          res.method = wdba_too_big ? "tableau (WDBA construction over budget)"
+                                    : "tableau (the WDBA is not equivalent: not an obligation)";
         if (!wdba_ok && opt.determinism == Determinism::Deterministic) {
           if (tgba.is_deterministic()) {
             res.method = "the simplified TGBA is deterministic";

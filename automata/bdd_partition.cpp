@@ -1,0 +1,85 @@
+#include "automata/bdd_partition.h"
+
+#include <algorithm>
+#include <string>
+#include <unordered_set>
+
+#include "automata/automaton.h"
+
+namespace ltlc::automata::detail {
+
+namespace {
+
+// Note [scratch variables]:
+// The symbolic expansion needs BDD variables for "next" obligations and
+// "promises", and the subset construction one per destination state.  They
+// come from one process-wide pool (a private PropDict whose variables are
+// never used by any automaton), reused by every call: the library is
+// single-threaded and no BDD mentioning them outlives the call (edge guards
+// only keep proposition literals).  Reusing the pool keeps the number of
+// BuDDy variables bounded however many formulas are translated.
+struct Pool {
+  PropDict dict;
+  std::unordered_set<int> vars;
+};
+
+Pool& pool() {
+  static Pool p;
+  return p;
+}
+
+}  // namespace
+
+int scratch_var(std::size_t k) {
+  Pool& p = pool();
+  while (p.dict.size() <= k) {
+    std::size_t i = p.dict.intern("#" + std::to_string(p.dict.size()));
+    p.vars.insert(p.dict.var(i));
+  }
+  return p.dict.var(k);
+}
+
+bool is_scratch_var(int v) { return pool().vars.count(v) != 0; }
+
+// Note [letter classes]:
+// Computed bottom-up on the BDD, memoised per node, independently of the
+// variable order: at a letter-variable node the classes of both children are
+// taken with the literal added; at a scratch node x the classes of the two
+// children are intersected pairwise, with cofactor ite(x, c1, c0).  Classes
+// with the same cofactor are merged, so the work is bounded by the number of
+// distinct cofactors rather than by the number of letters.
+const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
+  auto it = memo_.find(e.id());
+  if (it != memo_.end()) return it->second.second;
+  std::vector<std::pair<bdd, bdd>> res;
+  auto add = [&res](const bdd& g, const bdd& c) {
+    if (g == bddfalse) return;
+    auto same = std::find_if(res.begin(), res.end(), [&](const auto& p) { return p.second == c; });
+    if (same == res.end()) res.emplace_back(g, c);
+    else same->first |= g;
+  };
+  if (e == bddtrue || e == bddfalse) {
+    res.emplace_back(bddtrue, e);
+  } else {
+    int v = bdd_var(e);
+    std::vector<std::pair<bdd, bdd>> hi = classes(bdd_high(e));
+    std::vector<std::pair<bdd, bdd>> lo = classes(bdd_low(e));
+    if (!is_scratch_var(v)) {
+      bdd pos = bdd_ithvar(v), neg = bdd_nithvar(v);
+      for (auto& [g, c] : hi) add(pos & g, c);
+      for (auto& [g, c] : lo) add(neg & g, c);
+    } else {
+      bdd x = bdd_ithvar(v);
+      for (auto& [g1, c1] : hi)
+        for (auto& [g0, c0] : lo) {
+          bdd g = g1 & g0;
+          if (g != bddfalse) add(g, bdd_ite(x, c1, c0));
+        }
+    }
+  }
+  auto [pos, fresh] = memo_.emplace(e.id(), std::make_pair(e, std::move(res)));
+  (void)fresh;
+  return pos->second.second;
+}
+
+}  // namespace ltlc::automata::detail

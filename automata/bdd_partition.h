@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// Internal BDD helpers shared by the translation and the subset
+/// construction (not part of the pipeline's public API).
+
+#include <bdd.h>
+
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace ltlc::automata::detail {
+
+/// BDD variable number k of a process-wide pool of auxiliary variables that
+/// no automaton uses (see Note [scratch variables] in bdd_partition.cpp).
+int scratch_var(std::size_t k);
+/// True if `v` is one of the pool's variables.
+bool is_scratch_var(int v);
+
+/// Partition of the letters (valuations of the non-scratch variables) by the
+/// cofactor that a BDD over letters and scratch variables takes on them.
+class LetterPartition {
+ public:
+  /// Pairs (set of letters, cofactor over scratch variables): the sets are
+  /// disjoint, cover all letters, and have pairwise different cofactors.
+  const std::vector<std::pair<bdd, bdd>>& classes(const bdd& e);
+
+ private:
+  std::map<int, std::pair<bdd, std::vector<std::pair<bdd, bdd>>>> memo_;
+};
+
+}  // namespace ltlc::automata::detail
