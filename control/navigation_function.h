@@ -41,7 +41,7 @@ struct NavEvalT {
   T phi = T(1.0);
   std::vector<T> grad;  ///< empty unless requested
   bool feasible = false;
-  std::uint32_t close_pairs = 0;  ///< pairs with β̂ < 1 (pairs closer than d_s)
+  std::uint32_t close_pairs = 0;  ///< Pairwise: pairs closer than d_s (0 for the other kinds)
 };
 
 /// The logarithmic pieces of φ at x, for tests and measurements.
