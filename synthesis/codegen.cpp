@@ -1049,7 +1049,7 @@ void render_observers(Writer& w, const ObserverModel& m, const std::vector<std::
     w.comment("Σ coeff·var + constant of: " + codegen::comment_text(m.constraint_docs[k]));
     w.open("template <class T>");
     w.line("T constraint_" + std::to_string(k) +
-           "(const std::array<T, kDimension>& x, [[maybe_unused]] const std::array<T, kNumTimers>& timers) noexcept {");
+           "([[maybe_unused]] const std::array<T, kDimension>& x, [[maybe_unused]] const std::array<T, kNumTimers>& timers) noexcept {");
     for (const std::string& l : m.constraint_bodies[k]) w.line(l);
     w.close();
   }

@@ -1,0 +1,96 @@
+# Tests of `ltlc codegen` (docs/codegen.md):
+#  * codegen_tests (gtest): for every realizable spec of specs/ and of
+#    tests/codegen/specs/, the header is generated at build time and compiled
+#    into this executable together with ltlc's libraries, and compared in
+#    process (step, Controller, φ/∇φ, β, u, fading, secondary laws, observers,
+#    a replay of the `ltlc simulate` closed loop, an RK4 closed loop); goldens
+#    of the paper's header; determinism; SHA-256 vectors.
+#  * codegen_compile_<spec>_<compiler>_<std> (label codegen-compile): the
+#    generated header and self test built with the strict embedded flags under
+#    g++/clang++ at C++17/C++20, then run.
+#  * codegen_install_consumer (label install): cmake --install into a staging
+#    prefix, then configure, build and run examples/consumer against it.
+file(GLOB LTLC_CODEGEN_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.ltlc
+     ${CMAKE_CURRENT_SOURCE_DIR}/specs/*.ltlc)
+# Specs that are not realizable (`ltlc codegen` answers 1); tested separately.
+set(LTLC_CODEGEN_UNREALIZABLE refine_needed)
+# The closed-loop comparisons are the slow part: short horizons are enough.
+set(LTLC_CODEGEN_REPLAY_HORIZON 8)
+set(LTLC_CODEGEN_RK4_HORIZON 3)
+
+set(codegen_sources ${CMAKE_CURRENT_SOURCE_DIR}/codegen_test.cpp)
+set(codegen_includes)
+set(codegen_compile_jobs)
+foreach(spec IN LISTS LTLC_CODEGEN_SPECS)
+  get_filename_component(stem ${spec} NAME_WE)
+  if(stem IN_LIST LTLC_CODEGEN_UNREALIZABLE)
+    continue()
+  endif()
+  string(MAKE_C_IDENTIFIER ${stem} ID)
+  set(gen ${CMAKE_CURRENT_BINARY_DIR}/gen/${stem})
+  add_custom_command(
+    OUTPUT ${gen}/${stem}_controller.h ${gen}/${stem}_selftest.cpp
+    COMMAND ltlc codegen ${spec} -o ${gen} --namespace cg_${ID} --selftest
+    DEPENDS ltlc ${spec}
+    COMMENT "ltlc codegen ${stem}"
+    VERBATIM)
+  set(NS cg_${ID})
+  set(STEM ${stem})
+  set(SPEC ${spec})
+  set(REPLAY_HORIZON ${LTLC_CODEGEN_REPLAY_HORIZON})
+  set(RK4_HORIZON ${LTLC_CODEGEN_RK4_HORIZON})
+  configure_file(spec_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/${stem}_spec_test.cpp @ONLY)
+  set_source_files_properties(${gen}/${stem}_selftest.cpp PROPERTIES HEADER_FILE_ONLY ON)
+  list(APPEND codegen_sources ${CMAKE_CURRENT_BINARY_DIR}/${stem}_spec_test.cpp
+       ${gen}/${stem}_controller.h ${gen}/${stem}_selftest.cpp)
+  list(APPEND codegen_includes ${gen})
+  list(APPEND codegen_compile_jobs "${stem}|${ID}|${gen}")
+endforeach()
+
+ltlc_add_test(codegen_tests SOURCES ${codegen_sources}
+  DEPS ltlc::synthesis ltlc::control ltlc_cli LABELS unit)
+target_include_directories(codegen_tests PRIVATE ${codegen_includes})
+target_compile_definitions(codegen_tests PRIVATE
+    LTLC_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/codegen")
+
+# The compile matrix: small TUs (one per spec and configuration).
+set(LTLC_CODEGEN_STRICT_FLAGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
+    -fno-exceptions -fno-rtti -O1)
+find_program(LTLC_GXX NAMES g++)
+find_program(LTLC_CLANGXX NAMES clang++)
+foreach(job IN LISTS codegen_compile_jobs)
+  string(REPLACE "|" ";" parts "${job}")
+  list(GET parts 0 stem)
+  list(GET parts 1 ID)
+  list(GET parts 2 gen)
+  foreach(cxx IN ITEMS LTLC_GXX LTLC_CLANGXX)
+    if(NOT ${cxx})
+      continue()
+    endif()
+    get_filename_component(cxxname ${${cxx}} NAME)
+    string(MAKE_C_IDENTIFIER ${cxxname} cxxid)
+    foreach(std IN ITEMS 17 20)
+      set(name codegen_compile_${ID}_${cxxid}_${std})
+      add_test(NAME ${name}
+        COMMAND ${CMAKE_COMMAND}
+          -DCXX=${${cxx}} -DSTD=${std} -DGEN=${gen} -DSTEM=${stem} -DNS=cg_${ID}
+          "-DFLAGS=${LTLC_CODEGEN_STRICT_FLAGS}"
+          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/instantiate.cpp
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/matrix/${name}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_run.cmake)
+      set_tests_properties(${name} PROPERTIES LABELS "codegen-compile")
+    endforeach()
+  endforeach()
+endforeach()
+
+# The CMake package and ltlc_generate, from a staged install.
+add_test(NAME codegen_install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSTAGE=${CMAKE_CURRENT_BINARY_DIR}/install_stage
+    -DCONSUMER_SOURCE=${PROJECT_SOURCE_DIR}/examples/consumer
+    -DCONSUMER_BUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer_build
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+set_tests_properties(codegen_install_consumer PROPERTIES LABELS "install" TIMEOUT 300)

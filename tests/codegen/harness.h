@@ -1,0 +1,350 @@
+#pragma once
+// Differential checks of a generated controller header against ltlc's own
+// libraries (synthesis::step, control::NavigationFunction, blend, fade,
+// SecondaryBank, the spec's observers, cli::run_closed_loop).  Each generated
+// header is wrapped in an Adapter (see spec_test.cpp.in) so that one template
+// serves every spec.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cli/closed_loop.h"
+#include "cli/load_spec.h"
+#include "control/blend.h"
+#include "synthesis/codegen_pipeline.h"
+
+namespace ltlc::codegen_test {
+
+struct Loaded {
+  spec::Spec spec;
+  synthesis::CompiledTask task;
+};
+
+inline Loaded load(const std::string& path) {
+  Diagnostics d;
+  std::optional<spec::Spec> s = cli::load_spec(path, d);
+  if (!s) throw InvalidArgument("cannot load " + path);
+  synthesis::PipelineResult r = synthesis::compile_task(*s, {}, d);
+  if (r.status != synthesis::PipelineStatus::Ok) throw InvalidArgument(path + " is not realizable");
+  return {std::move(*s), std::move(*r.task)};
+}
+
+/// Relative-or-absolute closeness: |a − b| ≤ tol·max(1, |b|).
+inline bool close(double a, double b, double tol) {
+  if (std::isnan(a) || std::isnan(b)) return false;
+  return std::abs(a - b) <= tol * std::max(1.0, std::abs(b));
+}
+
+template <class A>
+void check_step_exhaustive(const Loaded& l) {
+  const synthesis::DeltaTable& t = l.task.table;
+  const std::size_t nobs = t.signature.observations.size(), nctl = t.signature.controllers.size();
+  ASSERT_LE(nobs, 12u);
+  ASSERT_LE(nctl, 12u);
+  std::size_t cases = 0;
+  for (synthesis::StateId s = 0; s <= t.num_states(); ++s) {  // one past: InvalidState
+    for (std::uint32_t o = 0; o < (1u << nobs); ++o) {
+      for (std::uint32_t v = 0; v < (1u << nctl); ++v) {
+        const synthesis::StepResult want = synthesis::step(t, s, o, v);
+        const typename A::Step got = A::step(s, o, v);
+        ASSERT_EQ(got.status, static_cast<std::uint32_t>(want.status)) << s << " " << o << " " << v;
+        ASSERT_EQ(got.next, want.next);
+        ASSERT_EQ(got.controllers, want.controllers);
+        ASSERT_EQ(got.free, want.free);
+        ASSERT_EQ(got.edge, want.edge);
+        ASSERT_EQ(A::lookahead(s, o, v), synthesis::apply_lookahead(t, want, o));
+        ++cases;
+      }
+    }
+  }
+  for (std::uint32_t o = 0; o < (1u << nobs); ++o) {
+    std::optional<synthesis::StateId> want = synthesis::choose_initial(l.task.nb, t, o);
+    const typename A::Init got = A::choose_initial(o);
+    ASSERT_EQ(got.found, want.has_value());
+    if (want) {
+      ASSERT_EQ(got.state, *want);
+    }
+  }
+  EXPECT_GT(cases, 0u);
+}
+
+/// Random observation sequences: the library loop of cli/closed_loop.cpp
+/// (choose_initial at the first sample, step with the applied vector,
+/// lookahead) against the generated Controller, compared at every sample.
+template <class A>
+void check_random_sequences(const Loaded& l, unsigned sequences, unsigned length,
+                            std::uint32_t seed) {
+  const synthesis::DeltaTable& t = l.task.table;
+  const std::size_t nobs = t.signature.observations.size();
+  std::mt19937 rng(seed);
+  std::size_t steps = 0, switches = 0;
+  for (unsigned q = 0; q < sequences; ++q) {
+    typename A::Controller gen{};
+    std::optional<synthesis::StateId> cur;
+    synthesis::ControllerBits vec = 0;
+    // Sticky observation sequences (each bit flips with probability 1/4) reach deep states.
+    std::uint32_t o = nobs ? rng() & ((1u << nobs) - 1) : 0;
+    for (unsigned k = 0; k < length; ++k) {
+      if (k > 0)
+        for (std::size_t b = 0; b < nobs; ++b)
+          if (rng() % 4 == 0) o ^= 1u << b;
+      if (k == 0) {
+        cur = synthesis::choose_initial(l.task.nb, t, o);
+        if (!cur) {
+          EXPECT_NE(A::controller_step(gen, o).status, 0u);
+          break;
+        }
+      }
+      const synthesis::StepResult want = synthesis::step(t, *cur, o, vec);
+      const typename A::Step got = A::controller_step(gen, o);
+      ASSERT_EQ(got.status, static_cast<std::uint32_t>(want.status)) << "seq " << q << " k " << k;
+      if (want.status != synthesis::StepStatus::Ok) break;
+      const synthesis::ControllerBits applied = synthesis::apply_lookahead(t, want, o);
+      ASSERT_EQ(got.next, want.next) << "seq " << q << " k " << k;
+      ASSERT_EQ(got.controllers, applied) << "seq " << q << " k " << k;
+      ASSERT_EQ(A::controller_state(gen), want.next);
+      if (applied != vec) ++switches;
+      vec = applied;
+      cur = want.next;
+      ++steps;
+    }
+  }
+  EXPECT_GT(steps, sequences);  // the sequences did run
+  ::testing::Test::RecordProperty("steps", static_cast<int>(steps));
+  ::testing::Test::RecordProperty("switches", static_cast<int>(switches));
+}
+
+inline Eigen::VectorXd to_eigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+/// Random free configurations near the start, the goal and the segment between.
+inline std::vector<double> random_state(const spec::Spec& s, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1), n(-0.15, 0.15);
+  const std::vector<double> a = s.start_state(), b = s.goal_state();
+  const double lambda = u(rng);
+  std::vector<double> x(a.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = (1 - lambda) * a[i] + lambda * b[i] + n(rng);
+  return x;
+}
+
+/// φ, ∇φ, β, u, fading, secondary signals, timer rates and observers to 1e-12.
+template <class A>
+void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
+  const spec::Spec& s = l.spec;
+  const synthesis::Signature& sig = l.task.nb.signature;
+  cli::ControlModel model = cli::build_control_model(s, sig);
+  const std::size_t n = s.dimension(), nctl = sig.controllers.size();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1), mag(-3, 1), tau(-0.1, 1.2);
+  unsigned feasible = 0, blended = 0;
+  auto check_nav = [&](const std::vector<double>& x) {
+    const control::NavEval lib = model.nf.evaluate(to_eigen(x));
+    const typename A::Nav gen = A::navigation(x);
+    ASSERT_EQ(gen.feasible, lib.feasible);
+    ASSERT_TRUE(close(gen.phi, lib.phi, 1e-12)) << gen.phi << " vs " << lib.phi;
+    if (!lib.feasible) return;
+    ++feasible;
+    for (std::size_t c = 0; c < n; ++c)
+      ASSERT_TRUE(close(gen.grad[c], lib.grad[static_cast<Eigen::Index>(c)], 1e-12))
+          << c << ": " << gen.grad[c] << " vs " << lib.grad[static_cast<Eigen::Index>(c)];
+  };
+  check_nav(s.goal_state());
+  check_nav(s.start_state());
+  for (unsigned k = 0; k < samples; ++k) {
+    const std::vector<double> x = random_state(s, rng);
+    check_nav(x);
+    const control::NavEval lib = model.nf.evaluate(to_eigen(x));
+    if (!lib.feasible) continue;
+    // Blending with random secondary signals of random magnitude.
+    std::vector<double> u2(n);
+    const double scale = std::pow(10.0, mag(rng));
+    for (double& v : u2) v = scale * u(rng);
+    if (k % 7 == 0) std::fill(u2.begin(), u2.end(), 0.0);  // the guard of errata E11
+    std::vector<double> grad(lib.grad.data(), lib.grad.data() + n);
+    control::BlendWeights lw;
+    const Eigen::VectorXd lu = control::global_control(lib.grad, to_eigen(u2), model.blend, &lw);
+    const typename A::Blend gw = A::blend(grad, u2);
+    ASSERT_TRUE(close(gw.c1, lw.c1, 1e-12));
+    ASSERT_TRUE(close(gw.c2_minus, lw.c2_minus, 1e-12));
+    ASSERT_TRUE(close(gw.c2_plus, lw.c2_plus, 1e-12));
+    ASSERT_TRUE(close(gw.c2_plus_c3, lw.c2_plus_c3, 1e-12));
+    ASSERT_TRUE(close(gw.beta, lw.beta, 1e-12));
+    if (lw.beta > 0) ++blended;
+    const std::vector<double> gu = A::global_control(grad, u2);
+    for (std::size_t c = 0; c < n; ++c) ASSERT_TRUE(close(gu[c], lu[static_cast<Eigen::Index>(c)], 1e-12));
+    // Fading (corrected eq. 6).
+    std::vector<double> um(n);
+    for (double& v : um) v = u(rng);
+    const double t = tau(rng) * s.global.eps3;
+    const Eigen::VectorXd lf = control::fade(t, s.global.eps3, to_eigen(um), to_eigen(u2));
+    const std::vector<double> gf = A::fade(t, um, u2);
+    for (std::size_t c = 0; c < n; ++c) ASSERT_TRUE(close(gf[c], lf[static_cast<Eigen::Index>(c)], 1e-12));
+    // Secondary controllers and timers for a random active set.
+    const std::uint32_t bits = nctl ? static_cast<std::uint32_t>(rng()) & ((1u << nctl) - 1) : 0;
+    const Eigen::VectorXd lsig = model.bank.signal(to_eigen(x), bits);
+    const std::vector<double> gsig = A::secondary(bits, x);
+    for (std::size_t c = 0; c < n; ++c)
+      ASSERT_TRUE(close(gsig[c], lsig[static_cast<Eigen::Index>(c)], 1e-12)) << "secondary " << c;
+    const Eigen::VectorXd lrates = model.bank.timer_rates(bits);
+    const std::vector<double> grates = A::timer_rates(bits);
+    for (std::size_t k2 = 0; k2 < model.timer_controller.size(); ++k2)
+      ASSERT_EQ(grates[model.timer_controller[k2]], lrates[static_cast<Eigen::Index>(k2)]);
+    // Observers over the full state (robots, then timers).
+    Eigen::VectorXd full = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n + model.bank.timers()));
+    full.head(static_cast<Eigen::Index>(n)) = to_eigen(x);
+    std::vector<double> timers(s.controllers.size(), 0.0);
+    for (std::size_t k2 = 0; k2 < model.timer_controller.size(); ++k2) {
+      const double v = 3.0 * (u(rng) + 1);
+      full[static_cast<Eigen::Index>(n + k2)] = v;
+      timers[model.timer_controller[k2]] = v;
+    }
+    std::uint32_t lo = 0;
+    for (std::size_t o = 0; o < model.observers.size(); ++o)
+      if (model.observers[o].holds(full)) lo |= 1u << o;
+    ASSERT_EQ(A::observe(x, timers), lo);
+  }
+  EXPECT_GT(feasible, samples / 2);
+  ::testing::Test::RecordProperty("blended", static_cast<int>(blended));
+}
+
+/// Replays `ltlc simulate`'s closed loop (cli::run_closed_loop) through the
+/// generated observers and Controller: at every sample they must give the
+/// trace's observations, automaton state and controller vector.
+template <class A>
+void check_closed_loop_replay(const Loaded& l, double horizon) {
+  const spec::Spec& s = l.spec;
+  cli::ClosedLoopOptions opt;
+  opt.horizon = horizon;
+  cli::ClosedLoopRun run = cli::run_closed_loop(s, l.task, opt);
+  ASSERT_TRUE(run.trace.ok()) << run.trace.message;
+  ASSERT_GT(run.trace.samples.size(), 10u);
+  cli::ControlModel model = cli::build_control_model(s, l.task.nb.signature);
+  const std::size_t n = s.dimension();
+  typename A::Controller gen{};
+  std::size_t changes = 0;
+  std::uint32_t last = 0;
+  for (std::size_t k = 0; k < run.trace.samples.size(); ++k) {
+    const control::TraceSample& ts = run.trace.samples[k];
+    std::vector<double> x(ts.x.data(), ts.x.data() + n);
+    std::vector<double> timers(s.controllers.size(), 0.0);
+    for (std::size_t t = 0; t < model.timer_controller.size(); ++t)
+      timers[model.timer_controller[t]] = ts.x[static_cast<Eigen::Index>(n + t)];
+    const std::uint32_t o = A::observe(x, timers);
+    ASSERT_EQ(o, ts.observations) << "sample " << k;
+    const std::uint32_t before = A::controller_state(gen);
+    const typename A::Step r = A::controller_step(gen, o);
+    ASSERT_EQ(r.status, 0u) << "sample " << k;
+    if (k > 0) {
+      ASSERT_EQ(static_cast<std::int32_t>(before), ts.state) << "sample " << k;
+    }
+    ASSERT_EQ(r.controllers, ts.controllers) << "sample " << k;
+    if (k > 0 && r.controllers != last) ++changes;
+    last = r.controllers;
+  }
+  ::testing::Test::RecordProperty("controller_changes", static_cast<int>(changes));
+}
+
+/// The same hybrid closed loop integrated twice with one fixed-step RK4 scheme
+/// (zero-order hold on the controller set at t_k = k·T_s, corrected fading):
+/// once with the library's φ/β/u2/fading and once with the generated code.
+/// The trajectories must agree to 1e-9.
+template <class A>
+void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) {
+  const spec::Spec& s = l.spec;
+  const synthesis::DeltaTable& table = l.task.table;
+  cli::ControlModel model = cli::build_control_model(s, l.task.nb.signature);
+  const std::size_t n = s.dimension(), nt = model.bank.timers();
+  const double Ts = s.sim.sampling_period, dt = Ts / substeps;
+  // Library side.
+  Eigen::VectorXd xl = model.x0;
+  control::Fader fl(s.global.eps3);
+  std::optional<synthesis::StateId> cur;
+  synthesis::ControllerBits vl = 0;
+  // Generated side.
+  std::vector<double> xg(model.x0.data(), model.x0.data() + model.x0.size());
+  typename A::Controller gen{};
+  typename A::Fader fg{};
+  auto lib_u2star = [&](const Eigen::VectorXd& x, double t) {
+    return fl.apply(t, model.bank.signal(x, vl));
+  };
+  auto lib_rhs = [&](const Eigen::VectorXd& x, double t) {
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(x.size());
+    const control::NavEval e = model.nf.evaluate(x.head(static_cast<Eigen::Index>(n)));
+    d.head(static_cast<Eigen::Index>(n)) = control::global_control(e.grad, lib_u2star(x, t), model.blend);
+    if (nt) d.tail(static_cast<Eigen::Index>(nt)) = model.bank.timer_rates(vl);
+    return d;
+  };
+  auto gen_rhs = [&](const std::vector<double>& x, double t, std::uint32_t bits) {
+    std::vector<double> robots(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+    const typename A::Nav e = A::navigation(robots);
+    const std::vector<double> u2s = A::fader_apply(fg, t, A::secondary(bits, robots));
+    std::vector<double> d = A::global_control(e.grad, u2s);
+    const std::vector<double> rates = A::timer_rates(bits);
+    for (std::size_t k = 0; k < nt; ++k) d.push_back(rates[model.timer_controller[k]]);
+    return d;
+  };
+  const std::size_t samples = static_cast<std::size_t>(std::llround(horizon / Ts));
+  double max_diff = 0;
+  std::size_t switches = 0;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * Ts;
+    // Supervisors: observations at the sample, then Δ.
+    std::uint32_t ol = 0;
+    for (std::size_t o = 0; o < model.observers.size(); ++o)
+      if (model.observers[o].holds(xl)) ol |= 1u << o;
+    if (k == 0) cur = synthesis::choose_initial(l.task.nb, table, ol);
+    ASSERT_TRUE(cur.has_value());
+    const synthesis::StepResult r = synthesis::step(table, *cur, ol, vl);
+    ASSERT_EQ(r.status, synthesis::StepStatus::Ok);
+    const Eigen::VectorXd before = lib_u2star(xl, t);
+    vl = synthesis::apply_lookahead(table, r, ol);
+    cur = r.next;
+    fl.set_active(vl, t, before);
+
+    std::vector<double> robots(xg.begin(), xg.begin() + static_cast<std::ptrdiff_t>(n));
+    std::vector<double> timers(s.controllers.size(), 0.0);
+    for (std::size_t q = 0; q < nt; ++q) timers[model.timer_controller[q]] = xg[n + q];
+    const std::uint32_t og = A::observe(robots, timers);
+    ASSERT_EQ(og, ol) << "sample " << k;
+    const std::uint32_t old_bits = A::controller_bits(gen);
+    const std::vector<double> gbefore = A::fader_apply(fg, t, A::secondary(old_bits, robots));
+    const typename A::Step gr = A::controller_step(gen, og);
+    ASSERT_EQ(gr.controllers, vl) << "sample " << k;
+    A::fader_set(fg, gr.controllers, t, gbefore);
+    if (k > 0 && gr.controllers != old_bits) ++switches;
+    for (unsigned sub = 0; sub < substeps; ++sub) {
+      const double t0 = t + sub * dt;
+      const Eigen::VectorXd k1 = lib_rhs(xl, t0);
+      const Eigen::VectorXd k2 = lib_rhs(xl + 0.5 * dt * k1, t0 + 0.5 * dt);
+      const Eigen::VectorXd k3 = lib_rhs(xl + 0.5 * dt * k2, t0 + 0.5 * dt);
+      const Eigen::VectorXd k4 = lib_rhs(xl + dt * k3, t0 + dt);
+      xl += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      auto axpy = [](const std::vector<double>& a, double h, const std::vector<double>& b) {
+        std::vector<double> c(a.size());
+        for (std::size_t i = 0; i < a.size(); ++i) c[i] = a[i] + h * b[i];
+        return c;
+      };
+      const std::uint32_t bits = gr.controllers;
+      const std::vector<double> g1 = gen_rhs(xg, t0, bits);
+      const std::vector<double> g2 = gen_rhs(axpy(xg, 0.5 * dt, g1), t0 + 0.5 * dt, bits);
+      const std::vector<double> g3 = gen_rhs(axpy(xg, 0.5 * dt, g2), t0 + 0.5 * dt, bits);
+      const std::vector<double> g4 = gen_rhs(axpy(xg, dt, g3), t0 + dt, bits);
+      for (std::size_t i = 0; i < xg.size(); ++i)
+        xg[i] += dt / 6 * (g1[i] + 2 * g2[i] + 2 * g3[i] + g4[i]);
+    }
+    for (std::size_t i = 0; i < xg.size(); ++i)
+      max_diff = std::max(max_diff, std::abs(xg[i] - xl[static_cast<Eigen::Index>(i)]));
+    ASSERT_LT(max_diff, 1e-9) << "sample " << k;
+  }
+  ::testing::Test::RecordProperty("max_state_difference_e15", static_cast<int>(max_diff * 1e15));
+  ::testing::Test::RecordProperty("switches", static_cast<int>(switches));
+}
+
+}  // namespace ltlc::codegen_test
