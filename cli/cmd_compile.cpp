@@ -117,8 +117,10 @@ int run(const CompileOptions& o) {
   synthesis::DeltaTable table = synthesis::build_delta(nb, dopt);
   synthesis::ObservationBits o0 = initial_observations(*sp, nb.signature);
   table.initial = synthesis::choose_initial(nb, table, o0);
-  Diagnostics warnings = synthesis::delta_warnings(aut, nb, table, table.initial);
   bool realizable = nb.status == synthesis::Realizability::Realizable && table.initial;
+  // Δ's warnings only mean something for a table that will be used.
+  Diagnostics warnings;
+  if (realizable) warnings = synthesis::delta_warnings(aut, nb, table, table.initial);
 
   std::vector<std::pair<std::string, std::string>> files = {
       {"automaton.hoa", automata::to_hoa(aut)},
