@@ -12,3 +12,21 @@ add_executable(control_bench control_bench.cpp)
 target_link_libraries(control_bench PRIVATE ltlc::control benchmark::benchmark)
 target_include_directories(control_bench PRIVATE ${PROJECT_SOURCE_DIR})
 ltlc_set_warnings(control_bench)
+
+# Codegen: generated step() and φ + ∇φ against the libraries (docs/benchmarks.md, "Codegen").
+set(codegen_bench_headers)
+foreach(spec IN ITEMS ${PROJECT_SOURCE_DIR}/specs/loizou2004.ltlc
+                      ${CMAKE_CURRENT_SOURCE_DIR}/codegen/chain6.ltlc
+                      ${CMAKE_CURRENT_SOURCE_DIR}/codegen/team6.ltlc)
+  get_filename_component(stem ${spec} NAME_WE)
+  set(gen ${CMAKE_CURRENT_BINARY_DIR}/codegen_gen)
+  add_custom_command(OUTPUT ${gen}/${stem}_controller.h
+    COMMAND ltlc codegen ${spec} -o ${gen} DEPENDS ltlc ${spec} VERBATIM)
+  list(APPEND codegen_bench_headers ${gen}/${stem}_controller.h)
+endforeach()
+add_executable(codegen_bench codegen/codegen_bench.cpp ${codegen_bench_headers})
+target_link_libraries(codegen_bench PRIVATE ltlc_cli benchmark::benchmark)
+target_include_directories(codegen_bench PRIVATE ${PROJECT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_BINARY_DIR}/codegen_gen)
+target_compile_definitions(codegen_bench PRIVATE LTLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ltlc_set_warnings(codegen_bench)
