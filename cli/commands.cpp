@@ -13,6 +13,7 @@ const std::vector<Command>& commands() {
       {"simulate", add_simulate_command},
       {"codegen", add_codegen_command},
       {"check", add_check_command},
+      {"run", add_run_command},
   };
   return kCommands;
 }

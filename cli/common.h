@@ -42,6 +42,7 @@ const std::vector<Command>& commands();
 
 void add_parse_command(CLI::App& app, int& exit_code);
 void add_simulate_command(CLI::App& app, int& exit_code);
+void add_run_command(CLI::App& app, int& exit_code);
 void add_spec_command(CLI::App& app, int& exit_code);
 void add_translate_command(CLI::App& app, int& exit_code);
 void add_automaton_command(CLI::App& app, int& exit_code);

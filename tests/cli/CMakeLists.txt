@@ -1,0 +1,3 @@
+file(GLOB LTLC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+find_package(ZLIB REQUIRED)
+ltlc_add_test(cli_tests SOURCES ${LTLC_CLI_TESTS} DEPS ltlc_cli ZLIB::ZLIB LABELS e2e)
