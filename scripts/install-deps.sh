@@ -2,9 +2,16 @@
 # Installs the Debian 12 packages ltlc needs (listed in DEVELOPERS.md).
 # Idempotent and quiet when everything is already installed.
 set -euo pipefail
+# Usage: install-deps.sh [--test]   (--test adds what only the test suite needs)
 packages=(cmake ninja-build g++ clang
           libeigen3-dev libboost-graph-dev libboost-dev libsuitesparse-dev
-          nlohmann-json3-dev libbdd-dev libcli11-dev libgtest-dev libbenchmark-dev)
+          nlohmann-json3-dev libbdd-dev libcli11-dev libgtest-dev libbenchmark-dev
+          zlib1g-dev)
+if [ "${1:-}" = "--test" ]; then
+  # chromium: the animation test takes a headless screenshot;
+  # spin, lbt: peer translators for the opt-in language comparison tests.
+  packages+=(chromium spin lbt)
+fi
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -3,7 +3,7 @@
 # every test with ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/install-deps.sh
+./scripts/install-deps.sh --test
 cmake --preset release >/dev/null
 cmake --build --preset release
 ctest --preset release
