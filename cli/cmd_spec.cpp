@@ -71,11 +71,11 @@ std::string summary(const spec::Spec& s) {
     out << "    " << pad(p.name, pw + 1) << pad(spec::to_string(p.role), 12);
     if (p.role == spec::Role::Global) {
       const spec::GlobalController& g = s.global;
-      out << "navigation " << spec::to_string(g.kind) << ", k " << format_number(g.k)
-          << ", lambda " << format_number(g.lambda) << ", h " << format_number(g.h)
-          << ", saturation distance " << format_number(g.saturation_distance) << ", gain k1 "
-          << format_number(g.gain) << ", eps1 " << format_number(g.eps1) << ", eps2 "
-          << format_number(g.eps2) << ", eps3 " << format_number(g.eps3) << "\n";
+      out << "navigation " << spec::to_string(g.kind) << ", k " << format_number(g.k) << ", lambda "
+          << format_number(g.lambda) << ", h " << format_number(g.h) << ", saturation distance "
+          << format_number(g.saturation_distance) << ", gain k1 " << format_number(g.gain)
+          << ", eps1 " << format_number(g.eps1) << ", eps2 " << format_number(g.eps2) << ", eps3 "
+          << format_number(g.eps3) << "\n";
     } else if (p.role == spec::Role::Controller) {
       const spec::ControllerLaw* c = s.find_controller(p.name);
       if (!c) {
@@ -85,7 +85,8 @@ std::string summary(const spec::Spec& s) {
       out << "moves";
       for (const spec::RobotRef& r : c->moves) out << " " << r.name;
       out << ", gain " << format_number(c->gain) << ", offset scale "
-          << format_number(c->offset_scale) << ", " << c->row_coordinates.size() << (c->row_coordinates.size() == 1 ? " row (" : " rows (")
+          << format_number(c->offset_scale) << ", " << c->row_coordinates.size()
+          << (c->row_coordinates.size() == 1 ? " row (" : " rows (")
           << (c->form == spec::LawForm::Matrix ? "matrix" : "equations") << ")\n";
       for (std::size_t r = 0; r < c->row_coordinates.size(); ++r) {
         std::size_t coord = c->row_coordinates[r];
@@ -120,8 +121,10 @@ int run(const SpecOptions& o) {
   if (file) s = from_json ? spec::spec_from_json(file, diags) : spec::parse_spec(file, diags);
   bool failed = !s || diags.has_errors() || (o.werror && !diags.empty());
   if (!failed) {
-    if (o.json) std::cout << spec::spec_to_json(*s) << "\n";
-    else std::cout << summary(*s);
+    if (o.json)
+      std::cout << spec::spec_to_json(*s) << "\n";
+    else
+      std::cout << summary(*s);
   }
   if (!diags.empty()) print_diagnostics(diags, o.json);
   return failed ? kExitError : kExitOk;
@@ -131,8 +134,8 @@ int run(const SpecOptions& o) {
 
 void add_spec_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SpecOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "spec", "Check a task spec (.ltlc) and print a summary, or its JSON form");
+  CLI::App* sub =
+      app.add_subcommand("spec", "Check a task spec (.ltlc) and print a summary, or its JSON form");
   sub->add_option("file", opt->file, "The spec file ('-' for stdin)");
   sub->add_option("--from-json", opt->from_json,
                   "Read the spec's JSON form (as printed by --json) instead of the spec language");

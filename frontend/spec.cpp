@@ -24,18 +24,24 @@ SourceRange ParameterRanges::find(std::string_view name, const SourceRange& fall
 
 const char* to_string(Role r) {
   switch (r) {
-    case Role::Observation: return "observation";
-    case Role::Controller: return "controller";
-    case Role::Global: return "global";
+    case Role::Observation:
+      return "observation";
+    case Role::Controller:
+      return "controller";
+    case Role::Global:
+      return "global";
   }
   return "observation";
 }
 
 const char* to_string(NavigationKind k) {
   switch (k) {
-    case NavigationKind::Normalized: return "normalized";
-    case NavigationKind::Printed: return "printed";
-    case NavigationKind::Pairwise: return "pairwise";
+    case NavigationKind::Normalized:
+      return "normalized";
+    case NavigationKind::Printed:
+      return "printed";
+    case NavigationKind::Pairwise:
+      return "pairwise";
   }
   return "normalized";
 }
@@ -49,10 +55,14 @@ std::optional<NavigationKind> navigation_kind_from_string(std::string_view s) {
 
 const char* to_string(Comparison c) {
   switch (c) {
-    case Comparison::Less: return "<";
-    case Comparison::LessEqual: return "<=";
-    case Comparison::Greater: return ">";
-    case Comparison::GreaterEqual: return ">=";
+    case Comparison::Less:
+      return "<";
+    case Comparison::LessEqual:
+      return "<=";
+    case Comparison::Greater:
+      return ">";
+    case Comparison::GreaterEqual:
+      return ">=";
   }
   return ">=";
 }
@@ -128,7 +138,8 @@ std::vector<double> Spec::goal_state() const {
 
 LinearLaw controller_matrix(const Spec& spec, std::string_view predicate) {
   const ControllerLaw* law = spec.find_controller(predicate);
-  if (!law) throw InvalidArgument("controller_matrix: no controller '" + std::string(predicate) + "'");
+  if (!law)
+    throw InvalidArgument("controller_matrix: no controller '" + std::string(predicate) + "'");
   const std::size_t n = spec.dimension();
   LinearLaw out;
   out.dimension = n;
@@ -208,7 +219,8 @@ std::vector<std::string> timed_controllers(const Spec& spec) {
 
 double evaluate(const Variable& v, std::span<const double> x, std::span<const double> timers) {
   switch (v.kind) {
-    case Variable::Kind::Coordinate: return coord(x, v.coordinate.stacked_index());
+    case Variable::Kind::Coordinate:
+      return coord(x, v.coordinate.stacked_index());
     case Variable::Kind::RobotDistance: {
       std::size_t i = 2 * v.coordinate.robot.index, j = 2 * v.other.index;
       return std::hypot(coord(x, i) - coord(x, j), coord(x, i + 1) - coord(x, j + 1));
@@ -236,18 +248,24 @@ double constraint_value(const Constraint& c, std::span<const double> x,
 bool evaluate(const Constraint& c, std::span<const double> x, std::span<const double> timers) {
   double v = constraint_value(c, x, timers);
   switch (c.op) {
-    case Comparison::Less: return v < 0;
-    case Comparison::LessEqual: return v <= 0;
-    case Comparison::Greater: return v > 0;
-    case Comparison::GreaterEqual: return v >= 0;
+    case Comparison::Less:
+      return v < 0;
+    case Comparison::LessEqual:
+      return v <= 0;
+    case Comparison::Greater:
+      return v > 0;
+    case Comparison::GreaterEqual:
+      return v >= 0;
   }
   return false;
 }
 
 bool evaluate(const ObserverExpr& e, std::span<const double> x, std::span<const double> timers) {
   switch (e.kind) {
-    case ObserverExpr::Kind::Constraint: return evaluate(e.constraint, x, timers);
-    case ObserverExpr::Kind::Not: return !evaluate(e.children.at(0), x, timers);
+    case ObserverExpr::Kind::Constraint:
+      return evaluate(e.constraint, x, timers);
+    case ObserverExpr::Kind::Not:
+      return !evaluate(e.children.at(0), x, timers);
     case ObserverExpr::Kind::And:
       for (const ObserverExpr& c : e.children) {
         if (!evaluate(c, x, timers)) return false;
@@ -308,28 +326,30 @@ std::string linear_string(const std::vector<Term>& terms, double constant, Name 
 
 std::string to_string(const Variable& v) {
   switch (v.kind) {
-    case Variable::Kind::Coordinate: return coordinate_string(v.coordinate);
+    case Variable::Kind::Coordinate:
+      return coordinate_string(v.coordinate);
     case Variable::Kind::RobotDistance:
       return "dist(" + v.coordinate.robot.name + ", " + v.other.name + ")";
     case Variable::Kind::PointDistance:
       return "dist(" + v.coordinate.robot.name + ", (" + format_number(v.point.x) + ", " +
              format_number(v.point.y) + "))";
-    case Variable::Kind::Timer: return "timer(" + v.controller + ")";
+    case Variable::Kind::Timer:
+      return "timer(" + v.controller + ")";
   }
   return "?";
 }
 
 std::string to_string(const Constraint& c) {
   // Print as "terms OP -constant" to read like the source (x(R1) - x(R4) >= 0.3).
-  std::string lhs = linear_string(c.terms, 0.0, [](const Constraint::Term& t) {
-    return to_string(t.variable);
-  });
+  std::string lhs =
+      linear_string(c.terms, 0.0, [](const Constraint::Term& t) { return to_string(t.variable); });
   return lhs + " " + to_string(c.op) + " " + format_number(c.constant == 0 ? 0.0 : -c.constant);
 }
 
 std::string to_string(const ObserverExpr& e) {
   switch (e.kind) {
-    case ObserverExpr::Kind::Constraint: return to_string(e.constraint);
+    case ObserverExpr::Kind::Constraint:
+      return to_string(e.constraint);
     case ObserverExpr::Kind::Not: {
       const ObserverExpr& c = e.children.at(0);
       std::string inner = to_string(c);
@@ -352,9 +372,8 @@ std::string to_string(const ObserverExpr& e) {
 }
 
 std::string to_string(const Equation& e) {
-  std::string lhs = linear_string(e.terms, 0.0, [](const Equation::Term& t) {
-    return coordinate_string(t.coordinate);
-  });
+  std::string lhs = linear_string(
+      e.terms, 0.0, [](const Equation::Term& t) { return coordinate_string(t.coordinate); });
   return lhs + " = " + format_number(e.constant == 0 ? 0.0 : -e.constant);
 }
 

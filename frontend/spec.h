@@ -51,7 +51,7 @@ struct Point {
 struct Workspace {
   Point center;
   double radius = 0;
-  SourceRange range;  ///< the `workspace` declaration
+  SourceRange range;             ///< the `workspace` declaration
   ParameterRanges value_ranges;  ///< "center", "radius"
 };
 
@@ -59,8 +59,8 @@ struct Workspace {
 struct Robot {
   std::string name;
   double radius = 0;
-  Point start;  ///< x_0 restricted to this robot
-  Point goal;   ///< g restricted to this robot (the global controller's target)
+  Point start;               ///< x_0 restricted to this robot
+  Point goal;                ///< g restricted to this robot (the global controller's target)
   SourceRange range;         ///< the robot's name
   SourceRange radius_range;  ///< the radius value
   SourceRange start_range;   ///< the start point
@@ -183,7 +183,7 @@ struct ControllerLaw {
   /// B entries per row, as written (not yet multiplied by offset_scale).
   std::vector<double> rows_b;
 
-  SourceRange range;  ///< the predicate name in the `controller` declaration
+  SourceRange range;             ///< the predicate name in the `controller` declaration
   ParameterRanges value_ranges;  ///< "gain", "offset_scale", "moves"
 };
 
@@ -226,8 +226,8 @@ struct Constraint {
 struct ObserverExpr {
   enum class Kind : std::uint8_t { Constraint, Not, And, Or };
   Kind kind = Kind::Constraint;
-  spec::Constraint constraint;          ///< Kind::Constraint
-  std::vector<ObserverExpr> children;   ///< Not: one; And/Or: two or more
+  spec::Constraint constraint;         ///< Kind::Constraint
+  std::vector<ObserverExpr> children;  ///< Not: one; And/Or: two or more
   SourceRange range;
 };
 
@@ -260,8 +260,8 @@ struct Spec {
   std::vector<ControllerLaw> controllers;  ///< one per controller predicate, declaration order
   std::vector<Observer> observers;         ///< one per observation predicate, declaration order
   SimulationSettings sim;
-  ltl::Formula formula;   ///< the formula as the user wrote it
-  ltl::Formula task;      ///< G global & formula (the compiled task formula)
+  ltl::Formula formula;      ///< the formula as the user wrote it
+  ltl::Formula task;         ///< G global & formula (the compiled task formula)
   std::string formula_text;  ///< the formula's source text
   SourceRange name_range;
   SourceRange formula_range;

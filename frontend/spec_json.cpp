@@ -56,13 +56,16 @@ Json expr_json(const ObserverExpr& e) {
       j["op"] = to_string(e.constraint.op);
       Json terms = Json::array();
       for (const Constraint::Term& t : e.constraint.terms) {
-        terms.push_back(Json{{"coefficient", t.coefficient}, {"variable", variable_json(t.variable)}});
+        terms.push_back(
+            Json{{"coefficient", t.coefficient}, {"variable", variable_json(t.variable)}});
       }
       j["terms"] = terms;
       j["constant"] = e.constraint.constant;
       break;
     }
-    case ObserverExpr::Kind::Not: j["not"] = expr_json(e.children.at(0)); break;
+    case ObserverExpr::Kind::Not:
+      j["not"] = expr_json(e.children.at(0));
+      break;
     case ObserverExpr::Kind::And:
     case ObserverExpr::Kind::Or: {
       Json arr = Json::array();
@@ -138,14 +141,20 @@ std::string spec_to_json(const Spec& s) {
   }
   j["robots"] = robots;
   Json preds = Json::array();
-  for (const Predicate& p : s.predicates) preds.push_back(Json{{"name", p.name}, {"role", to_string(p.role)}});
+  for (const Predicate& p : s.predicates)
+    preds.push_back(Json{{"name", p.name}, {"role", to_string(p.role)}});
   j["predicates"] = preds;
   const GlobalController& g = s.global;
-  j["global"] = Json{{"predicate", g.predicate},      {"navigation", to_string(g.kind)},
-                     {"k", g.k},                      {"lambda", g.lambda},
-                     {"h", g.h},                      {"saturation_distance", g.saturation_distance},
-                     {"gain", g.gain},                {"eps1", g.eps1},
-                     {"eps2", g.eps2},                {"eps3", g.eps3}};
+  j["global"] = Json{{"predicate", g.predicate},
+                     {"navigation", to_string(g.kind)},
+                     {"k", g.k},
+                     {"lambda", g.lambda},
+                     {"h", g.h},
+                     {"saturation_distance", g.saturation_distance},
+                     {"gain", g.gain},
+                     {"eps1", g.eps1},
+                     {"eps2", g.eps2},
+                     {"eps3", g.eps3}};
   Json ctrls = Json::array();
   for (const ControllerLaw& c : s.controllers) {
     Json cj;
@@ -160,7 +169,8 @@ std::string spec_to_json(const Spec& s) {
       Json a = Json::array();
       for (std::size_t r = 0; r < c.matrix_rows; ++r) {
         Json row = Json::array();
-        for (std::size_t col = 0; col < c.matrix_cols && r * c.matrix_cols + col < c.a.size(); ++col) {
+        for (std::size_t col = 0; col < c.matrix_cols && r * c.matrix_cols + col < c.a.size();
+             ++col) {
           row.push_back(c.a[r * c.matrix_cols + col]);
         }
         a.push_back(row);
@@ -173,7 +183,8 @@ std::string spec_to_json(const Spec& s) {
       for (const Equation& e : c.equations) {
         Json terms = Json::array();
         for (const Equation::Term& t : e.terms) {
-          terms.push_back(Json{{"coefficient", t.coefficient}, {"coordinate", coordinate_name(t.coordinate)}});
+          terms.push_back(
+              Json{{"coefficient", t.coefficient}, {"coordinate", coordinate_name(t.coordinate)}});
         }
         eqs.push_back(Json{{"text", to_string(e)}, {"terms", terms}, {"constant", e.constant}});
       }
@@ -200,7 +211,8 @@ std::string spec_to_json(const Spec& s) {
   j["controllers"] = ctrls;
   Json obs = Json::array();
   for (const Observer& o : s.observers) {
-    obs.push_back(Json{{"predicate", o.predicate}, {"text", to_string(o.expr)}, {"expr", expr_json(o.expr)}});
+    obs.push_back(
+        Json{{"predicate", o.predicate}, {"text", to_string(o.expr)}, {"expr", expr_json(o.expr)}});
   }
   j["observers"] = obs;
   j["simulation"] = Json{{"sampling_period", s.sim.sampling_period},
@@ -238,7 +250,8 @@ class JsonSpans {
 
  private:
   void ws() {
-    while (p_ < s_.size() && (s_[p_] == ' ' || s_[p_] == '\t' || s_[p_] == '\n' || s_[p_] == '\r')) ++p_;
+    while (p_ < s_.size() && (s_[p_] == ' ' || s_[p_] == '\t' || s_[p_] == '\n' || s_[p_] == '\r'))
+      ++p_;
   }
 
   std::string string_token() {
@@ -262,9 +275,12 @@ class JsonSpans {
   static std::string escape(const std::string& key) {
     std::string out;
     for (char c : key) {
-      if (c == '~') out += "~0";
-      else if (c == '/') out += "~1";
-      else out += c;
+      if (c == '~')
+        out += "~0";
+      else if (c == '/')
+        out += "~1";
+      else
+        out += c;
     }
     return out;
   }
@@ -419,12 +435,16 @@ class JsonReader {
         pr.range = at(p + "/name");
         std::string role;
         if (string_field(pj, p, "role", role, true)) {
-          if (role == "observation") pr.role = Role::Observation;
-          else if (role == "controller") pr.role = Role::Controller;
-          else if (role == "global") pr.role = Role::Global;
+          if (role == "observation")
+            pr.role = Role::Observation;
+          else if (role == "controller")
+            pr.role = Role::Controller;
+          else if (role == "global")
+            pr.role = Role::Global;
           else {
-            schema(p + "/role", "unknown role \"" + role + "\"; expected \"observation\", "
-                                "\"controller\" or \"global\"");
+            schema(p + "/role", "unknown role \"" + role +
+                                    "\"; expected \"observation\", "
+                                    "\"controller\" or \"global\"");
             continue;
           }
         }
@@ -446,14 +466,17 @@ class JsonReader {
       }
       std::string kind;
       if (string_field(*g, "/global", "navigation", kind, false)) {
-        if (auto k = navigation_kind_from_string(kind)) gc.kind = *k;
-        else schema("/global/navigation", "unknown navigation kind \"" + kind +
-                                              "\"; expected \"normalized\", \"printed\" or \"pairwise\"");
+        if (auto k = navigation_kind_from_string(kind))
+          gc.kind = *k;
+        else
+          schema("/global/navigation",
+                 "unknown navigation kind \"" + kind +
+                     "\"; expected \"normalized\", \"printed\" or \"pairwise\"");
       }
-      static const char* const kNames[] = {"k", "lambda", "h", "saturation_distance", "gain", "eps1",
-                                           "eps2", "eps3"};
-      double* fields[] = {&gc.k, &gc.lambda, &gc.h, &gc.saturation_distance, &gc.gain, &gc.eps1,
-                          &gc.eps2, &gc.eps3};
+      static const char* const kNames[] = {"k",    "lambda", "h",    "saturation_distance",
+                                           "gain", "eps1",   "eps2", "eps3"};
+      double* fields[] = {&gc.k,    &gc.lambda, &gc.h,    &gc.saturation_distance,
+                          &gc.gain, &gc.eps1,   &gc.eps2, &gc.eps3};
       for (std::size_t i = 0; i < 8; ++i) {
         number_field(*g, "/global", kNames[i], *fields[i], false);
         gc.value_ranges.set(kNames[i], at(std::string("/global/") + kNames[i]));
@@ -582,7 +605,8 @@ class JsonReader {
     return v && point_value(*v, ptr + "/" + key, out);
   }
 
-  const Json* object_field(const Json& obj, const std::string& ptr, const char* key, bool required) {
+  const Json* object_field(const Json& obj, const std::string& ptr, const char* key,
+                           bool required) {
     const Json* v = field(obj, ptr, key, required);
     if (v && !v->is_object()) {
       schema(ptr + "/" + key, std::string("\"") + key + "\" must be an object");
@@ -701,9 +725,9 @@ class JsonReader {
     ObserverExpr e;
     e.range = at(p);
     if (depth > opt_.max_depth) {
-      diags_.error("nesting-too-deep", at(p),
-                   "observer expression nested deeper than " + std::to_string(opt_.max_depth) +
-                       " levels");
+      diags_.error(
+          "nesting-too-deep", at(p),
+          "observer expression nested deeper than " + std::to_string(opt_.max_depth) + " levels");
       ok = false;
       return e;
     }
@@ -721,11 +745,12 @@ class JsonReader {
       if (!j.contains(key)) continue;
       e.kind = key[0] == 'a' ? ObserverExpr::Kind::And : ObserverExpr::Kind::Or;
       const Json& arr = j[key];
-      if (!arr.is_array() || arr.size() < 2) {
-        schema(p + "/" + key, std::string("\"") + key + "\" must be an array of two or more expressions");
+      if (!arr.is_array()) {
+        schema(p + "/" + key, std::string("\"") + key + "\" must be an array of expressions");
         ok = false;
         return e;
       }
+      // Fewer than two operands is reported by check_spec (invalid-observer).
       for (std::size_t i = 0; i < arr.size(); ++i) {
         e.children.push_back(expr(arr[i], p + "/" + key + "/" + std::to_string(i), depth + 1, ok));
       }
@@ -736,12 +761,17 @@ class JsonReader {
     c.range = e.range;
     std::string op;
     if (string_field(j, p, "op", op, true)) {
-      if (op == "<") c.op = Comparison::Less;
-      else if (op == "<=") c.op = Comparison::LessEqual;
-      else if (op == ">") c.op = Comparison::Greater;
-      else if (op == ">=") c.op = Comparison::GreaterEqual;
+      if (op == "<")
+        c.op = Comparison::Less;
+      else if (op == "<=")
+        c.op = Comparison::LessEqual;
+      else if (op == ">")
+        c.op = Comparison::Greater;
+      else if (op == ">=")
+        c.op = Comparison::GreaterEqual;
       else {
-        schema(p + "/op", "unknown comparison \"" + op + "\"; expected \"<\", \"<=\", \">\" or \">=\"");
+        schema(p + "/op",
+               "unknown comparison \"" + op + "\"; expected \"<\", \"<=\", \">\" or \">=\"");
         ok = false;
       }
     } else {
@@ -795,7 +825,8 @@ class JsonReader {
       v.range = at(p + "/controller");
       return true;
     }
-    schema(p + "/kind", "unknown variable kind \"" + kind + "\"; expected \"x\", \"y\", \"dist\" or \"timer\"");
+    schema(p + "/kind",
+           "unknown variable kind \"" + kind + "\"; expected \"x\", \"y\", \"dist\" or \"timer\"");
     return false;
   }
 
@@ -841,8 +872,8 @@ std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file
     // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
     auto colon = msg.find(": ");
     if (colon != std::string::npos) msg = msg.substr(colon + 2);
-    diags.error("json-syntax", {file, std::min(at, file->text().size()),
-                                std::min(at + 1, file->text().size())},
+    diags.error("json-syntax",
+                {file, std::min(at, file->text().size()), std::min(at + 1, file->text().size())},
                 "invalid JSON: " + msg);
     return std::nullopt;
   } catch (const Json::exception& e) {

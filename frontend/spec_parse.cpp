@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <set>
 
 #include "frontend/formula_print.h"
 
@@ -54,31 +56,55 @@ enum class Tok : std::uint8_t {
 
 const char* describe(Tok t) {
   switch (t) {
-    case Tok::End: return "end of file";
+    case Tok::End:
+      return "end of file";
     case Tok::DeclBreak:
-    case Tok::LineBreak: return "end of line";
-    case Tok::Ident: return "identifier";
-    case Tok::Number: return "number";
-    case Tok::String: return "string";
-    case Tok::LParen: return "'('";
-    case Tok::RParen: return "')'";
-    case Tok::LBracket: return "'['";
-    case Tok::RBracket: return "']'";
-    case Tok::Comma: return "','";
-    case Tok::Semicolon: return "';'";
-    case Tok::Colon: return "':'";
-    case Tok::Equals: return "'='";
-    case Tok::Plus: return "'+'";
-    case Tok::Minus: return "'-'";
-    case Tok::Star: return "'*'";
-    case Tok::Less: return "'<'";
-    case Tok::LessEqual: return "'<='";
-    case Tok::Greater: return "'>'";
-    case Tok::GreaterEqual: return "'>='";
-    case Tok::Amp: return "'&'";
-    case Tok::Pipe: return "'|'";
-    case Tok::Bang: return "'!'";
-    case Tok::Error: return "invalid character";
+    case Tok::LineBreak:
+      return "end of line";
+    case Tok::Ident:
+      return "identifier";
+    case Tok::Number:
+      return "number";
+    case Tok::String:
+      return "string";
+    case Tok::LParen:
+      return "'('";
+    case Tok::RParen:
+      return "')'";
+    case Tok::LBracket:
+      return "'['";
+    case Tok::RBracket:
+      return "']'";
+    case Tok::Comma:
+      return "','";
+    case Tok::Semicolon:
+      return "';'";
+    case Tok::Colon:
+      return "':'";
+    case Tok::Equals:
+      return "'='";
+    case Tok::Plus:
+      return "'+'";
+    case Tok::Minus:
+      return "'-'";
+    case Tok::Star:
+      return "'*'";
+    case Tok::Less:
+      return "'<'";
+    case Tok::LessEqual:
+      return "'<='";
+    case Tok::Greater:
+      return "'>'";
+    case Tok::GreaterEqual:
+      return "'>='";
+    case Tok::Amp:
+      return "'&'";
+    case Tok::Pipe:
+      return "'|'";
+    case Tok::Bang:
+      return "'!'";
+    case Tok::Error:
+      return "invalid character";
   }
   return "token";
 }
@@ -90,9 +116,7 @@ struct Token {
   std::string_view text;
 };
 
-bool is_ident_start(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-}
+bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_ident_char(char c) { return is_ident_start(c) || (c >= '0' && c <= '9'); }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
@@ -156,17 +180,28 @@ class Lexer {
     }
     auto two = [&](char second) { return pos_ + 1 < s_.size() && s_[pos_ + 1] == second; };
     switch (c) {
-      case '(': return single(Tok::LParen);
-      case ')': return single(Tok::RParen);
-      case '[': return single(Tok::LBracket);
-      case ']': return single(Tok::RBracket);
-      case ',': return single(Tok::Comma);
-      case ';': return single(Tok::Semicolon);
-      case ':': return single(Tok::Colon);
-      case '+': return single(Tok::Plus);
-      case '-': return single(Tok::Minus);
-      case '*': return single(Tok::Star);
-      case '!': return single(Tok::Bang);
+      case '(':
+        return single(Tok::LParen);
+      case ')':
+        return single(Tok::RParen);
+      case '[':
+        return single(Tok::LBracket);
+      case ']':
+        return single(Tok::RBracket);
+      case ',':
+        return single(Tok::Comma);
+      case ';':
+        return single(Tok::Semicolon);
+      case ':':
+        return single(Tok::Colon);
+      case '+':
+        return single(Tok::Plus);
+      case '-':
+        return single(Tok::Minus);
+      case '*':
+        return single(Tok::Star);
+      case '!':
+        return single(Tok::Bang);
       case '=':
         if (two('=')) return pair(Tok::Equals);
         return single(Tok::Equals);
@@ -182,7 +217,8 @@ class Lexer {
       case '|':
         if (two('|')) return pair(Tok::Pipe);
         return single(Tok::Pipe);
-      default: break;
+      default:
+        break;
     }
     // UTF-8 spellings of ≤ ≥ ¬ ∧ ∨ and the minus sign.
     static const struct {
@@ -201,9 +237,12 @@ class Lexer {
     // One (possibly multi-byte, possibly invalid) character.
     std::size_t n = 1;
     unsigned char uc = static_cast<unsigned char>(c);
-    if (uc >= 0xF0) n = 4;
-    else if (uc >= 0xE0) n = 3;
-    else if (uc >= 0xC0) n = 2;
+    if (uc >= 0xF0)
+      n = 4;
+    else if (uc >= 0xE0)
+      n = 3;
+    else if (uc >= 0xC0)
+      n = 2;
     for (std::size_t i = 1; i < n; ++i) {
       if (pos_ + i >= s_.size() || (static_cast<unsigned char>(s_[pos_ + i]) & 0xC0) != 0x80) {
         n = i;
@@ -261,16 +300,14 @@ class Lexer {
 struct LineError {};
 
 const std::vector<std::string>& top_keywords() {
-  static const std::vector<std::string> k = {"task",       "workspace",   "robot",
-                                             "global",     "controller",  "observation",
-                                             "simulation", "formula"};
+  static const std::vector<std::string> k = {"task",       "workspace",   "robot",      "global",
+                                             "controller", "observation", "simulation", "formula"};
   return k;
 }
 
 const std::vector<std::string>& global_keywords() {
-  static const std::vector<std::string> k = {"navigation", "k",    "lambda", "h",
-                                             "saturation_distance", "gain", "eps1", "eps2",
-                                             "eps3"};
+  static const std::vector<std::string> k = {
+      "navigation", "k", "lambda", "h", "saturation_distance", "gain", "eps1", "eps2", "eps3"};
   return k;
 }
 
@@ -339,7 +376,7 @@ class SpecParser {
  private:
   // A declaration of `name` had a syntax error and was dropped: semantic
   // diagnostics `code` located at `name` would only repeat it.
-  void suppress(const char* code, const std::string& name) { suppressed_.emplace_back(code, name); }
+  void suppress(const char* code, const std::string& name) { suppressed_.emplace(code, name); }
 
   bool suppressed(const Diagnostic& d) const {
     if (!d.range.valid() || d.range.end > file_->text().size() || d.range.begin > d.range.end) {
@@ -347,10 +384,7 @@ class SpecParser {
     }
     std::string_view text =
         std::string_view(file_->text()).substr(d.range.begin, d.range.end - d.range.begin);
-    for (const auto& [code, name] : suppressed_) {
-      if (d.code == code && text == name) return true;
-    }
-    return false;
+    return suppressed_.count({d.code, std::string(text)}) > 0;
   }
 
   // ---- tokens ----
@@ -378,13 +412,17 @@ class SpecParser {
 
   std::string found() const {
     switch (cur_.kind) {
-      case Tok::Ident: return "identifier " + quote(cur_.text);
-      case Tok::Number: return "number " + quote(cur_.text);
-      case Tok::String: return "string " + std::string(cur_.text);
+      case Tok::Ident:
+        return "identifier " + quote(cur_.text);
+      case Tok::Number:
+        return "number " + quote(cur_.text);
+      case Tok::String:
+        return "string " + std::string(cur_.text);
       case Tok::Error:
         if (!cur_.text.empty() && cur_.text[0] == '"') return "an unterminated string";
         return "invalid character " + quote(cur_.text);
-      default: return describe(cur_.kind);
+      default:
+        return describe(cur_.kind);
     }
   }
 
@@ -435,7 +473,8 @@ class SpecParser {
     }
     if (cur_.kind == Tok::Ident) {
       std::string w(cur_.text);
-      std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return std::tolower(c); });
+      std::transform(w.begin(), w.end(), w.begin(),
+                     [](unsigned char c) { return std::tolower(c); });
       if (w == "nan" || w == "inf" || w == "infinity") {
         fail(range(b, cur_.end), "non-finite-number",
              "expected a finite number for " + what + ", found " + quote(cur_.text));
@@ -503,18 +542,20 @@ class SpecParser {
     if (w == "observation") return observation_decl();
     if (w == "simulation") return simulation_decl();
     if (w == "formula") return formula_decl();
-    Diagnostic& d = diags_.error("unknown-keyword", range(kw),
-                                 "unknown declaration " + quote(w) + "; expected " +
-                                     join_quoted(top_keywords()));
-    if (auto m = closest_match(w, top_keywords())) d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
+    Diagnostic& d = diags_.error(
+        "unknown-keyword", range(kw),
+        "unknown declaration " + quote(w) + "; expected " + join_quoted(top_keywords()));
+    if (auto m = closest_match(w, top_keywords()))
+      d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
     advance();
     throw LineError{};
   }
 
   bool once(SourceRange& first, const Token& kw, const char* what) {
     if (first.valid()) {
-      diags_.error("duplicate-declaration", range(kw), std::string("second '") + what +
-                                                           "' declaration")
+      diags_
+          .error("duplicate-declaration", range(kw),
+                 std::string("second '") + what + "' declaration")
           .notes.push_back({first, "first declared here"});
       return false;
     }
@@ -592,10 +633,11 @@ class SpecParser {
 
   [[noreturn]] void unknown_attribute(const Token& a, const char* decl,
                                       const std::vector<std::string>& attrs) {
-    Diagnostic& d = diags_.error("unknown-keyword", range(a),
-                                 "unknown property " + quote(a.text) + " of " + decl +
-                                     "; expected " + join_quoted(attrs));
-    if (auto m = closest_match(a.text, attrs)) d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
+    Diagnostic& d = diags_.error(
+        "unknown-keyword", range(a),
+        "unknown property " + quote(a.text) + " of " + decl + "; expected " + join_quoted(attrs));
+    if (auto m = closest_match(a.text, attrs))
+      d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
     if (std::find(top_keywords().begin(), top_keywords().end(), a.text) != top_keywords().end()) {
       d.notes.push_back({{}, "a declaration starts in column 1; remove the indentation"});
     }
@@ -603,8 +645,9 @@ class SpecParser {
   }
 
   void missing_attribute(const Token& kw, const char* decl, const char* attr, const char* example) {
-    diags_.error("missing-property", range(kw),
-                 std::string(decl) + " declaration has no '" + attr + "'")
+    diags_
+        .error("missing-property", range(kw),
+               std::string(decl) + " declaration has no '" + attr + "'")
         .notes.push_back({{}, std::string("add it, e.g. '") + example + "'"});
   }
 
@@ -765,14 +808,22 @@ class SpecParser {
       }
       Num v = number(what);
       g.value_ranges.set(k.text, v.range);
-      if (k.text == "k") g.k = v.value;
-      else if (k.text == "lambda") g.lambda = v.value;
-      else if (k.text == "h") g.h = v.value;
-      else if (k.text == "saturation_distance") g.saturation_distance = v.value;
-      else if (k.text == "gain") g.gain = v.value;
-      else if (k.text == "eps1") g.eps1 = v.value;
-      else if (k.text == "eps2") g.eps2 = v.value;
-      else if (k.text == "eps3") g.eps3 = v.value;
+      if (k.text == "k")
+        g.k = v.value;
+      else if (k.text == "lambda")
+        g.lambda = v.value;
+      else if (k.text == "h")
+        g.h = v.value;
+      else if (k.text == "saturation_distance")
+        g.saturation_distance = v.value;
+      else if (k.text == "gain")
+        g.gain = v.value;
+      else if (k.text == "eps1")
+        g.eps1 = v.value;
+      else if (k.text == "eps2")
+        g.eps2 = v.value;
+      else if (k.text == "eps3")
+        g.eps3 = v.value;
     });
     (void)kw;
     if (first) spec_.global = g;
@@ -790,11 +841,16 @@ class SpecParser {
       seen.mark(*this, k);
       Num v = number(quote(k.text) + " of the simulation");
       s.value_ranges.set(k.text, v.range);
-      if (k.text == "sampling_period") s.sampling_period = v.value;
-      else if (k.text == "horizon") s.horizon = v.value;
-      else if (k.text == "rtol") s.rtol = v.value;
-      else if (k.text == "atol") s.atol = v.value;
-      else if (k.text == "goal_tolerance") s.goal_tolerance = v.value;
+      if (k.text == "sampling_period")
+        s.sampling_period = v.value;
+      else if (k.text == "horizon")
+        s.horizon = v.value;
+      else if (k.text == "rtol")
+        s.rtol = v.value;
+      else if (k.text == "atol")
+        s.atol = v.value;
+      else if (k.text == "goal_tolerance")
+        s.goal_tolerance = v.value;
     });
     if (first) spec_.sim = s;
   }
@@ -823,14 +879,17 @@ class SpecParser {
         continue;
       }
       if (cur_.kind == Tok::DeclBreak || cur_.kind == Tok::End) {
-        diags_.error("unexpected-token", here(), "expected ']' to close " + what + ", found " + found())
+        diags_
+            .error("unexpected-token", here(),
+                   "expected ']' to close " + what + ", found " + found())
             .notes.push_back({range(open), "'[' opened here"});
         throw LineError{};
       }
       if (cur_.kind != Tok::Number && cur_.kind != Tok::Minus && cur_.kind != Tok::Plus &&
           !(cur_.kind == Tok::Ident && is_non_finite_word())) {
-        diags_.error(cur_.kind == Tok::Error ? "bad-character" : "unexpected-token", here(),
-                     "expected a number or ']' in " + what + ", found " + found())
+        diags_
+            .error(cur_.kind == Tok::Error ? "bad-character" : "unexpected-token", here(),
+                   "expected a number or ']' in " + what + ", found " + found())
             .notes.push_back({range(open), "'[' opened here"});
         throw LineError{};
       }
@@ -881,9 +940,9 @@ class SpecParser {
                        SourceRange& first_equation, bool& law_line) {
     {
       // An equation line starts with a coordinate, a number or a sign.
-      bool equation_line =
-          cur_.kind == Tok::Number || cur_.kind == Tok::Minus || cur_.kind == Tok::Plus ||
-          ((is_word("x") || is_word("y")) && peek_is_lparen());
+      bool equation_line = cur_.kind == Tok::Number || cur_.kind == Tok::Minus ||
+                           cur_.kind == Tok::Plus ||
+                           ((is_word("x") || is_word("y")) && peek_is_lparen());
       if (equation_line) {
         law_line = true;
         Equation e = equation();
@@ -917,9 +976,10 @@ class SpecParser {
         law.value_ranges.set("offset_scale", v.range);
       } else if (k.text == "A" || k.text == "B") {
         if (first_equation.valid()) {
-          diags_.error("mixed-law-forms", range(k),
-                       "controller " + quote(law.predicate) +
-                           " mixes matrices with equations; give either A and B or equations")
+          diags_
+              .error("mixed-law-forms", range(k),
+                     "controller " + quote(law.predicate) +
+                         " mixes matrices with equations; give either A and B or equations")
               .notes.push_back({first_equation, "first equation here"});
           throw LineError{};
         }
@@ -1141,8 +1201,9 @@ class SpecParser {
       ObserverExpr e = observer_or();
       skip_line_breaks();
       if (cur_.kind != Tok::RParen) {
-        diags_.error(cur_.kind == Tok::Error ? "bad-character" : "unexpected-token", here(),
-                     "expected ')' to close the '(', found " + found())
+        diags_
+            .error(cur_.kind == Tok::Error ? "bad-character" : "unexpected-token", here(),
+                   "expected ')' to close the '(', found " + found())
             .notes.push_back({range(t), "'(' opened here"});
         throw LineError{};
       }
@@ -1166,15 +1227,24 @@ class SpecParser {
     linear(c.terms, c.constant, 1.0, var, what);
     skip_line_breaks();
     switch (cur_.kind) {
-      case Tok::Less: c.op = Comparison::Less; break;
-      case Tok::LessEqual: c.op = Comparison::LessEqual; break;
-      case Tok::Greater: c.op = Comparison::Greater; break;
-      case Tok::GreaterEqual: c.op = Comparison::GreaterEqual; break;
+      case Tok::Less:
+        c.op = Comparison::Less;
+        break;
+      case Tok::LessEqual:
+        c.op = Comparison::LessEqual;
+        break;
+      case Tok::Greater:
+        c.op = Comparison::Greater;
+        break;
+      case Tok::GreaterEqual:
+        c.op = Comparison::GreaterEqual;
+        break;
       case Tok::Equals:
         fail(here(), "unexpected-token",
              "equality is not an observer comparison (it almost never holds for real numbers); "
              "use '<', '<=', '>' or '>='");
-      default: expected("a comparison ('<', '<=', '>' or '>=')");
+      default:
+        expected("a comparison ('<', '<=', '>' or '>=')");
     }
     advance();
     linear(c.terms, c.constant, -1.0, var, what);
@@ -1235,7 +1305,8 @@ class SpecParser {
                                  "unknown observer quantity " + quote(cur_.text) +
                                      "; expected x(R), y(R), dist(R, S), dist(R, (x, y)) or "
                                      "timer(c)");
-    if (auto m = closest_match(cur_.text, fns)) d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
+    if (auto m = closest_match(cur_.text, fns))
+      d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
     throw LineError{};
   }
 
@@ -1321,8 +1392,9 @@ class SpecParser {
   void finish_missing_sections() {
     SourceRange start{file_, 0, 0};
     auto missing = [&](const char* what, const char* example) {
-      diags_.error("missing-section", start, std::string("the spec has no '") + what +
-                                                 "' declaration")
+      diags_
+          .error("missing-section", start,
+                 std::string("the spec has no '") + what + "' declaration")
           .notes.push_back({{}, std::string("add one, e.g. '") + example + "'"});
     };
     if (!task_seen_.valid()) missing("task", "task my_task");
@@ -1345,7 +1417,7 @@ class SpecParser {
   Spec spec_;
   SourceRange task_seen_, workspace_seen_, sim_seen_, formula_seen_, global_seen_;
   std::vector<std::string> robot_names_with_errors_;
-  std::vector<std::pair<std::string, std::string>> suppressed_;
+  std::set<std::pair<std::string, std::string>> suppressed_;
   bool too_many_robots_reported_ = false;
   std::vector<ltl::ApOccurrence> aps_;
   bool formula_ok_ = false;
@@ -1408,8 +1480,19 @@ std::string num(double v) { return format_number(v); }
 
 class Checker {
  public:
+  // Note [checker indexes]: names are looked up through maps (first
+  // declaration wins) so that the checks stay O(n log n) on inputs with
+  // tens of thousands of declarations or references (fuzzers make those).
   Checker(Spec& spec, Diagnostics& diags, const SpecParseOptions& opt)
-      : spec_(spec), diags_(diags), opt_(opt) {}
+      : spec_(spec), diags_(diags), opt_(opt) {
+    for (std::size_t i = 0; i < spec_.robots.size(); ++i) robots_.emplace(spec_.robots[i].name, i);
+    for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
+      predicates_.emplace(spec_.predicates[i].name, i);
+    }
+    for (std::size_t i = 0; i < spec_.controllers.size(); ++i) {
+      controllers_.emplace(spec_.controllers[i].predicate, i);
+    }
+  }
 
   void run(const std::vector<ltl::ApOccurrence>* aps) {
     check_numbers();
@@ -1439,7 +1522,7 @@ class Checker {
     const Workspace& w = spec_.workspace;
     if (has_workspace()) {
       finite(w.center.x, w.value_ranges.find("center", w.range), "the workspace centre");
-    finite(w.center.y, w.value_ranges.find("center", w.range), "the workspace centre");
+      finite(w.center.y, w.value_ranges.find("center", w.range), "the workspace centre");
       finite(w.radius, w.value_ranges.find("radius", w.range), "the workspace radius");
     }
     for (const Robot& r : spec_.robots) {
@@ -1450,8 +1533,10 @@ class Checker {
       finite(r.goal.y, pick(r.goal_range, r.range), "the goal of robot '" + r.name + "'");
     }
     for (const ControllerLaw& c : spec_.controllers) {
-      for (double v : c.a) finite(v, pick(c.a_range, c.range), "an entry of A of '" + c.predicate + "'");
-      for (double v : c.b) finite(v, pick(c.b_range, c.range), "an entry of B of '" + c.predicate + "'");
+      for (double v : c.a)
+        finite(v, pick(c.a_range, c.range), "an entry of A of '" + c.predicate + "'");
+      for (double v : c.b)
+        finite(v, pick(c.b_range, c.range), "an entry of B of '" + c.predicate + "'");
       for (const Equation& e : c.equations) {
         finite(e.constant, pick(e.range, c.range), "a constant of an equation");
         for (const Equation::Term& t : e.terms) {
@@ -1480,21 +1565,18 @@ class Checker {
 
   void check_robots() {
     const Workspace& w = spec_.workspace;
-    bool ws_ok = has_workspace() && std::isfinite(w.radius) && w.radius > 0 && std::isfinite(w.center.x) &&
-                 std::isfinite(w.center.y);
+    bool ws_ok = has_workspace() && std::isfinite(w.radius) && w.radius > 0 &&
+                 std::isfinite(w.center.x) && std::isfinite(w.center.y);
     for (std::size_t i = 0; i < spec_.robots.size(); ++i) {
       const Robot& r = spec_.robots[i];
-      for (std::size_t j = 0; j < i; ++j) {
-        if (spec_.robots[j].name == r.name) {
-          error("duplicate-robot", r.range, "robot '" + r.name + "' is declared twice")
-              .notes.push_back({spec_.robots[j].range, "first declared here"});
-          break;
-        }
+      if (std::size_t j = robots_.at(r.name); j != i) {
+        error("duplicate-robot", r.range, "robot '" + r.name + "' is declared twice")
+            .notes.push_back({spec_.robots[j].range, "first declared here"});
       }
       if (std::isfinite(r.radius) && !(r.radius > 0)) {
-        error("invalid-radius", pick(r.radius_range, r.range),
-              "robot '" + r.name + "' has radius " + num(r.radius) +
-                  "; expected a positive number");
+        error(
+            "invalid-radius", pick(r.radius_range, r.range),
+            "robot '" + r.name + "' has radius " + num(r.radius) + "; expected a positive number");
       }
       if (!ws_ok || !std::isfinite(r.radius) || !(r.radius > 0)) continue;
       inside(r, r.start, r.start_range, "starts");
@@ -1535,8 +1617,9 @@ class Checker {
                 "robots '" + a.name + "' and '" + b.name + "' overlap at their " +
                     (start ? "start" : "goal") + " positions: centre distance " + num(d) + " < " +
                     num(a.radius) + " + " + num(b.radius))
-              .notes.push_back({pick(start ? a.start_range : a.goal_range, a.range),
-                                "'" + a.name + "' " + (start ? "starts" : "has its goal") + " here"});
+              .notes.push_back(
+                  {pick(start ? a.start_range : a.goal_range, a.range),
+                   "'" + a.name + "' " + (start ? "starts" : "has its goal") + " here"});
           break;
         }
       }
@@ -1547,38 +1630,36 @@ class Checker {
     std::vector<const Predicate*> globals;
     for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
       const Predicate& p = spec_.predicates[i];
-      bool dup = false;
-      for (std::size_t j = 0; j < i; ++j) {
-        if (spec_.predicates[j].name == p.name) {
-          error("duplicate-predicate", p.range,
-                "predicate '" + p.name + "' is declared twice (as " + to_string(p.role) +
-                    ", first as " + to_string(spec_.predicates[j].role) + ")")
-              .notes.push_back({spec_.predicates[j].range, "first declared here"});
-          dup = true;
-          break;
-        }
+      if (std::size_t j = predicates_.at(p.name); j != i) {
+        error("duplicate-predicate", p.range,
+              "predicate '" + p.name + "' is declared twice (as " + to_string(p.role) +
+                  ", first as " + to_string(spec_.predicates[j].role) + ")")
+            .notes.push_back({spec_.predicates[j].range, "first declared here"});
+        continue;
       }
-      if (dup) continue;
       if (!ltl::is_plain_ap_name(p.name)) {
         Diagnostic& d = error("bad-predicate-name", p.range,
-                              "'" + p.name + "' cannot be used as a predicate name: in a formula "
-                              "it reads as an operator or constant");
-        d.notes.push_back({{}, "LTL reserves true, false, xor, X F G U W R M V, and splits names "
-                               "like 'Gp' into 'G p'; choose another name"});
+                              "'" + p.name +
+                                  "' cannot be used as a predicate name: in a formula "
+                                  "it reads as an operator or constant");
+        d.notes.push_back({{},
+                           "LTL reserves true, false, xor, X F G U W R M V, and splits names "
+                           "like 'Gp' into 'G p'; choose another name"});
       }
       if (p.role == Role::Global) globals.push_back(&p);
     }
     if (globals.empty()) {
       error("missing-global", SourceRange{first_file(), 0, 0},
             "the spec declares no global predicate")
-          .notes.push_back({{}, "add a global controller, e.g. 'global g' (paper Sec. II: every "
-                                "task is □G ∧ φ)"});
+          .notes.push_back({{},
+                            "add a global controller, e.g. 'global g' (paper Sec. II: every "
+                            "task is □G ∧ φ)"});
     }
     for (std::size_t i = 1; i < globals.size(); ++i) {
       error("multiple-globals", globals[i]->range,
             "a second global predicate '" + globals[i]->name + "'; exactly one is allowed")
-          .notes.push_back({globals[0]->range, "the global predicate '" + globals[0]->name +
-                                                   "' is declared here"});
+          .notes.push_back({globals[0]->range,
+                            "the global predicate '" + globals[0]->name + "' is declared here"});
     }
   }
 
@@ -1600,10 +1681,12 @@ class Checker {
                 const std::string& owner) {
     if (!std::isfinite(v)) {
       error("non-finite-number", pr.find(name, fb),
-            std::string("'") + name + "' of " + owner + " is " + num(v) + "; expected a finite number");
+            std::string("'") + name + "' of " + owner + " is " + num(v) +
+                "; expected a finite number");
     } else if (!(v > 0)) {
       error("invalid-parameter", pr.find(name, fb),
-            std::string("'") + name + "' of " + owner + " is " + num(v) + "; expected a positive number");
+            std::string("'") + name + "' of " + owner + " is " + num(v) +
+                "; expected a positive number");
     }
   }
 
@@ -1615,8 +1698,9 @@ class Checker {
     positive(g.k, pr, "k", g.range, owner);
     if (std::isfinite(g.k) && g.k > 0 && g.k < 1) {
       error("invalid-parameter", pr.find("k", g.range),
-            "'k' of the global controller is " + num(g.k) + "; the navigation-function exponent "
-            "must be at least 1");
+            "'k' of the global controller is " + num(g.k) +
+                "; the navigation-function exponent "
+                "must be at least 1");
     }
     positive(g.lambda, pr, "lambda", g.range, owner);
     positive(g.h, pr, "h", g.range, owner);
@@ -1635,13 +1719,15 @@ class Checker {
             bool given = pr.find("saturation_distance", SourceRange{}).valid();
             error("invalid-parameter", pr.find("saturation_distance", g.range),
                   std::string(given ? "" : "the default ") + "'saturation_distance' " +
-                      num(g.saturation_distance) +
-                      " must exceed the sum of the radii of robots '" + spec_.robots[i].name +
-                      "' and '" + spec_.robots[j].name + "' (" + num(rr) + ")")
-                .notes.push_back({{}, std::string("the saturated proximity divides by d_s² - "
-                                                  "(r_i + r_j)² (mrnf.md §5)") +
-                                          (given ? "" : "; set 'saturation_distance' in the "
-                                                        "global block")});
+                      num(g.saturation_distance) + " must exceed the sum of the radii of robots '" +
+                      spec_.robots[i].name + "' and '" + spec_.robots[j].name + "' (" + num(rr) +
+                      ")")
+                .notes.push_back({{},
+                                  std::string("the saturated proximity divides by d_s² - "
+                                              "(r_i + r_j)² (mrnf.md §5)") +
+                                      (given ? ""
+                                             : "; set 'saturation_distance' in the "
+                                               "global block")});
             return;
           }
         }
@@ -1650,16 +1736,16 @@ class Checker {
   }
 
   bool resolve_robot(RobotRef& r, const char* context) {
-    if (auto i = spec_.robot_index(r.name)) {
-      r.index = *i;
+    if (auto it = robots_.find(r.name); it != robots_.end()) {
+      r.index = it->second;
       return true;
     }
-    Diagnostic& d = error("undeclared-robot", r.range,
-                          "unknown robot '" + r.name + "' in " + context);
+    Diagnostic& d =
+        error("undeclared-robot", r.range, "unknown robot '" + r.name + "' in " + context);
     std::vector<std::string> names;
-    for (const Robot& rb : spec_.robots) names.push_back(rb.name);
-    if (auto m = closest_match(r.name, names)) {
-      d.notes.push_back({spec_.find_robot(*m)->range, "did you mean '" + *m + "'?"});
+    for (const auto& [name, i] : robots_) names.push_back(name);
+    if (auto m = suggest(r.name, names)) {
+      d.notes.push_back({spec_.robots[robots_.at(*m)].range, "did you mean '" + *m + "'?"});
     }
     return false;
   }
@@ -1669,7 +1755,7 @@ class Checker {
     // Every controller predicate has exactly one law entry.
     for (const Predicate& p : spec_.predicates) {
       if (p.role != Role::Controller) continue;
-      if (!spec_.find_controller(p.name)) {
+      if (!controllers_.count(p.name)) {
         error("missing-law", p.range, "controller '" + p.name + "' has no control law");
       }
     }
@@ -1679,7 +1765,8 @@ class Checker {
       c.rows_a.clear();
       c.rows_b.clear();
       positive(c.gain, c.value_ranges, "gain", c.range, ctx);
-      finite(c.offset_scale, c.value_ranges.find("offset_scale", c.range), "'offset_scale' of " + ctx);
+      finite(c.offset_scale, c.value_ranges.find("offset_scale", c.range),
+             "'offset_scale' of " + ctx);
       bool moves_ok = !c.moves.empty();
       if (c.moves.empty()) {
         error("missing-property", c.range, ctx + " does not say which robots it moves")
@@ -1706,11 +1793,16 @@ class Checker {
       switch (c.form) {
         case LawForm::None:
           error("missing-law", c.range, ctx + " has no control law")
-              .notes.push_back({{}, "give 'A [...]' and 'B [...]' over the stacked state (x1 y1 "
-                                    "x2 y2 ...), or equations such as 'x(R1) - x(R2) = 0.1'"});
+              .notes.push_back({{},
+                                "give 'A [...]' and 'B [...]' over the stacked state (x1 y1 "
+                                "x2 y2 ...), or equations such as 'x(R1) - x(R2) = 0.1'"});
           break;
-        case LawForm::Matrix: if (moves_ok) matrix_law(c, moved, n); break;
-        case LawForm::Equations: equation_law(c, moved, n, moves_ok); break;
+        case LawForm::Matrix:
+          if (moves_ok) matrix_law(c, moved, n);
+          break;
+        case LawForm::Equations:
+          equation_law(c, moved, n, moves_ok);
+          break;
       }
     }
   }
@@ -1737,14 +1829,14 @@ class Checker {
       ok = false;
     }
     if (c.matrix_rows != n && c.matrix_rows != restricted) {
-      Diagnostic& d =
-          error("matrix-size", pick(c.a_range, c.range),
-                "A of " + ctx + " has " + std::to_string(c.matrix_rows) + " rows; expected " +
-                    std::to_string(n) + " (the whole stacked state) or " +
-                    std::to_string(restricted) + " (the rows of the " +
-                    std::to_string(c.moves.size()) +
-                    (c.moves.size() == 1 ? " robot it moves)" : " robots it moves)"));
-      d.notes.push_back({c.value_ranges.find("moves", c.range), "the moved robots are listed here"});
+      Diagnostic& d = error("matrix-size", pick(c.a_range, c.range),
+                            "A of " + ctx + " has " + std::to_string(c.matrix_rows) +
+                                " rows; expected " + std::to_string(n) +
+                                " (the whole stacked state) or " + std::to_string(restricted) +
+                                " (the rows of the " + std::to_string(c.moves.size()) +
+                                (c.moves.size() == 1 ? " robot it moves)" : " robots it moves)"));
+      d.notes.push_back(
+          {c.value_ranges.find("moves", c.range), "the moved robots are listed here"});
       ok = false;
     }
     if (c.b.size() != c.matrix_rows) {
@@ -1767,7 +1859,8 @@ class Checker {
           error("law-moves-unlisted-robot", pick(at, pick(c.a_range, c.range)),
                 "row " + std::to_string(row + 1) + " of A/B of " + ctx + " drives " +
                     (row % 2 ? "y(" : "x(") + spec_.robots[row / 2].name +
-                    "), but the controller does not move robot '" + spec_.robots[row / 2].name + "'")
+                    "), but the controller does not move robot '" + spec_.robots[row / 2].name +
+                    "'")
               .notes.push_back({c.value_ranges.find("moves", c.range),
                                 "add it to 'moves' or make the row zero"});
           return;
@@ -1813,8 +1906,9 @@ class Checker {
         error("law-moves-unlisted-robot", d.robot.range,
               "this equation drives " + std::string(d.axis == Axis::X ? "x(" : "y(") +
                   d.robot.name + "), but " + ctx + " does not move robot '" + d.robot.name + "'")
-            .notes.push_back({{}, "the first coordinate of an equation is the one it drives; add '" +
-                                      d.robot.name + "' to 'moves' or reorder the terms"});
+            .notes.push_back({{},
+                              "the first coordinate of an equation is the one it drives; add '" +
+                                  d.robot.name + "' to 'moves' or reorder the terms"});
         ok = false;
         continue;
       }
@@ -1858,11 +1952,12 @@ class Checker {
         SourceRange at = c.form == LawForm::Equations && r < c.equations.size()
                              ? c.equations[r].range
                              : pick(c.a_range, c.range);
-        diags_.warning("negative-diagonal", at,
-                       "the row of controller '" + c.predicate + "' that drives " +
-                           (coord % 2 ? "y(" : "x(") + spec_.robots[coord / 2].name +
-                           ") has diagonal element " + num(d) +
-                           "; it pushes the robot away from the zero set")
+        diags_
+            .warning("negative-diagonal", at,
+                     "the row of controller '" + c.predicate + "' that drives " +
+                         (coord % 2 ? "y(" : "x(") + spec_.robots[coord / 2].name +
+                         ") has diagonal element " + num(d) +
+                         "; it pushes the robot away from the zero set")
             .notes.push_back({{}, "the paper requires a non-negative diagonal (Sec. IV)"});
       }
     }
@@ -1886,15 +1981,10 @@ class Checker {
         break;
       }
       case Variable::Kind::Timer: {
-        bool found = false;
-        for (std::size_t i = 0; i < spec_.controllers.size(); ++i) {
-          if (spec_.controllers[i].predicate == v.controller) {
-            v.controller_index = i;
-            found = true;
-          }
-        }
-        if (!found) {
-          const Predicate* p = spec_.find_predicate(v.controller);
+        auto it = controllers_.find(v.controller);
+        if (it != controllers_.end()) v.controller_index = it->second;
+        if (it == controllers_.end()) {
+          const Predicate* p = predicate(v.controller);
           if (p && p->role == Role::Controller) {
             // A controller predicate whose law is missing: reported as missing-law.
           } else if (p) {
@@ -1904,10 +1994,11 @@ class Checker {
                       " predicate; a timer counts the time a controller predicate is active")
                 .notes.push_back({p->range, "declared here"});
           } else {
-            Diagnostic& d = error("undeclared-predicate", v.range,
-                                  "timer(" + v.controller + "): no controller '" + v.controller + "'");
-            if (auto m = closest_match(v.controller, spec_.controller_predicates())) {
-              d.notes.push_back({spec_.find_predicate(*m)->range, "did you mean '" + *m + "'?"});
+            Diagnostic& d =
+                error("undeclared-predicate", v.range,
+                      "timer(" + v.controller + "): no controller '" + v.controller + "'");
+            if (auto m = suggest(v.controller, spec_.controller_predicates())) {
+              d.notes.push_back({predicate(*m)->range, "did you mean '" + *m + "'?"});
             }
           }
           ok = false;
@@ -1936,9 +2027,11 @@ class Checker {
       finite(e.constraint.constant, e.range, "a constant of the observer");
       return;
     }
-    bool arity_ok = e.kind == ObserverExpr::Kind::Not ? e.children.size() == 1 : e.children.size() >= 2;
+    bool arity_ok =
+        e.kind == ObserverExpr::Kind::Not ? e.children.size() == 1 : e.children.size() >= 2;
     if (!arity_ok) {
-      error("invalid-observer", e.range, "malformed observer expression (wrong number of operands)");
+      error("invalid-observer", e.range,
+            "malformed observer expression (wrong number of operands)");
       ok = false;
       return;
     }
@@ -1946,12 +2039,15 @@ class Checker {
   }
 
   void check_observers() {
+    std::set<std::string> observed;
+    for (const Observer& o : spec_.observers) observed.insert(o.predicate);
     for (const Predicate& p : spec_.predicates) {
       if (p.role != Role::Observation) continue;
-      if (!spec_.find_observer(p.name)) {
+      if (!observed.count(p.name)) {
         error("missing-observer", p.range, "observation '" + p.name + "' has no observer")
-            .notes.push_back({{}, "write it after a ':', e.g. 'observation " + p.name +
-                                      ": x(R1) - x(R2) >= 0.3'"});
+            .notes.push_back(
+                {{},
+                 "write it after a ':', e.g. 'observation " + p.name + ": x(R1) - x(R2) >= 0.3'"});
       }
     }
     for (Observer& o : spec_.observers) {
@@ -1984,12 +2080,11 @@ class Checker {
     // Iterative walk (formulas are DAGs; depth is bounded by the parser, but
     // be safe for formulas built in code).
     std::vector<ltl::Formula> stack{nnf};
-    std::vector<std::size_t> seen;
+    std::set<std::size_t> seen;
     while (!stack.empty()) {
       ltl::Formula g = stack.back();
       stack.pop_back();
-      if (std::find(seen.begin(), seen.end(), g.id()) != seen.end()) continue;
-      seen.push_back(g.id());
+      if (!seen.insert(g.id()).second) continue;
       if (g.is(ltl::Op::Not) && g[0].is(ltl::Op::Ap) && g[0].ap_name() == name) return true;
       for (const ltl::Formula& c : g.children()) stack.push_back(c);
     }
@@ -1997,30 +2092,30 @@ class Checker {
   }
 
   void check_formula(const std::vector<ltl::ApOccurrence>& aps) {
-    std::vector<std::string> reported;
+    std::set<std::string> reported;
     std::vector<std::string> declared;
-    for (const Predicate& p : spec_.predicates) declared.push_back(p.name);
+    for (const auto& [name, i] : predicates_) declared.push_back(name);
     for (const ltl::ApOccurrence& a : aps) {
-      if (spec_.find_predicate(a.name)) continue;
-      if (std::find(reported.begin(), reported.end(), a.name) != reported.end()) continue;
-      reported.push_back(a.name);
+      if (predicates_.count(a.name)) continue;
+      if (!reported.insert(a.name).second) continue;
       Diagnostic& d = error("undeclared-predicate", a.range,
                             "predicate '" + a.name + "' is used in the formula but not declared");
-      if (const Robot* r = spec_.find_robot(a.name)) {
-        d.notes.push_back({r->range, "'" + a.name + "' is a robot, not a predicate"});
-      } else if (auto m = closest_match(a.name, declared)) {
-        d.notes.push_back({spec_.find_predicate(*m)->range, "did you mean '" + *m + "'?"});
+      if (auto r = robots_.find(a.name); r != robots_.end()) {
+        d.notes.push_back({spec_.robots[r->second].range, "'" + a.name + "' is a robot, not a predicate"});
+      } else if (auto m = suggest(a.name, declared)) {
+        d.notes.push_back({predicate(*m)->range, "did you mean '" + *m + "'?"});
       } else {
-        d.notes.push_back({{}, "declare it with a role: 'observation " + a.name +
-                                   ": ...', 'controller " + a.name + "' or 'global " + a.name + "'"});
+        d.notes.push_back({{},
+                           "declare it with a role: 'observation " + a.name +
+                               ": ...', 'controller " + a.name + "' or 'global " + a.name + "'"});
       }
     }
-    std::vector<std::string> used = spec_.formula.atomic_propositions();
-    for (const Predicate& p : spec_.predicates) {
+    std::vector<std::string> used_list = spec_.formula.atomic_propositions();
+    std::set<std::string> used(used_list.begin(), used_list.end());
+    for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
+      const Predicate& p = spec_.predicates[i];
       if (p.role == Role::Global) continue;  // □global is implied
-      if (std::find(used.begin(), used.end(), p.name) == used.end() &&
-          std::count_if(spec_.predicates.begin(), spec_.predicates.end(),
-                        [&](const Predicate& q) { return q.name == p.name; }) == 1) {
+      if (!used.count(p.name) && predicates_.at(p.name) == i) {
         diags_.warning("unused-predicate", p.range,
                        std::string(to_string(p.role)) + " predicate '" + p.name +
                            "' is declared but not used in the formula");
@@ -2040,8 +2135,10 @@ class Checker {
                 " is implied), so this part of the formula can never hold")
           .notes.push_back({spec_.global.range, "declared global here"});
     }
-    if (!g.empty()) spec_.task = ltl::Formula::And({ltl::Formula::G(ltl::Formula::ap(g)), spec_.formula});
-    else spec_.task = spec_.formula;
+    if (!g.empty())
+      spec_.task = ltl::Formula::And({ltl::Formula::G(ltl::Formula::ap(g)), spec_.formula});
+    else
+      spec_.task = spec_.formula;
   }
 
   static bool preceded_by_negation(const SourceRange& r) {
@@ -2053,9 +2150,26 @@ class Checker {
     return p >= 2 && s.compare(p - 2, 2, "\xC2\xAC") == 0;
   }
 
+  const Predicate* predicate(const std::string& name) const {
+    auto it = predicates_.find(name);
+    return it == predicates_.end() ? nullptr : &spec_.predicates[it->second];
+  }
+
+  // "Did you mean" suggestions cost an edit distance per candidate: give at
+  // most kMaxSuggestions of them, over at most kMaxCandidates candidates.
+  std::optional<std::string> suggest(const std::string& word,
+                                     const std::vector<std::string>& candidates) {
+    static constexpr std::size_t kMaxSuggestions = 100, kMaxCandidates = 2000;
+    if (suggestions_ >= kMaxSuggestions || candidates.size() > kMaxCandidates) return std::nullopt;
+    ++suggestions_;
+    return closest_match(word, candidates);
+  }
+
   Spec& spec_;
   Diagnostics& diags_;
   const SpecParseOptions& opt_;
+  std::map<std::string, std::size_t> robots_, predicates_, controllers_;
+  std::size_t suggestions_ = 0;
 };
 
 }  // namespace

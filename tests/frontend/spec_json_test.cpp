@@ -47,7 +47,8 @@ TEST_P(SpecJsonRoundTrip, SpecToJsonToSpecGivesIdenticalJson) {
   }
   std::vector<double> x = s->start_state(), timers(s->controllers.size(), 1.0);
   for (std::size_t i = 0; i < s->observers.size(); ++i) {
-    EXPECT_EQ(evaluate(back->observers[i].expr, x, timers), evaluate(s->observers[i].expr, x, timers));
+    EXPECT_EQ(evaluate(back->observers[i].expr, x, timers),
+              evaluate(s->observers[i].expr, x, timers));
     EXPECT_EQ(to_string(back->observers[i].expr), to_string(s->observers[i].expr));
   }
 }
@@ -79,9 +80,10 @@ TEST(SpecJson, SchemaAndSemanticErrorsPointAtTheValue) {
   EXPECT_FALSE(spec_from_json(file, d).has_value());
   std::vector<std::pair<std::string, std::uint32_t>> got;
   for (const Diagnostic& x : d) got.emplace_back(x.code, file->position(x.range.begin).line);
-  EXPECT_EQ(got, (std::vector<std::pair<std::string, std::uint32_t>>{
-                     {"json-schema", 4}, {"invalid-radius", 4}, {"outside-workspace", 5},
-                     {"undeclared-predicate", 7}}))
+  EXPECT_EQ(got, (std::vector<std::pair<std::string, std::uint32_t>>{{"json-schema", 4},
+                                                                     {"invalid-radius", 4},
+                                                                     {"outside-workspace", 5},
+                                                                     {"undeclared-predicate", 7}}))
       << render_text(d);
 }
 
@@ -90,8 +92,9 @@ TEST(SpecJson, DeeplyNestedInputDoesNotOverflow) {
   Diagnostics d;
   EXPECT_FALSE(spec_from_json(source(deep), d).has_value());
   EXPECT_TRUE(d.has_errors());
-  std::string obs = "{\"format\": \"ltlc-spec\", \"version\": 1, \"observers\": [{\"predicate\": "
-                    "\"o\", \"expr\": ";
+  std::string obs =
+      "{\"format\": \"ltlc-spec\", \"version\": 1, \"observers\": [{\"predicate\": "
+      "\"o\", \"expr\": ";
   for (int i = 0; i < 5000; ++i) obs += "{\"not\": ";
   obs += "{}" + std::string(5000, '}') + "}]}";
   Diagnostics d2;

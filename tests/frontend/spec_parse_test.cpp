@@ -47,32 +47,31 @@ std::multiset<std::string> error_codes(const std::string& text) {
 
 Spec paper() {
   Diagnostics d;
-  auto s = parse_spec(source(read_file(LTLC_SOURCE_DIR "/specs/loizou2004.ltlc"), "loizou2004.ltlc"), d);
+  auto s =
+      parse_spec(source(read_file(LTLC_SOURCE_DIR "/specs/loizou2004.ltlc"), "loizou2004.ltlc"), d);
   EXPECT_TRUE(s.has_value()) << render_text(d);
   EXPECT_TRUE(d.empty()) << render_text(d);
   return s ? *s : Spec{};
 }
 
 // The matrices exactly as printed in the paper (Sec. IV).
-const std::vector<double> kPrintedA1 = {
-    1, 0, -1, 0,  0, 0,  0, 0,  //
-    0, 1, 0,  -1, 0, 0,  0, 0,  //
-    0, 0, 1,  0,  -1, 0, 0, 0,  //
-    0, 0, 0,  1,  0, -1, 0, 0,  //
-    -1, 0, 0, 0,  1, 0,  0, 0,  //
-    0, -1, 0, 0,  0, 1,  0, 0,  //
-    0, 0, 0,  0,  0, 0,  1, 0,  //
-    0, 0, 0,  0,  0, 0,  0, 1};
+const std::vector<double> kPrintedA1 = {1,  0,  -1, 0,  0,  0,  0, 0,  //
+                                        0,  1,  0,  -1, 0,  0,  0, 0,  //
+                                        0,  0,  1,  0,  -1, 0,  0, 0,  //
+                                        0,  0,  0,  1,  0,  -1, 0, 0,  //
+                                        -1, 0,  0,  0,  1,  0,  0, 0,  //
+                                        0,  -1, 0,  0,  0,  1,  0, 0,  //
+                                        0,  0,  0,  0,  0,  0,  1, 0,  //
+                                        0,  0,  0,  0,  0,  0,  0, 1};
 const std::vector<double> kPrintedB1 = {-1, 1, 0, -2, 1, 1, 0, 0};
-const std::vector<double> kPrintedA2 = {
-    1,  0,  -1, 0,  0, 0, 0,  0,   //
-    0,  1,  0,  -1, 0, 0, 0,  0,   //
-    0,  0,  1,  0,  0, 0, -1, 0,   //
-    0,  0,  0,  1,  0, 0, 0,  -1,  //
-    0,  0,  0,  0,  1, 0, -1, 0,   //
-    0,  0,  0,  0,  0, 1, 0,  -1,  //
-    -1, 0,  0,  0,  0, 0, 1,  0,   //
-    0,  -1, 0,  0,  0, 0, 0,  1};
+const std::vector<double> kPrintedA2 = {1,  0,  -1, 0,  0, 0, 0,  0,   //
+                                        0,  1,  0,  -1, 0, 0, 0,  0,   //
+                                        0,  0,  1,  0,  0, 0, -1, 0,   //
+                                        0,  0,  0,  1,  0, 0, 0,  -1,  //
+                                        0,  0,  0,  0,  1, 0, -1, 0,   //
+                                        0,  0,  0,  0,  0, 1, 0,  -1,  //
+                                        -1, 0,  0,  0,  0, 0, 1,  0,   //
+                                        0,  -1, 0,  0,  0, 0, 0,  1};
 const std::vector<double> kPrintedB2 = {1, -1, 1, 1, 1, -1, -2, 0};
 
 TEST(SpecPaper, RobotsWorkspaceAndParameters) {
@@ -252,8 +251,7 @@ TEST(SpecObserver, EvaluatesLikeADirectComputation) {
     std::vector<double> timers = {t(rng)};
     double dab = std::hypot(x[0] - x[2], x[1] - x[3]);
     double dbp = std::hypot(x[2] - 0.5, x[3] + 0.5);
-    bool expect =
-        (!(dab < 0.5) && (2 * x[0] - x[3] + 1 >= 0.25 || timers[0] > 1.5)) || dbp <= 0.3;
+    bool expect = (!(dab < 0.5) && (2 * x[0] - x[3] + 1 >= 0.25 || timers[0] > 1.5)) || dbp <= 0.3;
     ASSERT_EQ(evaluate(e, x, timers), expect) << i;
   }
   EXPECT_EQ(to_string(e),
@@ -274,23 +272,28 @@ TEST(SpecDiagnostics, EachMistakeHasItsCode) {
   EXPECT_EQ(error_codes(ok_head + law + obs + "formula G g & (c W p)\n"),
             Codes{"undeclared-predicate"});
   EXPECT_EQ(error_codes(ok_head + "controller c\n  moves R1\n" + obs + f), Codes{"missing-law"});
-  EXPECT_EQ(error_codes(ok_head + "controller c\n  moves R1\n  A [1 0 0 0; 0 1 0 0; 0 0 1 0]\n"
-                                  "  B [0 0 0]\n" + obs + f),
+  EXPECT_EQ(error_codes(ok_head +
+                        "controller c\n  moves R1\n  A [1 0 0 0; 0 1 0 0; 0 0 1 0]\n"
+                        "  B [0 0 0]\n" +
+                        obs + f),
             Codes{"matrix-size"});
   EXPECT_EQ(error_codes(ok_head + law + "observation o: x(R9) >= 0\n" + f),
             Codes{"undeclared-robot"});
-  EXPECT_EQ(error_codes(ok_head + law + obs + f + "robot R3 radius 0.05 start (-1, 0.12) goal (0, 0)\n"),
-            Codes{"robots-overlap"});
-  EXPECT_EQ(error_codes(ok_head + law + obs + f + "robot R3 radius 0.05 start (0, 1.46) goal (0, 0)\n"),
-            Codes{"outside-workspace"});
+  EXPECT_EQ(
+      error_codes(ok_head + law + obs + f + "robot R3 radius 0.05 start (-1, 0.12) goal (0, 0)\n"),
+      Codes{"robots-overlap"});
+  EXPECT_EQ(
+      error_codes(ok_head + law + obs + f + "robot R3 radius 0.05 start (0, 1.46) goal (0, 0)\n"),
+      Codes{"outside-workspace"});
   EXPECT_EQ(error_codes(ok_head + law + obs + f + "robot R3 radius inf start (0, 1) goal (0, 0)\n"),
             Codes{"non-finite-number"});
   EXPECT_EQ(error_codes(ok_head + law + obs + "formula\n"), Codes{"empty-formula"});
   EXPECT_EQ(error_codes(ok_head + law + obs + "formula G g & (c W o) & X !g\n"),
             Codes{"negated-global"});
   EXPECT_EQ(error_codes(ok_head + law + obs + f + "global h\n"), Codes{"multiple-globals"});
-  EXPECT_EQ(error_codes(ok_head + law + obs + f + "robot R1 radius 0.05 start (0, 1) goal (0, 0)\n"),
-            Codes{"duplicate-robot"});
+  EXPECT_EQ(
+      error_codes(ok_head + law + obs + f + "robot R1 radius 0.05 start (0, 1) goal (0, 0)\n"),
+      Codes{"duplicate-robot"});
   EXPECT_EQ(error_codes(ok_head + law + obs + f + "observation c: y(R1) >= 0\n"),
             Codes{"duplicate-predicate"});
   EXPECT_EQ(error_codes(ok_head + law + obs + f + "controler d\n"), Codes{"unknown-keyword"});
@@ -302,13 +305,13 @@ TEST(SpecDiagnostics, EachMistakeHasItsCode) {
 TEST(SpecDiagnostics, AllIndependentErrorsAreReported) {
   Diagnostics d;
   auto s = parse_spec(source("task t\n"
-                             "workspace center (0, 0) radius 1.5 extra\n"          // 2
+                             "workspace center (0, 0) radius 1.5 extra\n"  // 2
                              "robot R1 radius 0.05 start (0, 0) goal (1, 0)\n"
                              "robot R2 radius 0.05 start (0.5, 0) goal (1 0.5)\n"  // 4
-                             "global g\n  k 4\n  gian 2\n"                          // 7
-                             "controller c\n  moves R1\n  x(R1) = = 0\n"            // 10
+                             "global g\n  k 4\n  gian 2\n"                         // 7
+                             "controller c\n  moves R1\n  x(R1) = = 0\n"           // 10
                              "observation o: x(R1) >= 0.5\n"
-                             "formula G g & (c W o))\n"),                           // 12
+                             "formula G g & (c W o))\n"),  // 12
                       d);
   EXPECT_FALSE(s.has_value());
   std::vector<std::uint32_t> lines;
@@ -333,9 +336,10 @@ TEST(SpecDiagnostics, DidYouMean) {
 
 TEST(SpecDiagnostics, FormulaErrorsPointIntoTheSpec) {
   Diagnostics d;
-  auto file = source("task t\nworkspace center (0, 0) radius 1\n"
-                     "robot R radius 0.1 start (0, 0) goal (0.5, 0)\nglobal g\n"
-                     "formula G g &   # comment\n    (g U\n");
+  auto file = source(
+      "task t\nworkspace center (0, 0) radius 1\n"
+      "robot R radius 0.1 start (0, 0) goal (0.5, 0)\nglobal g\n"
+      "formula G g &   # comment\n    (g U\n");
   EXPECT_FALSE(parse_spec(file, d).has_value());
   ASSERT_EQ(d.size(), 1u) << render_text(d);
   EXPECT_EQ(d.items()[0].code, "missing-operand");
@@ -375,11 +379,12 @@ TEST(SpecSyntax, UnicodeOperators) {
 }
 
 TEST(SpecSyntax, DeepNestingIsAnErrorNotACrash) {
-  std::string deep = "task t\nworkspace center (0, 0) radius 1\n"
-                     "robot R radius 0.1 start (0, 0) goal (0.5, 0)\nglobal g\n"
-                     "observation o: " + std::string(200000, '(') + "x(R) > 0" +
-                     std::string(200000, ')') + "\nformula G g & " + std::string(200000, '!') +
-                     "o\n";
+  std::string deep =
+      "task t\nworkspace center (0, 0) radius 1\n"
+      "robot R radius 0.1 start (0, 0) goal (0.5, 0)\nglobal g\n"
+      "observation o: " +
+      std::string(200000, '(') + "x(R) > 0" + std::string(200000, ')') + "\nformula G g & " +
+      std::string(200000, '!') + "o\n";
   std::multiset<std::string> codes = error_codes(deep);
   EXPECT_EQ(codes, (std::multiset<std::string>{"nesting-too-deep", "nesting-too-deep"}));
 }
@@ -399,8 +404,7 @@ TEST(SpecSyntax, TooManyRobots) {
 }
 
 TEST(SpecData, SpecsInTheRepositoryAreValid) {
-  for (const char* name :
-       {"loizou2004", "swap2", "cell_transport", "timer3", "refine_needed"}) {
+  for (const char* name : {"loizou2004", "swap2", "cell_transport", "timer3", "refine_needed"}) {
     std::string path = std::string(LTLC_SOURCE_DIR) + "/specs/" + name + ".ltlc";
     Diagnostics d;
     auto s = parse_spec(source(read_file(path), path), d);

@@ -27,15 +27,68 @@ std::uint64_t base_seed() {
   return 20041214;  // fixed by default: the test is deterministic
 }
 
-const char* const kTokens[] = {
-    "(", ")", "[", "]", ",", ";", ":", "=", "#", "\n", "\n  ", "  ", "-", "+", "*", "1e999",
-    "nan", "inf", "x(", "y(R1)", "dist(", "timer(", "robot ", "controller c\n", "  moves R1\n",
-    "  A [", "observation ", "global ", "formula ", "G ", "X ", "U", "W", "&", "|", "!", ">=",
-    "<", "0.5", "-3", "R1", "R2", "R4", "pf1", "\"", "\xE2\x96\xA1", "\xC3", "\xFF", "\t",
-    "\r\n", "((((((((", "))))", "end", "k", "gain", "0", "1e-320"};
+const char* const kTokens[] = {"(",
+                               ")",
+                               "[",
+                               "]",
+                               ",",
+                               ";",
+                               ":",
+                               "=",
+                               "#",
+                               "\n",
+                               "\n  ",
+                               "  ",
+                               "-",
+                               "+",
+                               "*",
+                               "1e999",
+                               "nan",
+                               "inf",
+                               "x(",
+                               "y(R1)",
+                               "dist(",
+                               "timer(",
+                               "robot ",
+                               "controller c\n",
+                               "  moves R1\n",
+                               "  A [",
+                               "observation ",
+                               "global ",
+                               "formula ",
+                               "G ",
+                               "X ",
+                               "U",
+                               "W",
+                               "&",
+                               "|",
+                               "!",
+                               ">=",
+                               "<",
+                               "0.5",
+                               "-3",
+                               "R1",
+                               "R2",
+                               "R4",
+                               "pf1",
+                               "\"",
+                               "\xE2\x96\xA1",
+                               "\xC3",
+                               "\xFF",
+                               "\t",
+                               "\r\n",
+                               "((((((((",
+                               "))))",
+                               "end",
+                               "k",
+                               "gain",
+                               "0",
+                               "1e-320"};
 
 std::string mutate(std::string s, std::mt19937_64& rng) {
-  auto pick = [&](std::size_t n) { return n == 0 ? 0 : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
+  auto pick = [&](std::size_t n) {
+    return n == 0 ? 0 : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+  };
   int rounds = 1 + static_cast<int>(pick(4));
   for (int r = 0; r < rounds; ++r) {
     std::size_t pos = pick(s.size() + 1);
@@ -69,8 +122,10 @@ std::string mutate(std::string s, std::mt19937_64& rng) {
       }
       default:  // delete or add indentation at a line start
         if (std::size_t nl = s.find('\n', pos); nl != std::string::npos) {
-          if (nl + 1 < s.size() && s[nl + 1] == ' ') s.erase(nl + 1, 1 + pick(2));
-          else s.insert(nl + 1, "  ");
+          if (nl + 1 < s.size() && s[nl + 1] == ' ')
+            s.erase(nl + 1, 1 + pick(2));
+          else
+            s.insert(nl + 1, "  ");
         }
         break;
     }
@@ -190,6 +245,29 @@ TEST(SpecRobustness, LargeInputsStayLinear) {
   EXPECT_FALSE(s.has_value());
   // 20000 unknown keywords, and A and B of the wrong size.
   EXPECT_EQ(d.error_count(), 20002u);
+}
+
+TEST(SpecRobustness, ManyNamesStayFast) {
+  // 20000 observation predicates, 20000 undeclared propositions, 20000
+  // references to unknown robots: every lookup must be sub-linear.
+  std::string text = "task t\nworkspace center (0, 0) radius 1\n"
+                     "robot R radius 0.1 start (0, 0) goal (0.5, 0)\nglobal g\n";
+  std::string formula = "formula G g";
+  for (int i = 0; i < 20000; ++i) {
+    text += "observation o" + std::to_string(i) + ": x(Q" + std::to_string(i) + ") > 0\n";
+    formula += " & u" + std::to_string(i);
+  }
+  text += formula + "\n";
+  auto file = std::make_shared<const SourceFile>("names.ltlc", text);
+  Diagnostics d;
+  EXPECT_FALSE(parse_spec(file, d).has_value());
+  std::size_t robots = 0, preds = 0;
+  for (const Diagnostic& x : d) {
+    robots += x.code == "undeclared-robot";
+    preds += x.code == "undeclared-predicate";
+  }
+  EXPECT_EQ(robots, 20000u);
+  EXPECT_EQ(preds, 20000u);
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ if [[ $# -eq 0 ]]; then
 else
   for c in "$@"; do
     case "$c" in
+      *.expected) continue ;;  # so that `spec/*` can be passed
       /*) cases+=("$(realpath --relative-to="$here" "$c")") ;;
       *) cases+=("$c") ;;
     esac
