@@ -25,7 +25,7 @@ std::optional<Automaton> powerset(const Automaton& aut, std::size_t max_states,
 /// Moore partition refinement of the deterministic `det`, read as a DFA
 /// with the states in `final` accepting and missing letters leading to a
 /// rejecting sink.  Returns the minimal DFA with the sink's class removed
-/// (trimmed), its states in BFS order; `final_out` receives the finality
+/// (trimmed), its states numbered by first occurrence; `final_out` receives the finality
 /// of each new state.  Acceptance sets and marks of `det` are ignored: the
 /// result has 0 sets.  An empty language gives one state without edges.
 Automaton minimize_dfa(const Automaton& det, const std::vector<bool>& final,
