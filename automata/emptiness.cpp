@@ -214,7 +214,28 @@ Automaton lasso_automaton(const ltl::Lasso& word, const std::shared_ptr<PropDict
 }
 
 bool accepts_lasso(const Automaton& aut, const ltl::Lasso& word) {
-  Automaton w = lasso_automaton(word, aut.dict(), aut.aps());
+  // Propositions unknown to the automaton's dictionary cannot occur in its
+  // guards: leave them out rather than registering them in the dictionary.
+  ltl::Lasso known;
+  std::vector<std::size_t> cols;
+  for (std::size_t j = 0; j < word.aps.size(); ++j)
+    if (aut.props().find(word.aps[j])) {
+      known.aps.push_back(word.aps[j]);
+      cols.push_back(j);
+    }
+  auto project = [&](const std::vector<ltl::Valuation>& part) {
+    std::vector<ltl::Valuation> res;
+    for (const ltl::Valuation& v : part) {
+      if (v.size() != word.aps.size()) throw InvalidArgument("accepts_lasso: bad valuation size");
+      ltl::Valuation p;
+      for (std::size_t j : cols) p.push_back(v[j]);
+      res.push_back(std::move(p));
+    }
+    return res;
+  };
+  known.prefix = project(word.prefix);
+  known.cycle = project(word.cycle);
+  Automaton w = lasso_automaton(known, aut.dict(), aut.aps());
   return !is_empty(product(w, aut));
 }
 

@@ -49,7 +49,9 @@ Automaton lasso_automaton(const ltl::Lasso& word, const std::shared_ptr<PropDict
                           const std::vector<std::size_t>& also = {});
 
 /// True iff `aut` accepts the lasso word u·v^ω.  Propositions of `aut` that
-/// the word does not mention are false in every letter.
+/// the word does not mention are false in every letter; propositions of the
+/// word unknown to aut's dictionary are ignored (the dictionary is not
+/// modified).
 bool accepts_lasso(const Automaton& aut, const ltl::Lasso& word);
 
 /// True iff L(a) ⊆ L(b) can be refuted by a witness in L(a) ∩ L(not_b);
