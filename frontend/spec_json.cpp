@@ -452,7 +452,10 @@ class JsonReader {
       }
     }
     for (const Predicate& p : s.predicates) {
-      if (p.role == Role::Global && s.global.predicate.empty()) s.global.predicate = p.name;
+      if (p.role == Role::Global && s.global.predicate.empty()) {
+        s.global.predicate = p.name;
+        s.global.range = p.range;
+      }
     }
     if (const Json* g = object_field(root, "", "global", false)) {
       GlobalController& gc = s.global;

@@ -1507,8 +1507,15 @@ class Checker {
   }
 
  private:
+  // Every diagnostic gets a location: an element built without a range (a
+  // default, a field missing from JSON) is reported at the start of the file.
+  SourceRange located(const SourceRange& r) const {
+    if (r.valid()) return r;
+    return SourceRange{first_file(), 0, 0};
+  }
+
   Diagnostic& error(const char* code, const SourceRange& r, std::string msg) {
-    return diags_.error(code, r, std::move(msg));
+    return diags_.error(code, located(r), std::move(msg));
   }
 
   void finite(double v, const SourceRange& r, const std::string& what) {
@@ -1953,7 +1960,7 @@ class Checker {
                              ? c.equations[r].range
                              : pick(c.a_range, c.range);
         diags_
-            .warning("negative-diagonal", at,
+            .warning("negative-diagonal", located(at),
                      "the row of controller '" + c.predicate + "' that drives " +
                          (coord % 2 ? "y(" : "x(") + spec_.robots[coord / 2].name +
                          ") has diagonal element " + num(d) +
@@ -2116,7 +2123,7 @@ class Checker {
       const Predicate& p = spec_.predicates[i];
       if (p.role == Role::Global) continue;  // □global is implied
       if (!used.count(p.name) && predicates_.at(p.name) == i) {
-        diags_.warning("unused-predicate", p.range,
+        diags_.warning("unused-predicate", located(p.range),
                        std::string(to_string(p.role)) + " predicate '" + p.name +
                            "' is declared but not used in the formula");
       }
