@@ -79,8 +79,24 @@ std::string write_set(const std::filesystem::path& dir,
   return {};
 }
 
+int run_checked(const CompileOptions& o, Diagnostics& diags);
+
+// Limits of the explicit Δ table (InvalidArgument) or of the BDD package
+// (BddError) are reported as errors, not crashes.
 int run(const CompileOptions& o) {
   Diagnostics diags;
+  try {
+    return run_checked(o, diags);
+  } catch (const InvalidArgument& e) {
+    diags.error("synthesis-limit", {}, e.what());
+  } catch (const automata::BddError& e) {
+    diags.error("bdd-error", {}, e.what());
+  }
+  print_diagnostics(diags, o.json);
+  return kExitError;
+}
+
+int run_checked(const CompileOptions& o, Diagnostics& diags) {
   auto file = read_source(o.spec, diags);
   if (!file) {
     print_diagnostics(diags, o.json);

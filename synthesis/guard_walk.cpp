@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <unordered_set>
 
 namespace ltlc::synthesis::detail {
 
@@ -35,11 +36,22 @@ bool evaluate(int root, const VarMap& vm, ObservationBits o, ControllerBits c) {
   return root == 1;
 }
 
+// A walk over the nodes rather than bdd_support: BuDDy's bdd_support keeps a
+// buffer that is only released by bdd_done (a leak report under ASan).
 ObservationBits support_observations(const bdd& g, const VarMap& vm) {
   ObservationBits r = 0;
-  for (int s = bdd_support(g).id(); s > 1; s = bdd_high(s)) {
-    int v = bdd_var(s);
+  static thread_local std::vector<int> stack;
+  static thread_local std::unordered_set<int> seen;
+  stack.assign(1, g.id());
+  seen.clear();
+  while (!stack.empty()) {
+    int n = stack.back();
+    stack.pop_back();
+    if (n <= 1 || !seen.insert(n).second) continue;
+    int v = bdd_var(n);
     if (vm.kind(v) == VarMap::Obs) r |= ObservationBits{1} << vm.bit(v);
+    stack.push_back(bdd_low(n));
+    stack.push_back(bdd_high(n));
   }
   return r;
 }
