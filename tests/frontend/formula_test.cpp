@@ -37,6 +37,9 @@ TEST(Formula, HashConsingMakesEqualStructureTheSameNode) {
 }
 
 TEST(Formula, NodesAreFreedWithTheLastHandle) {
+  // The constants are pinned for the process's lifetime; create them first.
+  Formula pinned[] = {Formula::tt(), Formula::ff()};
+  (void)pinned;
   std::size_t before = Formula::live_nodes();
   {
     Formula f = P("G(zz_unique1 -> F zz_unique2) U X zz_unique3");
