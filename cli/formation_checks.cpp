@@ -1,0 +1,41 @@
+#include "cli/formation_checks.h"
+
+namespace ltlc::cli {
+
+std::vector<FormationReport> check_formations(const spec::Spec& spec, Diagnostics& diags) {
+  std::vector<FormationReport> out;
+  const std::size_t dim = spec.dimension();
+  for (const spec::ControllerLaw& c : spec.controllers) {
+    spec::LinearLaw law = spec::controller_matrix(spec, c.predicate);
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(dim), static_cast<Eigen::Index>(dim));
+    Eigen::VectorXd B(static_cast<Eigen::Index>(dim));
+    for (std::size_t r = 0; r < dim; ++r) {
+      B[static_cast<Eigen::Index>(r)] = law.b[r];
+      for (std::size_t k = 0; k < dim; ++k)
+        A(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = law.a[r * dim + k];
+    }
+    control::LinearController lc = control::make_linear_controller(c.predicate, A, B, law.gain, 1.0);
+    FormationReport rep{c.predicate, control::analyze_zero_set(lc)};
+    const auto& a = rep.analysis;
+    using Status = control::FormationAnalysis::Status;
+    if (a.status == Status::Inconsistent) {
+      diags.error("formation-inconsistent", c.range,
+                  "the law of controller '" + c.predicate +
+                      "' has no zero: Ax + B = 0 is inconsistent (least-squares residual " +
+                      spec::format_number(a.residual) + ", rank " + std::to_string(a.rank) + " of " +
+                      std::to_string(a.coordinates) + ")")
+          .notes.push_back({c.range, "the controller would push the robots forever; check A and B"});
+    } else if (a.status == Status::Underdetermined) {
+      diags.warning("formation-underdetermined", c.range,
+                    "the zero set of controller '" + c.predicate + "' has " +
+                        std::to_string(a.null_dimension) +
+                        " free directions (rank " + std::to_string(a.rank) + " of " +
+                        std::to_string(a.coordinates) +
+                        "): more freedom than a rigid translation; " + a.summary);
+    }
+    out.push_back(std::move(rep));
+  }
+  return out;
+}
+
+}  // namespace ltlc::cli
