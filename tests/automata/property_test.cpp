@@ -57,6 +57,22 @@ TEST(Property, AutomataAgreeWithEvaluatorAndWithEachOther) {
     Automaton ba = must_translate(f, dict, Determinism::Nondeterministic, true);
     Automaton neg = must_translate(nf, dict, Determinism::Nondeterministic);
     Automaton neg_au = must_translate(nf, dict, Determinism::Auto);
+    TranslateOptions det_opt;
+    det_opt.determinism = Determinism::Deterministic;
+    TranslateResult det = translate(f, dict, det_opt);
+    if (det.ok()) {
+      EXPECT_TRUE(det.automaton->is_deterministic());
+    } else {
+      // Only the honest negative answer is allowed, with the TGBA attached;
+      // it is never given for obligation formulas.
+      EXPECT_EQ(det.status, TranslateStatus::NoDeterministic);
+      EXPECT_FALSE(f.is_syntactic_obligation());
+      EXPECT_TRUE(det.automaton.has_value());
+    }
+    TranslateOptions raw_opt;
+    raw_opt.simplify = false;
+    raw_opt.determinism = Determinism::Nondeterministic;
+    Automaton raw = *translate(f, dict, raw_opt).automaton;
     auto tab = translate_tableau(f, dict);
     ASSERT_TRUE(tab.has_value());
     EXPECT_TRUE(ba.is_state_based());
@@ -90,6 +106,10 @@ TEST(Property, AutomataAgreeWithEvaluatorAndWithEachOther) {
       EXPECT_EQ(accepts_lasso(neg, w), !expected);
       if (k < 4) {
         EXPECT_EQ(accepts_lasso(*tab, w), expected);
+        EXPECT_EQ(accepts_lasso(raw, w), expected);
+        if (det.ok()) {
+          EXPECT_EQ(accepts_lasso(*det.automaton, w), expected);
+        }
       }
       ++checked_words;
     }
