@@ -5,10 +5,12 @@
 
 #include "automata/hoa.h"
 #include "cli/common.h"
+#include "cli/load_spec.h"
 #include "cli/version.h"
 #include "frontend/formula_parse.h"
 #include "frontend/formula_print.h"
-#include "frontend/spec_parse.h"
+#include "synthesis/codegen_pipeline.h"
+#include "synthesis/delta_table.h"
 #include "verify/check.h"
 #include "verify/excerpt.h"
 #include "verify/report.h"
@@ -40,6 +42,66 @@ struct CheckCommandOptions {
   bool no_physical = false;
   std::size_t max_line_bytes = 1 << 20;
   std::size_t max_states = 100000;
+  // Delta conformance (with --spec)
+  std::vector<std::string> sets;
+  std::string mode = "paper";
+  bool no_lookahead = false;
+  bool no_delta = false;
+};
+
+// Δ of the spec's synthesised table (synthesis/delta_table.h), stepped the
+// way `ltlc simulate` steps it (cli/closed_loop.cpp): step(s, O, previous
+// vector), then the lookahead of errata E6 unless --no-lookahead.  The trace's
+// `state` column holds table.state_names[s_k].
+class SynthesisDelta final : public verify::DeltaOracle {
+ public:
+  SynthesisDelta(synthesis::CompiledTask task, std::string global, bool lookahead)
+      : task_(std::move(task)), global_(std::move(global)), lookahead_(lookahead) {}
+  std::vector<std::string> observations() const override { return task_.nb.signature.observation_names; }
+  std::vector<std::string> controllers() const override { return task_.nb.signature.controller_names; }
+  std::string global() const override { return global_; }
+  std::optional<std::string> initial_state(std::span<const bool> obs) override {
+    auto s = synthesis::choose_initial(task_.nb, task_.table, obs_bits(obs));
+    if (!s) return std::nullopt;
+    return task_.table.state_names[*s];
+  }
+  std::optional<std::vector<bool>> delta(std::string_view state, std::span<const bool> obs,
+                                         std::span<const bool> previous) override {
+    auto s = state_id(state);
+    if (!s) return std::nullopt;
+    synthesis::ControllerBits prev = 0;
+    for (std::size_t i = 0; i < previous.size(); ++i) prev |= synthesis::ControllerBits{previous[i]} << i;
+    last_ = synthesis::step(task_.table, *s, obs_bits(obs), prev);
+    if (last_.status != synthesis::StepStatus::Ok) return std::nullopt;
+    synthesis::ControllerBits v =
+        lookahead_ ? synthesis::apply_lookahead(task_.table, last_, obs_bits(obs)) : last_.controllers;
+    std::vector<bool> out(controllers().size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = (v >> i) & 1;
+    return out;
+  }
+  std::optional<std::string> next_state(std::string_view, std::span<const bool>, std::span<const bool>) override {
+    // Called right after delta() for the same sample, when the recorded
+    // vector matched: the successor is the one Δ's step chose.
+    if (last_.status != synthesis::StepStatus::Ok) return std::nullopt;
+    return task_.table.state_names[last_.next];
+  }
+
+ private:
+  static synthesis::ObservationBits obs_bits(std::span<const bool> obs) {
+    synthesis::ObservationBits b = 0;
+    for (std::size_t i = 0; i < obs.size(); ++i) b |= synthesis::ObservationBits{obs[i]} << i;
+    return b;
+  }
+  std::optional<synthesis::StateId> state_id(std::string_view name) const {
+    for (std::size_t i = 0; i < task_.table.state_names.size(); ++i) {
+      if (task_.table.state_names[i] == name) return static_cast<synthesis::StateId>(i);
+    }
+    return std::nullopt;
+  }
+  synthesis::CompiledTask task_;
+  std::string global_;
+  bool lookahead_;
+  synthesis::StepResult last_;
 };
 
 std::optional<verify::TraceFormat> format_of(const std::string& path, const std::string& forced,
@@ -78,9 +140,10 @@ int run(const CheckCommandOptions& o) {
   }
   // ---- temporal properties ----
   std::optional<spec::Spec> spec;
+  std::unique_ptr<SynthesisDelta> delta;
   if (!o.spec.empty()) {
-    auto file = read_source(o.spec, diags);
-    if (file) spec = spec::parse_spec(file, diags);
+    spec = load_spec(o.spec, diags);
+    if (spec && !apply_overrides(*spec, o.sets, diags)) spec.reset();
     if (spec) {
       verify::TemporalSpec t;
       t.name = "ltl";
@@ -136,6 +199,22 @@ int run(const CheckCommandOptions& o) {
     ph.phi_tolerance = o.phi_tol.value_or(1e-6);
     ph.goal_epsilon = o.goal_eps.value_or(spec->sim.goal_tolerance);
   }
+  if (spec && !o.no_delta) {
+    synthesis::PipelineOptions popt;
+    popt.mode = o.mode == "game" ? synthesis::Mode::Game : synthesis::Mode::Paper;
+    Diagnostics sdiags;
+    synthesis::PipelineResult pr = synthesis::compile_task(*spec, popt, sdiags);
+    if (pr.status == synthesis::PipelineStatus::Ok && pr.task) {
+      delta = std::make_unique<SynthesisDelta>(std::move(*pr.task), spec->global.predicate, !o.no_lookahead);
+      cfg.delta = delta.get();
+    } else {
+      diags.warning("no-delta-table", {},
+                    "the spec has no Δ table (" +
+                        std::string(pr.status == synthesis::PipelineStatus::Unrealizable ? "unrealizable"
+                                                                                         : "synthesis failed") +
+                        "): delta_conformance is not checked");
+    }
+  }
   if (o.radius) ph.collision = true;
   if (o.workspace.size() == 3) ph.workspace = verify::DiskWorkspace{{o.workspace[0], o.workspace[1]}, o.workspace[2]};
   else if (!o.workspace.empty()) diags.error("usage", {}, "--workspace takes CX,CY,R");
@@ -151,10 +230,8 @@ int run(const CheckCommandOptions& o) {
     if (!parse_goal(g, name, p)) diags.error("usage", {}, "--goal takes NAME=X,Y, got '" + g + "'");
     else goals.emplace_back(name, p);
   }
-  if (diags.has_errors()) {
-    std::cerr << verify::render_diagnostics_text(diags, ::isatty(STDERR_FILENO));
-    return kExitError;
-  }
+  if (!diags.empty()) std::cerr << verify::render_diagnostics_text(diags, ::isatty(STDERR_FILENO));
+  if (diags.has_errors()) return kExitError;
   verify::ReaderOptions ropt;
   ropt.max_line_bytes = o.max_line_bytes;
   std::vector<verify::TraceResult> results;
@@ -262,6 +339,13 @@ void add_check_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-swept", opt->no_swept, "Check collisions at the samples only, not between them");
   sub->add_option("--collision-tol", opt->collision_tol, "Allowed overlap of robot disks")->default_str("0");
   sub->add_flag("--no-physical", opt->no_physical, "With --spec, check only the task formula");
+  sub->add_option("--set", opt->sets, "With --spec: parameter override KEY=VALUE (as for ltlc simulate)")
+      ->type_name("KEY=VALUE");
+  sub->add_option("--mode", opt->mode, "With --spec: synthesis mode of the Δ table (as for ltlc simulate)")
+      ->check(CLI::IsMember({"paper", "game"}))
+      ->default_str("paper");
+  sub->add_flag("--no-lookahead", opt->no_lookahead, "With --spec: Δ without the E6 lookahead (as ltlc simulate)");
+  sub->add_flag("--no-delta", opt->no_delta, "With --spec: do not check delta_conformance");
   sub->add_option("--max-line-bytes", opt->max_line_bytes, "Longest accepted trace line")->default_str("1048576");
   sub->add_option("--max-states", opt->max_states, "Upper bound on automaton states")->default_str("100000");
   sub->footer(

@@ -489,6 +489,12 @@ TraceResult Checker::check(TraceReader& reader) {
       break;
     }
   }
+  if (stopped) {
+    // Decided at the last sample?  Then nothing was skipped.
+    Diagnostics ignored;
+    Sample extra;
+    if (!reader.next(extra, ignored) && !ignored.has_errors()) stopped = false;
+  }
   bool read_error = result.diagnostics.has_errors();
   result.complete = !stopped && !read_error;
   for (std::size_t i = 0; i < checkers.size(); ++i) {

@@ -76,7 +76,8 @@ std::string text_report(const std::vector<TraceResult>& results, const ReportOpt
   const char* reset = opt.color ? "\033[0m" : "";
   for (const TraceResult& t : results) {
     out += t.trace + " (" + t.format + ", " + std::to_string(t.steps) + " steps, " + t.semantics +
-           (t.complete ? "" : ", stopped early") + ")\n";
+           (t.complete ? "" : t.diagnostics.has_errors() ? ", incomplete" : ", stopped early: all verdicts final") +
+           ")\n";
     if (!t.diagnostics.empty()) {
       std::string d = render_diagnostics_text(t.diagnostics, opt.color);
       std::size_t start = 0;

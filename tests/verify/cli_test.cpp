@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <algorithm>
+#include <cstdlib>
 
 namespace {
 
@@ -85,6 +87,92 @@ TEST_F(CheckCli, PhysicalOptionsFromColumns) {
   EXPECT_EQ(run_check(p("pos.csv") + " -f 1 --radius 0.01").status, 0);
   EXPECT_EQ(run_check(p("pos.csv") + " -f 1 --goal c=0,0 --goal-eps 0.1").status, 2);  // no robot c
   EXPECT_EQ(run_check(p("pos.csv") + " -f 1 --goal a=0,0 --goal b=0,0 --goal-eps 0.1").status, 0);
+}
+
+}  // namespace
+
+namespace {
+
+// The closed loop of the paper's example: `ltlc simulate` output passes
+// `ltlc check --spec`; copies mutated at a known step fail exactly there.
+class SimulatedRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(LTLC_BINARY)) GTEST_SKIP() << "ltlc not built";
+    dir_ = std::filesystem::path(::testing::TempDir()) / "verify_sim";
+    spec_ = std::string(LTLC_SOURCE_DIR) + "/specs/loizou2004.ltlc";
+    static bool simulated = false;  // one simulation for the whole suite
+    if (!simulated) {
+      std::string cmd = std::string(LTLC_BINARY) + " simulate " + spec_ + " -o " + dir_.string() + " >/dev/null 2>&1";
+      ASSERT_EQ(std::system(cmd.c_str()), 0);
+      simulated = true;
+    }
+    std::ifstream in(dir_ / "trace.csv");
+    std::string line;
+    while (std::getline(in, line)) lines_.push_back(line);
+    ASSERT_GT(lines_.size(), 100u);
+  }
+  // Rewrites column `col` of data row `step` (0-based) and writes the copy.
+  std::string mutate(std::size_t step, const std::string& col, const std::string& value) {
+    std::vector<std::string> head = split(lines_[0]);
+    std::size_t c = std::find(head.begin(), head.end(), col) - head.begin();
+    std::vector<std::string> out = lines_;
+    std::vector<std::string> row = split(out[step + 1]);
+    row.at(c) = value;
+    std::string joined;
+    for (std::size_t i = 0; i < row.size(); ++i) joined += (i ? "," : "") + row[i];
+    out[step + 1] = joined;
+    std::string path = (dir_ / ("mut_" + col + "_" + std::to_string(step) + ".csv")).string();
+    std::ofstream o(path);
+    for (const auto& l : out) o << l << "\n";
+    return path;
+  }
+  static std::vector<std::string> split(const std::string& s) {
+    std::vector<std::string> r;
+    std::stringstream ss(s);
+    std::string f;
+    while (std::getline(ss, f, ',')) r.push_back(f);
+    return r;
+  }
+  std::string field(std::size_t step, const std::string& col) {
+    std::vector<std::string> head = split(lines_[0]);
+    std::size_t c = std::find(head.begin(), head.end(), col) - head.begin();
+    return split(lines_[step + 1]).at(c);
+  }
+  std::filesystem::path dir_;
+  std::string spec_;
+  std::vector<std::string> lines_;
+};
+
+TEST_F(SimulatedRun, PassesCheck) {
+  CliRun r = run_check((dir_ / "trace.csv").string() + " --spec " + spec_ + " --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out.find("\"verdict\": \"violated\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"property\": \"delta_conformance\",\n          \"verdict\": \"satisfied\""),
+            std::string::npos)
+      << r.out;
+}
+
+TEST_F(SimulatedRun, MutationsFailAtTheMutatedStep) {
+  const std::size_t k = 50;  // in the initial state, pf1 and pst4 on
+  ASSERT_EQ(field(k, "pf1"), "1");
+  CliRun flip = run_check(mutate(k, "pf1", "0") + " --spec " + spec_);
+  EXPECT_EQ(flip.status, 1);
+  EXPECT_NE(flip.out.find("violated at step 50"), std::string::npos) << flip.out;
+  EXPECT_NE(flip.out.find("expected pf1=1, got pf1=0"), std::string::npos) << flip.out;
+  // Teleport R2 onto R1.
+  std::string path = mutate(k, "x_R2", field(k, "x_R1"));
+  std::string copy = (dir_ / "teleport.csv").string();
+  std::filesystem::rename(path, copy);
+  lines_.clear();
+  {
+    std::ifstream in(copy);
+    std::string line;
+    while (std::getline(in, line)) lines_.push_back(line);
+  }
+  CliRun tp = run_check(mutate(k, "y_R2", field(k, "y_R1")) + " --spec " + spec_);
+  EXPECT_EQ(tp.status, 1);
+  EXPECT_NE(tp.out.find("robots R1 and R2 collide at step 50"), std::string::npos) << tp.out;
 }
 
 }  // namespace
