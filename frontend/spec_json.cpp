@@ -847,7 +847,7 @@ class JsonReader {
     }
     s.formula_range = {src, b, e};
     ltl::ParseOptions po;
-    po.max_depth = opt_.max_depth;
+    po.max_depth = opt_.max_formula_depth;
     ltl::ParsedFormula pf = ltl::parse_formula(src, b, e, diags_, po);
     if (!pf.ok()) return false;
     s.formula = pf.formula;

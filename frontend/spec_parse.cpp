@@ -1373,7 +1373,7 @@ class SpecParser {
     if (!shadow.empty()) src = std::make_shared<const SourceFile>(file_->name(), std::move(shadow));
     Diagnostics fd;
     ltl::ParseOptions po;
-    po.max_depth = opt_.max_depth;
+    po.max_depth = opt_.max_formula_depth;
     ltl::ParsedFormula pf = ltl::parse_formula(src, begin, content_end, fd, po);
     for (Diagnostic d : fd) {
       if (d.range.valid()) d.range.file = file_;

@@ -20,9 +20,10 @@
 namespace ltlc::spec {
 
 struct SpecParseOptions {
-  /// Deeper nesting of observer expressions (and of the formula) is the
-  /// error `nesting-too-deep`.
+  /// Deeper nesting of observer expressions is the error `nesting-too-deep`.
   std::uint32_t max_depth = 100;
+  /// The same for the formula (ltl::ParseOptions::max_depth).
+  std::uint32_t max_formula_depth = 1000;
   /// More robots than this is the error `too-many-robots` (the stacked
   /// matrices have (2m)² entries).
   std::size_t max_robots = 1000;
