@@ -130,7 +130,10 @@ namespace {
 std::string name_list(const std::vector<std::string>& names) {
   std::string out;
   std::size_t shown = std::min<std::size_t>(names.size(), 10);
-  for (std::size_t i = 0; i < shown; ++i) out += (i ? ", " : "") + names[i];
+  for (std::size_t i = 0; i < shown; ++i) {
+    if (i) out += ", ";
+    out += names[i];
+  }
   if (names.size() > shown) out += ", ... (" + std::to_string(names.size()) + " in all)";
   return out;
 }
