@@ -19,37 +19,54 @@ set(LTLC_CODEGEN_REPLAY_HORIZON 8)
 set(LTLC_CODEGEN_RK4_HORIZON 3)
 
 set(codegen_sources ${CMAKE_CURRENT_SOURCE_DIR}/codegen_test.cpp)
-set(codegen_includes)
 set(codegen_compile_jobs)
+# Variants: <stem>|<suffix>|<Policy enumerator>|<extra codegen options>.
+set(codegen_variants)
 foreach(spec IN LISTS LTLC_CODEGEN_SPECS)
   get_filename_component(stem ${spec} NAME_WE)
-  if(stem IN_LIST LTLC_CODEGEN_UNREALIZABLE)
+  if(NOT stem IN_LIST LTLC_CODEGEN_UNREALIZABLE)
+    list(APPEND codegen_variants "${spec}|${stem}||FewestFirst|")
+  endif()
+endforeach()
+# The sticky policy and the no-lookahead option on two specs.
+list(APPEND codegen_variants
+     "${PROJECT_SOURCE_DIR}/specs/loizou2004.ltlc|loizou2004|_sticky|Sticky|--policy=sticky"
+     "${PROJECT_SOURCE_DIR}/specs/timer3.ltlc|timer3|_sticky_nolook|Sticky|--policy=sticky,--no-lookahead")
+foreach(variant IN LISTS codegen_variants)
+  string(REPLACE "|" ";" parts "${variant}")
+  list(GET parts 0 spec)
+  list(GET parts 1 stem)
+  list(GET parts 2 suffix)
+  list(GET parts 3 POLICY)
+  list(GET parts 4 extra)
+  string(REPLACE "," ";" extra "${extra}")
+  if(NOT EXISTS ${spec})
     continue()
   endif()
-  string(MAKE_C_IDENTIFIER ${stem} ID)
-  set(gen ${CMAKE_CURRENT_BINARY_DIR}/gen/${stem})
+  string(MAKE_C_IDENTIFIER ${stem}${suffix} ID)
+  set(gen ${CMAKE_CURRENT_BINARY_DIR}/gen/${stem}${suffix})
   add_custom_command(
     OUTPUT ${gen}/${stem}_controller.h ${gen}/${stem}_selftest.cpp
-    COMMAND ltlc codegen ${spec} -o ${gen} --namespace cg_${ID} --selftest
+    COMMAND ltlc codegen ${spec} -o ${gen} --namespace cg_${ID} --selftest ${extra}
     DEPENDS ltlc ${spec}
-    COMMENT "ltlc codegen ${stem}"
+    COMMENT "ltlc codegen ${stem}${suffix}"
     VERBATIM)
   set(NS cg_${ID})
   set(STEM ${stem})
   set(SPEC ${spec})
+  set(HEADER ${gen}/${stem}_controller.h)
+  set(OPTIONS "${extra}")
   set(REPLAY_HORIZON ${LTLC_CODEGEN_REPLAY_HORIZON})
   set(RK4_HORIZON ${LTLC_CODEGEN_RK4_HORIZON})
-  configure_file(spec_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/${stem}_spec_test.cpp @ONLY)
+  configure_file(spec_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/${ID}_spec_test.cpp @ONLY)
   set_source_files_properties(${gen}/${stem}_selftest.cpp PROPERTIES HEADER_FILE_ONLY ON)
-  list(APPEND codegen_sources ${CMAKE_CURRENT_BINARY_DIR}/${stem}_spec_test.cpp
+  list(APPEND codegen_sources ${CMAKE_CURRENT_BINARY_DIR}/${ID}_spec_test.cpp
        ${gen}/${stem}_controller.h ${gen}/${stem}_selftest.cpp)
-  list(APPEND codegen_includes ${gen})
   list(APPEND codegen_compile_jobs "${stem}|${ID}|${gen}")
 endforeach()
 
 ltlc_add_test(codegen_tests SOURCES ${codegen_sources}
   DEPS ltlc::synthesis ltlc::control ltlc_cli LABELS unit)
-target_include_directories(codegen_tests PRIVATE ${codegen_includes})
 target_compile_definitions(codegen_tests PRIVATE
     LTLC_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/codegen")
 

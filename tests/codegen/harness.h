@@ -26,11 +26,12 @@ struct Loaded {
   synthesis::CompiledTask task;
 };
 
-inline Loaded load(const std::string& path) {
+inline Loaded load(const std::string& path,
+                   synthesis::Policy policy = synthesis::Policy::FewestFirst) {
   Diagnostics d;
   std::optional<spec::Spec> s = cli::load_spec(path, d);
   if (!s) throw InvalidArgument("cannot load " + path);
-  synthesis::PipelineResult r = synthesis::compile_task(*s, {}, d);
+  synthesis::PipelineResult r = synthesis::compile_task(*s, {.policy = policy}, d);
   if (r.status != synthesis::PipelineStatus::Ok) throw InvalidArgument(path + " is not realizable");
   return {std::move(*s), std::move(*r.task)};
 }
@@ -105,7 +106,8 @@ void check_random_sequences(const Loaded& l, unsigned sequences, unsigned length
       const typename A::Step got = A::controller_step(gen, o);
       ASSERT_EQ(got.status, static_cast<std::uint32_t>(want.status)) << "seq " << q << " k " << k;
       if (want.status != synthesis::StepStatus::Ok) break;
-      const synthesis::ControllerBits applied = synthesis::apply_lookahead(t, want, o);
+      const synthesis::ControllerBits applied =
+          A::kLookahead ? synthesis::apply_lookahead(t, want, o) : want.controllers;
       ASSERT_EQ(got.next, want.next) << "seq " << q << " k " << k;
       ASSERT_EQ(got.controllers, applied) << "seq " << q << " k " << k;
       ASSERT_EQ(A::controller_state(gen), want.next);
@@ -222,6 +224,7 @@ void check_closed_loop_replay(const Loaded& l, double horizon) {
   const spec::Spec& s = l.spec;
   cli::ClosedLoopOptions opt;
   opt.horizon = horizon;
+  opt.lookahead = A::kLookahead;
   cli::ClosedLoopRun run = cli::run_closed_loop(s, l.task, opt);
   ASSERT_TRUE(run.trace.ok()) << run.trace.message;
   ASSERT_GT(run.trace.samples.size(), 10u);
@@ -304,7 +307,7 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     const synthesis::StepResult r = synthesis::step(table, *cur, ol, vl);
     ASSERT_EQ(r.status, synthesis::StepStatus::Ok);
     const Eigen::VectorXd before = lib_u2star(xl, t);
-    vl = synthesis::apply_lookahead(table, r, ol);
+    vl = A::kLookahead ? synthesis::apply_lookahead(table, r, ol) : r.controllers;
     cur = r.next;
     fl.set_active(vl, t, before);
 
