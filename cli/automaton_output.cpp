@@ -79,9 +79,9 @@ int emit_automata(const AutomatonOutputOptions& o, const std::vector<OutputItem>
         j["deterministic"] = det;
         j["complete"] = complete;
         j["state_based"] = state_based;
+        if (it.time_ms) j["time_ms"] = *it.time_ms;
         j["aps"] = a.aps().size();
         if (!it.method.empty()) j["method"] = it.method;
-        if (it.time_ms) j["time_ms"] = *it.time_ms;
         arr.push_back(j);
       } else {
         out << it.input << "\n  states: " << a.num_states() << ", edges: " << a.num_edges()
