@@ -41,6 +41,23 @@ int scratch_var(std::size_t k) {
 
 bool is_scratch_var(int v) { return pool().vars.count(v) != 0; }
 
+std::vector<int> support_vars(const bdd& f) {
+  std::vector<int> vars;
+  std::unordered_set<int> seen;
+  std::vector<bdd> stack{f};
+  while (!stack.empty()) {
+    bdd n = stack.back();
+    stack.pop_back();
+    if (n == bddtrue || n == bddfalse || !seen.insert(n.id()).second) continue;
+    vars.push_back(bdd_var(n));
+    stack.push_back(bdd_low(n));
+    stack.push_back(bdd_high(n));
+  }
+  std::sort(vars.begin(), vars.end());
+  vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
+  return vars;
+}
+
 // Note [letter classes]:
 // Computed bottom-up on the BDD, memoised per node, independently of the
 // variable order: at a letter-variable node the classes of both children are

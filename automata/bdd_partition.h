@@ -17,6 +17,10 @@ int scratch_var(std::size_t k);
 /// True if `v` is one of the pool's variables.
 bool is_scratch_var(int v);
 
+/// Variables occurring in `f`, in increasing order (a traversal of the
+/// nodes; unlike bdd_support it allocates nothing inside BuDDy).
+std::vector<int> support_vars(const bdd& f);
+
 /// Partition of the letters (valuations of the non-scratch variables) by the
 /// cofactor that a BDD over letters and scratch variables takes on them.
 class LetterPartition {

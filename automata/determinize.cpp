@@ -119,8 +119,7 @@ std::optional<Automaton> powerset(const Automaton& aut, std::size_t max_states,
     for (const auto& [c, cof] : partition.classes(rel)) {
       if (cof == bddfalse) continue;
       std::vector<StateId> d;
-      for (bdd sup = bdd_support(cof); sup != bddtrue && sup != bddfalse; sup = bdd_high(sup))
-        d.push_back(dst_of_var.at(bdd_var(sup)));
+      for (int v : detail::support_vars(cof)) d.push_back(dst_of_var.at(v));
       std::sort(d.begin(), d.end());
       grouped.emplace_back(std::move(d), c);
     }
