@@ -30,7 +30,6 @@ Formula Progressor::progress(const Formula& psi, Letter a) {
   if (have_last_ && a == last_letter_ && psi == last_in_) return last_out_;
   if (memo_.size() > max_cache) {
     memo_.clear();
-    last_memo_.clear();
     keep_.clear();
   }
   last_out_ = prog(psi, a);

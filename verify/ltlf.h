@@ -68,7 +68,6 @@ class Progressor {
   // Values keep their formulas alive; keys refer to formulas kept alive by
   // `keep_` (ids are only unique among live nodes).
   std::unordered_map<Key, ltl::Formula, KeyHash> memo_;
-  std::unordered_map<Key, bool, KeyHash> last_memo_;
   std::vector<ltl::Formula> keep_;
   // One-entry cache in front of the memo: traces repeat letters.
   ltl::Formula last_in_, last_out_;

@@ -290,7 +290,6 @@ class CsvReader final : public TraceReader {
     slots_ = slots_of(fields, counts_);
     of_column_.assign(columns_.size(), Slot{});
     present_.assign(fields.size(), false);
-    fields_.assign(fields.begin(), fields.end());
     bool ok = true;
     for (std::size_t i = 0; i < fields.size(); ++i) {
       auto it = std::find(columns_.begin(), columns_.end(), fields[i].name);
@@ -306,9 +305,7 @@ class CsvReader final : public TraceReader {
       }
       present_[i] = true;
       of_column_[static_cast<std::size_t>(it - columns_.begin())] = slots_[i];
-      field_of_column_[static_cast<std::size_t>(it - columns_.begin())] = i;
     }
-    // The last column that matters: the splitter may stop there.
     return ok;
   }
 
@@ -449,10 +446,8 @@ class CsvReader final : public TraceReader {
   std::uint64_t header_line_ = 0;
   std::string time_column_;
   std::size_t time_index_ = kNoSlot;
-  std::vector<Field> fields_;
   std::vector<Slot> slots_;
   std::vector<Slot> of_column_;
-  std::map<std::size_t, std::size_t> field_of_column_;
   std::vector<bool> present_;
   std::size_t counts_[3] = {0, 0, 0};
   std::vector<FieldRange> ranges_;
@@ -856,7 +851,14 @@ std::optional<Word> parse_word(const std::shared_ptr<const SourceFile>& file, Di
   // Words with a cycle use Spot's syntax through frontend/word.h (the same
   // parser as `ltlc automaton --accept-word`); a word without `cycle{}` is
   // a finite trace, split here with the same letter syntax.
-  if (file->text().find("cycle") != std::string::npos) {
+  const std::string& t = file->text();
+  bool has_cycle = false;
+  for (std::size_t at = t.find("cycle"); at != std::string::npos && !has_cycle; at = t.find("cycle", at + 1)) {
+    std::size_t j = at + 5;
+    while (j < t.size() && (t[j] == ' ' || t[j] == '\t')) ++j;
+    has_cycle = j < t.size() && t[j] == '{';
+  }
+  if (has_cycle) {
     ltl::ParsedWord pw = ltl::parse_word(file, diags);
     if (!pw.ok) return std::nullopt;
     return concrete_word(file, pw.word.prefix, pw.word.cycle, pw.letter_ranges, diags);
