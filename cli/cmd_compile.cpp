@@ -7,10 +7,11 @@
 
 #include "automata/dot.h"
 #include "automata/hoa.h"
-#include "automata/translate.h"
 #include "cli/common.h"
+#include "cli/formation_checks.h"
+#include "cli/load_spec.h"
 #include "frontend/spec.h"
-#include "frontend/spec_parse.h"
+#include "synthesis/codegen_pipeline.h"
 #include "synthesis/delta_io.h"
 #include "synthesis/delta_table.h"
 #include "synthesis/nonblocking.h"
@@ -26,15 +27,6 @@ struct CompileOptions {
   std::string policy = "fewest-first";
   bool json = false;
 };
-
-automata::ApRole role_of(spec::Role r) {
-  switch (r) {
-    case spec::Role::Observation: return automata::ApRole::Observation;
-    case spec::Role::Controller: return automata::ApRole::Controller;
-    case spec::Role::Global: return automata::ApRole::Global;
-  }
-  return automata::ApRole::Unspecified;
-}
 
 // Paper Sec. III: the initial observation vector O_0 is the observers
 // evaluated at the start configuration (all controller timers at 0).
@@ -97,42 +89,33 @@ int run(const CompileOptions& o) {
 }
 
 int run_checked(const CompileOptions& o, Diagnostics& diags) {
-  auto file = read_source(o.spec, diags);
-  if (!file) {
-    print_diagnostics(diags, o.json);
-    return kExitError;
-  }
-  std::optional<spec::Spec> sp = spec::parse_spec(file, diags);
+  std::optional<spec::Spec> sp = load_spec(o.spec, diags);
   if (!sp) {
     print_diagnostics(diags, o.json);
     return kExitError;
   }
-  // Hook [formation checks]: the zero-set checks of the linear controllers
-  // (DESIGN.md item 9) belong to ltlc::control; they add their diagnostics
-  // to `diags` here, before any artifact is written.
-
-  auto dict = std::make_shared<automata::PropDict>();
-  for (const spec::Predicate& p : sp->predicates) dict->intern(p.name, role_of(p.role));
-  automata::TranslateResult tr = automata::translate(sp->task, dict);
-  diags.append(tr.diagnostics);
-  if (!tr.ok() || !tr.automaton) {
-    if (!diags.has_errors())
-      diags.error(std::string("translate-") + automata::to_string(tr.status), sp->formula_range,
-                  "the task formula could not be translated");
+  // DESIGN.md item 9: each linear controller's zero set, before anything is written.
+  check_formations(*sp, diags);
+  if (diags.has_errors()) {
     print_diagnostics(diags, o.json);
     return kExitError;
   }
-  automata::Automaton& aut = *tr.automaton;
-  for (const spec::Predicate& p : sp->predicates) aut.add_ap(dict->intern(p.name));
 
-  synthesis::PruneOptions popt;
+  // The same chain as simulate, codegen and check (synthesis::compile_task),
+  // so delta.json is exactly the table they use.
+  synthesis::PipelineOptions popt;
   popt.mode = o.mode == "game" ? synthesis::Mode::Game : synthesis::Mode::Paper;
-  synthesis::NonBlocking nb = synthesis::prune(aut, popt);
-  synthesis::DeltaOptions dopt;
-  dopt.policy = o.policy == "sticky" ? synthesis::Policy::Sticky : synthesis::Policy::FewestFirst;
-  synthesis::DeltaTable table = synthesis::build_delta(nb, dopt);
+  popt.policy = o.policy == "sticky" ? synthesis::Policy::Sticky : synthesis::Policy::FewestFirst;
+  synthesis::PipelineResult pr = synthesis::compile_task(*sp, popt, diags);
+  if (pr.status == synthesis::PipelineStatus::Error || !pr.task) {
+    print_diagnostics(diags, o.json);
+    return kExitError;
+  }
+  automata::Automaton& aut = pr.task->input;
+  synthesis::NonBlocking& nb = pr.task->nb;
+  synthesis::DeltaTable& table = pr.task->table;
   synthesis::ObservationBits o0 = initial_observations(*sp, nb.signature);
-  table.initial = synthesis::choose_initial(nb, table, o0);
+  if (pr.status == synthesis::PipelineStatus::Ok) table.initial = synthesis::choose_initial(nb, table, o0);
   bool realizable = nb.status == synthesis::Realizability::Realizable && table.initial;
   // Δ's warnings only mean something for a table that will be used.
   Diagnostics warnings;
@@ -209,7 +192,7 @@ void add_compile_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<CompileOptions>();
   CLI::App* sub = app.add_subcommand(
       "compile", "Compile a spec: automaton, largest non-blocking sub-automaton and Δ table");
-  sub->add_option("spec", opt->spec, "The spec file (ltlc spec language)")->required();
+  sub->add_option("spec", opt->spec, "The spec (.ltlc, or its JSON form; '-' for stdin)")->required();
   sub->add_option("-o,--output", opt->out_dir, "Output directory")->required();
   sub->add_option("--mode", opt->mode, "paper: the paper's non-blocking pruning; game: solve the "
                                        "Büchi game so that acceptance is guaranteed")
