@@ -3,6 +3,7 @@
 // and the generated φ + ∇φ against control::NavigationFunction::evaluate.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <random>
 
 #include "chain6_controller.h"
@@ -116,10 +117,11 @@ void BM_GeneratedNav_Paper(benchmark::State& s) {
   });
 }
 void BM_LibraryNav_Paper(benchmark::State& s) { library_nav(s, "loizou2004"); }
+team6::NavScratch<double> team6_scratch{};  // 512 KiB: off the stack
+
 void BM_GeneratedNav_Team6(benchmark::State& s) {
-  static team6::NavScratch<double> scratch{};
   generated_nav<team6::kDimension>(s, "team6", [](const auto& x) {
-    return team6::navigation(x, scratch);
+    return team6::navigation(x, team6_scratch);
   });
 }
 void BM_LibraryNav_Team6(benchmark::State& s) { library_nav(s, "team6"); }
