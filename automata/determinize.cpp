@@ -173,7 +173,8 @@ Automaton minimize_dfa(const Automaton& det, const std::vector<bool>& final,
     for (std::size_t s = 0; s <= n; ++s) {
       std::vector<std::pair<std::size_t, bdd>> byc;
       for (auto& [d, g] : succ[s]) {
-        auto it = std::find_if(byc.begin(), byc.end(), [&](const auto& p) { return p.first == cls[d]; });
+        const std::size_t c = cls[d];  // (clang 14 cannot capture structured bindings)
+        auto it = std::find_if(byc.begin(), byc.end(), [c](const auto& p) { return p.first == c; });
         if (it == byc.end()) byc.emplace_back(cls[d], g);
         else it->second |= g;
       }
@@ -221,7 +222,8 @@ Automaton minimize_dfa(const Automaton& det, const std::vector<bool>& final,
     std::vector<std::pair<std::size_t, bdd>> byc;
     for (auto& [d, g] : succ[rep[i]]) {
       if (cls[d] == sink_cls) continue;
-      auto it = std::find_if(byc.begin(), byc.end(), [&](const auto& p) { return p.first == cls[d]; });
+      const std::size_t c = cls[d];  // (clang 14 cannot capture structured bindings)
+      auto it = std::find_if(byc.begin(), byc.end(), [c](const auto& p) { return p.first == c; });
       if (it == byc.end()) byc.emplace_back(cls[d], g);
       else it->second |= g;
     }
