@@ -63,7 +63,7 @@ int emit_automata(const AutomatonOutputOptions& o, const std::vector<OutputItem>
         out << (ok ? "accepted" : "rejected") << "\t" << it.input << "\n";
       }
     }
-    if (o.json) out << arr.dump(2) << "\n";
+    if (o.json) out << arr.dump(2, ' ', false, nlohmann::detail::error_handler_t::replace) << "\n";
   } else if (o.stats) {
     nlohmann::ordered_json arr = nlohmann::ordered_json::array();
     for (const OutputItem& it : items) {
@@ -93,7 +93,7 @@ int emit_automata(const AutomatonOutputOptions& o, const std::vector<OutputItem>
         if (!it.method.empty()) out << "  method: " << it.method << "\n";
       }
     }
-    if (o.json) out << arr.dump(2) << "\n";
+    if (o.json) out << arr.dump(2, ' ', false, nlohmann::detail::error_handler_t::replace) << "\n";
   } else if (o.dot) {
     for (const OutputItem& it : items) out << automata::to_dot(it.automaton);
   } else {

@@ -268,7 +268,7 @@ std::string summary_to_json(const spec::Spec& spec, const ClosedLoopRun& run) {
   j["rhs_evaluations"] = tr.rhs_evaluations;
   j["rejected_steps"] = tr.rejected_steps;
   j["forced_steps"] = tr.forced_steps;
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::detail::error_handler_t::replace) + "\n";
 }
 
 }  // namespace ltlc::cli

@@ -152,7 +152,7 @@ int run_checked(const CompileOptions& o, Diagnostics& diags) {
     else j["initial"] = nullptr;
     j["files"] = nlohmann::ordered_json::array();
     for (const auto& f : files) j["files"].push_back(f.first);
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, nlohmann::detail::error_handler_t::replace) << "\n";
   } else {
     std::cout << "spec " << sp->name << ": automaton " << aut.num_states() << " states, "
               << aut.num_edges() << " edges, " << aut.num_acc_sets() << " acceptance sets"

@@ -166,7 +166,7 @@ std::string render_json(const Diagnostics& ds) {
     j["notes"] = notes;
     arr.push_back(j);
   }
-  return arr.dump(2);
+  return arr.dump(2, ' ', false, nlohmann::detail::error_handler_t::replace);
 }
 
 }  // namespace ltlc

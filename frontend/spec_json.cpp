@@ -94,7 +94,7 @@ void write_compact(const Json& j, std::string& out, int indent) {
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (!first) out += ",\n";
       first = false;
-      out += pad + Json(it.key()).dump() + ": ";
+      out += pad + Json(it.key()).dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace) + ": ";
       write_compact(it.value(), out, indent + 2);
     }
     out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "}";
@@ -105,7 +105,7 @@ void write_compact(const Json& j, std::string& out, int indent) {
       out += "[";
       for (std::size_t i = 0; i < j.size(); ++i) {
         if (i) out += ", ";
-        out += j[i].dump();
+        out += j[i].dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
       }
       out += "]";
     } else {
@@ -118,7 +118,7 @@ void write_compact(const Json& j, std::string& out, int indent) {
       out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "]";
     }
   } else {
-    out += j.dump();
+    out += j.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
   }
 }
 

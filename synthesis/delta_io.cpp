@@ -202,7 +202,7 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diag
     ws.push_back(w);
   }
   j["warnings"] = ws;
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::detail::error_handler_t::replace) + "\n";
 }
 
 namespace {

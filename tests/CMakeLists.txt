@@ -26,6 +26,11 @@ foreach(stage IN ITEMS frontend automata synthesis control verify cli codegen)
     add_subdirectory(${stage})
   endif()
 endforeach()
+# tests/fuzz replay: the kept fuzzing inputs as regression tests (the
+# fuzzers themselves are built by the top level with LTLC_BUILD_FUZZERS).
+if(NOT LTLC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/golden/CMakeLists.txt")
   add_subdirectory(golden)
 endif()

@@ -169,7 +169,7 @@ std::string json_report(const std::vector<TraceResult>& results, const ReportOpt
   root["summary"] = {{"traces", results.size()},    {"properties", c.total},
                      {"satisfied", c.satisfied},    {"violated", c.violated},
                      {"inconclusive", c.inconclusive}, {"errors", c.errors}};
-  return root.dump(2) + "\n";
+  return root.dump(2, ' ', false, nlohmann::detail::error_handler_t::replace) + "\n";
 }
 
 std::string xml_escape(const std::string& s) {

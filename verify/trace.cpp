@@ -582,7 +582,7 @@ class JsonlReader final : public TraceReader {
       if (s.step > 0 && s.time < last_time_) {
         auto [b, e] = find_key(line, time_column_);
         diags.add(excerpt_error("time-not-monotonic", name_, pending_line_, line, b, e,
-                                "time goes backwards: " + it->dump() + " after " + Json(last_time_).dump()));
+                                "time goes backwards: " + it->dump() + " after " + Json(last_time_).dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace)));
         return false;
       }
       last_time_ = s.time;
@@ -594,7 +594,7 @@ class JsonlReader final : public TraceReader {
   bool type_error(Diagnostics& diags, std::string_view line, const Field& f, const Json& v) {
     auto [b, e] = find_key(line, f.name);
     diags.add(excerpt_error("jsonl-value", name_, pending_line_, line, b, e,
-                            "'" + f.name + "' must be " + kind_name(f.kind) + ", found " + v.dump()));
+                            "'" + f.name + "' must be " + kind_name(f.kind) + ", found " + v.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace)));
     return false;
   }
 
@@ -612,6 +612,13 @@ class JsonlReader final : public TraceReader {
         std::string what = e.what();
         if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
         diags.add(excerpt_error("jsonl-syntax", name_, src_->line_number(), line, at, at + 1,
+                                "invalid JSON: " + what));
+        return false;
+      } catch (const Json::exception& e) {
+        // e.g. out_of_range 406: a number literal beyond double's range.
+        std::string what = e.what();
+        if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+        diags.add(excerpt_error("jsonl-syntax", name_, src_->line_number(), line, 0, line.size(),
                                 "invalid JSON: " + what));
         return false;
       }

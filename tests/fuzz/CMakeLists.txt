@@ -1,16 +1,30 @@
-# libFuzzer harnesses (clang only): configure with the `fuzz` preset and run
-# scripts/fuzz.sh. Each harness is a real oracle where one exists (round trips).
+# libFuzzer harnesses. With LTLC_BUILD_FUZZERS (the `fuzz` preset, clang) they
+# are fuzzers run by scripts/fuzz.sh; in the ordinary build each harness is
+# linked with a replay driver and run over its kept inputs in
+# tests/fuzz/corpus/<harness>/ (crash and timeout regressions), as ctest tests.
 file(GLOB LTLC_FUZZ_HARNESSES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(src IN LISTS LTLC_FUZZ_HARNESSES)
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+  if(LTLC_BUILD_FUZZERS)
+    add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    if(NOT EXISTS ${corpus})
+      continue()
+    endif()
+    set(name ${name}_replay)
+    add_executable(${name} ${src} replay_main.cpp)
+    add_test(NAME fuzz_regressions/${name} COMMAND ${name} ${corpus})
+    set_tests_properties(fuzz_regressions/${name} PROPERTIES LABELS unit TIMEOUT 120)
+  endif()
   target_link_libraries(${name} PRIVATE ltlc::frontend)
   foreach(stage IN ITEMS automata synthesis control verify)
     if(TARGET ltlc_${stage})
       target_link_libraries(${name} PRIVATE ltlc::${stage})
     endif()
   endforeach()
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   ltlc_set_warnings(${name})
 endforeach()
