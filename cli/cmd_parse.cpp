@@ -37,38 +37,15 @@ std::string nnf_text(const ltl::Formula& f, ltl::Syntax syn) {
   return ltl::to_string(n, syn);
 }
 
-struct Item {
-  std::shared_ptr<const SourceFile> file;
-  std::size_t begin, end;
-  std::uint32_t line;  // 0 for -f formulas
-};
-
 int run(const ParseOptions& o) {
   Diagnostics diags;
-  std::vector<Item> items;
-  for (std::size_t i = 0; i < o.formulas.size(); ++i) {
-    auto file = std::make_shared<const SourceFile>(
-        o.formulas.size() == 1 ? "<formula>" : "<formula " + std::to_string(i + 1) + ">",
-        o.formulas[i]);
-    items.push_back({file, 0, file->text().size(), 0});
-  }
-  for (const std::string& path : o.files) {
-    auto file = read_source(path, diags);
-    if (!file) continue;
-    for (std::uint32_t l = 1; l <= file->line_count(); ++l) {
-      std::string_view line = file->line_text(l);
-      std::size_t first = line.find_first_not_of(" \t");
-      if (first == std::string_view::npos || line[first] == '#') continue;
-      std::size_t begin = static_cast<std::size_t>(line.data() - file->text().data());
-      items.push_back({file, begin, begin + line.size(), l});
-    }
-  }
+  std::vector<FormulaSource> items = collect_formula_sources(o.formulas, o.files, diags);
   if (items.empty() && !diags.has_errors()) {
     diags.error("usage", {}, "no formula given (use FORMULA, -F FILE or -F - for stdin)");
   }
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   ltl::Syntax syn = syntax_of(o.syntax);
-  for (const Item& it : items) {
+  for (const FormulaSource& it : items) {
     ltl::ParsedFormula p = ltl::parse_formula(it.file, it.begin, it.end, diags);
     if (!p.ok()) continue;
     const ltl::Formula& f = p.formula;

@@ -20,43 +20,15 @@ struct TranslateCommandOptions {
   AutomatonOutputOptions out;
 };
 
-struct Source {
-  std::shared_ptr<const SourceFile> file;
-  std::size_t begin, end;
-  std::uint32_t line;  // 0 for -f formulas
-};
-
-std::vector<Source> collect_sources(const TranslateCommandOptions& o, Diagnostics& diags) {
-  std::vector<Source> items;
-  for (std::size_t i = 0; i < o.formulas.size(); ++i) {
-    auto file = std::make_shared<const SourceFile>(
-        o.formulas.size() == 1 ? "<formula>" : "<formula " + std::to_string(i + 1) + ">",
-        o.formulas[i]);
-    items.push_back({file, 0, file->text().size(), 0});
-  }
-  for (const std::string& path : o.files) {
-    auto file = read_source(path, diags);
-    if (!file) continue;
-    for (std::uint32_t l = 1; l <= file->line_count(); ++l) {
-      std::string_view line = file->line_text(l);
-      std::size_t first = line.find_first_not_of(" \t");
-      if (first == std::string_view::npos || line[first] == '#') continue;
-      std::size_t begin = static_cast<std::size_t>(line.data() - file->text().data());
-      items.push_back({file, begin, begin + line.size(), l});
-    }
-  }
-  return items;
-}
-
 int run(const TranslateCommandOptions& o) {
   Diagnostics diags;
-  std::vector<Source> sources = collect_sources(o, diags);
+  std::vector<FormulaSource> sources = collect_formula_sources(o.formulas, o.files, diags);
   if (sources.empty() && !diags.has_errors())
     diags.error("usage", {}, "no formula given (use -f FORMULA, -F FILE or -F - for stdin)");
   std::optional<ltl::Word> word = parse_accept_word(o.out, diags);
   // Parse everything first: a bad formula anywhere means no output at all.
   std::vector<ltl::Formula> formulas;
-  for (const Source& s : sources) {
+  for (const FormulaSource& s : sources) {
     ltl::ParsedFormula p = ltl::parse_formula(s.file, s.begin, s.end, diags);
     formulas.push_back(p.formula);
   }
@@ -73,7 +45,7 @@ int run(const TranslateCommandOptions& o) {
   std::vector<OutputItem> items;
   bool negative = false;
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    const Source& s = sources[i];
+    const FormulaSource& s = sources[i];
     auto t0 = std::chrono::steady_clock::now();
     automata::TranslateResult r = automata::translate(formulas[i], dict, topt);
     auto t1 = std::chrono::steady_clock::now();

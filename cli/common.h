@@ -24,6 +24,21 @@ inline constexpr int kExitError = 2;     ///< bad input or usage
 /// appends an `io-error` diagnostic.
 std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags);
 
+/// One formula to parse: a byte range of a source (a `-f` argument, or one
+/// line of a `-F` file; `line` is 0 for arguments).
+struct FormulaSource {
+  std::shared_ptr<const SourceFile> file;
+  std::size_t begin = 0, end = 0;
+  std::uint32_t line = 0;
+};
+
+/// The formulas of `-f` arguments and of `-F` files (one per line; blank lines
+/// and `#` comments skipped; "-" is standard input). Unreadable files add an
+/// `io-error` diagnostic.
+std::vector<FormulaSource> collect_formula_sources(const std::vector<std::string>& formulas,
+                                                   const std::vector<std::string>& files,
+                                                   Diagnostics& diags);
+
 /// Writes `content` to `path` atomically: a temporary file in the same
 /// directory, fsync, then rename.  Returns an error message or empty.
 std::string write_file_atomic(const std::filesystem::path& path, std::string_view content);
