@@ -253,6 +253,131 @@ Automaton merge_bisimilar(const Automaton& aut) {
   return res;
 }
 
+namespace {
+// Budget of reduce_direct_simulation, in guard operations (about 1-2 s).
+constexpr double kSimulationWork = 2e8;
+}  // namespace
+
+// Note [direct simulation]:
+// The greatest direct simulation is computed as a greatest fixpoint on
+// pairs of states, starting from the pairs (s, t) where t enables every
+// letter s does, and removing (s, t) while some edge s -(g, m)-> s' has a
+// letter that no edge t -(g', m')-> t' with m' ⊇ m and (s', t') still in the
+// relation covers: the check is g => OR of those g', one BDD implication on
+// small guards.  Passes repeat until nothing is removed (the relation only
+// shrinks, so this terminates after at most n² removals).  Mutually
+// simulating states form the classes of the quotient.
+Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states) {
+  const std::size_t n = aut.num_states();
+  if (n <= 1 || n > max_states) return aut;
+  // One pass over all pairs costs about (number of edges)² guard operations.
+  const double edges = static_cast<double>(aut.num_edges());
+  if (edges * edges > kSimulationWork) return aut;
+  const unsigned na = aut.num_acc_sets();
+  std::vector<bdd> enabled(n, bddfalse);
+  for (const Edge& e : aut.edges()) enabled[e.src] |= e.cond;
+  std::vector<std::vector<char>> sim(n, std::vector<char>(n, 0));  // sim[s][t]: t simulates s
+  for (StateId s = 0; s < n; ++s)
+    for (StateId t = 0; t < n; ++t)
+      sim[s][t] = enabled[s] == enabled[t] || bdd_imp(enabled[s], enabled[t]) == bddtrue;
+  auto covered = [&](StateId s, StateId t) {
+    for (EdgeId e : aut.out(s)) {
+      const Edge& es = aut.edge(e);
+      if (es.cond == bddfalse) continue;
+      bdd cover = bddfalse;
+      for (EdgeId f : aut.out(t)) {
+        const Edge& et = aut.edge(f);
+        if ((es.acc & ~et.acc) == 0 && sim[es.dst][et.dst]) {
+          cover |= et.cond;
+          if (cover == bddtrue) break;
+        }
+      }
+      if (bdd_imp(es.cond, cover) != bddtrue) return false;
+    }
+    return true;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (StateId s = 0; s < n; ++s)
+      for (StateId t = 0; t < n; ++t)
+        if (s != t && sim[s][t] && !covered(s, t)) {
+          sim[s][t] = 0;
+          changed = true;
+        }
+  }
+  // Classes: mutually simulating states, numbered by first state.
+  std::vector<std::size_t> cls(n, ~std::size_t{0});
+  std::size_t k = 0;
+  for (StateId s = 0; s < n; ++s) {
+    if (cls[s] != ~std::size_t{0}) continue;
+    cls[s] = k;
+    for (StateId t = s + 1; t < n; ++t)
+      if (cls[t] == ~std::size_t{0} && sim[s][t] && sim[t][s]) cls[t] = k;
+    ++k;
+  }
+  std::vector<StateId> rep(k, ~StateId{0});
+  for (StateId s = 0; s < n; ++s)
+    if (rep[cls[s]] == ~StateId{0}) rep[cls[s]] = s;
+  std::vector<std::vector<char>> above(k, std::vector<char>(k, 0));  // j simulates i
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = 0; j < k; ++j) above[i][j] = sim[rep[i]][rep[j]];
+  bool pruned_any = false;
+  std::vector<std::vector<std::tuple<StateId, AccMarks, bdd>>> out(k);
+  for (std::size_t c = 0; c < k; ++c) {
+    auto& m = out[c];
+    for (EdgeId e : aut.out(rep[c])) {
+      const Edge& ed = aut.edge(e);
+      if (ed.cond == bddfalse) continue;
+      StateId d = static_cast<StateId>(cls[ed.dst]);
+      auto it = std::find_if(m.begin(), m.end(), [&](const auto& t) {
+        return std::get<0>(t) == d && std::get<1>(t) == ed.acc;
+      });
+      if (it == m.end()) m.emplace_back(d, ed.acc, ed.cond);
+      else std::get<2>(*it) |= ed.cond;
+    }
+    // Little brothers: (d1, m1) is dominated by (d2, m2) when d2 simulates
+    // d1 and m2 ⊇ m1 (a strict partial order on distinct pairs, since the
+    // class order is antisymmetric), so every letter keeps its maximal edges.
+    std::vector<bdd> keep(m.size());
+    for (std::size_t a = 0; a < m.size(); ++a) {
+      auto& [d1, m1, g1] = m[a];
+      bdd dominated = bddfalse;
+      for (std::size_t b = 0; b < m.size(); ++b) {
+        if (a == b) continue;
+        auto& [d2, m2, g2] = m[b];
+        if (above[d1][d2] && (m1 & ~m2) == 0) dominated |= g2;
+      }
+      keep[a] = g1 & !dominated;
+      if (keep[a] != g1) pruned_any = true;
+    }
+    for (std::size_t a = 0; a < m.size(); ++a) std::get<2>(m[a]) = keep[a];
+  }
+  if (k == n && !pruned_any) return aut;
+  Automaton res(aut.dict());
+  for (std::size_t ap : aut.aps()) res.add_ap(ap);
+  res.set_num_acc_sets(na);
+  res.prefer_state_acc = aut.prefer_state_acc;
+  res.name = aut.name;
+  res.new_states(k);
+  if (!aut.state_names.empty())
+    for (std::size_t c = 0; c < k; ++c) res.state_names.push_back(aut.state_names[rep[c]]);
+  // Initial classes, without those simulated by another initial class.
+  std::vector<StateId> init;
+  for (StateId s : aut.initial_states()) {
+    StateId c = static_cast<StateId>(cls[s]);
+    if (std::find(init.begin(), init.end(), c) == init.end()) init.push_back(c);
+  }
+  for (StateId c : init) {
+    bool dominated = std::any_of(init.begin(), init.end(),
+                                 [&](StateId o) { return o != c && above[c][o]; });
+    if (!dominated) res.add_initial(c);
+  }
+  for (std::size_t c = 0; c < k; ++c)
+    for (auto& [d, m, g] : out[c])
+      if (g != bddfalse) res.new_edge(static_cast<StateId>(c), d, g, m);
+  return res;
+}
+
 Automaton canonical(const Automaton& aut) {
   Automaton sorted(aut.dict());
   for (std::size_t ap : aut.aps()) sorted.add_ap(ap);
@@ -287,12 +412,18 @@ Automaton canonical(const Automaton& aut) {
   return canonicalize(sorted);
 }
 
+// Larger automata get the (linear-time per round) bisimulation instead.
+constexpr std::size_t kSimulationLimit = 4096;
+
 Automaton simplify(const Automaton& aut) {
   Automaton cur = aut;
   for (int round = 0; round < 16; ++round) {
     std::size_t ns = cur.num_states(), ne = cur.num_edges();
     unsigned na = cur.num_acc_sets();
-    cur = merge_parallel_edges(merge_bisimilar(prune(cur)));
+    Automaton pruned = prune(cur);
+    cur = merge_parallel_edges(pruned.num_states() <= kSimulationLimit
+                                   ? reduce_direct_simulation(pruned, kSimulationLimit)
+                                   : merge_bisimilar(pruned));
     if (cur.num_states() == ns && cur.num_edges() == ne && cur.num_acc_sets() == na) break;
   }
   return canonical(cur);

@@ -32,12 +32,25 @@ Automaton merge_parallel_edges(const Automaton& aut);
 /// smallest old state.
 Automaton merge_bisimilar(const Automaton& aut);
 
+/// Quotient by direct simulation equivalence, then removal of edges to
+/// "little brothers" (Somenzi & Bloem, CAV 2000; Etessami & Holzmann,
+/// CONCUR 2000; Spot applies the same reduction, Babiak et al., TACAS 2012).  State t directly simulates s
+/// when every edge s -(a, m)-> s' is matched, letter by letter, by an edge
+/// t -(a, m')-> t' with m' ⊇ m and t' simulating s'.  Mutually simulating
+/// states are merged; an edge s -(g1, m1)-> d1 loses the letters of any
+/// edge s -(g2, m2)-> d2 with d2 simulating d1, m2 ⊇ m1 and (d1, m1) ≠
+/// (d2, m2).  Both preserve the language; the result is never larger than
+/// merge_bisimilar's.  Automata with more than `max_states` states are
+/// returned unchanged (the fixpoint is O(n²) pairs per pass).
+Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states = 2048);
+
 /// Canonical form: the out-edges of each state are sorted by (guard text,
 /// marks, destination name) and states renumbered in BFS order from the
 /// initial state(s), so equal automata print identically in every process.
 Automaton canonical(const Automaton& aut);
 
-/// prune, merge_bisimilar and merge_parallel_edges iterated until the number
+/// prune, reduce_direct_simulation (merge_bisimilar above its size limit)
+/// and merge_parallel_edges iterated until the number
 /// of states and edges no longer changes, then canonical.
 Automaton simplify(const Automaton& aut);
 

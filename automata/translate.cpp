@@ -11,6 +11,7 @@
 #include "automata/emptiness.h"
 #include "automata/simplify.h"
 #include "frontend/formula_print.h"
+#include "frontend/formula_rewrite.h"
 
 namespace ltlc::automata {
 
@@ -150,6 +151,10 @@ Formula make_conjunction(std::vector<Formula> parts) {
 
 enum class TableauError { None, TooManyStates, TooManyAccSets };
 
+// Subsets the Small and Auto modes may spend on a deterministic automaton
+// that is only a preference (Deterministic mode uses max_states).
+constexpr std::size_t kSmallBudget = 4096;
+
 // Note [symbolic expansion]:
 // For a formula in negation normal form, tr(f) is a BDD over proposition
 // variables, next variables N(g) ("g must hold in the next state") and
@@ -177,7 +182,7 @@ class Tableau {
   TableauError build(const Formula& original) {
     for (const std::string& ap : original.atomic_propositions()) aut_.add_ap(ap);
     aut_.name = ltl::to_string(original);
-    Formula init = ltl::to_nnf(original);
+    Formula init = ltl::reduce_basics(ltl::to_nnf(original));
     StateId s0 = state_of(init);
     aut_.set_initial(s0);
     std::vector<std::tuple<StateId, StateId, AccMarks, bdd>> edges;  // promised marks
@@ -185,7 +190,7 @@ class Tableau {
       if (error_ != TableauError::None) return error_;
       StateId s = queue_.front();
       queue_.pop_front();
-      bdd e = tr(formulas_[s]);
+      bdd e = expansions_[s];
       if (error_ != TableauError::None) return error_;
       std::vector<std::tuple<StateId, AccMarks, bdd>> out;
       std::map<std::pair<StateId, AccMarks>, std::size_t> out_index;
@@ -244,12 +249,24 @@ class Tableau {
   StateId state_of(const Formula& f) {
     auto it = state_index_.find(f);
     if (it != state_index_.end()) return it->second;
+    // Note [canonical states]: two state formulas with the same expansion
+    // tr(f) have the same edges (same letters, successors and postponed
+    // eventualities), so they are one state (as Spot's formula_canonizer).
+    bdd expansion = tr(f);
+    if (error_ != TableauError::None) return 0;
+    auto same = state_of_expansion_.find(expansion.id());
+    if (same != state_of_expansion_.end()) {
+      state_index_.emplace(f, same->second);
+      return same->second;
+    }
     if (formulas_.size() >= max_states_) {
       error_ = TableauError::TooManyStates;
       return 0;
     }
     StateId s = aut_.new_state();
     state_index_.emplace(f, s);
+    state_of_expansion_.emplace(expansion.id(), s);
+    expansions_.push_back(expansion);
     formulas_.push_back(f);
     aut_.state_names.push_back(ltl::to_string(f));
     queue_.push_back(s);
@@ -314,6 +331,8 @@ class Tableau {
   std::size_t max_states_;
   Automaton aut_;
   std::unordered_map<Formula, StateId> state_index_;
+  std::unordered_map<int, StateId> state_of_expansion_;  // keyed by BDD id
+  std::vector<bdd> expansions_;                          // keeps those ids alive
   std::vector<Formula> formulas_;
   std::deque<StateId> queue_;
   std::unordered_map<Formula, bdd> memo_;
@@ -382,9 +401,18 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     Automaton out = tgba;
     const ltl::FormulaClass cls = f.syntactic_class();
     if (opt.determinism != Determinism::Nondeterministic) {
+      const bool small = opt.determinism == Determinism::Small;
       if (tgba.num_acc_sets() == 0) {
-        auto det = determinize_safety(tgba, opt.max_states);
-        if (!det) {
+        auto det = determinize_safety(
+            tgba, small ? std::min<std::size_t>(opt.max_states, kSmallBudget) : opt.max_states);
+        if (small && (!det || det->num_states() > tgba.num_states())) {
+          res.method = det ? "safety: nondeterministic (smaller than the minimal deterministic "
+                             "automaton, " + std::to_string(det->num_states()) + " states)"
+                           : "safety: nondeterministic (the deterministic automaton has more "
+                             "than " + std::to_string(kSmallBudget) + " states)";
+          det.reset();
+          out = tgba;
+        } else if (!det) {
           fail(res, TranslateStatus::TooManyStates,
                "the deterministic automaton of the safety formula '" + text +
                    "' has more than " + std::to_string(opt.max_states) +
@@ -392,21 +420,23 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
           res.automaton = tgba;
           return res;
         }
-        out = std::move(*det);
-        out.name = tgba.name;
-        res.minimal_deterministic = true;
-        res.method = "safety: minimal deterministic (subset construction + Moore minimisation)";
+        if (det) {
+          out = std::move(*det);
+          out.name = tgba.name;
+          res.minimal_deterministic = true;
+          res.method = "safety: minimal deterministic (subset construction + Moore minimisation)";
+        }
       } else {
         bool try_wdba = opt.determinism == Determinism::Deterministic ||
                         cls <= ltl::FormulaClass::Obligation;
         bool wdba_ok = false;
         bool wdba_too_big = false;
         if (try_wdba) {
-          // Auto mode bounds the powerset (4096 subsets, as a default budget):
+          // Auto and Small bound the powerset (kSmallBudget subsets):
           // beyond it the TGBA is kept.  Deterministic mode uses max_states.
           std::size_t budget = opt.determinism == Determinism::Deterministic
                                    ? opt.max_states
-                                   : std::min<std::size_t>(opt.max_states, 4096);
+                                   : std::min<std::size_t>(opt.max_states, kSmallBudget);
           auto w = minimize_wdba(tgba, budget);
           if (!w) {
             wdba_too_big = true;
@@ -419,7 +449,12 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
             } else {
               wdba_too_big = true;
             }
-            if (wdba_ok) {
+            if (wdba_ok && small && w->num_states() > tgba.num_states()) {
+              res.method = "obligation: nondeterministic (smaller than the minimal weak "
+                           "deterministic automaton, " + std::to_string(w->num_states()) +
+                           " states)";
+              try_wdba = false;  // keep the TGBA, with this method text
+            } else if (wdba_ok) {
               out = std::move(*w);
               out.name = tgba.name;
               res.minimal_deterministic = true;

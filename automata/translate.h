@@ -47,6 +47,11 @@ enum class Determinism : std::uint8_t {
   Deterministic,
   /// The simplified TGBA, never determinized (for comparisons and tests).
   Nondeterministic,
+  /// The smaller of the two: the deterministic automaton of Auto when it
+  /// has no more states than the simplified TGBA, else the TGBA (as Spot's
+  /// `--small`).  The default of `ltlc translate`; synthesis uses Auto,
+  /// because Δ needs determinism (docs/automata.md, "Determinization policy").
+  Small,
 };
 
 struct TranslateOptions {

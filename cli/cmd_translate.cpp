@@ -16,6 +16,8 @@ struct TranslateCommandOptions {
   std::vector<std::string> files;     // -F
   bool ba = false;
   bool deterministic = false;
+  bool prefer_deterministic = false;
+  bool nondeterministic = false;
   std::size_t max_states = 100000;
   AutomatonOutputOptions out;
 };
@@ -41,7 +43,10 @@ int run(const TranslateCommandOptions& o) {
   automata::TranslateOptions topt;
   topt.buchi = o.ba;
   topt.max_states = o.max_states;
+  topt.determinism = automata::Determinism::Small;
   if (o.deterministic) topt.determinism = automata::Determinism::Deterministic;
+  if (o.prefer_deterministic) topt.determinism = automata::Determinism::Auto;
+  if (o.nondeterministic) topt.determinism = automata::Determinism::Nondeterministic;
   std::vector<OutputItem> items;
   bool negative = false;
   for (std::size_t i = 0; i < sources.size(); ++i) {
@@ -90,9 +95,16 @@ void add_translate_command(CLI::App& app, int& exit_code) {
       ->type_name("FILE");
   auto* proc = sub->add_option_group("Processing");
   proc->add_flag("--ba", opt->ba, "State-based Buchi automaton (degeneralized, one set)");
-  proc->add_flag("--deterministic", opt->deterministic,
-                 "Require a deterministic automaton; formulas that have none are reported "
-                 "and make the exit status 1");
+  auto* det = proc->add_flag("--deterministic", opt->deterministic,
+                             "Require a deterministic automaton; formulas that have none are "
+                             "reported and make the exit status 1");
+  auto* pref = proc->add_flag("--prefer-deterministic", opt->prefer_deterministic,
+                              "The minimal deterministic automaton for every safety and "
+                              "obligation formula, even when larger (what compile uses)");
+  auto* nd = proc->add_flag("--nondeterministic", opt->nondeterministic,
+                            "The simplified TGBA, never determinized");
+  det->excludes(pref)->excludes(nd);
+  pref->excludes(nd);
   proc->add_option("--max-states", opt->max_states,
                    "Give up (error too-many-states) when an intermediate automaton exceeds N "
                    "states")
@@ -101,8 +113,10 @@ void add_translate_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber);
   add_automaton_output_options(sub, opt->out);
   sub->footer(
-      "Safety and obligation formulas get their minimal deterministic automaton; other\n"
-      "formulas a simplified transition-based generalized Buchi automaton (docs/automata.md).\n"
+      "By default the smaller automaton is printed: for safety and obligation formulas the\n"
+      "minimal deterministic one unless the simplified (nondeterministic) TGBA has fewer\n"
+      "states; for other formulas the simplified transition-based generalized Buchi\n"
+      "automaton (docs/automata.md).\n"
       "Exit status: 0 success (and every automaton accepts the --accept-word word),\n"
       "1 a negative answer (the word is rejected, or --deterministic and some formula has no\n"
       "deterministic Buchi automaton), 2 bad formula, too many states, or usage error.");

@@ -4,6 +4,7 @@ ltlc_add_library(frontend
     formula.cpp
     formula_parse.cpp
     formula_print.cpp
+    formula_rewrite.cpp
     spec.cpp
     spec_json.cpp
     spec_parse.cpp

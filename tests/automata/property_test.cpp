@@ -57,6 +57,9 @@ TEST(Property, AutomataAgreeWithEvaluatorAndWithEachOther) {
     Automaton ba = must_translate(f, dict, Determinism::Nondeterministic, true);
     Automaton neg = must_translate(nf, dict, Determinism::Nondeterministic);
     Automaton neg_au = must_translate(nf, dict, Determinism::Auto);
+    Automaton sm = must_translate(f, dict, Determinism::Small);
+    // Small is the smaller of the deterministic and the simplified automaton.
+    EXPECT_EQ(sm.num_states(), std::min(au.num_states(), nd.num_states()));
     TranslateOptions det_opt;
     det_opt.determinism = Determinism::Deterministic;
     TranslateResult det = translate(f, dict, det_opt);
@@ -92,6 +95,7 @@ TEST(Property, AutomataAgreeWithEvaluatorAndWithEachOther) {
     EXPECT_TRUE(is_empty(product(nd, neg_au)));
     EXPECT_TRUE(is_empty(product(ba, neg)));
     EXPECT_TRUE(is_empty(product(au, neg_au)));
+    EXPECT_TRUE(is_empty(product(sm, neg_au)));
     // The deterministic automaton accepts at least what nd accepts.
     if (au.is_deterministic() && is_weak(au)) {
       EXPECT_TRUE(is_empty(product(nd, complement_deterministic_weak(au))));
@@ -102,6 +106,7 @@ TEST(Property, AutomataAgreeWithEvaluatorAndWithEachOther) {
       SCOPED_TRACE("word " + ltl::to_string(w) + (expected ? " (holds)" : " (fails)"));
       EXPECT_EQ(accepts_lasso(nd, w), expected);
       EXPECT_EQ(accepts_lasso(au, w), expected);
+      EXPECT_EQ(accepts_lasso(sm, w), expected);
       EXPECT_EQ(accepts_lasso(ba, w), expected);
       EXPECT_EQ(accepts_lasso(neg, w), !expected);
       if (k < 4) {
@@ -117,6 +122,37 @@ TEST(Property, AutomataAgreeWithEvaluatorAndWithEachOther) {
   }
   RecordProperty("words", checked_words);
   RecordProperty("deterministic", deterministic);
+}
+
+// Direct simulation against the tableau it reduces: the same language (by
+// products with the automaton of the negation, and on random words) and
+// never more states than the bisimulation quotient.
+TEST(Property, DirectSimulationPreservesLanguage) {
+  const std::uint64_t seed = testing::base_seed(4711);
+  std::mt19937_64 rng(seed);
+  int reduced = 0;
+  for (int i = 0; i < kFormulas / 2; ++i) {
+    const int num_aps = 1 + static_cast<int>(rng() % 3);
+    ltl::Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 14), num_aps);
+    SCOPED_TRACE("seed " + std::to_string(seed) + " formula: " + ltl::to_string(f));
+    auto dict = std::make_shared<PropDict>();
+    auto tab = translate_tableau(f, dict);
+    ASSERT_TRUE(tab.has_value());
+    Automaton pruned = prune(*tab);
+    Automaton sim = reduce_direct_simulation(pruned);
+    Automaton bis = merge_bisimilar(pruned);
+    EXPECT_LE(sim.num_states(), bis.num_states());
+    if (sim.num_states() < bis.num_states()) ++reduced;
+    Automaton neg = must_translate(ltl::Formula::Not(f), dict, Determinism::Nondeterministic);
+    EXPECT_TRUE(is_empty(product(sim, neg)));
+    for (int k = 0; k < kWords; ++k) {
+      ltl::Lasso w = testing::random_lasso(rng, num_aps);
+      EXPECT_EQ(accepts_lasso(sim, w), ltl::holds(f, w)) << ltl::to_string(w);
+    }
+    if (::testing::Test::HasFailure()) break;
+  }
+  RecordProperty("reduced_below_bisimulation", reduced);
+  EXPECT_GT(reduced, 0);
 }
 
 // Minimality of the deterministic results, checked independently of the

@@ -94,6 +94,45 @@ TEST(Bisimulation, MergesEquivalentStatesAndKeepsMarks) {
   EXPECT_EQ(merge_bisimilar(d).num_states(), 2u);
 }
 
+TEST(DirectSimulation, MergesSimulationEquivalentAndPrunesLittleBrothers) {
+  Fixture fx;
+  // 1 and 2 both loop forever; 2's loop is accepting, 1's is not, so 2
+  // simulates 1 but not conversely: the edge 0 -a-> 1 is a little brother
+  // of 0 -a-> 2 and goes.  3 and 4 simulate each other (same loop, marks)
+  // and merge.
+  Automaton aut = fx.make(5, 1);
+  aut.new_edge(0, 1, fx.a);
+  aut.new_edge(0, 2, fx.a);
+  aut.new_edge(0, 3, fx.b);
+  aut.new_edge(0, 4, fx.b);
+  aut.new_edge(1, 1, bddtrue);
+  aut.new_edge(2, 2, bddtrue, 1);
+  aut.new_edge(3, 4, fx.a, 1);
+  aut.new_edge(4, 3, fx.a, 1);
+  Automaton r = reduce_direct_simulation(aut);
+  EXPECT_EQ(r.num_states(), 4u);  // {0}, {1}, {2}, {3,4}
+  std::size_t from0 = 0;
+  for (EdgeId e : r.out(r.initial())) {
+    ++from0;
+    EXPECT_NE(r.edge(e).dst, 1u) << "the edge to the little brother must go";
+  }
+  EXPECT_EQ(from0, 2u);  // a -> {2}, b -> {3,4} (the two parallel edges merged)
+  EXPECT_EQ(simplify(aut).num_states(), 3u);
+  // The languages agree on words that distinguish the states.
+  for (auto w : {ltl::Lasso{{"a", "b"}, {}, {{true, false}}},
+                 ltl::Lasso{{"a", "b"}, {{false, true}}, {{true, false}}},
+                 ltl::Lasso{{"a", "b"}, {{false, true}}, {{false, true}}},
+                 ltl::Lasso{{"a", "b"}, {{true, false}}, {{false, false}}}})
+    EXPECT_EQ(accepts_lasso(r, w), accepts_lasso(aut, w)) << ltl::to_string(w);
+  // Marks decide: with the accepting loop on 1 instead, nothing is pruned.
+  Automaton sym = fx.make(3, 1);
+  sym.new_edge(0, 1, fx.a);
+  sym.new_edge(0, 2, fx.a);
+  sym.new_edge(1, 1, fx.a, 1);
+  sym.new_edge(2, 2, fx.b, 1);
+  EXPECT_EQ(reduce_direct_simulation(sym).num_edges(), 4u);
+}
+
 TEST(MergeParallelEdges, OrsGuardsWithSameDestinationAndMarks) {
   Fixture fx;
   Automaton aut = fx.make(2, 1);

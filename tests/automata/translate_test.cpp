@@ -72,6 +72,24 @@ TEST(Translate, ObligationGetsMinimalWdba) {
   EXPECT_EQ(z.states, 3u);
 }
 
+TEST(Translate, SmallKeepsTheSmallerAutomaton) {
+  constexpr auto kSmall = Determinism::Small;
+  // G p1 | ... | G p4: the minimal DFA needs one state per non-empty subset
+  // of {p1..p4} still possible (15); the nondeterministic automaton guesses
+  // (1 + 4).  Small keeps the latter, Auto (synthesis) the former.
+  EXPECT_SIZE("Gp1 | Gp2 | Gp3 | Gp4", kSmall, 5u, 8u, 0u);
+  EXPECT_SIZE("Gp1 | Gp2 | Gp3 | Gp4", kAuto, 15u, 65u, 0u);
+  EXPECT_FALSE(size_of("Gp1 | Gp2 | Gp3 | Gp4", kSmall).det);
+  // Ties go to the deterministic automaton.
+  EXPECT_TRUE(size_of("G(a -> X b)", kSmall).det);
+  EXPECT_TRUE(size_of("F a | G b", kSmall).det);
+  // Formula rewriting: FGp1 | FGp2 | FGp3 = F(Gp1 | Gp2 | Gp3), 1 + 3 states
+  // (spin -f: 4; without the rewriting 7).
+  EXPECT_SIZE("FGp1 | FGp2 | FGp3", kNd, 4u, 7u, 1u);
+  // ((p1 R p2) R p3) R p4: n states, as spin.
+  EXPECT_EQ(size_of("((p1 R p2) R p3) R p4", kSmall).states, 4u);
+}
+
 TEST(Translate, NoDeterministicForFGp) {
   auto dict = std::make_shared<PropDict>();
   TranslateOptions opt;
