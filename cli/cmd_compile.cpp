@@ -9,6 +9,7 @@
 #include "automata/hoa.h"
 #include "cli/common.h"
 #include "cli/formation_checks.h"
+#include "cli/interrupt.h"
 #include "cli/load_spec.h"
 #include "frontend/spec.h"
 #include "synthesis/codegen_pipeline.h"
@@ -49,11 +50,13 @@ std::string write_set(const std::filesystem::path& dir,
   std::filesystem::create_directories(dir, ec);
   if (ec) return "cannot create " + dir.string() + ": " + ec.message();
   std::vector<std::filesystem::path> temps;
+  std::vector<std::unique_ptr<TempFileGuard>> guards;  // removed if interrupted
   auto cleanup = [&] {
     for (const auto& t : temps) std::filesystem::remove(t, ec);
   };
   for (const auto& [name, content] : files) {
     std::filesystem::path tmp = dir / (".ltlc-compile." + name + ".tmp");
+    guards.push_back(std::make_unique<TempFileGuard>(tmp.string()));
     std::string err = write_file_atomic(tmp, content);
     if (!err.empty()) {
       cleanup();
@@ -61,6 +64,8 @@ std::string write_set(const std::filesystem::path& dir,
     }
     temps.push_back(tmp);
   }
+  // No signal between the renames: the set is published all-or-none.
+  SignalBlock block;
   for (std::size_t i = 0; i < files.size(); ++i) {
     std::filesystem::rename(temps[i], dir / files[i].first, ec);
     if (ec) {

@@ -1,10 +1,13 @@
 #include "cli/common.h"
 
+#include "cli/interrupt.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -66,7 +69,13 @@ std::string write_file_atomic(const std::filesystem::path& path, std::string_vie
   std::string tmpl = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
   std::vector<char> buf(tmpl.begin(), tmpl.end());
   buf.push_back('\0');
-  int fd = ::mkstemp(buf.data());
+  TempFileGuard guard;
+  int fd;
+  {
+    SignalBlock block;  // the temporary exists only while registered
+    fd = ::mkstemp(buf.data());
+    if (fd >= 0) guard.set(buf.data());
+  }
   if (fd < 0) return "cannot create a file in '" + dir.string() + "': " + std::strerror(errno);
   std::string tmp(buf.data());
   std::size_t off = 0;
@@ -87,6 +96,10 @@ std::string write_file_atomic(const std::filesystem::path& path, std::string_vie
     ::unlink(tmp.c_str());
     return "cannot write '" + path.string() + "': " + err;
   }
+  // Fault injection for the interruption tests (tests/cli/interrupt_test.cpp):
+  // hold the complete temporary before publishing it.
+  if (const char* pause = std::getenv("LTLC_FAULT_PAUSE_BEFORE_RENAME_MS"))
+    ::usleep(static_cast<useconds_t>(std::strtoul(pause, nullptr, 10) * 1000));
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     std::string err = std::strerror(errno);
     ::unlink(tmp.c_str());

@@ -1,7 +1,9 @@
 // The `ltlc` command: one binary, one subcommand per pipeline stage.
 #include <iostream>
+#include <string_view>
 
 #include "cli/common.h"
+#include "cli/interrupt.h"
 #include "cli/version.h"
 
 int main(int argc, char** argv) {
@@ -10,6 +12,18 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Exit status: 0 success, 1 a negative answer, 2 an error (bad input or usage).\n"
              "Run `ltlc SUBCOMMAND --help` for each subcommand.");
+  // --timeout and --json are known before any work starts: the handlers
+  // render their message in the requested format.
+  bool json = false;
+  for (int i = 1; i < argc; ++i) json = json || std::string_view(argv[i]) == "--json";
+  ltlc::cli::install_interrupt_handlers(json);
+  app.add_option_function<double>(
+         "--timeout", [](double s) { ltlc::cli::start_timeout(s); },
+         "Stop with error `timeout` (exit 2) after SECONDS of wall-clock time; accepted "
+         "before or after the subcommand")
+      ->type_name("SECONDS")
+      ->check(CLI::PositiveNumber);
+  app.fallthrough();
   int exit_code = 0;
   for (const ltlc::cli::Command& c : ltlc::cli::commands()) c.add(app, exit_code);
   try {
