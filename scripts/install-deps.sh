@@ -9,8 +9,9 @@ packages=(cmake ninja-build g++ clang
           zlib1g-dev)
 if [ "${1:-}" = "--test" ]; then
   # chromium: the animation test takes a headless screenshot;
-  # spin, lbt: peer translators for the opt-in language comparison tests.
-  packages+=(chromium spin lbt)
+  # spin, lbt: peer translators for the opt-in language comparison tests;
+  # valgrind: memcheck on the end-to-end run (tests/cli/CMakeLists.txt).
+  packages+=(chromium spin lbt valgrind)
 fi
 missing=()
 for p in "${packages[@]}"; do

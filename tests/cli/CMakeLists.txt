@@ -1,3 +1,16 @@
 file(GLOB LTLC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 find_package(ZLIB REQUIRED)
 ltlc_add_test(cli_tests SOURCES ${LTLC_CLI_TESTS} DEPS ltlc_cli ZLIB::ZLIB LABELS e2e)
+
+# valgrind memcheck on the end-to-end run of the paper's example (the whole
+# pipeline: compile, simulate, check), in builds without sanitizers.
+# --errors-for-leak-kinds: definite and indirect leaks fail, as does any
+# invalid read/write or use of uninitialised memory.
+find_program(LTLC_VALGRIND valgrind)
+if(LTLC_VALGRIND AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME valgrind/run_paper
+           COMMAND sh -c "rm -rf \"$1\" && exec \"$2\" --quiet --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --track-origins=yes \"$3\" run -q \"$4\" -o \"$1\""
+                   sh ${CMAKE_CURRENT_BINARY_DIR}/valgrind-run ${LTLC_VALGRIND} $<TARGET_FILE:ltlc>
+                   ${PROJECT_SOURCE_DIR}/specs/loizou2004.ltlc)
+  set_tests_properties(valgrind/run_paper PROPERTIES LABELS "e2e;valgrind" TIMEOUT 900)
+endif()
