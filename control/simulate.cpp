@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "frontend/diagnostic.h"
@@ -24,6 +25,7 @@ const char* to_string(StopReason reason) {
     case StopReason::Collision: return "collision";
     case StopReason::Infeasible: return "infeasible";
     case StopReason::NotFinite: return "not-finite";
+    case StopReason::ToleranceUnmet: return "tolerance-unmet";
   }
   return "?";
 }
@@ -233,6 +235,18 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       loop.infeasible_seen = false;
       bool accepted = false;
       if (h <= params.min_step) {
+        if (trace.forced_steps >= params.max_forced_steps) {
+          char buf[256];
+          std::snprintf(buf, sizeof buf,
+                        "the integrator cannot meet rtol = %g, atol = %g: %llu steps were "
+                        "forced at the %g s floor by t = %.6g; loosen the tolerances",
+                        params.rel_tol, params.abs_tol,
+                        static_cast<unsigned long long>(trace.forced_steps), params.min_step, t);
+          trace.reason = StopReason::ToleranceUnmet;
+          trace.message = buf;
+          trace.rhs_evaluations = evaluations;
+          return trace;
+        }
         rk.do_step(loop, xs, dxs, t_trial, trial, dtrial, h);
         t_trial += h;
         accepted = true;

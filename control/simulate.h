@@ -41,6 +41,10 @@ struct SimulationParams {
   double abs_tol = 1e-9;        ///< Dormand–Prince error tolerances
   double rel_tol = 1e-7;
   double min_step = 1e-9;       ///< step floor (mrnf.md §8.10); forced steps below it
+  /// Forced steps allowed in one run before it stops with ToleranceUnmet: a
+  /// corner of the right-hand side needs a few, tolerances that double
+  /// precision cannot meet need one per min_step of simulated time.
+  std::uint64_t max_forced_steps = 100000;
   double goal_tolerance = 1e-2; ///< converged when every ‖x_i − g_i‖ ≤ this
   bool stop_at_convergence = true;
 };
@@ -63,6 +67,7 @@ enum class StopReason : std::uint8_t {
   Collision,   ///< a step could not avoid robot contact (error)
   Infeasible,  ///< left the workspace or started outside the free space (error)
   NotFinite,   ///< a NaN or infinity appeared (error)
+  ToleranceUnmet,  ///< more than max_forced_steps steps forced at the floor (error)
 };
 const char* to_string(StopReason reason);
 

@@ -366,8 +366,12 @@ class SpecParser {
     check_spec(spec_, aps, semantic, opt_);
     // Declarations with syntax errors were dropped; do not report them again
     // as missing (see suppress()).
+    // A dropped robot changes the size of the stacked state: matrix sizes
+    // cannot be judged, the robot's own error is the one to report.
     for (const Diagnostic& d : semantic) {
-      if (!suppressed(d)) diags_.add(d);
+      if (suppressed(d)) continue;
+      if (!robot_names_with_errors_.empty() && d.code == "matrix-size") continue;
+      diags_.add(d);
     }
     if (diags_.has_errors()) return std::nullopt;
     return std::move(spec_);
