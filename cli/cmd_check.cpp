@@ -230,7 +230,7 @@ int run(const CheckCommandOptions& o) {
     if (!parse_goal(g, name, p)) diags.error("usage", {}, "--goal takes NAME=X,Y, got '" + g + "'");
     else goals.emplace_back(name, p);
   }
-  if (!diags.empty()) std::cerr << verify::render_diagnostics_text(diags, ::isatty(STDERR_FILENO));
+  if (!diags.empty()) std::cerr << render_text(diags, ::isatty(STDERR_FILENO));
   if (diags.has_errors()) return kExitError;
   verify::ReaderOptions ropt;
   ropt.max_line_bytes = o.max_line_bytes;

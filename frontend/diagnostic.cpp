@@ -16,8 +16,8 @@ std::size_t code_points(std::string_view s) {
 
 }  // namespace
 
-SourceFile::SourceFile(std::string name, std::string text)
-    : name_(std::move(name)), text_(std::move(text)) {
+SourceFile::SourceFile(std::string name, std::string text, std::uint64_t first_line)
+    : name_(std::move(name)), text_(std::move(text)), first_line_(first_line == 0 ? 1 : first_line) {
   line_starts_.push_back(0);
   for (std::size_t i = 0; i < text_.size(); ++i) {
     if (text_[i] == '\n') line_starts_.push_back(i + 1);
@@ -90,7 +90,7 @@ void render_one(std::string& out, const SourceRange& range, Severity sev, const 
   const char* reset = color ? "\033[0m" : "";
   if (range.valid()) {
     auto pos = range.file->position(range.begin);
-    out += bold + range.file->name() + ":" + std::to_string(pos.line) + ":" +
+    out += bold + range.file->name() + ":" + std::to_string(range.file->display_line(pos.line)) + ":" +
            std::to_string(pos.column) + ": " + reset;
   }
   out += std::string(color ? color_of(sev) : "") + to_string(sev) + ":" + reset + " " + bold +
@@ -138,9 +138,9 @@ nlohmann::ordered_json location_json(const SourceRange& r) {
   auto b = r.file->position(r.begin);
   auto e = r.file->position(r.end);
   j["file"] = r.file->name();
-  j["line"] = b.line;
+  j["line"] = r.file->display_line(b.line);
   j["column"] = b.column;
-  j["end_line"] = e.line;
+  j["end_line"] = r.file->display_line(e.line);
   j["end_column"] = e.column;
   return j;
 }

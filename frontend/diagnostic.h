@@ -15,8 +15,14 @@ namespace ltlc {
 /// Line starts are indexed once so that offsets map to line:column quickly.
 class SourceFile {
  public:
-  SourceFile(std::string name, std::string text);
+  /// `first_line` is the number printed for line 1 of `text`: 1 for a whole
+  /// file, N for an excerpt that holds line N of a file too large to keep in
+  /// memory (verify/excerpt.h).  Positions stay relative to `text`.
+  SourceFile(std::string name, std::string text, std::uint64_t first_line = 1);
   const std::string& name() const { return name_; }
+  std::uint64_t first_line() const { return first_line_; }
+  /// The line number to print for relative line `line` (first_line() + line - 1).
+  std::uint64_t display_line(std::uint32_t line) const { return first_line_ + line - 1; }
   const std::string& text() const { return text_; }
   /// 1-based line and column (columns count Unicode code points, not bytes).
   struct Position {
@@ -31,6 +37,7 @@ class SourceFile {
  private:
   std::string name_;
   std::string text_;
+  std::uint64_t first_line_ = 1;
   std::vector<std::size_t> line_starts_;
 };
 

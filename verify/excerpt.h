@@ -5,8 +5,7 @@
 /// A SourceFile holds its whole text, but the trace readers stream
 /// multi-gigabyte files.  A diagnostic about line N of such a file therefore
 /// refers to an *excerpt*: a SourceFile made of the offending line only,
-/// registered with the number of the real line, so that the renderers below
-/// print `trace.csv:N:COL` (frontend's renderers would print line 1).
+/// carrying the number of the real line.
 
 #include <cstdint>
 #include <memory>
@@ -18,25 +17,18 @@
 namespace ltlc::verify {
 
 /// A SourceFile named `file_name` whose text is `line_text` (one line, no
-/// newline), standing for line `line_number` (1-based) of the real file.
-/// Long lines are cut to `max_chars` bytes (the columns stay right).
+/// newline), standing for line `line_number` (1-based) of the real file
+/// (SourceFile::first_line), so that frontend's renderers print
+/// `trace.csv:N:COL`.  Long lines are cut to `max_chars` bytes (the columns
+/// stay right).
 std::shared_ptr<const SourceFile> make_excerpt(const std::string& file_name,
                                                std::uint64_t line_number,
                                                std::string_view line_text,
                                                std::size_t max_chars = 4096);
 
-/// Real line number of line 1 of `file` minus one: 0 for an ordinary
-/// SourceFile, N-1 for an excerpt of line N.
-std::uint64_t excerpt_line_offset(const SourceFile& file);
-
 /// Error diagnostic at bytes [begin, end) of an excerpt of line `line_number`.
 Diagnostic excerpt_error(std::string code, const std::string& file_name,
                          std::uint64_t line_number, std::string_view line_text,
                          std::size_t begin, std::size_t end, std::string message);
-
-/// Like ltlc::render_text / render_json, but excerpts print their real line
-/// numbers.  Ordinary diagnostics render exactly as frontend's renderers do.
-std::string render_diagnostics_text(const Diagnostics& ds, bool color = false);
-std::string render_diagnostics_json(const Diagnostics& ds);
 
 }  // namespace ltlc::verify

@@ -79,7 +79,7 @@ std::string text_report(const std::vector<TraceResult>& results, const ReportOpt
            (t.complete ? "" : t.diagnostics.has_errors() ? ", incomplete" : ", stopped early: all verdicts final") +
            ")\n";
     if (!t.diagnostics.empty()) {
-      std::string d = render_diagnostics_text(t.diagnostics, opt.color);
+      std::string d = render_text(t.diagnostics, opt.color);
       std::size_t start = 0;
       while (start < d.size()) {
         std::size_t nl = d.find('\n', start);
@@ -126,7 +126,7 @@ std::string json_report(const std::vector<TraceResult>& results, const ReportOpt
     jt["semantics"] = t.semantics;
     jt["steps"] = t.steps;
     jt["complete"] = t.complete;
-    jt["diagnostics"] = Json::parse(render_diagnostics_json(t.diagnostics));
+    jt["diagnostics"] = Json::parse(render_json(t.diagnostics));
     Json props = Json::array();
     for (const PropertyResult& p : t.properties) {
       c.add(p.verdict);
@@ -208,7 +208,7 @@ std::string junit_report(const std::vector<TraceResult>& results, const ReportOp
     s.body += "      <property name=\"steps\" value=\"" + std::to_string(t.steps) + "\"/>\n";
     s.body += "      <property name=\"strict\" value=\"" + std::string(opt.strict ? "true" : "false") + "\"/>\n";
     s.body += "    </properties>\n";
-    std::string diag_text = t.diagnostics.empty() ? std::string() : render_diagnostics_text(t.diagnostics, false);
+    std::string diag_text = t.diagnostics.empty() ? std::string() : render_text(t.diagnostics, false);
     for (const PropertyResult& p : t.properties) {
       ++s.tests;
       s.body += "    <testcase classname=\"" + cls + "\" name=\"" + xml_escape(p.property) + "\" time=\"0\">\n";

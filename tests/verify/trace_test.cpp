@@ -48,8 +48,8 @@ TEST(Csv, ReadsPredicatesNumbersTextAndTime) {
   auto r = read_all(text, TraceFormat::Csv,
                     {{"a", FieldKind::Boolean}, {"b", FieldKind::Boolean}, {"x_r1", FieldKind::Number},
                      {"state", FieldKind::Text}});
-  ASSERT_TRUE(r.bound) << render_diagnostics_text(r.diags);
-  ASSERT_FALSE(r.diags.has_errors()) << render_diagnostics_text(r.diags);
+  ASSERT_TRUE(r.bound) << render_text(r.diags);
+  ASSERT_FALSE(r.diags.has_errors()) << render_text(r.diags);
   ASSERT_EQ(r.samples.size(), 3u);
   EXPECT_EQ(r.samples[0].bools, (std::vector<std::uint8_t>{1, 0}));
   EXPECT_EQ(r.samples[1].bools, (std::vector<std::uint8_t>{0, 1}));
@@ -71,7 +71,7 @@ TEST(Csv, MissingColumnIsAnErrorAtTheHeader) {
   auto r = read_all("t,a\n0,1\n", TraceFormat::Csv, {{"b", FieldKind::Boolean}});
   EXPECT_FALSE(r.bound);
   EXPECT_EQ(first_error(r.diags), "missing-column");
-  EXPECT_NE(render_diagnostics_text(r.diags).find("trace:1:1:"), std::string::npos);
+  EXPECT_NE(render_text(r.diags).find("trace:1:1:"), std::string::npos);
 }
 
 TEST(Csv, OptionalColumnMayBeAbsent) {
@@ -87,12 +87,12 @@ TEST(Csv, BadValueHasLineAndColumn) {
   auto r = read_all("t,a,b\n0,1,0\n1,0,2\n", TraceFormat::Csv,
                     {{"a", FieldKind::Boolean}, {"b", FieldKind::Boolean}});
   ASSERT_EQ(first_error(r.diags), "csv-value");
-  std::string text = render_diagnostics_text(r.diags);
+  std::string text = render_text(r.diags);
   EXPECT_NE(text.find("trace:3:5: error: column 'b' must be 0, 1, true or false, found '2'"),
             std::string::npos)
       << text;
   EXPECT_EQ(r.samples.size(), 1u);
-  std::string json = render_diagnostics_json(r.diags);
+  std::string json = render_json(r.diags);
   EXPECT_NE(json.find("\"line\": 3"), std::string::npos) << json;
 }
 
@@ -102,7 +102,7 @@ TEST(Csv, LineNumbersOfLateErrorsAreExact) {
   text += "x\n";
   auto r = read_all(text, TraceFormat::Csv, {{"a", FieldKind::Boolean}});
   EXPECT_EQ(r.samples.size(), 100000u);
-  EXPECT_NE(render_diagnostics_text(r.diags).find("trace:100002:1:"), std::string::npos);
+  EXPECT_NE(render_text(r.diags).find("trace:100002:1:"), std::string::npos);
 }
 
 TEST(Csv, FieldCountMismatch) {
@@ -110,13 +110,13 @@ TEST(Csv, FieldCountMismatch) {
   EXPECT_EQ(first_error(r.diags), "csv-field-count");
   auto r2 = read_all("a,b\n1\n", TraceFormat::Csv, {{"a", FieldKind::Boolean}});
   EXPECT_EQ(first_error(r2.diags), "csv-field-count");
-  EXPECT_NE(render_diagnostics_text(r2.diags).find("expected 2 fields, found 1"), std::string::npos);
+  EXPECT_NE(render_text(r2.diags).find("expected 2 fields, found 1"), std::string::npos);
 }
 
 TEST(Csv, TimeMustNotGoBackwards) {
   auto r = read_all("t,a\n0,1\n1,1\n0.5,1\n", TraceFormat::Csv, {{"a", FieldKind::Boolean}});
   EXPECT_EQ(first_error(r.diags), "time-not-monotonic");
-  EXPECT_NE(render_diagnostics_text(r.diags).find("trace:4:1:"), std::string::npos);
+  EXPECT_NE(render_text(r.diags).find("trace:4:1:"), std::string::npos);
 }
 
 TEST(Csv, HeaderErrors) {
@@ -133,7 +133,7 @@ TEST(Csv, LineTooLong) {
   std::string text = "a\n1\n" + std::string(100, '1') + "\n";
   auto r = read_all(text, TraceFormat::Csv, {{"a", FieldKind::Boolean}}, opt);
   EXPECT_EQ(first_error(r.diags), "line-too-long");
-  EXPECT_NE(render_diagnostics_text(r.diags).find("trace:3:1:"), std::string::npos);
+  EXPECT_NE(render_text(r.diags).find("trace:3:1:"), std::string::npos);
 }
 
 TEST(Csv, StreamsAFileInSmallBlocks) {
@@ -162,7 +162,7 @@ TEST(Csv, StreamsAFileInSmallBlocks) {
     }
     ++n;
   }
-  EXPECT_FALSE(d.has_errors()) << render_diagnostics_text(d);
+  EXPECT_FALSE(d.has_errors()) << render_text(d);
   EXPECT_EQ(n, 5001u);
   std::remove(path.c_str());
 }
@@ -176,7 +176,7 @@ TEST(Jsonl, FlatNestedAndSparseRecordsHoldTheLastValue) {
       "{\"t\": 0.2, \"ap\": {\"a\": 0}, \"x_r1\": 1.5}\n";
   auto r = read_all(text, TraceFormat::Jsonl,
                     {{"a", FieldKind::Boolean}, {"b", FieldKind::Boolean}, {"x_r1", FieldKind::Number}});
-  ASSERT_FALSE(r.diags.has_errors()) << render_diagnostics_text(r.diags);
+  ASSERT_FALSE(r.diags.has_errors()) << render_text(r.diags);
   ASSERT_EQ(r.samples.size(), 3u);
   EXPECT_EQ(r.samples[1].bools, (std::vector<std::uint8_t>{1, 1}));  // a held
   EXPECT_DOUBLE_EQ(r.samples[1].numbers[0], 0.5);                     // x held
@@ -190,11 +190,11 @@ TEST(Jsonl, Errors) {
   EXPECT_EQ(first_error(missing.diags), "missing-column");
   auto syntax = read_all("{\"a\": 1}\n{\"a\": 1,}\n", TraceFormat::Jsonl, {{"a", FieldKind::Boolean}});
   EXPECT_EQ(first_error(syntax.diags), "jsonl-syntax");
-  EXPECT_NE(render_diagnostics_text(syntax.diags).find("trace:2:"), std::string::npos);
+  EXPECT_NE(render_text(syntax.diags).find("trace:2:"), std::string::npos);
   auto type = read_all("{\"a\": 1}\n{\"a\": \"yes\"}\n", TraceFormat::Jsonl, {{"a", FieldKind::Boolean}});
   EXPECT_EQ(first_error(type.diags), "jsonl-value");
-  EXPECT_NE(render_diagnostics_text(type.diags).find("trace:2:2:"), std::string::npos)
-      << render_diagnostics_text(type.diags);
+  EXPECT_NE(render_text(type.diags).find("trace:2:2:"), std::string::npos)
+      << render_text(type.diags);
   auto notobj = read_all("[1]\n", TraceFormat::Jsonl, {});
   EXPECT_EQ(first_error(notobj.diags), "jsonl-syntax");
   auto time = read_all("{\"t\": 0, \"a\": 1}\n{\"a\": 0}\n", TraceFormat::Jsonl, {{"a", FieldKind::Boolean}});
@@ -205,7 +205,7 @@ TEST(Word, LassoAndFiniteWords) {
   Diagnostics d;
   auto file = std::make_shared<const SourceFile>("w", "a & !b; b; cycle{a; !a & !b}");
   auto w = parse_word(file, d);
-  ASSERT_TRUE(w) << render_diagnostics_text(d);
+  ASSERT_TRUE(w) << render_text(d);
   EXPECT_TRUE(w->has_cycle);
   EXPECT_EQ(w->lasso.aps, (std::vector<std::string>{"a", "b"}));
   ASSERT_EQ(w->lasso.prefix.size(), 2u);
@@ -246,11 +246,13 @@ TEST(Word, ReaderYieldsPrefixThenOneCycleAndLoopStart) {
 TEST(Excerpt, RendersTheRealLineNumber) {
   Diagnostics d;
   d.add(excerpt_error("x", "big.csv", 123456, "1,0,zz", 4, 6, "bad"));
-  std::string text = render_diagnostics_text(d);
+  std::string text = render_text(d);
   EXPECT_EQ(text.rfind("big.csv:123456:5: error: bad [x]\n  1,0,zz\n      ^~\n", 0), 0u) << text;
-  EXPECT_EQ(excerpt_line_offset(*d.items()[0].range.file), 123455u);
+  EXPECT_EQ(d.items()[0].range.file->first_line(), 123456u);
   SourceFile plain("p", "abc");
-  EXPECT_EQ(excerpt_line_offset(plain), 0u);
+  EXPECT_EQ(plain.first_line(), 1u);
+  // JSON carries the same real line.
+  EXPECT_NE(render_json(d).find("\"line\": 123456"), std::string::npos) << render_json(d);
 }
 
 TEST(Numbers, ParseBoolAndNumber) {
