@@ -1,4 +1,5 @@
 // `ltlc translate`: LTL formulas to Büchi automata (HOA, DOT, stats, words).
+#include <algorithm>
 #include <chrono>
 
 #include "automata/translate.h"
@@ -19,6 +20,7 @@ struct TranslateCommandOptions {
   bool prefer_deterministic = false;
   bool nondeterministic = false;
   std::size_t max_states = 100000;
+  std::vector<std::string> ins, outs;  // roles: observation / controller
   AutomatonOutputOptions out;
 };
 
@@ -40,6 +42,19 @@ int run(const TranslateCommandOptions& o) {
   }
 
   auto dict = std::make_shared<automata::PropDict>();
+  // Roles, as ltlsynt's --ins/--outs: outputs are controllable (HOA
+  // controllable-AP), inputs are observations.
+  for (const std::string& name : o.ins) {
+    if (std::find(o.outs.begin(), o.outs.end(), name) != o.outs.end()) {
+      diags.error("usage", {}, "proposition '" + name + "' is given both in --ins and --outs");
+    }
+    dict->intern(name, automata::ApRole::Observation);
+  }
+  for (const std::string& name : o.outs) dict->intern(name, automata::ApRole::Controller);
+  if (diags.has_errors()) {
+    print_diagnostics(diags, o.out.json);
+    return kExitError;
+  }
   automata::TranslateOptions topt;
   topt.buchi = o.ba;
   topt.max_states = o.max_states;
@@ -111,6 +126,15 @@ void add_translate_command(CLI::App& app, int& exit_code) {
       ->type_name("N")
       ->default_val(100000)
       ->check(CLI::PositiveNumber);
+  auto* roles = sub->add_option_group("Roles");
+  roles->add_option("--ins", opt->ins,
+                    "Comma-separated uncontrollable propositions (observations)")
+      ->delimiter(',')
+      ->type_name("AP,...");
+  roles->add_option("--outs", opt->outs,
+                    "Comma-separated controllable propositions (listed in HOA controllable-AP)")
+      ->delimiter(',')
+      ->type_name("AP,...");
   add_automaton_output_options(sub, opt->out);
   sub->footer(
       "By default the smaller automaton is printed: for safety and obligation formulas the\n"
