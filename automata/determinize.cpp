@@ -130,6 +130,19 @@ std::optional<Automaton> powerset(const Automaton& aut, std::size_t max_states,
     }
   }
   if (overflow) return std::nullopt;
+  // A subset stands for the disjunction of its states (their formulas, when
+  // the automaton comes from the tableau).
+  if (!aut.state_names.empty()) {
+    for (const auto& set : sets) {
+      std::string name;
+      for (StateId q : set) {
+        const std::string& part = aut.state_names[q];
+        if (!name.empty()) name += " | ";
+        name += set.size() > 1 && part.find(' ') != std::string::npos ? "(" + part + ")" : part;
+      }
+      res.state_names.push_back(name);
+    }
+  }
   if (subsets) *subsets = std::move(sets);
   return res;
 }
@@ -216,6 +229,8 @@ Automaton minimize_dfa(const Automaton& det, const std::vector<bool>& final,
     new_id[c] = res.new_state();
     rep.push_back(s);
     fin.push_back(s < final.size() && final[s]);
+    // A class is named after its first state (same language as the others).
+    if (!det.state_names.empty()) res.state_names.push_back(det.state_names[s]);
   }
   res.set_initial(new_id[cls[det.initial()]]);
   for (std::size_t i = 0; i < rep.size(); ++i) {

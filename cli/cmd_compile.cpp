@@ -131,7 +131,7 @@ int run_checked(const CompileOptions& o, Diagnostics& diags) {
       {"nonblocking.hoa", automata::to_hoa(nb.automaton)},
       {"automaton.dot", automata::to_dot(aut)},
       {"delta.json", synthesis::delta_to_json(nb, table, warnings, &aut)},
-      {"delta.md", synthesis::delta_to_markdown(nb, table)},
+      {"delta.md", synthesis::delta_to_markdown(nb, table, pr.task->state_formulas)},
   };
   if (std::string err = write_set(o.out_dir, files); !err.empty()) {
     diags.error("io-error", {}, err);

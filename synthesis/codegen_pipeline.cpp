@@ -15,6 +15,26 @@ automata::ApRole ap_role(spec::Role r) {
   return automata::ApRole::Unspecified;
 }
 
+// A, B, ..., Z, AA, AB, ... (spreadsheet columns).
+std::string letter_name(std::size_t i) {
+  std::string s;
+  for (std::size_t n = i + 1; n > 0; n = (n - 1) / 26) s.insert(s.begin(), char('A' + (n - 1) % 26));
+  return s;
+}
+
+// Short names for tables, traces and generated code; the formulas are kept.
+std::vector<std::pair<std::string, std::string>> name_states(automata::Automaton& aut) {
+  std::vector<std::pair<std::string, std::string>> meanings;
+  std::vector<std::string> names;
+  for (std::size_t s = 0; s < aut.num_states(); ++s) {
+    names.push_back(letter_name(s));
+    if (s < aut.state_names.size() && !aut.state_names[s].empty())
+      meanings.emplace_back(names.back(), aut.state_names[s]);
+  }
+  aut.state_names = std::move(names);
+  return meanings;
+}
+
 }  // namespace
 
 PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& options,
@@ -31,16 +51,18 @@ PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& optio
                       automata::to_string(tr.status));
     return out;
   }
+  std::vector<std::pair<std::string, std::string>> meanings = name_states(*tr.automaton);
   NonBlocking nb = prune(*tr.automaton, {.mode = options.mode});
   if (nb.status != Realizability::Realizable) {
     out.status = PipelineStatus::Unrealizable;
     out.explanation = explain(*tr.automaton, nb);
-    out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), {}});
+    out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), {}, std::move(meanings)});
     return out;
   }
   DeltaTable table = build_delta(nb, {.policy = options.policy});
   out.status = PipelineStatus::Ok;
-  out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), std::move(table)});
+  out.task.emplace(
+      CompiledTask{std::move(*tr.automaton), std::move(nb), std::move(table), std::move(meanings)});
   return out;
 }
 

@@ -28,9 +28,13 @@ struct PipelineOptions {
 /// sub-automaton and Δ (with `table.initial` unset: the initial state
 /// depends on the first observations, paper S_{0,f}).
 struct CompiledTask {
+  /// The task's automaton, its states named A, B, C, ... in canonical order
+  /// (as the paper's Fig. 3); `state_formulas` pairs each name with the
+  /// formula the state stands for (the translation's state names).
   automata::Automaton input;
   NonBlocking nb;
   DeltaTable table;
+  std::vector<std::pair<std::string, std::string>> state_formulas;
 };
 
 enum class PipelineStatus : std::uint8_t {

@@ -238,7 +238,8 @@ std::string md_escape(const std::string& s) {
 
 }  // namespace
 
-std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t) {
+std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t,
+                              const std::vector<std::pair<std::string, std::string>>& meanings) {
   const Signature& sig = t.signature;
   std::string out = "# Δ(s, O)\n\n";
   out += "Mode `" + std::string(to_string(nb.mode)) + "`, policy `" + to_string(t.policy) + "`. ";
@@ -276,6 +277,11 @@ std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t) {
                md_escape(cell_text(t, s, o)) + " |\n";
       }
     }
+  }
+  if (!meanings.empty()) {
+    out += "\nStates (each stands for the LTL formula that must still hold from it):\n\n";
+    for (const auto& [name, formula] : meanings)
+      out += "* " + md_escape(name) + ": `" + formula + "`\n";
   }
   return out;
 }

@@ -21,6 +21,9 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& table,
                           const automata::Automaton* input = nullptr);
 /// The delta.md document: one row per state, one column per observation
 /// valuation (up to 6 observations; beyond, one line per state and read valuation).
-std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& table);
+/// `meanings` (optional, indexed like nb.automaton's input states by name) lists
+/// what each state stands for, printed as a legend under the table.
+std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& table,
+                              const std::vector<std::pair<std::string, std::string>>& meanings = {});
 
 }  // namespace ltlc::synthesis

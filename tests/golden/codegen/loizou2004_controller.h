@@ -49,9 +49,9 @@ inline constexpr std::array<const char*, 3> kControllerNames{{
   "pf2",
 }};
 inline constexpr std::array<const char*, 3> kStateNames{{
-  "0",
-  "1",
-  "2",
+  "A",
+  "B",
+  "C",
 }};
 
 // Automaton states (kStateNames gives the automaton's names).
@@ -87,27 +87,27 @@ struct Cube {
 
 // kRows[state]: the observations the state reads and its first cell (paper Sec. III: Δ(s, O) depends only on the observations s's guards read).
 inline constexpr std::array<Row, 3> kRows{{
-  {0b1u, 0u},  // S0 "0"
-  {0b0u, 2u},  // S1 "1"
-  {0b1u, 3u},  // S2 "2"
+  {0b1u, 0u},  // S0 "A"
+  {0b0u, 2u},  // S1 "B"
+  {0b1u, 3u},  // S2 "C"
 }};
 // kCells[kRows[s].first_cell + pack_bits(O, kRows[s].reads)]: the best choices of Δ(s, O)
 // (fewest active controllers first; DESIGN.md 6) and the enabled cubes.
 inline constexpr std::array<Cell, 5> kCells{{
-  {0u, 1u, 0u, 0u},  // S0 "0" | !pd14
-  {1u, 1u, 0u, 0u},  // S0 "0" | pd14
-  {2u, 1u, 0u, 0u},  // S1 "1" | any observations
-  {3u, 1u, 0u, 0u},  // S2 "2" | !pd14
-  {4u, 1u, 0u, 0u},  // S2 "2" | pd14
+  {0u, 1u, 0u, 0u},  // S0 "A" | !pd14
+  {1u, 1u, 0u, 0u},  // S0 "A" | pd14
+  {2u, 1u, 0u, 0u},  // S1 "B" | any observations
+  {3u, 1u, 0u, 0u},  // S2 "C" | !pd14
+  {4u, 1u, 0u, 0u},  // S2 "C" | pd14
 }};
 // kChoices: Δ's candidate answers, best first; the l_active rule keeps the current vector
 // when it is among a cell's choices, else the cell's first choice is taken.
 inline constexpr std::array<Choice, 5> kChoices{{
-  {0b011u, 0b100u, 0u, 1u},  // S0 "0" -> S0 on [g & pf1 & pst4 & !pd14], {1,1,0}
-  {0b000u, 0b110u, 1u, 0u},  // S0 "0" -> S1 on [g & !pf1 & pd14 | g & pf1 & !pst4 & pd14], {0,0,0}
-  {0b100u, 0b011u, 1u, 3u},  // S1 "1" -> S1 on [g & pf2], {0,0,1}
-  {0b100u, 0b010u, 1u, 4u},  // S2 "2" -> S1 on [g & !pf1 & !pf2 & pd14 | g & !pf1 & pf2 | g & pf1 & !pst4 & !pf2 & pd14 | g & pf1 & !pst4 & pf2], {0,0,1}
-  {0b000u, 0b010u, 1u, 4u},  // S2 "2" -> S1 on [g & !pf1 & !pf2 & pd14 | g & !pf1 & pf2 | g & pf1 & !pst4 & !pf2 & pd14 | g & pf1 & !pst4 & pf2], {0,0,0}
+  {0b011u, 0b100u, 0u, 1u},  // S0 "A" -> S0 on [g & pf1 & pst4 & !pd14], {1,1,0}
+  {0b000u, 0b110u, 1u, 0u},  // S0 "A" -> S1 on [g & !pf1 & pd14 | g & pf1 & !pst4 & pd14], {0,0,0}
+  {0b100u, 0b011u, 1u, 3u},  // S1 "B" -> S1 on [g & pf2], {0,0,1}
+  {0b100u, 0b010u, 1u, 4u},  // S2 "C" -> S1 on [g & !pf1 & !pf2 & pd14 | g & !pf1 & pf2 | g & pf1 & !pst4 & !pf2 & pd14 | g & pf1 & !pst4 & pf2], {0,0,1}
+  {0b000u, 0b010u, 1u, 4u},  // S2 "C" -> S1 on [g & !pf1 & !pf2 & pd14 | g & !pf1 & pf2 | g & pf1 & !pst4 & !pf2 & pd14 | g & pf1 & !pst4 & pf2], {0,0,0}
 }};
 // kCubes: every enabled allowed edge of a cell as a controller cube (V & mask) == value;
 // the sticky policy keeps the current vector if it matches one of them.
@@ -116,7 +116,7 @@ inline constexpr std::array<Cube, 1> kCubes{{
 }};
 // The initial states in order (paper S_{0,f}: the first one with an activatable label is s0).
 inline constexpr std::array<State, 1> kInitialStates{{
-  State::S0,  // S0 "0"
+  State::S0,  // S0 "A"
 }};
 inline constexpr std::size_t kTableBytes = sizeof(kRows) + sizeof(kCells) + sizeof(kChoices) +
                                            sizeof(kCubes) + sizeof(kInitialStates);
