@@ -1,6 +1,7 @@
 #include "automata/hoa.h"
 
 #include <algorithm>
+#include <charconv>
 #include <map>
 #include <optional>
 #include <set>
@@ -1160,8 +1161,17 @@ class Parser {
     if (n == "Buchi") {
       if (!is_plain_inf_conj(1) || acc_count_ != 1) mismatch("1 Inf(0)");
     } else if (n == "generalized-Buchi" && acc_name.size() == 2) {
-      std::size_t k = std::stoul(acc_name[1]);
-      if (!is_plain_inf_conj(k) || acc_count_ != k) mismatch(std::to_string(k) + " Inf(0)&...");
+      // acc-name arguments are free tokens: a non-number is a mismatch, not a crash.
+      const std::string& arg = acc_name[1];
+      std::size_t k = 0;
+      auto [end, ec] = std::from_chars(arg.data(), arg.data() + arg.size(), k);
+      if (ec != std::errc{} || end != arg.data() + arg.size()) {
+        diags_.warning("hoa-acc-name-mismatch", range(tok),
+                       "acc-name 'generalized-Buchi' needs a number of acceptance sets, found '" +
+                           arg + "'");
+      } else if (!is_plain_inf_conj(k) || acc_count_ != k) {
+        mismatch(std::to_string(k) + " Inf(0)&...");
+      }
     } else if (n == "all") {
       if (root.kind != AccNode::True) mismatch("0 t");
     } else if (n == "none") {
