@@ -3,6 +3,7 @@
 #include <deque>
 #include <map>
 
+#include "automata/emptiness.h"
 #include "automata/simplify.h"
 
 namespace ltlc::automata {
@@ -14,6 +15,12 @@ Automaton degeneralize(const Automaton& aut) {
   res.name = aut.name;
   res.set_num_acc_sets(1);
   res.prefer_state_acc = true;
+  if (n == 1 && aut.is_state_based()) {
+    // Already a state-based Büchi automaton (e.g. a WDBA): only pruned.
+    Automaton r = prune(aut, false);
+    r.prefer_state_acc = true;
+    return r;
+  }
   if (n == 0) {
     res.new_states(aut.num_states());
     res.state_names = aut.state_names;
@@ -25,6 +32,21 @@ Automaton degeneralize(const Automaton& aut) {
     r.prefer_state_acc = true;
     return r;
   }
+  // Note [degeneralization levels]: an accepting run eventually stays in one
+  // SCC, so the level with which an SCC is entered does not matter for the
+  // language; the marks of edges between SCCs are don't-cares.  Reading them
+  // as "all sets" enters every SCC in the accepting copy, which saves the
+  // copies the plain construction makes of states entered at level 0 whose
+  // loops carry every set (F p: 2 states instead of 3; F G p1 | ... | F G pn:
+  // n + 1 instead of 2n + 1).
+  // Entering a non-accepting SCC, no set is read (level 0: no accepting copy
+  // of a state that no accepting run stays in).
+  std::vector<std::size_t> comp;
+  const std::size_t ncomp = strongly_connected_components(aut, comp);
+  std::vector<AccMarks> inside(ncomp, 0);
+  for (const Edge& e : aut.edges())
+    if (e.cond != bddfalse && comp[e.src] == comp[e.dst]) inside[comp[e.src]] |= e.acc;
+  const AccMarks all = aut.all_acc();
   std::map<std::pair<StateId, unsigned>, StateId> index;
   std::deque<std::pair<StateId, unsigned>> queue;
   auto get = [&](StateId q, unsigned level) {
@@ -47,12 +69,18 @@ Automaton degeneralize(const Automaton& aut) {
     for (EdgeId e : aut.out(q)) {
       const Edge& ed = aut.edge(e);
       if (ed.cond == bddfalse) continue;
+      const AccMarks marks = comp[q] == comp[ed.dst]           ? ed.acc
+                             : (inside[comp[ed.dst]] & all) == all ? all
+                                                                  : AccMarks{0};
       unsigned j = start;
-      while (j < n && (ed.acc >> j & 1u)) ++j;
+      while (j < n && (marks >> j & 1u)) ++j;
       res.new_edge(src, get(ed.dst, j), ed.cond, accepting ? 1u : 0u);
     }
   }
-  Automaton r = prune(res, false);
+  // Copies of one state at different levels are often simulation-equivalent;
+  // the reduction only merges states and deletes edges, so the result stays
+  // state-based.
+  Automaton r = merge_parallel_edges(reduce_direct_simulation(prune(res, false)));
   r.set_num_acc_sets(1);
   r.prefer_state_acc = true;
   return r;

@@ -15,7 +15,9 @@ namespace ltlc::automata {
 /// edge is) with prefer_state_acc set, keeps determinism, and has the same
 /// language.  n = 0 gives a copy in which every state is accepting.  States
 /// that cannot reach an accepting cycle are removed; states are named
-/// "<name> [l]" when `aut` has state names.
+/// "<name> [l]" when `aut` has state names.  Edges between SCCs count as
+/// carrying every set (Note [degeneralization levels]), and the result is
+/// reduced by direct simulation.
 Automaton degeneralize(const Automaton& aut);
 
 }  // namespace ltlc::automata

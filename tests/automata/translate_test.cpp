@@ -90,6 +90,27 @@ TEST(Translate, SmallKeepsTheSmallerAutomaton) {
   EXPECT_EQ(size_of("((p1 R p2) R p3) R p4", kSmall).states, 4u);
 }
 
+TEST(Translate, BuchiSizes) {
+  // State-based Büchi automata, sizes as spin -f gives them (hand-checked):
+  // a state-based WDBA is kept as is, SCCs with an accepting cycle are
+  // entered in the accepting copy.
+  auto ba = [](const std::string& f) {
+    auto dict = std::make_shared<PropDict>();
+    TranslateOptions opt;
+    opt.determinism = Determinism::Small;
+    opt.buchi = true;
+    auto r = translate(ltl::parse_formula_or_throw(f), dict, opt);
+    EXPECT_TRUE(r.ok() && r.automaton->is_state_based() && r.automaton->num_acc_sets() == 1) << f;
+    return r.ok() ? r.automaton->num_states() : 0;
+  };
+  EXPECT_EQ(ba("F p"), 2u);
+  EXPECT_EQ(ba("p U q"), 2u);
+  EXPECT_EQ(ba("F p | G q"), 3u);
+  EXPECT_EQ(ba("FGp1 | FGp2 | FGp3"), 4u);
+  EXPECT_EQ(ba("Fp1 & Fp2 & Fp3"), 8u);
+  EXPECT_EQ(ba("GFp1 | FGp2"), 5u);
+}
+
 TEST(Translate, NoDeterministicForFGp) {
   auto dict = std::make_shared<PropDict>();
   TranslateOptions opt;
