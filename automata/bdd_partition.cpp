@@ -79,8 +79,9 @@ const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
     res.emplace_back(bddtrue, e);
   } else {
     int v = bdd_var(e);
-    std::vector<std::pair<bdd, bdd>> hi = classes(bdd_high(e));
-    std::vector<std::pair<bdd, bdd>> lo = classes(bdd_low(e));
+    // References into memo_ (a std::map: its elements never move).
+    const std::vector<std::pair<bdd, bdd>>& hi = classes(bdd_high(e));
+    const std::vector<std::pair<bdd, bdd>>& lo = classes(bdd_low(e));
     if (!is_scratch_var(v)) {
       bdd pos = bdd_ithvar(v), neg = bdd_nithvar(v);
       for (auto& [g, c] : hi) add(pos & g, c);

@@ -130,7 +130,30 @@ bool implies(const Formula& x, const Formula& y, int depth = 0) {
   }
 }
 
-Formula make_conjunction(std::vector<Formula> parts) {
+// implies() on the top-level pairs, memoised for one tableau: successor
+// conjunctions share most of their conjuncts.  The keys hold the formulas,
+// so their ids (node addresses) cannot be reused while cached.
+class ImpliesCache {
+ public:
+  bool operator()(const Formula& x, const Formula& y) {
+    auto key = std::make_pair(x, y);
+    auto it = memo_.find(key);
+    if (it != memo_.end()) return it->second;
+    bool r = implies(x, y);
+    memo_.emplace(std::move(key), r);
+    return r;
+  }
+
+ private:
+  struct Hash {
+    std::size_t operator()(const std::pair<Formula, Formula>& p) const noexcept {
+      return p.first.id() * 0x9e3779b97f4a7c15ULL ^ p.second.id();
+    }
+  };
+  std::unordered_map<std::pair<Formula, Formula>, bool, Hash> memo_;
+};
+
+Formula make_conjunction(std::vector<Formula> parts, ImpliesCache& implied) {
   Formula f = Formula::And(std::move(parts));
   if (!f.is(Op::And)) return f;
   const auto& cs = f.children();
@@ -138,7 +161,7 @@ Formula make_conjunction(std::vector<Formula> parts) {
   bool any = false;
   for (std::size_t i = 0; i < cs.size(); ++i)
     for (std::size_t j = 0; j < cs.size() && !dropped[i]; ++j)
-      if (j != i && !dropped[j] && implies(cs[j], cs[i])) {
+      if (j != i && !dropped[j] && implied(cs[j], cs[i])) {
         dropped[i] = true;
         any = true;
       }
@@ -240,7 +263,7 @@ class Tableau {
       }
       c = positive ? bdd_high(c) : bdd_low(c);
     }
-    StateId d = state_of(make_conjunction(std::move(next)));
+    StateId d = state_of(make_conjunction(std::move(next), implied_));
     auto result = std::make_pair(d, promised);
     if (error_ == TableauError::None) cube_memo_.emplace(cube.id(), std::make_pair(cube, result));
     return result;
@@ -331,6 +354,7 @@ class Tableau {
   std::size_t max_states_;
   Automaton aut_;
   std::unordered_map<Formula, StateId> state_index_;
+  ImpliesCache implied_;
   std::unordered_map<int, StateId> state_of_expansion_;  // keyed by BDD id
   std::vector<bdd> expansions_;                          // keeps those ids alive
   std::vector<Formula> formulas_;
