@@ -170,6 +170,7 @@ TEST(Interrupt, RunKilledMidwayLeavesOldOrNewFilesOnly) {
                                        "delta.json",    "delta.md",        "trace.csv",
                                        "summary.json",  "figure.svg",      "animation.html",
                                        "junit.xml"};
+  const std::string spec_before = slurp(spec);
   fs::path ref = fresh_dir("ref");
   // The shortest of two complete runs: the stop points below fall inside it
   // even when the machine is busy.
@@ -217,6 +218,8 @@ TEST(Interrupt, RunKilledMidwayLeavesOldOrNewFilesOnly) {
   }
   // The test is only meaningful if most runs were really stopped.
   EXPECT_GE(stopped_midway, 9);
+  // Inputs are only read.
+  EXPECT_EQ(slurp(spec), spec_before);
 }
 
 }  // namespace
