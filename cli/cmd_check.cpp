@@ -1,5 +1,6 @@
 // `ltlc check`: check recorded or simulated traces against a formula, an
 // automaton or a spec (its task formula and physical invariants), for CI.
+#include <cmath>
 #include <iostream>
 #include <unistd.h>
 
@@ -47,6 +48,7 @@ struct CheckCommandOptions {
   std::string mode = "paper";
   bool no_lookahead = false;
   bool no_delta = false;
+  bool no_observers = false;
 };
 
 // Δ of the spec's synthesised table (synthesis/delta_table.h), stepped the
@@ -104,6 +106,66 @@ class SynthesisDelta final : public verify::DeltaOracle {
   synthesis::StepResult last_;
 };
 
+// The spec's observers on recorded coordinates, three-valued: a constraint
+// whose value Σ coeff·var + constant is within the rounding margin of 0
+// (the trace prints 9 significant digits) or that reads a timer (not in the
+// trace) is unknown, and Kleene logic combines the constraints.
+class SpecObservers final : public verify::ObserverOracle {
+ public:
+  explicit SpecObservers(const spec::Spec& spec) : spec_(spec) {}
+  std::vector<std::string> observations() const override {
+    std::vector<std::string> out;
+    for (const spec::Observer& o : spec_.observers) out.push_back(o.predicate);
+    return out;
+  }
+  std::vector<std::string> robots() const override {
+    std::vector<std::string> out;
+    for (const spec::Robot& r : spec_.robots) out.push_back(r.name);
+    return out;
+  }
+  std::optional<bool> holds(std::size_t i, std::span<const double> xy) const override {
+    return eval(spec_.observers[i].expr, xy);
+  }
+  std::string describe(std::size_t i) const override { return spec::to_string(spec_.observers[i].expr); }
+
+ private:
+  static std::optional<bool> eval(const spec::ObserverExpr& e, std::span<const double> xy) {
+    using K = spec::ObserverExpr::Kind;
+    switch (e.kind) {
+      case K::Constraint: {
+        double scale = 1;
+        for (const auto& t : e.constraint.terms) {
+          if (t.variable.kind == spec::Variable::Kind::Timer) return std::nullopt;
+          scale += std::abs(t.coefficient);
+        }
+        const double v = spec::constraint_value(e.constraint, xy, {});
+        if (!std::isfinite(v)) return std::nullopt;
+        if (std::abs(v) <= 1e-7 * scale) return std::nullopt;
+        return spec::evaluate(e.constraint, xy, {});
+      }
+      case K::Not: {
+        auto c = eval(e.children.front(), xy);
+        if (!c) return std::nullopt;
+        return !*c;
+      }
+      case K::And:
+      case K::Or: {
+        const bool is_and = e.kind == K::And;
+        bool unknown = false;
+        for (const auto& c : e.children) {
+          auto v = eval(c, xy);
+          if (!v) unknown = true;
+          else if (*v != is_and) return !is_and;  // a false conjunct / a true disjunct decides
+        }
+        if (unknown) return std::nullopt;
+        return is_and;
+      }
+    }
+    return std::nullopt;
+  }
+  const spec::Spec& spec_;
+};
+
 std::optional<verify::TraceFormat> format_of(const std::string& path, const std::string& forced,
                                              Diagnostics& diags) {
   if (forced == "csv") return verify::TraceFormat::Csv;
@@ -141,6 +203,7 @@ int run(const CheckCommandOptions& o) {
   // ---- temporal properties ----
   std::optional<spec::Spec> spec;
   std::unique_ptr<SynthesisDelta> delta;
+  std::unique_ptr<SpecObservers> observers;
   if (!o.spec.empty()) {
     spec = load_spec(o.spec, diags);
     if (spec && !apply_overrides(*spec, o.sets, diags)) spec.reset();
@@ -198,6 +261,10 @@ int run(const CheckCommandOptions& o) {
     }
     ph.phi_tolerance = o.phi_tol.value_or(1e-6);
     ph.goal_epsilon = o.goal_eps.value_or(spec->sim.goal_tolerance);
+  }
+  if (spec && !o.no_observers && !spec->observers.empty()) {
+    observers = std::make_unique<SpecObservers>(*spec);
+    cfg.observers = observers.get();
   }
   if (spec && !o.no_delta) {
     synthesis::PipelineOptions popt;
@@ -346,6 +413,9 @@ void add_check_command(CLI::App& app, int& exit_code) {
       ->default_str("paper");
   sub->add_flag("--no-lookahead", opt->no_lookahead, "With --spec: Δ without the E6 lookahead (as ltlc simulate)");
   sub->add_flag("--no-delta", opt->no_delta, "With --spec: do not check delta_conformance");
+  sub->add_flag("--no-observers", opt->no_observers,
+                "With --spec: do not check observer_conformance (observation columns against the "
+                "spec's observers at the recorded positions)");
   sub->add_option("--max-line-bytes", opt->max_line_bytes, "Longest accepted trace line")->default_str("1048576");
   sub->add_option("--max-states", opt->max_states, "Upper bound on automaton states")->default_str("100000");
   sub->footer(

@@ -428,6 +428,7 @@ std::vector<std::string> Checker::property_names(TraceFormat format) const {
     for (const auto& c : physical_checkers(config_.physical)) out.push_back(c->name());
   }
   if (config_.delta) out.push_back("delta_conformance");
+  if (config_.observers && format != TraceFormat::Word) out.push_back("observer_conformance");
   return out;
 }
 
@@ -453,6 +454,10 @@ TraceResult Checker::check(TraceReader& reader) {
   if (config_.delta) {
     names.push_back("delta_conformance");
     checkers.push_back(delta_checker(*config_.delta));
+  }
+  if (config_.observers && reader.format() != TraceFormat::Word) {
+    names.push_back("observer_conformance");
+    checkers.push_back(observer_checker(*config_.observers));
   }
   std::vector<Field> fields;
   for (auto& c : checkers) {

@@ -41,6 +41,8 @@ struct CheckConfig {
   std::vector<TemporalSpec> temporal;
   PhysicalConfig physical;
   DeltaOracle* delta = nullptr;  ///< not owned; null: no delta_conformance property
+  /// Not owned; null: no observer_conformance property.
+  const ObserverOracle* observers = nullptr;
   /// Stop reading a trace at its first violation (the remaining properties
   /// are reported on the prefix read; the result is marked incomplete).
   bool stop_on_violation = false;

@@ -526,6 +526,101 @@ class DeltaChecker final : public PropertyChecker {
   std::uint64_t samples_ = 0;
 };
 
+class ObserverChecker final : public PropertyChecker {
+ public:
+  explicit ObserverChecker(const ObserverOracle& o) : oracle_(o) {}
+  std::string name() const override { return "observer_conformance"; }
+  void request(std::vector<Field>& fields) override {
+    names_ = oracle_.observations();
+    obs_.clear();
+    coords_.clear();
+    for (const auto& n : names_) obs_.push_back(add_field(fields, n, FieldKind::Boolean, true));
+    for (const auto& r : oracle_.robots()) {
+      coords_.push_back(add_field(fields, "x_" + r, FieldKind::Number, true));
+      coords_.push_back(add_field(fields, "y_" + r, FieldKind::Number, true));
+    }
+  }
+  void bound(const std::vector<Field>& fields, const TraceReader&) override {
+    for (auto& i : obs_) i = slot(fields, i);
+    for (auto& i : coords_) i = slot(fields, i);
+    xy_.resize(coords_.size());
+    undecided_.assign(names_.size(), 0);
+  }
+  void observe(const Sample& s) override {
+    if (violated_) return;
+    ++samples_;
+    for (std::size_t c = 0; c < coords_.size(); ++c) xy_[c] = s.numbers[coords_[c]];
+    std::vector<Difference> diffs;
+    for (std::size_t i = 0; i < obs_.size(); ++i) {
+      std::optional<bool> expected = oracle_.holds(i, xy_);
+      if (!expected) {
+        ++undecided_[i];
+        continue;
+      }
+      const bool got = s.bools[obs_[i]] != 0;
+      if (*expected != got) diffs.push_back({names_[i], *expected, got});
+    }
+    if (diffs.empty()) return;
+    violated_ = true;
+    witness_.step = s.step;
+    witness_.time = s.time;
+    witness_.line = s.line;
+    for (std::size_t i = 0; i < obs_.size(); ++i)
+      witness_.valuation.emplace_back(names_[i], s.bools[obs_[i]] != 0);
+    std::string why = "the recorded observation differs from its observer at the recorded positions";
+    for (const Difference& d : diffs) {
+      std::size_t i = static_cast<std::size_t>(
+          std::find(names_.begin(), names_.end(), d.predicate) - names_.begin());
+      witness_.details.push_back(d.predicate + ": " + oracle_.describe(i));
+    }
+    witness_.details.insert(witness_.details.begin(), why);
+    witness_.differences = std::move(diffs);
+    summary_ = "violated at step " + std::to_string(s.step) + " (t=" + fmt(s.time) + "): " + why;
+  }
+  bool decided() const override { return violated_; }
+  bool violated() const override { return violated_; }
+  PropertyResult finish() override {
+    PropertyResult r;
+    r.property = name();
+    if (violated_) {
+      r.verdict = Verdict::Violated;
+      r.witness = witness_;
+      r.summary = summary_;
+      r.decided_at = witness_.step;
+      return r;
+    }
+    std::uint64_t undecided = 0;
+    for (std::uint64_t u : undecided_) undecided += u;
+    if (samples_ == 0 || (names_.empty())) {
+      r.verdict = Verdict::Inconclusive;
+      r.summary = samples_ == 0 ? "no samples" : "the spec has no observation predicates";
+      r.pending.push_back(r.summary);
+      return r;
+    }
+    r.verdict = Verdict::Satisfied;
+    r.summary = "every observation column equals its observer at the recorded positions (" +
+                std::to_string(samples_) + " samples";
+    if (undecided > 0) {
+      r.summary += "; " + std::to_string(undecided) +
+                   " sample values not decidable from the trace: timers or within the rounding "
+                   "margin of a threshold";
+    }
+    r.summary += ")";
+    return r;
+  }
+
+ private:
+  const ObserverOracle& oracle_;
+  std::vector<std::string> names_;
+  std::vector<std::size_t> obs_, coords_;
+  std::vector<double> xy_;
+  std::vector<std::uint64_t> undecided_;
+  bool violated_ = false;
+  Witness witness_;
+  std::string summary_;
+  std::uint64_t samples_ = 0;
+};
+
 }  // namespace
 
 std::vector<std::unique_ptr<PropertyChecker>> physical_checkers(const PhysicalConfig& config) {
@@ -542,6 +637,10 @@ std::vector<std::unique_ptr<PropertyChecker>> physical_checkers(const PhysicalCo
 
 std::unique_ptr<PropertyChecker> delta_checker(DeltaOracle& oracle) {
   return std::make_unique<DeltaChecker>(oracle);
+}
+
+std::unique_ptr<PropertyChecker> observer_checker(const ObserverOracle& oracle) {
+  return std::make_unique<ObserverChecker>(oracle);
 }
 
 }  // namespace ltlc::verify

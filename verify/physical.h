@@ -78,6 +78,24 @@ class DeltaOracle {
                                                 std::span<const bool> controllers) = 0;
 };
 
+/// The observers of a spec, evaluated on the recorded coordinates (the
+/// "observer_conformance" property: is each observation column what the
+/// observer gives for the positions in the same row?).
+class ObserverOracle {
+ public:
+  virtual ~ObserverOracle() = default;
+  /// Observation predicates (trace columns), in order.
+  virtual std::vector<std::string> observations() const = 0;
+  /// Robots whose x_/y_ columns form the stacked state, in stacked order.
+  virtual std::vector<std::string> robots() const = 0;
+  /// Observation i at stacked state `xy`, or nullopt when the trace cannot
+  /// decide it: it reads a virtual timer, or a constraint is within the
+  /// rounding margin of its threshold.
+  virtual std::optional<bool> holds(std::size_t i, std::span<const double> xy) const = 0;
+  /// Human-readable observer of observation i (for reports).
+  virtual std::string describe(std::size_t i) const = 0;
+};
+
 /// A streaming checker of one property.  The driver (check.h) collects the
 /// fields of every checker, binds them once, and feeds each sample.
 class PropertyChecker {
@@ -112,6 +130,9 @@ std::vector<std::unique_ptr<PropertyChecker>> physical_checkers(const PhysicalCo
 
 /// The "delta_conformance" checker (does not own the oracle).
 std::unique_ptr<PropertyChecker> delta_checker(DeltaOracle& oracle);
+
+/// The "observer_conformance" checker (does not own the oracle).
+std::unique_ptr<PropertyChecker> observer_checker(const ObserverOracle& oracle);
 
 /// Minimum over s ∈ [0, 1] of ‖d0 + s (d1 − d0)‖ and the minimising s, for
 /// the relative positions d0, d1 of two robots at consecutive samples.

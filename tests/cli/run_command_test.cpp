@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
+#include <vector>
 
 namespace {
 
@@ -63,7 +66,8 @@ TEST(RunCommand, PaperExampleEndToEndIsDeterministic) {
   EXPECT_NE(junit.find("<testsuites"), std::string::npos);
   EXPECT_NE(junit.find("delta_conformance"), std::string::npos);
   EXPECT_EQ(junit.find("<failure"), std::string::npos) << junit;
-  EXPECT_NE(ra.out.find("delta_conformance  satisfied"), std::string::npos) << ra.out;
+  EXPECT_TRUE(std::regex_search(ra.out, std::regex("delta_conformance +satisfied"))) << ra.out;
+  EXPECT_TRUE(std::regex_search(ra.out, std::regex("observer_conformance +satisfied"))) << ra.out;
 }
 
 TEST(RunCommand, SpecThatMustBeRefinedExitsOne) {
@@ -98,6 +102,61 @@ TEST(SimulateCommand, OverridesChangeTheRun) {
   };
   double ta = converge_time(slurp(a / "summary.json")), tb = converge_time(slurp(b / "summary.json"));
   EXPECT_LT(tb, 0.75 * ta) << ta << " vs " << tb;
+}
+
+// observer_conformance: the observation columns of a trace against the
+// spec's observers at the recorded positions.  The oracle is hand-derived
+// here: pd14 holds iff x_R1 - x_R4 >= 0.3 (specs/loizou2004.ltlc).
+TEST(CheckCommand, ObserverConformance) {
+  fs::path d = fresh_dir("observers");
+  ASSERT_EQ(ltlc("simulate -q " + kPaper + " -o " + d.string()).status, 0);
+  Result ok = ltlc("check --spec " + kPaper + " -- " + (d / "trace.csv").string());
+  EXPECT_TRUE(std::regex_search(ok.out, std::regex("observer_conformance +satisfied"))) << ok.out;
+  // Rewrite rows: pd14 flipped at one row far from the threshold, and the
+  // coordinates of another row moved so that pd14 should hold.
+  std::istringstream in(slurp(d / "trace.csv"));
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
+  };
+  const std::size_t pd14 = col("pd14"), x1 = col("x_R1"), x4 = col("x_R4");
+  auto write = [&](const fs::path& p) {
+    std::ofstream out(p);
+    for (const auto& r : rows) {
+      for (std::size_t i = 0; i < r.size(); ++i) out << (i ? "," : "") << r[i];
+      out << "\n";
+    }
+  };
+  ASSERT_EQ(rows[11][pd14], "0");  // t = 0.1: x1 - x4 is about -0.2
+  rows[11][pd14] = "1";
+  write(d / "flipped.csv");
+  Result flipped = ltlc("check --spec " + kPaper + " -- " + (d / "flipped.csv").string());
+  EXPECT_EQ(flipped.status, 1);
+  EXPECT_TRUE(std::regex_search(flipped.out, std::regex("observer_conformance +violated +violated at step 10")))
+      << flipped.out;
+  EXPECT_NE(flipped.out.find("expected pd14=0, got pd14=1"), std::string::npos) << flipped.out;
+  // Exactly at the threshold the rounded trace cannot decide: not a violation.
+  rows[11][pd14] = "0";
+  rows[11][x1] = "0.5";
+  rows[11][x4] = "0.2";
+  write(d / "edge.csv");
+  Result edge = ltlc("check --spec " + kPaper + " --no-physical -- " + (d / "edge.csv").string());
+  EXPECT_TRUE(std::regex_search(edge.out, std::regex("observer_conformance +satisfied"))) << edge.out;
+  EXPECT_NE(edge.out.find("1 sample values not decidable"), std::string::npos) << edge.out;
+  // Beyond the margin it can.
+  rows[11][x1] = "0.6";
+  write(d / "moved.csv");
+  Result moved = ltlc("check --spec " + kPaper + " --no-physical -- " + (d / "moved.csv").string());
+  EXPECT_NE(moved.out.find("expected pd14=1, got pd14=0"), std::string::npos) << moved.out;
+  // --no-observers drops the property.
+  Result off = ltlc("check --spec " + kPaper + " --no-observers -- " + (d / "flipped.csv").string());
+  EXPECT_EQ(off.out.find("observer_conformance"), std::string::npos) << off.out;
 }
 
 TEST(SimulateCommand, MissingSpecIsAnError) {
