@@ -130,7 +130,7 @@ int run_checked(const CompileOptions& o, Diagnostics& diags) {
       {"automaton.hoa", automata::to_hoa(aut)},
       {"nonblocking.hoa", automata::to_hoa(nb.automaton)},
       {"automaton.dot", automata::to_dot(aut)},
-      {"delta.json", synthesis::delta_to_json(nb, table, warnings, &aut)},
+      {"delta.json", synthesis::delta_to_json(nb, table, warnings, &aut, pr.task->state_formulas)},
       {"delta.md", synthesis::delta_to_markdown(nb, table, pr.task->state_formulas)},
   };
   if (std::string err = write_set(o.out_dir, files); !err.empty()) {

@@ -81,7 +81,8 @@ Json steps_json(const NonBlocking& nb, const std::vector<ForcingStep>& steps,
 }  // namespace
 
 std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diagnostics& warnings,
-                          const automata::Automaton* input) {
+                          const automata::Automaton* input,
+                          const std::vector<std::pair<std::string, std::string>>& meanings) {
   const Signature& sig = t.signature;
   const automata::Automaton& aut = nb.automaton;
   Json j;
@@ -109,6 +110,8 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diag
     Json st;
     st["id"] = s;
     st["name"] = t.state_names[s];
+    for (const auto& [name, formula] : meanings)
+      if (name == t.state_names[s]) st["formula"] = formula;
     if (s < nb.original_state.size()) st["original"] = nb.original_state[s];
     if (s < nb.level.size()) st["level"] = nb.level[s];
     const DeltaTable::Row& r = t.rows[s];
