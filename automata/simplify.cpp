@@ -412,7 +412,7 @@ Automaton canonical(const Automaton& aut) {
   return canonicalize(sorted);
 }
 
-// Larger automata get the (linear-time per round) bisimulation instead.
+// Automata above this size only get the bisimulation quotient.
 constexpr std::size_t kSimulationLimit = 4096;
 
 Automaton simplify(const Automaton& aut) {
@@ -420,10 +420,11 @@ Automaton simplify(const Automaton& aut) {
   for (int round = 0; round < 16; ++round) {
     std::size_t ns = cur.num_states(), ne = cur.num_edges();
     unsigned na = cur.num_acc_sets();
-    Automaton pruned = prune(cur);
-    cur = merge_parallel_edges(pruned.num_states() <= kSimulationLimit
-                                   ? reduce_direct_simulation(pruned, kSimulationLimit)
-                                   : merge_bisimilar(pruned));
+    // Bisimulation first: linear per round, and it shrinks what the
+    // quadratic simulation has to compare (which skips automata over its
+    // size and work limits).
+    cur = merge_parallel_edges(
+        reduce_direct_simulation(merge_bisimilar(prune(cur)), kSimulationLimit));
     if (cur.num_states() == ns && cur.num_edges() == ne && cur.num_acc_sets() == na) break;
   }
   return canonical(cur);

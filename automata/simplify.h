@@ -49,8 +49,8 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states 
 /// initial state(s), so equal automata print identically in every process.
 Automaton canonical(const Automaton& aut);
 
-/// prune, reduce_direct_simulation (merge_bisimilar above its size limit)
-/// and merge_parallel_edges iterated until the number
+/// prune, merge_bisimilar, reduce_direct_simulation (within its limits) and
+/// merge_parallel_edges iterated until the number
 /// of states and edges no longer changes, then canonical.
 Automaton simplify(const Automaton& aut);
 
