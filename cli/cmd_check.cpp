@@ -123,28 +123,40 @@ class SpecObservers final : public verify::ObserverOracle {
     for (const spec::Robot& r : spec_.robots) out.push_back(r.name);
     return out;
   }
-  std::optional<bool> holds(std::size_t i, std::span<const double> xy) const override {
-    return eval(spec_.observers[i].expr, xy);
+  std::vector<std::string> timer_columns() const override {
+    // Indexed like Spec::controllers, as spec::evaluate expects; trace.csv
+    // names them timer_<controller> (cli/closed_loop.cpp).
+    std::vector<std::string> out;
+    for (const spec::ControllerLaw& c : spec_.controllers) out.push_back("timer_" + c.predicate);
+    return out;
+  }
+  std::optional<bool> holds(std::size_t i, std::span<const double> xy,
+                            std::span<const double> timers) const override {
+    return eval(spec_.observers[i].expr, xy, timers);
   }
   std::string describe(std::size_t i) const override { return spec::to_string(spec_.observers[i].expr); }
 
  private:
-  static std::optional<bool> eval(const spec::ObserverExpr& e, std::span<const double> xy) {
+  static std::optional<bool> eval(const spec::ObserverExpr& e, std::span<const double> xy,
+                                  std::span<const double> timers) {
     using K = spec::ObserverExpr::Kind;
     switch (e.kind) {
       case K::Constraint: {
         double scale = 1;
         for (const auto& t : e.constraint.terms) {
-          if (t.variable.kind == spec::Variable::Kind::Timer) return std::nullopt;
+          if (t.variable.kind == spec::Variable::Kind::Timer &&
+              (t.variable.controller_index >= timers.size() ||
+               !std::isfinite(timers[t.variable.controller_index])))
+            return std::nullopt;  // a timer the trace lacks
           scale += std::abs(t.coefficient);
         }
-        const double v = spec::constraint_value(e.constraint, xy, {});
+        const double v = spec::constraint_value(e.constraint, xy, timers);
         if (!std::isfinite(v)) return std::nullopt;
         if (std::abs(v) <= 1e-7 * scale) return std::nullopt;
-        return spec::evaluate(e.constraint, xy, {});
+        return spec::evaluate(e.constraint, xy, timers);
       }
       case K::Not: {
-        auto c = eval(e.children.front(), xy);
+        auto c = eval(e.children.front(), xy, timers);
         if (!c) return std::nullopt;
         return !*c;
       }
@@ -153,7 +165,7 @@ class SpecObservers final : public verify::ObserverOracle {
         const bool is_and = e.kind == K::And;
         bool unknown = false;
         for (const auto& c : e.children) {
-          auto v = eval(c, xy);
+          auto v = eval(c, xy, timers);
           if (!v) unknown = true;
           else if (*v != is_and) return !is_and;  // a false conjunct / a true disjunct decides
         }

@@ -539,20 +539,28 @@ class ObserverChecker final : public PropertyChecker {
       coords_.push_back(add_field(fields, "x_" + r, FieldKind::Number, true));
       coords_.push_back(add_field(fields, "y_" + r, FieldKind::Number, true));
     }
+    timer_fields_.clear();
+    for (const auto& c : oracle_.timer_columns()) {
+      timer_fields_.push_back(c.empty() ? kNone : add_field(fields, c, FieldKind::Number, false));
+    }
   }
-  void bound(const std::vector<Field>& fields, const TraceReader&) override {
+  void bound(const std::vector<Field>& fields, const TraceReader& reader) override {
     for (auto& i : obs_) i = slot(fields, i);
     for (auto& i : coords_) i = slot(fields, i);
+    for (auto& i : timer_fields_) i = i == kNone || !reader.present(i) ? kNone : slot(fields, i);
     xy_.resize(coords_.size());
+    timers_.assign(timer_fields_.size(), std::numeric_limits<double>::quiet_NaN());
     undecided_.assign(names_.size(), 0);
   }
   void observe(const Sample& s) override {
     if (violated_) return;
     ++samples_;
     for (std::size_t c = 0; c < coords_.size(); ++c) xy_[c] = s.numbers[coords_[c]];
+    for (std::size_t k = 0; k < timer_fields_.size(); ++k)
+      if (timer_fields_[k] != kNone) timers_[k] = s.numbers[timer_fields_[k]];
     std::vector<Difference> diffs;
     for (std::size_t i = 0; i < obs_.size(); ++i) {
-      std::optional<bool> expected = oracle_.holds(i, xy_);
+      std::optional<bool> expected = oracle_.holds(i, xy_, timers_);
       if (!expected) {
         ++undecided_[i];
         continue;
@@ -602,18 +610,19 @@ class ObserverChecker final : public PropertyChecker {
                 std::to_string(samples_) + " samples";
     if (undecided > 0) {
       r.summary += "; " + std::to_string(undecided) +
-                   " sample values not decidable from the trace: timers or within the rounding "
-                   "margin of a threshold";
+                   " sample values not decidable from the trace: within the rounding margin of "
+                   "a threshold, or reading a timer the trace lacks";
     }
     r.summary += ")";
     return r;
   }
 
  private:
+  static constexpr std::size_t kNone = ~std::size_t{0};
   const ObserverOracle& oracle_;
   std::vector<std::string> names_;
-  std::vector<std::size_t> obs_, coords_;
-  std::vector<double> xy_;
+  std::vector<std::size_t> obs_, coords_, timer_fields_;
+  std::vector<double> xy_, timers_;
   std::vector<std::uint64_t> undecided_;
   bool violated_ = false;
   Witness witness_;

@@ -88,10 +88,15 @@ class ObserverOracle {
   virtual std::vector<std::string> observations() const = 0;
   /// Robots whose x_/y_ columns form the stacked state, in stacked order.
   virtual std::vector<std::string> robots() const = 0;
-  /// Observation i at stacked state `xy`, or nullopt when the trace cannot
-  /// decide it: it reads a virtual timer, or a constraint is within the
-  /// rounding margin of its threshold.
-  virtual std::optional<bool> holds(std::size_t i, std::span<const double> xy) const = 0;
+  /// Optional columns of the virtual timers, indexed as holds() expects its
+  /// `timers` ("" for an index without a timer).
+  virtual std::vector<std::string> timer_columns() const { return {}; }
+  /// Observation i at stacked state `xy` with timer values `timers` (NaN:
+  /// not in the trace), or nullopt when the trace cannot decide it: it reads
+  /// a timer the trace lacks, or a constraint is within the rounding margin
+  /// of its threshold.
+  virtual std::optional<bool> holds(std::size_t i, std::span<const double> xy,
+                                    std::span<const double> timers) const = 0;
   /// Human-readable observer of observation i (for reports).
   virtual std::string describe(std::size_t i) const = 0;
 };

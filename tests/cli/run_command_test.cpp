@@ -154,6 +154,15 @@ TEST(CheckCommand, ObserverConformance) {
   write(d / "moved.csv");
   Result moved = ltlc("check --spec " + kPaper + " --no-physical -- " + (d / "moved.csv").string());
   EXPECT_NE(moved.out.find("expected pd14=1, got pd14=0"), std::string::npos) << moved.out;
+  // Observers that read virtual timers use the trace's timer_<controller>
+  // columns (specs/timer3.ltlc: held = timer(line) >= 2 & ...).
+  const std::string timer3 = std::string(LTLC_SOURCE_DIR) + "/specs/timer3.ltlc";
+  fs::path t3 = fresh_dir("observers-timer");
+  ASSERT_EQ(ltlc("simulate -q " + timer3 + " -o " + t3.string()).status, 0);
+  Result timed = ltlc("check --spec " + timer3 + " -- " + (t3 / "trace.csv").string());
+  EXPECT_TRUE(std::regex_search(timed.out, std::regex("observer_conformance +satisfied"))) << timed.out;
+  // Only the sample where the timer reaches its threshold is undecided.
+  EXPECT_TRUE(std::regex_search(timed.out, std::regex("; [0-3] sample values not decidable"))) << timed.out;
   // --no-observers drops the property.
   Result off = ltlc("check --spec " + kPaper + " --no-observers -- " + (d / "flipped.csv").string());
   EXPECT_EQ(off.out.find("observer_conformance"), std::string::npos) << off.out;
