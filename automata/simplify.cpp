@@ -46,6 +46,38 @@ Automaton empty_like(const Automaton& aut) {
   return res;
 }
 
+// The out-edges of `s` with destinations replaced by their classes and
+// parallel edges (same class, same marks) merged, in first-occurrence order.
+using ClassEdges = std::vector<std::tuple<StateId, AccMarks, bdd>>;
+ClassEdges class_edges(const Automaton& aut, StateId s, const std::vector<std::size_t>& cls) {
+  ClassEdges merged;
+  for (EdgeId e : aut.out(s)) {
+    const Edge& ed = aut.edge(e);
+    if (ed.cond == bddfalse) continue;
+    StateId d = static_cast<StateId>(cls[ed.dst]);
+    auto it = std::find_if(merged.begin(), merged.end(), [&](const auto& t) {
+      return std::get<0>(t) == d && std::get<1>(t) == ed.acc;
+    });
+    if (it == merged.end()) merged.emplace_back(d, ed.acc, ed.cond);
+    else std::get<2>(*it) |= ed.cond;
+  }
+  return merged;
+}
+
+// A quotient of `aut` without edges or initial states: one state per class,
+// named after its representative rep[c].
+Automaton quotient_frame(const Automaton& aut, const std::vector<StateId>& rep) {
+  Automaton res(aut.dict());
+  for (std::size_t ap : aut.aps()) res.add_ap(ap);
+  res.set_num_acc_sets(aut.num_acc_sets());
+  res.prefer_state_acc = aut.prefer_state_acc;
+  res.name = aut.name;
+  res.new_states(rep.size());
+  if (!aut.state_names.empty())
+    for (StateId r : rep) res.state_names.push_back(aut.state_names[r]);
+  return res;
+}
+
 }  // namespace
 
 // Note [acceptance-set reduction]:
@@ -222,34 +254,15 @@ Automaton merge_bisimilar(const Automaton& aut) {
     num_classes = count;
   }
   if (num_classes == n) return aut;
-  Automaton res(aut.dict());
-  for (std::size_t ap : aut.aps()) res.add_ap(ap);
-  res.set_num_acc_sets(aut.num_acc_sets());
-  res.prefer_state_acc = aut.prefer_state_acc;
-  res.name = aut.name;
-  res.new_states(num_classes);
   std::vector<StateId> rep(num_classes, ~StateId{0});
   for (StateId s = 0; s < n; ++s)
     if (rep[cls[s]] == ~StateId{0}) rep[cls[s]] = s;
-  if (!aut.state_names.empty())
-    for (std::size_t c = 0; c < num_classes; ++c) res.state_names.push_back(aut.state_names[rep[c]]);
+  Automaton res = quotient_frame(aut, rep);
   for (StateId s : aut.initial_states()) res.add_initial(static_cast<StateId>(cls[s]));
   // Edges of each class from its representative, in its out() order.
-  for (std::size_t c = 0; c < num_classes; ++c) {
-    StateId s = rep[c];
-    std::vector<std::tuple<StateId, AccMarks, bdd>> merged;
-    for (EdgeId e : aut.out(s)) {
-      const Edge& ed = aut.edge(e);
-      if (ed.cond == bddfalse) continue;
-      StateId d = static_cast<StateId>(cls[ed.dst]);
-      auto it = std::find_if(merged.begin(), merged.end(), [&](const auto& t) {
-        return std::get<0>(t) == d && std::get<1>(t) == ed.acc;
-      });
-      if (it == merged.end()) merged.emplace_back(d, ed.acc, ed.cond);
-      else std::get<2>(*it) |= ed.cond;
-    }
-    for (auto& [d, m, g] : merged) res.new_edge(static_cast<StateId>(c), d, g, m);
-  }
+  for (std::size_t c = 0; c < num_classes; ++c)
+    for (auto& [d, m, g] : class_edges(aut, rep[c], cls))
+      res.new_edge(static_cast<StateId>(c), d, g, m);
   return res;
 }
 
@@ -273,7 +286,6 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
   // One pass over all pairs costs about (number of edges)² guard operations.
   const double edges = static_cast<double>(aut.num_edges());
   if (edges * edges > kSimulationWork) return aut;
-  const unsigned na = aut.num_acc_sets();
   std::vector<bdd> enabled(n, bddfalse);
   for (const Edge& e : aut.edges()) enabled[e.src] |= e.cond;
   std::vector<std::vector<char>> sim(n, std::vector<char>(n, 0));  // sim[s][t]: t simulates s
@@ -322,19 +334,10 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
   for (std::size_t i = 0; i < k; ++i)
     for (std::size_t j = 0; j < k; ++j) above[i][j] = sim[rep[i]][rep[j]];
   bool pruned_any = false;
-  std::vector<std::vector<std::tuple<StateId, AccMarks, bdd>>> out(k);
+  std::vector<ClassEdges> out(k);
   for (std::size_t c = 0; c < k; ++c) {
-    auto& m = out[c];
-    for (EdgeId e : aut.out(rep[c])) {
-      const Edge& ed = aut.edge(e);
-      if (ed.cond == bddfalse) continue;
-      StateId d = static_cast<StateId>(cls[ed.dst]);
-      auto it = std::find_if(m.begin(), m.end(), [&](const auto& t) {
-        return std::get<0>(t) == d && std::get<1>(t) == ed.acc;
-      });
-      if (it == m.end()) m.emplace_back(d, ed.acc, ed.cond);
-      else std::get<2>(*it) |= ed.cond;
-    }
+    ClassEdges& m = out[c];
+    m = class_edges(aut, rep[c], cls);
     // Little brothers: (d1, m1) is dominated by (d2, m2) when d2 simulates
     // d1 and m2 ⊇ m1 (a strict partial order on distinct pairs, since the
     // class order is antisymmetric), so every letter keeps its maximal edges.
@@ -353,14 +356,7 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
     for (std::size_t a = 0; a < m.size(); ++a) std::get<2>(m[a]) = keep[a];
   }
   if (k == n && !pruned_any) return aut;
-  Automaton res(aut.dict());
-  for (std::size_t ap : aut.aps()) res.add_ap(ap);
-  res.set_num_acc_sets(na);
-  res.prefer_state_acc = aut.prefer_state_acc;
-  res.name = aut.name;
-  res.new_states(k);
-  if (!aut.state_names.empty())
-    for (std::size_t c = 0; c < k; ++c) res.state_names.push_back(aut.state_names[rep[c]]);
+  Automaton res = quotient_frame(aut, rep);
   // Initial classes, without those simulated by another initial class.
   std::vector<StateId> init;
   for (StateId s : aut.initial_states()) {

@@ -434,8 +434,7 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
                              "automaton, " + std::to_string(det->num_states()) + " states)"
                            : "safety: nondeterministic (the deterministic automaton has more "
                              "than " + std::to_string(kSmallBudget) + " states)";
-          det.reset();
-          out = tgba;
+          det.reset();  // `out` stays the TGBA
         } else if (!det) {
           fail(res, TranslateStatus::TooManyStates,
                "the deterministic automaton of the safety formula '" + text +
@@ -451,7 +450,7 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
           res.method = "safety: minimal deterministic (subset construction + Moore minimisation)";
         }
       } else {
-        bool try_wdba = opt.determinism == Determinism::Deterministic ||
+        const bool try_wdba = opt.determinism == Determinism::Deterministic ||
                         cls <= ltl::FormulaClass::Obligation;
         bool wdba_ok = false;
         bool wdba_too_big = false;
@@ -476,8 +475,7 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
             if (wdba_ok && small && w->num_states() > tgba.num_states()) {
               res.method = "obligation: nondeterministic (smaller than the minimal weak "
                            "deterministic automaton, " + std::to_string(w->num_states()) +
-                           " states)";
-              try_wdba = false;  // keep the TGBA, with this method text
+                           " states)";  // `out` stays the TGBA
             } else if (wdba_ok) {
               out = std::move(*w);
               out.name = tgba.name;

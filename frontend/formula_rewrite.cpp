@@ -151,7 +151,7 @@ class Rewriter {
         if (g == r) break;
         // The merged operands are themselves rewritten (e.g. the new F(a|b)
         // may contain groupable disjuncts).
-        r = g == r ? g : rewrite_children(g);
+        r = rewrite_children(g);
       }
     }
     keep_.push_back(f);

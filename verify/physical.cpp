@@ -53,6 +53,14 @@ std::vector<std::string> robots_in_columns(const std::vector<std::string>& colum
 
 namespace {
 
+// The verdict part of a violated property's result.
+void set_violated(PropertyResult& r, const Witness& w, const std::string& summary) {
+  r.verdict = Verdict::Violated;
+  r.witness = w;
+  r.summary = summary;
+  r.decided_at = w.step;
+}
+
 // Shared plumbing: coordinates of every robot, read as required numbers.
 class CoordinateChecker : public PropertyChecker {
  public:
@@ -147,10 +155,7 @@ class CollisionChecker final : public CoordinateChecker {
     r.margin_meaning = "min over pairs and time of distance - (r_i + r_j)";
     if (samples_ > 0 && pos_.size() >= 2) r.margin = min_margin_;
     if (violated_) {
-      r.verdict = Verdict::Violated;
-      r.witness = witness_;
-      r.summary = summary_;
-      r.decided_at = witness_.step;
+      set_violated(r, witness_, summary_);
     } else if (samples_ == 0) {
       r.verdict = Verdict::Inconclusive;
       r.summary = "no samples";
@@ -202,10 +207,7 @@ class WorkspaceChecker final : public CoordinateChecker {
     r.margin_meaning = "min over robots and time of R_W - (|x_i - c| + r_i)";
     if (samples_ > 0 && !pos_.empty()) r.margin = min_margin_;
     if (violated_) {
-      r.verdict = Verdict::Violated;
-      r.witness = witness_;
-      r.summary = summary_;
-      r.decided_at = witness_.step;
+      set_violated(r, witness_, summary_);
     } else if (samples_ == 0) {
       r.verdict = Verdict::Inconclusive;
       r.summary = "no samples";
@@ -270,10 +272,7 @@ class PhiChecker final : public PropertyChecker {
       r.summary = "the trace has no phi column";
       r.pending.push_back("record the navigation function in a column named phi to check Prop. 3");
     } else if (violated_) {
-      r.verdict = Verdict::Violated;
-      r.witness = witness_;
-      r.summary = summary_;
-      r.decided_at = witness_.step;
+      set_violated(r, witness_, summary_);
     } else if (samples_ < 2) {
       r.verdict = Verdict::Inconclusive;
       r.summary = "fewer than two samples";
@@ -359,10 +358,7 @@ class ConvergenceChecker final : public CoordinateChecker {
     r.margin_meaning = "epsilon - max over robots of the final distance to the goal";
     if (samples_ > 0) r.margin = eps - last_worst_;
     if (violated_) {
-      r.verdict = Verdict::Violated;
-      r.witness = witness_;
-      r.summary = summary_;
-      r.decided_at = witness_.step;
+      set_violated(r, witness_, summary_);
     } else if (reached_) {
       r.verdict = Verdict::Satisfied;
       r.summary = "within " + fmt(eps) + " of the goals from step " + std::to_string(reached_step_) +
@@ -464,10 +460,7 @@ class DeltaChecker final : public PropertyChecker {
     PropertyResult r;
     r.property = name();
     if (violated_) {
-      r.verdict = Verdict::Violated;
-      r.witness = witness_;
-      r.summary = summary_;
-      r.decided_at = witness_.step;
+      set_violated(r, witness_, summary_);
     } else if (samples_ == 0) {
       r.verdict = Verdict::Inconclusive;
       r.summary = "no samples";
@@ -591,10 +584,7 @@ class ObserverChecker final : public PropertyChecker {
     PropertyResult r;
     r.property = name();
     if (violated_) {
-      r.verdict = Verdict::Violated;
-      r.witness = witness_;
-      r.summary = summary_;
-      r.decided_at = witness_.step;
+      set_violated(r, witness_, summary_);
       return r;
     }
     std::uint64_t undecided = 0;
