@@ -6,8 +6,11 @@ ltlc_add_library(frontend
     formula_print.cpp
     formula_rewrite.cpp
     spec.cpp
+    spec_check.cpp
     spec_json.cpp
+    spec_lexer.cpp
     spec_parse.cpp
+    spec_suggest.cpp
     lasso.cpp
     word.cpp
   DEPS

@@ -14,7 +14,7 @@
 
 #include "frontend/diagnostic.h"
 #include "frontend/spec.h"
-#include "frontend/spec_parse.h"
+#include "frontend/spec_check.h"
 
 namespace ltlc::spec {
 

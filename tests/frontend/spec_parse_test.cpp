@@ -11,6 +11,7 @@
 #include "frontend/formula_print.h"
 #include "frontend/spec.h"
 #include "frontend/spec_parse.h"
+#include "frontend/spec_suggest.h"
 
 namespace ltlc::spec {
 namespace {

@@ -1,0 +1,728 @@
+#include "frontend/spec_check.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "frontend/formula_print.h"
+#include "frontend/spec_suggest.h"
+
+namespace ltlc::spec {
+
+namespace {
+
+std::string num(double v) { return format_number(v); }
+
+class Checker {
+ public:
+  // Note [checker indexes]: names are looked up through maps (first
+  // declaration wins) so that the checks stay O(n log n) on inputs with
+  // tens of thousands of declarations or references (fuzzers make those).
+  Checker(Spec& spec, Diagnostics& diags, const SpecParseOptions& opt)
+      : spec_(spec), diags_(diags), opt_(opt) {
+    for (std::size_t i = 0; i < spec_.robots.size(); ++i) robots_.emplace(spec_.robots[i].name, i);
+    for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
+      predicates_.emplace(spec_.predicates[i].name, i);
+    }
+    for (std::size_t i = 0; i < spec_.controllers.size(); ++i) {
+      controllers_.emplace(spec_.controllers[i].predicate, i);
+    }
+  }
+
+  void run(const std::vector<ltl::ApOccurrence>* aps) {
+    check_numbers();
+    check_workspace();
+    check_robots();
+    check_predicates();
+    check_global();
+    check_controllers();
+    check_observers();
+    check_simulation();
+    if (aps) check_formula(*aps);
+  }
+
+ private:
+  // Every diagnostic gets a location: an element built without a range (a
+  // default, a field missing from JSON) is reported at the start of the file.
+  SourceRange located(const SourceRange& r) const {
+    if (r.valid()) return r;
+    return SourceRange{first_file(), 0, 0};
+  }
+
+  Diagnostic& error(const char* code, const SourceRange& r, std::string msg) {
+    return diags_.error(code, located(r), std::move(msg));
+  }
+
+  void finite(double v, const SourceRange& r, const std::string& what) {
+    if (!std::isfinite(v)) {
+      error("non-finite-number", r, what + " is " + num(v) + "; expected a finite number");
+    }
+  }
+
+  // NaN/inf can come from JSON (e.g. 1e999); the text parser rejects them earlier.
+  void check_numbers() {
+    const Workspace& w = spec_.workspace;
+    if (has_workspace()) {
+      finite(w.center.x, w.value_ranges.find("center", w.range), "the workspace centre");
+      finite(w.center.y, w.value_ranges.find("center", w.range), "the workspace centre");
+      finite(w.radius, w.value_ranges.find("radius", w.range), "the workspace radius");
+    }
+    for (const Robot& r : spec_.robots) {
+      finite(r.radius, pick(r.radius_range, r.range), "the radius of robot '" + r.name + "'");
+      finite(r.start.x, pick(r.start_range, r.range), "the start of robot '" + r.name + "'");
+      finite(r.start.y, pick(r.start_range, r.range), "the start of robot '" + r.name + "'");
+      finite(r.goal.x, pick(r.goal_range, r.range), "the goal of robot '" + r.name + "'");
+      finite(r.goal.y, pick(r.goal_range, r.range), "the goal of robot '" + r.name + "'");
+    }
+    for (const ControllerLaw& c : spec_.controllers) {
+      for (double v : c.a)
+        finite(v, pick(c.a_range, c.range), "an entry of A of '" + c.predicate + "'");
+      for (double v : c.b)
+        finite(v, pick(c.b_range, c.range), "an entry of B of '" + c.predicate + "'");
+      for (const Equation& e : c.equations) {
+        finite(e.constant, pick(e.range, c.range), "a constant of an equation");
+        for (const Equation::Term& t : e.terms) {
+          finite(t.coefficient, pick(e.range, c.range), "a coefficient of an equation");
+        }
+      }
+    }
+  }
+
+  static SourceRange pick(const SourceRange& a, const SourceRange& b) { return a.valid() ? a : b; }
+
+  // A workspace without a range was not declared (or its declaration had a
+  // syntax error): the reader has reported that already.
+  bool has_workspace() const { return spec_.workspace.range.valid(); }
+
+  void check_workspace() {
+    const Workspace& w = spec_.workspace;
+    if (!has_workspace()) return;
+    if (std::isfinite(w.radius) && !(w.radius > 0)) {
+      error("invalid-radius", w.value_ranges.find("radius", w.range),
+            "the workspace radius is " + num(w.radius) + "; expected a positive number");
+    }
+  }
+
+  bool usable_number(double v) const { return std::isfinite(v); }
+
+  void check_robots() {
+    const Workspace& w = spec_.workspace;
+    bool ws_ok = has_workspace() && std::isfinite(w.radius) && w.radius > 0 &&
+                 std::isfinite(w.center.x) && std::isfinite(w.center.y);
+    for (std::size_t i = 0; i < spec_.robots.size(); ++i) {
+      const Robot& r = spec_.robots[i];
+      if (std::size_t j = robots_.at(r.name); j != i) {
+        error("duplicate-robot", r.range, "robot '" + r.name + "' is declared twice")
+            .notes.push_back({spec_.robots[j].range, "first declared here"});
+      }
+      if (std::isfinite(r.radius) && !(r.radius > 0)) {
+        error(
+            "invalid-radius", pick(r.radius_range, r.range),
+            "robot '" + r.name + "' has radius " + num(r.radius) + "; expected a positive number");
+      }
+      if (!ws_ok || !std::isfinite(r.radius) || !(r.radius > 0)) continue;
+      inside(r, r.start, r.start_range, "starts");
+      inside(r, r.goal, r.goal_range, "has its goal");
+    }
+    overlaps(true);
+    overlaps(false);
+  }
+
+  void inside(const Robot& r, Point p, const SourceRange& at, const char* verb) {
+    const Workspace& w = spec_.workspace;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+    double d = std::hypot(p.x - w.center.x, p.y - w.center.y);
+    if (d + r.radius > w.radius) {
+      error("outside-workspace", pick(at, r.range),
+            "robot '" + r.name + "' " + verb + " outside the workspace: |(" + num(p.x) + ", " +
+                num(p.y) + ") - (" + num(w.center.x) + ", " + num(w.center.y) + ")| + " +
+                num(r.radius) + " = " + num(d + r.radius) + " > " + num(w.radius))
+          .notes.push_back({w.value_ranges.find("radius", w.range), "workspace radius given here"});
+    }
+  }
+
+  // Each robot is reported with the first earlier robot it overlaps, so the
+  // number of diagnostics is at most the number of robots.
+  void overlaps(bool start) {
+    const auto& rs = spec_.robots;
+    for (std::size_t j = 1; j < rs.size(); ++j) {
+      const Robot& b = rs[j];
+      Point pb = start ? b.start : b.goal;
+      if (!std::isfinite(b.radius) || b.radius <= 0) continue;
+      for (std::size_t i = 0; i < j; ++i) {
+        const Robot& a = rs[i];
+        if (!std::isfinite(a.radius) || a.radius <= 0 || a.name == b.name) continue;
+        Point pa = start ? a.start : a.goal;
+        double d = std::hypot(pa.x - pb.x, pa.y - pb.y);
+        if (std::isfinite(d) && d < a.radius + b.radius) {
+          error("robots-overlap", pick(start ? b.start_range : b.goal_range, b.range),
+                "robots '" + a.name + "' and '" + b.name + "' overlap at their " +
+                    (start ? "start" : "goal") + " positions: centre distance " + num(d) + " < " +
+                    num(a.radius) + " + " + num(b.radius))
+              .notes.push_back(
+                  {pick(start ? a.start_range : a.goal_range, a.range),
+                   "'" + a.name + "' " + (start ? "starts" : "has its goal") + " here"});
+          break;
+        }
+      }
+    }
+  }
+
+  void check_predicates() {
+    std::vector<const Predicate*> globals;
+    for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
+      const Predicate& p = spec_.predicates[i];
+      if (std::size_t j = predicates_.at(p.name); j != i) {
+        error("duplicate-predicate", p.range,
+              "predicate '" + p.name + "' is declared twice (as " + to_string(p.role) +
+                  ", first as " + to_string(spec_.predicates[j].role) + ")")
+            .notes.push_back({spec_.predicates[j].range, "first declared here"});
+        continue;
+      }
+      if (!ltl::is_plain_ap_name(p.name)) {
+        Diagnostic& d = error("bad-predicate-name", p.range,
+                              "'" + p.name +
+                                  "' cannot be used as a predicate name: in a formula "
+                                  "it reads as an operator or constant");
+        d.notes.push_back({{},
+                           "LTL reserves true, false, xor, X F G U W R M V, and splits names "
+                           "like 'Gp' into 'G p'; choose another name"});
+      }
+      if (p.role == Role::Global) globals.push_back(&p);
+    }
+    if (globals.empty()) {
+      error("missing-global", SourceRange{first_file(), 0, 0},
+            "the spec declares no global predicate")
+          .notes.push_back({{},
+                            "add a global controller, e.g. 'global g' (paper Sec. II: every "
+                            "task is □G ∧ φ)"});
+    }
+    for (std::size_t i = 1; i < globals.size(); ++i) {
+      error("multiple-globals", globals[i]->range,
+            "a second global predicate '" + globals[i]->name + "'; exactly one is allowed")
+          .notes.push_back({globals[0]->range,
+                            "the global predicate '" + globals[0]->name + "' is declared here"});
+    }
+  }
+
+  std::shared_ptr<const SourceFile> first_file() const {
+    if (spec_.source) return spec_.source;
+    if (spec_.name_range.valid()) return spec_.name_range.file;
+    if (spec_.workspace.range.valid()) return spec_.workspace.range.file;
+    if (spec_.formula_range.valid()) return spec_.formula_range.file;
+    for (const Predicate& p : spec_.predicates) {
+      if (p.range.valid()) return p.range.file;
+    }
+    for (const Robot& r : spec_.robots) {
+      if (r.range.valid()) return r.range.file;
+    }
+    return nullptr;
+  }
+
+  void positive(double v, const ParameterRanges& pr, const char* name, const SourceRange& fb,
+                const std::string& owner) {
+    if (!std::isfinite(v)) {
+      error("non-finite-number", pr.find(name, fb),
+            std::string("'") + name + "' of " + owner + " is " + num(v) +
+                "; expected a finite number");
+    } else if (!(v > 0)) {
+      error("invalid-parameter", pr.find(name, fb),
+            std::string("'") + name + "' of " + owner + " is " + num(v) +
+                "; expected a positive number");
+    }
+  }
+
+  void check_global() {
+    GlobalController& g = spec_.global;
+    if (g.predicate.empty()) return;  // missing-global reported
+    const auto& pr = g.value_ranges;
+    const std::string owner = "the global controller";
+    positive(g.k, pr, "k", g.range, owner);
+    if (std::isfinite(g.k) && g.k > 0 && g.k < 1) {
+      error("invalid-parameter", pr.find("k", g.range),
+            "'k' of the global controller is " + num(g.k) +
+                "; the navigation-function exponent "
+                "must be at least 1");
+    }
+    positive(g.lambda, pr, "lambda", g.range, owner);
+    positive(g.h, pr, "h", g.range, owner);
+    positive(g.saturation_distance, pr, "saturation_distance", g.range, owner);
+    positive(g.gain, pr, "gain", g.range, owner);
+    positive(g.eps1, pr, "eps1", g.range, owner);
+    positive(g.eps2, pr, "eps2", g.range, owner);
+    positive(g.eps3, pr, "eps3", g.range, owner);
+    if (g.kind == NavigationKind::Normalized && std::isfinite(g.saturation_distance) &&
+        g.saturation_distance > 0) {
+      // β_s,ij = d_s² − (r_i + r_j)² must be positive (mrnf.md §5.2).
+      for (std::size_t i = 0; i < spec_.robots.size(); ++i) {
+        for (std::size_t j = i + 1; j < spec_.robots.size(); ++j) {
+          double rr = spec_.robots[i].radius + spec_.robots[j].radius;
+          if (std::isfinite(rr) && g.saturation_distance <= rr) {
+            bool given = pr.find("saturation_distance", SourceRange{}).valid();
+            error("invalid-parameter", pr.find("saturation_distance", g.range),
+                  std::string(given ? "" : "the default ") + "'saturation_distance' " +
+                      num(g.saturation_distance) + " must exceed the sum of the radii of robots '" +
+                      spec_.robots[i].name + "' and '" + spec_.robots[j].name + "' (" + num(rr) +
+                      ")")
+                .notes.push_back({{},
+                                  std::string("the saturated proximity divides by d_s² - "
+                                              "(r_i + r_j)² (mrnf.md §5)") +
+                                      (given ? ""
+                                             : "; set 'saturation_distance' in the "
+                                               "global block")});
+            return;
+          }
+        }
+      }
+    }
+  }
+
+  bool resolve_robot(RobotRef& r, const char* context) {
+    if (auto it = robots_.find(r.name); it != robots_.end()) {
+      r.index = it->second;
+      return true;
+    }
+    Diagnostic& d =
+        error("undeclared-robot", r.range, "unknown robot '" + r.name + "' in " + context);
+    std::vector<std::string> names;
+    for (const auto& [name, i] : robots_) names.push_back(name);
+    if (auto m = suggest(r.name, names)) {
+      d.notes.push_back({spec_.robots[robots_.at(*m)].range, "did you mean '" + *m + "'?"});
+    }
+    return false;
+  }
+
+  void check_controllers() {
+    const std::size_t n = spec_.dimension();
+    // Every controller predicate has exactly one law entry.
+    for (const Predicate& p : spec_.predicates) {
+      if (p.role != Role::Controller) continue;
+      if (!controllers_.count(p.name)) {
+        error("missing-law", p.range, "controller '" + p.name + "' has no control law");
+      }
+    }
+    for (ControllerLaw& c : spec_.controllers) {
+      const std::string ctx = "controller '" + c.predicate + "'";
+      c.row_coordinates.clear();
+      c.rows_a.clear();
+      c.rows_b.clear();
+      positive(c.gain, c.value_ranges, "gain", c.range, ctx);
+      finite(c.offset_scale, c.value_ranges.find("offset_scale", c.range),
+             "'offset_scale' of " + ctx);
+      bool moves_ok = !c.moves.empty();
+      if (c.moves.empty()) {
+        error("missing-property", c.range, ctx + " does not say which robots it moves")
+            .notes.push_back({{}, "add an indented line such as 'moves R1 R2'"});
+      }
+      std::vector<bool> moved(spec_.robots.size(), false);
+      for (std::size_t i = 0; i < c.moves.size(); ++i) {
+        RobotRef& r = c.moves[i];
+        bool dup = false;
+        for (std::size_t j = 0; j < i; ++j) {
+          if (c.moves[j].name == r.name) dup = true;
+        }
+        if (dup) {
+          error("duplicate-robot", r.range, "robot '" + r.name + "' is listed twice in 'moves'");
+          moves_ok = false;
+          continue;
+        }
+        if (!resolve_robot(r, ("the 'moves' of " + ctx).c_str())) {
+          moves_ok = false;
+          continue;
+        }
+        moved[r.index] = true;
+      }
+      switch (c.form) {
+        case LawForm::None:
+          error("missing-law", c.range, ctx + " has no control law")
+              .notes.push_back({{},
+                                "give 'A [...]' and 'B [...]' over the stacked state (x1 y1 "
+                                "x2 y2 ...), or equations such as 'x(R1) - x(R2) = 0.1'"});
+          break;
+        case LawForm::Matrix:
+          if (moves_ok) matrix_law(c, moved, n);
+          break;
+        case LawForm::Equations:
+          equation_law(c, moved, n, moves_ok);
+          break;
+      }
+    }
+  }
+
+  void matrix_law(ControllerLaw& c, const std::vector<bool>& moved, std::size_t n) {
+    const std::string ctx = "controller '" + c.predicate + "'";
+    const std::size_t restricted = 2 * c.moves.size();
+    if (c.a.empty() && c.matrix_rows == 0) {
+      error("missing-law", c.range, ctx + " gives B but no matrix A");
+      return;
+    }
+    if (c.b.empty()) {
+      error("missing-law", c.range, ctx + " gives A but no offset vector B")
+          .notes.push_back({{}, "add 'B [...]' (use zeros for no offset)"});
+      return;
+    }
+    bool ok = true;
+    if (c.matrix_cols != n) {
+      error("matrix-size", pick(c.a_range, c.range),
+            "A of " + ctx + " has " + std::to_string(c.matrix_cols) + " columns; expected " +
+                std::to_string(n) + " (2 per robot: the stacked state x1 y1 ... of " +
+                std::to_string(spec_.robots.size()) +
+                (spec_.robots.size() == 1 ? " robot)" : " robots)"));
+      ok = false;
+    }
+    if (c.matrix_rows != n && c.matrix_rows != restricted) {
+      Diagnostic& d = error("matrix-size", pick(c.a_range, c.range),
+                            "A of " + ctx + " has " + std::to_string(c.matrix_rows) +
+                                " rows; expected " + std::to_string(n) +
+                                " (the whole stacked state) or " + std::to_string(restricted) +
+                                " (the rows of the " + std::to_string(c.moves.size()) +
+                                (c.moves.size() == 1 ? " robot it moves)" : " robots it moves)"));
+      d.notes.push_back(
+          {c.value_ranges.find("moves", c.range), "the moved robots are listed here"});
+      ok = false;
+    }
+    if (c.b.size() != c.matrix_rows) {
+      error("matrix-size", pick(c.b_range, c.range),
+            "B of " + ctx + " has " + std::to_string(c.b.size()) + " entries; expected " +
+                std::to_string(c.matrix_rows) + " (one per row of A)");
+      ok = false;
+    }
+    if (!ok || c.a.size() != c.matrix_rows * c.matrix_cols) return;
+    std::vector<std::size_t> coords;
+    if (c.matrix_rows == n && n != restricted) {
+      // Whole state: rows of robots it does not move must be zero.
+      for (std::size_t row = 0; row < n; ++row) {
+        bool zero = c.b[row] == 0;
+        for (std::size_t col = 0; col < n; ++col) zero = zero && c.a[row * n + col] == 0;
+        if (moved[row / 2]) {
+          coords.push_back(row);
+        } else if (!zero) {
+          SourceRange at = row < c.a_row_ranges.size() ? c.a_row_ranges[row] : SourceRange{};
+          error("law-moves-unlisted-robot", pick(at, pick(c.a_range, c.range)),
+                "row " + std::to_string(row + 1) + " of A/B of " + ctx + " drives " +
+                    (row % 2 ? "y(" : "x(") + spec_.robots[row / 2].name +
+                    "), but the controller does not move robot '" + spec_.robots[row / 2].name +
+                    "'")
+              .notes.push_back({c.value_ranges.find("moves", c.range),
+                                "add it to 'moves' or make the row zero"});
+          return;
+        }
+      }
+      for (std::size_t row : coords) {
+        c.row_coordinates.push_back(row);
+        c.rows_a.insert(c.rows_a.end(), c.a.begin() + static_cast<std::ptrdiff_t>(row * n),
+                        c.a.begin() + static_cast<std::ptrdiff_t>((row + 1) * n));
+        c.rows_b.push_back(c.b[row]);
+      }
+    } else {
+      // Rows of the moved robots, in the order of 'moves' (errata E18).
+      for (std::size_t i = 0; i < c.moves.size(); ++i) {
+        for (std::size_t axis = 0; axis < 2; ++axis) {
+          std::size_t r = 2 * i + axis;
+          c.row_coordinates.push_back(2 * c.moves[i].index + axis);
+          c.rows_a.insert(c.rows_a.end(), c.a.begin() + static_cast<std::ptrdiff_t>(r * n),
+                          c.a.begin() + static_cast<std::ptrdiff_t>((r + 1) * n));
+          c.rows_b.push_back(c.b[r]);
+        }
+      }
+    }
+    diagonal_warnings(c);
+  }
+
+  void equation_law(ControllerLaw& c, const std::vector<bool>& moved, std::size_t n,
+                    bool moves_ok) {
+    const std::string ctx = "controller '" + c.predicate + "'";
+    bool ok = true;
+    std::vector<std::pair<std::size_t, SourceRange>> driven;
+    for (Equation& e : c.equations) {
+      bool eq_ok = true;
+      for (Equation::Term& t : e.terms) {
+        if (!resolve_robot(t.coordinate.robot, ("an equation of " + ctx).c_str())) eq_ok = false;
+      }
+      if (!eq_ok || e.terms.empty()) {
+        ok = false;
+        continue;
+      }
+      const CoordinateRef& d = e.terms[e.driven].coordinate;
+      if (moves_ok && !moved[d.robot.index]) {
+        error("law-moves-unlisted-robot", d.robot.range,
+              "this equation drives " + std::string(d.axis == Axis::X ? "x(" : "y(") +
+                  d.robot.name + "), but " + ctx + " does not move robot '" + d.robot.name + "'")
+            .notes.push_back({{},
+                              "the first coordinate of an equation is the one it drives; add '" +
+                                  d.robot.name + "' to 'moves' or reorder the terms"});
+        ok = false;
+        continue;
+      }
+      std::size_t idx = d.stacked_index();
+      bool dup = false;
+      for (auto& [i, r] : driven) {
+        if (i == idx) {
+          error("duplicate-equation", e.range,
+                "a second equation drives " + std::string(d.axis == Axis::X ? "x(" : "y(") +
+                    d.robot.name + ")")
+              .notes.push_back({r, "first equation for it here"});
+          dup = true;
+        }
+      }
+      if (dup) {
+        ok = false;
+        continue;
+      }
+      driven.emplace_back(idx, e.range);
+    }
+    if (!ok || !moves_ok) return;
+    for (const Equation& e : c.equations) {
+      c.row_coordinates.push_back(e.terms[e.driven].coordinate.stacked_index());
+      std::size_t base = c.rows_a.size();
+      c.rows_a.resize(base + n, 0.0);
+      for (const Equation::Term& t : e.terms) {
+        c.rows_a[base + t.coordinate.stacked_index()] += t.coefficient;
+      }
+      c.rows_b.push_back(e.constant);
+    }
+    diagonal_warnings(c);
+  }
+
+  // Paper Sec. IV: "the main diagonal of matrix A has non-negative elements".
+  void diagonal_warnings(const ControllerLaw& c) {
+    const std::size_t n = spec_.dimension();
+    for (std::size_t r = 0; r < c.row_coordinates.size(); ++r) {
+      double d = c.rows_a[r * n + c.row_coordinates[r]];
+      if (d < 0) {
+        std::size_t coord = c.row_coordinates[r];
+        SourceRange at = c.form == LawForm::Equations && r < c.equations.size()
+                             ? c.equations[r].range
+                             : pick(c.a_range, c.range);
+        diags_
+            .warning("negative-diagonal", located(at),
+                     "the row of controller '" + c.predicate + "' that drives " +
+                         (coord % 2 ? "y(" : "x(") + spec_.robots[coord / 2].name +
+                         ") has diagonal element " + num(d) +
+                         "; it pushes the robot away from the zero set")
+            .notes.push_back({{}, "the paper requires a non-negative diagonal (Sec. IV)"});
+      }
+    }
+  }
+
+  void resolve_variable(Variable& v, const std::string& ctx, bool& ok) {
+    switch (v.kind) {
+      case Variable::Kind::Coordinate:
+      case Variable::Kind::PointDistance:
+        if (!resolve_robot(v.coordinate.robot, ctx.c_str())) ok = false;
+        break;
+      case Variable::Kind::RobotDistance: {
+        bool a = resolve_robot(v.coordinate.robot, ctx.c_str());
+        bool b = resolve_robot(v.other, ctx.c_str());
+        if (a && b && v.coordinate.robot.index == v.other.index) {
+          error("degenerate-distance", v.range,
+                "dist(" + v.coordinate.robot.name + ", " + v.other.name + ") is always 0");
+          ok = false;
+        }
+        if (!a || !b) ok = false;
+        break;
+      }
+      case Variable::Kind::Timer: {
+        auto it = controllers_.find(v.controller);
+        if (it != controllers_.end()) v.controller_index = it->second;
+        if (it == controllers_.end()) {
+          const Predicate* p = predicate(v.controller);
+          if (p && p->role == Role::Controller) {
+            // A controller predicate whose law is missing: reported as missing-law.
+          } else if (p) {
+            error("timer-not-controller", v.range,
+                  "timer(" + v.controller + "): '" + v.controller + "' is " +
+                      (p->role == Role::Observation ? "an observation" : "the global") +
+                      " predicate; a timer counts the time a controller predicate is active")
+                .notes.push_back({p->range, "declared here"});
+          } else {
+            Diagnostic& d =
+                error("undeclared-predicate", v.range,
+                      "timer(" + v.controller + "): no controller '" + v.controller + "'");
+            if (auto m = suggest(v.controller, spec_.controller_predicates())) {
+              d.notes.push_back({predicate(*m)->range, "did you mean '" + *m + "'?"});
+            }
+          }
+          ok = false;
+        }
+        break;
+      }
+    }
+  }
+
+  void resolve_expr(ObserverExpr& e, const std::string& ctx, bool& ok, std::uint32_t depth) {
+    if (depth > opt_.max_depth) {
+      error("nesting-too-deep", e.range,
+            "observer expression nested deeper than " + std::to_string(opt_.max_depth) + " levels");
+      ok = false;
+      return;
+    }
+    if (e.kind == ObserverExpr::Kind::Constraint) {
+      if (e.constraint.terms.empty()) {
+        error("constant-observer", e.range, "this comparison has no observer quantity");
+        ok = false;
+      }
+      for (Constraint::Term& t : e.constraint.terms) {
+        resolve_variable(t.variable, ctx, ok);
+        if (!std::isfinite(t.coefficient)) finite(t.coefficient, e.range, "a coefficient");
+      }
+      finite(e.constraint.constant, e.range, "a constant of the observer");
+      return;
+    }
+    bool arity_ok =
+        e.kind == ObserverExpr::Kind::Not ? e.children.size() == 1 : e.children.size() >= 2;
+    if (!arity_ok) {
+      error("invalid-observer", e.range,
+            "malformed observer expression (wrong number of operands)");
+      ok = false;
+      return;
+    }
+    for (ObserverExpr& c : e.children) resolve_expr(c, ctx, ok, depth + 1);
+  }
+
+  void check_observers() {
+    std::set<std::string> observed;
+    for (const Observer& o : spec_.observers) observed.insert(o.predicate);
+    for (const Predicate& p : spec_.predicates) {
+      if (p.role != Role::Observation) continue;
+      if (!observed.count(p.name)) {
+        error("missing-observer", p.range, "observation '" + p.name + "' has no observer")
+            .notes.push_back(
+                {{},
+                 "write it after a ':', e.g. 'observation " + p.name + ": x(R1) - x(R2) >= 0.3'"});
+      }
+    }
+    for (Observer& o : spec_.observers) {
+      bool ok = true;
+      resolve_expr(o.expr, "the observer of '" + o.predicate + "'", ok, 0);
+    }
+  }
+
+  void check_simulation() {
+    SimulationSettings& s = spec_.sim;
+    const auto& pr = s.value_ranges;
+    SourceRange fb = s.range.valid() ? s.range : SourceRange{first_file(), 0, 0};
+    const std::string owner = "the simulation";
+    positive(s.sampling_period, pr, "sampling_period", fb, owner);
+    positive(s.horizon, pr, "horizon", fb, owner);
+    positive(s.rtol, pr, "rtol", fb, owner);
+    positive(s.atol, pr, "atol", fb, owner);
+    positive(s.goal_tolerance, pr, "goal_tolerance", fb, owner);
+    if (std::isfinite(s.horizon) && std::isfinite(s.sampling_period) && s.sampling_period > 0 &&
+        s.horizon > 0 && s.horizon < s.sampling_period) {
+      error("invalid-parameter", pr.find("horizon", fb),
+            "the horizon " + num(s.horizon) + " is shorter than one sampling period (" +
+                num(s.sampling_period) + ")");
+    }
+  }
+
+  // True if `name` occurs with negative polarity in f.
+  static bool occurs_negated(const ltl::Formula& f, const std::string& name) {
+    ltl::Formula nnf = ltl::to_nnf(f);
+    // Iterative walk (formulas are DAGs; depth is bounded by the parser, but
+    // be safe for formulas built in code).
+    std::vector<ltl::Formula> stack{nnf};
+    std::set<std::size_t> seen;
+    while (!stack.empty()) {
+      ltl::Formula g = stack.back();
+      stack.pop_back();
+      if (!seen.insert(g.id()).second) continue;
+      if (g.is(ltl::Op::Not) && g[0].is(ltl::Op::Ap) && g[0].ap_name() == name) return true;
+      for (const ltl::Formula& c : g.children()) stack.push_back(c);
+    }
+    return false;
+  }
+
+  void check_formula(const std::vector<ltl::ApOccurrence>& aps) {
+    std::set<std::string> reported;
+    std::vector<std::string> declared;
+    for (const auto& [name, i] : predicates_) declared.push_back(name);
+    for (const ltl::ApOccurrence& a : aps) {
+      if (predicates_.count(a.name)) continue;
+      if (!reported.insert(a.name).second) continue;
+      Diagnostic& d = error("undeclared-predicate", a.range,
+                            "predicate '" + a.name + "' is used in the formula but not declared");
+      if (auto r = robots_.find(a.name); r != robots_.end()) {
+        d.notes.push_back(
+            {spec_.robots[r->second].range, "'" + a.name + "' is a robot, not a predicate"});
+      } else if (auto m = suggest(a.name, declared)) {
+        d.notes.push_back({predicate(*m)->range, "did you mean '" + *m + "'?"});
+      } else {
+        d.notes.push_back({{},
+                           "declare it with a role: 'observation " + a.name +
+                               ": ...', 'controller " + a.name + "' or 'global " + a.name + "'"});
+      }
+    }
+    std::vector<std::string> used_list = spec_.formula.atomic_propositions();
+    std::set<std::string> used(used_list.begin(), used_list.end());
+    for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
+      const Predicate& p = spec_.predicates[i];
+      if (p.role == Role::Global) continue;  // □global is implied
+      if (!used.count(p.name) && predicates_.at(p.name) == i) {
+        diags_.warning("unused-predicate", located(p.range),
+                       std::string(to_string(p.role)) + " predicate '" + p.name +
+                           "' is declared but not used in the formula");
+      }
+    }
+    const std::string& g = spec_.global.predicate;
+    if (!g.empty() && occurs_negated(spec_.formula, g)) {
+      SourceRange at = spec_.formula_range;
+      for (const ltl::ApOccurrence& a : aps) {
+        if (a.name == g && preceded_by_negation(a.range)) {
+          at = a.range;
+          break;
+        }
+      }
+      error("negated-global", at,
+            "the global predicate '" + g + "' occurs negated; it is always true (□" + g +
+                " is implied), so this part of the formula can never hold")
+          .notes.push_back({spec_.global.range, "declared global here"});
+    }
+    if (!g.empty())
+      spec_.task = ltl::Formula::And({ltl::Formula::G(ltl::Formula::ap(g)), spec_.formula});
+    else
+      spec_.task = spec_.formula;
+  }
+
+  static bool preceded_by_negation(const SourceRange& r) {
+    if (!r.valid()) return false;
+    const std::string& s = r.file->text();
+    std::size_t p = std::min(r.begin, s.size());
+    while (p > 0 && (s[p - 1] == ' ' || s[p - 1] == '\t' || s[p - 1] == '(')) --p;
+    if (p >= 1 && (s[p - 1] == '!' || s[p - 1] == '~')) return true;
+    return p >= 2 && s.compare(p - 2, 2, "\xC2\xAC") == 0;
+  }
+
+  const Predicate* predicate(const std::string& name) const {
+    auto it = predicates_.find(name);
+    return it == predicates_.end() ? nullptr : &spec_.predicates[it->second];
+  }
+
+  // "Did you mean" suggestions cost an edit distance per candidate: give at
+  // most kMaxSuggestions of them, over at most kMaxCandidates candidates.
+  std::optional<std::string> suggest(const std::string& word,
+                                     const std::vector<std::string>& candidates) {
+    static constexpr std::size_t kMaxSuggestions = 100, kMaxCandidates = 2000;
+    if (suggestions_ >= kMaxSuggestions || candidates.size() > kMaxCandidates) return std::nullopt;
+    ++suggestions_;
+    return closest_match(word, candidates);
+  }
+
+  Spec& spec_;
+  Diagnostics& diags_;
+  const SpecParseOptions& opt_;
+  std::map<std::string, std::size_t> robots_, predicates_, controllers_;
+  std::size_t suggestions_ = 0;
+};
+
+}  // namespace
+
+bool check_spec(Spec& spec, const std::vector<ltl::ApOccurrence>* aps, Diagnostics& diags,
+                const SpecParseOptions& opt) {
+  std::size_t before = diags.error_count();
+  Checker c(spec, diags, opt);
+  c.run(aps);
+  return diags.error_count() == before;
+}
+
+}  // namespace ltlc::spec
