@@ -12,16 +12,14 @@
 
 namespace ltlc::cli {
 
-/// Reads `path` ('-' for stdin): the JSON form if the name ends in `.json`
-/// or the text starts with '{', else the spec language. Diagnostics go to
-/// `diags`; nullopt on error.
+/// Reads `path` ('-' for stdin) with spec::read_spec (frontend/spec_json.h):
+/// the JSON form if the name ends in `.json` or the text starts with '{',
+/// else the spec language. Diagnostics go to `diags`; nullopt on error.
 std::optional<spec::Spec> load_spec(const std::string& path, Diagnostics& diags);
 
-/// Applies `key=value` overrides (docs/cli.md, "Parameter overrides"):
-/// global-controller parameters (`k`, `lambda`, `h`, `ds`, `k1`, `eps1`,
-/// `eps2`, `eps3`, `navigation`), simulation settings (`T_s`, `horizon`,
-/// `rtol`, `atol`, `goal_tolerance`) and per-controller `gain.<c>` and
-/// `offset_scale.<c>`. Unknown keys and bad values are `bad-override` errors.
+/// Applies `key=value` overrides (docs/cli.md, `ltlc simulate`) with
+/// spec::apply_overrides (frontend/spec_params.h); bad keys and values are
+/// `bad-override` errors.
 bool apply_overrides(spec::Spec& spec, const std::vector<std::string>& sets, Diagnostics& diags);
 
 /// The overrides as one canonical string ("k1=3,eps1=0.02"), for provenance.

@@ -9,6 +9,7 @@ ltlc_add_library(frontend
     spec_check.cpp
     spec_json.cpp
     spec_lexer.cpp
+    spec_params.cpp
     spec_parse.cpp
     spec_suggest.cpp
     lasso.cpp

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "frontend/formula_print.h"
+#include "frontend/spec_params.h"
 #include "frontend/spec_suggest.h"
 
 namespace ltlc::spec {
@@ -219,16 +220,30 @@ class Checker {
     return nullptr;
   }
 
-  void positive(double v, const ParameterRanges& pr, const char* name, const SourceRange& fb,
-                const std::string& owner) {
-    if (!std::isfinite(v)) {
-      error("non-finite-number", pr.find(name, fb),
-            std::string("'") + name + "' of " + owner + " is " + num(v) +
-                "; expected a finite number");
-    } else if (!(v > 0)) {
-      error("invalid-parameter", pr.find(name, fb),
-            std::string("'") + name + "' of " + owner + " is " + num(v) +
-                "; expected a positive number");
+  // The domain of every numeric parameter of block `b` (frontend/spec_params.h),
+  // located at the parameter's value or, if it was not written, at `fallback`.
+  template <class Owner>
+  void check_parameters(ParamBlock b, const Owner& o, const SourceRange& fallback,
+                        const std::string& owner) {
+    for (const ParamInfo* p : parameters_of(b)) {
+      if (!p->is_number()) continue;
+      const double v = number_of(*p, o);
+      const SourceRange at = o.value_ranges.find(p->name, fallback);
+      const std::string head = "'" + std::string(p->name) + "' of " + owner + " is " + num(v);
+      switch (domain_problem(*p, v)) {
+        case DomainProblem::None:
+          break;
+        case DomainProblem::NotFinite:
+          error("non-finite-number", at, head + "; expected a finite number");
+          break;
+        case DomainProblem::NotPositive:
+          error("invalid-parameter", at, head + "; expected a positive number");
+          break;
+        case DomainProblem::BelowOne:
+          error("invalid-parameter", at,
+                head + "; the " + std::string(p->meaning) + " must be at least 1");
+          break;
+      }
     }
   }
 
@@ -236,21 +251,7 @@ class Checker {
     GlobalController& g = spec_.global;
     if (g.predicate.empty()) return;  // missing-global reported
     const auto& pr = g.value_ranges;
-    const std::string owner = "the global controller";
-    positive(g.k, pr, "k", g.range, owner);
-    if (std::isfinite(g.k) && g.k > 0 && g.k < 1) {
-      error("invalid-parameter", pr.find("k", g.range),
-            "'k' of the global controller is " + num(g.k) +
-                "; the navigation-function exponent "
-                "must be at least 1");
-    }
-    positive(g.lambda, pr, "lambda", g.range, owner);
-    positive(g.h, pr, "h", g.range, owner);
-    positive(g.saturation_distance, pr, "saturation_distance", g.range, owner);
-    positive(g.gain, pr, "gain", g.range, owner);
-    positive(g.eps1, pr, "eps1", g.range, owner);
-    positive(g.eps2, pr, "eps2", g.range, owner);
-    positive(g.eps3, pr, "eps3", g.range, owner);
+    check_parameters(ParamBlock::Global, g, g.range, "the global controller");
     if (g.kind == NavigationKind::Normalized && std::isfinite(g.saturation_distance) &&
         g.saturation_distance > 0) {
       // β_s,ij = d_s² − (r_i + r_j)² must be positive (mrnf.md §5.2).
@@ -306,9 +307,7 @@ class Checker {
       c.row_coordinates.clear();
       c.rows_a.clear();
       c.rows_b.clear();
-      positive(c.gain, c.value_ranges, "gain", c.range, ctx);
-      finite(c.offset_scale, c.value_ranges.find("offset_scale", c.range),
-             "'offset_scale' of " + ctx);
+      check_parameters(ParamBlock::Controller, c, c.range, ctx);
       bool moves_ok = !c.moves.empty();
       if (c.moves.empty()) {
         error("missing-property", c.range, ctx + " does not say which robots it moves")
@@ -602,12 +601,7 @@ class Checker {
     SimulationSettings& s = spec_.sim;
     const auto& pr = s.value_ranges;
     SourceRange fb = s.range.valid() ? s.range : SourceRange{first_file(), 0, 0};
-    const std::string owner = "the simulation";
-    positive(s.sampling_period, pr, "sampling_period", fb, owner);
-    positive(s.horizon, pr, "horizon", fb, owner);
-    positive(s.rtol, pr, "rtol", fb, owner);
-    positive(s.atol, pr, "atol", fb, owner);
-    positive(s.goal_tolerance, pr, "goal_tolerance", fb, owner);
+    check_parameters(ParamBlock::Simulation, s, fb, "the simulation");
     if (std::isfinite(s.horizon) && std::isfinite(s.sampling_period) && s.sampling_period > 0 &&
         s.horizon > 0 && s.horizon < s.sampling_period) {
       error("invalid-parameter", pr.find("horizon", fb),

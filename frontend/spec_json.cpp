@@ -4,9 +4,12 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "frontend/formula_parse.h"
 #include "frontend/formula_print.h"
+#include "frontend/spec_params.h"
+#include "frontend/spec_parse.h"
 
 namespace ltlc::spec {
 
@@ -77,6 +80,21 @@ Json expr_json(const ObserverExpr& e) {
   return j;
 }
 
+// The parameters of block `b` (frontend/spec_params.h), in table order.
+template <class Owner>
+void add_parameters(Json& j, ParamBlock b, const Owner& o) {
+  for (const ParamInfo* p : parameters_of(b)) {
+    const std::string key(p->name);
+    if constexpr (std::is_same_v<Owner, GlobalController>) {
+      if (p->domain == ParamDomain::Navigation) {
+        j[key] = to_string(o.*p->kind);
+        continue;
+      }
+    }
+    j[key] = number_of(*p, o);
+  }
+}
+
 // Like Json::dump(2), but arrays of scalars (points, matrix rows, vectors)
 // stay on one line so that matrices read as matrices.
 void write_compact(const Json& j, std::string& out, int indent) {
@@ -94,7 +112,8 @@ void write_compact(const Json& j, std::string& out, int indent) {
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (!first) out += ",\n";
       first = false;
-      out += pad + Json(it.key()).dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace) + ": ";
+      out += pad + Json(it.key()).dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace) +
+             ": ";
       write_compact(it.value(), out, indent + 2);
     }
     out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "}";
@@ -145,16 +164,9 @@ std::string spec_to_json(const Spec& s) {
     preds.push_back(Json{{"name", p.name}, {"role", to_string(p.role)}});
   j["predicates"] = preds;
   const GlobalController& g = s.global;
-  j["global"] = Json{{"predicate", g.predicate},
-                     {"navigation", to_string(g.kind)},
-                     {"k", g.k},
-                     {"lambda", g.lambda},
-                     {"h", g.h},
-                     {"saturation_distance", g.saturation_distance},
-                     {"gain", g.gain},
-                     {"eps1", g.eps1},
-                     {"eps2", g.eps2},
-                     {"eps3", g.eps3}};
+  Json gj{{"predicate", g.predicate}};
+  add_parameters(gj, ParamBlock::Global, g);
+  j["global"] = gj;
   Json ctrls = Json::array();
   for (const ControllerLaw& c : s.controllers) {
     Json cj;
@@ -162,8 +174,7 @@ std::string spec_to_json(const Spec& s) {
     Json moves = Json::array();
     for (const RobotRef& r : c.moves) moves.push_back(r.name);
     cj["moves"] = moves;
-    cj["gain"] = c.gain;
-    cj["offset_scale"] = c.offset_scale;
+    add_parameters(cj, ParamBlock::Controller, c);
     if (c.form == LawForm::Matrix) {
       cj["form"] = "matrix";
       Json a = Json::array();
@@ -215,11 +226,9 @@ std::string spec_to_json(const Spec& s) {
         Json{{"predicate", o.predicate}, {"text", to_string(o.expr)}, {"expr", expr_json(o.expr)}});
   }
   j["observers"] = obs;
-  j["simulation"] = Json{{"sampling_period", s.sim.sampling_period},
-                         {"horizon", s.sim.horizon},
-                         {"rtol", s.sim.rtol},
-                         {"atol", s.sim.atol},
-                         {"goal_tolerance", s.sim.goal_tolerance}};
+  Json sim = Json::object();
+  add_parameters(sim, ParamBlock::Simulation, s.sim);
+  j["simulation"] = sim;
   j["formula"] = ltl::to_string(s.formula);
   j["task"] = ltl::to_string(s.task);
   std::string out;
@@ -467,23 +476,7 @@ class JsonReader {
       for (const Predicate& p : s.predicates) {
         if (p.role == Role::Global && p.name == gc.predicate) gc.range = p.range;
       }
-      std::string kind;
-      if (string_field(*g, "/global", "navigation", kind, false)) {
-        if (auto k = navigation_kind_from_string(kind))
-          gc.kind = *k;
-        else
-          schema("/global/navigation",
-                 "unknown navigation kind \"" + kind +
-                     "\"; expected \"normalized\", \"printed\" or \"pairwise\"");
-      }
-      static const char* const kNames[] = {"k",    "lambda", "h",    "saturation_distance",
-                                           "gain", "eps1",   "eps2", "eps3"};
-      double* fields[] = {&gc.k,    &gc.lambda, &gc.h,    &gc.saturation_distance,
-                          &gc.gain, &gc.eps1,   &gc.eps2, &gc.eps3};
-      for (std::size_t i = 0; i < 8; ++i) {
-        number_field(*g, "/global", kNames[i], *fields[i], false);
-        gc.value_ranges.set(kNames[i], at(std::string("/global/") + kNames[i]));
-      }
+      parameters(*g, "/global", ParamBlock::Global, gc);
     }
     if (const Json* cs = array_field(root, "", "controllers", false)) {
       for (std::size_t i = 0; i < cs->size(); ++i) {
@@ -517,14 +510,7 @@ class JsonReader {
     }
     if (const Json* sim = object_field(root, "", "simulation", false)) {
       s.sim.range = at("/simulation");
-      static const char* const kNames[] = {"sampling_period", "horizon", "rtol", "atol",
-                                           "goal_tolerance"};
-      double* fields[] = {&s.sim.sampling_period, &s.sim.horizon, &s.sim.rtol, &s.sim.atol,
-                          &s.sim.goal_tolerance};
-      for (std::size_t i = 0; i < 5; ++i) {
-        number_field(*sim, "/simulation", kNames[i], *fields[i], false);
-        s.sim.value_ranges.set(kNames[i], at(std::string("/simulation/") + kNames[i]));
-      }
+      parameters(*sim, "/simulation", ParamBlock::Simulation, s.sim);
     }
     std::vector<ltl::ApOccurrence> aps;
     bool formula_ok = false;
@@ -537,6 +523,36 @@ class JsonReader {
   }
 
  private:
+  // The optional parameters of block `b` (frontend/spec_params.h) in object
+  // `obj` at JSON pointer `ptr`, with the range of each value.
+  template <class Owner>
+  void parameters(const Json& obj, const std::string& ptr, ParamBlock b, Owner& o) {
+    for (const ParamInfo* p : parameters_of(b)) {
+      const std::string key(p->name);
+      if constexpr (std::is_same_v<Owner, GlobalController>) {
+        if (p->domain == ParamDomain::Navigation) {
+          std::string kind;
+          if (!string_field(obj, ptr, key.c_str(), kind, false)) continue;
+          if (auto k = navigation_kind_from_string(kind)) {
+            o.*p->kind = *k;
+          } else {
+            std::string expected;
+            const std::vector<std::string> choices = parameter_choices(*p);
+            for (std::size_t i = 0; i < choices.size(); ++i) {
+              if (i) expected += i + 1 == choices.size() ? " or " : ", ";
+              expected += "\"" + choices[i] + "\"";
+            }
+            schema(ptr + "/" + key, "unknown " + std::string(p->meaning) + " \"" + kind +
+                                        "\"; expected " + expected);
+          }
+          continue;
+        }
+      }
+      number_field(obj, ptr, key.c_str(), number_of(*p, o), false);
+      o.value_ranges.set(p->name, at(ptr + "/" + key));
+    }
+  }
+
   SourceRange at(const std::string& ptr) const {
     if (auto sp = spans_.find(ptr)) return {file_, sp->first, sp->second};
     // The closest enclosing value that exists.
@@ -654,10 +670,7 @@ class JsonReader {
       }
       c.value_ranges.set("moves", at(p + "/moves"));
     }
-    number_field(cj, p, "gain", c.gain, false);
-    c.value_ranges.set("gain", at(p + "/gain"));
-    number_field(cj, p, "offset_scale", c.offset_scale, false);
-    c.value_ranges.set("offset_scale", at(p + "/offset_scale"));
+    parameters(cj, p, ParamBlock::Controller, c);
     std::string form;
     string_field(cj, p, "form", form, true);
     if (form == "matrix") {
@@ -906,6 +919,17 @@ std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file
     diags.error("json-schema", {file, 0, 0}, std::string("malformed spec JSON: ") + e.what());
     return std::nullopt;
   }
+}
+
+std::optional<Spec> read_spec(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags,
+                              const SpecParseOptions& opt) {
+  if (!file) throw InvalidArgument("read_spec: null file");
+  const std::string& name = file->name();
+  const std::string& t = file->text();
+  std::size_t first = t.find_first_not_of(" \t\r\n");
+  bool json = (name.size() >= 5 && name.compare(name.size() - 5, 5, ".json") == 0) ||
+              (first != std::string::npos && t[first] == '{');
+  return json ? spec_from_json(file, diags, opt) : parse_spec(file, diags, opt);
 }
 
 }  // namespace ltlc::spec

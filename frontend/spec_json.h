@@ -33,4 +33,10 @@ std::string spec_to_json(const Spec& spec);
 std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file,
                                    Diagnostics& diags, const SpecParseOptions& opt = {});
 
+/// Reads a spec in either form: the JSON form if the file's name ends in
+/// `.json` or its text starts with '{', the spec language (parse_spec)
+/// otherwise.
+std::optional<Spec> read_spec(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags,
+                              const SpecParseOptions& opt = {});
+
 }  // namespace ltlc::spec

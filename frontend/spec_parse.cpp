@@ -7,9 +7,12 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <span>
+#include <type_traits>
 
 #include "frontend/formula_parse.h"
 #include "frontend/spec_lexer.h"
+#include "frontend/spec_params.h"
 #include "frontend/spec_suggest.h"
 
 namespace ltlc::spec {
@@ -28,26 +31,32 @@ using detail::Token;
 
 struct LineError {};
 
-const std::vector<std::string>& top_keywords() {
-  static const std::vector<std::string> k = {"task",       "workspace",   "robot",      "global",
-                                             "controller", "observation", "simulation", "formula"};
-  return k;
+// The names of block `b`'s parameters (frontend/spec_params.h), in table order.
+std::vector<std::string> parameter_names(ParamBlock b) {
+  std::vector<std::string> out;
+  for (const ParamInfo* p : parameters_of(b)) out.emplace_back(p->name);
+  return out;
 }
 
 const std::vector<std::string>& global_keywords() {
-  static const std::vector<std::string> k = {
-      "navigation", "k", "lambda", "h", "saturation_distance", "gain", "eps1", "eps2", "eps3"};
+  static const std::vector<std::string> k = parameter_names(ParamBlock::Global);
   return k;
 }
 
+// `moves` and the law (A and B, or equations) are the structure of a
+// controller, not parameters with defaults.
 const std::vector<std::string>& controller_keywords() {
-  static const std::vector<std::string> k = {"moves", "gain", "offset_scale", "A", "B"};
+  static const std::vector<std::string> k = [] {
+    std::vector<std::string> v{"moves"};
+    for (std::string& p : parameter_names(ParamBlock::Controller)) v.push_back(std::move(p));
+    v.insert(v.end(), {"A", "B"});
+    return v;
+  }();
   return k;
 }
 
 const std::vector<std::string>& simulation_keywords() {
-  static const std::vector<std::string> k = {"sampling_period", "horizon", "rtol", "atol",
-                                             "goal_tolerance"};
+  static const std::vector<std::string> k = parameter_names(ParamBlock::Simulation);
   return k;
 }
 
@@ -263,18 +272,43 @@ class SpecParser {
   }
 
   // ---- declarations ----
+  // Note [declaration table]: each declaration is a keyword and the member
+  // function that reads it (the keyword is the current token).  A new
+  // declaration is one row here, its reader, and its checks in
+  // frontend/spec_check.cpp.
+  struct DeclarationKind {
+    std::string_view keyword;
+    void (SpecParser::*read)();
+  };
+  static std::span<const DeclarationKind> declarations() {
+    static const DeclarationKind k[] = {
+        {"task", &SpecParser::task_decl},
+        {"workspace", &SpecParser::workspace_decl},
+        {"robot", &SpecParser::robot_decl},
+        {"global", &SpecParser::global_decl},
+        {"controller", &SpecParser::controller_decl},
+        {"observation", &SpecParser::observation_decl},
+        {"simulation", &SpecParser::simulation_decl},
+        {"formula", &SpecParser::formula_decl},
+    };
+    return k;
+  }
+  static const std::vector<std::string>& top_keywords() {
+    static const std::vector<std::string> k = [] {
+      std::vector<std::string> v;
+      for (const DeclarationKind& d : declarations()) v.emplace_back(d.keyword);
+      return v;
+    }();
+    return k;
+  }
+
   void declaration() {
     if (cur_.kind != Tok::Ident) expected("a declaration (" + join_quoted(top_keywords()) + ")");
     Token kw = cur_;
     std::string_view w = cur_.text;
-    if (w == "task") return task_decl();
-    if (w == "workspace") return workspace_decl();
-    if (w == "robot") return robot_decl();
-    if (w == "global") return global_decl();
-    if (w == "controller") return controller_decl();
-    if (w == "observation") return observation_decl();
-    if (w == "simulation") return simulation_decl();
-    if (w == "formula") return formula_decl();
+    for (const DeclarationKind& d : declarations()) {
+      if (w == d.keyword) return (this->*d.read)();
+    }
     Diagnostic& d = diags_.error(
         "unknown-keyword", range(kw),
         "unknown declaration " + quote(w) + "; expected " + join_quoted(top_keywords()));
@@ -506,8 +540,35 @@ class SpecParser {
     }
   };
 
+  // The value of parameter `p` (its name was just read), stored in `owner`
+  // with its source range.
+  template <class Owner>
+  void parameter_value(const ParamInfo& p, Owner& owner, const std::string& what) {
+    if constexpr (std::is_same_v<Owner, GlobalController>) {
+      if (p.domain == ParamDomain::Navigation) {
+        const std::vector<std::string> kinds = parameter_choices(p);
+        Name v = name("a " + std::string(p.meaning) + " (" + join_quoted(kinds) + ")");
+        auto nk = navigation_kind_from_string(v.text);
+        if (!nk) {
+          Diagnostic& d = diags_.error("unknown-keyword", v.range,
+                                       "unknown " + std::string(p.meaning) + " " + quote(v.text) +
+                                           "; expected " + join_quoted(kinds));
+          if (auto m = closest_match(v.text, kinds)) {
+            d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
+          }
+          throw LineError{};
+        }
+        owner.*p.kind = *nk;
+        owner.value_ranges.set(p.name, v.range);
+        return;
+      }
+    }
+    Num v = number(what);
+    owner.value_ranges.set(p.name, v.range);
+    number_of(p, owner) = v.value;
+  }
+
   void global_decl() {
-    Token kw = cur_;
     advance();
     skip_line_breaks();
     Name n = name("the global predicate's name");
@@ -521,44 +582,9 @@ class SpecParser {
     block([&] {
       Token k = property_key(global_keywords(), "the global controller");
       seen.mark(*this, k);
-      std::string what = quote(k.text) + " of the global controller";
-      if (k.text == "navigation") {
-        Name kind = name("a navigation-function kind ('normalized', 'printed' or 'pairwise')");
-        auto nk = navigation_kind_from_string(kind.text);
-        if (!nk) {
-          static const std::vector<std::string> kinds = {"normalized", "printed", "pairwise"};
-          Diagnostic& d = diags_.error("unknown-keyword", kind.range,
-                                       "unknown navigation-function kind " + quote(kind.text) +
-                                           "; expected " + join_quoted(kinds));
-          if (auto m = closest_match(kind.text, kinds)) {
-            d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
-          }
-          throw LineError{};
-        }
-        g.kind = *nk;
-        g.value_ranges.set("navigation", kind.range);
-        return;
-      }
-      Num v = number(what);
-      g.value_ranges.set(k.text, v.range);
-      if (k.text == "k")
-        g.k = v.value;
-      else if (k.text == "lambda")
-        g.lambda = v.value;
-      else if (k.text == "h")
-        g.h = v.value;
-      else if (k.text == "saturation_distance")
-        g.saturation_distance = v.value;
-      else if (k.text == "gain")
-        g.gain = v.value;
-      else if (k.text == "eps1")
-        g.eps1 = v.value;
-      else if (k.text == "eps2")
-        g.eps2 = v.value;
-      else if (k.text == "eps3")
-        g.eps3 = v.value;
+      parameter_value(*find_parameter(ParamBlock::Global, k.text), g,
+                      quote(k.text) + " of the global controller");
     });
-    (void)kw;
     if (first) spec_.global = g;
   }
 
@@ -572,18 +598,8 @@ class SpecParser {
     block([&] {
       Token k = property_key(simulation_keywords(), "simulation");
       seen.mark(*this, k);
-      Num v = number(quote(k.text) + " of the simulation");
-      s.value_ranges.set(k.text, v.range);
-      if (k.text == "sampling_period")
-        s.sampling_period = v.value;
-      else if (k.text == "horizon")
-        s.horizon = v.value;
-      else if (k.text == "rtol")
-        s.rtol = v.value;
-      else if (k.text == "atol")
-        s.atol = v.value;
-      else if (k.text == "goal_tolerance")
-        s.goal_tolerance = v.value;
+      parameter_value(*find_parameter(ParamBlock::Simulation, k.text), s,
+                      quote(k.text) + " of the simulation");
     });
     if (first) spec_.sim = s;
   }
@@ -699,14 +715,8 @@ class SpecParser {
         }
         if (law.moves.empty()) expected("the names of the robots the controller moves");
         law.value_ranges.set("moves", range(k.begin, prev_end_));
-      } else if (k.text == "gain") {
-        Num v = number(what);
-        law.gain = v.value;
-        law.value_ranges.set("gain", v.range);
-      } else if (k.text == "offset_scale") {
-        Num v = number(what);
-        law.offset_scale = v.value;
-        law.value_ranges.set("offset_scale", v.range);
+      } else if (const ParamInfo* p = find_parameter(ParamBlock::Controller, k.text)) {
+        parameter_value(*p, law, what);
       } else if (k.text == "A" || k.text == "B") {
         if (first_equation.valid()) {
           diags_

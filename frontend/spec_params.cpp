@@ -1,0 +1,295 @@
+#include "frontend/spec_params.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace ltlc::spec {
+
+namespace {
+
+using B = ParamBlock;
+using D = ParamDomain;
+using G = GlobalController;
+using C = ControllerLaw;
+using S = SimulationSettings;
+
+ParamInfo global(std::string_view name, std::string_view set_name, D domain,
+                 std::string_view meaning, std::string_view doc, double G::*member) {
+  ParamInfo p{name, set_name, B::Global, domain, meaning, doc};
+  p.global = member;
+  return p;
+}
+
+ParamInfo controller(std::string_view name, D domain, std::string_view meaning,
+                     std::string_view doc, double C::*member) {
+  ParamInfo p{name, name, B::Controller, domain, meaning, doc};
+  p.controller = member;
+  return p;
+}
+
+ParamInfo simulation(std::string_view name, std::string_view set_name, D domain,
+                     std::string_view meaning, std::string_view doc, double S::*member) {
+  ParamInfo p{name, set_name, B::Simulation, domain, meaning, doc};
+  p.simulation = member;
+  return p;
+}
+
+ParamInfo navigation() {
+  ParamInfo p{"navigation",
+              "navigation",
+              B::Global,
+              D::Navigation,
+              "navigation-function kind",
+              "the navigation function the global controller descends (docs/navigation.md)"};
+  p.kind = &G::kind;
+  return p;
+}
+
+// The order of the rows is the order of the docs, of the JSON form and of
+// the "expected ..." lists in messages.
+const std::vector<ParamInfo>& table() {
+  static const std::vector<ParamInfo> t = {
+      navigation(),
+      global("k", "k", D::AtLeastOne, "navigation-function exponent",
+             "exponent k of the navigation function", &G::k),
+      global("lambda", "lambda", D::Positive, "RVF lambda",
+             "λ of the radial vector field used near collisions", &G::lambda),
+      global("h", "h", D::Positive, "RVF h", "h of the radial vector field", &G::h),
+      global("saturation_distance", "ds", D::Positive, "saturation distance",
+             "d_s: the centre distance at which the normalised proximities saturate",
+             &G::saturation_distance),
+      global("gain", "k1", D::Positive, "global gain", "k1 of u = -k1 ∇φ + β u2*", &G::gain),
+      global("eps1", "eps1", D::Positive, "eps1", "ε1 of the blending function c1", &G::eps1),
+      global("eps2", "eps2", D::Positive, "eps2", "ε2 of the blending functions c2±", &G::eps2),
+      global("eps3", "eps3", D::Positive, "fading time",
+             "ε3: the fading time of a newly chosen controller (seconds)", &G::eps3),
+      controller("gain", D::Positive, "controller gain", "k of u = -k(A x + s_B B)", &C::gain),
+      controller("offset_scale", D::Finite, "offset scale",
+                 "s_B: the offset B is multiplied by it (docs/errata.md E14)", &C::offset_scale),
+      simulation("sampling_period", "T_s", D::Positive, "sampling period",
+                 "T_s: the automaton steps at t_k = k·T_s (seconds)", &S::sampling_period),
+      simulation("horizon", "horizon", D::Positive, "horizon", "simulated time (seconds)",
+                 &S::horizon),
+      simulation("rtol", "rtol", D::Positive, "relative tolerance",
+                 "relative tolerance of the adaptive integrator", &S::rtol),
+      simulation("atol", "atol", D::Positive, "absolute tolerance",
+                 "absolute tolerance of the adaptive integrator", &S::atol),
+      simulation("goal_tolerance", "goal_tolerance", D::Positive, "goal tolerance",
+                 "a robot is at its goal within this distance", &S::goal_tolerance),
+  };
+  return t;
+}
+
+[[noreturn]] void wrong_block(const ParamInfo& p, const char* block) {
+  throw InvalidArgument("parameter '" + std::string(p.name) + "' is not a number of the " + block +
+                        " block");
+}
+
+std::string join_choices(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i) out += i + 1 == words.size() ? " or " : ", ";
+    out += words[i];
+  }
+  return out;
+}
+
+std::string format_default(double v) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::optional<double> parse_finite(std::string_view s) {
+  double v = 0;
+  const char* b = s.data();
+  const char* e = s.data() + s.size();
+  auto [p, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || p != e || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+// The names `--set` lists when it does not know a key: global and
+// simulation parameters by their set_name, then the per-controller ones.
+std::string known_override_names() {
+  std::string out;
+  auto add = [&](const std::string& s) { out += (out.empty() ? "" : ", ") + s; };
+  for (ParamBlock b : {B::Global, B::Simulation}) {
+    for (const ParamInfo* p : parameters_of(b)) add(std::string(p->set_name));
+  }
+  for (const ParamInfo* p : parameters_of(B::Controller)) {
+    add(std::string(p->set_name) + ".<controller>");
+  }
+  return out;
+}
+
+const ParamInfo* find_override(ParamBlock b, std::string_view key) {
+  for (const ParamInfo* p : parameters_of(b)) {
+    if (p->set_name == key || p->name == key) return p;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+const char* to_string(ParamBlock b) {
+  switch (b) {
+    case B::Global:
+      return "global";
+    case B::Controller:
+      return "controller";
+    case B::Simulation:
+      return "simulation";
+  }
+  return "global";
+}
+
+std::span<const ParamInfo> spec_parameters() { return table(); }
+
+std::vector<const ParamInfo*> parameters_of(ParamBlock b) {
+  std::vector<const ParamInfo*> out;
+  for (const ParamInfo& p : table()) {
+    if (p.block == b) out.push_back(&p);
+  }
+  return out;
+}
+
+const ParamInfo* find_parameter(ParamBlock b, std::string_view name) {
+  for (const ParamInfo& p : table()) {
+    if (p.block == b && p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> parameter_choices(const ParamInfo& p) {
+  if (p.domain != D::Navigation) return {};
+  std::vector<std::string> out;
+  for (NavigationKind k :
+       {NavigationKind::Normalized, NavigationKind::Printed, NavigationKind::Pairwise}) {
+    out.emplace_back(to_string(k));
+  }
+  return out;
+}
+
+double& number_of(const ParamInfo& p, GlobalController& g) {
+  if (!p.global) wrong_block(p, "global");
+  return g.*p.global;
+}
+double& number_of(const ParamInfo& p, ControllerLaw& c) {
+  if (!p.controller) wrong_block(p, "controller");
+  return c.*p.controller;
+}
+double& number_of(const ParamInfo& p, SimulationSettings& s) {
+  if (!p.simulation) wrong_block(p, "simulation");
+  return s.*p.simulation;
+}
+double number_of(const ParamInfo& p, const GlobalController& g) {
+  if (!p.global) wrong_block(p, "global");
+  return g.*p.global;
+}
+double number_of(const ParamInfo& p, const ControllerLaw& c) {
+  if (!p.controller) wrong_block(p, "controller");
+  return c.*p.controller;
+}
+double number_of(const ParamInfo& p, const SimulationSettings& s) {
+  if (!p.simulation) wrong_block(p, "simulation");
+  return s.*p.simulation;
+}
+
+double default_number(const ParamInfo& p) {
+  switch (p.block) {
+    case B::Global:
+      return number_of(p, GlobalController{});
+    case B::Controller:
+      return number_of(p, ControllerLaw{});
+    case B::Simulation:
+      return number_of(p, SimulationSettings{});
+  }
+  return 0;
+}
+
+std::string default_text(const ParamInfo& p) {
+  if (p.domain == D::Navigation) return to_string(GlobalController{}.*p.kind);
+  return format_default(default_number(p));
+}
+
+DomainProblem domain_problem(const ParamInfo& p, double v) {
+  if (p.domain == D::Navigation) return DomainProblem::None;
+  if (!std::isfinite(v)) return DomainProblem::NotFinite;
+  if (p.domain == D::Finite) return DomainProblem::None;
+  if (!(v > 0)) return DomainProblem::NotPositive;
+  if (p.domain == D::AtLeastOne && v < 1) return DomainProblem::BelowOne;
+  return DomainProblem::None;
+}
+
+bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
+  auto bad = [&](const std::string& msg) {
+    diags.error("bad-override", {}, msg);
+    return false;
+  };
+  std::size_t eq = item.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    return bad("--set expects key=value, got '" + std::string(item) + "'");
+  }
+  const std::string key(item.substr(0, eq)), text(item.substr(eq + 1));
+  // Which parameter, and of which block (and controller).
+  const ParamInfo* p = find_override(B::Global, key);
+  if (!p) p = find_override(B::Simulation, key);
+  ControllerLaw* law = nullptr;
+  std::string controller_name;
+  if (!p) {
+    if (std::size_t dot = key.find('.'); dot != std::string::npos) {
+      p = find_override(B::Controller, std::string_view(key).substr(0, dot));
+      controller_name = key.substr(dot + 1);
+    }
+  }
+  if (!p) return bad("unknown parameter '" + key + "' (known: " + known_override_names() + ")");
+  if (p->domain == D::Navigation) {
+    auto kind = navigation_kind_from_string(text);
+    if (!kind) {
+      return bad(std::string(p->set_name) + " must be " + join_choices(parameter_choices(*p)) +
+                 ", got '" + text + "'");
+    }
+    spec.global.*p->kind = *kind;
+    return true;
+  }
+  auto v = parse_finite(text);
+  if (!v) return bad("value of '" + key + "' is not a finite number: '" + text + "'");
+  switch (domain_problem(*p, *v)) {
+    case DomainProblem::None:
+    case DomainProblem::NotFinite:  // excluded by parse_finite
+      break;
+    case DomainProblem::NotPositive:
+      if (p->domain == D::AtLeastOne) {
+        return bad(std::string(p->set_name) + " must be at least 1, got " + text);
+      }
+      return bad(std::string(p->set_name) + " must be positive, got " + text);
+    case DomainProblem::BelowOne:
+      return bad(std::string(p->set_name) + " must be at least 1, got " + text);
+  }
+  switch (p->block) {
+    case B::Global:
+      number_of(*p, spec.global) = *v;
+      break;
+    case B::Simulation:
+      number_of(*p, spec.sim) = *v;
+      break;
+    case B::Controller:
+      for (ControllerLaw& c : spec.controllers) {
+        if (c.predicate == controller_name) law = &c;
+      }
+      if (!law)
+        return bad("no controller '" + controller_name + "' in the spec (in '" + key + "')");
+      number_of(*p, *law) = *v;
+      break;
+  }
+  return true;
+}
+
+bool apply_overrides(Spec& spec, std::span<const std::string> items, Diagnostics& diags) {
+  bool ok = true;
+  for (const std::string& item : items) ok = apply_override(spec, item, diags) && ok;
+  return ok;
+}
+
+}  // namespace ltlc::spec
