@@ -7,7 +7,8 @@ ltlc_add_library(frontend
     formula_rewrite.cpp
     spec.cpp
     spec_check.cpp
-    spec_json.cpp
+    spec_json_read.cpp
+    spec_json_write.cpp
     spec_lexer.cpp
     spec_params.cpp
     spec_parse.cpp
