@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "frontend/number_format.h"
 #include "synthesis/signature.h"
 
 namespace ltlc::cli {
@@ -163,8 +164,8 @@ ClosedLoopRun run_closed_loop(const spec::Spec& spec, const synthesis::CompiledT
     }
     vector = options.lookahead ? synthesis::apply_lookahead(table, r, obs) : r.controllers;
     if (r.next != s) {
-      run.transitions.push_back({sample, sample * model.sim.sample_period, table.state_names[s],
-                                 table.state_names[r.next]});
+      run.transitions.push_back({sample, decimal_multiple(sample, model.sim.sample_period),
+                                 table.state_names[s], table.state_names[r.next]});
     }
     current = r.next;
     return {vector, static_cast<std::int32_t>(s)};

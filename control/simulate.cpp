@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "frontend/diagnostic.h"
+#include "frontend/number_format.h"
 
 namespace ltlc::control {
 
@@ -163,7 +164,8 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       static_cast<std::uint32_t>(std::floor(params.horizon / params.sample_period + 1e-9)) + 1;
   double dt = params.sample_period / 4.0;
   for (std::uint32_t k = 0; k < samples; ++k) {
-    const double tk = k * params.sample_period;
+    // t_k = k·T_s as the decimal it is (frontend/number_format.h): 2.01, not 2.0100000000000002.
+    const double tk = decimal_multiple(k, params.sample_period);
     // Observers and supervisor at the sample (zero-order hold on the controller set).
     ObservationBits obs = 0;
     for (std::size_t o = 0; o < observers.size(); ++o) {
@@ -220,7 +222,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       break;
     }
     // Integrate to the next sample.
-    const double t_next = (k + 1) * params.sample_period;
+    const double t_next = decimal_multiple(std::int64_t{k} + 1, params.sample_period);
     State xs(x.data(), x.data() + x.size());
     // The right-hand side changed at the sample (new controller set): the FSAL derivative
     // of the previous interval is stale, so start from a fresh one and pass it explicitly.

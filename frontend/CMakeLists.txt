@@ -5,6 +5,7 @@ ltlc_add_library(frontend
     formula_parse.cpp
     formula_print.cpp
     formula_rewrite.cpp
+    number_format.cpp
     spec.cpp
     spec_check.cpp
     spec_json_read.cpp

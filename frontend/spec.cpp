@@ -1,6 +1,5 @@
 #include "frontend/spec.h"
 
-#include <charconv>
 #include <cmath>
 
 namespace ltlc::spec {
@@ -278,15 +277,6 @@ bool evaluate(const ObserverExpr& e, std::span<const double> x, std::span<const 
       return false;
   }
   return false;
-}
-
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (v == 0) return "0";  // also -0
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
 }
 
 namespace {

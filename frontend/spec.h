@@ -27,6 +27,7 @@
 
 #include "frontend/diagnostic.h"
 #include "frontend/formula.h"
+#include "frontend/number_format.h"
 
 namespace ltlc::spec {
 
@@ -323,8 +324,11 @@ double constraint_value(const Constraint& c, std::span<const double> x,
 bool evaluate(const Constraint& c, std::span<const double> x, std::span<const double> timers);
 bool evaluate(const ObserverExpr& e, std::span<const double> x, std::span<const double> timers);
 
+/// Numbers in messages and summaries: the shortest round-trip form
+/// (frontend/number_format.h).
+using ltlc::format_number;
+
 /// Human-readable forms (also used by the spec printer and `ltlc spec`).
-std::string format_number(double v);
 std::string to_string(const Variable& v);
 std::string to_string(const Constraint& c);
 std::string to_string(const ObserverExpr& e);

@@ -13,6 +13,10 @@ namespace ltlc::spec {
 namespace {
 
 std::string num(double v) { return format_number(v); }
+// Values the checker computes (sums, distances) carry rounding noise in their
+// last bits; they are shown rounded, with the digits the comparison in the
+// message needs (frontend/number_format.h).
+std::string derived(double v, double against) { return format_compared(v, against); }
 
 class Checker {
  public:
@@ -137,7 +141,7 @@ class Checker {
       error("outside-workspace", pick(at, r.range),
             "robot '" + r.name + "' " + verb + " outside the workspace: |(" + num(p.x) + ", " +
                 num(p.y) + ") - (" + num(w.center.x) + ", " + num(w.center.y) + ")| + " +
-                num(r.radius) + " = " + num(d + r.radius) + " > " + num(w.radius))
+                num(r.radius) + " = " + derived(d + r.radius, w.radius) + " > " + num(w.radius))
           .notes.push_back({w.value_ranges.find("radius", w.range), "workspace radius given here"});
     }
   }
@@ -158,8 +162,8 @@ class Checker {
         if (std::isfinite(d) && d < a.radius + b.radius) {
           error("robots-overlap", pick(start ? b.start_range : b.goal_range, b.range),
                 "robots '" + a.name + "' and '" + b.name + "' overlap at their " +
-                    (start ? "start" : "goal") + " positions: centre distance " + num(d) + " < " +
-                    num(a.radius) + " + " + num(b.radius))
+                    (start ? "start" : "goal") + " positions: centre distance " +
+                    derived(d, a.radius + b.radius) + " < " + num(a.radius) + " + " + num(b.radius))
               .notes.push_back(
                   {pick(start ? a.start_range : a.goal_range, a.range),
                    "'" + a.name + "' " + (start ? "starts" : "has its goal") + " here"});
@@ -263,8 +267,8 @@ class Checker {
             error("invalid-parameter", pr.find("saturation_distance", g.range),
                   std::string(given ? "" : "the default ") + "'saturation_distance' " +
                       num(g.saturation_distance) + " must exceed the sum of the radii of robots '" +
-                      spec_.robots[i].name + "' and '" + spec_.robots[j].name + "' (" + num(rr) +
-                      ")")
+                      spec_.robots[i].name + "' and '" + spec_.robots[j].name + "' (" +
+                      derived(rr, g.saturation_distance) + ")")
                 .notes.push_back({{},
                                   std::string("the saturated proximity divides by d_s² - "
                                               "(r_i + r_j)² (mrnf.md §5)") +

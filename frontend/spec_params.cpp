@@ -94,12 +94,6 @@ std::string join_choices(const std::vector<std::string>& words) {
   return out;
 }
 
-std::string format_default(double v) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
 std::optional<double> parse_finite(std::string_view s) {
   double v = 0;
   const char* b = s.data();
@@ -210,7 +204,7 @@ double default_number(const ParamInfo& p) {
 
 std::string default_text(const ParamInfo& p) {
   if (p.domain == D::Navigation) return to_string(GlobalController{}.*p.kind);
-  return format_default(default_number(p));
+  return format_number(default_number(p));
 }
 
 DomainProblem domain_problem(const ParamInfo& p, double v) {
