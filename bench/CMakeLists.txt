@@ -13,6 +13,13 @@ target_link_libraries(control_bench PRIVATE ltlc::control benchmark::benchmark)
 target_include_directories(control_bench PRIVATE ${PROJECT_SOURCE_DIR})
 ltlc_set_warnings(control_bench)
 
+# Navigation functions: the measurements of docs/navigation.md (printed vs normalised vs
+# pairwise); a program that prints tables, not a timing benchmark.
+add_executable(nf_measure nf_measure.cpp)
+target_link_libraries(nf_measure PRIVATE ltlc::control)
+target_include_directories(nf_measure PRIVATE ${PROJECT_SOURCE_DIR})
+ltlc_set_warnings(nf_measure)
+
 # Codegen: generated step() and φ + ∇φ against the libraries (docs/benchmarks.md, "Codegen").
 set(codegen_bench_headers)
 foreach(spec IN ITEMS ${PROJECT_SOURCE_DIR}/specs/loizou2004.ltlc

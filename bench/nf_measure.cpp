@@ -1,6 +1,7 @@
-// control_nf_measure: the measurements behind docs/control.md ("Why the default differs
-// from the printed form"). Not a test; run it by hand:
-//   ninja -C build/release control_nf_measure && build/release/tests/control/control_nf_measure
+// nf_measure: the measurements behind docs/navigation.md ("Why the printed form fails",
+// "A limit of the normalised form"). Not a test and not a benchmark of speed; run it by hand:
+//   cmake --preset bench && cmake --build --preset bench --target nf_measure
+//   build/bench/bench/nf_measure
 // Prints (1) φ and ‖∇φ‖ ranges at random free configurations of the paper's 4-robot
 // setup, (2) pure-gradient-flow success counts from 40 random starts (fixed seed),
 // (3) ln Ĝ with one pair at 0.7·d_s for m = 2..6 (the relation form's growth with m).
@@ -13,7 +14,7 @@
 #include <vector>
 
 #include "control/simulate.h"
-#include "paper_setup.h"
+#include "tests/control/paper_setup.h"
 
 using namespace ltlc::control;
 
