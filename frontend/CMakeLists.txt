@@ -1,6 +1,7 @@
 ltlc_add_library(frontend
   SOURCES
     diagnostic.cpp
+    diagnostic_codes.cpp
     formula.cpp
     formula_parse.cpp
     formula_print.cpp

@@ -1,5 +1,7 @@
 #include "frontend/diagnostic.h"
 
+#include "frontend/diagnostic_codes.h"
+
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
@@ -49,6 +51,22 @@ const char* to_string(Severity s) {
     case Severity::Error: return "error";
   }
   return "error";
+}
+
+Diagnostic& Diagnostics::error(const DiagnosticCode& code, SourceRange range,
+                               std::string message) {
+  return error(std::string(code.name()), std::move(range), std::move(message));
+}
+
+Diagnostic& Diagnostics::warning(const DiagnosticCode& code, SourceRange range,
+                                 std::string message) {
+  return warning(std::string(code.name()), std::move(range), std::move(message));
+}
+
+Diagnostic& Diagnostics::report(const DiagnosticCode& code, SourceRange range,
+                                std::string message) {
+  return code.severity() == Severity::Warning ? warning(code, std::move(range), std::move(message))
+                                              : error(code, std::move(range), std::move(message));
 }
 
 Diagnostic& Diagnostics::error(std::string code, SourceRange range, std::string message) {

@@ -57,8 +57,11 @@ struct Note {
   std::string message;
 };
 
+class DiagnosticCode;  // frontend/diagnostic_codes.h
+
 /// One problem found in the input. `code` is a stable kebab-case identifier
-/// ("unexpected-token", "undeclared-predicate", ...), listed in docs/cli.md.
+/// ("unexpected-token", "undeclared-predicate", ...): the name of an entry of
+/// the catalog (frontend/diagnostic_codes.h), documented in docs/cli.md.
 struct Diagnostic {
   std::string code;
   Severity severity = Severity::Error;
@@ -70,6 +73,11 @@ struct Diagnostic {
 /// An ordered collection of diagnostics.
 class Diagnostics {
  public:
+  /// A diagnostic with code `code` (a catalog entry, `diag::...`).
+  Diagnostic& error(const DiagnosticCode& code, SourceRange range, std::string message);
+  Diagnostic& warning(const DiagnosticCode& code, SourceRange range, std::string message);
+  /// With the severity the catalog gives `code`.
+  Diagnostic& report(const DiagnosticCode& code, SourceRange range, std::string message);
   Diagnostic& error(std::string code, SourceRange range, std::string message);
   Diagnostic& warning(std::string code, SourceRange range, std::string message);
   void add(Diagnostic d) { items_.push_back(std::move(d)); }

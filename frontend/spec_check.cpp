@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "frontend/diagnostic_codes.h"
 #include "frontend/formula_print.h"
 #include "frontend/spec_params.h"
 #include "frontend/spec_suggest.h"
@@ -54,13 +55,13 @@ class Checker {
     return SourceRange{first_file(), 0, 0};
   }
 
-  Diagnostic& error(const char* code, const SourceRange& r, std::string msg) {
+  Diagnostic& error(const DiagnosticCode& code, const SourceRange& r, std::string msg) {
     return diags_.error(code, located(r), std::move(msg));
   }
 
   void finite(double v, const SourceRange& r, const std::string& what) {
     if (!std::isfinite(v)) {
-      error("non-finite-number", r, what + " is " + num(v) + "; expected a finite number");
+      error(diag::non_finite_number, r, what + " is " + num(v) + "; expected a finite number");
     }
   }
 
@@ -103,7 +104,7 @@ class Checker {
     const Workspace& w = spec_.workspace;
     if (!has_workspace()) return;
     if (std::isfinite(w.radius) && !(w.radius > 0)) {
-      error("invalid-radius", w.value_ranges.find("radius", w.range),
+      error(diag::invalid_radius, w.value_ranges.find("radius", w.range),
             "the workspace radius is " + num(w.radius) + "; expected a positive number");
     }
   }
@@ -117,12 +118,12 @@ class Checker {
     for (std::size_t i = 0; i < spec_.robots.size(); ++i) {
       const Robot& r = spec_.robots[i];
       if (std::size_t j = robots_.at(r.name); j != i) {
-        error("duplicate-robot", r.range, "robot '" + r.name + "' is declared twice")
+        error(diag::duplicate_robot, r.range, "robot '" + r.name + "' is declared twice")
             .notes.push_back({spec_.robots[j].range, "first declared here"});
       }
       if (std::isfinite(r.radius) && !(r.radius > 0)) {
         error(
-            "invalid-radius", pick(r.radius_range, r.range),
+            diag::invalid_radius, pick(r.radius_range, r.range),
             "robot '" + r.name + "' has radius " + num(r.radius) + "; expected a positive number");
       }
       if (!ws_ok || !std::isfinite(r.radius) || !(r.radius > 0)) continue;
@@ -138,7 +139,7 @@ class Checker {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
     double d = std::hypot(p.x - w.center.x, p.y - w.center.y);
     if (d + r.radius > w.radius) {
-      error("outside-workspace", pick(at, r.range),
+      error(diag::outside_workspace, pick(at, r.range),
             "robot '" + r.name + "' " + verb + " outside the workspace: |(" + num(p.x) + ", " +
                 num(p.y) + ") - (" + num(w.center.x) + ", " + num(w.center.y) + ")| + " +
                 num(r.radius) + " = " + derived(d + r.radius, w.radius) + " > " + num(w.radius))
@@ -160,7 +161,7 @@ class Checker {
         Point pa = start ? a.start : a.goal;
         double d = std::hypot(pa.x - pb.x, pa.y - pb.y);
         if (std::isfinite(d) && d < a.radius + b.radius) {
-          error("robots-overlap", pick(start ? b.start_range : b.goal_range, b.range),
+          error(diag::robots_overlap, pick(start ? b.start_range : b.goal_range, b.range),
                 "robots '" + a.name + "' and '" + b.name + "' overlap at their " +
                     (start ? "start" : "goal") + " positions: centre distance " +
                     derived(d, a.radius + b.radius) + " < " + num(a.radius) + " + " + num(b.radius))
@@ -178,14 +179,14 @@ class Checker {
     for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
       const Predicate& p = spec_.predicates[i];
       if (std::size_t j = predicates_.at(p.name); j != i) {
-        error("duplicate-predicate", p.range,
+        error(diag::duplicate_predicate, p.range,
               "predicate '" + p.name + "' is declared twice (as " + to_string(p.role) +
                   ", first as " + to_string(spec_.predicates[j].role) + ")")
             .notes.push_back({spec_.predicates[j].range, "first declared here"});
         continue;
       }
       if (!ltl::is_plain_ap_name(p.name)) {
-        Diagnostic& d = error("bad-predicate-name", p.range,
+        Diagnostic& d = error(diag::bad_predicate_name, p.range,
                               "'" + p.name +
                                   "' cannot be used as a predicate name: in a formula "
                                   "it reads as an operator or constant");
@@ -196,14 +197,14 @@ class Checker {
       if (p.role == Role::Global) globals.push_back(&p);
     }
     if (globals.empty()) {
-      error("missing-global", SourceRange{first_file(), 0, 0},
+      error(diag::missing_global, SourceRange{first_file(), 0, 0},
             "the spec declares no global predicate")
           .notes.push_back({{},
                             "add a global controller, e.g. 'global g' (paper Sec. II: every "
                             "task is □G ∧ φ)"});
     }
     for (std::size_t i = 1; i < globals.size(); ++i) {
-      error("multiple-globals", globals[i]->range,
+      error(diag::multiple_globals, globals[i]->range,
             "a second global predicate '" + globals[i]->name + "'; exactly one is allowed")
           .notes.push_back({globals[0]->range,
                             "the global predicate '" + globals[0]->name + "' is declared here"});
@@ -238,13 +239,13 @@ class Checker {
         case DomainProblem::None:
           break;
         case DomainProblem::NotFinite:
-          error("non-finite-number", at, head + "; expected a finite number");
+          error(diag::non_finite_number, at, head + "; expected a finite number");
           break;
         case DomainProblem::NotPositive:
-          error("invalid-parameter", at, head + "; expected a positive number");
+          error(diag::invalid_parameter, at, head + "; expected a positive number");
           break;
         case DomainProblem::BelowOne:
-          error("invalid-parameter", at,
+          error(diag::invalid_parameter, at,
                 head + "; the " + std::string(p->meaning) + " must be at least 1");
           break;
       }
@@ -264,7 +265,7 @@ class Checker {
           double rr = spec_.robots[i].radius + spec_.robots[j].radius;
           if (std::isfinite(rr) && g.saturation_distance <= rr) {
             bool given = pr.find("saturation_distance", SourceRange{}).valid();
-            error("invalid-parameter", pr.find("saturation_distance", g.range),
+            error(diag::invalid_parameter, pr.find("saturation_distance", g.range),
                   std::string(given ? "" : "the default ") + "'saturation_distance' " +
                       num(g.saturation_distance) + " must exceed the sum of the radii of robots '" +
                       spec_.robots[i].name + "' and '" + spec_.robots[j].name + "' (" +
@@ -288,7 +289,7 @@ class Checker {
       return true;
     }
     Diagnostic& d =
-        error("undeclared-robot", r.range, "unknown robot '" + r.name + "' in " + context);
+        error(diag::undeclared_robot, r.range, "unknown robot '" + r.name + "' in " + context);
     std::vector<std::string> names;
     for (const auto& [name, i] : robots_) names.push_back(name);
     if (auto m = suggest(r.name, names)) {
@@ -303,7 +304,7 @@ class Checker {
     for (const Predicate& p : spec_.predicates) {
       if (p.role != Role::Controller) continue;
       if (!controllers_.count(p.name)) {
-        error("missing-law", p.range, "controller '" + p.name + "' has no control law");
+        error(diag::missing_law, p.range, "controller '" + p.name + "' has no control law");
       }
     }
     for (ControllerLaw& c : spec_.controllers) {
@@ -314,7 +315,7 @@ class Checker {
       check_parameters(ParamBlock::Controller, c, c.range, ctx);
       bool moves_ok = !c.moves.empty();
       if (c.moves.empty()) {
-        error("missing-property", c.range, ctx + " does not say which robots it moves")
+        error(diag::missing_property, c.range, ctx + " does not say which robots it moves")
             .notes.push_back({{}, "add an indented line such as 'moves R1 R2'"});
       }
       std::vector<bool> moved(spec_.robots.size(), false);
@@ -325,7 +326,8 @@ class Checker {
           if (c.moves[j].name == r.name) dup = true;
         }
         if (dup) {
-          error("duplicate-robot", r.range, "robot '" + r.name + "' is listed twice in 'moves'");
+          error(diag::duplicate_robot, r.range,
+                "robot '" + r.name + "' is listed twice in 'moves'");
           moves_ok = false;
           continue;
         }
@@ -337,7 +339,7 @@ class Checker {
       }
       switch (c.form) {
         case LawForm::None:
-          error("missing-law", c.range, ctx + " has no control law")
+          error(diag::missing_law, c.range, ctx + " has no control law")
               .notes.push_back({{},
                                 "give 'A [...]' and 'B [...]' over the stacked state (x1 y1 "
                                 "x2 y2 ...), or equations such as 'x(R1) - x(R2) = 0.1'"});
@@ -356,17 +358,17 @@ class Checker {
     const std::string ctx = "controller '" + c.predicate + "'";
     const std::size_t restricted = 2 * c.moves.size();
     if (c.a.empty() && c.matrix_rows == 0) {
-      error("missing-law", c.range, ctx + " gives B but no matrix A");
+      error(diag::missing_law, c.range, ctx + " gives B but no matrix A");
       return;
     }
     if (c.b.empty()) {
-      error("missing-law", c.range, ctx + " gives A but no offset vector B")
+      error(diag::missing_law, c.range, ctx + " gives A but no offset vector B")
           .notes.push_back({{}, "add 'B [...]' (use zeros for no offset)"});
       return;
     }
     bool ok = true;
     if (c.matrix_cols != n) {
-      error("matrix-size", pick(c.a_range, c.range),
+      error(diag::matrix_size, pick(c.a_range, c.range),
             "A of " + ctx + " has " + std::to_string(c.matrix_cols) + " columns; expected " +
                 std::to_string(n) + " (2 per robot: the stacked state x1 y1 ... of " +
                 std::to_string(spec_.robots.size()) +
@@ -374,7 +376,7 @@ class Checker {
       ok = false;
     }
     if (c.matrix_rows != n && c.matrix_rows != restricted) {
-      Diagnostic& d = error("matrix-size", pick(c.a_range, c.range),
+      Diagnostic& d = error(diag::matrix_size, pick(c.a_range, c.range),
                             "A of " + ctx + " has " + std::to_string(c.matrix_rows) +
                                 " rows; expected " + std::to_string(n) +
                                 " (the whole stacked state) or " + std::to_string(restricted) +
@@ -385,7 +387,7 @@ class Checker {
       ok = false;
     }
     if (c.b.size() != c.matrix_rows) {
-      error("matrix-size", pick(c.b_range, c.range),
+      error(diag::matrix_size, pick(c.b_range, c.range),
             "B of " + ctx + " has " + std::to_string(c.b.size()) + " entries; expected " +
                 std::to_string(c.matrix_rows) + " (one per row of A)");
       ok = false;
@@ -401,7 +403,7 @@ class Checker {
           coords.push_back(row);
         } else if (!zero) {
           SourceRange at = row < c.a_row_ranges.size() ? c.a_row_ranges[row] : SourceRange{};
-          error("law-moves-unlisted-robot", pick(at, pick(c.a_range, c.range)),
+          error(diag::law_moves_unlisted_robot, pick(at, pick(c.a_range, c.range)),
                 "row " + std::to_string(row + 1) + " of A/B of " + ctx + " drives " +
                     (row % 2 ? "y(" : "x(") + spec_.robots[row / 2].name +
                     "), but the controller does not move robot '" + spec_.robots[row / 2].name +
@@ -448,7 +450,7 @@ class Checker {
       }
       const CoordinateRef& d = e.terms[e.driven].coordinate;
       if (moves_ok && !moved[d.robot.index]) {
-        error("law-moves-unlisted-robot", d.robot.range,
+        error(diag::law_moves_unlisted_robot, d.robot.range,
               "this equation drives " + std::string(d.axis == Axis::X ? "x(" : "y(") +
                   d.robot.name + "), but " + ctx + " does not move robot '" + d.robot.name + "'")
             .notes.push_back({{},
@@ -461,7 +463,7 @@ class Checker {
       bool dup = false;
       for (auto& [i, r] : driven) {
         if (i == idx) {
-          error("duplicate-equation", e.range,
+          error(diag::duplicate_equation, e.range,
                 "a second equation drives " + std::string(d.axis == Axis::X ? "x(" : "y(") +
                     d.robot.name + ")")
               .notes.push_back({r, "first equation for it here"});
@@ -498,7 +500,7 @@ class Checker {
                              ? c.equations[r].range
                              : pick(c.a_range, c.range);
         diags_
-            .warning("negative-diagonal", located(at),
+            .warning(diag::negative_diagonal, located(at),
                      "the row of controller '" + c.predicate + "' that drives " +
                          (coord % 2 ? "y(" : "x(") + spec_.robots[coord / 2].name +
                          ") has diagonal element " + num(d) +
@@ -518,7 +520,7 @@ class Checker {
         bool a = resolve_robot(v.coordinate.robot, ctx.c_str());
         bool b = resolve_robot(v.other, ctx.c_str());
         if (a && b && v.coordinate.robot.index == v.other.index) {
-          error("degenerate-distance", v.range,
+          error(diag::degenerate_distance, v.range,
                 "dist(" + v.coordinate.robot.name + ", " + v.other.name + ") is always 0");
           ok = false;
         }
@@ -533,14 +535,14 @@ class Checker {
           if (p && p->role == Role::Controller) {
             // A controller predicate whose law is missing: reported as missing-law.
           } else if (p) {
-            error("timer-not-controller", v.range,
+            error(diag::timer_not_controller, v.range,
                   "timer(" + v.controller + "): '" + v.controller + "' is " +
                       (p->role == Role::Observation ? "an observation" : "the global") +
                       " predicate; a timer counts the time a controller predicate is active")
                 .notes.push_back({p->range, "declared here"});
           } else {
             Diagnostic& d =
-                error("undeclared-predicate", v.range,
+                error(diag::undeclared_predicate, v.range,
                       "timer(" + v.controller + "): no controller '" + v.controller + "'");
             if (auto m = suggest(v.controller, spec_.controller_predicates())) {
               d.notes.push_back({predicate(*m)->range, "did you mean '" + *m + "'?"});
@@ -555,14 +557,14 @@ class Checker {
 
   void resolve_expr(ObserverExpr& e, const std::string& ctx, bool& ok, std::uint32_t depth) {
     if (depth > opt_.max_depth) {
-      error("nesting-too-deep", e.range,
+      error(diag::nesting_too_deep, e.range,
             "observer expression nested deeper than " + std::to_string(opt_.max_depth) + " levels");
       ok = false;
       return;
     }
     if (e.kind == ObserverExpr::Kind::Constraint) {
       if (e.constraint.terms.empty()) {
-        error("constant-observer", e.range, "this comparison has no observer quantity");
+        error(diag::constant_observer, e.range, "this comparison has no observer quantity");
         ok = false;
       }
       for (Constraint::Term& t : e.constraint.terms) {
@@ -575,7 +577,7 @@ class Checker {
     bool arity_ok =
         e.kind == ObserverExpr::Kind::Not ? e.children.size() == 1 : e.children.size() >= 2;
     if (!arity_ok) {
-      error("invalid-observer", e.range,
+      error(diag::invalid_observer, e.range,
             "malformed observer expression (wrong number of operands)");
       ok = false;
       return;
@@ -589,7 +591,7 @@ class Checker {
     for (const Predicate& p : spec_.predicates) {
       if (p.role != Role::Observation) continue;
       if (!observed.count(p.name)) {
-        error("missing-observer", p.range, "observation '" + p.name + "' has no observer")
+        error(diag::missing_observer, p.range, "observation '" + p.name + "' has no observer")
             .notes.push_back(
                 {{},
                  "write it after a ':', e.g. 'observation " + p.name + ": x(R1) - x(R2) >= 0.3'"});
@@ -608,7 +610,7 @@ class Checker {
     check_parameters(ParamBlock::Simulation, s, fb, "the simulation");
     if (std::isfinite(s.horizon) && std::isfinite(s.sampling_period) && s.sampling_period > 0 &&
         s.horizon > 0 && s.horizon < s.sampling_period) {
-      error("invalid-parameter", pr.find("horizon", fb),
+      error(diag::invalid_parameter, pr.find("horizon", fb),
             "the horizon " + num(s.horizon) + " is shorter than one sampling period (" +
                 num(s.sampling_period) + ")");
     }
@@ -638,7 +640,7 @@ class Checker {
     for (const ltl::ApOccurrence& a : aps) {
       if (predicates_.count(a.name)) continue;
       if (!reported.insert(a.name).second) continue;
-      Diagnostic& d = error("undeclared-predicate", a.range,
+      Diagnostic& d = error(diag::undeclared_predicate, a.range,
                             "predicate '" + a.name + "' is used in the formula but not declared");
       if (auto r = robots_.find(a.name); r != robots_.end()) {
         d.notes.push_back(
@@ -657,7 +659,7 @@ class Checker {
       const Predicate& p = spec_.predicates[i];
       if (p.role == Role::Global) continue;  // □global is implied
       if (!used.count(p.name) && predicates_.at(p.name) == i) {
-        diags_.warning("unused-predicate", located(p.range),
+        diags_.warning(diag::unused_predicate, located(p.range),
                        std::string(to_string(p.role)) + " predicate '" + p.name +
                            "' is declared but not used in the formula");
       }
@@ -671,7 +673,7 @@ class Checker {
           break;
         }
       }
-      error("negated-global", at,
+      error(diag::negated_global, at,
             "the global predicate '" + g + "' occurs negated; it is always true (□" + g +
                 " is implied), so this part of the formula can never hold")
           .notes.push_back({spec_.global.range, "declared global here"});

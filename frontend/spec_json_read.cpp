@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
+#include "frontend/diagnostic_codes.h"
 #include "frontend/formula_parse.h"
 #include "frontend/spec_json.h"
 #include "frontend/spec_params.h"
@@ -341,7 +342,7 @@ class JsonReader {
   }
 
   void schema(const std::string& ptr, const std::string& msg) {
-    diags_.error("json-schema", at(ptr), msg + " (at " + (ptr.empty() ? "/" : ptr) + ")");
+    diags_.error(diag::json_schema, at(ptr), msg + " (at " + (ptr.empty() ? "/" : ptr) + ")");
   }
 
   const Json* field(const Json& obj, const std::string& ptr, const char* key, bool required) {
@@ -518,7 +519,7 @@ class JsonReader {
     e.range = at(p);
     if (depth > opt_.max_depth) {
       diags_.error(
-          "nesting-too-deep", at(p),
+          diag::nesting_too_deep, at(p),
           "observer expression nested deeper than " + std::to_string(opt_.max_depth) + " levels");
       ok = false;
       return e;
@@ -664,7 +665,7 @@ std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file
     // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
     auto colon = msg.find(": ");
     if (colon != std::string::npos) msg = msg.substr(colon + 2);
-    diags.error("json-syntax",
+    diags.error(diag::json_syntax,
                 {file, std::min(at, file->text().size()), std::min(at + 1, file->text().size())},
                 "invalid JSON: " + msg);
     return std::nullopt;
@@ -683,8 +684,9 @@ std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file
     }
     auto bracket = msg.find("] ");
     if (bracket != std::string::npos) msg = msg.substr(bracket + 2);
-    diags.error(msg.find("overflow") != std::string::npos ? "non-finite-number" : "json-syntax",
-                {file, at, at + len}, "invalid JSON: " + msg);
+    diags.error(
+        msg.find("overflow") != std::string::npos ? diag::non_finite_number : diag::json_syntax,
+        {file, at, at + len}, "invalid JSON: " + msg);
     return std::nullopt;
   }
   JsonReader r(file, diags, opt);
@@ -692,7 +694,7 @@ std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file
     return r.read(root);
   } catch (const Json::exception& e) {
     // The reader checks every type before converting; this is a safety net.
-    diags.error("json-schema", {file, 0, 0}, std::string("malformed spec JSON: ") + e.what());
+    diags.error(diag::json_schema, {file, 0, 0}, std::string("malformed spec JSON: ") + e.what());
     return std::nullopt;
   }
 }

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "frontend/diagnostic_codes.h"
+
 namespace ltlc::spec {
 
 namespace {
@@ -218,7 +220,7 @@ DomainProblem domain_problem(const ParamInfo& p, double v) {
 
 bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
   auto bad = [&](const std::string& msg) {
-    diags.error("bad-override", {}, msg);
+    diags.error(diag::bad_override, {}, msg);
     return false;
   };
   std::size_t eq = item.find('=');

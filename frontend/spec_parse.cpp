@@ -10,6 +10,7 @@
 #include <span>
 #include <type_traits>
 
+#include "frontend/diagnostic_codes.h"
 #include "frontend/formula_parse.h"
 #include "frontend/spec_lexer.h"
 #include "frontend/spec_params.h"
@@ -90,7 +91,7 @@ class SpecParser {
       try {
         if (cur_.kind == Tok::LineBreak) {
           advance();
-          fail(here(), "unexpected-indentation",
+          fail(here(), diag::unexpected_indentation,
                "expected a declaration in column 1, found an indented line");
         }
         declaration();
@@ -108,7 +109,7 @@ class SpecParser {
     // cannot be judged, the robot's own error is the one to report.
     for (const Diagnostic& d : semantic) {
       if (suppressed(d)) continue;
-      if (!robot_names_with_errors_.empty() && d.code == "matrix-size") continue;
+      if (!robot_names_with_errors_.empty() && d.code == diag::matrix_size.name()) continue;
       diags_.add(d);
     }
     if (diags_.has_errors()) return std::nullopt;
@@ -118,7 +119,9 @@ class SpecParser {
  private:
   // A declaration of `name` had a syntax error and was dropped: semantic
   // diagnostics `code` located at `name` would only repeat it.
-  void suppress(const char* code, const std::string& name) { suppressed_.emplace(code, name); }
+  void suppress(const DiagnosticCode& code, const std::string& name) {
+    suppressed_.emplace(code.name(), name);
+  }
 
   bool suppressed(const Diagnostic& d) const {
     if (!d.range.valid() || d.range.end > file_->text().size() || d.range.begin > d.range.end) {
@@ -168,13 +171,14 @@ class SpecParser {
     }
   }
 
-  [[noreturn]] void fail(SourceRange r, const char* code, std::string msg) {
+  [[noreturn]] void fail(SourceRange r, const DiagnosticCode& code, std::string msg) {
     diags_.error(code, std::move(r), std::move(msg));
     throw LineError{};
   }
 
   [[noreturn]] void expected(const std::string& what) {
-    const char* code = cur_.kind == Tok::Error ? "bad-character" : "unexpected-token";
+    const DiagnosticCode& code =
+        cur_.kind == Tok::Error ? diag::bad_character : diag::unexpected_token;
     fail(here(), code, "expected " + what + ", found " + found());
   }
 
@@ -218,7 +222,7 @@ class SpecParser {
       std::transform(w.begin(), w.end(), w.begin(),
                      [](unsigned char c) { return std::tolower(c); });
       if (w == "nan" || w == "inf" || w == "infinity") {
-        fail(range(b, cur_.end), "non-finite-number",
+        fail(range(b, cur_.end), diag::non_finite_number,
              "expected a finite number for " + what + ", found " + quote(cur_.text));
       }
     }
@@ -228,7 +232,7 @@ class SpecParser {
     double v = std::strtod(text.c_str(), nullptr);
     SourceRange r = range(b, cur_.end);
     if (!std::isfinite(v)) {
-      fail(r, "non-finite-number",
+      fail(r, diag::non_finite_number,
            "number " + quote(text) + " is too large (not a finite double) for " + what);
     }
     advance();
@@ -310,7 +314,7 @@ class SpecParser {
       if (w == d.keyword) return (this->*d.read)();
     }
     Diagnostic& d = diags_.error(
-        "unknown-keyword", range(kw),
+        diag::unknown_keyword, range(kw),
         "unknown declaration " + quote(w) + "; expected " + join_quoted(top_keywords()));
     if (auto m = closest_match(w, top_keywords()))
       d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
@@ -321,7 +325,7 @@ class SpecParser {
   bool once(SourceRange& first, const Token& kw, const char* what) {
     if (first.valid()) {
       diags_
-          .error("duplicate-declaration", range(kw),
+          .error(diag::duplicate_declaration, range(kw),
                  std::string("second '") + what + "' declaration")
           .notes.push_back({first, "first declared here"});
       return false;
@@ -341,7 +345,7 @@ class SpecParser {
       n = std::string(cur_.text);
     } else if (cur_.kind == Tok::String) {
       n = std::string(cur_.text.substr(1, cur_.text.size() - 2));
-      if (n.empty()) fail(here(), "unexpected-token", "the task name must not be empty");
+      if (n.empty()) fail(here(), diag::unexpected_token, "the task name must not be empty");
     } else {
       expected("a task name (an identifier or a \"quoted string\")");
     }
@@ -391,7 +395,7 @@ class SpecParser {
 
   void duplicate_attribute(SourceRange& first, const Token& a) {
     if (first.valid()) {
-      diags_.error("duplicate-property", range(a), quote(a.text) + " given twice")
+      diags_.error(diag::duplicate_property, range(a), quote(a.text) + " given twice")
           .notes.push_back({first, "first given here"});
       throw LineError{};
     }
@@ -401,7 +405,7 @@ class SpecParser {
   [[noreturn]] void unknown_attribute(const Token& a, const char* decl,
                                       const std::vector<std::string>& attrs) {
     Diagnostic& d = diags_.error(
-        "unknown-keyword", range(a),
+        diag::unknown_keyword, range(a),
         "unknown property " + quote(a.text) + " of " + decl + "; expected " + join_quoted(attrs));
     if (auto m = closest_match(a.text, attrs))
       d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
@@ -413,7 +417,7 @@ class SpecParser {
 
   void missing_attribute(const Token& kw, const char* decl, const char* attr, const char* example) {
     diags_
-        .error("missing-property", range(kw),
+        .error(diag::missing_property, range(kw),
                std::string(decl) + " declaration has no '" + attr + "'")
         .notes.push_back({{}, std::string("add it, e.g. '") + example + "'"});
   }
@@ -425,7 +429,7 @@ class SpecParser {
     try {
       robot_body(kw, n);
     } catch (const LineError&) {
-      suppress("undeclared-robot", n.text);
+      suppress(diag::undeclared_robot, n.text);
       robot_names_with_errors_.push_back(n.text);
       throw;
     }
@@ -464,7 +468,7 @@ class SpecParser {
     if (!goal_at.valid()) ok = false, missing_attribute(kw, "robot", "goal", "goal (0.9, 0.1)");
     if (spec_.robots.size() >= opt_.max_robots) {
       if (!too_many_robots_reported_) {
-        diags_.error("too-many-robots", n.range,
+        diags_.error(diag::too_many_robots, n.range,
                      "more than " + std::to_string(opt_.max_robots) + " robots");
         too_many_robots_reported_ = true;
       }
@@ -473,7 +477,7 @@ class SpecParser {
     if (ok) {
       spec_.robots.push_back(std::move(r));
     } else {
-      suppress("undeclared-robot", n.text);
+      suppress(diag::undeclared_robot, n.text);
       robot_names_with_errors_.push_back(n.text);
     }
   }
@@ -531,7 +535,7 @@ class SpecParser {
     void mark(SpecParser& p, const Token& k) {
       for (auto& [name, r] : seen) {
         if (name == k.text) {
-          p.diags_.error("duplicate-property", p.range(k), quote(k.text) + " given twice")
+          p.diags_.error(diag::duplicate_property, p.range(k), quote(k.text) + " given twice")
               .notes.push_back({r, "first given here"});
           throw LineError{};
         }
@@ -550,7 +554,7 @@ class SpecParser {
         Name v = name("a " + std::string(p.meaning) + " (" + join_quoted(kinds) + ")");
         auto nk = navigation_kind_from_string(v.text);
         if (!nk) {
-          Diagnostic& d = diags_.error("unknown-keyword", v.range,
+          Diagnostic& d = diags_.error(diag::unknown_keyword, v.range,
                                        "unknown " + std::string(p.meaning) + " " + quote(v.text) +
                                            "; expected " + join_quoted(kinds));
           if (auto m = closest_match(v.text, kinds)) {
@@ -629,7 +633,7 @@ class SpecParser {
       }
       if (cur_.kind == Tok::DeclBreak || cur_.kind == Tok::End) {
         diags_
-            .error("unexpected-token", here(),
+            .error(diag::unexpected_token, here(),
                    "expected ']' to close " + what + ", found " + found())
             .notes.push_back({range(open), "'[' opened here"});
         throw LineError{};
@@ -637,7 +641,7 @@ class SpecParser {
       if (cur_.kind != Tok::Number && cur_.kind != Tok::Minus && cur_.kind != Tok::Plus &&
           !(cur_.kind == Tok::Ident && is_non_finite_word())) {
         diags_
-            .error(cur_.kind == Tok::Error ? "bad-character" : "unexpected-token", here(),
+            .error(cur_.kind == Tok::Error ? diag::bad_character : diag::unexpected_token, here(),
                    "expected a number or ']' in " + what + ", found " + found())
             .notes.push_back({range(open), "'[' opened here"});
         throw LineError{};
@@ -679,7 +683,7 @@ class SpecParser {
     });
     if (law_failed) {
       // The law itself had syntax errors: drop it, and do not report it as missing.
-      suppress("missing-law", law.predicate);
+      suppress(diag::missing_law, law.predicate);
       return;
     }
     spec_.controllers.push_back(std::move(law));
@@ -696,7 +700,7 @@ class SpecParser {
         law_line = true;
         Equation e = equation();
         if (has_matrix) {
-          fail(e.range, "mixed-law-forms",
+          fail(e.range, diag::mixed_law_forms,
                "controller " + quote(law.predicate) +
                    " mixes equations with matrices; give either A and B or equations");
         }
@@ -720,7 +724,7 @@ class SpecParser {
       } else if (k.text == "A" || k.text == "B") {
         if (first_equation.valid()) {
           diags_
-              .error("mixed-law-forms", range(k),
+              .error(diag::mixed_law_forms, range(k),
                      "controller " + quote(law.predicate) +
                          " mixes matrices with equations; give either A and B or equations")
               .notes.push_back({first_equation, "first equation here"});
@@ -736,7 +740,7 @@ class SpecParser {
           std::size_t cols = rows.empty() ? 0 : rows[0].size();
           for (std::size_t i = 0; i < rows.size(); ++i) {
             if (rows[i].size() != cols) {
-              fail(row_ranges[i], "matrix-size",
+              fail(row_ranges[i], diag::matrix_size,
                    "row " + std::to_string(i + 1) + " of A has " + std::to_string(rows[i].size()) +
                        " entries, row 1 has " + std::to_string(cols));
             }
@@ -753,7 +757,7 @@ class SpecParser {
           bool column = std::all_of(rows.begin(), rows.end(),
                                     [](const std::vector<double>& row) { return row.size() == 1; });
           if (rows.size() > 1 && !column) {
-            fail(mr, "matrix-size", "B must be a vector (one row, or one entry per row)");
+            fail(mr, diag::matrix_size, "B must be a vector (one row, or one entry per row)");
           }
           for (auto& row : rows) law.b.insert(law.b.end(), row.begin(), row.end());
           law.b_range = mr;
@@ -844,7 +848,7 @@ class SpecParser {
     const std::string what = "a coordinate 'x(R)' or 'y(R)' or a number";
     linear(e.terms, e.constant, 1.0, var, what);
     if (e.terms.empty()) {
-      fail(range(b, cur_.begin), "equation-without-coordinate",
+      fail(range(b, cur_.begin), diag::equation_without_coordinate,
            "the left-hand side of an equation must start with the coordinate it drives");
     }
     if (cur_.kind != Tok::Equals) expected("'=' in the equation");
@@ -861,7 +865,7 @@ class SpecParser {
     explicit Depth(SpecParser& parser, const Token& at) : p(parser) {
       if (++p.depth_ > p.opt_.max_depth) {
         --p.depth_;
-        p.fail(p.range(at), "nesting-too-deep",
+        p.fail(p.range(at), diag::nesting_too_deep,
                "observer expression nested deeper than " + std::to_string(p.opt_.max_depth) +
                    " levels");
       }
@@ -885,7 +889,7 @@ class SpecParser {
       o.expr = observer_or();
       end_of_declaration("the observer");
     } catch (const LineError&) {
-      suppress("missing-observer", n.text);
+      suppress(diag::missing_observer, n.text);
       throw;
     }
     spec_.observers.push_back(std::move(o));
@@ -945,7 +949,7 @@ class SpecParser {
       skip_line_breaks();
       if (cur_.kind != Tok::RParen) {
         diags_
-            .error(cur_.kind == Tok::Error ? "bad-character" : "unexpected-token", here(),
+            .error(cur_.kind == Tok::Error ? diag::bad_character : diag::unexpected_token, here(),
                    "expected ')' to close the '(', found " + found())
             .notes.push_back({range(t), "'(' opened here"});
         throw LineError{};
@@ -983,7 +987,7 @@ class SpecParser {
         c.op = Comparison::GreaterEqual;
         break;
       case Tok::Equals:
-        fail(here(), "unexpected-token",
+        fail(here(), diag::unexpected_token,
              "equality is not an observer comparison (it almost never holds for real numbers); "
              "use '<', '<=', '>' or '>='");
       default:
@@ -994,7 +998,7 @@ class SpecParser {
     std::size_t e = prev_end_;
     c.range = range(b, std::max(e, b + 1));
     if (c.terms.empty()) {
-      fail(c.range, "constant-observer",
+      fail(c.range, diag::constant_observer,
            "this comparison has no observer quantity (x(R), y(R), dist, timer); it is constant");
     }
     return c;
@@ -1044,7 +1048,7 @@ class SpecParser {
       return true;
     }
     static const std::vector<std::string> fns = {"x", "y", "dist", "timer"};
-    Diagnostic& d = diags_.error("unknown-keyword", here(),
+    Diagnostic& d = diags_.error(diag::unknown_keyword, here(),
                                  "unknown observer quantity " + quote(cur_.text) +
                                      "; expected x(R), y(R), dist(R, S), dist(R, (x, y)) or "
                                      "timer(c)");
@@ -1108,7 +1112,7 @@ class SpecParser {
     if (!first) return;
     spec_.formula_range = range(begin, content_end);
     if (begin >= content_end) {
-      diags_.error("empty-formula", range(kw), "expected a formula after 'formula'");
+      diags_.error(diag::empty_formula, range(kw), "expected a formula after 'formula'");
       return;
     }
     spec_.formula_text = s.substr(begin, content_end - begin);
@@ -1136,7 +1140,7 @@ class SpecParser {
     SourceRange start{file_, 0, 0};
     auto missing = [&](const char* what, const char* example) {
       diags_
-          .error("missing-section", start,
+          .error(diag::missing_section, start,
                  std::string("the spec has no '") + what + "' declaration")
           .notes.push_back({{}, std::string("add one, e.g. '") + example + "'"});
     };

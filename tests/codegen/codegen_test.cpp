@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "frontend/diagnostic_codes.h"
 #include "synthesis/codegen.h"
 #include "synthesis/codegen_sha256.h"
 #include "synthesis/codegen_writer.h"
@@ -181,6 +182,25 @@ TEST(CodegenModel, IdentifiersAndChecks) {
   o.scalar = "int";
   EXPECT_TRUE(synthesis::check_codegen(l.spec, l.task, o).has_errors());
   EXPECT_THROW(synthesis::generate_controller_header(l.spec, l.task, o), InvalidArgument);
+}
+
+// Two checks only a spec and a task built in code can fail: the command line
+// stops earlier (a spec needs a robot; an unrealizable task exits 1).
+TEST(CodegenModel, CodeBuiltSpecWithoutRobotsOrTable) {
+  const codegen_test::Loaded l = codegen_test::load(kPaper);
+  spec::Spec no_robots = l.spec;
+  no_robots.robots.clear();
+  synthesis::CompiledTask no_table = l.task;
+  no_table.table = synthesis::DeltaTable{};
+  auto codes = [](const Diagnostics& d) {
+    std::vector<std::string> out;
+    for (const Diagnostic& x : d) out.push_back(x.code);
+    return out;
+  };
+  EXPECT_EQ(codes(synthesis::check_codegen(no_robots, l.task, {})),
+            std::vector<std::string>{std::string(diag::codegen_no_robots.name())});
+  EXPECT_EQ(codes(synthesis::check_codegen(l.spec, no_table, {})),
+            std::vector<std::string>{std::string(diag::codegen_empty_table.name())});
 }
 
 TEST(CodegenModel, SelftestCasesCoverEveryStateObservationAndVector) {
