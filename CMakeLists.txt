@@ -25,9 +25,7 @@ include(LtlcWarnings)
 # One library per pipeline stage; each may use only the stages before it
 # (frontend < automata < synthesis < control; verify uses frontend+automata).
 foreach(stage IN ITEMS frontend automata synthesis control verify)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt")
-    add_subdirectory(${stage})
-  endif()
+  add_subdirectory(${stage})
 endforeach()
 add_subdirectory(cli)
 
@@ -50,11 +48,9 @@ include(CMakePackageConfigHelpers)
 set(LTLC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ltlc)
 set(LTLC_EXPORTED_TARGETS ltlc)
 foreach(stage IN ITEMS frontend automata synthesis control verify)
-  if(TARGET ltlc_${stage})
-    list(APPEND LTLC_EXPORTED_TARGETS ltlc_${stage})
-    install(DIRECTORY ${stage}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ltlc/${stage}
-            FILES_MATCHING PATTERN "*.h")
-  endif()
+  list(APPEND LTLC_EXPORTED_TARGETS ltlc_${stage})
+  install(DIRECTORY ${stage}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ltlc/${stage}
+          FILES_MATCHING PATTERN "*.h")
 endforeach()
 install(TARGETS ${LTLC_EXPORTED_TARGETS} EXPORT ltlcTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -78,8 +78,8 @@ BENCHMARK(BM_PrintedGrad)->DenseRange(2, 6)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PairwiseGrad)->RangeMultiplier(2)->Range(4, 4096)->Unit(benchmark::kMicrosecond)
     ->Complexity();
 
-/// The paper's example (Sec. V, mrnf.md §9 parameters) end to end, Δ hand-coded as in
-/// tests/control/simulate_test.cpp.
+/// The paper's example (Sec. V, the parameters of docs/navigation.md §9) end to end, Δ
+/// hand-coded as in tests/control/simulate_test.cpp.
 void BM_PaperSimulation(benchmark::State& state) {
   Team team;
   team.radii = {0.05, 0.05, 0.05, 0.05};

@@ -18,10 +18,6 @@ endfunction()
 # ltlc_add_library(<name> SOURCES ... DEPS ...): one library per folder, alias ltlc::<name>.
 function(ltlc_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
-  if(NOT ARG_SOURCES)
-    message(STATUS "ltlc: ${name} has no sources yet; skipped")
-    return()
-  endif()
   add_library(ltlc_${name} STATIC ${ARG_SOURCES})
   add_library(ltlc::${name} ALIAS ltlc_${name})
   target_include_directories(ltlc_${name} PUBLIC

@@ -48,7 +48,7 @@ struct Point {
 };
 
 /// The workspace W: a disk (paper Sec. IV; the centre and radius are not in
-/// the paper, mrnf.md §9 uses R_W = 1.5 centred at the origin).
+/// the paper; the paper's spec uses R_W = 1.5 centred at the origin).
 struct Workspace {
   Point center;
   double radius = 0;
@@ -68,7 +68,7 @@ struct Robot {
   SourceRange goal_range;    ///< the goal point
 };
 
-/// Predicate roles: P = O ∪ C ∪ {G} (paper Sec. II, DESIGN.md decision 2).
+/// Predicate roles: P = O ∪ C ∪ {G} (paper Sec. II, docs/design.md decision 2).
 enum class Role : std::uint8_t {
   Observation,  ///< uncontrollable, computed by an observer from the state
   Controller,   ///< controllable: true iff its control law is active
@@ -84,24 +84,24 @@ struct Predicate {
 };
 
 /// Multi-robot navigation function used by the global controller
-/// (DESIGN.md decision 8, mrnf.md §3-§5).
+/// (docs/design.md decision 8, docs/navigation.md §3-§5).
 enum class NavigationKind : std::uint8_t {
-  Normalized,  ///< normalised, saturated MRNF (mrnf.md §5), the default
-  Printed,     ///< the literal construction of refs [7],[8] (mrnf.md §3)
+  Normalized,  ///< normalised, saturated MRNF (docs/navigation.md §5.2), the default
+  Printed,     ///< the literal construction of refs [7],[8] (docs/navigation.md §3)
   Pairwise,    ///< product of pairwise terms only; scales to large teams
 };
 const char* to_string(NavigationKind k);
 std::optional<NavigationKind> navigation_kind_from_string(std::string_view s);
 
 /// The global controller u = -k1 ∇φ + β u2* (paper eq. 5/7).  Defaults are
-/// those of mrnf.md §9 (the paper gives none, errata E20).
+/// those of docs/navigation.md §9 (the paper gives none, docs/errata.md E20).
 struct GlobalController {
   std::string predicate;  ///< the global predicate's name (e.g. "g")
   NavigationKind kind = NavigationKind::Normalized;
-  double k = 4;                       ///< NF exponent k (errata E9: `k_nf`)
-  double lambda = 1;                  ///< RVF λ (mrnf.md 3.5)
-  double h = 0.5;                     ///< RVF h (mrnf.md 3.5)
-  double saturation_distance = 0.15;  ///< d_s, centre distance where β̂ saturates (mrnf.md §5)
+  double k = 4;                       ///< NF exponent k (docs/errata.md E9: `k_nf`)
+  double lambda = 1;                  ///< RVF λ (docs/navigation.md §3, 3.5)
+  double h = 0.5;                     ///< RVF h (docs/navigation.md §3, 3.5)
+  double saturation_distance = 0.15;  ///< d_s: β̂ saturates here (docs/navigation.md §5.2)
   double gain = 2;                    ///< k1 of eq. 5
   double eps1 = 0.01;                 ///< ε1 of c1
   double eps2 = 1e-3;                 ///< ε2 of c2±
@@ -155,8 +155,8 @@ enum class LawForm : std::uint8_t {
 struct ControllerLaw {
   std::string predicate;
   std::vector<RobotRef> moves;  ///< the robots whose velocities this law sets
-  double gain = 6;              ///< k of u = -k(Ax+B) (errata E9: `k_lin`; mrnf.md §9: 6)
-  /// s_B: the offset B is multiplied by this (errata E14: the paper's
+  double gain = 6;              ///< k of u = -k(Ax+B) (docs/errata.md E9: `k_lin`)
+  /// s_B: the offset B is multiplied by this (docs/errata.md E14: the paper's
   /// formations are ten times the robots' spacing; s_B = 0.1 makes them fit).
   double offset_scale = 1;
   LawForm form = LawForm::None;
@@ -164,7 +164,7 @@ struct ControllerLaw {
   // ---- as written, Matrix form ----
   /// A has `matrix_rows` rows and 2m columns.  Either 2m rows (the whole
   /// stacked state) or 2·|moves| rows: the rows of the moved robots, in the
-  /// order of `moves` (errata E18: the paper's pf1 ∧ pst4 matrix is rows 1-6
+  /// order of `moves` (docs/errata.md E18: the paper's pf1 ∧ pst4 matrix is rows 1-6
   /// of pf1 and rows 7-8 of pst4).
   std::size_t matrix_rows = 0;
   std::size_t matrix_cols = 0;
@@ -233,14 +233,14 @@ struct ObserverExpr {
 };
 
 /// The observer of an observation predicate: the predicate is true at a
-/// sampling instant iff `expr` holds in the current state (DESIGN.md decision 7).
+/// sampling instant iff `expr` holds in the current state (docs/design.md decision 7).
 struct Observer {
   std::string predicate;
   ObserverExpr expr;
   SourceRange range;  ///< the predicate name in its declaration
 };
 
-/// Closed-loop simulation settings (DESIGN.md decision 7; mrnf.md §9).
+/// Closed-loop simulation settings (docs/design.md decision 7; docs/navigation.md §9).
 struct SimulationSettings {
   double sampling_period = 0.01;  ///< T_s: the automaton steps at t_k = k·T_s (seconds)
   double horizon = 30;            ///< simulated time (seconds)

@@ -259,7 +259,7 @@ class Checker {
     check_parameters(ParamBlock::Global, g, g.range, "the global controller");
     if (g.kind == NavigationKind::Normalized && std::isfinite(g.saturation_distance) &&
         g.saturation_distance > 0) {
-      // β_s,ij = d_s² − (r_i + r_j)² must be positive (mrnf.md §5.2).
+      // β_s,ij = d_s² − (r_i + r_j)² must be positive (docs/navigation.md §5.2).
       for (std::size_t i = 0; i < spec_.robots.size(); ++i) {
         for (std::size_t j = i + 1; j < spec_.robots.size(); ++j) {
           double rr = spec_.robots[i].radius + spec_.robots[j].radius;
@@ -272,7 +272,7 @@ class Checker {
                       derived(rr, g.saturation_distance) + ")")
                 .notes.push_back({{},
                                   std::string("the saturated proximity divides by d_s² - "
-                                              "(r_i + r_j)² (mrnf.md §5)") +
+                                              "(r_i + r_j)² (docs/navigation.md §5.2)") +
                                       (given ? ""
                                              : "; set 'saturation_distance' in the "
                                                "global block")});
@@ -420,7 +420,7 @@ class Checker {
         c.rows_b.push_back(c.b[row]);
       }
     } else {
-      // Rows of the moved robots, in the order of 'moves' (errata E18).
+      // Rows of the moved robots, in the order of 'moves' (docs/errata.md E18).
       for (std::size_t i = 0; i < c.moves.size(); ++i) {
         for (std::size_t axis = 0; axis < 2; ++axis) {
           std::size_t r = 2 * i + axis;

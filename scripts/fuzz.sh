@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (clang, ASan+UBSan) and runs one or all of
-# them for a given time, with seed corpora from specs/, tests/ and the shared
-# benchmark formulas. Crashes are saved in tests/fuzz/crashes/<harness>/ and must
+# them for a given time, with seed corpora from specs/, tests/ and the formula
+# files (*.ltl) under bench/ and tests/. Crashes are saved in tests/fuzz/crashes/<harness>/ and must
 # be turned into regression tests.
 #   scripts/fuzz.sh [HARNESS|all] [SECONDS]      e.g. scripts/fuzz.sh fuzz_formula 900
 set -euo pipefail
@@ -23,11 +23,11 @@ seed_corpus() {
   case $name in
     fuzz_formula)
       local i=0
-      for f in ../shared/bench/formulas/*.ltl; do
+      while IFS= read -r f; do
         while IFS= read -r line; do
-          i=$((i + 1)); printf '%s' "$line" > "$dir/bench_$i"
+          i=$((i + 1)); printf '%s' "$line" > "$dir/formula_$i"
         done < "$f"
-      done ;;
+      done < <(find bench tests -name '*.ltl' | LC_ALL=C sort) ;;
     fuzz_spec) cp specs/*.ltlc "$dir/" 2>/dev/null || true ;;
     fuzz_hoa) find tests -name '*.hoa' -exec cp {} "$dir/" \; 2>/dev/null || true ;;
     fuzz_trace) find tests -name '*.csv' -o -name '*.jsonl' | xargs -r cp -t "$dir/" 2>/dev/null || true ;;

@@ -4,9 +4,6 @@ include(GoogleTest)
 # ltlc_add_test(<name> SOURCES ... DEPS ... [LABELS ...]): one gtest executable.
 function(ltlc_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
-  if(NOT ARG_SOURCES)
-    return()  # a folder whose tests are not written yet
-  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -22,15 +19,11 @@ function(ltlc_add_test name)
 endfunction()
 
 foreach(stage IN ITEMS frontend automata synthesis control verify cli codegen)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt")
-    add_subdirectory(${stage})
-  endif()
+  add_subdirectory(${stage})
 endforeach()
 # tests/fuzz replay: the kept fuzzing inputs as regression tests (the
 # fuzzers themselves are built by the top level with LTLC_BUILD_FUZZERS).
 if(NOT LTLC_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/golden/CMakeLists.txt")
-  add_subdirectory(golden)
-endif()
+add_subdirectory(golden)

@@ -1,5 +1,5 @@
 #pragma once
-// Random LTL formulas for property tests (all operators of DESIGN.md).
+// Random LTL formulas for property tests (all operators of docs/design.md decision 1).
 #include <random>
 #include <string>
 #include <vector>

@@ -115,7 +115,7 @@ TEST(SpecPaper, MatricesAreThePrintedOnes) {
     EXPECT_EQ(c->offset_scale, 0.1);
     EXPECT_EQ(c->form, LawForm::Matrix);
   }
-  // pf1 is rows 1-6 of the printed pf1 ∧ pst4 matrix, pst4 rows 7-8 (errata E18).
+  // pf1 is rows 1-6 of the printed pf1 ∧ pst4 matrix, pst4 rows 7-8 (docs/errata.md E18).
   const ControllerLaw* pf1 = s.find_controller("pf1");
   EXPECT_EQ(pf1->row_coordinates, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
   EXPECT_EQ(pf1->rows_a, std::vector<double>(kPrintedA1.begin(), kPrintedA1.begin() + 48));
@@ -136,7 +136,7 @@ TEST(SpecPaper, MatricesAreThePrintedOnes) {
 
 TEST(SpecPaper, ZeroSetsAreTheFormationsOfErrataE14) {
   // Second opinion on the matrix semantics: at the triangle / diamond of
-  // errata E14 (offsets scaled by 0.1), u = -k(Ax + s_B B) vanishes.
+  // docs/errata.md E14 (offsets scaled by 0.1), u = -k(Ax + s_B B) vanishes.
   Spec s = paper();
   const double x1 = 0.3, y1 = -0.2;
   std::vector<double> tri = {x1, y1, x1 - 0.1, y1 + 0.1, x1 - 0.1, y1 - 0.1, 0, 0};
@@ -165,7 +165,8 @@ TEST(SpecPaper, ObserverAndFormula) {
   EXPECT_EQ(c.terms[0].coefficient, 1);
   EXPECT_EQ(c.terms[0].variable.coordinate.stacked_index(), 0u);  // X1 = x(R1)
   EXPECT_EQ(c.terms[1].coefficient, -1);
-  EXPECT_EQ(c.terms[1].variable.coordinate.stacked_index(), 6u);  // X7 = x(R4) (E16 (a))
+  EXPECT_EQ(c.terms[1].variable.coordinate.stacked_index(),
+            6u);  // X7 = x(R4) (docs/errata.md E16 (a))
   std::vector<double> x = s.start_state();
   EXPECT_FALSE(evaluate(e, x, {}));  // x1 - x4 = -0.2
   x[0] = 0.2;
