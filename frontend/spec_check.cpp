@@ -257,29 +257,20 @@ class Checker {
     if (g.predicate.empty()) return;  // missing-global reported
     const auto& pr = g.value_ranges;
     check_parameters(ParamBlock::Global, g, g.range, "the global controller");
-    if (g.kind == NavigationKind::Normalized && std::isfinite(g.saturation_distance) &&
-        g.saturation_distance > 0) {
-      // β_s,ij = d_s² − (r_i + r_j)² must be positive (docs/navigation.md §5.2).
-      for (std::size_t i = 0; i < spec_.robots.size(); ++i) {
-        for (std::size_t j = i + 1; j < spec_.robots.size(); ++j) {
-          double rr = spec_.robots[i].radius + spec_.robots[j].radius;
-          if (std::isfinite(rr) && g.saturation_distance <= rr) {
-            bool given = pr.find("saturation_distance", SourceRange{}).valid();
-            error(diag::invalid_parameter, pr.find("saturation_distance", g.range),
-                  std::string(given ? "" : "the default ") + "'saturation_distance' " +
-                      num(g.saturation_distance) + " must exceed the sum of the radii of robots '" +
-                      spec_.robots[i].name + "' and '" + spec_.robots[j].name + "' (" +
-                      derived(rr, g.saturation_distance) + ")")
-                .notes.push_back({{},
-                                  std::string("the saturated proximity divides by d_s² - "
-                                              "(r_i + r_j)² (docs/navigation.md §5.2)") +
-                                      (given ? ""
-                                             : "; set 'saturation_distance' in the "
-                                               "global block")});
-            return;
-          }
-        }
-      }
+    for (const ParameterConflict& c : parameter_conflicts(spec_)) {
+      if (c.kind != ParameterConflict::Kind::SaturationWithinContact) continue;
+      const bool given = pr.find("saturation_distance", SourceRange{}).valid();
+      error(diag::invalid_parameter, pr.find("saturation_distance", g.range),
+            std::string(given ? "" : "the default ") + "'saturation_distance' " +
+                num(g.saturation_distance) + " must exceed the sum of the radii of robots '" +
+                spec_.robots[c.robot_i].name + "' and '" + spec_.robots[c.robot_j].name + "' (" +
+                derived(c.sum_of_radii, g.saturation_distance) + ")")
+          .notes.push_back({{},
+                            std::string("the saturated proximity divides by d_s² - "
+                                        "(r_i + r_j)² (docs/navigation.md §5.2)") +
+                                (given ? ""
+                                       : "; set 'saturation_distance' in the "
+                                         "global block")});
     }
   }
 
@@ -608,8 +599,8 @@ class Checker {
     const auto& pr = s.value_ranges;
     SourceRange fb = s.range.valid() ? s.range : SourceRange{first_file(), 0, 0};
     check_parameters(ParamBlock::Simulation, s, fb, "the simulation");
-    if (std::isfinite(s.horizon) && std::isfinite(s.sampling_period) && s.sampling_period > 0 &&
-        s.horizon > 0 && s.horizon < s.sampling_period) {
+    for (const ParameterConflict& c : parameter_conflicts(spec_)) {
+      if (c.kind != ParameterConflict::Kind::HorizonBelowSamplingPeriod) continue;
       error(diag::invalid_parameter, pr.find("horizon", fb),
             "the horizon " + num(s.horizon) + " is shorter than one sampling period (" +
                 num(s.sampling_period) + ")");

@@ -282,9 +282,54 @@ bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
   return true;
 }
 
+std::vector<ParameterConflict> parameter_conflicts(const Spec& spec) {
+  std::vector<ParameterConflict> out;
+  const GlobalController& g = spec.global;
+  if (g.kind == NavigationKind::Normalized && std::isfinite(g.saturation_distance) &&
+      g.saturation_distance > 0) {
+    // β_s,ij = d_s² − (r_i + r_j)² must be positive (docs/navigation.md §5.2).
+    bool found = false;
+    for (std::size_t i = 0; i < spec.robots.size() && !found; ++i) {
+      for (std::size_t j = i + 1; j < spec.robots.size() && !found; ++j) {
+        const double rr = spec.robots[i].radius + spec.robots[j].radius;
+        if (std::isfinite(rr) && g.saturation_distance <= rr) {
+          out.push_back({ParameterConflict::Kind::SaturationWithinContact, i, j, rr});
+          found = true;
+        }
+      }
+    }
+  }
+  const SimulationSettings& s = spec.sim;
+  if (std::isfinite(s.horizon) && std::isfinite(s.sampling_period) && s.sampling_period > 0 &&
+      s.horizon > 0 && s.horizon < s.sampling_period) {
+    out.push_back({ParameterConflict::Kind::HorizonBelowSamplingPeriod});
+  }
+  return out;
+}
+
 bool apply_overrides(Spec& spec, std::span<const std::string> items, Diagnostics& diags) {
   bool ok = true;
   for (const std::string& item : items) ok = apply_override(spec, item, diags) && ok;
+  if (!ok || items.empty()) return ok;
+  for (const ParameterConflict& c : parameter_conflicts(spec)) {
+    switch (c.kind) {
+      case ParameterConflict::Kind::SaturationWithinContact:
+        diags.error(diag::bad_override, {},
+                    "with these overrides, ds " + format_number(spec.global.saturation_distance) +
+                        " must exceed the sum of the radii of robots '" +
+                        spec.robots[c.robot_i].name + "' and '" + spec.robots[c.robot_j].name +
+                        "' (" + format_compared(c.sum_of_radii, spec.global.saturation_distance) +
+                        ")");
+        break;
+      case ParameterConflict::Kind::HorizonBelowSamplingPeriod:
+        diags.error(diag::bad_override, {},
+                    "with these overrides, the horizon " + format_number(spec.sim.horizon) +
+                        " is shorter than one sampling period (" +
+                        format_number(spec.sim.sampling_period) + ")");
+        break;
+    }
+    ok = false;
+  }
   return ok;
 }
 

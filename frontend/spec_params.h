@@ -96,6 +96,23 @@ enum class DomainProblem : std::uint8_t {
 };
 DomainProblem domain_problem(const ParamInfo& p, double v);
 
+/// Parameters that are each in their domain but do not fit together (or with
+/// the robots).  The checker reports them located in the spec; the
+/// overrides report them as `bad-override`.
+struct ParameterConflict {
+  enum class Kind : std::uint8_t {
+    HorizonBelowSamplingPeriod,  ///< the horizon is shorter than one sampling period
+    SaturationWithinContact,     ///< `normalized`: saturation_distance ≤ r_i + r_j
+  };
+  Kind kind = Kind::HorizonBelowSamplingPeriod;
+  std::size_t robot_i = 0;  ///< SaturationWithinContact: the first such pair (i < j)
+  std::size_t robot_j = 0;
+  double sum_of_radii = 0;  ///< r_i + r_j
+};
+/// The conflicts among `spec`'s parameters, each kind at most once (the first
+/// pair of robots), considering only values that are in their domains.
+std::vector<ParameterConflict> parameter_conflicts(const Spec& spec);
+
 /// Applies one `--set` override "NAME=VALUE" to `spec` (docs/cli.md,
 /// `ltlc simulate`).  NAME is a global or simulation parameter (its
 /// `set_name` or its name) or `<controller parameter>.<controller>`
@@ -104,7 +121,11 @@ DomainProblem domain_problem(const ParamInfo& p, double v);
 /// (without a location: the item is not in a file) and leaves `spec`
 /// unchanged.  Returns true if the override was applied.
 bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags);
-/// Applies each item in order; true if all were applied.
+/// Applies each item in order, then checks the result for parameter
+/// conflicts (a horizon below the new sampling period, a saturation distance
+/// within two robots' radii), which are `bad-override` too.  True if every
+/// item was applied and no conflict arose; otherwise `spec` may hold some of
+/// the overrides and should be discarded.
 bool apply_overrides(Spec& spec, std::span<const std::string> items, Diagnostics& diags);
 
 }  // namespace ltlc::spec

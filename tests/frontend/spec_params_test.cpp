@@ -335,5 +335,55 @@ TEST(SpecParams, BadOverridesAreErrorsAndChangeNothing) {
   EXPECT_EQ(s.global.eps1, 0.02);
 }
 
+// Values each in their domain that do not fit together: the checker and the
+// overrides find the same conflicts (parameter_conflicts).
+TEST(SpecParams, ConflictsBetweenParameters) {
+  const std::string two_robots =
+      "task t\nworkspace radius 1.5\n"
+      "robot R1 radius 0.05 start (-1, 0) goal (1, 0)\n"
+      "robot R2 radius 0.05 start (-1, 0.5) goal (1, 0.5)\n"
+      "global g\ncontroller c\n  moves R1\n  x(R1) = 0.5\nformula G g & F c\n";
+  Diagnostics d0;
+  const auto base = parse(two_robots, d0);
+  ASSERT_TRUE(base) << render_text(d0);
+  EXPECT_TRUE(parameter_conflicts(*base).empty());
+
+  Spec s = *base;
+  Diagnostics d;
+  EXPECT_FALSE(apply_overrides(s, std::vector<std::string>{"T_s=50"}, d));
+  ASSERT_EQ(d.size(), 1u) << render_text(d);
+  EXPECT_EQ(d.begin()->code, "bad-override");
+  EXPECT_EQ(d.begin()->message,
+            "with these overrides, the horizon 30 is shorter than one sampling period (50)");
+  ASSERT_EQ(parameter_conflicts(s).size(), 1u);
+  EXPECT_EQ(parameter_conflicts(s)[0].kind, ParameterConflict::Kind::HorizonBelowSamplingPeriod);
+
+  s = *base;
+  Diagnostics d2;
+  EXPECT_FALSE(apply_overrides(s, std::vector<std::string>{"ds=0.1"}, d2));
+  ASSERT_EQ(d2.size(), 1u) << render_text(d2);
+  EXPECT_EQ(d2.begin()->message,
+            "with these overrides, ds 0.1 must exceed the sum of the radii of robots 'R1' and "
+            "'R2' (0.1)");
+  // The pairwise form has no saturated proximities to divide by.
+  s = *base;
+  Diagnostics d3;
+  EXPECT_TRUE(apply_overrides(s, std::vector<std::string>{"ds=0.1", "navigation=pairwise"}, d3))
+      << render_text(d3);
+
+  // The checker reports the same conflicts, located in the spec.
+  Diagnostics d4;
+  EXPECT_FALSE(parse(two_robots + "simulation\n  sampling_period 50\n", d4));
+  ASSERT_EQ(d4.error_count(), 1u) << render_text(d4);
+  EXPECT_EQ(d4.begin()->message, "the horizon 30 is shorter than one sampling period (50)");
+  Diagnostics d5;
+  std::string small_ds = two_robots;
+  small_ds.replace(small_ds.find("global g\n"), 9, "global g\n  saturation_distance 0.1\n");
+  EXPECT_FALSE(parse(small_ds, d5));
+  ASSERT_EQ(d5.error_count(), 1u) << render_text(d5);
+  EXPECT_EQ(d5.begin()->code, "invalid-parameter");
+  EXPECT_NE(d5.begin()->message.find("robots 'R1' and 'R2' (0.1)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ltlc::spec
