@@ -16,18 +16,16 @@
 #include <string>
 #include <vector>
 
+#include "tests/frontend/markdown.h"
+
 namespace ltlc {
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kRoot = LTLC_SOURCE_DIR;
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using markdown::read_file;
+using markdown::Section;
+using markdown::sections;
 
 std::string identifier_of(std::string_view name) {
   std::string id(name);
@@ -35,52 +33,6 @@ std::string identifier_of(std::string_view name) {
     if (c == '-') c = '_';
   }
   return id;
-}
-
-// GitHub's anchor of a heading: lower case, punctuation dropped, blanks to '-'.
-std::string anchor_of(const std::string& heading) {
-  std::string out;
-  for (unsigned char c : heading) {
-    if (std::isalnum(c) || c == '_' || c == '-' || c >= 0x80) {
-      out += static_cast<char>(std::tolower(c));
-    } else if (c == ' ') {
-      out += '-';
-    }
-  }
-  return out;
-}
-
-struct Section {
-  int level = 0;
-  std::string text;
-};
-
-// The sections of a Markdown file by anchor (text up to the next heading of
-// the same or a higher level).
-std::map<std::string, Section> sections(const std::string& markdown) {
-  std::map<std::string, Section> out;
-  std::vector<std::pair<std::string, int>> open;
-  std::istringstream in(markdown);
-  std::string line;
-  bool fence = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("```", 0) == 0) fence = !fence;
-    int level = 0;
-    if (!fence) {
-      while (level < static_cast<int>(line.size()) && line[static_cast<std::size_t>(level)] == '#')
-        ++level;
-    }
-    if (level > 0 && level < static_cast<int>(line.size()) &&
-        line[static_cast<std::size_t>(level)] == ' ') {
-      while (!open.empty() && open.back().second >= level) open.pop_back();
-      std::string a = anchor_of(line.substr(static_cast<std::size_t>(level) + 1));
-      out[a].level = level;
-      open.emplace_back(a, level);
-      continue;
-    }
-    for (auto& [a, l] : open) out[a].text += line + "\n";
-  }
-  return out;
 }
 
 TEST(DiagnosticCatalog, IsWellFormed) {
