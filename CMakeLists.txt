@@ -23,11 +23,10 @@ find_package(SuiteSparse REQUIRED COMPONENTS SPQR CHOLMOD)
 include(LtlcWarnings)
 
 # One library per pipeline stage; each may use only the stages before it
-# (frontend < automata < synthesis < control; verify uses frontend+automata).
-foreach(stage IN ITEMS frontend automata synthesis control verify)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt")
-    add_subdirectory(${stage})
-  endif()
+# (runtime < frontend < automata < synthesis < control < pipeline; verify uses
+# runtime, frontend and automata).  runtime is the header-only law runtime.
+foreach(stage IN ITEMS runtime frontend automata synthesis control verify pipeline)
+  add_subdirectory(${stage})
 endforeach()
 add_subdirectory(cli)
 
@@ -49,7 +48,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(LTLC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ltlc)
 set(LTLC_EXPORTED_TARGETS ltlc)
-foreach(stage IN ITEMS frontend automata synthesis control verify)
+foreach(stage IN ITEMS runtime frontend automata synthesis control verify pipeline)
   if(TARGET ltlc_${stage})
     list(APPEND LTLC_EXPORTED_TARGETS ltlc_${stage})
     install(DIRECTORY ${stage}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ltlc/${stage}

@@ -85,44 +85,41 @@ DeltaTable build_delta(const NonBlocking& nb, const DeltaOptions& options) {
   return t;
 }
 
+namespace {
+
+// Δ's tables as the runtime sees them (runtime/ltlc_runtime.h): the stepping
+// code is the one the generated controllers embed.
+runtime::DeltaTables<DeltaTable::Row, DeltaTable::Cell, Choice, EnabledCube, StateId> view(
+    const DeltaTable& t, std::span<const StateId> initial = {}) {
+  return {t.rows.data(),    t.rows.size(),  t.cells.data(),
+          t.choices.data(), t.cubes.data(), initial.data(),
+          initial.size(),   t.signature.all_controllers(),
+          t.policy == Policy::Sticky};
+}
+
+StepResult from_runtime(const runtime::StepResult& r) {
+  return {r.next, r.controllers, r.free, r.edge, static_cast<StepStatus>(r.status)};
+}
+
+}  // namespace
+
 StepResult step(const DeltaTable& table, StateId current, ObservationBits obs,
                 ControllerBits current_vector) {
-  if (current >= table.rows.size())
-    return {current, current_vector, 0, 0, StepStatus::InvalidState};
-  const DeltaTable::Row& row = table.rows[current];
-  const DeltaTable::Cell& c = table.cells[row.first_cell + pack_bits(obs, row.reads)];
-  if (c.num_choices == 0) return {current, current_vector, 0, 0, StepStatus::NoActivatableLabel};
-  const ControllerBits all = table.signature.all_controllers();
-  if (table.policy == Policy::Sticky) {
-    for (std::uint32_t i = 0; i < c.num_cubes; ++i) {
-      const EnabledCube& k = table.cubes[c.first_cube + i];
-      if ((current_vector & k.mask) == k.value)
-        return {k.successor, current_vector & all, all & ~k.mask, k.edge, StepStatus::Ok};
-    }
-  }
-  const Choice* pick = &table.choices[c.first_choice];
-  for (std::uint32_t i = 0; i < c.num_choices; ++i) {
-    const Choice& ch = table.choices[c.first_choice + i];
-    if (ch.controllers == current_vector) {
-      pick = &ch;
-      break;
-    }
-  }
-  return {pick->successor, pick->controllers, pick->free, pick->edge, StepStatus::Ok};
+  return from_runtime(runtime::step(view(table), current, obs, current_vector));
 }
 
 ControllerBits apply_lookahead(const DeltaTable& table, const StepResult& r, ObservationBits obs) {
-  if (r.status != StepStatus::Ok || r.free == 0) return r.controllers;
-  StepResult n = step(table, r.next, obs, r.controllers);
-  if (n.status != StepStatus::Ok) return r.controllers;
-  return (r.controllers & ~r.free) | (n.controllers & r.free);
+  const runtime::StepResult raw{r.next, r.controllers, r.free, r.edge,
+                                static_cast<runtime::StepStatus>(r.status)};
+  return runtime::apply_lookahead(view(table), raw, obs);
 }
 
 std::optional<StateId> choose_initial(const NonBlocking& nb, const DeltaTable& table,
                                       ObservationBits o0) {
-  for (StateId s : nb.automaton.initial_states())
-    if (s < table.num_states() && !table.best(s, o0).empty()) return s;
-  return std::nullopt;
+  const runtime::InitialChoice c =
+      runtime::choose_initial(view(table, nb.automaton.initial_states()), o0);
+  if (!c.found) return std::nullopt;
+  return c.state;
 }
 
 namespace {

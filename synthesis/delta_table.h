@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "frontend/diagnostic.h"
+#include "runtime/ltlc_runtime.h"
 #include "synthesis/nonblocking.h"
 #include "synthesis/signature.h"
 
@@ -86,26 +87,10 @@ struct DeltaTable {
   std::span<const EnabledCube> enabled(StateId s, ObservationBits o) const;
 };
 
-/// Packs the bits of `o` selected by `mask` into the low bits (pext).
-constexpr std::uint32_t pack_bits(std::uint32_t o, std::uint32_t mask) {
-  std::uint32_t r = 0;
-  std::uint32_t out = 1;
-  for (std::uint32_t m = mask; m != 0; m &= m - 1) {
-    if (o & m & (~m + 1)) r |= out;
-    out <<= 1;
-  }
-  return r;
-}
-/// Inverse of pack_bits (pdep).
-constexpr std::uint32_t unpack_bits(std::uint32_t packed, std::uint32_t mask) {
-  std::uint32_t r = 0;
-  std::uint32_t in = 1;
-  for (std::uint32_t m = mask; m != 0; m &= m - 1) {
-    if (packed & in) r |= m & (~m + 1);
-    in <<= 1;
-  }
-  return r;
-}
+/// Packs the bits of `o` selected by `mask` into the low bits (pext), and the
+/// inverse (pdep): the runtime's, shared with the generated code.
+using runtime::pack_bits;
+using runtime::unpack_bits;
 
 struct DeltaOptions {
   Policy policy = Policy::FewestFirst;

@@ -21,7 +21,7 @@ function(ltlc_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(stage IN ITEMS frontend automata synthesis control verify cli codegen)
+foreach(stage IN ITEMS runtime frontend automata synthesis control verify pipeline cli codegen)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt")
     add_subdirectory(${stage})
   endif()

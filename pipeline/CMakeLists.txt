@@ -1,0 +1,1 @@
+# The pipeline library (ltlc::pipeline): filled in below.

@@ -1,0 +1,955 @@
+// ltlc runtime: the laws of a compiled task (Loizou & Kyriakopoulos, "Automatic Synthesis of
+// Multi-Agent Motion Tasks Based on LTL Specifications", CDC 2004), in one header-only C++17
+// file with no heap, no exceptions, no RTTI, no virtual calls and no recursion.
+//
+// ltlc's control library instantiates these templates (with double, and with dual numbers to
+// check the gradients), and `ltlc codegen` copies this file verbatim into every generated
+// controller header, which adds the task's tables and constants.  So the simulator, the
+// checker and the generated code compute the same numbers with the same code.
+//
+// Contents (see ltlc's docs/codegen.md, docs/control.md and docs/navigation.md):
+//   1. bits         pack_bits / unpack_bits / popcount
+//   2. Δ            step, apply_lookahead, choose_initial, supervise over explicit tables
+//   3. scalars      sat, switch_ramp, log_add_exp, softplus, saturate
+//   4. blending     c1, c2±, the guarded c2+·c3 (docs/errata.md E11), β, u = −k1∇φ + β·u2
+//   5. fading       the corrected eq. (6) (docs/errata.md E12) and the Fader state machine
+//   6. navigation   φ and ∇φ: printed, normalised (saturated) and pairwise forms, log space
+//   7. secondary    u2 = Σ −k(Ax + s_B·B) over active controllers, virtual timer rates
+//   8. observers    linear constraints over coordinates, distances and timers, & | ! in
+//                   three-valued (Kleene) logic
+//
+// All functions take plain pointers and sizes (or std::array via .data()); the caller owns
+// every buffer.  Numbers are templates on the scalar T (float, double, or a dual number
+// providing + − * /, comparisons and ADL exp/log/log1p); constants are double.
+#ifndef LTLC_RUNTIME_H
+#define LTLC_RUNTIME_H
+
+// Bumped whenever this file changes in a way a generated header can observe: two generated
+// headers embedding different runtimes cannot be used in one translation unit.
+#define LTLC_RUNTIME_VERSION 1
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+namespace ltlc {
+namespace runtime {
+
+/// Bit i = observation (or controller) i of a task.
+using Bits = std::uint32_t;
+
+// ============================================================================================
+// 1. Bits
+
+/// The bits of `o` selected by `mask`, packed into the low bits (x86 pext).
+constexpr Bits pack_bits(Bits o, Bits mask) noexcept {
+  Bits r = 0u;
+  Bits out = 1u;
+  for (Bits m = mask; m != 0u; m &= m - 1u) {
+    if ((o & m & (~m + 1u)) != 0u) r |= out;
+    out <<= 1u;
+  }
+  return r;
+}
+
+/// Inverse of pack_bits (x86 pdep).
+constexpr Bits unpack_bits(Bits packed, Bits mask) noexcept {
+  Bits r = 0u;
+  Bits in = 1u;
+  for (Bits m = mask; m != 0u; m &= m - 1u) {
+    if ((packed & in) != 0u) r |= m & (~m + 1u);
+    in <<= 1u;
+  }
+  return r;
+}
+
+constexpr unsigned popcount(Bits v) noexcept {
+  unsigned n = 0;
+  for (; v != 0u; v &= v - 1u) ++n;
+  return n;
+}
+
+/// Index of the lowest set bit (v ≠ 0).
+constexpr unsigned lowest_bit(Bits v) noexcept {
+  unsigned n = 0;
+  for (; v != 0u && (v & 1u) == 0u; v >>= 1u) ++n;
+  return n;
+}
+
+// ============================================================================================
+// 2. Δ over explicit tables (paper Sec. III; ltlc's docs/synthesis.md)
+//
+// Δ(s, O, current vector) is stored per state s as one cell per valuation of the
+// observations s reads: the ordered best choices (the first is taken unless the current
+// vector is among them: the paper's l_active rule) and, for the sticky policy, every
+// enabled edge as a controller cube.  The element types are the caller's (the generated
+// headers use the smallest index types); fields: Row {reads, first_cell}, Cell
+// {first_choice, num_choices, first_cube, num_cubes}, Choice {controllers, free, next or
+// successor, edge}, Cube {mask, value, next or successor, edge}.
+
+enum class StepStatus : std::uint8_t {
+  Ok,
+  NoActivatableLabel,  ///< no allowed edge can be enabled under these observations
+  InvalidState,        ///< the current state is not a state of the table
+};
+
+struct StepResult {
+  std::uint32_t next;  ///< the state after this sample
+  Bits controllers;    ///< the controller vector to apply (free controllers off)
+  Bits free;           ///< controllers the taken label leaves free ("don't care")
+  std::uint32_t edge;  ///< edge of the pruned automaton
+  StepStatus status;
+};
+
+template <class Row, class Cell, class Choice, class Cube, class InitialState>
+struct DeltaTables {
+  const Row* rows;
+  std::size_t num_states;
+  const Cell* cells;
+  const Choice* choices;
+  const Cube* cubes;
+  const InitialState* initial_states;  ///< in order: S_{0,f} takes the first that can move
+  std::size_t num_initial_states;
+  Bits all_controllers;
+  bool sticky;  ///< keep the current vector while it enables an allowed edge
+};
+
+namespace detail {
+// The successor field is `next` in generated tables and `successor` in ltlc's own.
+template <class C>
+constexpr auto successor_of(const C& c, int) noexcept
+    -> decltype(static_cast<std::uint32_t>(c.next)) {
+  return static_cast<std::uint32_t>(c.next);
+}
+template <class C>
+constexpr auto successor_of(const C& c, long) noexcept
+    -> decltype(static_cast<std::uint32_t>(c.successor)) {
+  return static_cast<std::uint32_t>(c.successor);
+}
+}  // namespace detail
+
+/// One sampling instant: Δ's answer in state `current` under `observations` with the vector
+/// `current_vector` now applied.  On failure `next` is `current` and `controllers` is
+/// `current_vector`.
+template <class Tables>
+constexpr StepResult step(const Tables& t, std::uint32_t current, Bits observations,
+                          Bits current_vector) noexcept {
+  if (current >= t.num_states) {
+    return {current, current_vector, 0u, 0u, StepStatus::InvalidState};
+  }
+  const auto& row = t.rows[current];
+  const auto& c =
+      t.cells[static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads)];
+  if (c.num_choices == 0u) {
+    return {current, current_vector, 0u, 0u, StepStatus::NoActivatableLabel};
+  }
+  if (t.sticky) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(c.num_cubes); ++i) {
+      const auto& k = t.cubes[static_cast<std::size_t>(c.first_cube) + i];
+      if ((current_vector & k.mask) == k.value) {
+        return {detail::successor_of(k, 0), current_vector & t.all_controllers,
+                t.all_controllers & ~static_cast<Bits>(k.mask), static_cast<std::uint32_t>(k.edge),
+                StepStatus::Ok};
+      }
+    }
+  }
+  std::size_t pick = static_cast<std::size_t>(c.first_choice);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(c.num_choices); ++i) {
+    if (t.choices[static_cast<std::size_t>(c.first_choice) + i].controllers == current_vector) {
+      pick = static_cast<std::size_t>(c.first_choice) + i;
+      break;
+    }
+  }
+  const auto& ch = t.choices[pick];
+  return {detail::successor_of(ch, 0), static_cast<Bits>(ch.controllers),
+          static_cast<Bits>(ch.free), static_cast<std::uint32_t>(ch.edge), StepStatus::Ok};
+}
+
+/// docs/errata.md E6 "lookahead": the controllers step `r` leaves free take the values
+/// Δ(r.next, observations) gives them, so a don't-care step already applies the next
+/// state's vector.
+template <class Tables>
+constexpr Bits apply_lookahead(const Tables& t, const StepResult& r, Bits observations) noexcept {
+  if (r.status != StepStatus::Ok || r.free == 0u) return r.controllers;
+  const StepResult n = step(t, r.next, observations, r.controllers);
+  if (n.status != StepStatus::Ok) return r.controllers;
+  return (r.controllers & ~r.free) | (n.controllers & r.free);
+}
+
+struct InitialChoice {
+  std::uint32_t state;
+  bool found;  ///< false: no initial state has an activatable label (S_{0,f} is empty)
+};
+
+/// Paper S_{0,f}: the first initial state for which some label can be activated under the
+/// initial observations.
+template <class Tables>
+constexpr InitialChoice choose_initial(const Tables& t, Bits observations) noexcept {
+  for (std::size_t i = 0; i < t.num_initial_states; ++i) {
+    const auto s = static_cast<std::uint32_t>(t.initial_states[i]);
+    if (s >= t.num_states) continue;
+    const auto& row = t.rows[s];
+    if (t.cells[static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads)]
+            .num_choices != 0u) {
+      return {s, true};
+    }
+  }
+  return {0u, false};
+}
+
+/// The supervisor of one run: trivially copyable, no allocation.
+struct SupervisorState {
+  std::uint32_t state = 0;
+  Bits controllers = 0;  ///< the vector applied since the last sample
+  bool started = false;  ///< false until the first successful supervise()
+};
+
+/// One sampling instant of the closed loop (paper Fig. 2): the first call chooses s0 by
+/// S_{0,f}; every call applies Δ with the applied vector as the current one and, with
+/// `lookahead`, the lookahead of apply_lookahead.  Failures leave `s` unchanged.
+template <class Tables>
+constexpr StepResult supervise(const Tables& t, SupervisorState& s, Bits observations,
+                               bool lookahead) noexcept {
+  if (!s.started) {
+    const InitialChoice init = choose_initial(t, observations);
+    if (!init.found) return {s.state, s.controllers, 0u, 0u, StepStatus::NoActivatableLabel};
+    s.state = init.state;
+    s.started = true;
+  }
+  StepResult r = step(t, s.state, observations, s.controllers);
+  if (r.status != StepStatus::Ok) return r;
+  if (lookahead) r.controllers = apply_lookahead(t, r, observations);
+  s.state = r.next;
+  s.controllers = r.controllers;
+  return r;
+}
+
+// ============================================================================================
+// 3. Scalar functions
+
+/// false for ±∞ and NaN (also for dual numbers, whose comparisons look at the value).
+template <class T>
+constexpr bool is_finite(const T& v) noexcept {
+  return v - v == T(0);
+}
+
+/// sat(x) of eq. (3): clamp(x, −1, 1).
+template <class T>
+constexpr T sat(const T& x) noexcept {
+  return x <= T(-1) ? T(-1) : (x >= T(1) ? T(1) : x);
+}
+
+/// s_k(x, a) = ½(sat((2/k)(x − a) − 1) + 1) of eq. (4): a ramp from 0 at x = a to 1 at
+/// x = a + k (k > 0).
+template <class T>
+constexpr T switch_ramp(const T& x, const T& a, const T& k) noexcept {
+  return T(0.5) * (sat(T(2) / k * (x - a) - T(1)) + T(1));
+}
+
+/// ln(e^a + e^b), stable for large |a − b| and for a or b = −∞.
+template <class T>
+T log_add_exp(const T& a, const T& b) noexcept {
+  using std::exp;
+  using std::log1p;
+  const T minus_inf = T(-std::numeric_limits<double>::infinity());
+  if (a == minus_inf) return b;
+  if (b == minus_inf) return a;
+  if (a >= b) return a + log1p(exp(b - a));
+  return b + log1p(exp(a - b));
+}
+
+/// softplus(y) = ln(1 + e^y), stable for large |y|; softplus(−∞) = 0.
+template <class T>
+T softplus(const T& y) noexcept {
+  using std::exp;
+  using std::log1p;
+  if (y > T(0)) return y + log1p(exp(-y));
+  return log1p(exp(y));
+}
+
+/// The C² saturation σ(z) = 1 − (1 − min(z, 1))³ (docs/navigation.md) and σ′.
+template <class T>
+constexpr T saturate(const T& z) noexcept {
+  if (z >= T(1)) return T(1);
+  const T u = T(1) - z;
+  return T(1) - u * u * u;
+}
+template <class T>
+constexpr T saturate_slope(const T& z) noexcept {
+  if (z >= T(1)) return T(0);
+  const T u = T(1) - z;
+  return T(3) * u * u;
+}
+
+// ============================================================================================
+// 4. The blended global controller of paper Sec. IV, eq. (5)-(7)
+
+template <class T>
+struct BlendWeights {
+  T c1;          ///< s_{ε1/2}(k1‖∇φ‖² − ε1/2, ε1/2)
+  T c2_minus;    ///< s_{ε2}(−u2·∇φ, 0)
+  T c2_plus;     ///< s_{ε2}(u2·∇φ, 0)
+  T c2_plus_c3;  ///< c2+·c3, guarded (docs/errata.md E11)
+  T beta;        ///< c1·(c2− + c2+·c3)
+};
+
+/// β of eq. (5) from g2 = ‖∇φ‖² and p = u2·∇φ.  c3 = s_1(N/p, 0), N = k1 g2 − ε1/2, appears
+/// only as c2+·c3, which is 0 for p ≤ 0 or c1 = 0; otherwise c3 = 1 if N ≥ p, else
+/// max(N, 0)/p: no division by 0 and no 0·NaN (docs/errata.md E11).
+template <class T>
+constexpr BlendWeights<T> blend_weights_from(const T& g2, const T& p, double k1, double eps1,
+                                             double eps2) noexcept {
+  const T budget = T(k1) * g2 - T(eps1) / T(2);
+  BlendWeights<T> w{T(0), T(0), T(0), T(0), T(0)};
+  w.c1 = switch_ramp(budget, T(eps1) / T(2), T(eps1) / T(2));
+  w.c2_minus = switch_ramp(-p, T(0), T(eps2));
+  w.c2_plus = switch_ramp(p, T(0), T(eps2));
+  if (p > T(0) && w.c1 > T(0)) {
+    const T c3 = budget >= p ? T(1) : (budget < T(0) ? T(0) : budget) / p;
+    w.c2_plus_c3 = w.c2_plus * c3;
+  }
+  w.beta = w.c1 * (w.c2_minus + w.c2_plus_c3);
+  return w;
+}
+
+/// β of eq. (5) for the gradient ∇φ and the secondary signal u2 (n entries each).
+template <class T>
+constexpr BlendWeights<T> blend_weights(const T* grad_phi, const T* u2, std::size_t n, double k1,
+                                        double eps1, double eps2) noexcept {
+  T g2 = T(0);
+  T p = T(0);
+  for (std::size_t c = 0; c < n; ++c) {
+    g2 += grad_phi[c] * grad_phi[c];
+    p += u2[c] * grad_phi[c];
+  }
+  return blend_weights_from(g2, p, k1, eps1, eps2);
+}
+
+/// u = −k1∇φ + β·u2 (eq. 7 with u2 = u2*, the faded secondary signal).
+template <class T>
+constexpr void global_control(const T* grad_phi, const T* u2, std::size_t n, double k1,
+                              const T& beta, T* u) noexcept {
+  for (std::size_t c = 0; c < n; ++c) {
+    u[c] = -T(k1) * grad_phi[c];
+    if (beta != T(0)) u[c] += beta * u2[c];
+  }
+}
+
+// ============================================================================================
+// 5. Fading, eq. (6) as corrected in docs/errata.md E12
+
+/// u2*(τ) = (1 − τ/ε3)·u⁻ + (τ/ε3)·u2 for 0 ≤ τ ≤ ε3, u2 afterwards (weights
+/// s_{ε3}(ε3 − τ, 0) and s_{ε3}(τ, 0)); `out` may alias `u2`.
+template <class T>
+constexpr void fade(const T& tau, double eps3, const T* u_minus, const T* u2, T* out,
+                    std::size_t n) noexcept {
+  const T w_old = switch_ramp(T(eps3) - tau, T(0), T(eps3));
+  const T w_new = switch_ramp(tau, T(0), T(eps3));
+  if (w_old == T(0)) {
+    for (std::size_t c = 0; c < n; ++c) out[c] = u2[c];
+    return;
+  }
+  for (std::size_t c = 0; c < n; ++c) out[c] = w_old * u_minus[c] + w_new * u2[c];
+}
+
+/// Tracks t_Tr and u⁻ (docs/errata.md E12): a fade starts whenever the *set* of active
+/// controllers changes, from the u2* applied just before the change.  The first
+/// set_active() only records the set.  `Vector` holds u⁻ (std::array, or the caller's
+/// vector type with data() and size()).
+template <class T, class Vector, class BitsT = Bits>
+class Fader {
+ public:
+  constexpr explicit Fader(double eps3) noexcept : eps3_(eps3) {}
+  constexpr Fader(double eps3, const Vector& zero) : eps3_(eps3), u_minus_(zero) {}
+
+  /// Declares the active set `controllers` from time t on.
+  constexpr void set_active(BitsT controllers, const T& t, const Vector& u2_star_before) {
+    if (!initialised_) {
+      initialised_ = true;
+      active_ = controllers;
+      return;
+    }
+    if (controllers == active_) return;
+    active_ = controllers;
+    has_switched_ = true;
+    t_tr_ = t;
+    u_minus_ = u2_star_before;
+    ++switches_;
+  }
+  /// u2*(t) for the current controllers' raw signal u2(t) (n entries; `out` may alias u2).
+  constexpr void apply(const T& t, const T* u2, T* out, std::size_t n) const noexcept {
+    if (!has_switched_) {
+      for (std::size_t c = 0; c < n; ++c) out[c] = u2[c];
+      return;
+    }
+    fade(t - t_tr_, eps3_, u_minus_.data(), u2, out, n);
+  }
+  constexpr BitsT active() const noexcept { return active_; }
+  constexpr bool fading(const T& t) const noexcept { return has_switched_ && t - t_tr_ < T(eps3_); }
+  constexpr const T& switch_time() const noexcept { return t_tr_; }
+  constexpr std::uint32_t switch_count() const noexcept { return switches_; }
+
+ private:
+  double eps3_;
+  BitsT active_ = 0u;
+  bool initialised_ = false;
+  bool has_switched_ = false;
+  T t_tr_ = T(0);
+  std::uint32_t switches_ = 0u;
+  Vector u_minus_{};
+};
+
+// ============================================================================================
+// 6. Navigation functions φ : F → [0, 1] (paper Sec. IV; docs/navigation.md)
+//
+//   φ = γ̂ / (γ̂^k + Ĝ)^{1/k},  evaluated as exp(ln γ̂ − ln Ĝ/k − softplus(ln r)/k),
+//   ln r = k ln γ̂ − ln Ĝ, with ln Ĝ a sum of logarithms (never a product), and
+//   ∇φ = Ĝ^{−1/k}(1 + r)^{−1/k−1}(∇γ̂ − (γ̂/k)∇ln Ĝ), finite at the goal.
+//
+// Ĝ by kind:
+//   Printed:    G·β_0, G = Π_R g_R over the 2^{|P|}−1 relations R ⊆ P, raw β_ij, γ_ref = 1.
+//   Normalised: (Π_R g_R(β̂)/G_far)·Π_i w_i with saturated β̂_ij = σ(β_ij/β_s) and
+//               w_i = β_0i/(R_W − r_i)².
+//   Pairwise:   Π over pairs closer than d_s of ĝ_1(β̂_ij)/ĝ_1(1), times Π_i w_i.
+// Outside the open free space (contact, leaving the disk workspace, or a non-finite
+// coordinate) φ = 1, ∇φ = 0 and feasible = false.
+
+enum class NavKind : std::uint8_t { Printed, Normalised, Pairwise };
+
+/// A pair (i < j) of robots with (r_i + r_j)² and β_s = d_s² − (r_i + r_j)².
+template <class Index>
+struct NavPair {
+  Index i;
+  Index j;
+  double contact;
+  double beta_s;
+};
+
+/// The constants of one navigation function; the tables are the caller's.
+template <class Pair>
+struct NavModel {
+  NavKind kind;
+  std::size_t robots;             ///< m
+  double centre_x, centre_y;      ///< workspace disk centre
+  const double* goal;             ///< g, stacked like x (2m)
+  const double* wall;             ///< (R_W − r_i)² (m)
+  const double* ln_wall;          ///< ln (R_W − r_i)² (m)
+  double k;                       ///< NF exponent (docs/errata.md E9: k_nf), k ≥ 1
+  double lambda;                  ///< RVF λ
+  double inv_h;                   ///< 1/h of the RVF
+  double saturation_distance_sq;  ///< d_s²: pairs closer than this count (Pairwise)
+  double ln_g_far;                ///< ln G_far (Normalised; 0 otherwise)
+  double pairwise_far;            ///< ln ĝ_1(1) = ln(1 + λ/2) (Pairwise)
+  /// Printed/Normalised: every pair in lexicographic order.  Pairwise: the candidate
+  /// pairs, in lexicographic order; those closer than d_s are used (all pairs, or the
+  /// candidates of a neighbour search).
+  const Pair* pairs;
+  std::size_t num_pairs;
+  /// Relations R ∈ [1, 2^{|P|}) as bitmasks over the pairs: |R| and the lowest pair of R
+  /// (index 0 unused), and C(|P|, l) per level l (Printed/Normalised).
+  const std::uint8_t* relation_level;
+  const std::uint8_t* relation_low;
+  const std::uint32_t* level_size;
+  std::size_t num_relations;
+};
+
+/// Work arrays of one evaluation, provided by the caller.  Sizes: m for qx, qy, beta0;
+/// num_pairs (at least 1) for bh, dbh, dx, dy, weight, close; num_pairs + 1 for level_sum,
+/// kappa; num_relations + 1 for b, part; 2m for dgamma, dlnG.
+template <class T>
+struct NavWork {
+  T* qx;
+  T* qy;
+  T* beta0;
+  T* bh;
+  T* dbh;
+  T* dx;
+  T* dy;
+  T* weight;
+  std::uint32_t* close;  ///< Pairwise: which pairs are closer than d_s
+  T* level_sum;
+  T* kappa;
+  T* b;
+  T* part;
+  T* dgamma;
+  T* dlnG;
+};
+
+/// The value of φ and the logarithmic pieces of Ĝ.
+template <class T>
+struct NavValue {
+  T phi;
+  bool feasible;
+  std::uint32_t close_pairs;  ///< Pairwise: pairs closer than d_s (0 for the other kinds)
+  T ln_gamma_hat;             ///< ln(γ_d/γ_ref); −∞ at the goal
+  T ln_G;                     ///< Σ_R ln g_R, or Σ_{close p} ln(ĝ_1(β̂_p)/ĝ_1(1)) (Pairwise)
+  T ln_G_far;
+  T ln_workspace;  ///< Σ_i ln β_0i (Printed) or Σ_i ln w_i
+};
+
+/// γ_d(x) = Σ_i ‖x_i − g_i‖².
+template <class T>
+constexpr double goal_distance_squared(const double* goal, const T* x,
+                                       std::size_t robots) noexcept {
+  double s = 0.0;
+  for (std::size_t i = 0; i < robots; ++i) {
+    const double ex = static_cast<double>(x[2 * i]) - goal[2 * i];
+    const double ey = static_cast<double>(x[2 * i + 1]) - goal[2 * i + 1];
+    s += ex * ex + ey * ey;
+  }
+  return s;
+}
+
+/// γ_ref of a run: γ_d(x_0) so that γ̂(x_0) = 1 (docs/navigation.md), 1 if x_0 is the goal;
+/// the printed form is not normalised (γ_ref = 1).
+constexpr double reference_gamma(NavKind kind, double gamma_at_start) noexcept {
+  if (kind == NavKind::Printed) return 1.0;
+  return gamma_at_start > 0.0 ? gamma_at_start : 1.0;
+}
+
+/// The obstacle term of the relation forms: ln G = Σ_R ln g_R from the pair proximities bh
+/// (β̂, or β for Printed), and with `want_gradient` the pair weights W_p = ∂ln G/∂β̂_p.
+/// RPF b_R = Σ_{p∈R} β̂_p by the lowest-pair recurrence, S_l = Σ_{R∈L_l} ln b_R, RVF
+/// g_R = b + λρ, ρ = b/(b + C), C = B_{R^c}^{1/h} = exp((S_l − ln b)/h), all through
+/// L = ln(b + C) so that C may over- or underflow harmlessly.  `g_out` (may be null)
+/// receives g_R per relation (index 0 unused).
+template <class T, class Pair>
+T relation_obstacle(const NavModel<Pair>& m, const NavWork<T>& w, bool want_gradient,
+                    T* g_out) noexcept {
+  using std::exp;
+  using std::log;
+  const std::size_t np = m.num_pairs;
+  const std::size_t nrel = m.num_relations;
+  const T lambda = T(m.lambda);
+  const T inv_h = T(m.inv_h);
+  for (std::size_t l = 0; l <= np; ++l) {
+    w.level_sum[l] = T(0);
+    w.kappa[l] = T(0);
+  }
+  // part[R] holds ln b_R until the second loop replaces it by a_R − τ_R/b_R.
+  w.b[0] = T(0);
+  for (std::size_t R = 1; R <= nrel; ++R) {
+    w.b[R] = w.b[R & (R - 1)] + w.bh[m.relation_low[R]];
+    w.part[R] = log(w.b[R]);
+    w.level_sum[m.relation_level[R]] += w.part[R];
+  }
+  T ln_G = T(0);
+  for (std::size_t R = 1; R <= nrel; ++R) {
+    const std::size_t l = m.relation_level[R];
+    const bool single = m.level_size[l] == 1u;
+    const T b = w.b[R];
+    const T lnb = w.part[R];
+    const T lnC = single ? T(0) : (w.level_sum[l] - lnb) * inv_h;
+    const T L = log_add_exp(lnb, lnC);
+    const T rho = exp(lnb - L);
+    const T one_minus_rho = exp(lnC - L);
+    const T g = b + lambda * rho;
+    ln_G += log(g);
+    if (g_out != nullptr) g_out[R] = g;
+    if (want_gradient) {
+      const T inv_bc = exp(-L);  // 1/(b + C)
+      const T a = (T(1) + lambda * one_minus_rho * inv_bc) / g;
+      T tau_b = T(0);
+      if (!single) {
+        w.kappa[l] += -lambda * rho * one_minus_rho * inv_h / g;
+        tau_b = -lambda * one_minus_rho * inv_bc * inv_h / g;
+      }
+      w.part[R] = a - tau_b;
+    }
+  }
+  if (!want_gradient) return ln_G;
+  // W_p = Σ_{R∋p} ω_R with ω_R = a_R − τ_R/b_R + κ_l/b_R.
+  for (std::size_t p = 0; p < np; ++p) w.weight[p] = T(0);
+  for (std::size_t R = 1; R <= nrel; ++R) {
+    const T omega = w.part[R] + w.kappa[m.relation_level[R]] / w.b[R];
+    for (std::size_t bits = R; bits != 0; bits &= bits - 1) {
+      w.weight[m.relation_low[bits]] += omega;
+    }
+  }
+  return ln_G;
+}
+
+/// ln G_far = ln Π_R g_R at β̂ ≡ 1, the normalising constant of the normalised form.
+template <class Pair>
+double relation_far_value(const NavModel<Pair>& m, const NavWork<double>& w) noexcept {
+  for (std::size_t p = 0; p < m.num_pairs; ++p) w.bh[p] = 1.0;
+  return relation_obstacle<double>(m, w, false, nullptr);
+}
+
+/// φ (and ∇φ into `grad` unless null) at x (2m coordinates) for the run's γ_ref
+/// (reference_gamma).  `relation_g` (may be null) receives g_R per relation.
+template <class T, class Pair>
+NavValue<T> navigation(const NavModel<Pair>& m, const T* x, double gamma_ref, const NavWork<T>& w,
+                       T* grad, T* relation_g = nullptr) noexcept {
+  using std::exp;
+  using std::log;
+  const std::size_t robots = m.robots;
+  const std::size_t n = 2 * robots;
+  NavValue<T> out{T(1), false, 0u, T(0), T(0), T(0), T(0)};
+  if (grad != nullptr) {
+    for (std::size_t c = 0; c < n; ++c) grad[c] = T(0);
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!is_finite(x[c])) return out;
+  }
+  // Workspace: β_0i = (R_W − r_i)² − ‖x_i − c‖².
+  for (std::size_t i = 0; i < robots; ++i) {
+    w.qx[i] = x[2 * i] - T(m.centre_x);
+    w.qy[i] = x[2 * i + 1] - T(m.centre_y);
+    w.beta0[i] = T(m.wall[i]) - (w.qx[i] * w.qx[i] + w.qy[i] * w.qy[i]);
+    if (!(w.beta0[i] > T(0))) return out;
+  }
+  // Pairs: β_ij = ‖x_i − x_j‖² − (r_i + r_j)², saturated β̂ = σ(β/β_s) except Printed.
+  // Pairwise keeps only the pairs closer than d_s (contact implies closeness), compacted
+  // in their given order.
+  const bool pairwise = m.kind == NavKind::Pairwise;
+  std::size_t used = 0;
+  for (std::size_t p = 0; p < m.num_pairs; ++p) {
+    const auto& pr = m.pairs[p];
+    const std::size_t i = static_cast<std::size_t>(pr.i), j = static_cast<std::size_t>(pr.j);
+    const T dx = x[2 * i] - x[2 * j];
+    const T dy = x[2 * i + 1] - x[2 * j + 1];
+    if (pairwise && !(dx * dx + dy * dy < T(m.saturation_distance_sq))) continue;
+    const T beta = dx * dx + dy * dy - T(pr.contact);
+    if (!(beta > T(0))) return out;
+    w.dx[used] = dx;
+    w.dy[used] = dy;
+    if (m.kind == NavKind::Printed) {
+      w.bh[used] = beta;
+      w.dbh[used] = T(1);
+    } else {
+      const T z = beta / T(pr.beta_s);
+      w.bh[used] = saturate(z);
+      w.dbh[used] = saturate_slope(z) / T(pr.beta_s);
+    }
+    if (pairwise) w.close[used] = static_cast<std::uint32_t>(p);
+    ++used;
+  }
+  // Obstacle term.
+  T ln_G = T(0);
+  if (pairwise) {
+    // ĝ_1(b) = b + λb/(b + 1), relative to ĝ_1(1): pairs beyond d_s contribute 0.
+    const T lambda = T(m.lambda);
+    for (std::size_t q = 0; q < used; ++q) {
+      const T b = w.bh[q];
+      const T bp1 = b + T(1);
+      const T g = b + lambda * b / bp1;
+      ln_G += log(g);
+      if (grad != nullptr) w.weight[q] = (T(1) + lambda / (bp1 * bp1)) / g;
+    }
+    ln_G = ln_G - T(static_cast<double>(used) * m.pairwise_far);
+    out.close_pairs = static_cast<std::uint32_t>(used);
+  } else if (m.num_pairs > 0) {
+    ln_G = relation_obstacle<T, Pair>(m, w, grad != nullptr, relation_g);
+  }
+  // Workspace term: ln β_0i (Printed) or ln w_i = ln β_0i − ln (R_W − r_i)².
+  T ln_ws = T(0);
+  for (std::size_t i = 0; i < robots; ++i) {
+    ln_ws += log(w.beta0[i]);
+    if (m.kind != NavKind::Printed) ln_ws -= T(m.ln_wall[i]);
+  }
+  // γ̂ = γ_d/γ_ref and ∇γ̂ = 2(x − g)/γ_ref.
+  const double gref = m.kind == NavKind::Printed ? 1.0 : gamma_ref;
+  T gamma = T(0);
+  for (std::size_t i = 0; i < robots; ++i) {
+    const T ex = x[2 * i] - T(m.goal[2 * i]);
+    const T ey = x[2 * i + 1] - T(m.goal[2 * i + 1]);
+    gamma += ex * ex + ey * ey;
+    w.dgamma[2 * i] = T(2.0 / gref) * ex;
+    w.dgamma[2 * i + 1] = T(2.0 / gref) * ey;
+  }
+  const T gamma_hat = gamma / T(gref);
+  const T ln_G_hat = ln_G - T(m.ln_g_far) + ln_ws;
+  const T k = T(m.k);
+  out.feasible = true;
+  out.ln_G = ln_G;
+  out.ln_G_far = T(m.ln_g_far);
+  out.ln_workspace = ln_ws;
+  T sp = T(0);
+  if (gamma_hat == T(0)) {
+    out.phi = T(0);
+    out.ln_gamma_hat = T(-std::numeric_limits<double>::infinity());
+  } else {
+    const T ln_gamma_hat = log(gamma_hat);
+    out.ln_gamma_hat = ln_gamma_hat;
+    sp = softplus(k * ln_gamma_hat - ln_G_hat);
+    out.phi = exp(ln_gamma_hat - ln_G_hat / k - sp / k);
+    if (out.phi > T(1)) out.phi = T(1);  // rounding only
+  }
+  if (grad == nullptr) return out;
+  // ∇ln Ĝ = Σ_p W_p ∇β̂_p + Σ_i ∇ln β_0i.
+  for (std::size_t c = 0; c < n; ++c) w.dlnG[c] = T(0);
+  for (std::size_t q = 0; q < used; ++q) {
+    const auto& pr = m.pairs[pairwise ? static_cast<std::size_t>(w.close[q]) : q];
+    const std::size_t i = static_cast<std::size_t>(pr.i), j = static_cast<std::size_t>(pr.j);
+    const T c = T(2) * w.weight[q] * w.dbh[q];
+    const T gx = c * w.dx[q];
+    const T gy = c * w.dy[q];
+    w.dlnG[2 * i] += gx;
+    w.dlnG[2 * i + 1] += gy;
+    w.dlnG[2 * j] -= gx;
+    w.dlnG[2 * j + 1] -= gy;
+  }
+  for (std::size_t i = 0; i < robots; ++i) {
+    const T c = T(-2) / w.beta0[i];
+    w.dlnG[2 * i] += c * w.qx[i];
+    w.dlnG[2 * i + 1] += c * w.qy[i];
+  }
+  const T factor = exp(-ln_G_hat / k - (T(1) + T(1) / k) * sp);
+  for (std::size_t c = 0; c < n; ++c) {
+    grad[c] = factor * (w.dgamma[c] - gamma_hat / k * w.dlnG[c]);
+  }
+  return out;
+}
+
+/// Fixed-size storage for NavWork (the generated headers keep it on the stack, except the
+/// two per-relation arrays of NavScratch).
+template <class T, std::size_t Robots, std::size_t Pairs>
+struct NavArrays {
+  std::array<T, Robots> qx{}, qy{}, beta0{};
+  std::array<T, Pairs + 1> bh{}, dbh{}, dx{}, dy{}, weight{}, level_sum{}, kappa{};
+  std::array<std::uint32_t, Pairs + 1> close{};
+  std::array<T, 2 * Robots> dgamma{}, dlnG{};
+  NavWork<T> work(T* b, T* part) noexcept {
+    return {qx.data(),    qy.data(), beta0.data(),  bh.data(),     dbh.data(),
+            dx.data(),    dy.data(), weight.data(), close.data(),  level_sum.data(),
+            kappa.data(), b,         part,          dgamma.data(), dlnG.data()};
+  }
+};
+
+// ============================================================================================
+// 7. Secondary controllers and virtual timers (paper Sec. IV)
+
+/// Per controller bit: [first, first + count) of the term and offset tables.
+struct LinearRange {
+  std::uint32_t first_term;
+  std::uint32_t num_terms;
+  std::uint32_t first_offset;
+  std::uint32_t num_offsets;
+};
+/// A non-zero entry of A: row, column, value (row-major order within a controller).
+struct LinearTerm {
+  std::uint32_t row;
+  std::uint32_t col;
+  double value;
+};
+/// A non-zero entry of s_B·B.
+struct LinearOffset {
+  std::uint32_t row;
+  double value;
+};
+
+/// u −= k(A x + s_B·B) for one linear controller; `ax` is scratch of n entries.
+template <class T>
+constexpr void add_linear_law(const LinearTerm* terms, std::size_t num_terms,
+                              const LinearOffset* offsets, std::size_t num_offsets, double gain,
+                              const T* x, T* u, T* ax, std::size_t n) noexcept {
+  for (std::size_t d = 0; d < n; ++d) ax[d] = T(0);
+  for (std::size_t k = 0; k < num_terms; ++k) {
+    ax[terms[k].row] += T(terms[k].value) * x[terms[k].col];
+  }
+  for (std::size_t k = 0; k < num_offsets; ++k) ax[offsets[k].row] += T(offsets[k].value);
+  for (std::size_t d = 0; d < n; ++d) u[d] -= T(gain) * ax[d];
+}
+
+/// The linear controllers of a task, indexed by controller bit.
+struct SecondaryLaws {
+  const LinearRange* ranges;
+  const LinearTerm* terms;
+  const LinearOffset* offsets;
+  const double* gains;
+  std::size_t num_controllers;
+};
+
+/// u2 = Σ over active controllers of −k(A x + s_B·B) (the signals of simultaneously
+/// active controllers add); u and ax have n entries.
+template <class T>
+constexpr void secondary_signal(const SecondaryLaws& s, Bits active, const T* x, T* u, T* ax,
+                                std::size_t n) noexcept {
+  for (std::size_t d = 0; d < n; ++d) u[d] = T(0);
+  for (std::size_t c = 0; c < s.num_controllers; ++c) {
+    if (((active >> c) & 1u) == 0u) continue;
+    const LinearRange& r = s.ranges[c];
+    add_linear_law(s.terms + r.first_term, r.num_terms, s.offsets + r.first_offset, r.num_offsets,
+                   s.gains[c], x, u, ax, n);
+  }
+}
+
+/// ẋ of the virtual timer states: timer k runs (rate 1) while a controller of
+/// `controller_bits[k]` is active.
+template <class T>
+constexpr void timer_rates(const Bits* controller_bits, std::size_t timers, Bits active,
+                           T* rates) noexcept {
+  for (std::size_t k = 0; k < timers; ++k) {
+    rates[k] = (active & controller_bits[k]) != 0u ? T(1) : T(0);
+  }
+}
+
+// ============================================================================================
+// 8. Observers: Boolean combinations of linear constraints Σ coeff·var + constant OP 0
+
+enum class VariableKind : std::uint8_t {
+  Coordinate,     ///< x[a]
+  RobotDistance,  ///< ‖x_a − x_b‖ for the robots whose x coordinates are at a and b
+  PointDistance,  ///< ‖x_a − (px, py)‖
+  Timer,          ///< timers[a]
+};
+enum class Comparison : std::uint8_t { Less, LessEqual, Greater, GreaterEqual };
+
+struct ObserverTerm {
+  double coefficient;
+  VariableKind kind;
+  std::uint32_t a;
+  std::uint32_t b;
+  double px;
+  double py;
+};
+struct ObserverConstraint {
+  double constant;
+  std::uint32_t first_term;
+  std::uint32_t num_terms;
+  Comparison op;
+};
+/// One node of an observer in postfix order: a constraint (arg = its index), or ! (one
+/// operand), & and | (arg = number of operands).
+enum class ObserverOp : std::uint8_t { Constraint, Not, And, Or };
+struct ObserverNode {
+  ObserverOp op;
+  std::uint32_t arg;
+};
+/// The nodes [first_node, first_node + num_nodes) of one observer (0 nodes: always false).
+struct ObserverRange {
+  std::uint32_t first_node;
+  std::uint32_t num_nodes;
+};
+
+/// Kleene's three truth values.
+enum class Truth : std::uint8_t { False, True, Unknown };
+
+/// The value of one variable.
+template <class T>
+T variable_value(const ObserverTerm& t, const T* x, const T* timers) noexcept {
+  using std::hypot;
+  switch (t.kind) {
+    case VariableKind::Coordinate:
+      return x[t.a];
+    case VariableKind::RobotDistance:
+      return hypot(x[t.a] - x[t.b], x[t.a + 1] - x[t.b + 1]);
+    case VariableKind::PointDistance:
+      return hypot(x[t.a] - T(t.px), x[t.a + 1] - T(t.py));
+    case VariableKind::Timer:
+      return timers[t.a];
+  }
+  return T(0);
+}
+
+/// Σ coeff·var + constant of a constraint.
+template <class T>
+T constraint_value(const ObserverConstraint& c, const ObserverTerm* terms, const T* x,
+                   const T* timers) noexcept {
+  T s = T(c.constant);
+  for (std::size_t k = 0; k < c.num_terms; ++k) {
+    const ObserverTerm& t = terms[static_cast<std::size_t>(c.first_term) + k];
+    s += T(t.coefficient) * variable_value(t, x, timers);
+  }
+  return s;
+}
+
+template <class T>
+constexpr bool compare(const T& v, Comparison op) noexcept {
+  switch (op) {
+    case Comparison::Less:
+      return v < T(0);
+    case Comparison::LessEqual:
+      return v <= T(0);
+    case Comparison::Greater:
+      return v > T(0);
+    case Comparison::GreaterEqual:
+      return v >= T(0);
+  }
+  return false;
+}
+
+/// Evaluates one observer's postfix nodes in Kleene logic with `leaf(constraint index)`
+/// giving each constraint's truth; `stack` has `capacity` entries (ObserverProgram's
+/// stack_size suffices).  A conjunction with a false operand is false and a disjunction
+/// with a true one true, whatever the unknown operands.
+template <class Leaf>
+constexpr Truth evaluate_observer(const ObserverNode* nodes, std::size_t num_nodes, Leaf&& leaf,
+                                  Truth* stack, std::size_t capacity) noexcept {
+  if (num_nodes == 0) return Truth::False;
+  std::size_t top = 0;
+  for (std::size_t k = 0; k < num_nodes; ++k) {
+    const ObserverNode& nd = nodes[k];
+    switch (nd.op) {
+      case ObserverOp::Constraint:
+        if (top >= capacity) return Truth::Unknown;
+        stack[top++] = leaf(static_cast<std::size_t>(nd.arg));
+        break;
+      case ObserverOp::Not:
+        if (top < 1) return Truth::Unknown;
+        if (stack[top - 1] != Truth::Unknown) {
+          stack[top - 1] = stack[top - 1] == Truth::True ? Truth::False : Truth::True;
+        }
+        break;
+      case ObserverOp::And:
+      case ObserverOp::Or: {
+        const std::size_t count = static_cast<std::size_t>(nd.arg);
+        if (count > top) return Truth::Unknown;
+        const Truth decisive = nd.op == ObserverOp::And ? Truth::False : Truth::True;
+        bool decided = false, unknown = false;
+        for (std::size_t q = top - count; q < top; ++q) {
+          if (stack[q] == decisive) decided = true;
+          if (stack[q] == Truth::Unknown) unknown = true;
+        }
+        top -= count;
+        stack[top++] = decided   ? decisive
+                       : unknown ? Truth::Unknown
+                                 : (decisive == Truth::False ? Truth::True : Truth::False);
+        break;
+      }
+    }
+  }
+  return top == 1 ? stack[0] : Truth::Unknown;
+}
+
+/// The observers of a task, one per observation bit.
+struct ObserverProgram {
+  const ObserverTerm* terms;
+  const ObserverConstraint* constraints;
+  const ObserverNode* nodes;
+  const ObserverRange* observers;
+  std::size_t num_observers;
+  std::size_t stack_size;  ///< the largest stack one observer needs
+};
+
+/// Observer `i` at state x with timer values `timers` (two-valued).
+template <class T>
+bool observer_holds(const ObserverProgram& p, std::size_t i, const T* x, const T* timers,
+                    Truth* stack) noexcept {
+  const ObserverRange& r = p.observers[i];
+  auto leaf = [&](std::size_t k) {
+    const ObserverConstraint& c = p.constraints[k];
+    return compare(constraint_value(c, p.terms, x, timers), c.op) ? Truth::True : Truth::False;
+  };
+  return evaluate_observer(p.nodes + r.first_node, r.num_nodes, leaf, stack, p.stack_size) ==
+         Truth::True;
+}
+
+/// The observation bits at a sampling instant: bit i = observer i holds.
+template <class T>
+Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* stack) noexcept {
+  Bits o = 0u;
+  for (std::size_t i = 0; i < p.num_observers && i < 32; ++i) {
+    if (observer_holds(p, i, x, timers, stack)) o |= Bits{1} << i;
+  }
+  return o;
+}
+
+}  // namespace runtime
+}  // namespace ltlc
+
+#endif  // LTLC_RUNTIME_H

@@ -1,0 +1,120 @@
+// Built (not run) by tests/runtime/CMakeLists.txt with the strict flags of generated code:
+// every runtime template instantiated for float and double, so that a warning in any of
+// them fails the build.
+#include "runtime/ltlc_runtime.h"
+
+namespace rt = ltlc::runtime;
+
+namespace {
+
+struct Row {
+  rt::Bits reads;
+  std::uint8_t first_cell;
+};
+struct Cell {
+  std::uint8_t first_choice, num_choices, first_cube, num_cubes;
+};
+struct Choice {
+  rt::Bits controllers, free;
+  std::uint8_t next;
+  std::uint16_t edge;
+};
+struct Cube {
+  rt::Bits mask, value;
+  std::uint8_t next;
+  std::uint16_t edge;
+};
+enum class State : std::uint8_t { S0, S1 };
+
+constexpr std::array<Row, 2> kRows{{{0b1u, 0u}, {0u, 2u}}};
+constexpr std::array<Cell, 3> kCells{{{0u, 1u, 0u, 1u}, {1u, 1u, 1u, 1u}, {2u, 1u, 2u, 1u}}};
+constexpr std::array<Choice, 3> kChoices{
+    {{0b1u, 0u, 0u, 0u}, {0u, 0b1u, 1u, 1u}, {0b1u, 0u, 1u, 2u}}};
+constexpr std::array<Cube, 3> kCubes{
+    {{0b1u, 0b1u, 0u, 0u}, {0u, 0u, 1u, 1u}, {0b1u, 0b1u, 1u, 2u}}};
+constexpr std::array<State, 1> kInitial{{State::S0}};
+constexpr rt::DeltaTables<Row, Cell, Choice, Cube, State> kDelta{
+    kRows.data(), 2,    kCells.data(), kChoices.data(), kCubes.data(), kInitial.data(), 1,
+    0b1u,         false};
+constexpr rt::StepResult kFirst = rt::step(kDelta, 0u, 0u, 0u);
+static_assert(kFirst.status == rt::StepStatus::Ok && kFirst.controllers == 0b1u, "constexpr step");
+static_assert(rt::choose_initial(kDelta, 1u).found, "constexpr choose_initial");
+
+constexpr std::array<rt::NavPair<std::uint8_t>, 1> kPairs{{{0u, 1u, 0.04, 0.05}}};
+constexpr std::array<double, 4> kGoal{{0.5, 0.0, -0.5, 0.0}};
+constexpr std::array<double, 2> kWall{{1.0, 1.0}};
+constexpr std::array<double, 2> kLnWall{{0.0, 0.0}};
+constexpr std::array<std::uint8_t, 2> kLevel{{0u, 1u}};
+constexpr std::array<std::uint8_t, 2> kLow{{0u, 0u}};
+constexpr std::array<std::uint32_t, 2> kLevelSize{{1u, 1u}};
+
+template <class T>
+T exercise(rt::NavKind kind) {
+  const rt::NavModel<rt::NavPair<std::uint8_t>> m{kind,
+                                                  2,
+                                                  0.0,
+                                                  0.0,
+                                                  kGoal.data(),
+                                                  kWall.data(),
+                                                  kLnWall.data(),
+                                                  4.0,
+                                                  1.0,
+                                                  2.0,
+                                                  0.09,
+                                                  0.0,
+                                                  0.4,
+                                                  kPairs.data(),
+                                                  1,
+                                                  kLevel.data(),
+                                                  kLow.data(),
+                                                  kLevelSize.data(),
+                                                  1};
+  rt::NavArrays<T, 2, 1> arrays;
+  std::array<T, 2> b{}, part{};
+  const std::array<T, 4> x{{T(-0.2), T(0.1), T(0.3), T(-0.1)}};
+  std::array<T, 4> grad{}, u2{{T(0.1), T(0), T(0), T(0)}}, u{}, ax{};
+  const rt::NavValue<T> v =
+      rt::navigation<T>(m, x.data(), 1.0, arrays.work(b.data(), part.data()), grad.data());
+  const rt::BlendWeights<T> w = rt::blend_weights<T>(grad.data(), u2.data(), 4, 2.0, 0.01, 1e-3);
+  rt::global_control<T>(grad.data(), u2.data(), 4, 2.0, w.beta, u.data());
+  rt::Fader<T, std::array<T, 4>> fader(0.5);
+  fader.set_active(1u, T(0), u2);
+  fader.set_active(0u, T(0.1), u2);
+  fader.apply(T(0.2), u2.data(), u2.data(), 4);
+  const std::array<rt::LinearRange, 1> ranges{{{0u, 1u, 0u, 1u}}};
+  const std::array<rt::LinearTerm, 1> terms{{{0u, 0u, 1.0}}};
+  const std::array<rt::LinearOffset, 1> offsets{{{0u, -0.5}}};
+  const std::array<double, 1> gains{{6.0}};
+  const rt::SecondaryLaws laws{ranges.data(), terms.data(), offsets.data(), gains.data(), 1};
+  rt::secondary_signal<T>(laws, 1u, x.data(), u2.data(), ax.data(), 4);
+  const std::array<rt::Bits, 1> timer_bits{{1u}};
+  std::array<T, 1> rates{};
+  rt::timer_rates<T>(timer_bits.data(), 1, 1u, rates.data());
+  const std::array<rt::ObserverTerm, 2> oterms{
+      {{1.0, rt::VariableKind::RobotDistance, 0u, 2u, 0.0, 0.0},
+       {-1.0, rt::VariableKind::Timer, 0u, 0u, 0.0, 0.0}}};
+  const std::array<rt::ObserverConstraint, 2> cons{
+      {{-0.3, 0u, 1u, rt::Comparison::Greater}, {2.0, 1u, 1u, rt::Comparison::LessEqual}}};
+  const std::array<rt::ObserverNode, 4> nodes{{{rt::ObserverOp::Constraint, 0u},
+                                               {rt::ObserverOp::Not, 0u},
+                                               {rt::ObserverOp::Constraint, 1u},
+                                               {rt::ObserverOp::Or, 2u}}};
+  const std::array<rt::ObserverRange, 1> observers{{{0u, 4u}}};
+  const rt::ObserverProgram program{oterms.data(),    cons.data(), nodes.data(),
+                                    observers.data(), 1,           2};
+  std::array<rt::Truth, 2> stack{};
+  const rt::Bits o = rt::observe_bits<T>(program, x.data(), rates.data(), stack.data());
+  return v.phi + u[0] + u2[0] + rates[0] + T(static_cast<float>(o)) +
+         T(rt::goal_distance_squared(kGoal.data(), x.data(), 2));
+}
+
+}  // namespace
+
+float runtime_strict_float() {
+  return exercise<float>(rt::NavKind::Normalised) + exercise<float>(rt::NavKind::Printed) +
+         exercise<float>(rt::NavKind::Pairwise);
+}
+double runtime_strict_double() {
+  return exercise<double>(rt::NavKind::Normalised) + exercise<double>(rt::NavKind::Printed) +
+         exercise<double>(rt::NavKind::Pairwise);
+}
