@@ -7,11 +7,11 @@
 
 namespace ltlc::control {
 
-double sat(double x) { return std::clamp(x, -1.0, 1.0); }
+double sat(double x) { return runtime::sat(x); }
 
 double switch_ramp(double x, double a, double k) {
   if (!(k > 0.0)) throw InvalidArgument("switch function s_k: width k must be > 0");
-  return 0.5 * (sat((2.0 / k) * (x - a) - 1.0) + 1.0);
+  return runtime::switch_ramp(x, a, k);
 }
 
 // Note [guarded c3]: eq. (5) prints c3 = s_1(N/p, 0) with N = k1‖∇φ‖² − ε1/2 and
@@ -24,36 +24,28 @@ BlendWeights blend_weights(const Eigen::VectorXd& grad_phi, const Eigen::VectorX
   if (grad_phi.size() != u2.size()) {
     throw InvalidArgument("blend_weights: gradient and u2 differ in size");
   }
-  BlendWeights w;
-  const double g2 = grad_phi.squaredNorm();
-  const double budget = params.k1 * g2 - params.eps1 / 2.0;  // N
-  const double p = u2.dot(grad_phi);
-  w.c1 = switch_ramp(budget, params.eps1 / 2.0, params.eps1 / 2.0);
-  w.c2_minus = switch_ramp(-p, 0.0, params.eps2);
-  w.c2_plus = switch_ramp(p, 0.0, params.eps2);
-  if (p > 0.0 && w.c1 > 0.0) {
-    const double c3 = budget >= p ? 1.0 : std::max(budget, 0.0) / p;
-    w.c2_plus_c3 = w.c2_plus * c3;
-  }
-  w.beta = w.c1 * (w.c2_minus + w.c2_plus_c3);
-  return w;
+  // The runtime's weights of the two reductions, which Eigen computes here.
+  const runtime::BlendWeights<double> r = runtime::blend_weights_from(
+      grad_phi.squaredNorm(), u2.dot(grad_phi), params.k1, params.eps1, params.eps2);
+  return {r.c1, r.c2_minus, r.c2_plus, r.c2_plus_c3, r.beta};
 }
 
 Eigen::VectorXd global_control(const Eigen::VectorXd& grad_phi, const Eigen::VectorXd& u2,
                                const BlendParams& params, BlendWeights* weights) {
   const BlendWeights w = blend_weights(grad_phi, u2, params);
   if (weights != nullptr) *weights = w;
-  Eigen::VectorXd u = -params.k1 * grad_phi;
-  if (w.beta != 0.0) u += w.beta * u2;
+  Eigen::VectorXd u(grad_phi.size());
+  runtime::global_control(grad_phi.data(), u2.data(), static_cast<std::size_t>(u.size()), params.k1,
+                          w.beta, u.data());
   return u;
 }
 
 Eigen::VectorXd fade(double tau, double eps3, const Eigen::VectorXd& u_minus,
                      const Eigen::VectorXd& u2) {
-  const double w_old = switch_ramp(eps3 - tau, 0.0, eps3);
-  const double w_new = switch_ramp(tau, 0.0, eps3);
-  if (w_old == 0.0) return u2;
-  return w_old * u_minus + w_new * u2;
+  Eigen::VectorXd out(u2.size());
+  runtime::fade(tau, eps3, u_minus.data(), u2.data(), out.data(),
+                static_cast<std::size_t>(u2.size()));
+  return out;
 }
 
 Eigen::VectorXd fade_as_printed(double tau, double eps3, const Eigen::VectorXd& u_minus,
@@ -61,28 +53,18 @@ Eigen::VectorXd fade_as_printed(double tau, double eps3, const Eigen::VectorXd& 
   return switch_ramp(eps3 - tau, eps3, eps3) * u_minus + switch_ramp(tau, 0.0, eps3) * u2;
 }
 
-Fader::Fader(double eps3) : eps3_(eps3) {
+Fader::Fader(double eps3) : fader_(eps3) {
   if (!(eps3 > 0.0)) throw InvalidArgument("fading: eps3 must be > 0");
 }
 
-void Fader::set_active(std::uint64_t controllers, double t,
-                       const Eigen::VectorXd& u2_star_before) {
-  if (!initialised_) {
-    initialised_ = true;
-    active_ = controllers;
-    return;
-  }
-  if (controllers == active_) return;
-  active_ = controllers;
-  has_switched_ = true;
-  t_tr_ = t;
-  u_minus_ = u2_star_before;
-  ++switches_;
+void Fader::set_active(std::uint64_t controllers, double t, const Eigen::VectorXd& u2_star_before) {
+  fader_.set_active(controllers, t, u2_star_before);
 }
 
 Eigen::VectorXd Fader::apply(double t, const Eigen::VectorXd& u2) const {
-  if (!has_switched_) return u2;
-  return fade(t - t_tr_, eps3_, u_minus_, u2);
+  Eigen::VectorXd out(u2.size());
+  fader_.apply(t, u2.data(), out.data(), static_cast<std::size_t>(u2.size()));
+  return out;
 }
 
 }  // namespace ltlc::control

@@ -2,11 +2,12 @@
 /// \file
 /// The blended global controller "G" of paper Sec. IV: u = −k1∇φ + β·u2* (eq. 5/7), the
 /// switch functions of eqs. (3)-(4), and the fading function of eq. (6) as corrected in
-/// shared/research/paper-errata.md E12.
+/// docs/errata.md E12.
 
 #include <Eigen/Core>
 
 #include "control/params.h"
+#include "runtime/ltlc_runtime.h"
 
 namespace ltlc::control {
 
@@ -18,11 +19,11 @@ double switch_ramp(double x, double a, double k);
 
 /// The weights of eq. (5) at one point.
 struct BlendWeights {
-  double c1 = 0.0;        ///< s_{ε1/2}(k1‖∇φ‖² − ε1/2, ε1/2)
-  double c2_minus = 0.0;  ///< s_{ε2}(−u2·∇φ, 0)
-  double c2_plus = 0.0;   ///< s_{ε2}(u2·∇φ, 0)
+  double c1 = 0.0;          ///< s_{ε1/2}(k1‖∇φ‖² − ε1/2, ε1/2)
+  double c2_minus = 0.0;    ///< s_{ε2}(−u2·∇φ, 0)
+  double c2_plus = 0.0;     ///< s_{ε2}(u2·∇φ, 0)
   double c2_plus_c3 = 0.0;  ///< c2+·c3, guarded (errata E11, mrnf.md §8.5)
-  double beta = 0.0;      ///< c1·(c2− + c2+·c3)
+  double beta = 0.0;        ///< c1·(c2− + c2+·c3)
 };
 
 /// β of eq. (5) for gradient ∇φ and secondary signal u2. Never divides unless
@@ -44,7 +45,8 @@ Eigen::VectorXd fade_as_printed(double tau, double eps3, const Eigen::VectorXd& 
                                 const Eigen::VectorXd& u2);
 
 /// Tracks t_Tr and u⁻ (errata E12): a fade starts whenever the *set of active secondary
-/// controllers* changes, from the u2* that was applied just before the change.
+/// controllers* changes, from the u2* that was applied just before the change.  The
+/// runtime's state machine (runtime/ltlc_runtime.h, section 5) over Eigen vectors.
 class Fader {
  public:
   explicit Fader(double eps3);
@@ -54,19 +56,13 @@ class Fader {
   void set_active(std::uint64_t controllers, double t, const Eigen::VectorXd& u2_star_before);
   /// u2*(t) for the current controllers' raw signal u2(t).
   Eigen::VectorXd apply(double t, const Eigen::VectorXd& u2) const;
-  std::uint64_t active() const { return active_; }
-  bool fading(double t) const { return has_switched_ && t - t_tr_ < eps3_; }
-  double switch_time() const { return t_tr_; }
-  std::uint32_t switch_count() const { return switches_; }
+  std::uint64_t active() const { return fader_.active(); }
+  bool fading(double t) const { return fader_.fading(t); }
+  double switch_time() const { return fader_.switch_time(); }
+  std::uint32_t switch_count() const { return fader_.switch_count(); }
 
  private:
-  double eps3_;
-  std::uint64_t active_ = 0;
-  bool initialised_ = false;
-  bool has_switched_ = false;
-  double t_tr_ = 0.0;
-  std::uint32_t switches_ = 0;
-  Eigen::VectorXd u_minus_;
+  runtime::Fader<double, Eigen::VectorXd, std::uint64_t> fader_;
 };
 
 }  // namespace ltlc::control

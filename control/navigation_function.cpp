@@ -1,5 +1,8 @@
 #include "control/navigation_function.h"
 
+#include <algorithm>
+#include <bit>
+#include <cmath>
 #include <string>
 
 #include "frontend/diagnostic.h"
@@ -13,18 +16,23 @@ namespace ltlc::control {
 // own: two centres closer than d_s are in the same or adjacent cells. The cost is
 // O(m log m + number of pairs in adjacent cells); for teams that keep their spacing
 // (the only configurations a navigation function allows to persist) that is near-linear.
+// The close pairs go to the runtime in lexicographic order, the order in which the
+// generated code, which tests every pair, visits them: the sums are the same.
 
-// Note [relations]: a relation is a non-empty subset of the pairs P (mrnf.md 3.3), stored
-// as the bitmask R ∈ [1, 2^{|P|}) over pair indices; its level is popcount(R). b_R is
-// filled by the recurrence b_R = b_{R without its lowest pair} + β̂_{lowest pair}, so the
-// whole RPF table costs one addition per relation. With |P| ≤ 15 (m ≤ 6) the table has at
-// most 32767 entries; m = 7 would need 2^21 − 1 and is refused.
+// Note [relations]: a relation is a non-empty subset of the pairs P, stored as the bitmask
+// R ∈ [1, 2^{|P|}) over pair indices; its level is popcount(R). b_R is filled by the
+// recurrence b_R = b_{R without its lowest pair} + β̂_{lowest pair}, so the whole RPF table
+// costs one addition per relation. With |P| ≤ 15 (m ≤ 6) the table has at most 32767
+// entries; m = 7 would need 2^21 − 1 and is refused.
 
 const char* to_string(NavKind kind) {
   switch (kind) {
-    case NavKind::Printed: return "printed";
-    case NavKind::Normalised: return "normalised";
-    case NavKind::Pairwise: return "pairwise";
+    case NavKind::Printed:
+      return "printed";
+    case NavKind::Normalised:
+      return "normalised";
+    case NavKind::Pairwise:
+      return "pairwise";
   }
   return "?";
 }
@@ -38,11 +46,9 @@ double goal_distance_squared(const Team& team, const Eigen::VectorXd& x) {
   if (static_cast<std::size_t>(x.size()) != 2 * team.size()) {
     throw_nav_dimension_mismatch(static_cast<std::size_t>(x.size()), 2 * team.size());
   }
-  double s = 0.0;
-  for (std::size_t i = 0; i < team.size(); ++i) {
-    s += (x.segment<2>(static_cast<Eigen::Index>(2 * i)) - team.goals[i]).squaredNorm();
-  }
-  return s;
+  std::vector<double> goal;
+  for (const Eigen::Vector2d& g : team.goals) goal.insert(goal.end(), {g.x(), g.y()});
+  return runtime::goal_distance_squared(goal.data(), x.data(), team.size());
 }
 
 void validate(const Team& team, const Workspace& ws, const NavParams& params) {
@@ -62,7 +68,8 @@ void validate(const Team& team, const Workspace& ws, const NavParams& params) {
   }
   for (std::size_t i = 0; i < m; ++i) {
     const std::string who = "robot " + std::to_string(i + 1);
-    if (!(team.radii[i] > 0.0)) throw InvalidArgument("navigation function: " + who + " radius <= 0");
+    if (!(team.radii[i] > 0.0))
+      throw InvalidArgument("navigation function: " + who + " radius <= 0");
     if (!((team.goals[i] - ws.centre).norm() < ws.radius - team.radii[i])) {
       throw InvalidArgument("navigation function: the goal of " + who +
                             " is not inside the workspace");
@@ -70,9 +77,8 @@ void validate(const Team& team, const Workspace& ws, const NavParams& params) {
     for (std::size_t j = i + 1; j < m; ++j) {
       const double rr = team.radii[i] + team.radii[j];
       if (!((team.goals[i] - team.goals[j]).norm() > rr)) {
-        throw InvalidArgument("navigation function: the goals of robots " +
-                              std::to_string(i + 1) + " and " + std::to_string(j + 1) +
-                              " collide");
+        throw InvalidArgument("navigation function: the goals of robots " + std::to_string(i + 1) +
+                              " and " + std::to_string(j + 1) + " collide");
       }
       if (params.kind != NavKind::Printed && !(params.d_s > rr)) {
         throw InvalidArgument("navigation function: d_s must exceed r_i + r_j (robots " +
@@ -89,66 +95,126 @@ NavigationFunction::NavigationFunction(Team team, Workspace workspace, NavParams
   if (params_.kind != NavKind::Pairwise && m > 6) {
     throw InvalidArgument("navigation function: the " + std::string(to_string(params_.kind)) +
                           " form enumerates 2^(m(m-1)/2) - 1 relations and supports at most "
-                          "6 robots; use the pairwise form for " + std::to_string(m));
+                          "6 robots; use the pairwise form for " +
+                          std::to_string(m));
   }
   for (std::size_t i = 0; i < m; ++i) {
+    goal_.insert(goal_.end(), {team_.goals[i].x(), team_.goals[i].y()});
     const double rw = workspace_.radius - team_.radii[i];
     wall_.push_back(rw * rw);
+    ln_wall_.push_back(std::log(wall_.back()));
   }
   if (params_.kind == NavKind::Pairwise) return;
   for (std::uint32_t i = 0; i < m; ++i) {
     for (std::uint32_t j = i + 1; j < m; ++j) {
-      pair_i_.push_back(i);
-      pair_j_.push_back(j);
       const double rr = team_.radii[i] + team_.radii[j];
-      contact_.push_back(rr * rr);
-      beta_s_.push_back(params_.d_s * params_.d_s - rr * rr);
+      pairs_.push_back({i, j, rr * rr, params_.d_s * params_.d_s - rr * rr});
     }
   }
-  const std::size_t np = pair_i_.size();
+  const std::size_t np = pairs_.size();
   relation_count_ = (std::size_t{1} << np) - 1;
   level_size_.assign(np + 1, 0);
+  relation_level_.assign(relation_count_ + 1, 0);
+  relation_low_.assign(relation_count_ + 1, 0);
   for (std::size_t R = 1; R <= relation_count_; ++R) {
-    ++level_size_[static_cast<std::size_t>(std::popcount(static_cast<std::uint32_t>(R)))];
+    const auto bits = static_cast<std::uint32_t>(R);
+    relation_level_[R] = static_cast<std::uint8_t>(std::popcount(bits));
+    relation_low_[R] = static_cast<std::uint8_t>(std::countr_zero(bits));
+    ++level_size_[relation_level_[R]];
   }
   if (params_.kind == NavKind::Normalised) {
-    // G_far = Π_R g_R at β̂ ≡ 1 (mrnf.md §5.2, item 2).
-    Work<double> w;
-    w.bh.assign(np, 1.0);
-    relation_obstacle(w, false, nullptr);
-    ln_g_far_ = w.ln_G;
+    // G_far = Π_R g_R at β̂ ≡ 1.
+    Work<double> w(m, np, relation_count_);
+    ln_g_far_ = runtime::relation_far_value(model(pairs_.data(), np), w.view());
   }
+}
+
+runtime::NavModel<NavigationFunction::Pair> NavigationFunction::model(const Pair* pairs,
+                                                                      std::size_t num_pairs) const {
+  const double ds = params_.d_s;
+  return {static_cast<runtime::NavKind>(params_.kind),
+          robots(),
+          workspace_.centre.x(),
+          workspace_.centre.y(),
+          goal_.data(),
+          wall_.data(),
+          ln_wall_.data(),
+          params_.k,
+          params_.lambda,
+          1.0 / params_.h,
+          ds * ds,
+          ln_g_far_,
+          std::log(1.0 + params_.lambda / 2.0),
+          pairs,
+          num_pairs,
+          relation_level_.data(),
+          relation_low_.data(),
+          level_size_.data(),
+          relation_count_};
+}
+
+std::vector<NavigationFunction::Pair> NavigationFunction::close_pairs(
+    std::span<const double> x) const {
+  const std::size_t m = robots();
+  const double ds = params_.d_s;
+  std::vector<Pair> out;
+  for (std::size_t c = 0; c < x.size(); ++c) {
+    if (!std::isfinite(x[c])) return out;  // the runtime reports the state infeasible
+  }
+  std::vector<std::pair<std::int64_t, std::uint32_t>> cells(m);
+  auto key = [](std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffffLL); };
+  std::vector<std::int64_t> cxs(m), cys(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    cxs[i] = static_cast<std::int64_t>(std::floor((x[2 * i] - workspace_.centre.x()) / ds));
+    cys[i] = static_cast<std::int64_t>(std::floor((x[2 * i + 1] - workspace_.centre.y()) / ds));
+    cells[i] = {key(cxs[i], cys[i]), static_cast<std::uint32_t>(i)};
+  }
+  std::sort(cells.begin(), cells.end());
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::int64_t ox = -1; ox <= 1; ++ox) {
+      for (std::int64_t oy = -1; oy <= 1; ++oy) {
+        const std::int64_t k = key(cxs[i] + ox, cys[i] + oy);
+        auto lo = std::lower_bound(cells.begin(), cells.end(),
+                                   std::pair<std::int64_t, std::uint32_t>{k, 0});
+        for (auto it = lo; it != cells.end() && it->first == k; ++it) {
+          const std::uint32_t j = it->second;
+          if (j <= i) continue;
+          const double ddx = x[2 * i] - x[2 * j];
+          const double ddy = x[2 * i + 1] - x[2 * j + 1];
+          if (ddx * ddx + ddy * ddy < ds * ds) {
+            const double rr = team_.radii[i] + team_.radii[j];
+            out.push_back({static_cast<std::uint32_t>(i), j, rr * rr, ds * ds - rr * rr});
+          }
+        }
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Pair& a, const Pair& b) { return std::pair(a.i, a.j) < std::pair(b.i, b.j); });
+  return out;
 }
 
 Eigen::VectorXd NavigationFunction::goal() const {
-  Eigen::VectorXd g(static_cast<Eigen::Index>(dimension()));
-  for (std::size_t i = 0; i < robots(); ++i) {
-    g.segment<2>(static_cast<Eigen::Index>(2 * i)) = team_.goals[i];
-  }
-  return g;
+  return Eigen::Map<const Eigen::VectorXd>(goal_.data(), static_cast<Eigen::Index>(goal_.size()));
 }
 
 NavEval NavigationFunction::evaluate(const Eigen::VectorXd& x) const {
-  const auto r = evaluate_generic<double>(
-      std::span<const double>(x.data(), static_cast<std::size_t>(x.size())), true);
   NavEval out;
-  out.phi = r.phi;
-  out.feasible = r.feasible;
-  out.grad = Eigen::Map<const Eigen::VectorXd>(r.grad.data(),
-                                               static_cast<Eigen::Index>(r.grad.size()));
+  out.grad = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dimension()));
+  const auto v = run<double>(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())),
+                             out.grad.data(), nullptr);
+  out.phi = v.phi;
+  out.feasible = v.feasible;
   return out;
 }
 
 double NavigationFunction::value(const Eigen::VectorXd& x) const {
-  return evaluate_generic<double>(
-             std::span<const double>(x.data(), static_cast<std::size_t>(x.size())), false)
+  return run<double>(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())), nullptr,
+                     nullptr)
       .phi;
 }
 
 LogTermsT<double> NavigationFunction::log_terms(const Eigen::VectorXd& x) const {
-  if (static_cast<std::size_t>(x.size()) != dimension()) {
-    throw_nav_dimension_mismatch(static_cast<std::size_t>(x.size()), dimension());
-  }
   return log_terms_generic<double>(
       std::span<const double>(x.data(), static_cast<std::size_t>(x.size())));
 }
@@ -158,19 +224,21 @@ std::vector<std::pair<double, double>> NavigationFunction::relation_values(
   if (params_.kind == NavKind::Pairwise) {
     throw InvalidArgument("relation_values: the pairwise form has no relations");
   }
-  if (static_cast<std::size_t>(x.size()) != dimension()) {
-    throw_nav_dimension_mismatch(static_cast<std::size_t>(x.size()), dimension());
-  }
+  std::vector<double> g(relation_count_ + 1, 0.0);
+  std::vector<double> b(relation_count_ + 1, 0.0);
+  const std::span<const double> xs(x.data(), static_cast<std::size_t>(x.size()));
+  if (xs.size() != dimension()) throw_nav_dimension_mismatch(xs.size(), dimension());
+  Work<double> w(robots(), pairs_.size(), relation_count_);
+  const auto v = runtime::navigation<double, Pair>(model(pairs_.data(), pairs_.size()), xs.data(),
+                                                   params_.gamma_ref, w.view(), nullptr, g.data());
   std::vector<std::pair<double, double>> dump;
-  Work<double> w;
-  if (!pair_terms(std::span<const double>(x.data(), dimension()), w)) return dump;
-  relation_obstacle(w, false, &dump);
+  if (!v.feasible) return dump;
+  for (std::size_t R = 1; R <= relation_count_; ++R) dump.emplace_back(w.b[R], g[R]);
   return dump;
 }
 
 LinearController make_linear_controller(std::string name, const Eigen::MatrixXd& A,
-                                        const Eigen::VectorXd& B, double gain,
-                                        double b_scale) {
+                                        const Eigen::VectorXd& B, double gain, double b_scale) {
   const Eigen::Index n = A.rows();
   if (n == 0 || n % 2 != 0 || A.cols() != n || B.size() != n) {
     throw InvalidArgument("linear controller '" + name + "': A must be 2m x 2m and B 2m long");
@@ -182,9 +250,17 @@ LinearController make_linear_controller(std::string name, const Eigen::MatrixXd&
   c.A.makeCompressed();
   c.B = b_scale * B;
   c.gain = gain;
+  for (Eigen::Index r = 0; r < n; ++r) {
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (A(r, k) != 0.0) {
+        c.terms.push_back({static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(k), A(r, k)});
+      }
+    }
+    if (c.B(r) != 0.0) c.offsets.push_back({static_cast<std::uint32_t>(r), c.B(r)});
+  }
   for (Eigen::Index i = 0; i < n / 2; ++i) {
-    const bool moved = A.row(2 * i).any() || A.row(2 * i + 1).any() || B(2 * i) != 0.0 ||
-                       B(2 * i + 1) != 0.0;
+    const bool moved =
+        A.row(2 * i).any() || A.row(2 * i + 1).any() || B(2 * i) != 0.0 || B(2 * i + 1) != 0.0;
     if (moved) c.moved_robots.push_back(static_cast<std::uint32_t>(i));
   }
   return c;

@@ -9,12 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "runtime/ltlc_runtime.h"
+
 namespace ltlc::control {
 
 /// The robots: disk radii r_i and goal centres g_i (paper eq. 1, "G(g)").
 struct Team {
-  std::vector<double> radii;          ///< r_i > 0, one per robot
-  std::vector<Eigen::Vector2d> goals; ///< g_i, collision-free and inside the workspace
+  std::vector<double> radii;           ///< r_i > 0, one per robot
+  std::vector<Eigen::Vector2d> goals;  ///< g_i, collision-free and inside the workspace
   std::size_t size() const { return radii.size(); }
 };
 
@@ -59,6 +61,9 @@ struct LinearController {
   double gain = 6.0;              ///< k_lin
   /// Robots whose rows of A or B are non-zero (filled by make_linear_controller).
   std::vector<std::uint32_t> moved_robots;
+  /// The non-zero entries of A (row-major) and B, as the runtime's law evaluates them.
+  std::vector<runtime::LinearTerm> terms;
+  std::vector<runtime::LinearOffset> offsets;
 };
 
 /// Builds a LinearController from a dense A and B (the paper prints dense matrices),

@@ -13,8 +13,7 @@ namespace ltlc::control {
 
 LinearController formation_controller(std::string name, std::size_t m,
                                       const std::vector<std::uint32_t>& robots,
-                                      const std::vector<Eigen::Vector2d>& offsets,
-                                      double gain) {
+                                      const std::vector<Eigen::Vector2d>& offsets, double gain) {
   if (robots.size() < 2 || robots.size() != offsets.size()) {
     throw InvalidArgument("formation '" + name + "': need >= 2 robots and one offset each");
   }
@@ -92,12 +91,15 @@ Eigen::VectorXd SecondaryBank::signal(const Eigen::VectorXd& x, ControllerBits a
   const auto n = static_cast<Eigen::Index>(2 * robots_);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
   const Eigen::VectorXd xr = x.head(n);
+  Eigen::VectorXd ax(n);
   for (std::size_t c = 0; c < controllers_.size(); ++c) {
     if (((active >> c) & 1U) == 0) continue;
     const SecondaryController& s = controllers_[c];
     switch (s.kind) {
       case SecondaryController::Kind::Linear:
-        u.noalias() -= s.linear.gain * (s.linear.A * xr + s.linear.B);
+        runtime::add_linear_law(s.linear.terms.data(), s.linear.terms.size(),
+                                s.linear.offsets.data(), s.linear.offsets.size(), s.linear.gain,
+                                xr.data(), u.data(), ax.data(), static_cast<std::size_t>(n));
         break;
       case SecondaryController::Kind::Hold: {
         const auto r = static_cast<Eigen::Index>(2 * s.robot);
@@ -112,12 +114,13 @@ Eigen::VectorXd SecondaryBank::signal(const Eigen::VectorXd& x, ControllerBits a
 }
 
 Eigen::VectorXd SecondaryBank::timer_rates(ControllerBits active) const {
-  Eigen::VectorXd r = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(timers_));
+  // Timer k runs while any controller driving it is active.
+  std::vector<ControllerBits> drivers(timers_, 0);
   for (std::size_t c = 0; c < controllers_.size(); ++c) {
-    if (((active >> c) & 1U) != 0 && controllers_[c].timer) {
-      r(static_cast<Eigen::Index>(*controllers_[c].timer)) = 1.0;
-    }
+    if (controllers_[c].timer) drivers[*controllers_[c].timer] |= ControllerBits{1} << c;
   }
+  Eigen::VectorXd r(static_cast<Eigen::Index>(timers_));
+  runtime::timer_rates(drivers.data(), timers_, active, r.data());
   return r;
 }
 

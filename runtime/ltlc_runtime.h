@@ -780,8 +780,8 @@ constexpr void secondary_signal(const SecondaryLaws& s, Bits active, const T* x,
 
 /// ẋ of the virtual timer states: timer k runs (rate 1) while a controller of
 /// `controller_bits[k]` is active.
-template <class T>
-constexpr void timer_rates(const Bits* controller_bits, std::size_t timers, Bits active,
+template <class T, class BitsT>
+constexpr void timer_rates(const BitsT* controller_bits, std::size_t timers, BitsT active,
                            T* rates) noexcept {
   for (std::size_t k = 0; k < timers; ++k) {
     rates[k] = (active & controller_bits[k]) != 0u ? T(1) : T(0);

@@ -89,7 +89,7 @@ T exercise(rt::NavKind kind) {
   rt::secondary_signal<T>(laws, 1u, x.data(), u2.data(), ax.data(), 4);
   const std::array<rt::Bits, 1> timer_bits{{1u}};
   std::array<T, 1> rates{};
-  rt::timer_rates<T>(timer_bits.data(), 1, 1u, rates.data());
+  rt::timer_rates<T, rt::Bits>(timer_bits.data(), 1, 1u, rates.data());
   const std::array<rt::ObserverTerm, 2> oterms{
       {{1.0, rt::VariableKind::RobotDistance, 0u, 2u, 0.0, 0.0},
        {-1.0, rt::VariableKind::Timer, 0u, 0u, 0.0, 0.0}}};
