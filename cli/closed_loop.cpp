@@ -52,12 +52,12 @@ ControlModel build_control_model(const spec::Spec& spec, const synthesis::Signat
   nav.lambda = spec.global.lambda;
   nav.h = spec.global.h;
   nav.d_s = spec.global.saturation_distance;
-  // mrnf.md §5: γ_ref = γ_d(x_0), so that γ̂(x_0) = 1.
+  // γ_ref = γ_d(x_0), so that γ̂(x_0) = 1 (docs/navigation.md); 1 for the printed form.
   std::vector<double> start = spec.start_state();
   Eigen::VectorXd x_robots = Eigen::Map<const Eigen::VectorXd>(start.data(),
                                                                static_cast<Eigen::Index>(start.size()));
-  double gamma0 = control::goal_distance_squared(team, x_robots);
-  nav.gamma_ref = gamma0 > 0 ? gamma0 : 1.0;
+  nav.gamma_ref = runtime::reference_gamma(static_cast<runtime::NavKind>(nav.kind),
+                                           control::goal_distance_squared(team, x_robots));
 
   control::BlendParams blend;
   blend.k1 = spec.global.gain;

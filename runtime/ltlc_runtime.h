@@ -104,6 +104,34 @@ struct StepResult {
   StepStatus status;
 };
 
+/// Table elements with the caller's index types (the generated headers use the smallest).
+template <class CellIndex>
+struct DeltaRow {
+  Bits reads;  ///< observations this state's guards read
+  CellIndex first_cell;
+};
+template <class ChoiceIndex, class CubeIndex>
+struct DeltaCell {
+  ChoiceIndex first_choice;
+  ChoiceIndex num_choices;
+  CubeIndex first_cube;  ///< sticky policy only
+  CubeIndex num_cubes;
+};
+template <class StateIndex, class EdgeIndex>
+struct DeltaChoice {
+  Bits controllers;  ///< the vector to apply (free controllers off)
+  Bits free;         ///< controllers the label leaves free ("don't care", docs/errata.md E6)
+  StateIndex next;
+  EdgeIndex edge;
+};
+template <class StateIndex, class EdgeIndex>
+struct DeltaCube {
+  Bits mask;  ///< any vector V with (V & mask) == value enables the edge
+  Bits value;
+  StateIndex next;
+  EdgeIndex edge;
+};
+
 template <class Row, class Cell, class Choice, class Cube, class InitialState>
 struct DeltaTables {
   const Row* rows;

@@ -1,5 +1,23 @@
 file(GLOB LTLC_SYNTHESIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The runtime files ltlc codegen embeds verbatim (synthesis/codegen_embedded.h).
+set(LTLC_EMBEDDED_CPP ${CMAKE_CURRENT_BINARY_DIR}/codegen_embedded.cpp)
+set(LTLC_EMBEDDED_FILES
+    runtime_header_text=${PROJECT_SOURCE_DIR}/runtime/ltlc_runtime.h
+    task_api_text=${PROJECT_SOURCE_DIR}/runtime/ltlc_task_api.inc
+    selftest_text=${PROJECT_SOURCE_DIR}/runtime/ltlc_selftest.inc)
+set(LTLC_EMBEDDED_DEPENDS)
+foreach(item IN LISTS LTLC_EMBEDDED_FILES)
+  string(REGEX REPLACE "^[^=]*=" "" path "${item}")
+  list(APPEND LTLC_EMBEDDED_DEPENDS ${path})
+endforeach()
+add_custom_command(
+  OUTPUT ${LTLC_EMBEDDED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${LTLC_EMBEDDED_CPP} "-DFILES=${LTLC_EMBEDDED_FILES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/LtlcEmbed.cmake
+  DEPENDS ${LTLC_EMBEDDED_DEPENDS} ${PROJECT_SOURCE_DIR}/cmake/LtlcEmbed.cmake
+  COMMENT "Embedding the ltlc runtime for codegen"
+  VERBATIM)
 ltlc_add_library(synthesis
-  SOURCES ${LTLC_SYNTHESIS_SOURCES}
+  SOURCES ${LTLC_SYNTHESIS_SOURCES} ${LTLC_EMBEDDED_CPP}
   DEPS ltlc::automata ltlc::runtime
   PRIVATE_DEPS Boost::graph nlohmann_json::nlohmann_json)

@@ -1,21 +1,21 @@
 #pragma once
 /// \file
 /// Code generation: a header-only, dependency-free C++17 controller for one
-/// task (docs/codegen.md).  The header holds
-///  * the discrete part: the pruned automaton and Δ as `constexpr` tables,
-///    the stepping function with the same choice policy as synthesis::step
-///    (and the errata E6 lookahead as synthesis::apply_lookahead), the paper's
-///    S_{0,f} initial-state choice, and a trivially copyable Controller;
-///  * the continuous part, emitted from the spec's parameters: the navigation
-///    function φ and ∇φ (mrnf.md §5-§6, log space), the blending of eq. (5)
-///    (c1, c2±, the guarded c2+·c3 of errata E11, β), the corrected fading of
-///    eq. (6) (errata E12), the linear secondary controllers of Sec. IV and
-///    the observers.
-///
-/// The emitter works in two passes: `build_model` turns (Spec, Δ) into a
-/// CodeModel (plain data: tables with one comment per row, constants,
-/// expressions), and the renderers print a CodeModel.  No algorithm builds
-/// text.
+/// task (docs/codegen.md).  The generated header is three parts:
+///  * the law runtime, runtime/ltlc_runtime.h, copied verbatim: Δ stepping,
+///    the navigation functions φ and ∇φ, blending, fading, the linear
+///    secondary laws and the observers, the same code ltlc's control library
+///    instantiates;
+///  * the task's tables and constants, the only part written here: Δ
+///    (kRows, kCells, kChoices, kCubes, kInitialStates, one comment per row),
+///    the team and the navigation function's constants, the relation tables,
+///    the linear laws (synthesis/law_data.h), the timers and the observers as
+///    postfix programs;
+///  * the task's API over those tables, runtime/ltlc_task_api.inc, copied
+///    verbatim (step, Controller, navigation, global_control, Fader, observe,
+///    ...).
+/// The self test is built the same way: the expected answers as tables, then
+/// runtime/ltlc_selftest.inc.
 
 #include <cstdint>
 #include <string>

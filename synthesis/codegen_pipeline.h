@@ -4,8 +4,7 @@
 /// `ltlc codegen` (and its tests) run before emitting code: paper Sec. III
 /// end to end.  The spec's predicates are interned with their declared roles
 /// (Sec. II: P = O ⊎ C ⊎ {G}); the task formula G g ∧ φ is translated to its
-/// minimal deterministic automaton (DESIGN.md 4), pruned (DESIGN.md 5) and
-/// tabulated (DESIGN.md 6).
+/// minimal deterministic automaton, pruned and tabulated (docs/synthesis.md).
 
 #include <memory>
 #include <optional>

@@ -61,6 +61,11 @@ void Writer::table(const Table& t) {
   close("}};");
 }
 
+void Writer::verbatim(std::string_view text) {
+  out_ += text;
+  if (!text.empty() && text.back() != '\n') out_ += '\n';
+}
+
 std::string number(double v) {
   if (std::isnan(v)) throw InvalidArgument("codegen: NaN constant");
   if (std::isinf(v)) {

@@ -41,6 +41,8 @@ class Writer {
   /// A `//` comment block, one per line of `text`.
   void comment(std::string_view text);
   void table(const Table& t);
+  /// `text` as it is (checked-in code copied into the output), ending with a newline.
+  void verbatim(std::string_view text);
   const std::string& str() const { return out_; }
 
  private:

@@ -16,10 +16,11 @@ struct Loop {
   paper::Controller supervisor;
   paper::Fader<double> fader;
   paper::Bits active = 0;
+  double gamma_ref = 1;  // γ_ref of this run: paper::reference_gamma of its start
 
   X u2_star(const X& x, double t) const { return fader.apply(t, paper::secondary(active, x)); }
   X rhs(const X& x, double t) const {
-    const paper::NavResult<double> nav = paper::navigation(x);
+    const paper::NavResult<double> nav = paper::navigation(x, gamma_ref);
     return paper::global_control(nav.grad, u2_star(x, t));
   }
 };
@@ -33,12 +34,14 @@ X axpy(const X& a, double h, const X& b) {
 }  // namespace
 
 int main() {
-  const double sample_period = 0.01, horizon = 30.0, tolerance = 0.01;
+  const double sample_period = paper::kSamplePeriod, horizon = paper::kHorizon,
+               tolerance = paper::kGoalTolerance;
   const int substeps = 4;
   const double dt = sample_period / substeps;
   X x{};
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = paper::kStart[i];
   Loop loop;
+  loop.gamma_ref = paper::reference_gamma(x);
   double min_clearance = 1e9, converged_at = -1;
   unsigned transitions = 0, switches = 0;
   paper::State last_state = paper::State::S0;
@@ -73,7 +76,8 @@ int main() {
                                           x[2 * i + 1] - paper::kGoal[2 * i + 1]));
       for (std::size_t j = i + 1; j < paper::kNumRobots; ++j) {
         const double d = std::hypot(x[2 * i] - x[2 * j], x[2 * i + 1] - x[2 * j + 1]);
-        min_clearance = std::fmin(min_clearance, d - 0.1);
+        min_clearance =
+            std::fmin(min_clearance, d - paper::kRobotRadius[i] - paper::kRobotRadius[j]);
       }
     }
     if (worst <= tolerance && converged_at < 0) converged_at = t + sample_period;

@@ -111,3 +111,12 @@ add_test(NAME codegen_install_consumer
     -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 set_tests_properties(codegen_install_consumer PROPERTIES LABELS "install" TIMEOUT 300)
+
+# A task with timer observations: observe(x) without the timers is a compile error.
+add_test(NAME codegen_observe_needs_timers
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGEN=${CMAKE_CURRENT_BINARY_DIR}/gen/timer3
+    -DHEADER=timer3_controller.h -DNS=cg_timer3
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/observe_without_timers.cpp
+    "-DEXPECT=observers read virtual timers"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail.cmake)
+set_tests_properties(codegen_observe_needs_timers PROPERTIES LABELS "codegen-compile")

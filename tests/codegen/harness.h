@@ -148,7 +148,7 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
   unsigned feasible = 0, blended = 0;
   auto check_nav = [&](const std::vector<double>& x) {
     const control::NavEval lib = model.nf.evaluate(to_eigen(x));
-    const typename A::Nav gen = A::navigation(x);
+    const typename A::Nav gen = A::navigation(x, model.nf.params().gamma_ref);
     ASSERT_EQ(gen.feasible, lib.feasible);
     ASSERT_TRUE(close(gen.phi, lib.phi, 1e-12)) << gen.phi << " vs " << lib.phi;
     if (!lib.feasible) return;
@@ -157,6 +157,8 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
       ASSERT_TRUE(close(gen.grad[c], lib.grad[static_cast<Eigen::Index>(c)], 1e-12))
           << c << ": " << gen.grad[c] << " vs " << lib.grad[static_cast<Eigen::Index>(c)];
   };
+  // γ_ref belongs to the run: the generated reference_gamma of the start is the library's.
+  ASSERT_EQ(A::reference_gamma(s.start_state()), model.nf.params().gamma_ref);
   check_nav(s.goal_state());
   check_nav(s.start_state());
   for (unsigned k = 0; k < samples; ++k) {
@@ -196,16 +198,17 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
       ASSERT_TRUE(close(gsig[c], lsig[static_cast<Eigen::Index>(c)], 1e-12)) << "secondary " << c;
     const Eigen::VectorXd lrates = model.bank.timer_rates(bits);
     const std::vector<double> grates = A::timer_rates(bits);
+    ASSERT_EQ(grates.size(), model.timer_controller.size());
     for (std::size_t k2 = 0; k2 < model.timer_controller.size(); ++k2)
-      ASSERT_EQ(grates[model.timer_controller[k2]], lrates[static_cast<Eigen::Index>(k2)]);
+      ASSERT_EQ(grates[k2], lrates[static_cast<Eigen::Index>(k2)]);
     // Observers over the full state (robots, then timers).
     Eigen::VectorXd full = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n + model.bank.timers()));
     full.head(static_cast<Eigen::Index>(n)) = to_eigen(x);
-    std::vector<double> timers(s.controllers.size(), 0.0);
+    std::vector<double> timers(model.timer_controller.size(), 0.0);
     for (std::size_t k2 = 0; k2 < model.timer_controller.size(); ++k2) {
       const double v = 3.0 * (u(rng) + 1);
       full[static_cast<Eigen::Index>(n + k2)] = v;
-      timers[model.timer_controller[k2]] = v;
+      timers[k2] = v;
     }
     std::uint32_t lo = 0;
     for (std::size_t o = 0; o < model.observers.size(); ++o)
@@ -236,9 +239,9 @@ void check_closed_loop_replay(const Loaded& l, double horizon) {
   for (std::size_t k = 0; k < run.trace.samples.size(); ++k) {
     const control::TraceSample& ts = run.trace.samples[k];
     std::vector<double> x(ts.x.data(), ts.x.data() + n);
-    std::vector<double> timers(s.controllers.size(), 0.0);
+    std::vector<double> timers(model.timer_controller.size(), 0.0);
     for (std::size_t t = 0; t < model.timer_controller.size(); ++t)
-      timers[model.timer_controller[t]] = ts.x[static_cast<Eigen::Index>(n + t)];
+      timers[t] = ts.x[static_cast<Eigen::Index>(n + t)];
     const std::uint32_t o = A::observe(x, timers);
     ASSERT_EQ(o, ts.observations) << "sample " << k;
     const std::uint32_t before = A::controller_state(gen);
@@ -286,11 +289,11 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
   };
   auto gen_rhs = [&](const std::vector<double>& x, double t, std::uint32_t bits) {
     std::vector<double> robots(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
-    const typename A::Nav e = A::navigation(robots);
+    const typename A::Nav e = A::navigation(robots, model.nf.params().gamma_ref);
     const std::vector<double> u2s = A::fader_apply(fg, t, A::secondary(bits, robots));
     std::vector<double> d = A::global_control(e.grad, u2s);
     const std::vector<double> rates = A::timer_rates(bits);
-    for (std::size_t k = 0; k < nt; ++k) d.push_back(rates[model.timer_controller[k]]);
+    for (std::size_t k = 0; k < nt; ++k) d.push_back(rates[k]);
     return d;
   };
   const std::size_t samples = static_cast<std::size_t>(std::llround(horizon / Ts));
@@ -312,8 +315,8 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     fl.set_active(vl, t, before);
 
     std::vector<double> robots(xg.begin(), xg.begin() + static_cast<std::ptrdiff_t>(n));
-    std::vector<double> timers(s.controllers.size(), 0.0);
-    for (std::size_t q = 0; q < nt; ++q) timers[model.timer_controller[q]] = xg[n + q];
+    std::vector<double> timers(nt, 0.0);
+    for (std::size_t q = 0; q < nt; ++q) timers[q] = xg[n + q];
     const std::uint32_t og = A::observe(robots, timers);
     ASSERT_EQ(og, ol) << "sample " << k;
     const std::uint32_t old_bits = A::controller_bits(gen);

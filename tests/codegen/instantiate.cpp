@@ -17,11 +17,13 @@ int exercise() {
   std::array<T, gen::kDimension> x{};
   for (std::size_t i = 0; i < gen::kDimension; ++i) x[i] = static_cast<T>(gen::kStart[i]);
   gen::NavScratch<T> scratch{};
-  const gen::NavResult<T> nav = gen::navigation<T>(x, scratch);
-  const gen::NavResult<T> goal = gen::navigation<T>(x);
+  const double gamma_ref = gen::reference_gamma<T>(x);
+  const gen::NavResult<T> nav = gen::navigation<T>(x, gamma_ref, scratch);
+  const gen::NavResult<T> goal = gen::navigation<T>(x, gamma_ref);
   std::array<T, gen::kNumTimers> timers{};
   gen::Controller c;
   const gen::StepResult r = c.step(gen::observe<T>(x, timers));
+  gen::advance_timers<T>(timers, r.controllers, static_cast<T>(gen::kSamplePeriod));
   std::array<T, gen::kDimension> u2 = gen::secondary<T>(r.controllers, x);
   gen::Fader<T> f;
   f.set_active(r.controllers, T(0), u2);

@@ -3,8 +3,9 @@
 // Options: --namespace loizou2004 --scalar double --mode paper --policy fewest-first --lookahead
 // Task loizou2004: G g & ((pf1 & pst4) W (pd14 & X G pf2))
 // Paper: Loizou & Kyriakopoulos, "Automatic Synthesis of Multi-Agent Motion Tasks Based on
-// LTL Specifications", CDC 2004 (Sec. III: Δ and S_{0,f}; Sec. IV: eq. (5)-(7)); the
-// navigation function and its numerics follow ltlc's docs/codegen.md and mrnf.md §5-§8.
+// LTL Specifications", CDC 2004 (Sec. III: Δ and S_{0,f}; Sec. IV: eq. (5)-(7)).
+// The ltlc runtime below (the code ltlc's simulator runs), then the task's tables and
+// constants, then its API over them (ltlc's docs/codegen.md).
 // Header-only C++17: no heap, no exceptions, no RTTI, no virtual calls; <array>,
 // <cmath>, <cstddef>, <cstdint>, <limits>, <type_traits> only.
 #pragma once
@@ -16,14 +17,1002 @@
 #include <limits>
 #include <type_traits>
 
+// ltlc runtime: the laws of a compiled task (Loizou & Kyriakopoulos, "Automatic Synthesis of
+// Multi-Agent Motion Tasks Based on LTL Specifications", CDC 2004), in one header-only C++17
+// file with no heap, no exceptions, no RTTI, no virtual calls and no recursion.
+//
+// ltlc's control library instantiates these templates (with double, and with dual numbers to
+// check the gradients), and `ltlc codegen` copies this file verbatim into every generated
+// controller header, which adds the task's tables and constants.  So the simulator, the
+// checker and the generated code compute the same numbers with the same code.
+//
+// Contents (see ltlc's docs/codegen.md, docs/control.md and docs/navigation.md):
+//   1. bits         pack_bits / unpack_bits / popcount
+//   2. Δ            step, apply_lookahead, choose_initial, supervise over explicit tables
+//   3. scalars      sat, switch_ramp, log_add_exp, softplus, saturate
+//   4. blending     c1, c2±, the guarded c2+·c3 (docs/errata.md E11), β, u = −k1∇φ + β·u2
+//   5. fading       the corrected eq. (6) (docs/errata.md E12) and the Fader state machine
+//   6. navigation   φ and ∇φ: printed, normalised (saturated) and pairwise forms, log space
+//   7. secondary    u2 = Σ −k(Ax + s_B·B) over active controllers, virtual timer rates
+//   8. observers    linear constraints over coordinates, distances and timers, & | ! in
+//                   three-valued (Kleene) logic
+//
+// All functions take plain pointers and sizes (or std::array via .data()); the caller owns
+// every buffer.  Numbers are templates on the scalar T (float, double, or a dual number
+// providing + − * /, comparisons and ADL exp/log/log1p); constants are double.
+#ifndef LTLC_RUNTIME_H
+#define LTLC_RUNTIME_H
+
+// Bumped whenever this file changes in a way a generated header can observe: two generated
+// headers embedding different runtimes cannot be used in one translation unit.
+#define LTLC_RUNTIME_VERSION 1
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+namespace ltlc {
+namespace runtime {
+
+/// Bit i = observation (or controller) i of a task.
+using Bits = std::uint32_t;
+
+// ============================================================================================
+// 1. Bits
+
+/// The bits of `o` selected by `mask`, packed into the low bits (x86 pext).
+constexpr Bits pack_bits(Bits o, Bits mask) noexcept {
+  Bits r = 0u;
+  Bits out = 1u;
+  for (Bits m = mask; m != 0u; m &= m - 1u) {
+    if ((o & m & (~m + 1u)) != 0u) r |= out;
+    out <<= 1u;
+  }
+  return r;
+}
+
+/// Inverse of pack_bits (x86 pdep).
+constexpr Bits unpack_bits(Bits packed, Bits mask) noexcept {
+  Bits r = 0u;
+  Bits in = 1u;
+  for (Bits m = mask; m != 0u; m &= m - 1u) {
+    if ((packed & in) != 0u) r |= m & (~m + 1u);
+    in <<= 1u;
+  }
+  return r;
+}
+
+constexpr unsigned popcount(Bits v) noexcept {
+  unsigned n = 0;
+  for (; v != 0u; v &= v - 1u) ++n;
+  return n;
+}
+
+/// Index of the lowest set bit (v ≠ 0).
+constexpr unsigned lowest_bit(Bits v) noexcept {
+  unsigned n = 0;
+  for (; v != 0u && (v & 1u) == 0u; v >>= 1u) ++n;
+  return n;
+}
+
+// ============================================================================================
+// 2. Δ over explicit tables (paper Sec. III; ltlc's docs/synthesis.md)
+//
+// Δ(s, O, current vector) is stored per state s as one cell per valuation of the
+// observations s reads: the ordered best choices (the first is taken unless the current
+// vector is among them: the paper's l_active rule) and, for the sticky policy, every
+// enabled edge as a controller cube.  The element types are the caller's (the generated
+// headers use the smallest index types); fields: Row {reads, first_cell}, Cell
+// {first_choice, num_choices, first_cube, num_cubes}, Choice {controllers, free, next or
+// successor, edge}, Cube {mask, value, next or successor, edge}.
+
+enum class StepStatus : std::uint8_t {
+  Ok,
+  NoActivatableLabel,  ///< no allowed edge can be enabled under these observations
+  InvalidState,        ///< the current state is not a state of the table
+};
+
+struct StepResult {
+  std::uint32_t next;  ///< the state after this sample
+  Bits controllers;    ///< the controller vector to apply (free controllers off)
+  Bits free;           ///< controllers the taken label leaves free ("don't care")
+  std::uint32_t edge;  ///< edge of the pruned automaton
+  StepStatus status;
+};
+
+/// Table elements with the caller's index types (the generated headers use the smallest).
+template <class CellIndex>
+struct DeltaRow {
+  Bits reads;  ///< observations this state's guards read
+  CellIndex first_cell;
+};
+template <class ChoiceIndex, class CubeIndex>
+struct DeltaCell {
+  ChoiceIndex first_choice;
+  ChoiceIndex num_choices;
+  CubeIndex first_cube;  ///< sticky policy only
+  CubeIndex num_cubes;
+};
+template <class StateIndex, class EdgeIndex>
+struct DeltaChoice {
+  Bits controllers;  ///< the vector to apply (free controllers off)
+  Bits free;         ///< controllers the label leaves free ("don't care", docs/errata.md E6)
+  StateIndex next;
+  EdgeIndex edge;
+};
+template <class StateIndex, class EdgeIndex>
+struct DeltaCube {
+  Bits mask;  ///< any vector V with (V & mask) == value enables the edge
+  Bits value;
+  StateIndex next;
+  EdgeIndex edge;
+};
+
+template <class Row, class Cell, class Choice, class Cube, class InitialState>
+struct DeltaTables {
+  const Row* rows;
+  std::size_t num_states;
+  const Cell* cells;
+  const Choice* choices;
+  const Cube* cubes;
+  const InitialState* initial_states;  ///< in order: S_{0,f} takes the first that can move
+  std::size_t num_initial_states;
+  Bits all_controllers;
+  bool sticky;  ///< keep the current vector while it enables an allowed edge
+};
+
+namespace detail {
+// The successor field is `next` in generated tables and `successor` in ltlc's own.
+template <class C>
+constexpr auto successor_of(const C& c, int) noexcept
+    -> decltype(static_cast<std::uint32_t>(c.next)) {
+  return static_cast<std::uint32_t>(c.next);
+}
+template <class C>
+constexpr auto successor_of(const C& c, long) noexcept
+    -> decltype(static_cast<std::uint32_t>(c.successor)) {
+  return static_cast<std::uint32_t>(c.successor);
+}
+}  // namespace detail
+
+/// One sampling instant: Δ's answer in state `current` under `observations` with the vector
+/// `current_vector` now applied.  On failure `next` is `current` and `controllers` is
+/// `current_vector`.
+template <class Tables>
+constexpr StepResult step(const Tables& t, std::uint32_t current, Bits observations,
+                          Bits current_vector) noexcept {
+  if (current >= t.num_states) {
+    return {current, current_vector, 0u, 0u, StepStatus::InvalidState};
+  }
+  const auto& row = t.rows[current];
+  const auto& c =
+      t.cells[static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads)];
+  if (c.num_choices == 0u) {
+    return {current, current_vector, 0u, 0u, StepStatus::NoActivatableLabel};
+  }
+  if (t.sticky) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(c.num_cubes); ++i) {
+      const auto& k = t.cubes[static_cast<std::size_t>(c.first_cube) + i];
+      if ((current_vector & k.mask) == k.value) {
+        return {detail::successor_of(k, 0), current_vector & t.all_controllers,
+                t.all_controllers & ~static_cast<Bits>(k.mask), static_cast<std::uint32_t>(k.edge),
+                StepStatus::Ok};
+      }
+    }
+  }
+  std::size_t pick = static_cast<std::size_t>(c.first_choice);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(c.num_choices); ++i) {
+    if (t.choices[static_cast<std::size_t>(c.first_choice) + i].controllers == current_vector) {
+      pick = static_cast<std::size_t>(c.first_choice) + i;
+      break;
+    }
+  }
+  const auto& ch = t.choices[pick];
+  return {detail::successor_of(ch, 0), static_cast<Bits>(ch.controllers),
+          static_cast<Bits>(ch.free), static_cast<std::uint32_t>(ch.edge), StepStatus::Ok};
+}
+
+/// docs/errata.md E6 "lookahead": the controllers step `r` leaves free take the values
+/// Δ(r.next, observations) gives them, so a don't-care step already applies the next
+/// state's vector.
+template <class Tables>
+constexpr Bits apply_lookahead(const Tables& t, const StepResult& r, Bits observations) noexcept {
+  if (r.status != StepStatus::Ok || r.free == 0u) return r.controllers;
+  const StepResult n = step(t, r.next, observations, r.controllers);
+  if (n.status != StepStatus::Ok) return r.controllers;
+  return (r.controllers & ~r.free) | (n.controllers & r.free);
+}
+
+struct InitialChoice {
+  std::uint32_t state;
+  bool found;  ///< false: no initial state has an activatable label (S_{0,f} is empty)
+};
+
+/// Paper S_{0,f}: the first initial state for which some label can be activated under the
+/// initial observations.
+template <class Tables>
+constexpr InitialChoice choose_initial(const Tables& t, Bits observations) noexcept {
+  for (std::size_t i = 0; i < t.num_initial_states; ++i) {
+    const auto s = static_cast<std::uint32_t>(t.initial_states[i]);
+    if (s >= t.num_states) continue;
+    const auto& row = t.rows[s];
+    if (t.cells[static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads)]
+            .num_choices != 0u) {
+      return {s, true};
+    }
+  }
+  return {0u, false};
+}
+
+/// The supervisor of one run: trivially copyable, no allocation.
+struct SupervisorState {
+  std::uint32_t state = 0;
+  Bits controllers = 0;  ///< the vector applied since the last sample
+  bool started = false;  ///< false until the first successful supervise()
+};
+
+/// One sampling instant of the closed loop (paper Fig. 2): the first call chooses s0 by
+/// S_{0,f}; every call applies Δ with the applied vector as the current one and, with
+/// `lookahead`, the lookahead of apply_lookahead.  Failures leave `s` unchanged.
+template <class Tables>
+constexpr StepResult supervise(const Tables& t, SupervisorState& s, Bits observations,
+                               bool lookahead) noexcept {
+  if (!s.started) {
+    const InitialChoice init = choose_initial(t, observations);
+    if (!init.found) return {s.state, s.controllers, 0u, 0u, StepStatus::NoActivatableLabel};
+    s.state = init.state;
+    s.started = true;
+  }
+  StepResult r = step(t, s.state, observations, s.controllers);
+  if (r.status != StepStatus::Ok) return r;
+  if (lookahead) r.controllers = apply_lookahead(t, r, observations);
+  s.state = r.next;
+  s.controllers = r.controllers;
+  return r;
+}
+
+// ============================================================================================
+// 3. Scalar functions
+
+/// false for ±∞ and NaN (also for dual numbers, whose comparisons look at the value).
+template <class T>
+constexpr bool is_finite(const T& v) noexcept {
+  return v - v == T(0);
+}
+
+/// sat(x) of eq. (3): clamp(x, −1, 1).
+template <class T>
+constexpr T sat(const T& x) noexcept {
+  return x <= T(-1) ? T(-1) : (x >= T(1) ? T(1) : x);
+}
+
+/// s_k(x, a) = ½(sat((2/k)(x − a) − 1) + 1) of eq. (4): a ramp from 0 at x = a to 1 at
+/// x = a + k (k > 0).
+template <class T>
+constexpr T switch_ramp(const T& x, const T& a, const T& k) noexcept {
+  return T(0.5) * (sat(T(2) / k * (x - a) - T(1)) + T(1));
+}
+
+/// ln(e^a + e^b), stable for large |a − b| and for a or b = −∞.
+template <class T>
+T log_add_exp(const T& a, const T& b) noexcept {
+  using std::exp;
+  using std::log1p;
+  const T minus_inf = T(-std::numeric_limits<double>::infinity());
+  if (a == minus_inf) return b;
+  if (b == minus_inf) return a;
+  if (a >= b) return a + log1p(exp(b - a));
+  return b + log1p(exp(a - b));
+}
+
+/// softplus(y) = ln(1 + e^y), stable for large |y|; softplus(−∞) = 0.
+template <class T>
+T softplus(const T& y) noexcept {
+  using std::exp;
+  using std::log1p;
+  if (y > T(0)) return y + log1p(exp(-y));
+  return log1p(exp(y));
+}
+
+/// The C² saturation σ(z) = 1 − (1 − min(z, 1))³ (docs/navigation.md) and σ′.
+template <class T>
+constexpr T saturate(const T& z) noexcept {
+  if (z >= T(1)) return T(1);
+  const T u = T(1) - z;
+  return T(1) - u * u * u;
+}
+template <class T>
+constexpr T saturate_slope(const T& z) noexcept {
+  if (z >= T(1)) return T(0);
+  const T u = T(1) - z;
+  return T(3) * u * u;
+}
+
+// ============================================================================================
+// 4. The blended global controller of paper Sec. IV, eq. (5)-(7)
+
+template <class T>
+struct BlendWeights {
+  T c1;          ///< s_{ε1/2}(k1‖∇φ‖² − ε1/2, ε1/2)
+  T c2_minus;    ///< s_{ε2}(−u2·∇φ, 0)
+  T c2_plus;     ///< s_{ε2}(u2·∇φ, 0)
+  T c2_plus_c3;  ///< c2+·c3, guarded (docs/errata.md E11)
+  T beta;        ///< c1·(c2− + c2+·c3)
+};
+
+/// β of eq. (5) from g2 = ‖∇φ‖² and p = u2·∇φ.  c3 = s_1(N/p, 0), N = k1 g2 − ε1/2, appears
+/// only as c2+·c3, which is 0 for p ≤ 0 or c1 = 0; otherwise c3 = 1 if N ≥ p, else
+/// max(N, 0)/p: no division by 0 and no 0·NaN (docs/errata.md E11).
+template <class T>
+constexpr BlendWeights<T> blend_weights_from(const T& g2, const T& p, double k1, double eps1,
+                                             double eps2) noexcept {
+  const T budget = T(k1) * g2 - T(eps1) / T(2);
+  BlendWeights<T> w{T(0), T(0), T(0), T(0), T(0)};
+  w.c1 = switch_ramp(budget, T(eps1) / T(2), T(eps1) / T(2));
+  w.c2_minus = switch_ramp(-p, T(0), T(eps2));
+  w.c2_plus = switch_ramp(p, T(0), T(eps2));
+  if (p > T(0) && w.c1 > T(0)) {
+    const T c3 = budget >= p ? T(1) : (budget < T(0) ? T(0) : budget) / p;
+    w.c2_plus_c3 = w.c2_plus * c3;
+  }
+  w.beta = w.c1 * (w.c2_minus + w.c2_plus_c3);
+  return w;
+}
+
+/// β of eq. (5) for the gradient ∇φ and the secondary signal u2 (n entries each).
+template <class T>
+constexpr BlendWeights<T> blend_weights(const T* grad_phi, const T* u2, std::size_t n, double k1,
+                                        double eps1, double eps2) noexcept {
+  T g2 = T(0);
+  T p = T(0);
+  for (std::size_t c = 0; c < n; ++c) {
+    g2 += grad_phi[c] * grad_phi[c];
+    p += u2[c] * grad_phi[c];
+  }
+  return blend_weights_from(g2, p, k1, eps1, eps2);
+}
+
+/// u = −k1∇φ + β·u2 (eq. 7 with u2 = u2*, the faded secondary signal).
+template <class T>
+constexpr void global_control(const T* grad_phi, const T* u2, std::size_t n, double k1,
+                              const T& beta, T* u) noexcept {
+  for (std::size_t c = 0; c < n; ++c) {
+    u[c] = -T(k1) * grad_phi[c];
+    if (beta != T(0)) u[c] += beta * u2[c];
+  }
+}
+
+// ============================================================================================
+// 5. Fading, eq. (6) as corrected in docs/errata.md E12
+
+/// u2*(τ) = (1 − τ/ε3)·u⁻ + (τ/ε3)·u2 for 0 ≤ τ ≤ ε3, u2 afterwards (weights
+/// s_{ε3}(ε3 − τ, 0) and s_{ε3}(τ, 0)); `out` may alias `u2`.
+template <class T>
+constexpr void fade(const T& tau, double eps3, const T* u_minus, const T* u2, T* out,
+                    std::size_t n) noexcept {
+  const T w_old = switch_ramp(T(eps3) - tau, T(0), T(eps3));
+  const T w_new = switch_ramp(tau, T(0), T(eps3));
+  if (w_old == T(0)) {
+    for (std::size_t c = 0; c < n; ++c) out[c] = u2[c];
+    return;
+  }
+  for (std::size_t c = 0; c < n; ++c) out[c] = w_old * u_minus[c] + w_new * u2[c];
+}
+
+/// Tracks t_Tr and u⁻ (docs/errata.md E12): a fade starts whenever the *set* of active
+/// controllers changes, from the u2* applied just before the change.  The first
+/// set_active() only records the set.  `Vector` holds u⁻ (std::array, or the caller's
+/// vector type with data() and size()).
+template <class T, class Vector, class BitsT = Bits>
+class Fader {
+ public:
+  constexpr explicit Fader(double eps3) noexcept : eps3_(eps3) {}
+  constexpr Fader(double eps3, const Vector& zero) : eps3_(eps3), u_minus_(zero) {}
+
+  /// Declares the active set `controllers` from time t on.
+  constexpr void set_active(BitsT controllers, const T& t, const Vector& u2_star_before) {
+    if (!initialised_) {
+      initialised_ = true;
+      active_ = controllers;
+      return;
+    }
+    if (controllers == active_) return;
+    active_ = controllers;
+    has_switched_ = true;
+    t_tr_ = t;
+    u_minus_ = u2_star_before;
+    ++switches_;
+  }
+  /// u2*(t) for the current controllers' raw signal u2(t) (n entries; `out` may alias u2).
+  constexpr void apply(const T& t, const T* u2, T* out, std::size_t n) const noexcept {
+    if (!has_switched_) {
+      for (std::size_t c = 0; c < n; ++c) out[c] = u2[c];
+      return;
+    }
+    fade(t - t_tr_, eps3_, u_minus_.data(), u2, out, n);
+  }
+  constexpr BitsT active() const noexcept { return active_; }
+  constexpr bool fading(const T& t) const noexcept { return has_switched_ && t - t_tr_ < T(eps3_); }
+  constexpr const T& switch_time() const noexcept { return t_tr_; }
+  constexpr std::uint32_t switch_count() const noexcept { return switches_; }
+
+ private:
+  double eps3_;
+  BitsT active_ = 0u;
+  bool initialised_ = false;
+  bool has_switched_ = false;
+  T t_tr_ = T(0);
+  std::uint32_t switches_ = 0u;
+  Vector u_minus_{};
+};
+
+// ============================================================================================
+// 6. Navigation functions φ : F → [0, 1] (paper Sec. IV; docs/navigation.md)
+//
+//   φ = γ̂ / (γ̂^k + Ĝ)^{1/k},  evaluated as exp(ln γ̂ − ln Ĝ/k − softplus(ln r)/k),
+//   ln r = k ln γ̂ − ln Ĝ, with ln Ĝ a sum of logarithms (never a product), and
+//   ∇φ = Ĝ^{−1/k}(1 + r)^{−1/k−1}(∇γ̂ − (γ̂/k)∇ln Ĝ), finite at the goal.
+//
+// Ĝ by kind:
+//   Printed:    G·β_0, G = Π_R g_R over the 2^{|P|}−1 relations R ⊆ P, raw β_ij, γ_ref = 1.
+//   Normalised: (Π_R g_R(β̂)/G_far)·Π_i w_i with saturated β̂_ij = σ(β_ij/β_s) and
+//               w_i = β_0i/(R_W − r_i)².
+//   Pairwise:   Π over pairs closer than d_s of ĝ_1(β̂_ij)/ĝ_1(1), times Π_i w_i.
+// Outside the open free space (contact, leaving the disk workspace, or a non-finite
+// coordinate) φ = 1, ∇φ = 0 and feasible = false.
+
+enum class NavKind : std::uint8_t { Printed, Normalised, Pairwise };
+
+/// A pair (i < j) of robots with (r_i + r_j)² and β_s = d_s² − (r_i + r_j)².
+template <class Index>
+struct NavPair {
+  Index i;
+  Index j;
+  double contact;
+  double beta_s;
+};
+
+/// The constants of one navigation function; the tables are the caller's.
+template <class Pair>
+struct NavModel {
+  NavKind kind;
+  std::size_t robots;             ///< m
+  double centre_x, centre_y;      ///< workspace disk centre
+  const double* goal;             ///< g, stacked like x (2m)
+  const double* wall;             ///< (R_W − r_i)² (m)
+  const double* ln_wall;          ///< ln (R_W − r_i)² (m)
+  double k;                       ///< NF exponent (docs/errata.md E9: k_nf), k ≥ 1
+  double lambda;                  ///< RVF λ
+  double inv_h;                   ///< 1/h of the RVF
+  double saturation_distance_sq;  ///< d_s²: pairs closer than this count (Pairwise)
+  double ln_g_far;                ///< ln G_far (Normalised; 0 otherwise)
+  double pairwise_far;            ///< ln ĝ_1(1) = ln(1 + λ/2) (Pairwise)
+  /// Printed/Normalised: every pair in lexicographic order.  Pairwise: the candidate
+  /// pairs, in lexicographic order; those closer than d_s are used (all pairs, or the
+  /// candidates of a neighbour search).
+  const Pair* pairs;
+  std::size_t num_pairs;
+  /// Relations R ∈ [1, 2^{|P|}) as bitmasks over the pairs: |R| and the lowest pair of R
+  /// (index 0 unused), and C(|P|, l) per level l (Printed/Normalised).
+  const std::uint8_t* relation_level;
+  const std::uint8_t* relation_low;
+  const std::uint32_t* level_size;
+  std::size_t num_relations;
+};
+
+/// Work arrays of one evaluation, provided by the caller.  Sizes: m for qx, qy, beta0;
+/// num_pairs (at least 1) for bh, dbh, dx, dy, weight, close; num_pairs + 1 for level_sum,
+/// kappa; num_relations + 1 for b, part; 2m for dgamma, dlnG.
+template <class T>
+struct NavWork {
+  T* qx;
+  T* qy;
+  T* beta0;
+  T* bh;
+  T* dbh;
+  T* dx;
+  T* dy;
+  T* weight;
+  std::uint32_t* close;  ///< Pairwise: which pairs are closer than d_s
+  T* level_sum;
+  T* kappa;
+  T* b;
+  T* part;
+  T* dgamma;
+  T* dlnG;
+};
+
+/// The value of φ and the logarithmic pieces of Ĝ.
+template <class T>
+struct NavValue {
+  T phi;
+  bool feasible;
+  std::uint32_t close_pairs;  ///< Pairwise: pairs closer than d_s (0 for the other kinds)
+  T ln_gamma_hat;             ///< ln(γ_d/γ_ref); −∞ at the goal
+  T ln_G;                     ///< Σ_R ln g_R, or Σ_{close p} ln(ĝ_1(β̂_p)/ĝ_1(1)) (Pairwise)
+  T ln_G_far;
+  T ln_workspace;  ///< Σ_i ln β_0i (Printed) or Σ_i ln w_i
+};
+
+/// γ_d(x) = Σ_i ‖x_i − g_i‖².
+template <class T>
+constexpr double goal_distance_squared(const double* goal, const T* x,
+                                       std::size_t robots) noexcept {
+  double s = 0.0;
+  for (std::size_t i = 0; i < robots; ++i) {
+    const double ex = static_cast<double>(x[2 * i]) - goal[2 * i];
+    const double ey = static_cast<double>(x[2 * i + 1]) - goal[2 * i + 1];
+    s += ex * ex + ey * ey;
+  }
+  return s;
+}
+
+/// γ_ref of a run: γ_d(x_0) so that γ̂(x_0) = 1 (docs/navigation.md), 1 if x_0 is the goal;
+/// the printed form is not normalised (γ_ref = 1).
+constexpr double reference_gamma(NavKind kind, double gamma_at_start) noexcept {
+  if (kind == NavKind::Printed) return 1.0;
+  return gamma_at_start > 0.0 ? gamma_at_start : 1.0;
+}
+
+/// The obstacle term of the relation forms: ln G = Σ_R ln g_R from the pair proximities bh
+/// (β̂, or β for Printed), and with `want_gradient` the pair weights W_p = ∂ln G/∂β̂_p.
+/// RPF b_R = Σ_{p∈R} β̂_p by the lowest-pair recurrence, S_l = Σ_{R∈L_l} ln b_R, RVF
+/// g_R = b + λρ, ρ = b/(b + C), C = B_{R^c}^{1/h} = exp((S_l − ln b)/h), all through
+/// L = ln(b + C) so that C may over- or underflow harmlessly.  `g_out` (may be null)
+/// receives g_R per relation (index 0 unused).
+template <class T, class Pair>
+T relation_obstacle(const NavModel<Pair>& m, const NavWork<T>& w, bool want_gradient,
+                    T* g_out) noexcept {
+  using std::exp;
+  using std::log;
+  const std::size_t np = m.num_pairs;
+  const std::size_t nrel = m.num_relations;
+  const T lambda = T(m.lambda);
+  const T inv_h = T(m.inv_h);
+  for (std::size_t l = 0; l <= np; ++l) {
+    w.level_sum[l] = T(0);
+    w.kappa[l] = T(0);
+  }
+  // part[R] holds ln b_R until the second loop replaces it by a_R − τ_R/b_R.
+  w.b[0] = T(0);
+  for (std::size_t R = 1; R <= nrel; ++R) {
+    w.b[R] = w.b[R & (R - 1)] + w.bh[m.relation_low[R]];
+    w.part[R] = log(w.b[R]);
+    w.level_sum[m.relation_level[R]] += w.part[R];
+  }
+  T ln_G = T(0);
+  for (std::size_t R = 1; R <= nrel; ++R) {
+    const std::size_t l = m.relation_level[R];
+    const bool single = m.level_size[l] == 1u;
+    const T b = w.b[R];
+    const T lnb = w.part[R];
+    const T lnC = single ? T(0) : (w.level_sum[l] - lnb) * inv_h;
+    const T L = log_add_exp(lnb, lnC);
+    const T rho = exp(lnb - L);
+    const T one_minus_rho = exp(lnC - L);
+    const T g = b + lambda * rho;
+    ln_G += log(g);
+    if (g_out != nullptr) g_out[R] = g;
+    if (want_gradient) {
+      const T inv_bc = exp(-L);  // 1/(b + C)
+      const T a = (T(1) + lambda * one_minus_rho * inv_bc) / g;
+      T tau_b = T(0);
+      if (!single) {
+        w.kappa[l] += -lambda * rho * one_minus_rho * inv_h / g;
+        tau_b = -lambda * one_minus_rho * inv_bc * inv_h / g;
+      }
+      w.part[R] = a - tau_b;
+    }
+  }
+  if (!want_gradient) return ln_G;
+  // W_p = Σ_{R∋p} ω_R with ω_R = a_R − τ_R/b_R + κ_l/b_R.
+  for (std::size_t p = 0; p < np; ++p) w.weight[p] = T(0);
+  for (std::size_t R = 1; R <= nrel; ++R) {
+    const T omega = w.part[R] + w.kappa[m.relation_level[R]] / w.b[R];
+    for (std::size_t bits = R; bits != 0; bits &= bits - 1) {
+      w.weight[m.relation_low[bits]] += omega;
+    }
+  }
+  return ln_G;
+}
+
+/// ln G_far = ln Π_R g_R at β̂ ≡ 1, the normalising constant of the normalised form.
+template <class Pair>
+double relation_far_value(const NavModel<Pair>& m, const NavWork<double>& w) noexcept {
+  for (std::size_t p = 0; p < m.num_pairs; ++p) w.bh[p] = 1.0;
+  return relation_obstacle<double>(m, w, false, nullptr);
+}
+
+/// φ (and ∇φ into `grad` unless null) at x (2m coordinates) for the run's γ_ref
+/// (reference_gamma).  `relation_g` (may be null) receives g_R per relation.
+template <class T, class Pair>
+NavValue<T> navigation(const NavModel<Pair>& m, const T* x, double gamma_ref, const NavWork<T>& w,
+                       T* grad, T* relation_g = nullptr) noexcept {
+  using std::exp;
+  using std::log;
+  const std::size_t robots = m.robots;
+  const std::size_t n = 2 * robots;
+  NavValue<T> out{T(1), false, 0u, T(0), T(0), T(0), T(0)};
+  if (grad != nullptr) {
+    for (std::size_t c = 0; c < n; ++c) grad[c] = T(0);
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!is_finite(x[c])) return out;
+  }
+  // Workspace: β_0i = (R_W − r_i)² − ‖x_i − c‖².
+  for (std::size_t i = 0; i < robots; ++i) {
+    w.qx[i] = x[2 * i] - T(m.centre_x);
+    w.qy[i] = x[2 * i + 1] - T(m.centre_y);
+    w.beta0[i] = T(m.wall[i]) - (w.qx[i] * w.qx[i] + w.qy[i] * w.qy[i]);
+    if (!(w.beta0[i] > T(0))) return out;
+  }
+  // Pairs: β_ij = ‖x_i − x_j‖² − (r_i + r_j)², saturated β̂ = σ(β/β_s) except Printed.
+  // Pairwise keeps only the pairs closer than d_s (contact implies closeness), compacted
+  // in their given order.
+  const bool pairwise = m.kind == NavKind::Pairwise;
+  std::size_t used = 0;
+  for (std::size_t p = 0; p < m.num_pairs; ++p) {
+    const auto& pr = m.pairs[p];
+    const std::size_t i = static_cast<std::size_t>(pr.i), j = static_cast<std::size_t>(pr.j);
+    const T dx = x[2 * i] - x[2 * j];
+    const T dy = x[2 * i + 1] - x[2 * j + 1];
+    if (pairwise && !(dx * dx + dy * dy < T(m.saturation_distance_sq))) continue;
+    const T beta = dx * dx + dy * dy - T(pr.contact);
+    if (!(beta > T(0))) return out;
+    w.dx[used] = dx;
+    w.dy[used] = dy;
+    if (m.kind == NavKind::Printed) {
+      w.bh[used] = beta;
+      w.dbh[used] = T(1);
+    } else {
+      const T z = beta / T(pr.beta_s);
+      w.bh[used] = saturate(z);
+      w.dbh[used] = saturate_slope(z) / T(pr.beta_s);
+    }
+    if (pairwise) w.close[used] = static_cast<std::uint32_t>(p);
+    ++used;
+  }
+  // Obstacle term.
+  T ln_G = T(0);
+  if (pairwise) {
+    // ĝ_1(b) = b + λb/(b + 1), relative to ĝ_1(1): pairs beyond d_s contribute 0.
+    const T lambda = T(m.lambda);
+    for (std::size_t q = 0; q < used; ++q) {
+      const T b = w.bh[q];
+      const T bp1 = b + T(1);
+      const T g = b + lambda * b / bp1;
+      ln_G += log(g);
+      if (grad != nullptr) w.weight[q] = (T(1) + lambda / (bp1 * bp1)) / g;
+    }
+    ln_G = ln_G - T(static_cast<double>(used) * m.pairwise_far);
+    out.close_pairs = static_cast<std::uint32_t>(used);
+  } else if (m.num_pairs > 0) {
+    ln_G = relation_obstacle<T, Pair>(m, w, grad != nullptr, relation_g);
+  }
+  // Workspace term: ln β_0i (Printed) or ln w_i = ln β_0i − ln (R_W − r_i)².
+  T ln_ws = T(0);
+  for (std::size_t i = 0; i < robots; ++i) {
+    ln_ws += log(w.beta0[i]);
+    if (m.kind != NavKind::Printed) ln_ws -= T(m.ln_wall[i]);
+  }
+  // γ̂ = γ_d/γ_ref and ∇γ̂ = 2(x − g)/γ_ref.
+  const double gref = m.kind == NavKind::Printed ? 1.0 : gamma_ref;
+  T gamma = T(0);
+  for (std::size_t i = 0; i < robots; ++i) {
+    const T ex = x[2 * i] - T(m.goal[2 * i]);
+    const T ey = x[2 * i + 1] - T(m.goal[2 * i + 1]);
+    gamma += ex * ex + ey * ey;
+    w.dgamma[2 * i] = T(2.0 / gref) * ex;
+    w.dgamma[2 * i + 1] = T(2.0 / gref) * ey;
+  }
+  const T gamma_hat = gamma / T(gref);
+  const T ln_G_hat = ln_G - T(m.ln_g_far) + ln_ws;
+  const T k = T(m.k);
+  out.feasible = true;
+  out.ln_G = ln_G;
+  out.ln_G_far = T(m.ln_g_far);
+  out.ln_workspace = ln_ws;
+  T sp = T(0);
+  if (gamma_hat == T(0)) {
+    out.phi = T(0);
+    out.ln_gamma_hat = T(-std::numeric_limits<double>::infinity());
+  } else {
+    const T ln_gamma_hat = log(gamma_hat);
+    out.ln_gamma_hat = ln_gamma_hat;
+    sp = softplus(k * ln_gamma_hat - ln_G_hat);
+    out.phi = exp(ln_gamma_hat - ln_G_hat / k - sp / k);
+    if (out.phi > T(1)) out.phi = T(1);  // rounding only
+  }
+  if (grad == nullptr) return out;
+  // ∇ln Ĝ = Σ_p W_p ∇β̂_p + Σ_i ∇ln β_0i.
+  for (std::size_t c = 0; c < n; ++c) w.dlnG[c] = T(0);
+  for (std::size_t q = 0; q < used; ++q) {
+    const auto& pr = m.pairs[pairwise ? static_cast<std::size_t>(w.close[q]) : q];
+    const std::size_t i = static_cast<std::size_t>(pr.i), j = static_cast<std::size_t>(pr.j);
+    const T c = T(2) * w.weight[q] * w.dbh[q];
+    const T gx = c * w.dx[q];
+    const T gy = c * w.dy[q];
+    w.dlnG[2 * i] += gx;
+    w.dlnG[2 * i + 1] += gy;
+    w.dlnG[2 * j] -= gx;
+    w.dlnG[2 * j + 1] -= gy;
+  }
+  for (std::size_t i = 0; i < robots; ++i) {
+    const T c = T(-2) / w.beta0[i];
+    w.dlnG[2 * i] += c * w.qx[i];
+    w.dlnG[2 * i + 1] += c * w.qy[i];
+  }
+  const T factor = exp(-ln_G_hat / k - (T(1) + T(1) / k) * sp);
+  for (std::size_t c = 0; c < n; ++c) {
+    grad[c] = factor * (w.dgamma[c] - gamma_hat / k * w.dlnG[c]);
+  }
+  return out;
+}
+
+/// Fixed-size storage for NavWork (the generated headers keep it on the stack, except the
+/// two per-relation arrays of NavScratch).
+template <class T, std::size_t Robots, std::size_t Pairs>
+struct NavArrays {
+  std::array<T, Robots> qx{}, qy{}, beta0{};
+  std::array<T, Pairs + 1> bh{}, dbh{}, dx{}, dy{}, weight{}, level_sum{}, kappa{};
+  std::array<std::uint32_t, Pairs + 1> close{};
+  std::array<T, 2 * Robots> dgamma{}, dlnG{};
+  NavWork<T> work(T* b, T* part) noexcept {
+    return {qx.data(),    qy.data(), beta0.data(),  bh.data(),     dbh.data(),
+            dx.data(),    dy.data(), weight.data(), close.data(),  level_sum.data(),
+            kappa.data(), b,         part,          dgamma.data(), dlnG.data()};
+  }
+};
+
+// ============================================================================================
+// 7. Secondary controllers and virtual timers (paper Sec. IV)
+
+/// Per controller bit: [first, first + count) of the term and offset tables.
+struct LinearRange {
+  std::uint32_t first_term;
+  std::uint32_t num_terms;
+  std::uint32_t first_offset;
+  std::uint32_t num_offsets;
+};
+/// A non-zero entry of A: row, column, value (row-major order within a controller).
+struct LinearTerm {
+  std::uint32_t row;
+  std::uint32_t col;
+  double value;
+};
+/// A non-zero entry of s_B·B.
+struct LinearOffset {
+  std::uint32_t row;
+  double value;
+};
+
+/// u −= k(A x + s_B·B) for one linear controller; `ax` is scratch of n entries.
+template <class T>
+constexpr void add_linear_law(const LinearTerm* terms, std::size_t num_terms,
+                              const LinearOffset* offsets, std::size_t num_offsets, double gain,
+                              const T* x, T* u, T* ax, std::size_t n) noexcept {
+  for (std::size_t d = 0; d < n; ++d) ax[d] = T(0);
+  for (std::size_t k = 0; k < num_terms; ++k) {
+    ax[terms[k].row] += T(terms[k].value) * x[terms[k].col];
+  }
+  for (std::size_t k = 0; k < num_offsets; ++k) ax[offsets[k].row] += T(offsets[k].value);
+  for (std::size_t d = 0; d < n; ++d) u[d] -= T(gain) * ax[d];
+}
+
+/// The linear controllers of a task, indexed by controller bit.
+struct SecondaryLaws {
+  const LinearRange* ranges;
+  const LinearTerm* terms;
+  const LinearOffset* offsets;
+  const double* gains;
+  std::size_t num_controllers;
+};
+
+/// u2 = Σ over active controllers of −k(A x + s_B·B) (the signals of simultaneously
+/// active controllers add); u and ax have n entries.
+template <class T>
+constexpr void secondary_signal(const SecondaryLaws& s, Bits active, const T* x, T* u, T* ax,
+                                std::size_t n) noexcept {
+  for (std::size_t d = 0; d < n; ++d) u[d] = T(0);
+  for (std::size_t c = 0; c < s.num_controllers; ++c) {
+    if (((active >> c) & 1u) == 0u) continue;
+    const LinearRange& r = s.ranges[c];
+    add_linear_law(s.terms + r.first_term, r.num_terms, s.offsets + r.first_offset, r.num_offsets,
+                   s.gains[c], x, u, ax, n);
+  }
+}
+
+/// ẋ of the virtual timer states: timer k runs (rate 1) while a controller of
+/// `controller_bits[k]` is active.
+template <class T, class BitsT>
+constexpr void timer_rates(const BitsT* controller_bits, std::size_t timers, BitsT active,
+                           T* rates) noexcept {
+  for (std::size_t k = 0; k < timers; ++k) {
+    rates[k] = (active & controller_bits[k]) != 0u ? T(1) : T(0);
+  }
+}
+
+// ============================================================================================
+// 8. Observers: Boolean combinations of linear constraints Σ coeff·var + constant OP 0
+
+enum class VariableKind : std::uint8_t {
+  Coordinate,     ///< x[a]
+  RobotDistance,  ///< ‖x_a − x_b‖ for the robots whose x coordinates are at a and b
+  PointDistance,  ///< ‖x_a − (px, py)‖
+  Timer,          ///< timers[a]
+};
+enum class Comparison : std::uint8_t { Less, LessEqual, Greater, GreaterEqual };
+
+struct ObserverTerm {
+  double coefficient;
+  VariableKind kind;
+  std::uint32_t a;
+  std::uint32_t b;
+  double px;
+  double py;
+};
+struct ObserverConstraint {
+  double constant;
+  std::uint32_t first_term;
+  std::uint32_t num_terms;
+  Comparison op;
+};
+/// One node of an observer in postfix order: a constraint (arg = its index), or ! (one
+/// operand), & and | (arg = number of operands).
+enum class ObserverOp : std::uint8_t { Constraint, Not, And, Or };
+struct ObserverNode {
+  ObserverOp op;
+  std::uint32_t arg;
+};
+/// The nodes [first_node, first_node + num_nodes) of one observer (0 nodes: always false).
+struct ObserverRange {
+  std::uint32_t first_node;
+  std::uint32_t num_nodes;
+};
+
+/// Kleene's three truth values.
+enum class Truth : std::uint8_t { False, True, Unknown };
+
+/// The value of one variable.
+template <class T>
+T variable_value(const ObserverTerm& t, const T* x, const T* timers) noexcept {
+  using std::hypot;
+  switch (t.kind) {
+    case VariableKind::Coordinate:
+      return x[t.a];
+    case VariableKind::RobotDistance:
+      return hypot(x[t.a] - x[t.b], x[t.a + 1] - x[t.b + 1]);
+    case VariableKind::PointDistance:
+      return hypot(x[t.a] - T(t.px), x[t.a + 1] - T(t.py));
+    case VariableKind::Timer:
+      return timers[t.a];
+  }
+  return T(0);
+}
+
+/// Σ coeff·var + constant of a constraint.
+template <class T>
+T constraint_value(const ObserverConstraint& c, const ObserverTerm* terms, const T* x,
+                   const T* timers) noexcept {
+  T s = T(c.constant);
+  for (std::size_t k = 0; k < c.num_terms; ++k) {
+    const ObserverTerm& t = terms[static_cast<std::size_t>(c.first_term) + k];
+    s += T(t.coefficient) * variable_value(t, x, timers);
+  }
+  return s;
+}
+
+template <class T>
+constexpr bool compare(const T& v, Comparison op) noexcept {
+  switch (op) {
+    case Comparison::Less:
+      return v < T(0);
+    case Comparison::LessEqual:
+      return v <= T(0);
+    case Comparison::Greater:
+      return v > T(0);
+    case Comparison::GreaterEqual:
+      return v >= T(0);
+  }
+  return false;
+}
+
+/// Evaluates one observer's postfix nodes in Kleene logic with `leaf(constraint index)`
+/// giving each constraint's truth; `stack` has `capacity` entries (ObserverProgram's
+/// stack_size suffices).  A conjunction with a false operand is false and a disjunction
+/// with a true one true, whatever the unknown operands.
+template <class Leaf>
+constexpr Truth evaluate_observer(const ObserverNode* nodes, std::size_t num_nodes, Leaf&& leaf,
+                                  Truth* stack, std::size_t capacity) noexcept {
+  if (num_nodes == 0) return Truth::False;
+  std::size_t top = 0;
+  for (std::size_t k = 0; k < num_nodes; ++k) {
+    const ObserverNode& nd = nodes[k];
+    switch (nd.op) {
+      case ObserverOp::Constraint:
+        if (top >= capacity) return Truth::Unknown;
+        stack[top++] = leaf(static_cast<std::size_t>(nd.arg));
+        break;
+      case ObserverOp::Not:
+        if (top < 1) return Truth::Unknown;
+        if (stack[top - 1] != Truth::Unknown) {
+          stack[top - 1] = stack[top - 1] == Truth::True ? Truth::False : Truth::True;
+        }
+        break;
+      case ObserverOp::And:
+      case ObserverOp::Or: {
+        const std::size_t count = static_cast<std::size_t>(nd.arg);
+        if (count > top) return Truth::Unknown;
+        const Truth decisive = nd.op == ObserverOp::And ? Truth::False : Truth::True;
+        bool decided = false, unknown = false;
+        for (std::size_t q = top - count; q < top; ++q) {
+          if (stack[q] == decisive) decided = true;
+          if (stack[q] == Truth::Unknown) unknown = true;
+        }
+        top -= count;
+        stack[top++] = decided   ? decisive
+                       : unknown ? Truth::Unknown
+                                 : (decisive == Truth::False ? Truth::True : Truth::False);
+        break;
+      }
+    }
+  }
+  return top == 1 ? stack[0] : Truth::Unknown;
+}
+
+/// The observers of a task, one per observation bit.
+struct ObserverProgram {
+  const ObserverTerm* terms;
+  const ObserverConstraint* constraints;
+  const ObserverNode* nodes;
+  const ObserverRange* observers;
+  std::size_t num_observers;
+  std::size_t stack_size;  ///< the largest stack one observer needs
+};
+
+/// Observer `i` at state x with timer values `timers` (two-valued).
+template <class T>
+bool observer_holds(const ObserverProgram& p, std::size_t i, const T* x, const T* timers,
+                    Truth* stack) noexcept {
+  const ObserverRange& r = p.observers[i];
+  auto leaf = [&](std::size_t k) {
+    const ObserverConstraint& c = p.constraints[k];
+    return compare(constraint_value(c, p.terms, x, timers), c.op) ? Truth::True : Truth::False;
+  };
+  return evaluate_observer(p.nodes + r.first_node, r.num_nodes, leaf, stack, p.stack_size) ==
+         Truth::True;
+}
+
+/// The observation bits at a sampling instant: bit i = observer i holds.
+template <class T>
+Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* stack) noexcept {
+  Bits o = 0u;
+  for (std::size_t i = 0; i < p.num_observers && i < 32; ++i) {
+    if (observer_holds(p, i, x, timers, stack)) o |= Bits{1} << i;
+  }
+  return o;
+}
+
+}  // namespace runtime
+}  // namespace ltlc
+
+#endif  // LTLC_RUNTIME_H
+
+#if LTLC_RUNTIME_VERSION != 1
+#error "ltlc: generated headers of different ltlc versions in one translation unit"
+#endif
+
 namespace loizou2004 {
 
-inline constexpr int kFormatVersion = 1;  // of this header's API
+inline constexpr int kFormatVersion = 2;  // of this header's API (docs/codegen.md)
 inline constexpr const char* kLtlcVersion = "GOLDEN";
 inline constexpr const char* kSpecSha256 = "99b29f7dd8e0da8f0a3457a77340b400ae60f1c16c8a66a5ea670433659f905b";
 inline constexpr const char* kTaskName = "loizou2004";
 inline constexpr const char* kTaskFormula = "G g & ((pf1 & pst4) W (pd14 & X G pf2))";
-inline constexpr bool kLookahead = true;  // errata E6
+inline constexpr bool kLookahead = true;  // docs/errata.md E6
 using Scalar = double;  // default scalar of the continuous part
 
 // ---- Discrete part: the automaton and Δ (paper Sec. III) ----
@@ -32,7 +1021,6 @@ inline constexpr std::size_t kNumStates = 3;
 inline constexpr std::size_t kNumObservations = 1;
 inline constexpr std::size_t kNumControllers = 3;
 inline constexpr bool kStickyPolicy = false;
-
 // Observation bits (bit i = observation i) with their observers.
 inline constexpr Bits kObs_pd14 = 0b1u;  // x(R1) - x(R4) >= 0.3
 // Controller bits (bit i = controller predicate i); controllers a label leaves free are off.
@@ -53,38 +1041,11 @@ inline constexpr std::array<const char*, 3> kStateNames{{
   "B",
   "C",
 }};
-
-// Automaton states (kStateNames gives the automaton's names).
-enum class State : std::uint8_t { S0, S1, S2 };
-enum class Status : std::uint8_t {
-  Ok,
-  NoActivatableLabel,  // no allowed edge can be enabled under these observations
-  InvalidState,        // the current state is not a state of the table
-};
-
-struct Row {
-  Bits reads;  // observations this state's guards read
-  std::uint8_t first_cell;
-};
-struct Cell {
-  std::uint8_t first_choice;
-  std::uint8_t num_choices;
-  std::uint8_t first_cube;  // sticky policy only
-  std::uint8_t num_cubes;
-};
-struct Choice {
-  Bits controllers;  // the vector to apply (free controllers off)
-  Bits free;         // controllers the label leaves free ("don't care", errata E6)
-  std::uint8_t next;
-  std::uint8_t edge;
-};
-struct Cube {
-  Bits mask;
-  Bits value;
-  std::uint8_t next;
-  std::uint8_t edge;
-};
-
+enum class State : std::uint8_t { S0, S1, S2 };  // kStateNames gives the automaton's names
+using Row = ltlc::runtime::DeltaRow<std::uint8_t>;
+using Cell = ltlc::runtime::DeltaCell<std::uint8_t, std::uint8_t>;
+using Choice = ltlc::runtime::DeltaChoice<std::uint8_t, std::uint8_t>;
+using Cube = ltlc::runtime::DeltaCube<std::uint8_t, std::uint8_t>;
 // kRows[state]: the observations the state reads and its first cell (paper Sec. III: Δ(s, O) depends only on the observations s's guards read).
 inline constexpr std::array<Row, 3> kRows{{
   {0b1u, 0u},  // S0 "A"
@@ -92,7 +1053,7 @@ inline constexpr std::array<Row, 3> kRows{{
   {0b1u, 3u},  // S2 "C"
 }};
 // kCells[kRows[s].first_cell + pack_bits(O, kRows[s].reads)]: the best choices of Δ(s, O)
-// (fewest active controllers first; DESIGN.md 6) and the enabled cubes.
+// (fewest active controllers first; docs/synthesis.md) and the enabled cubes.
 inline constexpr std::array<Cell, 5> kCells{{
   {0u, 1u, 0u, 0u},  // S0 "A" | !pd14
   {1u, 1u, 0u, 0u},  // S0 "A" | pd14
@@ -118,166 +1079,40 @@ inline constexpr std::array<Cube, 1> kCubes{{
 inline constexpr std::array<State, 1> kInitialStates{{
   State::S0,  // S0 "A"
 }};
-inline constexpr std::size_t kTableBytes = sizeof(kRows) + sizeof(kCells) + sizeof(kChoices) +
-                                           sizeof(kCubes) + sizeof(kInitialStates);
+inline constexpr std::size_t kNumInitialStates = 1;
 
-// The observations selected by `mask`, packed into the low bits (pext).
-constexpr Bits pack_bits(Bits o, Bits mask) noexcept {
-  Bits r = 0u;
-  Bits out = 1u;
-  for (Bits m = mask; m != 0u; m &= m - 1u) {
-    if ((o & m & (~m + 1u)) != 0u) r |= out;
-    out <<= 1u;
-  }
-  return r;
-}
-
-constexpr unsigned popcount(Bits v) noexcept {
-  unsigned n = 0;
-  for (; v != 0u; v &= v - 1u) ++n;
-  return n;
-}
-// Structural invariants of the tables, checked at compile time.
-constexpr bool tables_consistent() noexcept {
-  if (kRows.size() != kNumStates) return false;
-  for (std::size_t s = 0; s < kNumStates; ++s) {
-    const std::size_t cells = std::size_t{1} << popcount(kRows[s].reads);
-    if (kRows[s].first_cell + cells > kCells.size()) return false;
-  }
-  for (const Cell& c : kCells) {
-    if (c.num_choices != 0u && c.first_choice + c.num_choices > kChoices.size()) return false;
-    if (c.num_cubes != 0u && c.first_cube + c.num_cubes > kCubes.size()) return false;
-  }
-  for (const Choice& c : kChoices) if (c.next >= kNumStates && kChoices.size() > 1u) return false;
-  return true;
-}
-static_assert(tables_consistent(), "ltlc: inconsistent generated tables");
-
-struct StepResult {
-  State next;         // the state after this sample
-  Bits controllers;   // the controller vector to apply
-  Bits free;          // controllers the taken label leaves free
-  std::uint32_t edge; // edge of the pruned automaton (for traces)
-  Status status;
-};
-
-// Δ(current, observations) given the vector `current_vector` now applied: the same answer
-// as ltlc's synthesis::step.  On failure `next` is `current` and `controllers` is
-// `current_vector`.
-constexpr StepResult step(State current, Bits observations, Bits current_vector) noexcept {
-  const auto s = static_cast<std::size_t>(current);
-  if (s >= kNumStates) return {current, current_vector, 0u, 0u, Status::InvalidState};
-  const Row& row = kRows[s];
-  const Cell& c = kCells[static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads)];
-  if (c.num_choices == 0u) return {current, current_vector, 0u, 0u, Status::NoActivatableLabel};
-  if (kStickyPolicy) {
-    for (std::size_t i = 0; i < c.num_cubes; ++i) {
-      const Cube& k = kCubes[static_cast<std::size_t>(c.first_cube) + i];
-      if ((current_vector & k.mask) == k.value)
-        return {static_cast<State>(k.next), current_vector & kAllControllers,
-                kAllControllers & ~k.mask, k.edge, Status::Ok};
-    }
-  }
-  // l_active rule (paper Sec. III): keep the current vector if it is a best choice.
-  std::size_t pick = c.first_choice;
-  for (std::size_t i = 0; i < c.num_choices; ++i) {
-    if (kChoices[static_cast<std::size_t>(c.first_choice) + i].controllers == current_vector) {
-      pick = static_cast<std::size_t>(c.first_choice) + i;
-      break;
-    }
-  }
-  const Choice& ch = kChoices[pick];
-  return {static_cast<State>(ch.next), ch.controllers, ch.free, ch.edge, Status::Ok};
-}
-
-// Errata E6 "lookahead": the controllers step `r` leaves free take the values
-// Δ(r.next, observations) gives them (synthesis::apply_lookahead).
-constexpr Bits apply_lookahead(const StepResult& r, Bits observations) noexcept {
-  if (r.status != Status::Ok || r.free == 0u) return r.controllers;
-  const StepResult n = step(r.next, observations, r.controllers);
-  if (n.status != Status::Ok) return r.controllers;
-  return (r.controllers & ~r.free) | (n.controllers & r.free);
-}
-
-struct InitialState {
-  State state;
-  bool found;  // false: no initial state has an activatable label (S_{0,f} is empty)
-};
-// Paper S_{0,f}: the first initial state for which some label can be activated
-// under the initial observations.
-constexpr InitialState choose_initial(Bits observations) noexcept {
-  for (std::size_t i = 0; i < 1u; ++i) {
-    const State s = kInitialStates[i];
-    const Row& row = kRows[static_cast<std::size_t>(s)];
-    if (kCells[static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads)].num_choices != 0u)
-      return {s, true};
-  }
-  return {State::S0, false};
-}
-
-// The supervisor of one run: trivially copyable, no allocation.  The first step() chooses
-// s0 from its observations (S_{0,f}) and then applies Δ(s0, O0), with the all-off vector
-// as the current one; every step() is one sampling instant t_k = k·T_s.
-class Controller {
-   public:
-  constexpr Controller() noexcept = default;
-  constexpr void reset() noexcept {
-    state_ = State::S0;
-    vector_ = 0u;
-    started_ = false;
-  }
-  constexpr StepResult step(Bits observations) noexcept {
-    if (!started_) {
-      const InitialState init = choose_initial(observations);
-      if (!init.found) return {state_, vector_, 0u, 0u, Status::NoActivatableLabel};
-      state_ = init.state;
-      started_ = true;
-    }
-    StepResult r = loizou2004::step(state_, observations, vector_);
-    if (r.status != Status::Ok) return r;
-    if (kLookahead) r.controllers = apply_lookahead(r, observations);
-    state_ = r.next;
-    vector_ = r.controllers;
-    return r;
-  }
-  constexpr State state() const noexcept { return state_; }
-  constexpr Bits controllers() const noexcept { return vector_; }
-  constexpr bool started() const noexcept { return started_; }
-
-   private:
-  State state_ = State::S0;
-  Bits vector_ = 0u;
-  bool started_ = false;
-};
-static_assert(std::is_trivially_copyable<Controller>::value, "ltlc: Controller");
-
-// ---- Continuous part (paper Sec. IV): φ, ∇φ, blending, fading, secondary laws ----
+// ---- Continuous part (paper Sec. IV): the team, φ's tables, secondary laws, observers ----
 inline constexpr std::size_t kNumRobots = 4;
 inline constexpr std::size_t kDimension = 8;  // x = (x1, y1, ..., xm, ym)
 inline constexpr std::size_t kNumPairs = 6;
 inline constexpr std::size_t kNumRelations = 63;  // 2^|P| - 1 (0: pairwise form)
-inline constexpr std::size_t kNumTimers = 3;  // one per spec controller: timer(c)
+inline constexpr std::size_t kNumTimers = 0;  // virtual timers the observers read (kTimerNames)
 inline constexpr const char* kNavigationKind = "normalized";
-inline constexpr double kWorkspaceCenterX = 0.0;  // workspace W: disk centre (mrnf.md §1)
+inline constexpr ltlc::runtime::NavKind kNavKind = ltlc::runtime::NavKind::Normalised;
+inline constexpr double kWorkspaceCenterX = 0.0;  // workspace W: a disk
 inline constexpr double kWorkspaceCenterY = 0.0;
-inline constexpr double kNavK = 4.0;  // NF exponent k (errata E9: k_nf)
-inline constexpr double kNavLambda = 1.0;  // RVF λ (mrnf.md 3.5)
+inline constexpr double kWorkspaceRadius = 1.5;  // R_W
+inline constexpr double kNavK = 4.0;  // NF exponent k (docs/errata.md E9: k_nf)
+inline constexpr double kNavLambda = 1.0;  // RVF λ
 inline constexpr double kNavInvH = 2.0;  // 1/h of the RVF (h = 0.5)
-inline constexpr double kSaturationDistanceSq = 0.0225;  // d_s² (d_s = 0.15, mrnf.md §5.2)
-inline constexpr double kGammaRef = 16.0;  // γ_ref = γ_d(x_0)
-inline constexpr double kTwoOverGammaRef = 0.125;  // 2/γ_ref (∇γ̂ = 2(x − g)/γ_ref)
-inline constexpr double kLnGFar = 67.17857855394485;  // ln G_far = ln Π_R g_R at β̂ ≡ 1 (Normalised; 0 otherwise)
-inline constexpr double kPairwiseFar = 0.4054651081081644;  // ln ĝ_1(1) = ln(1 + λ/2) (Pairwise)
+inline constexpr double kSaturationDistanceSq = 0.0225;  // d_s² (d_s = 0.15)
+inline constexpr double kPairwiseFar = 0.4054651081081644;  // ln ĝ_1(1) = ln(1 + λ/2) (pairwise)
 inline constexpr double kGain = 2.0;  // k1 of eq. (5)
 inline constexpr double kEps1 = 0.01;  // ε1 of c1
 inline constexpr double kEps2 = 0.001;  // ε2 of c2±
-inline constexpr double kEps3 = 0.5;  // ε3: fading time of eq. (6), corrected (errata E12)
-struct Pair {
-  std::uint8_t i;
-  std::uint8_t j;
-  double contact;  // (r_i + r_j)²
-  double beta_s;   // d_s² − (r_i + r_j)²
-};
+inline constexpr double kEps3 = 0.5;  // ε3: fading time of eq. (6), corrected (docs/errata.md E12)
+inline constexpr double kSamplePeriod = 0.01;  // T_s: Δ steps at t_k = k·T_s (s)
+inline constexpr double kHorizon = 30.0;  // the spec's simulated time (s)
+inline constexpr double kGoalTolerance = 0.01;  // converged: every ‖x_i − g_i‖ ≤ this
+inline constexpr double kLnGFar = 67.17857855394485;  // ln G_far = ln Π_R g_R at β̂ ≡ 1 (normalised; 0 otherwise)
+using Pair = ltlc::runtime::NavPair<std::uint8_t>;
+// r_i per robot
+inline constexpr std::array<double, 4> kRobotRadius{{
+  0.05,  // R1
+  0.05,  // R2
+  0.05,  // R3
+  0.05,  // R4
+}};
 // g, stacked like x (the global controller's target)
 inline constexpr std::array<double, 8> kGoal{{
   0.9,  // x(R1)
@@ -289,7 +1124,7 @@ inline constexpr std::array<double, 8> kGoal{{
   1.1,  // x(R4)
   -0.1,  // y(R4)
 }};
-// x_0, stacked (the spec's start configuration)
+// The spec's start configuration x_0, stacked (a run may start elsewhere: reference_gamma(x0))
 inline constexpr std::array<double, 8> kStart{{
   -1.1,  // x(R1)
   0.1,  // y(R1)
@@ -314,7 +1149,7 @@ inline constexpr std::array<double, 4> kLnWall{{
   0.7431271128649661,  // R3
   0.7431271128649661,  // R4
 }};
-// The pairs P = {(i, j) : i < j} in lexicographic order (mrnf.md §1): robots, (r_i + r_j)², d_s² − (r_i + r_j)²
+// The pairs P = {(i, j) : i < j} in lexicographic order: robots, (r_i + r_j)², d_s² − (r_i + r_j)²
 inline constexpr std::array<Pair, 6> kPairs{{
   {0u, 1u, 0.010000000000000002, 0.012499999999999997},  // p0 = (R1, R2)
   {0u, 2u, 0.010000000000000002, 0.012499999999999997},  // p1 = (R1, R3)
@@ -323,7 +1158,7 @@ inline constexpr std::array<Pair, 6> kPairs{{
   {1u, 3u, 0.010000000000000002, 0.012499999999999997},  // p4 = (R2, R4)
   {2u, 3u, 0.010000000000000002, 0.012499999999999997},  // p5 = (R3, R4)
 }};
-// Level l(R) = |R| of relation R (bitmask over kPairs, mrnf.md 3.3)
+// Level l(R) = |R| of relation R (a bitmask over kPairs)
 inline constexpr std::array<std::uint8_t, 64> kRelationLevel{{
   0u,  // R = {} (unused)
   1u,
@@ -390,7 +1225,7 @@ inline constexpr std::array<std::uint8_t, 64> kRelationLevel{{
   5u,
   6u,
 }};
-// Lowest pair of R: b_R = b_{R & (R − 1)} + β̂_low (mrnf.md 3.4)
+// Lowest pair of R: b_R = b_{R & (R − 1)} + β̂_low
 inline constexpr std::array<std::uint8_t, 64> kRelationLow{{
   0u,  // R = {} (unused)
   0u,
@@ -457,7 +1292,7 @@ inline constexpr std::array<std::uint8_t, 64> kRelationLow{{
   1u,
   0u,
 }};
-// C(|P|, l): relations per level; a single-relation level has B_{R^c} = 1 (mrnf.md §8.8)
+// C(|P|, l): relations per level; a single-relation level has B_{R^c} = 1
 inline constexpr std::array<std::uint32_t, 7> kLevelSize{{
   0u,  // level 0
   6u,  // level 1
@@ -467,280 +1302,14 @@ inline constexpr std::array<std::uint32_t, 7> kLevelSize{{
   6u,  // level 5
   1u,  // level 6
 }};
-
-namespace detail {
-// sat of eq. (3) and the switch s_k(x, a) of eq. (4): a ramp from 0 at a to 1 at a + k.
-template <class T> constexpr T sat(T x) noexcept {
-  return x <= T(-1) ? T(-1) : (x >= T(1) ? T(1) : x);
-}
-template <class T> constexpr T switch_ramp(T x, T a, T k) noexcept {
-  return T(0.5) * (sat(T(2) / k * (x - a) - T(1)) + T(1));
-}
-// ln(e^a + e^b) and softplus(y) = ln(1 + e^y), stable for large arguments (mrnf.md §8).
-template <class T> T log_add_exp(T a, T b) noexcept {
-  if (a == -std::numeric_limits<T>::infinity()) return b;
-  if (b == -std::numeric_limits<T>::infinity()) return a;
-  if (a >= b) return a + std::log1p(std::exp(b - a));
-  return b + std::log1p(std::exp(a - b));
-}
-template <class T> T softplus(T y) noexcept {
-  if (y > T(0)) return y + std::log1p(std::exp(-y));
-  return std::log1p(std::exp(y));
-}
-}  // namespace detail
-
-template <class T> struct NavResult {
-  T phi;                           // φ in [0, 1]; 1 outside the free space
-  std::array<T, kDimension> grad;  // ∇φ (0 outside the free space)
-  bool feasible;                   // false: contact, outside W, or a non-finite input
-};
-// Per-relation work arrays of navigation(); pass one explicitly (e.g. static) to keep
-// large teams off the stack: sizeof = 2·(kNumRelations + 1)·sizeof(T).
-template <class T> struct NavScratch {
-  std::array<T, kNumRelations + 1> b;     // b_R (RPF, mrnf.md 3.4)
-  std::array<T, kNumRelations + 1> part;  // (∂g/∂b)/g − τ_R/b_R (mrnf.md §6.5)
-};
-// φ and ∇φ at x (mrnf.md §5-§6): φ = γ̂/(γ̂^k + Ĝ)^{1/k} evaluated in log space as
-// exp(ln γ̂ − ln Ĝ/k − softplus(ln r)/k), ln r = k ln γ̂ − ln Ĝ, and
-// ∇φ = Ĝ^{−1/k}(1 + r)^{−1/k−1}(∇γ̂ − (γ̂/k)∇ln Ĝ), finite at the goal.
-template <class T = Scalar>
-  NavResult<T> navigation(const std::array<T, kDimension>& x, NavScratch<T>& scratch) noexcept {
-  NavResult<T> out{T(1), {}, false};
-  for (std::size_t c = 0; c < kDimension; ++c)
-    if (!std::isfinite(x[c])) return out;
-  // Workspace: β_0i = (R_W − r_i)² − ‖x_i − c‖² (mrnf.md 3.7).
-  std::array<T, kNumRobots> qx{}, qy{}, beta0{};
-  for (std::size_t i = 0; i < kNumRobots; ++i) {
-    qx[i] = x[2 * i] - T(kWorkspaceCenterX);
-    qy[i] = x[2 * i + 1] - T(kWorkspaceCenterY);
-    beta0[i] = T(kWall[i]) - (qx[i] * qx[i] + qy[i] * qy[i]);
-    if (!(beta0[i] > T(0))) return out;
-  }
-  std::array<T, kNumPairs + 1> bh{}, dbh{}, dx{}, dy{}, weight{};
-  // Pair level: β̂ = σ(β/β_s), σ(z) = 1 − (1 − min(z, 1))³, C² at z = 1 (mrnf.md §5.2).
-  for (std::size_t p = 0; p < kNumPairs; ++p) {
-    const Pair& pr = kPairs[p];
-    dx[p] = x[2u * pr.i] - x[2u * pr.j];
-    dy[p] = x[2u * pr.i + 1u] - x[2u * pr.j + 1u];
-    const T beta = dx[p] * dx[p] + dy[p] * dy[p] - T(pr.contact);
-    if (!(beta > T(0))) return out;
-    const T z = beta / T(pr.beta_s);
-    if (z >= T(1)) {
-      bh[p] = T(1);
-      dbh[p] = T(0);
-    } else {
-      const T u = T(1) - z;
-      bh[p] = T(1) - u * u * u;
-      dbh[p] = T(3) * u * u / T(pr.beta_s);
-    }
-  }
-  T ln_G = T(0);
-  // Relations R (bitmasks over the pairs): b_R = Σ_{p∈R} β̂_p, S_l = Σ_{R∈L_l} ln b_R, the RVF
-  // g_R = b + λb/(b + C) with C = B_{R^c}^{1/h} = exp((S_l − ln b)/h), all through
-  // L = ln(b + C) so that C may over- or underflow harmlessly (mrnf.md 3.5, §6.3-§6.5, §8.1).
-  std::array<T, kNumPairs + 1> S{}, kappa{};
-  scratch.b[0] = T(0);
-  for (std::size_t R = 1; R <= kNumRelations; ++R) {
-    scratch.b[R] = scratch.b[R & (R - 1)] + bh[kRelationLow[R]];
-    S[kRelationLevel[R]] += std::log(scratch.b[R]);
-  }
-  for (std::size_t R = 1; R <= kNumRelations; ++R) {
-    const std::size_t l = kRelationLevel[R];
-    const bool single = kLevelSize[l] == 1u;
-    const T b = scratch.b[R];
-    const T lnb = std::log(b);
-    const T lnC = single ? T(0) : (S[l] - lnb) * T(kNavInvH);
-    const T L = detail::log_add_exp(lnb, lnC);
-    const T rho = std::exp(lnb - L);
-    const T one_minus_rho = std::exp(lnC - L);
-    const T g = b + T(kNavLambda) * rho;
-    ln_G += std::log(g);
-    const T inv_bc = std::exp(-L);
-    const T a = (T(1) + T(kNavLambda) * one_minus_rho * inv_bc) / g;
-    T tau_b = T(0);
-    if (!single) {
-      kappa[l] += -T(kNavLambda) * rho * one_minus_rho * T(kNavInvH) / g;
-      tau_b = -T(kNavLambda) * one_minus_rho * inv_bc * T(kNavInvH) / g;
-    }
-    scratch.part[R] = a - tau_b;
-  }
-  // Pair weights W_p = ∂ ln G/∂β̂_p = Σ_{R∋p} ω_R, ω_R = part_R + κ_l/b_R (mrnf.md §6.5).
-  for (std::size_t R = 1; R <= kNumRelations; ++R) {
-    const T omega = scratch.part[R] + kappa[kRelationLevel[R]] / scratch.b[R];
-    for (std::size_t bits = R; bits != 0; bits &= bits - 1) weight[kRelationLow[bits]] += omega;
-  }
-  // Workspace term Σ_i ln w_i, w_i = β_0i/(R_W − r_i)² (mrnf.md §5.2).
-  T ln_ws = T(0);
-  for (std::size_t i = 0; i < kNumRobots; ++i) {
-    ln_ws += std::log(beta0[i]);
-    ln_ws -= T(kLnWall[i]);
-  }
-  // γ̂ = γ_d/γ_ref and ∇γ̂ = 2(x − g)/γ_ref.
-  T gamma = T(0);
-  std::array<T, kDimension> dgamma{};
-  for (std::size_t i = 0; i < kNumRobots; ++i) {
-    const T ex = x[2 * i] - T(kGoal[2 * i]);
-    const T ey = x[2 * i + 1] - T(kGoal[2 * i + 1]);
-    gamma += ex * ex + ey * ey;
-    dgamma[2 * i] = T(kTwoOverGammaRef) * ex;
-    dgamma[2 * i + 1] = T(kTwoOverGammaRef) * ey;
-  }
-  const T gamma_hat = gamma / T(kGammaRef);
-  const T ln_G_hat = ln_G - T(kLnGFar) + ln_ws;
-  out.feasible = true;
-  T sp = T(0);
-  if (gamma_hat == T(0)) {
-    out.phi = T(0);
-  } else {
-    const T ln_gamma_hat = std::log(gamma_hat);
-    sp = detail::softplus(T(kNavK) * ln_gamma_hat - ln_G_hat);
-    out.phi = std::exp(ln_gamma_hat - ln_G_hat / T(kNavK) - sp / T(kNavK));
-    if (out.phi > T(1)) out.phi = T(1);  // rounding only
-  }
-  // ∇ln Ĝ = Σ_p W_p ∇β̂_p + Σ_i ∇ln β_0i (mrnf.md §6.5-§6.6).
-  std::array<T, kDimension> dlnG{};
-  for (std::size_t p = 0; p < kNumPairs; ++p) {
-    const Pair& pr = kPairs[p];
-    const T c = T(2) * weight[p] * dbh[p];
-    const T gx = c * dx[p];
-    const T gy = c * dy[p];
-    dlnG[2u * pr.i] += gx;
-    dlnG[2u * pr.i + 1u] += gy;
-    dlnG[2u * pr.j] -= gx;
-    dlnG[2u * pr.j + 1u] -= gy;
-  }
-  for (std::size_t i = 0; i < kNumRobots; ++i) {
-    const T c = T(-2) / beta0[i];
-    dlnG[2 * i] += c * qx[i];
-    dlnG[2 * i + 1] += c * qy[i];
-  }
-  // ∇φ = Ĝ^{−1/k}(1 + r)^{−1/k−1}(∇γ̂ − (γ̂/k)∇ln Ĝ) (mrnf.md §6.7).
-  const T factor = std::exp(-ln_G_hat / T(kNavK) - (T(1) + T(1) / T(kNavK)) * sp);
-  for (std::size_t c = 0; c < kDimension; ++c)
-    out.grad[c] = factor * (dgamma[c] - gamma_hat / T(kNavK) * dlnG[c]);
-  return out;
-}
-// The same with the scratch arrays on the stack (sizeof(NavScratch<T>) bytes).
-template <class T = Scalar>
-  NavResult<T> navigation(const std::array<T, kDimension>& x) noexcept {
-  NavScratch<T> scratch{};
-  return navigation<T>(x, scratch);
-}
-
-template <class T> struct BlendWeights {
-  T c1;          // s_{ε1/2}(k1‖∇φ‖² − ε1/2, ε1/2)
-  T c2_minus;    // s_{ε2}(−u2·∇φ, 0)
-  T c2_plus;     // s_{ε2}(u2·∇φ, 0)
-  T c2_plus_c3;  // c2+·c3, guarded (errata E11)
-  T beta;        // c1·(c2− + c2+·c3)
-};
-// β of eq. (5).  c3 = s_1(N/p, 0) appears only as c2+·c3, which is 0 for p = u2·∇φ ≤ 0 or
-// c1 = 0; otherwise c3 = 1 if N ≥ p, else max(N, 0)/p: no 0·NaN (errata E11).
-template <class T = Scalar>
-  constexpr BlendWeights<T> blend_weights(const std::array<T, kDimension>& grad_phi,
-                                          const std::array<T, kDimension>& u2) noexcept {
-  T g2 = T(0);
-  T p = T(0);
-  for (std::size_t c = 0; c < kDimension; ++c) {
-    g2 += grad_phi[c] * grad_phi[c];
-    p += u2[c] * grad_phi[c];
-  }
-  const T budget = T(kGain) * g2 - T(kEps1) / T(2);  // N
-  BlendWeights<T> w{};
-  w.c1 = detail::switch_ramp(budget, T(kEps1) / T(2), T(kEps1) / T(2));
-  w.c2_minus = detail::switch_ramp(-p, T(0), T(kEps2));
-  w.c2_plus = detail::switch_ramp(p, T(0), T(kEps2));
-  w.c2_plus_c3 = T(0);
-  if (p > T(0) && w.c1 > T(0)) {
-    const T c3 = budget >= p ? T(1) : (budget > T(0) ? budget : T(0)) / p;
-    w.c2_plus_c3 = w.c2_plus * c3;
-  }
-  w.beta = w.c1 * (w.c2_minus + w.c2_plus_c3);
-  return w;
-}
-// u = −k1∇φ + β·u2 (eq. 7 with u2 = u2*, the faded secondary signal).
-template <class T = Scalar>
-  constexpr std::array<T, kDimension> global_control(const std::array<T, kDimension>& grad_phi,
-                                                   const std::array<T, kDimension>& u2,
-                                                   BlendWeights<T>* weights = nullptr) noexcept {
-  const BlendWeights<T> bw = blend_weights<T>(grad_phi, u2);
-  if (weights != nullptr) *weights = bw;
-  std::array<T, kDimension> u{};
-  for (std::size_t c = 0; c < kDimension; ++c) {
-    u[c] = -T(kGain) * grad_phi[c];
-    if (bw.beta != T(0)) u[c] += bw.beta * u2[c];
-  }
-  return u;
-}
-// Corrected eq. (6) (errata E12): u2*(τ) = (1 − τ/ε3)·u⁻ + (τ/ε3)·u2 on [0, ε3], u2 after.
-template <class T = Scalar>
-  constexpr std::array<T, kDimension> fade(T tau, const std::array<T, kDimension>& u_minus,
-                                         const std::array<T, kDimension>& u2) noexcept {
-  const T w_old = detail::switch_ramp(T(kEps3) - tau, T(0), T(kEps3));
-  const T w_new = detail::switch_ramp(tau, T(0), T(kEps3));
-  if (w_old == T(0)) return u2;
-  std::array<T, kDimension> out{};
-  for (std::size_t c = 0; c < kDimension; ++c) out[c] = w_old * u_minus[c] + w_new * u2[c];
-  return out;
-}
-// Tracks t_Tr and u⁻ (errata E12): a fade starts when the *set of active controllers*
-// changes, from the u2* applied just before the change.  The first set_active() only
-// records the set.
-template <class T = Scalar> class Fader {
-   public:
-  constexpr void set_active(Bits controllers, T t, const std::array<T, kDimension>& u2_star_before) noexcept {
-    if (!initialised_) {
-      initialised_ = true;
-      active_ = controllers;
-      return;
-    }
-    if (controllers == active_) return;
-    active_ = controllers;
-    has_switched_ = true;
-    t_tr_ = t;
-    u_minus_ = u2_star_before;
-    ++switches_;
-  }
-  constexpr std::array<T, kDimension> apply(T t, const std::array<T, kDimension>& u2) const noexcept {
-    if (!has_switched_) return u2;
-    return fade<T>(t - t_tr_, u_minus_, u2);
-  }
-  constexpr Bits active() const noexcept { return active_; }
-  constexpr bool fading(T t) const noexcept { return has_switched_ && t - t_tr_ < T(kEps3); }
-  constexpr std::uint32_t switch_count() const noexcept { return switches_; }
-
-   private:
-  Bits active_ = 0u;
-  bool initialised_ = false;
-  bool has_switched_ = false;
-  T t_tr_ = T(0);
-  std::uint32_t switches_ = 0u;
-  std::array<T, kDimension> u_minus_{};
-};
-
-struct LinearRange {
-  std::uint32_t first_term;
-  std::uint32_t num_terms;
-  std::uint32_t first_offset;
-  std::uint32_t num_offsets;
-};
-struct LinearTerm {
-  std::uint32_t row;
-  std::uint32_t col;
-  double value;
-};
-struct LinearOffset {
-  std::uint32_t row;
-  double value;
-};
 // Per controller bit: [first, first + count) of kLinearTerms and kLinearOffsets
-inline constexpr std::array<LinearRange, 3> kLinearRanges{{
+inline constexpr std::array<ltlc::runtime::LinearRange, 3> kLinearRanges{{
   {0u, 12u, 0u, 5u},  // pf1
   {12u, 2u, 5u, 0u},  // pst4
   {14u, 16u, 5u, 7u},  // pf2
 }};
-// Non-zero entries of A (row, column, value) per controller
-inline constexpr std::array<LinearTerm, 30> kLinearTerms{{
+// Non-zero entries of A (row, column, value) per controller, row-major
+inline constexpr std::array<ltlc::runtime::LinearTerm, 30> kLinearTerms{{
   {0u, 0u, 1.0},  // pf1
   {0u, 2u, -1.0},
   {1u, 1u, 1.0},
@@ -773,7 +1342,7 @@ inline constexpr std::array<LinearTerm, 30> kLinearTerms{{
   {7u, 7u, 1.0},
 }};
 // Non-zero entries of s_B·B (row, value) per controller
-inline constexpr std::array<LinearOffset, 12> kLinearOffsets{{
+inline constexpr std::array<ltlc::runtime::LinearOffset, 12> kLinearOffsets{{
   {0u, -0.1},  // pf1
   {1u, 0.1},
   {3u, -0.2},
@@ -787,68 +1356,306 @@ inline constexpr std::array<LinearOffset, 12> kLinearOffsets{{
   {5u, -0.1},
   {6u, -0.2},
 }};
-// k of u = −k(Ax + B) per controller bit (errata E9: k_lin)
+// k of u = −k(Ax + B) per controller bit (docs/errata.md E9: k_lin)
 inline constexpr std::array<double, 3> kLinearGain{{
   6.0,  // pf1
   6.0,  // pst4
   6.0,  // pf2
 }};
-// Timer k (indexed like the spec's controllers) runs while this controller bit is on (0: never)
-inline constexpr std::array<Bits, 3> kTimerControllerBit{{
-  0b001u,  // timer(pf1)
-  0b010u,  // timer(pst4)
-  0b100u,  // timer(pf2)
+// The virtual timers (paper Sec. IV: ẋ_virt = 1 while the controller is on) that the observers read: timer(c) per controller c
+inline constexpr std::array<const char*, 1> kTimerNames{{
+  "",  // padding: none
 }};
-// u2 = Σ over active controllers of −k(A x + s_B·B) (paper Sec. IV: the signals of
-// simultaneously active controllers add).
-template <class T = Scalar>
-  constexpr std::array<T, kDimension> secondary(Bits active, const std::array<T, kDimension>& x) noexcept {
-  std::array<T, kDimension> u{};
-  for (std::size_t c = 0; c < kNumControllers; ++c) {
-    if (((active >> c) & 1u) == 0u) continue;
-    const LinearRange& r = kLinearRanges[c];
-    std::array<T, kDimension> ax{};
-    for (std::size_t k = 0; k < r.num_terms; ++k) {
-      const LinearTerm& e = kLinearTerms[r.first_term + k];
-      ax[e.row] += T(e.value) * x[e.col];
-    }
-    for (std::size_t k = 0; k < r.num_offsets; ++k) {
-      const LinearOffset& e = kLinearOffsets[r.first_offset + k];
-      ax[e.row] += T(e.value);
-    }
-    for (std::size_t d = 0; d < kDimension; ++d) u[d] -= T(kLinearGain[c]) * ax[d];
+// Timer k runs while this controller bit is on (0: never)
+inline constexpr std::array<Bits, 1> kTimerControllerBit{{
+  0,  // padding: the table is empty
+}};
+// Observer terms: coefficient, variable (x[a]; ‖x_a − x_b‖; ‖x_a − (px, py)‖; timers[a]), a, b, px, py
+inline constexpr std::array<ltlc::runtime::ObserverTerm, 2> kObserverTerms{{
+  {1.0, ltlc::runtime::VariableKind::Coordinate, 0u, 0u, 0.0, 0.0},
+  {-1.0, ltlc::runtime::VariableKind::Coordinate, 6u, 0u, 0.0, 0.0},
+}};
+// Observer constraints: constant + Σ terms [first, first + count) compared with 0
+inline constexpr std::array<ltlc::runtime::ObserverConstraint, 1> kObserverConstraints{{
+  {-0.3, 0u, 2u, ltlc::runtime::Comparison::GreaterEqual},  // c0: x(R1) - x(R4) >= 0.3
+}};
+// Observers in postfix: a constraint (its index), ! (1 operand), & and | (arg operands)
+inline constexpr std::array<ltlc::runtime::ObserverNode, 1> kObserverNodes{{
+  {ltlc::runtime::ObserverOp::Constraint, 0u},
+}};
+// Per observation bit: [first, first + count) of kObserverNodes (0 nodes: no observer, always false)
+inline constexpr std::array<ltlc::runtime::ObserverRange, 1> kObservers{{
+  {0u, 1u},  // pd14: x(R1) - x(R4) >= 0.3
+}};
+inline constexpr std::size_t kObserverStackSize = 1;
+
+// ---- The task's API over its tables (docs/codegen.md, "The generated API") ----
+// This part is the same for every task: `ltlc codegen` copies it verbatim after the tables
+// and constants above, and everything task-specific comes from them.  The arithmetic is
+// ltlc::runtime's (the same code ltlc's simulator runs).
+
+using ltlc::runtime::pack_bits;
+using ltlc::runtime::popcount;
+using Status = ltlc::runtime::StepStatus;
+using LinearRange = ltlc::runtime::LinearRange;
+using LinearTerm = ltlc::runtime::LinearTerm;
+using LinearOffset = ltlc::runtime::LinearOffset;
+using ObserverTerm = ltlc::runtime::ObserverTerm;
+using ObserverConstraint = ltlc::runtime::ObserverConstraint;
+using ObserverNode = ltlc::runtime::ObserverNode;
+using ObserverRange = ltlc::runtime::ObserverRange;
+
+inline constexpr std::size_t kTableBytes =
+    sizeof(kRows) + sizeof(kCells) + sizeof(kChoices) + sizeof(kCubes) + sizeof(kInitialStates);
+
+/// Structural invariants of the tables, checked at compile time.
+constexpr bool tables_consistent() noexcept {
+  if (kRows.size() != kNumStates) return false;
+  for (std::size_t s = 0; s < kNumStates; ++s) {
+    const std::size_t cells = std::size_t{1} << popcount(kRows[s].reads);
+    if (kRows[s].first_cell + cells > kCells.size()) return false;
   }
+  for (const Cell& c : kCells) {
+    if (c.num_choices != 0u && c.first_choice + c.num_choices > kChoices.size()) return false;
+    if (c.num_cubes != 0u && c.first_cube + c.num_cubes > kCubes.size()) return false;
+  }
+  for (const Choice& c : kChoices) {
+    if (c.next >= kNumStates && kChoices.size() > 1u) return false;
+  }
+  if (kNumInitialStates > kInitialStates.size()) return false;
+  for (std::size_t c = 0; c < kNumControllers; ++c) {
+    const LinearRange& r = kLinearRanges[c];
+    if (r.first_term + r.num_terms > kLinearTerms.size()) return false;
+    if (r.first_offset + r.num_offsets > kLinearOffsets.size()) return false;
+  }
+  for (const LinearTerm& t : kLinearTerms) {
+    if (t.row >= kDimension || t.col >= kDimension) return false;
+  }
+  for (const ObserverRange& r : kObservers) {
+    if (r.first_node + r.num_nodes > kObserverNodes.size()) return false;
+  }
+  return true;
+}
+static_assert(tables_consistent(), "ltlc: inconsistent generated tables");
+
+// ---- Discrete part: Δ (paper Sec. III) ----
+
+inline constexpr ltlc::runtime::DeltaTables<Row, Cell, Choice, Cube, State> kDelta{
+    kRows.data(),  kNumStates,           kCells.data(),      kChoices.data(), kCubes.data(),
+    kInitialStates.data(), kNumInitialStates, kAllControllers, kStickyPolicy};
+
+struct StepResult {
+  State next;          // the state after this sample
+  Bits controllers;    // the controller vector to apply
+  Bits free;           // controllers the taken label leaves free
+  std::uint32_t edge;  // edge of the pruned automaton (for traces)
+  Status status;
+};
+
+constexpr StepResult to_step_result(const ltlc::runtime::StepResult& r) noexcept {
+  return {static_cast<State>(r.next), r.controllers, r.free, r.edge, r.status};
+}
+
+/// Δ(current, observations) given the vector `current_vector` now applied: the same answer
+/// as ltlc's synthesis::step.  On failure `next` is `current` and `controllers` is
+/// `current_vector`.
+constexpr StepResult step(State current, Bits observations, Bits current_vector) noexcept {
+  return to_step_result(ltlc::runtime::step(kDelta, static_cast<std::uint32_t>(current),
+                                            observations, current_vector));
+}
+
+/// docs/errata.md E6 "lookahead": the controllers step `r` leaves free take the values
+/// Δ(r.next, observations) gives them (synthesis::apply_lookahead).
+constexpr Bits apply_lookahead(const StepResult& r, Bits observations) noexcept {
+  const ltlc::runtime::StepResult raw{static_cast<std::uint32_t>(r.next), r.controllers, r.free,
+                                      r.edge, r.status};
+  return ltlc::runtime::apply_lookahead(kDelta, raw, observations);
+}
+
+struct InitialState {
+  State state;
+  bool found;  // false: no initial state has an activatable label (S_{0,f} is empty)
+};
+
+/// Paper S_{0,f}: the first initial state for which some label can be activated under the
+/// initial observations.
+constexpr InitialState choose_initial(Bits observations) noexcept {
+  const ltlc::runtime::InitialChoice c = ltlc::runtime::choose_initial(kDelta, observations);
+  return {static_cast<State>(c.state), c.found};
+}
+
+/// The supervisor of one run: trivially copyable, no allocation.  The first step() chooses
+/// s0 from its observations (S_{0,f}) and then applies Δ(s0, O0), with the all-off vector
+/// as the current one; every step() is one sampling instant t_k = k·kSamplePeriod.
+class Controller {
+ public:
+  constexpr Controller() noexcept = default;
+  constexpr void reset() noexcept { s_ = ltlc::runtime::SupervisorState{}; }
+  constexpr StepResult step(Bits observations) noexcept {
+    return to_step_result(ltlc::runtime::supervise(kDelta, s_, observations, kLookahead));
+  }
+  constexpr State state() const noexcept { return static_cast<State>(s_.state); }
+  constexpr Bits controllers() const noexcept { return s_.controllers; }
+  constexpr bool started() const noexcept { return s_.started; }
+
+ private:
+  ltlc::runtime::SupervisorState s_{};
+};
+static_assert(std::is_trivially_copyable<Controller>::value, "ltlc: Controller");
+
+// ---- Continuous part (paper Sec. IV): φ, ∇φ, blending, fading, secondary laws ----
+
+inline constexpr ltlc::runtime::NavModel<Pair> kNav{
+    kNavKind,           kNumRobots,         kWorkspaceCenterX,     kWorkspaceCenterY,
+    kGoal.data(),       kWall.data(),       kLnWall.data(),        kNavK,
+    kNavLambda,         kNavInvH,           kSaturationDistanceSq, kLnGFar,
+    kPairwiseFar,       kPairs.data(),      kNumPairs,             kRelationLevel.data(),
+    kRelationLow.data(), kLevelSize.data(), kNumRelations};
+
+template <class T>
+struct NavResult {
+  T phi;                           // φ in [0, 1]; 1 outside the free space
+  std::array<T, kDimension> grad;  // ∇φ (0 outside the free space)
+  bool feasible;                   // false: contact, outside W, or a non-finite input
+};
+
+/// The two per-relation work arrays of navigation(); pass one explicitly (e.g. static) to
+/// keep large teams off the stack: sizeof = 2·(kNumRelations + 1)·sizeof(T).
+template <class T>
+struct NavScratch {
+  std::array<T, kNumRelations + 1> b;     // b_R
+  std::array<T, kNumRelations + 1> part;  // (∂g/∂b)/g − τ_R/b_R
+};
+
+/// γ_ref of a run from its start x0: γ_d(x0) = Σ_i ‖x0_i − g_i‖², so that γ̂(x0) = 1
+/// (1 for the printed form, or when x0 is the goal).  Compute it once per run, from the
+/// run's own start.
+template <class T = Scalar>
+constexpr double reference_gamma(const std::array<T, kDimension>& x0) noexcept {
+  return ltlc::runtime::reference_gamma(
+      kNavKind, ltlc::runtime::goal_distance_squared(kGoal.data(), x0.data(), kNumRobots));
+}
+
+/// φ and ∇φ at x for a run whose γ_ref is `gamma_ref` (reference_gamma of its start).
+template <class T = Scalar>
+NavResult<T> navigation(const std::array<T, kDimension>& x, double gamma_ref,
+                        NavScratch<T>& scratch) noexcept {
+  ltlc::runtime::NavArrays<T, kNumRobots, kNumPairs> arrays;
+  NavResult<T> out{T(1), {}, false};
+  const ltlc::runtime::NavValue<T> v = ltlc::runtime::navigation<T>(
+      kNav, x.data(), gamma_ref, arrays.work(scratch.b.data(), scratch.part.data()),
+      out.grad.data());
+  out.phi = v.phi;
+  out.feasible = v.feasible;
+  return out;
+}
+
+/// The same with the scratch arrays on the stack (sizeof(NavScratch<T>) bytes).
+template <class T = Scalar>
+NavResult<T> navigation(const std::array<T, kDimension>& x, double gamma_ref) noexcept {
+  NavScratch<T> scratch{};
+  return navigation<T>(x, gamma_ref, scratch);
+}
+
+template <class T>
+using BlendWeights = ltlc::runtime::BlendWeights<T>;
+
+/// β of eq. (5): c1, c2±, the guarded c2+·c3 (docs/errata.md E11).
+template <class T = Scalar>
+constexpr BlendWeights<T> blend_weights(const std::array<T, kDimension>& grad_phi,
+                                        const std::array<T, kDimension>& u2) noexcept {
+  return ltlc::runtime::blend_weights<T>(grad_phi.data(), u2.data(), kDimension, kGain, kEps1,
+                                         kEps2);
+}
+
+/// u = −k1∇φ + β·u2 (eq. 7 with u2 = u2*, the faded secondary signal).
+template <class T = Scalar>
+constexpr std::array<T, kDimension> global_control(const std::array<T, kDimension>& grad_phi,
+                                                 const std::array<T, kDimension>& u2,
+                                                 BlendWeights<T>* weights = nullptr) noexcept {
+  const BlendWeights<T> bw = blend_weights<T>(grad_phi, u2);
+  if (weights != nullptr) *weights = bw;
+  std::array<T, kDimension> u{};
+  ltlc::runtime::global_control<T>(grad_phi.data(), u2.data(), kDimension, kGain, bw.beta,
+                                   u.data());
   return u;
 }
-// ẋ of the virtual timer states (paper Sec. IV): 1 while their controller is active.
+
+/// Corrected eq. (6) (docs/errata.md E12): u2*(τ) = (1 − τ/ε3)·u⁻ + (τ/ε3)·u2 on [0, ε3],
+/// u2 after.
 template <class T = Scalar>
-  constexpr std::array<T, kNumTimers> timer_rates(Bits active) noexcept {
+constexpr std::array<T, kDimension> fade(T tau, const std::array<T, kDimension>& u_minus,
+                                       const std::array<T, kDimension>& u2) noexcept {
+  std::array<T, kDimension> out{};
+  ltlc::runtime::fade<T>(tau, kEps3, u_minus.data(), u2.data(), out.data(), kDimension);
+  return out;
+}
+
+/// Tracks t_Tr and u⁻ (docs/errata.md E12): a fade starts when the *set of active
+/// controllers* changes, from the u2* applied just before the change.  The first
+/// set_active() only records the set.
+template <class T = Scalar>
+class Fader : public ltlc::runtime::Fader<T, std::array<T, kDimension>> {
+ public:
+  constexpr Fader() noexcept : ltlc::runtime::Fader<T, std::array<T, kDimension>>(kEps3) {}
+  constexpr std::array<T, kDimension> apply(T t, const std::array<T, kDimension>& u2) const noexcept {
+    std::array<T, kDimension> out{};
+    ltlc::runtime::Fader<T, std::array<T, kDimension>>::apply(t, u2.data(), out.data(), kDimension);
+    return out;
+  }
+};
+
+inline constexpr ltlc::runtime::SecondaryLaws kSecondary{
+    kLinearRanges.data(), kLinearTerms.data(), kLinearOffsets.data(), kLinearGain.data(),
+    kNumControllers};
+
+/// u2 = Σ over active controllers of −k(A x + s_B·B) (paper Sec. IV: the signals of
+/// simultaneously active controllers add).
+template <class T = Scalar>
+constexpr std::array<T, kDimension> secondary(Bits active,
+                                            const std::array<T, kDimension>& x) noexcept {
+  std::array<T, kDimension> u{}, ax{};
+  ltlc::runtime::secondary_signal<T>(kSecondary, active, x.data(), u.data(), ax.data(),
+                                     kDimension);
+  return u;
+}
+
+/// ẋ of the virtual timers (paper Sec. IV): timer k (kTimerNames[k]) runs at rate 1 while
+/// its controller is active.
+template <class T = Scalar>
+constexpr std::array<T, kNumTimers> timer_rates(Bits active) noexcept {
   std::array<T, kNumTimers> r{};
-  for (std::size_t k = 0; k < kNumTimers; ++k)
-    r[k] = (active & kTimerControllerBit[k]) != 0u ? T(1) : T(0);
+  ltlc::runtime::timer_rates<T, Bits>(kTimerControllerBit.data(), kNumTimers, active, r.data());
   return r;
 }
 
-namespace detail {
-// Σ coeff·var + constant of: x(R1) - x(R4) >= 0.3
-template <class T>
-  T constraint_0([[maybe_unused]] const std::array<T, kDimension>& x, [[maybe_unused]] const std::array<T, kNumTimers>& timers) noexcept {
-  T s = T(-0.3);
-  s += T(1.0) * x[0];
-  s += T(-1.0) * x[6];
-  return s;
-}
-}  // namespace detail
-// The observation bits at a sampling instant (DESIGN.md 7): bit i = observation i holds in
-// state x with timer values `timers` (indexed like the spec's controllers).
+/// Advances the timers by dt with the controller set `active` held (zero-order hold between
+/// samples, as in ltlc's closed loop).
 template <class T = Scalar>
-  Bits observe(const std::array<T, kDimension>& x, const std::array<T, kNumTimers>& timers) noexcept {
-  Bits o = 0u;
-  if ((detail::constraint_0(x, timers) >= T(0))) o |= kObs_pd14;
-  return o;
+constexpr void advance_timers(std::array<T, kNumTimers>& timers, Bits active, T dt) noexcept {
+  const std::array<T, kNumTimers> r = timer_rates<T>(active);
+  for (std::size_t k = 0; k < kNumTimers; ++k) timers[k] += r[k] * dt;
 }
+
+inline constexpr ltlc::runtime::ObserverProgram kObserverProgram{
+    kObserverTerms.data(), kObserverConstraints.data(), kObserverNodes.data(), kObservers.data(),
+    kNumObservations,      kObserverStackSize};
+
+/// The observation bits at a sampling instant: bit i = observation i holds in state x with
+/// the virtual timers `timers` (kTimerNames; they start at 0 and advance_timers() drives
+/// them).
 template <class T = Scalar>
-  Bits observe(const std::array<T, kDimension>& x) noexcept {
+Bits observe(const std::array<T, kDimension>& x, const std::array<T, kNumTimers>& timers) noexcept {
+  std::array<ltlc::runtime::Truth, kObserverStackSize> stack{};
+  return ltlc::runtime::observe_bits<T>(kObserverProgram, x.data(), timers.data(), stack.data());
+}
+
+/// The same for a task whose observers read no timer (kNumTimers == 0); a task with timers
+/// must pass them, so this overload does not compile for it.
+template <class T = Scalar, std::size_t Timers = kNumTimers>
+Bits observe(const std::array<T, kDimension>& x) noexcept {
+  static_assert(Timers == 0,
+                "ltlc: this task's observers read virtual timers: call observe(x, timers)");
   return observe<T>(x, std::array<T, kNumTimers>{});
 }
 
