@@ -6,8 +6,13 @@ ltlc_add_library(frontend
     formula_print.cpp
     formula_rewrite.cpp
     spec.cpp
-    spec_json.cpp
+    spec_check.cpp
+    spec_json_read.cpp
+    spec_json_write.cpp
+    spec_lexer.cpp
+    spec_params.cpp
     spec_parse.cpp
+    spec_suggest.cpp
     lasso.cpp
     word.cpp
   DEPS
