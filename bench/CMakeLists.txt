@@ -25,7 +25,7 @@ foreach(spec IN ITEMS ${PROJECT_SOURCE_DIR}/specs/loizou2004.ltlc
   list(APPEND codegen_bench_headers ${gen}/${stem}_controller.h)
 endforeach()
 add_executable(codegen_bench codegen/codegen_bench.cpp ${codegen_bench_headers})
-target_link_libraries(codegen_bench PRIVATE ltlc_cli benchmark::benchmark)
+target_link_libraries(codegen_bench PRIVATE ltlc::pipeline benchmark::benchmark)
 target_include_directories(codegen_bench PRIVATE ${PROJECT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/codegen_gen)
 target_compile_definitions(codegen_bench PRIVATE LTLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

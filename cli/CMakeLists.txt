@@ -1,18 +1,8 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/cli/version.h @ONLY)
 file(GLOB LTLC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM LTLC_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-set(LTLC_CLI_DEPS ltlc::frontend)
-foreach(stage IN ITEMS automata synthesis control verify)
-  if(TARGET ltlc_${stage})
-    list(APPEND LTLC_CLI_DEPS ltlc::${stage})
-  endif()
-endforeach()
-# The subcommands as an internal library, so that tests can call the
-# pipeline glue (cli/closed_loop.h, ...) directly. Not installed.
-add_library(ltlc_cli STATIC ${LTLC_CLI_SOURCES})
-target_include_directories(ltlc_cli PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(ltlc_cli PUBLIC ${LTLC_CLI_DEPS} CLI11::CLI11 nlohmann_json::nlohmann_json)
-ltlc_set_warnings(ltlc_cli)
-add_executable(ltlc main.cpp)
-target_link_libraries(ltlc PRIVATE ltlc_cli)
+# The `ltlc` executable: one subcommand per stage, each parsing its options,
+# calling the pipeline library (ltlc::pipeline) and printing or writing.
+add_executable(ltlc ${LTLC_CLI_SOURCES})
+target_include_directories(ltlc PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(ltlc PRIVATE ltlc::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
 ltlc_set_warnings(ltlc)

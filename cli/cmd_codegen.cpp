@@ -3,10 +3,10 @@
 #include <iostream>
 
 #include "cli/common.h"
+#include "cli/stage_output.h"
 #include "cli/version.h"
 #include "frontend/spec_parse.h"
-#include "synthesis/codegen.h"
-#include "synthesis/codegen_pipeline.h"
+#include "pipeline/codegen.h"
 #include "synthesis/codegen_sha256.h"
 
 namespace ltlc::cli {
@@ -35,65 +35,38 @@ int run(const CodegenCommandOptions& o) {
     diags.error("usage", {}, "give the output folder with -o DIR");
     return fail();
   }
-  synthesis::PipelineOptions popt;
-  if (o.mode == "paper") popt.mode = synthesis::Mode::Paper;
-  else if (o.mode == "game") popt.mode = synthesis::Mode::Game;
-  else diags.error("usage", {}, "--mode must be 'paper' or 'game'");
-  if (o.policy == "fewest-first") popt.policy = synthesis::Policy::FewestFirst;
-  else if (o.policy == "sticky") popt.policy = synthesis::Policy::Sticky;
-  else diags.error("usage", {}, "--policy must be 'fewest-first' or 'sticky'");
+  if (o.mode != "paper" && o.mode != "game")
+    diags.error("usage", {}, "--mode must be 'paper' or 'game'");
+  if (o.policy != "fewest-first" && o.policy != "sticky")
+    diags.error("usage", {}, "--policy must be 'fewest-first' or 'sticky'");
   if (diags.has_errors()) return fail();
-
   auto file = read_source(o.file, diags);
   std::optional<spec::Spec> spec;
   if (file) spec = spec::parse_spec(file, diags);
   if (!spec || diags.has_errors()) return fail();
 
-  synthesis::PipelineResult pr = synthesis::compile_task(*spec, popt, diags);
-  if (pr.status == synthesis::PipelineStatus::Error) return fail();
-  if (pr.status == synthesis::PipelineStatus::Unrealizable) {
+  pipeline::CodegenStageOptions copt;
+  copt.compile = compile_options(o.mode, o.policy);
+  copt.codegen.name_space = o.name_space;
+  copt.codegen.scalar = o.scalar;
+  copt.codegen.lookahead = !o.no_lookahead;
+  copt.codegen.ltlc_version = LTLC_VERSION_STRING;
+  const std::filesystem::path spec_path(o.file);
+  copt.codegen.spec_file_name = o.file == "-" ? "<stdin>" : spec_path.filename().string();
+  copt.codegen.spec_sha256 = synthesis::sha256_hex(file->text());
+  copt.selftest = o.selftest;
+  copt.stem = o.file == "-" ? synthesis::cpp_identifier(spec->name) : spec_path.stem().string();
+  const pipeline::CodegenResult r = pipeline::generate_code(*spec, copt, diags);
+  if (r.status == pipeline::CodegenResult::Status::MustRefine) {
     print_diagnostics(diags, o.json);
     std::cerr << "ltlc codegen: the task is not realizable; the specification must be refined\n"
-              << pr.explanation;
+              << r.explanation;
     return kExitNegative;
   }
-
-  synthesis::CodegenOptions copt;
-  copt.name_space = o.name_space;
-  copt.scalar = o.scalar;
-  copt.lookahead = !o.no_lookahead;
-  copt.ltlc_version = LTLC_VERSION_STRING;
-  const std::filesystem::path spec_path(o.file);
-  copt.spec_file_name = o.file == "-" ? "<stdin>" : spec_path.filename().string();
-  copt.spec_sha256 = synthesis::sha256_hex(file->text());
-  copt.mode = popt.mode;
-  diags.append(synthesis::check_codegen(*spec, *pr.task, copt));
-  if (diags.has_errors()) return fail();
-
-  const std::string stem = o.file == "-" ? synthesis::cpp_identifier(spec->name)
-                                         : spec_path.stem().string();
-  const std::string header_name = stem + "_controller.h";
-  const std::filesystem::path dir(o.out_dir);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    diags.error("io-error", {}, "cannot create " + dir.string() + ": " + ec.message());
-    return fail();
-  }
-  // Generate everything before writing anything: no partial output on error.
-  const std::string header = synthesis::generate_controller_header(*spec, *pr.task, copt);
-  std::string selftest;
-  if (o.selftest) selftest = synthesis::generate_selftest(*spec, *pr.task, copt, header_name);
-  if (std::string err = write_file_atomic(dir / header_name, header); !err.empty()) {
+  if (r.status != pipeline::CodegenResult::Status::Generated) return fail();
+  if (std::string err = write_files(o.out_dir, r.files); !err.empty()) {
     diags.error("io-error", {}, err);
     return fail();
-  }
-  if (o.selftest) {
-    if (std::string err = write_file_atomic(dir / (stem + "_selftest.cpp"), selftest);
-        !err.empty()) {
-      diags.error("io-error", {}, err);
-      return fail();
-    }
   }
   print_diagnostics(diags, o.json);
   return kExitOk;
@@ -108,15 +81,15 @@ void add_codegen_command(CLI::App& app, int& exit_code) {
   sub->add_option("spec", opt->file, "Input: the task spec (.ltlc; '-' for stdin)")->required();
   sub->add_option("--mode", opt->mode, "Processing: non-blocking pruning, 'paper' or 'game'")
       ->capture_default_str();
-  sub->add_option("--policy", opt->policy, "Processing: Δ choice policy, 'fewest-first' or 'sticky'")
+  sub->add_option("--policy", opt->policy,
+                  "Processing: Δ choice policy, 'fewest-first' or 'sticky'")
       ->capture_default_str();
   sub->add_flag("--no-lookahead", opt->no_lookahead,
                 "Processing: free controllers stay off instead of taking the next state's values "
                 "(errata E6)");
   sub->add_option("-o,--output-dir", opt->out_dir, "Output: folder for the generated files")
       ->required();
-  sub->add_option("--namespace", opt->name_space,
-                  "Output: C++ namespace (default: the task name)");
+  sub->add_option("--namespace", opt->name_space, "Output: C++ namespace (default: the task name)");
   sub->add_option("--scalar", opt->scalar,
                   "Output: default scalar of the continuous functions, 'double' or 'float'")
       ->capture_default_str();

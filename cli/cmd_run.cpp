@@ -1,11 +1,19 @@
 // `ltlc run`: the whole pipeline in one command (compile, simulate, check),
-// every artifact in one directory. Each stage runs exactly as its own
-// subcommand would, so `ltlc run` never drifts from the individual commands.
-// Owned by the lead.
+// every artifact in one directory.  The spec is read and its overrides applied
+// once; each stage is the library call of its own subcommand, with the same
+// options (mode, policy, lookahead, overrides) and the same output.
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
 #include "cli/common.h"
+#include "cli/load_spec.h"
+#include "cli/stage_output.h"
+#include "cli/version.h"
+#include "pipeline/check.h"
+#include "pipeline/compile.h"
+#include "pipeline/simulate.h"
 
 namespace ltlc::cli {
 
@@ -15,26 +23,12 @@ struct RunOptions {
   std::string spec;
   std::string out_dir;
   std::string mode = "paper";
+  std::string policy = "fewest-first";
   std::vector<std::string> sets;
+  bool no_lookahead = false;
   bool strict = false;
   bool quiet = false;
 };
-
-// Parses and runs one subcommand in-process, as `ltlc <args...>` would.
-int run_subcommand(const std::vector<std::string>& args) {
-  CLI::App app{"ltlc", "ltlc"};
-  app.require_subcommand(1);
-  int exit_code = 0;
-  for (const Command& c : commands()) c.add(app, exit_code);
-  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 wants them reversed
-  try {
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitError;
-  }
-  return exit_code;
-}
 
 int run(const RunOptions& o) {
   std::error_code ec;
@@ -43,35 +37,48 @@ int run(const RunOptions& o) {
     std::cerr << "ltlc: error: cannot create '" << o.out_dir << "': " << ec.message() << "\n";
     return kExitError;
   }
-  const std::string dir = o.out_dir;
   auto banner = [&](const char* stage) {
     if (!o.quiet) std::cout << "== " << stage << "\n" << std::flush;
   };
-
   banner("compile");
-  int compile = run_subcommand({"compile", o.spec, "-o", dir, "--mode", o.mode});
-  if (compile != kExitOk) return compile;  // 1: the specification must be refined; 2: bad input
+  Diagnostics diags;
+  std::optional<spec::Spec> sp = load_spec(o.spec, diags);
+  if (sp && !apply_overrides(*sp, o.sets, diags)) sp.reset();
+  if (!sp) {
+    print_diagnostics(diags, false);
+    return kExitError;
+  }
+  const pipeline::Compiled compiled =
+      pipeline::compile(*sp, compile_options(o.mode, o.policy, true), diags);
+  // 1: the specification must be refined; 2: bad input.
+  if (int rc = emit_compile(*sp, compiled, o.out_dir, false, diags); rc != kExitOk) return rc;
 
   banner("simulate");
-  std::vector<std::string> sim = {"simulate", o.spec, "-o", dir, "--mode", o.mode};
-  if (o.quiet) sim.push_back("--quiet");
-  for (const std::string& s : o.sets) {
-    sim.push_back("--set");
-    sim.push_back(s);
-  }
-  int simulate = run_subcommand(sim);
-  const std::string trace = (std::filesystem::path(dir) / "trace.csv").string();
-  if (!std::filesystem::exists(trace)) return simulate == kExitOk ? kExitError : simulate;
+  Diagnostics sdiags;
+  const bool progress = !o.quiet && ::isatty(STDERR_FILENO);
+  pipeline::RunOptions ropt;
+  ropt.lookahead = !o.no_lookahead;
+  ropt.progress = simulation_progress(progress);
+  const pipeline::SimulationResult sim = pipeline::simulate_task(*compiled.task, ropt, sdiags);
+  end_simulation_progress(progress);
+  const int simulate = emit_simulation(sim, o.out_dir, false, sdiags);
+  const auto trace = sim.files.find("trace.csv");
+  if (trace == sim.files.end()) return simulate == kExitOk ? kExitError : simulate;
 
   banner("check");
-  std::vector<std::string> check = {"check", "--spec", o.spec, trace, "--junit",
-                                    (std::filesystem::path(dir) / "junit.xml").string()};
-  if (o.strict) check.push_back("--strict");
-  int verdict = run_subcommand(check);
+  pipeline::CheckOptions c;
+  c.traces.push_back({(std::filesystem::path(o.out_dir) / "trace.csv").string(), trace->second});
+  c.compile = compile_options(o.mode, o.policy);
+  c.lookahead = ropt.lookahead;
+  c.report.ltlc_version = LTLC_VERSION_STRING;
+  c.report.strict = o.strict;
+  c.report.color = ::isatty(STDOUT_FILENO) && std::getenv("NO_COLOR") == nullptr;
+  const int verdict = emit_check(pipeline::check(c, &*sp, &*compiled.task), false,
+                                 (std::filesystem::path(o.out_dir) / "junit.xml").string());
 
   if (simulate == kExitError || verdict == kExitError) return kExitError;
   if (verdict != kExitOk) return verdict;  // 1 violated, 3 inconclusive under --strict
-  return simulate;                          // 1 if the robots did not converge
+  return simulate;                         // 1 if the robots did not converge
 }
 
 }  // namespace
@@ -79,20 +86,26 @@ int run(const RunOptions& o) {
 void add_run_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<RunOptions>();
   CLI::App* sub = app.add_subcommand(
-      "run", "The whole pipeline: compile, simulate and check a spec; all artifacts in one "
-             "directory");
+      "run",
+      "The whole pipeline: compile, simulate and check a spec; all artifacts in one "
+      "directory");
   sub->add_option("spec", opt->spec, "The task spec (.ltlc)")->required();
-  sub->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")
-      ->required();
+  sub->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   sub->add_option("--mode", opt->mode, "Synthesis mode")
       ->check(CLI::IsMember({"paper", "game"}))
       ->default_str("paper");
-  sub->add_option("--set", opt->sets, "Override a simulation parameter (see `ltlc simulate`)");
+  sub->add_option("--policy", opt->policy, "Δ choice policy (as for ltlc compile)")
+      ->check(CLI::IsMember({"fewest-first", "sticky"}))
+      ->default_str("fewest-first");
+  sub->add_option("--set", opt->sets, "Override a parameter (see `ltlc simulate`)");
+  sub->add_flag("--no-lookahead", opt->no_lookahead,
+                "Controllers a label leaves free stay off (errata E6), in simulation and check");
   sub->add_flag("--strict", opt->strict, "Inconclusive verdicts fail the check (exit 3)");
   sub->add_flag("-q,--quiet", opt->quiet, "No stage banners or progress");
   sub->footer(
       "Writes automaton.hoa, nonblocking.hoa, automaton.dot, delta.json, delta.md (compile),\n"
       "trace.csv, summary.json, figure.svg, animation.html (simulate) and junit.xml (check).\n"
+      "The spec's overrides, the mode, the policy and the lookahead apply to every stage.\n"
       "Exit status: 0 realizable, converged and every property holds; 1 the specification must\n"
       "be refined, a property is violated or the robots did not converge; 2 an error;\n"
       "3 inconclusive under --strict.");

@@ -1,16 +1,11 @@
 // `ltlc simulate`: the hybrid closed loop of a spec (paper Sec. IV-V), with
-// its trace, summary and pictures. Owned by the lead (pipeline glue).
+// its trace, summary and pictures.
 #include <unistd.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <iostream>
-
-#include "cli/closed_loop.h"
 #include "cli/common.h"
-#include "cli/figure.h"
 #include "cli/load_spec.h"
-#include "cli/simulate_output.h"
+#include "cli/stage_output.h"
+#include "pipeline/simulate.h"
 
 namespace ltlc::cli {
 
@@ -24,6 +19,7 @@ struct SimulateOptions {
   bool no_lookahead = false;
   bool quiet = false;
   std::string mode = "paper";
+  std::string policy = "fewest-first";
 };
 
 int run(const SimulateOptions& o) {
@@ -34,48 +30,35 @@ int run(const SimulateOptions& o) {
     print_diagnostics(diags, o.json);
     return kExitError;
   }
-  SimulationArtifacts art;
-  int rc = simulate_spec(*sp, o.mode, !o.no_lookahead, !o.quiet && ::isatty(STDERR_FILENO), art,
-                         diags);
-  print_diagnostics(diags, o.json);
-  if (rc == kExitError && art.files.empty()) return rc;
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) {
-    std::cerr << "ltlc: error: cannot create '" << o.out_dir << "': " << ec.message() << "\n";
-    return kExitError;
-  }
-  for (const auto& [name, content] : art.files) {
-    std::string err = write_file_atomic(std::filesystem::path(o.out_dir) / name, content);
-    if (!err.empty()) {
-      std::cerr << "ltlc: error: " << err << "\n";
-      return kExitError;
-    }
-  }
-  if (o.json) {
-    std::cout << art.summary_json;
-  } else {
-    std::cout << art.summary_text;
-  }
-  return rc;
+  const bool progress = !o.quiet && ::isatty(STDERR_FILENO);
+  pipeline::RunOptions ropt;
+  ropt.lookahead = !o.no_lookahead;
+  ropt.progress = simulation_progress(progress);
+  const pipeline::SimulationResult result =
+      pipeline::simulate_spec(*sp, compile_options(o.mode, o.policy), ropt, diags);
+  end_simulation_progress(progress);
+  return emit_simulation(result, o.out_dir, o.json, diags);
 }
 
 }  // namespace
 
 void add_simulate_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SimulateOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "simulate", "Simulate the closed loop of a spec: trace.csv, summary.json, figure.svg, "
-                  "animation.html");
+  CLI::App* sub =
+      app.add_subcommand("simulate",
+                         "Simulate the closed loop of a spec: trace.csv, summary.json, figure.svg, "
+                         "animation.html");
   sub->add_option("spec", opt->spec, "The task spec (.ltlc, or its JSON form; '-' for stdin)")
       ->required();
-  sub->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")
-      ->required();
+  sub->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   sub->add_option("--set", opt->sets,
                   "Override a parameter, e.g. --set k1=3 --set gain.pf1=4 (repeatable)");
   sub->add_option("--mode", opt->mode, "Synthesis mode")
       ->check(CLI::IsMember({"paper", "game"}))
       ->default_str("paper");
+  sub->add_option("--policy", opt->policy, "Δ choice policy (as for ltlc compile)")
+      ->check(CLI::IsMember({"fewest-first", "sticky"}))
+      ->default_str("fewest-first");
   sub->add_flag("--no-lookahead", opt->no_lookahead,
                 "Controllers a label leaves free stay off (default: apply the next state's Δ "
                 "at once, errata E6)");

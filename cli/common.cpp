@@ -16,29 +16,6 @@
 
 namespace ltlc::cli {
 
-std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags) {
-  std::string text;
-  if (path == "-") {
-    std::ostringstream ss;
-    ss << std::cin.rdbuf();
-    text = ss.str();
-    return std::make_shared<const SourceFile>("<stdin>", std::move(text));
-  }
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    diags.error("io-error", {}, "cannot read '" + path + "': is a directory");
-    return nullptr;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.error("io-error", {}, "cannot read '" + path + "': " + std::strerror(errno));
-    return nullptr;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return std::make_shared<const SourceFile>(path, ss.str());
-}
-
 std::vector<FormulaSource> collect_formula_sources(const std::vector<std::string>& formulas,
                                                    const std::vector<std::string>& files,
                                                    Diagnostics& diags) {
@@ -104,6 +81,50 @@ std::string write_file_atomic(const std::filesystem::path& path, std::string_vie
     std::string err = std::strerror(errno);
     ::unlink(tmp.c_str());
     return "cannot rename into '" + path.string() + "': " + err;
+  }
+  return {};
+}
+
+std::string write_files(const std::filesystem::path& dir,
+                        const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create '" + dir.string() + "': " + ec.message();
+  for (const auto& [name, content] : files) {
+    std::string err = write_file_atomic(dir / name, content);
+    if (!err.empty()) return err;
+  }
+  return {};
+}
+
+std::string write_file_set(const std::filesystem::path& dir,
+                           const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create " + dir.string() + ": " + ec.message();
+  std::vector<std::filesystem::path> temps;
+  std::vector<std::unique_ptr<TempFileGuard>> guards;  // removed if interrupted
+  auto cleanup = [&] {
+    for (const auto& t : temps) std::filesystem::remove(t, ec);
+  };
+  for (const auto& [name, content] : files) {
+    std::filesystem::path tmp = dir / (".ltlc-compile." + name + ".tmp");
+    guards.push_back(std::make_unique<TempFileGuard>(tmp.string()));
+    std::string err = write_file_atomic(tmp, content);
+    if (!err.empty()) {
+      cleanup();
+      return err;
+    }
+    temps.push_back(tmp);
+  }
+  // No signal between the renames: the set is published all-or-none.
+  SignalBlock block;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::filesystem::rename(temps[i], dir / files[i].first, ec);
+    if (ec) {
+      cleanup();
+      return "cannot write " + (dir / files[i].first).string() + ": " + ec.message();
+    }
   }
   return {};
 }

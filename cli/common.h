@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "frontend/diagnostic.h"
+#include "pipeline/source.h"
 
 namespace ltlc::cli {
 
@@ -20,9 +21,8 @@ inline constexpr int kExitOk = 0;        ///< yes / pass / realizable
 inline constexpr int kExitNegative = 1;  ///< a negative answer (unrealizable, violated, rejected)
 inline constexpr int kExitError = 2;     ///< bad input or usage
 
-/// Reads a file, or standard input for "-".  On failure returns nullptr and
-/// appends an `io-error` diagnostic.
-std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags);
+/// Reads a file, or standard input for "-" (pipeline/source.h).
+using pipeline::read_source;
 
 /// One formula to parse: a byte range of a source (a `-f` argument, or one
 /// line of a `-F` file; `line` is 0 for arguments).
@@ -42,6 +42,16 @@ std::vector<FormulaSource> collect_formula_sources(const std::vector<std::string
 /// Writes `content` to `path` atomically: a temporary file in the same
 /// directory, fsync, then rename.  Returns an error message or empty.
 std::string write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+/// Creates `dir` and writes every file into it atomically, each on its own
+/// (a stop between two leaves each file old or new).  Returns an error or empty.
+std::string write_files(const std::filesystem::path& dir,
+                        const std::vector<std::pair<std::string, std::string>>& files);
+
+/// The same, but the set is published all or none: every file is written to a
+/// temporary first, then all are renamed with signals blocked.
+std::string write_file_set(const std::filesystem::path& dir,
+                           const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Renders diagnostics to stderr: JSON if `json`, else text (coloured on a tty).
 void print_diagnostics(const Diagnostics& diags, bool json);

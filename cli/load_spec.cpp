@@ -3,13 +3,12 @@
 #include "cli/common.h"
 #include "frontend/spec_json.h"
 #include "frontend/spec_params.h"
+#include "pipeline/source.h"
 
 namespace ltlc::cli {
 
 std::optional<spec::Spec> load_spec(const std::string& path, Diagnostics& diags) {
-  auto file = read_source(path, diags);
-  if (!file) return std::nullopt;
-  return spec::read_spec(file, diags);
+  return pipeline::load_spec(path, diags);
 }
 
 bool apply_overrides(spec::Spec& spec, const std::vector<std::string>& sets, Diagnostics& diags) {

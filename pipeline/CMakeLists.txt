@@ -1,1 +1,7 @@
-# The pipeline library (ltlc::pipeline): filled in below.
+file(GLOB LTLC_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The whole pipeline as library calls, above synthesis and control: spec -> compiled task
+# -> closed-loop run -> verdicts, and the artifact writers (docs/architecture.md).
+ltlc_add_library(pipeline
+  SOURCES ${LTLC_PIPELINE_SOURCES}
+  DEPS ltlc::frontend ltlc::automata ltlc::synthesis ltlc::control ltlc::verify
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -56,12 +56,17 @@ bdd controller_cube(const Signature& sig, const automata::PropDict& dict, Contro
 }
 
 std::string observation_to_string(const Signature& sig, ObservationBits o, ObservationBits mask) {
+  return observation_to_string(sig.observation_names, o, mask);
+}
+
+std::string observation_to_string(const std::vector<std::string>& names, ObservationBits o,
+                                  ObservationBits mask) {
   std::string out;
-  for (std::size_t i = 0; i < sig.observations.size(); ++i) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
     if (!(mask >> i & 1u)) continue;
     if (!out.empty()) out += " & ";
     if (!(o >> i & 1u)) out += "!";
-    out += sig.observation_names[i];
+    out += names[i];
   }
   return out.empty() ? "true" : out;
 }

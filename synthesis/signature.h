@@ -67,6 +67,9 @@ bdd controller_cube(const Signature& sig, const automata::PropDict& dict, Contro
 /// are no observations); `mask` limits the printed observations.
 std::string observation_to_string(const Signature& sig, ObservationBits o,
                                   ObservationBits mask = ~ObservationBits{0});
+/// The same over the observation names alone (no BDDs needed).
+std::string observation_to_string(const std::vector<std::string>& names, ObservationBits o,
+                                  ObservationBits mask = ~ObservationBits{0});
 /// The paper's tuple notation: "{1,1,0}" in controller order.
 std::string controllers_to_string(const Signature& sig, ControllerBits c);
 

@@ -7,11 +7,12 @@
 #include <random>
 
 #include "chain6_controller.h"
-#include "cli/closed_loop.h"
-#include "cli/load_spec.h"
 #include "loizou2004_controller.h"
-#include "team6_controller.h"
+#include "pipeline/closed_loop.h"
+#include "pipeline/source.h"
+#include "pipeline/task.h"
 #include "synthesis/codegen_pipeline.h"
+#include "team6_controller.h"
 
 namespace {
 
@@ -20,6 +21,7 @@ using namespace ltlc;
 struct Loaded {
   spec::Spec spec;
   synthesis::CompiledTask task;
+  pipeline::Task run_task;
 };
 
 const Loaded& load(const std::string& name) {
@@ -29,9 +31,10 @@ const Loaded& load(const std::string& name) {
   Diagnostics d;
   std::string path = name == "loizou2004" ? std::string(LTLC_SOURCE_DIR) + "/specs/loizou2004.ltlc"
                                           : std::string(LTLC_SOURCE_DIR) + "/bench/codegen/" + name + ".ltlc";
-  spec::Spec s = *cli::load_spec(path, d);
+  spec::Spec s = *pipeline::load_spec(path, d);
   synthesis::PipelineResult r = synthesis::compile_task(s, {}, d);
-  return cache.emplace(name, Loaded{std::move(s), std::move(*r.task)}).first->second;
+  pipeline::Task t = pipeline::make_task(s, *r.task);
+  return cache.emplace(name, Loaded{std::move(s), std::move(*r.task), std::move(t)}).first->second;
 }
 
 std::vector<std::uint32_t> observations(std::size_t nobs, std::size_t n) {
@@ -93,7 +96,7 @@ void generated_nav(benchmark::State& state, const std::string& name, F nav) {
 
 void library_nav(benchmark::State& state, const std::string& name) {
   const Loaded& l = load(name);
-  cli::ControlModel m = cli::build_control_model(l.spec, l.task.nb.signature);
+  pipeline::ControlModel m = pipeline::build_control_model(l.run_task);
   const auto a = l.spec.start_state(), b = l.spec.goal_state();
   Eigen::VectorXd x(static_cast<Eigen::Index>(a.size()));
   for (std::size_t i = 0; i < a.size(); ++i) x[static_cast<Eigen::Index>(i)] = 0.5 * (a[i] + b[i]);
@@ -113,7 +116,7 @@ void BM_GeneratedStep_Chain6(benchmark::State& s) {
 void BM_LibraryStep_Chain6(benchmark::State& s) { library_step(s, "chain6"); }
 void BM_GeneratedNav_Paper(benchmark::State& s) {
   generated_nav<loizou2004::kDimension>(s, "loizou2004", [](const auto& x) {
-    return loizou2004::navigation(x);
+    return loizou2004::navigation(x, 1.0);
   });
 }
 void BM_LibraryNav_Paper(benchmark::State& s) { library_nav(s, "loizou2004"); }
@@ -121,7 +124,7 @@ team6::NavScratch<double> team6_scratch{};  // 512 KiB: off the stack
 
 void BM_GeneratedNav_Team6(benchmark::State& s) {
   generated_nav<team6::kDimension>(s, "team6", [](const auto& x) {
-    return team6::navigation(x, team6_scratch);
+    return team6::navigation(x, 1.0, team6_scratch);
   });
 }
 void BM_LibraryNav_Team6(benchmark::State& s) { library_nav(s, "team6"); }

@@ -66,7 +66,7 @@ foreach(variant IN LISTS codegen_variants)
 endforeach()
 
 ltlc_add_test(codegen_tests SOURCES ${codegen_sources}
-  DEPS ltlc::synthesis ltlc::control ltlc_cli LABELS unit)
+  DEPS ltlc::pipeline LABELS unit)
 target_compile_definitions(codegen_tests PRIVATE
     LTLC_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/codegen")
 

@@ -1,7 +1,7 @@
 #pragma once
 // Differential checks of a generated controller header against ltlc's own
 // libraries (synthesis::step, control::NavigationFunction, blend, fade,
-// SecondaryBank, the spec's observers, cli::run_closed_loop).  Each generated
+// SecondaryBank, the spec's observers, pipeline::simulate).  Each generated
 // header is wrapped in an Adapter (see spec_test.cpp.in) so that one template
 // serves every spec.
 
@@ -14,9 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/closed_loop.h"
-#include "cli/load_spec.h"
 #include "control/blend.h"
+#include "pipeline/closed_loop.h"
+#include "pipeline/source.h"
+#include "pipeline/task.h"
 #include "synthesis/codegen_pipeline.h"
 
 namespace ltlc::codegen_test {
@@ -24,16 +25,18 @@ namespace ltlc::codegen_test {
 struct Loaded {
   spec::Spec spec;
   synthesis::CompiledTask task;
+  pipeline::Task run_task;  ///< the same task as the pipeline simulates it
 };
 
 inline Loaded load(const std::string& path,
                    synthesis::Policy policy = synthesis::Policy::FewestFirst) {
   Diagnostics d;
-  std::optional<spec::Spec> s = cli::load_spec(path, d);
+  std::optional<spec::Spec> s = pipeline::load_spec(path, d);
   if (!s) throw InvalidArgument("cannot load " + path);
   synthesis::PipelineResult r = synthesis::compile_task(*s, {.policy = policy}, d);
   if (r.status != synthesis::PipelineStatus::Ok) throw InvalidArgument(path + " is not realizable");
-  return {std::move(*s), std::move(*r.task)};
+  pipeline::Task t = pipeline::make_task(*s, *r.task);
+  return {std::move(*s), std::move(*r.task), std::move(t)};
 }
 
 /// Relative-or-absolute closeness: |a − b| ≤ tol·max(1, |b|).
@@ -75,7 +78,7 @@ void check_step_exhaustive(const Loaded& l) {
   EXPECT_GT(cases, 0u);
 }
 
-/// Random observation sequences: the library loop of cli/closed_loop.cpp
+/// Random observation sequences: the library loop of pipeline/closed_loop.cpp
 /// (choose_initial at the first sample, step with the applied vector,
 /// lookahead) against the generated Controller, compared at every sample.
 template <class A>
@@ -141,7 +144,7 @@ template <class A>
 void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
   const spec::Spec& s = l.spec;
   const synthesis::Signature& sig = l.task.nb.signature;
-  cli::ControlModel model = cli::build_control_model(s, sig);
+  pipeline::ControlModel model = pipeline::build_control_model(l.run_task);
   const std::size_t n = s.dimension(), nctl = sig.controllers.size();
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1), mag(-3, 1), tau(-0.1, 1.2);
@@ -198,14 +201,14 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
       ASSERT_TRUE(close(gsig[c], lsig[static_cast<Eigen::Index>(c)], 1e-12)) << "secondary " << c;
     const Eigen::VectorXd lrates = model.bank.timer_rates(bits);
     const std::vector<double> grates = A::timer_rates(bits);
-    ASSERT_EQ(grates.size(), model.timer_controller.size());
-    for (std::size_t k2 = 0; k2 < model.timer_controller.size(); ++k2)
+    ASSERT_EQ(grates.size(), model.bank.timers());
+    for (std::size_t k2 = 0; k2 < model.bank.timers(); ++k2)
       ASSERT_EQ(grates[k2], lrates[static_cast<Eigen::Index>(k2)]);
     // Observers over the full state (robots, then timers).
     Eigen::VectorXd full = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n + model.bank.timers()));
     full.head(static_cast<Eigen::Index>(n)) = to_eigen(x);
-    std::vector<double> timers(model.timer_controller.size(), 0.0);
-    for (std::size_t k2 = 0; k2 < model.timer_controller.size(); ++k2) {
+    std::vector<double> timers(model.bank.timers(), 0.0);
+    for (std::size_t k2 = 0; k2 < model.bank.timers(); ++k2) {
       const double v = 3.0 * (u(rng) + 1);
       full[static_cast<Eigen::Index>(n + k2)] = v;
       timers[k2] = v;
@@ -219,19 +222,19 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
   ::testing::Test::RecordProperty("blended", static_cast<int>(blended));
 }
 
-/// Replays `ltlc simulate`'s closed loop (cli::run_closed_loop) through the
+/// Replays `ltlc simulate`'s closed loop (pipeline::simulate) through the
 /// generated observers and Controller: at every sample they must give the
 /// trace's observations, automaton state and controller vector.
 template <class A>
 void check_closed_loop_replay(const Loaded& l, double horizon) {
   const spec::Spec& s = l.spec;
-  cli::ClosedLoopOptions opt;
+  pipeline::RunOptions opt;
   opt.horizon = horizon;
   opt.lookahead = A::kLookahead;
-  cli::ClosedLoopRun run = cli::run_closed_loop(s, l.task, opt);
+  pipeline::ClosedLoopRun run = pipeline::simulate(l.run_task, opt);
   ASSERT_TRUE(run.trace.ok()) << run.trace.message;
   ASSERT_GT(run.trace.samples.size(), 10u);
-  cli::ControlModel model = cli::build_control_model(s, l.task.nb.signature);
+  pipeline::ControlModel model = pipeline::build_control_model(l.run_task);
   const std::size_t n = s.dimension();
   typename A::Controller gen{};
   std::size_t changes = 0;
@@ -239,8 +242,8 @@ void check_closed_loop_replay(const Loaded& l, double horizon) {
   for (std::size_t k = 0; k < run.trace.samples.size(); ++k) {
     const control::TraceSample& ts = run.trace.samples[k];
     std::vector<double> x(ts.x.data(), ts.x.data() + n);
-    std::vector<double> timers(model.timer_controller.size(), 0.0);
-    for (std::size_t t = 0; t < model.timer_controller.size(); ++t)
+    std::vector<double> timers(model.bank.timers(), 0.0);
+    for (std::size_t t = 0; t < model.bank.timers(); ++t)
       timers[t] = ts.x[static_cast<Eigen::Index>(n + t)];
     const std::uint32_t o = A::observe(x, timers);
     ASSERT_EQ(o, ts.observations) << "sample " << k;
@@ -265,7 +268,7 @@ template <class A>
 void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) {
   const spec::Spec& s = l.spec;
   const synthesis::DeltaTable& table = l.task.table;
-  cli::ControlModel model = cli::build_control_model(s, l.task.nb.signature);
+  pipeline::ControlModel model = pipeline::build_control_model(l.run_task);
   const std::size_t n = s.dimension(), nt = model.bank.timers();
   const double Ts = s.sim.sampling_period, dt = Ts / substeps;
   // Library side.

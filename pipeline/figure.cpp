@@ -1,11 +1,11 @@
-#include "cli/figure.h"
+#include "pipeline/figure.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
 
-namespace ltlc::cli {
+namespace ltlc::pipeline {
 
 namespace {
 
@@ -27,11 +27,20 @@ std::string escape_xml(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -177,9 +186,9 @@ std::string render_figure_svg(const Scene& scene, const std::vector<Frame>& fram
       s += "<circle class=\"robot\" data-robot=\"" + escape_xml(r.name) + "\" cx=\"" + num(cx) +
            "\" cy=\"" + num(cy) + "\" r=\"" + num(r.radius * scale) + "\" fill=\"" + color(i) +
            "\"/>\n";
-      s += "<text class=\"robot-label\" x=\"" + num(cx) + "\" y=\"" +
-           num(cy + 3) + "\" font-size=\"9\" text-anchor=\"middle\" fill=\"white\">" +
-           escape_xml(r.name) + "</text>\n";
+      s += "<text class=\"robot-label\" x=\"" + num(cx) + "\" y=\"" + num(cy + 3) +
+           "\" font-size=\"9\" text-anchor=\"middle\" fill=\"white\">" + escape_xml(r.name) +
+           "</text>\n";
     }
     s += "</g>\n</g>\n</g>\n";
   }
@@ -230,9 +239,9 @@ std::string render_animation_html(const Scene& scene, const std::vector<Frame>& 
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const SceneRobot& r = scene.robots[i];
     if (i) robots += ",";
-    robots += "{\"name\":" + json_string(r.name) +
-              ",\"r\":" + num(r.radius, 6) + ",\"gx\":" + num(r.goal_x, 6) +
-              ",\"gy\":" + num(r.goal_y, 6) + ",\"color\":\"" + color(i) + "\"}";
+    robots += "{\"name\":" + json_string(r.name) + ",\"r\":" + num(r.radius, 6) +
+              ",\"gx\":" + num(r.goal_x, 6) + ",\"gy\":" + num(r.goal_y, 6) + ",\"color\":\"" +
+              color(i) + "\"}";
   }
   robots += "]";
 
@@ -295,4 +304,4 @@ draw();
   return h;
 }
 
-}  // namespace ltlc::cli
+}  // namespace ltlc::pipeline

@@ -1,6 +1,6 @@
-#include "cli/formation_checks.h"
+#include "pipeline/formation_checks.h"
 
-namespace ltlc::cli {
+namespace ltlc::pipeline {
 
 std::vector<FormationReport> check_formations(const spec::Spec& spec, Diagnostics& diags) {
   std::vector<FormationReport> out;
@@ -14,23 +14,25 @@ std::vector<FormationReport> check_formations(const spec::Spec& spec, Diagnostic
       for (std::size_t k = 0; k < dim; ++k)
         A(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = law.a[r * dim + k];
     }
-    control::LinearController lc = control::make_linear_controller(c.predicate, A, B, law.gain, 1.0);
+    control::LinearController lc =
+        control::make_linear_controller(c.predicate, A, B, law.gain, 1.0);
     FormationReport rep{c.predicate, control::analyze_zero_set(lc)};
     const auto& a = rep.analysis;
     using Status = control::FormationAnalysis::Status;
     if (a.status == Status::Inconsistent) {
-      diags.error("formation-inconsistent", c.range,
-                  "the law of controller '" + c.predicate +
-                      "' has no zero: Ax + B = 0 is inconsistent (least-squares residual " +
-                      spec::format_number(a.residual) + ", rank " + std::to_string(a.rank) + " of " +
-                      std::to_string(a.coordinates) + ")")
-          .notes.push_back({c.range, "the controller would push the robots forever; check A and B"});
+      diags
+          .error("formation-inconsistent", c.range,
+                 "the law of controller '" + c.predicate +
+                     "' has no zero: Ax + B = 0 is inconsistent (least-squares residual " +
+                     spec::format_number(a.residual) + ", rank " + std::to_string(a.rank) + " of " +
+                     std::to_string(a.coordinates) + ")")
+          .notes.push_back(
+              {c.range, "the controller would push the robots forever; check A and B"});
     } else if (a.status == Status::Underdetermined) {
       diags.warning("formation-underdetermined", c.range,
                     "the zero set of controller '" + c.predicate + "' has " +
-                        std::to_string(a.null_dimension) +
-                        " free directions (rank " + std::to_string(a.rank) + " of " +
-                        std::to_string(a.coordinates) +
+                        std::to_string(a.null_dimension) + " free directions (rank " +
+                        std::to_string(a.rank) + " of " + std::to_string(a.coordinates) +
                         "): more freedom than a rigid translation; " + a.summary);
     }
     out.push_back(std::move(rep));
@@ -38,4 +40,4 @@ std::vector<FormationReport> check_formations(const spec::Spec& spec, Diagnostic
   return out;
 }
 
-}  // namespace ltlc::cli
+}  // namespace ltlc::pipeline

@@ -1,6 +1,6 @@
 // End to end on the paper's example (Loizou & Kyriakopoulos 2004, Sec. IV-V,
 // Fig. 4): spec -> automaton -> Δ -> hybrid closed loop -> trace, figure and
-// animation. Expected behaviour from the paper's text and mrnf.md §10-§11.
+// animation. Expected behaviour from the paper's text and docs/control.md.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,17 +10,19 @@
 #include <regex>
 #include <set>
 
-#include "cli/closed_loop.h"
-#include "cli/figure.h"
-#include "cli/load_spec.h"
+#include "pipeline/closed_loop.h"
+#include "pipeline/compile.h"
+#include "pipeline/figure.h"
+#include "pipeline/run_output.h"
+#include "pipeline/source.h"
 #include "png.h"
 
-namespace ltlc::cli {
+namespace ltlc::pipeline {
 namespace {
 
 struct PaperRun {
   spec::Spec spec;
-  synthesis::CompiledTask task;
+  Task task;
   ClosedLoopRun run;
 };
 
@@ -29,10 +31,10 @@ const PaperRun& paper_run() {
     Diagnostics d;
     auto sp = load_spec(std::string(LTLC_SOURCE_DIR) + "/specs/loizou2004.ltlc", d);
     if (!sp) throw std::runtime_error(render_text(d));
-    auto compiled = synthesis::compile_task(*sp, {}, d);
-    if (compiled.status != synthesis::PipelineStatus::Ok) throw std::runtime_error(render_text(d));
+    Compiled compiled = compile(*sp, {}, d);
+    if (!compiled.task) throw std::runtime_error(render_text(d));
     auto* out = new PaperRun{*sp, std::move(*compiled.task), {}};
-    out->run = run_closed_loop(out->spec, out->task);
+    out->run = simulate(out->task);
     return out;
   }();
   return *r;
@@ -90,8 +92,8 @@ TEST(PaperExample, PhiNeverIncreases) {
 TEST(PaperExample, StatesAndControllersFollowFig4) {
   const PaperRun& p = paper_run();
   const auto& tr = p.run.trace;
-  const auto& obs = p.run.observation_names;
-  const auto& ctl = p.run.controller_names;
+  const auto& obs = p.task.delta.observation_names;
+  const auto& ctl = p.task.delta.controller_names;
   ASSERT_EQ(obs.size(), 1u);
   ASSERT_EQ(ctl.size(), 3u);
   const auto pd14 = bit_of(obs, "pd14");
@@ -142,13 +144,13 @@ TEST(PaperExample, Robot4IsHeldAndTheFormationsForm) {
 
 TEST(PaperExample, TraceCsvIsDeterministicAndFollowsTheSchema) {
   const PaperRun& p = paper_run();
-  std::string csv = trace_to_csv(p.spec, p.run);
-  ClosedLoopRun again = run_closed_loop(p.spec, p.task);
-  EXPECT_EQ(csv, trace_to_csv(p.spec, again));
+  std::string csv = trace_csv(p.task, p.run);
+  ClosedLoopRun again = simulate(p.task);
+  EXPECT_EQ(csv, trace_csv(p.task, again));
   std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header, "t,x_R1,y_R1,x_R2,y_R2,x_R3,y_R3,x_R4,y_R4,state,g,pf1,pst4,pf2,pd14,phi,beta,u_norm");
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), p.run.trace.samples.size() + 1);
-  std::string summary = summary_to_json(p.spec, p.run);
+  std::string summary = summary_json(p.task, p.run);
   EXPECT_NE(summary.find("\"converged\": true"), std::string::npos);
   EXPECT_NE(summary.find("\"phi_monotone\": true"), std::string::npos);
 }
@@ -167,7 +169,7 @@ std::vector<Frame> paper_frames(const PaperRun& p) {
     Frame f;
     f.t = s.t;
     f.xy.assign(s.x.data(), s.x.data() + 8);
-    f.state = p.run.state_names[static_cast<std::size_t>(s.state)];
+    f.state = p.task.delta.state_names[static_cast<std::size_t>(s.state)];
     f.active = std::to_string(s.controllers);
     frames.push_back(f);
   }
@@ -247,4 +249,4 @@ TEST(Figure, AnimationRendersInHeadlessChromium) {
 }
 
 }  // namespace
-}  // namespace ltlc::cli
+}  // namespace ltlc::pipeline

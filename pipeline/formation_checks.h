@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Compile-time checks of a spec's linear controllers (DESIGN.md item 9):
+/// Compile-time checks of a spec's linear controllers (docs/control.md):
 /// the zero set {x : Ax + B = 0} of each controller, solved as sparse least
 /// squares with SuiteSparseQR (control/formation.h), reported as diagnostics
 /// located at the controller's declaration.
@@ -12,7 +12,7 @@
 #include "frontend/diagnostic.h"
 #include "frontend/spec.h"
 
-namespace ltlc::cli {
+namespace ltlc::pipeline {
 
 struct FormationReport {
   std::string controller;
@@ -25,4 +25,4 @@ struct FormationReport {
 /// consistent ones add nothing to `diags`.
 std::vector<FormationReport> check_formations(const spec::Spec& spec, Diagnostics& diags);
 
-}  // namespace ltlc::cli
+}  // namespace ltlc::pipeline

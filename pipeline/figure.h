@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace ltlc::cli {
+namespace ltlc::pipeline {
 
 struct SceneRobot {
   std::string name;
@@ -33,8 +33,8 @@ struct Frame {
 /// then evenly spaced times) and draws each as a panel with the workspace
 /// boundary, the robots as labelled disks, the targets T_i dashed and the
 /// trails so far; each panel title gives the time and the automaton state.
-std::string render_figure_svg(const Scene& scene, const std::vector<Frame>& frames,
-                              int panels = 12, int columns = 4);
+std::string render_figure_svg(const Scene& scene, const std::vector<Frame>& frames, int panels = 12,
+                              int columns = 4);
 
 /// Indices of the frames render_figure_svg draws (exposed for tests).
 std::vector<std::size_t> figure_panel_frames(const std::vector<Frame>& frames, int panels);
@@ -43,4 +43,4 @@ std::vector<std::size_t> figure_panel_frames(const std::vector<Frame>& frames, i
 /// play/pause, a time slider and the automaton state, replaying `frames`.
 std::string render_animation_html(const Scene& scene, const std::vector<Frame>& frames);
 
-}  // namespace ltlc::cli
+}  // namespace ltlc::pipeline
