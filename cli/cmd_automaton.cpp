@@ -45,7 +45,8 @@ void add_automaton_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<AutomatonCommandOptions>();
   CLI::App* sub = app.add_subcommand(
       "automaton", "Read automata in HOA v1 (e.g. from ltl2tgba -H); print, measure or run them");
-  sub->add_option("file", opt->files, "HOA file(s), '-' for stdin; a file may hold several automata")
+  sub->add_option("file", opt->files,
+                  "HOA file(s), '-' for stdin; a file may hold several automata")
       ->type_name("FILE");
   add_automaton_output_options(sub, opt->out);
   sub->footer(

@@ -1,14 +1,8 @@
 // `ltlc check`: check recorded or simulated traces against a formula, an
 // automaton or a spec (its task formula and physical invariants), for CI.
-#include <unistd.h>
-
-#include <cstdlib>
-#include <iostream>
-
 #include "cli/common.h"
 #include "cli/load_spec.h"
 #include "cli/stage_output.h"
-#include "cli/version.h"
 #include "pipeline/check.h"
 
 namespace ltlc::cli {
@@ -39,10 +33,7 @@ struct CheckCommandOptions {
   std::size_t max_line_bytes = 1 << 20;
   std::size_t max_states = 100000;
   // Delta conformance (with --spec)
-  std::vector<std::string> sets;
-  std::string mode = "paper";
-  std::string policy = "fewest-first";
-  bool no_lookahead = false;
+  StageOptions stage;
   bool no_delta = false;
   bool no_observers = false;
 };
@@ -51,12 +42,8 @@ int run(const CheckCommandOptions& o) {
   Diagnostics diags;
   std::optional<spec::Spec> spec;
   if (!o.spec.empty()) {
-    spec = load_spec(o.spec, diags);
-    if (spec && !apply_overrides(*spec, o.sets, diags)) spec.reset();
-  }
-  if (!o.spec.empty() && !spec) {
-    std::cerr << render_text(diags, ::isatty(STDERR_FILENO));
-    return kExitError;
+    spec = load_stage_spec(o.spec, o.stage.sets, diags, false);
+    if (!spec) return kExitError;
   }
   pipeline::CheckOptions c;
   for (const std::string& t : o.traces) c.traces.push_back({t, std::nullopt});
@@ -76,13 +63,11 @@ int run(const CheckCommandOptions& o) {
   c.swept = !o.no_swept;
   c.collision_tolerance = o.collision_tol;
   c.physical = !o.no_physical;
-  c.compile = compile_options(o.mode, o.policy);
-  c.lookahead = !o.no_lookahead;
+  c.compile = compile_options(o.stage);
+  c.lookahead = !o.stage.no_lookahead;
   c.delta = !o.no_delta;
   c.observers = !o.no_observers;
-  c.report.ltlc_version = LTLC_VERSION_STRING;
-  c.report.strict = o.strict;
-  c.report.color = !o.json && ::isatty(STDOUT_FILENO) && std::getenv("NO_COLOR") == nullptr;
+  c.report = report_options(o.strict, o.json);
   pipeline::CheckReport report = pipeline::check(c, spec ? &*spec : nullptr, nullptr);
   // Problems of loading the spec come first, as they were found first.
   diags.append(report.diagnostics);
@@ -136,18 +121,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   sub->add_option("--collision-tol", opt->collision_tol, "Allowed overlap of robot disks")
       ->default_str("0");
   sub->add_flag("--no-physical", opt->no_physical, "With --spec, check only the task formula");
-  sub->add_option("--set", opt->sets,
-                  "With --spec: parameter override KEY=VALUE (as for ltlc simulate)")
-      ->type_name("KEY=VALUE");
-  sub->add_option("--mode", opt->mode,
-                  "With --spec: synthesis mode of the Δ table (as for ltlc simulate)")
-      ->check(CLI::IsMember({"paper", "game"}))
-      ->default_str("paper");
-  sub->add_option("--policy", opt->policy, "With --spec: Δ choice policy (as for ltlc simulate)")
-      ->check(CLI::IsMember({"fewest-first", "sticky"}))
-      ->default_str("fewest-first");
-  sub->add_flag("--no-lookahead", opt->no_lookahead,
-                "With --spec: Δ without the E6 lookahead (as ltlc simulate)");
+  add_stage_options(sub, opt->stage, true, "With --spec: ");
   sub->add_flag("--no-delta", opt->no_delta, "With --spec: do not check delta_conformance");
   sub->add_flag("--no-observers", opt->no_observers,
                 "With --spec: do not check observer_conformance (observation columns against the "

@@ -13,22 +13,15 @@ namespace {
 struct CompileOptions {
   std::string spec;
   std::string out_dir;
-  std::vector<std::string> sets;
-  std::string mode = "paper";
-  std::string policy = "fewest-first";
+  StageOptions stage;
   bool json = false;
 };
 
 int run(const CompileOptions& o) {
   Diagnostics diags;
-  std::optional<spec::Spec> sp = load_spec(o.spec, diags);
-  if (sp && !apply_overrides(*sp, o.sets, diags)) sp.reset();
-  if (!sp) {
-    print_diagnostics(diags, o.json);
-    return kExitError;
-  }
-  const pipeline::Compiled compiled =
-      pipeline::compile(*sp, compile_options(o.mode, o.policy, true), diags);
+  std::optional<spec::Spec> sp = load_stage_spec(o.spec, o.stage.sets, diags, o.json);
+  if (!sp) return kExitError;
+  const pipeline::Compiled compiled = pipeline::compile(*sp, compile_options(o.stage, true), diags);
   return emit_compile(*sp, compiled, o.out_dir, o.json, diags);
 }
 
@@ -41,18 +34,7 @@ void add_compile_command(CLI::App& app, int& exit_code) {
   sub->add_option("spec", opt->spec, "The spec (.ltlc, or its JSON form; '-' for stdin)")
       ->required();
   sub->add_option("-o,--output", opt->out_dir, "Output directory")->required();
-  sub->add_option("--mode", opt->mode,
-                  "paper: the paper's non-blocking pruning; game: solve the "
-                  "Büchi game so that acceptance is guaranteed")
-      ->check(CLI::IsMember({"paper", "game"}))
-      ->default_str("paper");
-  sub->add_option("--policy", opt->policy,
-                  "Δ choice policy: fewest-first (docs/synthesis.md) or sticky (keep the current "
-                  "vector)")
-      ->check(CLI::IsMember({"fewest-first", "sticky"}))
-      ->default_str("fewest-first");
-  sub->add_option("--set", opt->sets, "Override a parameter (see `ltlc simulate`)")
-      ->type_name("KEY=VALUE");
+  add_stage_options(sub, opt->stage, false);
   sub->add_flag("--json", opt->json, "Print the summary as JSON (diagnostics as JSON on stderr)");
   sub->footer(
       "Writes automaton.hoa, nonblocking.hoa, automaton.dot, delta.json (schema ltlc-delta/1)\n"

@@ -73,7 +73,8 @@ int run(const ParseOptions& o) {
       if (o.nnf) std::cout << "  nnf: " << nnf_text(f, syn) << "\n";
     }
   }
-  if (o.json) std::cout << out.dump(2, ' ', false, nlohmann::detail::error_handler_t::replace) << "\n";
+  if (o.json)
+    std::cout << out.dump(2, ' ', false, nlohmann::detail::error_handler_t::replace) << "\n";
   print_diagnostics(diags, o.json);
   return diags.has_errors() ? kExitError : kExitOk;
 }

@@ -10,7 +10,6 @@
 #include "cli/common.h"
 #include "cli/load_spec.h"
 #include "cli/stage_output.h"
-#include "cli/version.h"
 #include "pipeline/check.h"
 #include "pipeline/compile.h"
 #include "pipeline/simulate.h"
@@ -22,10 +21,7 @@ namespace {
 struct RunOptions {
   std::string spec;
   std::string out_dir;
-  std::string mode = "paper";
-  std::string policy = "fewest-first";
-  std::vector<std::string> sets;
-  bool no_lookahead = false;
+  StageOptions stage;
   bool strict = false;
   bool quiet = false;
 };
@@ -42,14 +38,9 @@ int run(const RunOptions& o) {
   };
   banner("compile");
   Diagnostics diags;
-  std::optional<spec::Spec> sp = load_spec(o.spec, diags);
-  if (sp && !apply_overrides(*sp, o.sets, diags)) sp.reset();
-  if (!sp) {
-    print_diagnostics(diags, false);
-    return kExitError;
-  }
-  const pipeline::Compiled compiled =
-      pipeline::compile(*sp, compile_options(o.mode, o.policy, true), diags);
+  std::optional<spec::Spec> sp = load_stage_spec(o.spec, o.stage.sets, diags, false);
+  if (!sp) return kExitError;
+  const pipeline::Compiled compiled = pipeline::compile(*sp, compile_options(o.stage, true), diags);
   // 1: the specification must be refined; 2: bad input.
   if (int rc = emit_compile(*sp, compiled, o.out_dir, false, diags); rc != kExitOk) return rc;
 
@@ -57,7 +48,7 @@ int run(const RunOptions& o) {
   Diagnostics sdiags;
   const bool progress = !o.quiet && ::isatty(STDERR_FILENO);
   pipeline::RunOptions ropt;
-  ropt.lookahead = !o.no_lookahead;
+  ropt.lookahead = !o.stage.no_lookahead;
   ropt.progress = simulation_progress(progress);
   const pipeline::SimulationResult sim = pipeline::simulate_task(*compiled.task, ropt, sdiags);
   end_simulation_progress(progress);
@@ -68,11 +59,9 @@ int run(const RunOptions& o) {
   banner("check");
   pipeline::CheckOptions c;
   c.traces.push_back({(std::filesystem::path(o.out_dir) / "trace.csv").string(), trace->second});
-  c.compile = compile_options(o.mode, o.policy);
+  c.compile = compile_options(o.stage);
   c.lookahead = ropt.lookahead;
-  c.report.ltlc_version = LTLC_VERSION_STRING;
-  c.report.strict = o.strict;
-  c.report.color = ::isatty(STDOUT_FILENO) && std::getenv("NO_COLOR") == nullptr;
+  c.report = report_options(o.strict, false);
   const int verdict = emit_check(pipeline::check(c, &*sp, &*compiled.task), false,
                                  (std::filesystem::path(o.out_dir) / "junit.xml").string());
 
@@ -91,15 +80,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       "directory");
   sub->add_option("spec", opt->spec, "The task spec (.ltlc)")->required();
   sub->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
-  sub->add_option("--mode", opt->mode, "Synthesis mode")
-      ->check(CLI::IsMember({"paper", "game"}))
-      ->default_str("paper");
-  sub->add_option("--policy", opt->policy, "Δ choice policy (as for ltlc compile)")
-      ->check(CLI::IsMember({"fewest-first", "sticky"}))
-      ->default_str("fewest-first");
-  sub->add_option("--set", opt->sets, "Override a parameter (see `ltlc simulate`)");
-  sub->add_flag("--no-lookahead", opt->no_lookahead,
-                "Controllers a label leaves free stay off (errata E6), in simulation and check");
+  add_stage_options(sub, opt->stage, true);
   sub->add_flag("--strict", opt->strict, "Inconclusive verdicts fail the check (exit 3)");
   sub->add_flag("-q,--quiet", opt->quiet, "No stage banners or progress");
   sub->footer(

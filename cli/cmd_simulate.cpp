@@ -14,28 +14,21 @@ namespace {
 struct SimulateOptions {
   std::string spec;
   std::string out_dir;
-  std::vector<std::string> sets;
+  StageOptions stage;
   bool json = false;
-  bool no_lookahead = false;
   bool quiet = false;
-  std::string mode = "paper";
-  std::string policy = "fewest-first";
 };
 
 int run(const SimulateOptions& o) {
   Diagnostics diags;
-  std::optional<spec::Spec> sp = load_spec(o.spec, diags);
-  if (sp && !apply_overrides(*sp, o.sets, diags)) sp.reset();
-  if (!sp) {
-    print_diagnostics(diags, o.json);
-    return kExitError;
-  }
+  std::optional<spec::Spec> sp = load_stage_spec(o.spec, o.stage.sets, diags, o.json);
+  if (!sp) return kExitError;
   const bool progress = !o.quiet && ::isatty(STDERR_FILENO);
   pipeline::RunOptions ropt;
-  ropt.lookahead = !o.no_lookahead;
+  ropt.lookahead = !o.stage.no_lookahead;
   ropt.progress = simulation_progress(progress);
   const pipeline::SimulationResult result =
-      pipeline::simulate_spec(*sp, compile_options(o.mode, o.policy), ropt, diags);
+      pipeline::simulate_spec(*sp, compile_options(o.stage), ropt, diags);
   end_simulation_progress(progress);
   return emit_simulation(result, o.out_dir, o.json, diags);
 }
@@ -51,17 +44,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   sub->add_option("spec", opt->spec, "The task spec (.ltlc, or its JSON form; '-' for stdin)")
       ->required();
   sub->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
-  sub->add_option("--set", opt->sets,
-                  "Override a parameter, e.g. --set k1=3 --set gain.pf1=4 (repeatable)");
-  sub->add_option("--mode", opt->mode, "Synthesis mode")
-      ->check(CLI::IsMember({"paper", "game"}))
-      ->default_str("paper");
-  sub->add_option("--policy", opt->policy, "Δ choice policy (as for ltlc compile)")
-      ->check(CLI::IsMember({"fewest-first", "sticky"}))
-      ->default_str("fewest-first");
-  sub->add_flag("--no-lookahead", opt->no_lookahead,
-                "Controllers a label leaves free stay off (default: apply the next state's Δ "
-                "at once, errata E6)");
+  add_stage_options(sub, opt->stage, true);
   sub->add_flag("--json", opt->json, "Print summary.json on stdout (diagnostics as JSON)");
   sub->add_flag("-q,--quiet", opt->quiet, "No progress output");
   sub->footer(

@@ -105,8 +105,9 @@ void add_translate_command(CLI::App& app, int& exit_code) {
   in->add_option("-f,--formula", opt->formulas, "Formula to translate (repeatable)")
       ->type_name("FORMULA");
   in->add_option("formulas", opt->formulas, "More formulas")->type_name("FORMULA");
-  in->add_option("-F,--file", opt->files, "Read one formula per line from FILE ('-' for stdin; "
-                                          "blank lines and lines starting with # are skipped)")
+  in->add_option("-F,--file", opt->files,
+                 "Read one formula per line from FILE ('-' for stdin; "
+                 "blank lines and lines starting with # are skipped)")
       ->type_name("FILE");
   auto* proc = sub->add_option_group("Processing");
   proc->add_flag("--ba", opt->ba, "State-based Buchi automaton (degeneralized, one set)");
@@ -127,12 +128,12 @@ void add_translate_command(CLI::App& app, int& exit_code) {
       ->default_val(100000)
       ->check(CLI::PositiveNumber);
   auto* roles = sub->add_option_group("Roles");
-  roles->add_option("--ins", opt->ins,
-                    "Comma-separated uncontrollable propositions (observations)")
+  roles->add_option("--ins", opt->ins, "Comma-separated uncontrollable propositions (observations)")
       ->delimiter(',')
       ->type_name("AP,...");
-  roles->add_option("--outs", opt->outs,
-                    "Comma-separated controllable propositions (listed in HOA controllable-AP)")
+  roles
+      ->add_option("--outs", opt->outs,
+                   "Comma-separated controllable propositions (listed in HOA controllable-AP)")
       ->delimiter(',')
       ->type_name("AP,...");
   add_automaton_output_options(sub, opt->out);

@@ -3,12 +3,60 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
 #include "cli/common.h"
+#include "cli/load_spec.h"
+#include "cli/version.h"
 
 namespace ltlc::cli {
+
+void add_stage_options(CLI::App* sub, StageOptions& o, bool lookahead, const std::string& prefix) {
+  sub->add_option("--mode", o.mode,
+                  prefix +
+                      "synthesis mode: paper (the paper's non-blocking pruning) or game (solve "
+                      "the Büchi game so that acceptance is guaranteed)")
+      ->check(CLI::IsMember({"paper", "game"}))
+      ->default_str("paper");
+  sub->add_option("--policy", o.policy,
+                  prefix +
+                      "Δ choice policy: fewest-first or sticky (keep the current vector); "
+                      "docs/synthesis.md")
+      ->check(CLI::IsMember({"fewest-first", "sticky"}))
+      ->default_str("fewest-first");
+  sub->add_option("--set", o.sets,
+                  prefix + "override a parameter, e.g. --set k1=3 --set gain.pf1=4 (repeatable)")
+      ->type_name("KEY=VALUE");
+  if (lookahead) {
+    sub->add_flag("--no-lookahead", o.no_lookahead,
+                  prefix +
+                      "controllers a label leaves free stay off (default: apply the next "
+                      "state's Δ at once, errata E6)");
+  }
+}
+
+pipeline::CompileOptions compile_options(const StageOptions& o, bool formation_checks) {
+  return compile_options(o.mode, o.policy, formation_checks);
+}
+
+std::optional<spec::Spec> load_stage_spec(const std::string& path,
+                                          const std::vector<std::string>& sets, Diagnostics& diags,
+                                          bool json) {
+  std::optional<spec::Spec> sp = load_spec(path, diags);
+  if (sp && !apply_overrides(*sp, sets, diags)) sp.reset();
+  if (!sp) print_diagnostics(diags, json);
+  return sp;
+}
+
+verify::ReportOptions report_options(bool strict, bool json) {
+  verify::ReportOptions r;
+  r.ltlc_version = LTLC_VERSION_STRING;
+  r.strict = strict;
+  r.color = !json && ::isatty(STDOUT_FILENO) && std::getenv("NO_COLOR") == nullptr;
+  return r;
+}
 
 pipeline::CompileOptions compile_options(const std::string& mode, const std::string& policy,
                                          bool formation_checks) {

@@ -4,8 +4,11 @@
 /// a stage's artifacts (atomically) and prints its summary and diagnostics, and returns
 /// the exit status (docs/cli.md).
 
+#include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "frontend/diagnostic.h"
 #include "frontend/spec.h"
@@ -15,9 +18,33 @@
 
 namespace ltlc::cli {
 
+/// The options of the stages that compile a spec, the same in every subcommand:
+/// --mode, --policy, --set and (where Δ is stepped) --no-lookahead.
+struct StageOptions {
+  std::string mode = "paper";
+  std::string policy = "fewest-first";
+  std::vector<std::string> sets;
+  bool no_lookahead = false;
+};
+
+/// Registers them on `sub`; `lookahead` adds --no-lookahead; `prefix` starts each help
+/// text (e.g. "With --spec: ").
+void add_stage_options(CLI::App* sub, StageOptions& o, bool lookahead,
+                       const std::string& prefix = "");
+
 /// The compile options of `--mode paper|game` and `--policy fewest-first|sticky`.
 pipeline::CompileOptions compile_options(const std::string& mode, const std::string& policy,
                                          bool formation_checks = false);
+pipeline::CompileOptions compile_options(const StageOptions& o, bool formation_checks = false);
+
+/// Reads the spec at `path` and applies the `--set` overrides; on error prints the
+/// diagnostics (`json`: as JSON) and returns nullopt.
+std::optional<spec::Spec> load_stage_spec(const std::string& path,
+                                          const std::vector<std::string>& sets, Diagnostics& diags,
+                                          bool json);
+
+/// Report options of `ltlc check` (colour on a terminal unless --json or NO_COLOR).
+verify::ReportOptions report_options(bool strict, bool json);
 
 /// `ltlc compile`: the five files (all or none) into `out_dir`, the summary, `diags`.
 int emit_compile(const spec::Spec& spec, const pipeline::Compiled& compiled,
