@@ -1,6 +1,5 @@
 // `ltlc automaton`: read HOA automata (e.g. from Spot's `ltl2tgba -H`) and
 // print them again (HOA, DOT), their statistics, or test a word.
-#include "automata/hoa.h"
 #include "cli/automaton_output.h"
 #include "cli/common.h"
 
@@ -15,21 +14,9 @@ struct AutomatonCommandOptions {
 
 int run(const AutomatonCommandOptions& o) {
   Diagnostics diags;
-  auto dict = std::make_shared<automata::PropDict>();
-  std::vector<OutputItem> items;
   if (o.files.empty()) diags.error("usage", {}, "no HOA file given (use FILE or - for stdin)");
   std::optional<ltl::Word> word = parse_accept_word(o.out, diags);
-  for (const std::string& path : o.files) {
-    auto file = read_source(path, diags);
-    if (!file) continue;
-    std::vector<automata::Automaton> auts = automata::parse_hoa(file, dict, diags);
-    for (std::size_t i = 0; i < auts.size(); ++i) {
-      std::string input = file->name();
-      if (auts.size() > 1) input += "#" + std::to_string(i + 1);
-      if (!auts[i].name.empty()) input += " (" + auts[i].name + ")";
-      items.push_back({input, std::move(auts[i]), std::nullopt, ""});
-    }
-  }
+  const std::vector<AutomatonItem> items = pipeline::read_automata(o.files, diags);
   if (diags.has_errors()) {
     print_diagnostics(diags, o.out.json);
     return kExitError;

@@ -1,12 +1,7 @@
 // `ltlc translate`: LTL formulas to Büchi automata (HOA, DOT, stats, words).
-#include <algorithm>
-#include <chrono>
-
-#include "automata/translate.h"
 #include "cli/automaton_output.h"
 #include "cli/common.h"
-#include "frontend/formula_parse.h"
-#include "frontend/formula_print.h"
+#include "pipeline/formulas.h"
 
 namespace ltlc::cli {
 
@@ -30,65 +25,22 @@ int run(const TranslateCommandOptions& o) {
   if (sources.empty() && !diags.has_errors())
     diags.error("usage", {}, "no formula given (use -f FORMULA, -F FILE or -F - for stdin)");
   std::optional<ltl::Word> word = parse_accept_word(o.out, diags);
-  // Parse everything first: a bad formula anywhere means no output at all.
-  std::vector<ltl::Formula> formulas;
-  for (const FormulaSource& s : sources) {
-    ltl::ParsedFormula p = ltl::parse_formula(s.file, s.begin, s.end, diags);
-    formulas.push_back(p.formula);
-  }
+  pipeline::TranslateStageOptions topt;
+  topt.ins = o.ins;
+  topt.outs = o.outs;
+  topt.translate.buchi = o.ba;
+  topt.translate.max_states = o.max_states;
+  topt.translate.determinism = automata::Determinism::Small;
+  if (o.deterministic) topt.translate.determinism = automata::Determinism::Deterministic;
+  if (o.prefer_deterministic) topt.translate.determinism = automata::Determinism::Auto;
+  if (o.nondeterministic) topt.translate.determinism = automata::Determinism::Nondeterministic;
+  pipeline::TranslateStageResult r = pipeline::translate_formulas(sources, topt, diags);
   if (diags.has_errors()) {
     print_diagnostics(diags, o.out.json);
     return kExitError;
   }
-
-  auto dict = std::make_shared<automata::PropDict>();
-  // Roles, as ltlsynt's --ins/--outs: outputs are controllable (HOA
-  // controllable-AP), inputs are observations.
-  for (const std::string& name : o.ins) {
-    if (std::find(o.outs.begin(), o.outs.end(), name) != o.outs.end()) {
-      diags.error("usage", {}, "proposition '" + name + "' is given both in --ins and --outs");
-    }
-    dict->intern(name, automata::ApRole::Observation);
-  }
-  for (const std::string& name : o.outs) dict->intern(name, automata::ApRole::Controller);
-  if (diags.has_errors()) {
-    print_diagnostics(diags, o.out.json);
-    return kExitError;
-  }
-  automata::TranslateOptions topt;
-  topt.buchi = o.ba;
-  topt.max_states = o.max_states;
-  topt.determinism = automata::Determinism::Small;
-  if (o.deterministic) topt.determinism = automata::Determinism::Deterministic;
-  if (o.prefer_deterministic) topt.determinism = automata::Determinism::Auto;
-  if (o.nondeterministic) topt.determinism = automata::Determinism::Nondeterministic;
-  std::vector<OutputItem> items;
-  bool negative = false;
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    const FormulaSource& s = sources[i];
-    auto t0 = std::chrono::steady_clock::now();
-    automata::TranslateResult r = automata::translate(formulas[i], dict, topt);
-    auto t1 = std::chrono::steady_clock::now();
-    double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    std::string input = s.file->text().substr(s.begin, s.end - s.begin);
-    if (!r.ok()) {
-      for (Diagnostic d : r.diagnostics) {
-        if (!d.range.valid()) d.range = {s.file, s.begin, s.end};
-        // No deterministic automaton is an answer, not an input error.
-        if (r.status == automata::TranslateStatus::NoDeterministic) {
-          d.severity = Severity::Warning;
-          negative = true;
-        }
-        diags.add(std::move(d));
-      }
-      continue;
-    }
-    items.push_back({input, std::move(*r.automaton), ms, r.method});
-  }
-  if (diags.has_errors()) {
-    print_diagnostics(diags, o.out.json);
-    return kExitError;
-  }
+  const std::vector<AutomatonItem>& items = r.items;
+  const bool negative = r.negative;
   int rc = emit_automata(o.out, items, word, diags);
   print_diagnostics(diags, o.out.json);
   if (rc == kExitOk && negative) rc = kExitNegative;

@@ -16,30 +16,6 @@
 
 namespace ltlc::cli {
 
-std::vector<FormulaSource> collect_formula_sources(const std::vector<std::string>& formulas,
-                                                   const std::vector<std::string>& files,
-                                                   Diagnostics& diags) {
-  std::vector<FormulaSource> items;
-  for (std::size_t i = 0; i < formulas.size(); ++i) {
-    auto file = std::make_shared<const SourceFile>(
-        formulas.size() == 1 ? "<formula>" : "<formula " + std::to_string(i + 1) + ">",
-        formulas[i]);
-    items.push_back({file, 0, file->text().size(), 0});
-  }
-  for (const std::string& path : files) {
-    auto file = read_source(path, diags);
-    if (!file) continue;
-    for (std::uint32_t l = 1; l <= file->line_count(); ++l) {
-      std::string_view line = file->line_text(l);
-      std::size_t first = line.find_first_not_of(" \t");
-      if (first == std::string_view::npos || line[first] == '#') continue;
-      std::size_t begin = static_cast<std::size_t>(line.data() - file->text().data());
-      items.push_back({file, begin, begin + line.size(), l});
-    }
-  }
-  return items;
-}
-
 std::string write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   std::filesystem::path dir = path.parent_path();
   if (dir.empty()) dir = ".";

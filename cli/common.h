@@ -24,20 +24,9 @@ inline constexpr int kExitError = 2;     ///< bad input or usage
 /// Reads a file, or standard input for "-" (pipeline/source.h).
 using pipeline::read_source;
 
-/// One formula to parse: a byte range of a source (a `-f` argument, or one
-/// line of a `-F` file; `line` is 0 for arguments).
-struct FormulaSource {
-  std::shared_ptr<const SourceFile> file;
-  std::size_t begin = 0, end = 0;
-  std::uint32_t line = 0;
-};
-
-/// The formulas of `-f` arguments and of `-F` files (one per line; blank lines
-/// and `#` comments skipped; "-" is standard input). Unreadable files add an
-/// `io-error` diagnostic.
-std::vector<FormulaSource> collect_formula_sources(const std::vector<std::string>& formulas,
-                                                   const std::vector<std::string>& files,
-                                                   Diagnostics& diags);
+/// Formulas of -f arguments and -F files (pipeline/source.h).
+using pipeline::collect_formula_sources;
+using pipeline::FormulaSource;
 
 /// Writes `content` to `path` atomically: a temporary file in the same
 /// directory, fsync, then rename.  Returns an error message or empty.
