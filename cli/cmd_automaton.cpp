@@ -1,6 +1,5 @@
 // `ltlc automaton`: read HOA automata (e.g. from Spot's `ltl2tgba -H`) and
 // print them again (HOA, DOT), their statistics, or test a word.
-#include "automata/hoa.h"
 #include "cli/automaton_output.h"
 #include "cli/common.h"
 
@@ -15,21 +14,9 @@ struct AutomatonCommandOptions {
 
 int run(const AutomatonCommandOptions& o) {
   Diagnostics diags;
-  auto dict = std::make_shared<automata::PropDict>();
-  std::vector<OutputItem> items;
   if (o.files.empty()) diags.error("usage", {}, "no HOA file given (use FILE or - for stdin)");
   std::optional<ltl::Word> word = parse_accept_word(o.out, diags);
-  for (const std::string& path : o.files) {
-    auto file = read_source(path, diags);
-    if (!file) continue;
-    std::vector<automata::Automaton> auts = automata::parse_hoa(file, dict, diags);
-    for (std::size_t i = 0; i < auts.size(); ++i) {
-      std::string input = file->name();
-      if (auts.size() > 1) input += "#" + std::to_string(i + 1);
-      if (!auts[i].name.empty()) input += " (" + auts[i].name + ")";
-      items.push_back({input, std::move(auts[i]), std::nullopt, ""});
-    }
-  }
+  const std::vector<AutomatonItem> items = pipeline::read_automata(o.files, diags);
   if (diags.has_errors()) {
     print_diagnostics(diags, o.out.json);
     return kExitError;
@@ -45,7 +32,8 @@ void add_automaton_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<AutomatonCommandOptions>();
   CLI::App* sub = app.add_subcommand(
       "automaton", "Read automata in HOA v1 (e.g. from ltl2tgba -H); print, measure or run them");
-  sub->add_option("file", opt->files, "HOA file(s), '-' for stdin; a file may hold several automata")
+  sub->add_option("file", opt->files,
+                  "HOA file(s), '-' for stdin; a file may hold several automata")
       ->type_name("FILE");
   add_automaton_output_options(sub, opt->out);
   sub->footer(
