@@ -22,7 +22,7 @@ struct BlendWeights {
   double c1 = 0.0;          ///< s_{ε1/2}(k1‖∇φ‖² − ε1/2, ε1/2)
   double c2_minus = 0.0;    ///< s_{ε2}(−u2·∇φ, 0)
   double c2_plus = 0.0;     ///< s_{ε2}(u2·∇φ, 0)
-  double c2_plus_c3 = 0.0;  ///< c2+·c3, guarded (errata E11, mrnf.md §8.5)
+  double c2_plus_c3 = 0.0;  ///< c2+·c3, guarded (errata E11, docs/navigation.md §8.5)
   double beta = 0.0;        ///< c1·(c2− + c2+·c3)
 };
 

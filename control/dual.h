@@ -3,7 +3,7 @@
 /// A forward-mode dual number Dual<T> = v + d·ε (ε² = 0). The navigation functions are
 /// templated on their scalar, so instantiating them with Dual<double> gives exact
 /// directional derivatives (and Dual<Dual<double>> second derivatives) to check the
-/// hand-written gradients against (mrnf.md §10.3).
+/// hand-written gradients against (docs/navigation.md §10.3).
 
 #include <cmath>
 #include <type_traits>

@@ -21,7 +21,7 @@ namespace ltlc::control {
 //     formation iff null(A_J) = span{t_x, t_y}, the translations of all free robots
 //     together; then x_r − x_ref is the same for every zero, and is read off x*.
 // The paper's matrices give rank 6 of 8 with the translation of robots 1-3 (triangle,
-// robot 4 pinned at 0) or of robots 1-4 (diamond) as null space (mrnf.md §7, errata E14).
+// robot 4 pinned at 0) or of robots 1-4 (diamond) as null space (docs/navigation.md §7, errata E14).
 
 const char* to_string(FormationAnalysis::Status status) {
   switch (status) {

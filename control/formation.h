@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Zero-set analysis of linear secondary controllers (DESIGN.md decision 9): the target
+/// Zero-set analysis of linear secondary controllers (docs/design.md decision 9): the target
 /// geometry of u = −k(Ax + B) is {x : Ax + B = 0}. `ltlc compile` reports inconsistent
 /// (no zero) and under-determined (more freedom than a rigid translation) controllers.
 /// Least squares and rank come from SuiteSparseQR (SPQR); see docs/control.md.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Plain parameter structs of the control layer (paper Sec. IV-V, mrnf.md §9).
+/// Plain parameter structs of the control layer (paper Sec. IV-V, docs/navigation.md §9).
 /// They are independent of the spec language; the front end fills them in.
 
 #include <Eigen/Core>
@@ -20,21 +20,21 @@ struct Team {
   std::size_t size() const { return radii.size(); }
 };
 
-/// The workspace: a disk (mrnf.md §1; the paper gives none).
+/// The workspace: a disk (docs/navigation.md §1; the paper gives none).
 struct Workspace {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   double radius = 1.5;  ///< R_W
 };
 
-/// Which navigation function φ to use (mrnf.md §3, §5 and docs/control.md).
+/// Which navigation function φ to use (docs/navigation.md §3, §5 and docs/control.md).
 enum class NavKind : std::uint8_t {
   Printed,     ///< refs [7],[8] as printed: raw β_ij, RVF over all relations, β_0, no scaling
-  Normalised,  ///< the default: saturated β̂_ij, G/G_far, w_i, γ̂ = γ/γ_ref (mrnf.md §5)
+  Normalised,  ///< the default: saturated β̂_ij, G/G_far, w_i, γ̂ = γ/γ_ref (docs/navigation.md §5)
   Pairwise,    ///< product of saturated pairwise RVF terms; grid neighbour search, large teams
 };
 const char* to_string(NavKind kind);
 
-/// Parameters of φ (mrnf.md §9 gives the defaults used for the paper's example).
+/// Parameters of φ (docs/navigation.md §9 gives the defaults used for the paper's example).
 struct NavParams {
   NavKind kind = NavKind::Normalised;
   double k = 4.0;          ///< NF exponent k_nf (errata E9), k ≥ 1
@@ -73,7 +73,7 @@ LinearController make_linear_controller(std::string name, const Eigen::MatrixXd&
                                         const Eigen::VectorXd& B, double gain,
                                         double b_scale = 1.0);
 
-/// γ_d(x) = Σ_i ‖x_i − g_i‖² (mrnf.md 3.1), e.g. for γ_ref = γ_d(x_0).
+/// γ_d(x) = Σ_i ‖x_i − g_i‖² (docs/navigation.md §3), e.g. for γ_ref = γ_d(x_0).
 double goal_distance_squared(const Team& team, const Eigen::VectorXd& x);
 
 /// Throws InvalidArgument unless the team, workspace and parameters are usable:

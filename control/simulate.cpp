@@ -11,12 +11,12 @@
 
 namespace ltlc::control {
 
-// Note [hybrid time model]: the supervisor runs only at t_k = k·T_s (mrnf.md §8.12), so
+// Note [hybrid time model]: the supervisor runs only at t_k = k·T_s (docs/navigation.md §8.12), so
 // the right-hand side is smooth in t between samples except at the corners of the ramps
 // (c1, c2±, c3, fading). Dormand–Prince error control handles those by shrinking the
-// step; below `min_step` a step is forced without error control (mrnf.md §8.10) so that a
+// step; below `min_step` a step is forced without error control (docs/navigation.md §8.10) so that a
 // corner cannot stall the run. A trial step whose stages or end point leave the open free
-// space is rejected and halved (mrnf.md §8.6); if that reaches the floor the run stops
+// space is rejected and halved (docs/navigation.md §8.6); if that reaches the floor the run stops
 // with a Collision / Infeasible error rather than stepping through an obstacle.
 
 const char* to_string(StopReason reason) {

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The hybrid closed loop (paper Sec. IV-V, DESIGN.md decision 7): at each sampling
+/// The hybrid closed loop (paper Sec. IV-V, docs/design.md decision 7): at each sampling
 /// instant t_k = k·T_s the observers are evaluated and the supervisor (the synthesised
 /// Δ stepping function) chooses the active secondary controllers, which are then held
 /// until t_{k+1}; in between, ẋ = u (eq. 1) with u = −k1∇φ + β·u2* (eq. 7) is integrated
@@ -40,7 +40,7 @@ struct SimulationParams {
   double horizon = 30.0;        ///< stop at t ≥ horizon
   double abs_tol = 1e-9;        ///< Dormand–Prince error tolerances
   double rel_tol = 1e-7;
-  double min_step = 1e-9;       ///< step floor (mrnf.md §8.10); forced steps below it
+  double min_step = 1e-9;       ///< step floor (docs/navigation.md §8.10); forced steps below it
   /// Forced steps allowed in one run before it stops with ToleranceUnmet: a
   /// corner of the right-hand side needs a few, tolerances that double
   /// precision cannot meet need one per min_step of simulated time.

@@ -17,7 +17,7 @@ inline std::uint64_t base_seed(std::uint64_t fallback) {
 }
 
 /// A random formula with about `size` nodes over p0..p{num_aps-1}, using
-/// every operator of DESIGN.md (built through the factories).
+/// every operator of docs/design.md (built through the factories).
 inline ltl::Formula random_formula(std::mt19937_64& rng, int size, int num_aps) {
   using ltl::Formula;
   using ltl::Op;

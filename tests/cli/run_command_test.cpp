@@ -91,7 +91,7 @@ TEST(SimulateCommand, BadOverrideIsAnErrorAndWritesNothing) {
 TEST(SimulateCommand, OverridesChangeTheRun) {
   fs::path a = fresh_dir("k1a"), b = fresh_dir("k1b");
   ASSERT_EQ(ltlc("simulate -q " + kPaper + " -o " + a.string()).status, 0);
-  // mrnf.md §9: scaling (k1, k_lin, eps1) by c runs the same path about c times faster.
+  // docs/navigation.md §9: scaling (k1, k_lin, eps1) by c runs the same path about c times faster.
   Result r = ltlc("simulate -q " + kPaper + " -o " + b.string() +
                   " --set k1=4 --set gain.pf1=12 --set gain.pst4=12 --set gain.pf2=12 --set eps1=0.02");
   ASSERT_EQ(r.status, 0) << r.out;

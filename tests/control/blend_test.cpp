@@ -1,5 +1,5 @@
 // The blended global controller (paper eq. 3-7): switch functions, Prop. 3 pointwise
-// (mrnf.md §10.8), the c3 guard (§10.9, errata E11) and the fading function (§10.10,
+// (docs/navigation.md §10), the c3 guard (§10.9, errata E11) and the fading function (§10.10,
 // errata E12).
 
 #include <gtest/gtest.h>

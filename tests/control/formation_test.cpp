@@ -1,4 +1,4 @@
-// Zero sets of linear secondary controllers (mrnf.md §7, §10.11; errata E14, E18), with
+// Zero sets of linear secondary controllers (docs/navigation.md §7, §10.11; errata E14, E18), with
 // a dense second opinion (Eigen FullPivLU rank, direct residual checks).
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Properties of the navigation functions (mrnf.md §10.1-10.7) for all three kinds, with
+// Properties of the navigation functions (docs/navigation.md §10.1-10.7) for all three kinds, with
 // second opinions: central finite differences, a Dual-number instantiation of the same
 // template, and independent brute-force products written here.
 
@@ -51,7 +51,7 @@ Eigen::VectorXd fd_gradient(const NavigationFunction& nf, const Eigen::VectorXd&
   return g;
 }
 
-/// ∇φ assembled from ∇ln γ̂ and ∇ln Ĝ (direction form, mrnf.md §6.7):
+/// ∇φ assembled from ∇ln γ̂ and ∇ln Ĝ (direction form, docs/navigation.md §6.7):
 /// ∇φ = r^{1/k}(1+r)^{−1−1/k}(∇ln γ̂ − ∇ln Ĝ/k). The log terms have no cancellation near
 /// φ = 1, so their derivatives (Dual or finite differences) are accurate references even
 /// where φ itself is 1 − 1e-12 and its own finite differences are rounding noise.
@@ -268,7 +268,7 @@ TEST(NavigationFunction, GoalHessian) {
     EXPECT_LT((H_fd - I).norm() / I.norm(), 1e-6);
     EXPECT_LT((H_dual - I).norm() / I.norm(), 1e-12);
   }
-  // mrnf.md §6.8 quotes eigenvalue 0.24704 for the paper's goal.
+  // docs/navigation.md §6.8 quotes eigenvalue 0.24704 for the paper's goal.
   const NavigationFunction nf(paper_team(), paper_workspace(), paper_params());
   const double ln_G = nf.log_terms(nf.goal()).ln_G_hat();
   EXPECT_NEAR(2.0 / 16.0 * std::exp(-ln_G / 4), 0.24704, 5e-5);
@@ -364,7 +364,7 @@ TEST(NavigationFunction, NormalisationFarApart) {
     expect += n * std::log(l + 1.0 * l / (l + C));
   }
   EXPECT_NEAR(nf.log_g_far(), expect, 1e-12);
-  EXPECT_NEAR(nf.log_g_far(), 67.18, 0.01);  // mrnf.md §5.2
+  EXPECT_NEAR(nf.log_g_far(), 67.18, 0.01);  // docs/navigation.md §5.2
   std::mt19937_64 rng(4);
   int checked = 0;
   for (int s = 0; s < 400 && checked < 20; ++s) {

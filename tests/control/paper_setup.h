@@ -1,5 +1,5 @@
 #pragma once
-// The paper's 4-robot example (Sec. V) with the parameters of mrnf.md §9.
+// The paper's 4-robot example (Sec. V) with the parameters of docs/navigation.md §9.
 
 #include <Eigen/Core>
 #include <random>

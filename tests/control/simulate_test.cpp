@@ -1,5 +1,5 @@
 // The hybrid closed loop: pure gradient flow of the default φ from random starts
-// (mrnf.md §10.13), and the paper's example with a hand-written Δ (mrnf.md §7, §11).
+// (docs/navigation.md §10), and the paper's example with a hand-written Δ (docs/navigation.md §7, §11).
 
 #include <gtest/gtest.h>
 
@@ -50,7 +50,7 @@ TEST(Simulate, GradientFlowReachesTheGoalFromRandomStarts) {
 
 /// The paper's task: controllers 0 = p_f1 (rows 1-6), 1 = p_St4 (rows 7-8), 2 = p_f2;
 /// observer 0 = p_d14 (X1 − X4 ≥ 0.3, errata E16). Δ as in the paper's table with the
-/// "lookahead" resolution of ∅ (mrnf.md §7): A —¬pd14→ A (1,1,0), A —pd14→ B (0,0,1),
+/// "lookahead" resolution of ∅ (docs/navigation.md §7): A —¬pd14→ A (1,1,0), A —pd14→ B (0,0,1),
 /// B → C (0,0,1), C → C (0,0,1).
 struct PaperTask {
   SecondaryBank bank{4};
@@ -127,7 +127,7 @@ TEST(Simulate, PaperExample) {
   EXPECT_EQ(tr.controller_switches, 1U);
   EXPECT_GT(tr.min_pair_clearance, 0.02);
   EXPECT_GT(tr.min_wall_clearance, 0.1);
-  // φ non-increasing at every sample (mrnf.md §8.11).
+  // φ non-increasing at every sample (docs/navigation.md §8.11).
   double max_increase = 0;
   for (std::size_t k = 1; k < tr.samples.size(); ++k) {
     max_increase = std::max(max_increase, tr.samples[k].phi - tr.samples[k - 1].phi);

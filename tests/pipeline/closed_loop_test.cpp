@@ -78,7 +78,7 @@ TEST(PaperExample, AllRobotsConvergeWithoutCollision) {
       for (std::size_t j = i + 1; j < 4; ++j)
         min_clear = std::min(min_clear, std::hypot(s.x[2 * i] - s.x[2 * j], s.x[2 * i + 1] - s.x[2 * j + 1]) -
                                             p.spec.robots[i].radius - p.spec.robots[j].radius);
-  EXPECT_GT(min_clear, 0.02);  // mrnf.md §11: 0.0421 with fixed-step RK4
+  EXPECT_GT(min_clear, 0.02);  // docs/navigation.md §11: 0.0421 with fixed-step RK4
   EXPECT_NEAR(min_clear, tr.min_pair_clearance, 1e-12);
 }
 
@@ -86,7 +86,7 @@ TEST(PaperExample, PhiNeverIncreases) {
   const auto& tr = paper_run().run.trace;
   for (std::size_t k = 1; k < tr.samples.size(); ++k)
     ASSERT_LE(tr.samples[k].phi, tr.samples[k - 1].phi + 1e-9) << "at t = " << tr.samples[k].t;
-  EXPECT_NEAR(tr.samples.front().phi, 0.984, 0.002);  // mrnf.md §8.9
+  EXPECT_NEAR(tr.samples.front().phi, 0.984, 0.002);  // docs/navigation.md §8.9
 }
 
 TEST(PaperExample, StatesAndControllersFollowFig4) {
@@ -107,7 +107,7 @@ TEST(PaperExample, StatesAndControllersFollowFig4) {
     if ((tr.samples[k].observations >> pd14) & 1u) { fire = k; break; }
   ASSERT_LT(fire, tr.samples.size()) << "pd14 never fired";
   EXPECT_GT(tr.samples[fire].t, 3.5);  // "after robot 1 goes a certain distance ahead of robot 4"
-  EXPECT_LT(tr.samples[fire].t, 7.0);  // mrnf.md §11: 5.01 s
+  EXPECT_LT(tr.samples[fire].t, 7.0);  // docs/navigation.md §11: 5.01 s
   for (std::size_t k = 0; k < fire; ++k) {
     ASSERT_EQ(tr.samples[k].state, initial) << k;
     ASSERT_EQ(tr.samples[k].controllers, pf1 | pst4) << k;  // Δ(A, ¬pd14) = {1,1,0}
@@ -137,9 +137,9 @@ TEST(PaperExample, Robot4IsHeldAndTheFormationsForm) {
     }
     if (s.state != initial) best_diamond = std::min(best_diamond, formation_residual(p.spec, "pf2", s.x, 8));
   }
-  EXPECT_LT(max_r4, 0.2);           // mrnf.md §11: within 0.12 of the origin
-  EXPECT_LT(best_triangle, 0.05);   // mrnf.md §11: minimum 0.013
-  EXPECT_LT(best_diamond, 0.06);    // mrnf.md §11: minimum 0.020
+  EXPECT_LT(max_r4, 0.2);           // docs/navigation.md §11: within 0.12 of the origin
+  EXPECT_LT(best_triangle, 0.05);   // docs/navigation.md §11: minimum 0.013
+  EXPECT_LT(best_diamond, 0.06);    // docs/navigation.md §11: minimum 0.020
 }
 
 TEST(PaperExample, TraceCsvIsDeterministicAndFollowsTheSchema) {

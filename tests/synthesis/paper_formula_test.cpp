@@ -86,7 +86,7 @@ TEST(PaperFormula, StickyNeverLeavesTheLoop) {
   DeltaTable t = build_delta(nb, {.policy = Policy::Sticky});
   auto s0 = choose_initial(nb, t, 0);
   ASSERT_TRUE(s0);
-  // DESIGN.md item 6: with the current vector {1,1,0} kept first, the
+  // docs/design.md decision 6: with the current vector {1,1,0} kept first, the
   // language-exact automaton never moves to □pf2 (W allows staying).
   const Signature& sig = t.signature;
   StateId s = *s0;
