@@ -17,11 +17,15 @@ struct SimulateOptions {
   StageOptions stage;
   bool json = false;
   bool quiet = false;
+  std::optional<std::uint64_t> seed;
 };
 
 int run(const SimulateOptions& o) {
   Diagnostics diags;
-  std::optional<spec::Spec> sp = load_stage_spec(o.spec, o.stage.sets, diags, o.json);
+  // --seed N is --set seed=N (the noise's seed, docs/sweep.md).
+  std::vector<std::string> sets = o.stage.sets;
+  if (o.seed) sets.push_back("seed=" + std::to_string(*o.seed));
+  std::optional<spec::Spec> sp = load_stage_spec(o.spec, sets, diags, o.json);
   if (!sp) return kExitError;
   const bool progress = !o.quiet && ::isatty(STDERR_FILENO);
   pipeline::RunOptions ropt;
@@ -45,6 +49,8 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
       ->required();
   sub->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   add_stage_options(sub, opt->stage, true);
+  sub->add_option("--seed", opt->seed,
+                  "Seed of the observation noise, disturbance and jitter (same as --set seed=N)");
   sub->add_flag("--json", opt->json, "Print summary.json on stdout (diagnostics as JSON)");
   sub->add_flag("-q,--quiet", opt->quiet, "No progress output");
   sub->footer(

@@ -14,6 +14,7 @@ const std::vector<Command>& commands() {
       {"codegen", add_codegen_command},
       {"check", add_check_command},
       {"run", add_run_command},
+      {"sweep", add_sweep_command},
   };
   return kCommands;
 }

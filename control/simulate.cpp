@@ -8,6 +8,7 @@
 
 #include "frontend/diagnostic.h"
 #include "frontend/number_format.h"
+#include "control/random.h"
 
 namespace ltlc::control {
 
@@ -79,6 +80,7 @@ struct ClosedLoop {
   ControllerBits active = 0;
   bool infeasible_seen = false;
   std::uint64_t* evaluations;
+  const Eigen::VectorXd* disturbance = nullptr;  ///< added to the robots' velocities
 
   /// u and the diagnostics at one state.
   Eigen::VectorXd control(const Eigen::VectorXd& x, double t, NavEval* nav_out,
@@ -102,6 +104,7 @@ struct ClosedLoop {
     dxdt.resize(xs.size());
     Eigen::Map<Eigen::VectorXd> dx(dxdt.data(), static_cast<Eigen::Index>(dxdt.size()));
     dx.head(n) = u;
+    if (disturbance != nullptr) dx.head(n) += *disturbance;
     if (dx.size() > n) dx.tail(dx.size() - n) = bank->timer_rates(active);
   }
 };
@@ -141,11 +144,27 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     throw InvalidArgument("simulate: sample period and step floor must be > 0");
   }
   if (observers.size() > 64) throw InvalidArgument("simulate: at most 64 observers");
+  if (!(params.observation_noise >= 0.0) || !(params.disturbance >= 0.0) ||
+      !(params.sampling_jitter >= 0.0) || !(params.sampling_jitter < params.sample_period)) {
+    throw InvalidArgument(
+        "simulate: noise levels must be >= 0 and the sampling jitter below the sample period");
+  }
+  // The sampling instants (Note [hybrid time model]), late by the jitter if any.
+  auto sample_time = [&](std::int64_t k) {
+    const double t = decimal_multiple(k, params.sample_period);
+    if (params.sampling_jitter == 0.0 || k == 0) return t;
+    return t + params.sampling_jitter *
+                   uniform01(random_bits(params.seed, RandomStream::SamplingJitter,
+                                         static_cast<std::uint64_t>(k)));
+  };
+  Eigen::VectorXd disturbance = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd observed;
 
   Trace trace;
   Fader fader(blend.eps3);
   std::uint64_t evaluations = 0;
-  ClosedLoop loop{&nf, &blend, &bank, &fader, 0, false, &evaluations};
+  ClosedLoop loop{&nf, &blend, &bank, &fader, 0, false, &evaluations,
+                  params.disturbance > 0.0 ? &disturbance : nullptr};
   Eigen::VectorXd x = x0;
   {
     const Clearance c = clearance(nf, x);
@@ -165,11 +184,29 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   double dt = params.sample_period / 4.0;
   for (std::uint32_t k = 0; k < samples; ++k) {
     // t_k = k·T_s as the decimal it is (frontend/number_format.h): 2.01, not 2.0100000000000002.
-    const double tk = decimal_multiple(k, params.sample_period);
+    const double tk = sample_time(k);
     // Observers and supervisor at the sample (zero-order hold on the controller set).
+    // With observation noise the observers read perturbed robot coordinates.
+    const Eigen::VectorXd* seen = &x;
+    if (params.observation_noise > 0.0) {
+      observed = x;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        observed(j) += params.observation_noise *
+                       standard_normal(params.seed, RandomStream::ObservationNoise, k,
+                                       static_cast<std::uint64_t>(j));
+      }
+      seen = &observed;
+    }
     ObservationBits obs = 0;
     for (std::size_t o = 0; o < observers.size(); ++o) {
-      if (observers[o].holds(x)) obs |= ObservationBits{1} << o;
+      if (observers[o].holds(*seen)) obs |= ObservationBits{1} << o;
+    }
+    if (params.disturbance > 0.0) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        disturbance(j) = params.disturbance *
+                         standard_normal(params.seed, RandomStream::Disturbance, k,
+                                         static_cast<std::uint64_t>(j));
+      }
     }
     SupervisorOutput sup = supervisor ? supervisor(k, x, obs) : SupervisorOutput{};
     if (bank.size() < 64 && (sup.controllers >> bank.size()) != 0) {
@@ -222,7 +259,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       break;
     }
     // Integrate to the next sample.
-    const double t_next = decimal_multiple(std::int64_t{k} + 1, params.sample_period);
+    const double t_next = sample_time(std::int64_t{k} + 1);
     State xs(x.data(), x.data() + x.size());
     // The right-hand side changed at the sample (new controller set): the FSAL derivative
     // of the previous interval is stale, so start from a fresh one and pass it explicitly.

@@ -47,6 +47,18 @@ struct SimulationParams {
   std::uint64_t max_forced_steps = 100000;
   double goal_tolerance = 1e-2; ///< converged when every ‖x_i − g_i‖ ≤ this
   bool stop_at_convergence = true;
+  /// Perturbations (docs/sweep.md, "Noise"), drawn with control/random.h from `seed`, so
+  /// a run is a function of its inputs.  σ of Gaussian noise added to the robot
+  /// coordinates the observers read at each sample (the supervisor's input; the true
+  /// state is recorded).
+  double observation_noise = 0;
+  /// σ of a Gaussian velocity disturbance per robot coordinate, drawn at each sample and
+  /// held until the next (piecewise constant, so the integrator stays smooth).
+  double disturbance = 0;
+  /// Sample k > 0 is taken at k·T_s + δ_k, δ_k uniform in [0, sampling_jitter); must be
+  /// below T_s so that samples stay in order.
+  double sampling_jitter = 0;
+  std::uint64_t seed = 0;
 };
 
 /// One row of the trace (at a sampling instant, after the supervisor's decision).

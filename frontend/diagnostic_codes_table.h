@@ -257,3 +257,14 @@ LTLC_DIAGNOSTIC(property_error, "property-error", Error, "docs/check.md#diagnost
                 "a property that cannot be checked")
 LTLC_DIAGNOSTIC(no_delta_table, "no-delta-table", Warning, "docs/check.md#diagnostics", Golden,
                 "check --spec of an unrealizable task skips delta_conformance")
+
+// ---- docs/cli.md, "Sweep campaigns"
+LTLC_DIAGNOSTIC(sweep_bad_option, "sweep-bad-option", Error, "docs/cli.md#sweep-campaigns", Golden,
+                "a sweep option out of range: no samples, min > max, a negative deviation")
+LTLC_DIAGNOSTIC(sweep_start_box, "sweep-start-box", Error, "docs/cli.md#sweep-campaigns", Golden,
+                "a start box with min > max or outside the workspace")
+LTLC_DIAGNOSTIC(sweep_start_rejected, "sweep-start-rejected", Error, "docs/cli.md#sweep-campaigns",
+                Golden, "no collision-free start after the bounded number of draws")
+LTLC_DIAGNOSTIC(sweep_resume_mismatch, "sweep-resume-mismatch", Error,
+                "docs/cli.md#sweep-campaigns", Golden,
+                "--resume with a runs.jsonl of another campaign")

@@ -247,8 +247,13 @@ struct SimulationSettings {
   double rtol = 1e-6;             ///< relative tolerance of the adaptive integrator
   double atol = 1e-9;             ///< absolute tolerance of the adaptive integrator
   double goal_tolerance = 0.01;   ///< a robot is "at its goal" within this distance
-  SourceRange range;              ///< the `simulation` declaration (invalid if absent)
-  ParameterRanges value_ranges;   ///< by parameter name ("sampling_period", ...)
+  // Perturbations of the closed loop (docs/sweep.md, "Noise"); all off by default.
+  double observation_noise = 0;  ///< σ of Gaussian noise on the coordinates observers read
+  double disturbance = 0;        ///< σ of a Gaussian velocity disturbance held over each T_s
+  double sampling_jitter = 0;    ///< sampling instants are late by U[0, jitter) seconds
+  double seed = 0;               ///< the noise's seed: an integer in [0, 2^53]
+  SourceRange range;             ///< the `simulation` declaration (invalid if absent)
+  ParameterRanges value_ranges;  ///< by parameter name ("sampling_period", ...)
 };
 
 /// A whole task.

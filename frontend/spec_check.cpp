@@ -248,6 +248,12 @@ class Checker {
           error(diag::invalid_parameter, at,
                 head + "; the " + std::string(p->meaning) + " must be at least 1");
           break;
+        case DomainProblem::Negative:
+          error(diag::invalid_parameter, at, head + "; expected a number ≥ 0");
+          break;
+        case DomainProblem::NotInteger:
+          error(diag::invalid_parameter, at, head + "; expected an integer in [0, 2^53]");
+          break;
       }
     }
   }
@@ -600,6 +606,12 @@ class Checker {
     SourceRange fb = s.range.valid() ? s.range : SourceRange{first_file(), 0, 0};
     check_parameters(ParamBlock::Simulation, s, fb, "the simulation");
     for (const ParameterConflict& c : parameter_conflicts(spec_)) {
+      if (c.kind == ParameterConflict::Kind::JitterNotBelowSamplingPeriod) {
+        error(diag::invalid_parameter, pr.find("sampling_jitter", fb),
+              "the sampling jitter " + num(s.sampling_jitter) +
+                  " is not below the sampling period " + num(s.sampling_period) +
+                  " (sampling instants would leave their order)");
+      }
       if (c.kind != ParameterConflict::Kind::HorizonBelowSamplingPeriod) continue;
       error(diag::invalid_parameter, pr.find("horizon", fb),
             "the horizon " + num(s.horizon) + " is shorter than one sampling period (" +

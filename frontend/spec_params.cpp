@@ -78,6 +78,20 @@ const std::vector<ParamInfo>& table() {
                  "absolute tolerance of the adaptive integrator", &S::atol),
       simulation("goal_tolerance", "goal_tolerance", D::Positive, "goal tolerance",
                  "a robot is at its goal within this distance", &S::goal_tolerance),
+      simulation("observation_noise", "observation_noise", D::NonNegative, "observation noise",
+                 "σ of the Gaussian noise added to each robot coordinate the observers read "
+                 "(docs/sweep.md)",
+                 &S::observation_noise),
+      simulation("disturbance", "disturbance", D::NonNegative, "actuator disturbance",
+                 "σ of a Gaussian velocity disturbance per robot coordinate, held over each "
+                 "sampling period",
+                 &S::disturbance),
+      simulation("sampling_jitter", "sampling_jitter", D::NonNegative, "sampling jitter",
+                 "each sampling instant after the first is late by a uniform draw in [0, "
+                 "sampling_jitter) seconds (below T_s)",
+                 &S::sampling_jitter),
+      simulation("seed", "seed", D::Integer, "noise seed",
+                 "the seed of the noise draws, an integer in [0, 2^53]", &S::seed),
   };
   return t;
 }
@@ -116,6 +130,7 @@ std::string known_override_names() {
   for (const ParamInfo* p : parameters_of(B::Controller)) {
     add(std::string(p->set_name) + ".<controller>");
   }
+  add("start.<robot>");
   return out;
 }
 
@@ -213,6 +228,13 @@ DomainProblem domain_problem(const ParamInfo& p, double v) {
   if (p.domain == D::Navigation) return DomainProblem::None;
   if (!std::isfinite(v)) return DomainProblem::NotFinite;
   if (p.domain == D::Finite) return DomainProblem::None;
+  if (p.domain == D::NonNegative || p.domain == D::Integer) {
+    if (v < 0) return DomainProblem::Negative;
+    if (p.domain == D::Integer && (v != std::floor(v) || v > 9007199254740992.0)) {
+      return DomainProblem::NotInteger;
+    }
+    return DomainProblem::None;
+  }
   if (!(v > 0)) return DomainProblem::NotPositive;
   if (p.domain == D::AtLeastOne && v < 1) return DomainProblem::BelowOne;
   return DomainProblem::None;
@@ -228,6 +250,24 @@ bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
     return bad("--set expects key=value, got '" + std::string(item) + "'");
   }
   const std::string key(item.substr(0, eq)), text(item.substr(eq + 1));
+  // A robot's start: start.R1=x,y (docs/cli.md, `ltlc simulate`).
+  if (key.rfind("start.", 0) == 0) {
+    const std::string name = key.substr(6);
+    Robot* robot = nullptr;
+    for (Robot& r : spec.robots) {
+      if (r.name == name) robot = &r;
+    }
+    if (!robot) return bad("no robot '" + name + "' in the spec (in '" + key + "')");
+    const std::size_t comma = text.find(',');
+    std::optional<double> x, y;
+    if (comma != std::string::npos) {
+      x = parse_finite(std::string_view(text).substr(0, comma));
+      y = parse_finite(std::string_view(text).substr(comma + 1));
+    }
+    if (!x || !y) return bad("value of '" + key + "' is not a point x,y: '" + text + "'");
+    robot->start = {*x, *y};
+    return true;
+  }
   // Which parameter, and of which block (and controller).
   const ParamInfo* p = find_override(B::Global, key);
   if (!p) p = find_override(B::Simulation, key);
@@ -262,6 +302,10 @@ bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
       return bad(std::string(p->set_name) + " must be positive, got " + text);
     case DomainProblem::BelowOne:
       return bad(std::string(p->set_name) + " must be at least 1, got " + text);
+    case DomainProblem::Negative:
+      return bad(std::string(p->set_name) + " must not be negative, got " + text);
+    case DomainProblem::NotInteger:
+      return bad(std::string(p->set_name) + " must be an integer in [0, 2^53], got " + text);
   }
   switch (p->block) {
     case B::Global:
@@ -304,6 +348,11 @@ std::vector<ParameterConflict> parameter_conflicts(const Spec& spec) {
       s.horizon > 0 && s.horizon < s.sampling_period) {
     out.push_back({ParameterConflict::Kind::HorizonBelowSamplingPeriod});
   }
+  // Sampling instants must stay in order: t_k + T_s + δ_{k+1} − δ_k > t_k needs δ < T_s.
+  if (std::isfinite(s.sampling_jitter) && std::isfinite(s.sampling_period) &&
+      s.sampling_period > 0 && s.sampling_jitter > 0 && s.sampling_jitter >= s.sampling_period) {
+    out.push_back({ParameterConflict::Kind::JitterNotBelowSamplingPeriod});
+  }
   return out;
 }
 
@@ -311,6 +360,32 @@ bool apply_overrides(Spec& spec, std::span<const std::string> items, Diagnostics
   bool ok = true;
   for (const std::string& item : items) ok = apply_override(spec, item, diags) && ok;
   if (!ok || items.empty()) return ok;
+  // Starts moved by start.<robot> must stay free: inside the workspace, apart from the
+  // other robots' starts (the checks of the spec checker, as `bad-override`).
+  const Workspace& w = spec.workspace;
+  for (std::size_t i = 0; i < spec.robots.size(); ++i) {
+    const Robot& r = spec.robots[i];
+    const double d = std::hypot(r.start.x - w.center.x, r.start.y - w.center.y);
+    if (d + r.radius > w.radius) {
+      diags.error(diag::bad_override, {},
+                  "with these overrides, robot '" + r.name + "' starts outside the workspace: " +
+                      format_compared(d + r.radius, w.radius) + " > " + format_number(w.radius));
+      ok = false;
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const Robot& a = spec.robots[j];
+      const double dd = std::hypot(r.start.x - a.start.x, r.start.y - a.start.y);
+      if (dd < r.radius + a.radius) {
+        diags.error(diag::bad_override, {},
+                    "with these overrides, robots '" + a.name + "' and '" + r.name +
+                        "' overlap at their starts: centre distance " +
+                        format_compared(dd, r.radius + a.radius) + " < " +
+                        format_number(r.radius + a.radius));
+        ok = false;
+        break;
+      }
+    }
+  }
   for (const ParameterConflict& c : parameter_conflicts(spec)) {
     switch (c.kind) {
       case ParameterConflict::Kind::SaturationWithinContact:
@@ -320,6 +395,12 @@ bool apply_overrides(Spec& spec, std::span<const std::string> items, Diagnostics
                         spec.robots[c.robot_i].name + "' and '" + spec.robots[c.robot_j].name +
                         "' (" + format_compared(c.sum_of_radii, spec.global.saturation_distance) +
                         ")");
+        break;
+      case ParameterConflict::Kind::JitterNotBelowSamplingPeriod:
+        diags.error(
+            diag::bad_override, {},
+            "with these overrides, sampling_jitter " + format_number(spec.sim.sampling_jitter) +
+                " is not below the sampling period " + format_number(spec.sim.sampling_period));
         break;
       case ParameterConflict::Kind::HorizonBelowSamplingPeriod:
         diags.error(diag::bad_override, {},

@@ -33,10 +33,12 @@ const char* to_string(ParamBlock b);
 
 /// The values a parameter accepts.
 enum class ParamDomain : std::uint8_t {
-  Positive,    ///< a finite number > 0
-  AtLeastOne,  ///< a finite number >= 1
-  Finite,      ///< any finite number
-  Navigation,  ///< a navigation-function kind (NavigationKind)
+  Positive,     ///< a finite number > 0
+  AtLeastOne,   ///< a finite number >= 1
+  Finite,       ///< any finite number
+  NonNegative,  ///< a finite number >= 0
+  Integer,      ///< an integer in [0, 2^53] (a seed)
+  Navigation,   ///< a navigation-function kind (NavigationKind)
 };
 
 /// One row of the table.
@@ -93,6 +95,8 @@ enum class DomainProblem : std::uint8_t {
   NotFinite,    ///< NaN or infinite
   NotPositive,  ///< <= 0 (Positive and AtLeastOne)
   BelowOne,     ///< in (0, 1) (AtLeastOne)
+  Negative,     ///< < 0 (NonNegative, Integer)
+  NotInteger,   ///< not an integer in [0, 2^53] (Integer)
 };
 DomainProblem domain_problem(const ParamInfo& p, double v);
 
@@ -101,8 +105,9 @@ DomainProblem domain_problem(const ParamInfo& p, double v);
 /// overrides report them as `bad-override`.
 struct ParameterConflict {
   enum class Kind : std::uint8_t {
-    HorizonBelowSamplingPeriod,  ///< the horizon is shorter than one sampling period
-    SaturationWithinContact,     ///< `normalized`: saturation_distance ≤ r_i + r_j
+    HorizonBelowSamplingPeriod,    ///< the horizon is shorter than one sampling period
+    SaturationWithinContact,       ///< `normalized`: saturation_distance ≤ r_i + r_j
+    JitterNotBelowSamplingPeriod,  ///< sampling_jitter ≥ sampling_period
   };
   Kind kind = Kind::HorizonBelowSamplingPeriod;
   std::size_t robot_i = 0;  ///< SaturationWithinContact: the first such pair (i < j)

@@ -123,6 +123,10 @@ ClosedLoopRun simulate(const Task& task, const RunOptions& options) {
   };
   run.trace = control::simulate(model.nf, model.blend, model.bank, model.observers, supervisor,
                                 model.x0, model.sim);
+  // With sampling jitter the instants are not k·T_s: take them from the trace.
+  for (Transition& tr : run.transitions) {
+    if (tr.sample < run.trace.samples.size()) tr.t = run.trace.samples[tr.sample].t;
+  }
   return run;
 }
 

@@ -67,9 +67,13 @@ std::vector<double> Task::goal_state() const {
   return x;
 }
 
-Task make_task(const spec::Spec& spec, const synthesis::CompiledTask& compiled) {
-  Task t;
+namespace {
+
+// The continuous side of a task: robots, workspace, parameters and laws.  Δ's bit order
+// (t.delta) must be set.
+void set_continuous(Task& t, const spec::Spec& spec) {
   t.name = spec.name;
+  t.robots.clear();
   for (const spec::Robot& r : spec.robots)
     t.robots.push_back({r.name, r.radius, r.start.x, r.start.y, r.goal.x, r.goal.y});
   t.workspace.centre = Eigen::Vector2d(spec.workspace.center.x, spec.workspace.center.y);
@@ -89,9 +93,20 @@ Task make_task(const spec::Spec& spec, const synthesis::CompiledTask& compiled) 
   t.simulation.abs_tol = spec.sim.atol;
   t.simulation.rel_tol = spec.sim.rtol;
   t.simulation.goal_tolerance = spec.sim.goal_tolerance;
+  t.simulation.observation_noise = spec.sim.observation_noise;
+  t.simulation.disturbance = spec.sim.disturbance;
+  t.simulation.sampling_jitter = spec.sim.sampling_jitter;
+  t.simulation.seed = static_cast<std::uint64_t>(spec.sim.seed);
   t.global_predicate = g.predicate;
-  t.delta = delta_data(compiled.nb, compiled.table);
   t.law = synthesis::law_data(spec, t.delta.observation_names, t.delta.controller_names);
+}
+
+}  // namespace
+
+Task make_task(const spec::Spec& spec, const synthesis::CompiledTask& compiled) {
+  Task t;
+  t.delta = delta_data(compiled.nb, compiled.table);
+  set_continuous(t, spec);
   for (const spec::Predicate& p : spec.predicates) {
     TraceColumn c{p.name, p.role, -1, -1};
     if (p.role == spec::Role::Controller) c.bit = position(t.delta.controller_names, p.name);
@@ -101,6 +116,16 @@ Task make_task(const spec::Spec& spec, const synthesis::CompiledTask& compiled) 
     }
     t.columns.push_back(c);
   }
+  return t;
+}
+
+Task retune_task(const Task& base, const spec::Spec& variant) {
+  if (variant.robots.size() != base.robots.size() ||
+      variant.predicates.size() != base.columns.size()) {
+    throw InvalidArgument("retune_task: the variant is not a variant of the task's spec");
+  }
+  Task t = base;
+  set_continuous(t, variant);
   return t;
 }
 

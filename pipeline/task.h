@@ -88,4 +88,10 @@ struct Task {
 /// The task of a checked spec and its synthesised Δ (status Ok of compile_task).
 Task make_task(const spec::Spec& spec, const synthesis::CompiledTask& compiled);
 
+/// The task of `variant`, a spec that differs from the one `base` was compiled from only
+/// in numbers (starts, parameters, noise; e.g. `--set` overrides): Δ is kept, the rest
+/// is derived again, so the result equals make_task(variant, ...) without compiling.
+/// Δ does not depend on those numbers.  Reads the spec: call it on the spec's thread.
+Task retune_task(const Task& base, const spec::Spec& variant);
+
 }  // namespace ltlc::pipeline

@@ -49,6 +49,10 @@ std::string accepts_text(const ParamInfo& p) {
       return "≥ 1";
     case ParamDomain::Finite:
       return "finite";
+    case ParamDomain::NonNegative:
+      return "≥ 0";
+    case ParamDomain::Integer:
+      return "integer in [0, 2^53]";
     case ParamDomain::Navigation: {
       std::string out;
       for (const std::string& c : parameter_choices(p))
@@ -305,12 +309,15 @@ TEST(SpecParams, BadOverridesAreErrorsAndChangeNothing) {
       {"k1", "--set expects key=value, got 'k1'"},
       {"nosuch=1",
        "unknown parameter 'nosuch' (known: navigation, k, lambda, h, ds, k1, eps1, eps2, eps3, "
-       "T_s, horizon, rtol, atol, goal_tolerance, gain.<controller>, "
-       "offset_scale.<controller>)"},
+       "T_s, horizon, rtol, atol, goal_tolerance, observation_noise, disturbance, "
+       "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>)"},
       {"moves.c=1",
        "unknown parameter 'moves.c' (known: navigation, k, lambda, h, ds, k1, eps1, "
-       "eps2, eps3, T_s, horizon, rtol, atol, goal_tolerance, gain.<controller>, "
-       "offset_scale.<controller>)"},
+       "eps2, eps3, T_s, horizon, rtol, atol, goal_tolerance, observation_noise, disturbance, "
+       "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>)"},
+      {"disturbance=-0.1", "disturbance must not be negative, got -0.1"},
+      {"seed=1.5", "seed must be an integer in [0, 2^53], got 1.5"},
+      {"seed=1e17", "seed must be an integer in [0, 2^53], got 1e17"},
   };
   for (const auto& [item, message] : cases) {
     Spec s = *base;
@@ -383,6 +390,22 @@ TEST(SpecParams, ConflictsBetweenParameters) {
   ASSERT_EQ(d5.error_count(), 1u) << render_text(d5);
   EXPECT_EQ(d5.begin()->code, "invalid-parameter");
   EXPECT_NE(d5.begin()->message.find("robots 'R1' and 'R2' (0.1)"), std::string::npos);
+
+  // The sampling jitter must stay below T_s (samples in order), in both readers.
+  s = *base;
+  Diagnostics d6;
+  EXPECT_FALSE(apply_overrides(s, std::vector<std::string>{"sampling_jitter=0.01"}, d6));
+  ASSERT_EQ(d6.size(), 1u) << render_text(d6);
+  EXPECT_EQ(d6.begin()->message,
+            "with these overrides, sampling_jitter 0.01 is not below the sampling period 0.01");
+  s = *base;
+  Diagnostics d7;
+  EXPECT_TRUE(apply_overrides(s, std::vector<std::string>{"sampling_jitter=0.005"}, d7));
+  Diagnostics d8;
+  EXPECT_FALSE(parse(two_robots + "simulation\n  sampling_jitter 0.02\n", d8));
+  ASSERT_EQ(d8.error_count(), 1u) << render_text(d8);
+  EXPECT_EQ(d8.begin()->code, "invalid-parameter");
+  EXPECT_NE(d8.begin()->message.find("sampling jitter 0.02 is not below"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,266 @@
+// Campaigns (pipeline/sweep.h, docs/sweep.md): the statistics against hand-derived
+// values, sampling that depends only on (seed, i), thread-count independence, and the
+// second opinion that matters most: each sample's written spec file, read back,
+// compiled and simulated on its own, gives exactly the sweep's result.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "control/random.h"
+#include "frontend/spec_params.h"
+#include "frontend/spec_parse.h"
+#include "pipeline/compile.h"
+#include "pipeline/simulate.h"
+#include "pipeline/source.h"
+#include "pipeline/sweep.h"
+#include "pipeline/sweep_output.h"
+
+namespace ltlc::pipeline {
+namespace {
+
+constexpr double kZ = 1.959963984540054;
+
+TEST(SweepStats, WilsonIntervalMatchesHandDerivedValues) {
+  // k = n: the lower end is n / (n + z²), the upper end 1.
+  auto [lo8, hi8] = wilson_interval(8, 8);
+  EXPECT_NEAR(lo8, 8 / (8 + kZ * kZ), 1e-15);
+  EXPECT_DOUBLE_EQ(hi8, 1.0);
+  // k = 0: [0, z² / (n + z²)].
+  auto [lo0, hi0] = wilson_interval(0, 10);
+  EXPECT_DOUBLE_EQ(lo0, 0.0);
+  EXPECT_NEAR(hi0, kZ * kZ / (10 + kZ * kZ), 1e-15);
+  // 5 of 10: symmetric around 1/2; the tabulated Wilson interval is 0.2366 .. 0.7634.
+  auto [lo5, hi5] = wilson_interval(5, 10);
+  EXPECT_NEAR(lo5, 0.2366, 5e-5);
+  EXPECT_NEAR(hi5, 0.7634, 5e-5);
+  EXPECT_NEAR(lo5 + hi5, 1.0, 1e-15);
+  // 295 of 300: p = 0.98333, z²/n = 0.012805, centre 0.977222, half-width 0.015638.
+  auto [lo, hi] = wilson_interval(295, 300);
+  EXPECT_NEAR(lo, 0.961584, 2e-6);
+  EXPECT_NEAR(hi, 0.992861, 2e-6);
+  EXPECT_THROW(wilson_interval(1, 0), InvalidArgument);
+}
+
+TEST(SweepStats, QuantilesInterpolateBetweenOrderStatistics) {
+  const std::vector<double> v{1, 2, 3, 4};
+  EXPECT_DOUBLE_EQ(quantile(v, 0), 1);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.25), 1.75);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile(v, 1), 4);
+  EXPECT_DOUBLE_EQ(quantile({7}, 0.3), 7);
+}
+
+TEST(SweepRandom, NormalDrawsHaveMeanZeroAndUnitVariance) {
+  double sum = 0, sq = 0;
+  constexpr int kN = 200000;
+  for (int i = 0; i < kN; ++i) {
+    const double z = control::standard_normal(42, control::RandomStream::Disturbance,
+                                              static_cast<std::uint64_t>(i));
+    sum += z;
+    sq += z * z;
+  }
+  // Standard errors: 1/√N ≈ 0.0022 for the mean, √(2/N) ≈ 0.0032 for the variance.
+  EXPECT_NEAR(sum / kN, 0.0, 0.012);
+  EXPECT_NEAR(sq / kN, 1.0, 0.016);
+}
+
+TEST(SweepParse, VaryAcceptsRangesAndNormalsAndRejectsTheRest) {
+  std::string err;
+  auto u = parse_varied_parameter("k1=1.5..3", err);
+  ASSERT_TRUE(u);
+  EXPECT_EQ(u->name, "k1");
+  EXPECT_EQ(u->a, 1.5);
+  EXPECT_EQ(u->b, 3);
+  auto n = parse_varied_parameter("gain.pf1=N(6,0.5)", err);
+  ASSERT_TRUE(n);
+  EXPECT_EQ(n->distribution, VariedParameter::Distribution::Normal);
+  EXPECT_FALSE(parse_varied_parameter("k1=3..1", err));
+  EXPECT_NE(err.find("min > max"), std::string::npos);
+  EXPECT_FALSE(parse_varied_parameter("k1=N(1,-1)", err));
+  EXPECT_NE(err.find("negative"), std::string::npos);
+  EXPECT_FALSE(parse_varied_parameter("k1=abc", err));
+  EXPECT_FALSE(parse_varied_parameter("=1..2", err));
+}
+
+struct Paper {
+  spec::Spec spec;
+  Task task;
+};
+
+// The paper's spec with a short horizon (the tests need a few runs, not 30 s each)
+// and the given overrides.
+Paper paper(const std::vector<std::string>& sets) {
+  Diagnostics d;
+  auto sp = load_spec(std::string(LTLC_SOURCE_DIR) + "/specs/loizou2004.ltlc", d);
+  if (!sp || !spec::apply_overrides(*sp, sets, d)) throw std::runtime_error(render_text(d));
+  Compiled c = compile(*sp, {}, d);
+  if (!c.task) throw std::runtime_error(render_text(d));
+  return {std::move(*sp), std::move(*c.task)};
+}
+
+SweepOptions options(std::uint64_t n, std::vector<std::string> sets) {
+  SweepOptions o;
+  o.samples = n;
+  o.seed = 11;
+  o.starts.min_separation = 0.2;
+  o.base_overrides = std::move(sets);
+  return o;
+}
+
+TEST(Sweep, SampleIDependsOnlyOnSeedAndIndex) {
+  const std::vector<std::string> sets{"horizon=2"};
+  const Paper p = paper(sets);
+  SweepOptions a = options(5, sets), b = options(12, sets);
+  std::string err;
+  a.vary.push_back(*parse_varied_parameter("k1=1.5..3", err));
+  b.vary = a.vary;
+  Diagnostics d;
+  auto sa = prepare_sweep(p.spec, p.task, a, d);
+  auto sb = prepare_sweep(p.spec, p.task, b, d);
+  ASSERT_TRUE(sa && sb) << render_text(d);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(sa->inputs[i].start, sb->inputs[i].start);
+    EXPECT_EQ(sa->inputs[i].parameters, sb->inputs[i].parameters);
+  }
+  EXPECT_NE(sa->inputs[0].start, sa->inputs[1].start);
+  // The start oracle: inside the workspace, centres ≥ 0.2 apart.
+  for (const SampleInputs& in : sb->inputs) {
+    for (std::size_t r = 0; r < p.spec.robots.size(); ++r) {
+      EXPECT_LT(std::hypot(in.start[2 * r], in.start[2 * r + 1]) + p.spec.robots[r].radius,
+                p.spec.workspace.radius);
+      for (std::size_t q = 0; q < r; ++q) {
+        EXPECT_GE(std::hypot(in.start[2 * r] - in.start[2 * q],
+                             in.start[2 * r + 1] - in.start[2 * q + 1]),
+                  0.2);
+      }
+    }
+    EXPECT_GE(in.parameters[0].second, 1.5);
+    EXPECT_LE(in.parameters[0].second, 3);
+  }
+}
+
+TEST(Sweep, BadOptionsAreDiagnostics) {
+  const Paper p = paper({"horizon=2"});
+  auto codes = [&](SweepOptions o) {
+    Diagnostics d;
+    EXPECT_FALSE(prepare_sweep(p.spec, p.task, o, d));
+    std::string out;
+    for (const Diagnostic& x : d) out += x.code + " ";
+    return out;
+  };
+  SweepOptions o = options(0, {});
+  EXPECT_EQ(codes(o), "sweep-bad-option ");
+  o = options(3, {});
+  o.starts.mode = StartSampling::Mode::Box;
+  o.starts.x0 = -1.6;
+  o.starts.x1 = 0;
+  o.starts.y0 = 0;
+  o.starts.y1 = 0.5;
+  EXPECT_EQ(codes(o), "sweep-start-box ");
+  o = options(3, {});
+  o.starts.min_separation = 3;  // more than the workspace's diameter
+  EXPECT_EQ(codes(o), "sweep-start-rejected ");
+  o = options(3, {});
+  o.vary.push_back({"seed", VariedParameter::Distribution::Uniform, 0, 1});
+  EXPECT_EQ(codes(o), "sweep-bad-option ");
+}
+
+// The sweep against separate runs: every sample's spec file, parsed, compiled and
+// simulated alone, reproduces the sweep's result exactly (noise, jitter and varied
+// parameters included).
+TEST(Sweep, ResultsEqualSeparateRunsOfTheWrittenSampleSpecs) {
+  const std::vector<std::string> sets{"horizon=3", "observation_noise=0.01", "disturbance=0.02",
+                                      "sampling_jitter=0.002"};
+  const Paper p = paper(sets);
+  SweepOptions o = options(3, sets);
+  std::string err;
+  o.vary.push_back(*parse_varied_parameter("k1=1.5..3", err));
+  o.vary.push_back(*parse_varied_parameter("gain.pf1=N(6,0.5)", err));
+  Diagnostics d;
+  auto sw = prepare_sweep(p.spec, p.task, o, d);
+  ASSERT_TRUE(sw) << render_text(d);
+  SweepRunOptions ro;
+  ro.jobs = 2;
+  const std::vector<SampleResult> rs = run_sweep(*sw, ro);
+  ASSERT_EQ(rs.size(), 3u);
+  for (const SampleResult& r : rs) {
+    SCOPED_TRACE("sample " + std::to_string(r.inputs.index));
+    ASSERT_TRUE(r.inputs.noise_seed);
+    std::string name;
+    const std::string text = sample_spec_file(*sw, r.inputs, name);
+    EXPECT_EQ(name, "sample_" + std::to_string(r.inputs.index) + ".ltlc");
+    Diagnostics pd;
+    auto sp = spec::parse_spec(std::make_shared<SourceFile>(name, text), pd);
+    ASSERT_TRUE(sp) << render_text(pd) << text;
+    EXPECT_EQ(sp->sim.seed, static_cast<double>(*r.inputs.noise_seed));
+    const SimulationResult sim = simulate_spec(*sp, {}, {}, pd);
+    ASSERT_TRUE(sim.run);
+    const control::Trace& tr = sim.run->trace;
+    EXPECT_EQ(tr.converged_at, r.time_to_converge);
+    EXPECT_EQ(tr.min_pair_clearance, r.min_clearance);
+    EXPECT_EQ(tr.min_wall_clearance, r.min_wall_clearance);
+    EXPECT_EQ(tr.rhs_evaluations, r.rhs_evaluations);
+    EXPECT_EQ(tr.samples.back().t, r.end_time);
+    EXPECT_EQ(tr.controller_switches, r.controller_switches);
+    // The jitter moved the sampling instants off k·T_s, by less than the jitter.
+    bool off_grid = false;
+    for (std::size_t k = 1; k < tr.samples.size(); ++k) {
+      const double grid = decimal_multiple(static_cast<std::int64_t>(k), 0.01);
+      EXPECT_GE(tr.samples[k].t, grid);
+      EXPECT_LT(tr.samples[k].t, grid + 0.002);
+      off_grid = off_grid || tr.samples[k].t != grid;
+    }
+    EXPECT_TRUE(off_grid);
+  }
+  // The noise matters: the same samples without it give other numbers.
+  const std::vector<std::string> quiet{"horizon=3"};
+  const Paper q = paper(quiet);
+  SweepOptions oq = options(3, quiet);
+  oq.vary = o.vary;
+  auto swq = prepare_sweep(q.spec, q.task, oq, d);
+  ASSERT_TRUE(swq);
+  const std::vector<SampleResult> rq = run_sweep(*swq, ro);
+  EXPECT_FALSE(rq[0].inputs.noise_seed);
+  EXPECT_EQ(rq[0].inputs.start, rs[0].inputs.start);
+  EXPECT_NE(rq[0].rhs_evaluations, rs[0].rhs_evaluations);
+}
+
+TEST(Sweep, OutputsDoNotDependOnTheNumberOfThreadsAndLinesReadBack) {
+  const std::vector<std::string> sets{"horizon=1.5"};
+  const Paper p = paper(sets);
+  SweepOptions o = options(5, sets);
+  Diagnostics d;
+  auto sw = prepare_sweep(p.spec, p.task, o, d);
+  ASSERT_TRUE(sw) << render_text(d);
+  SweepRunOptions one, two;
+  one.jobs = 1;
+  two.jobs = 2;
+  two.batch = 2;  // several batches, each checkpointed
+  std::size_t checkpoints = 0;
+  two.checkpoint = [&](const std::vector<const SampleResult*>& sofar) {
+    ++checkpoints;
+    EXPECT_EQ(sofar.size(), std::min<std::size_t>(5, 2 * checkpoints));
+  };
+  const auto r1 = run_sweep(*sw, one);
+  const auto r2 = run_sweep(*sw, two);
+  EXPECT_EQ(checkpoints, 3u);
+  EXPECT_EQ(runs_jsonl(p.spec, r1), runs_jsonl(p.spec, r2));
+  EXPECT_EQ(sweep_summary_json(*sw, r1), sweep_summary_json(*sw, r2));
+  EXPECT_EQ(sweep_plots(*sw, r1), sweep_plots(*sw, r2));
+  // Every line reads back to itself; a resumed run keeps the lines and matches.
+  for (const SampleResult& r : r1) {
+    std::string err;
+    const std::string line = sample_json_line(p.spec, r);
+    auto back = parse_sample_json_line(line, err);
+    ASSERT_TRUE(back) << err;
+    EXPECT_EQ(sample_json_line(p.spec, *back), line);
+  }
+  SweepRunOptions resumed;
+  resumed.done = {r1[0], r1[3]};
+  resumed.jobs = 2;
+  EXPECT_EQ(runs_jsonl(p.spec, run_sweep(*sw, resumed)), runs_jsonl(p.spec, r1));
+}
+
+}  // namespace
+}  // namespace ltlc::pipeline
