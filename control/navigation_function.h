@@ -125,6 +125,7 @@ template <class T>
 struct NavigationFunction::Work {
   std::vector<T> qx, qy, beta0, bh, dbh, dx, dy, weight, level_sum, kappa, b, part, dgamma, dlnG;
   std::vector<std::uint32_t> close;
+  Work() = default;
   Work(std::size_t robots, std::size_t pairs, std::size_t relations)
       : qx(robots),
         qy(robots),
@@ -141,6 +142,15 @@ struct NavigationFunction::Work {
         dgamma(2 * robots),
         dlnG(2 * robots),
         close(pairs + 1) {}
+  /// The same sizes, zero-filled, reusing the storage (assign does not reallocate when
+  /// the size is unchanged): an evaluation allocates nothing once a thread has done one.
+  void reset(std::size_t robots, std::size_t pairs, std::size_t relations) {
+    for (auto* v : {&qx, &qy, &beta0}) v->assign(robots, T(0));
+    for (auto* v : {&bh, &dbh, &dx, &dy, &weight, &level_sum, &kappa}) v->assign(pairs + 1, T(0));
+    for (auto* v : {&b, &part}) v->assign(relations + 1, T(0));
+    for (auto* v : {&dgamma, &dlnG}) v->assign(2 * robots, T(0));
+    close.assign(pairs + 1, 0u);
+  }
   runtime::NavWork<T> view() {
     return {qx.data(),    qy.data(), beta0.data(),  bh.data(),     dbh.data(),
             dx.data(),    dy.data(), weight.data(), close.data(),  level_sum.data(),
@@ -161,7 +171,11 @@ runtime::NavValue<T> NavigationFunction::run(std::span<const T> x, T* grad, T* r
     pairs = candidates.data();
     num_pairs = candidates.size();
   }
-  Work<T> w(robots(), num_pairs, relation_count_);
+  // One work area per thread, reused across evaluations and functions (a closed loop
+  // evaluates φ tens of thousands of times; allocating 15 arrays each time was a tenth
+  // of its cost).  Evaluations do not nest, and each thread has its own.
+  thread_local Work<T> w;
+  w.reset(robots(), num_pairs, relation_count_);
   return runtime::navigation<T, Pair>(model(pairs, num_pairs), x.data(), params_.gamma_ref,
                                       w.view(), grad, relation_g);
 }

@@ -266,7 +266,10 @@ TEST(NavigationFunction, GoalHessian) {
     }
     const Eigen::MatrixXd I = expect * Eigen::MatrixXd::Identity(n, n);
     EXPECT_LT((H_fd - I).norm() / I.norm(), 1e-6);
-    EXPECT_LT((H_dual - I).norm() / I.norm(), 1e-12);
+    // For double the runtime takes ln G as the logarithm of a product of the g_R, for dual
+    // numbers as a sum of logarithms: two roundings of one value, which agree to about
+    // (number of relations)·ε (1023 relations for m = 5).
+    EXPECT_LT((H_dual - I).norm() / I.norm(), 5e-12);
   }
   // docs/navigation.md §6.8 quotes eigenvalue 0.24704 for the paper's goal.
   const NavigationFunction nf(paper_team(), paper_workspace(), paper_params());

@@ -45,7 +45,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 1
+#define LTLC_RUNTIME_VERSION 2
 
 #include <array>
 #include <cmath>
@@ -560,8 +560,13 @@ constexpr double reference_gamma(NavKind kind, double gamma_at_start) noexcept {
 /// The obstacle term of the relation forms: ln G = Σ_R ln g_R from the pair proximities bh
 /// (β̂, or β for Printed), and with `want_gradient` the pair weights W_p = ∂ln G/∂β̂_p.
 /// RPF b_R = Σ_{p∈R} β̂_p by the lowest-pair recurrence, S_l = Σ_{R∈L_l} ln b_R, RVF
-/// g_R = b + λρ, ρ = b/(b + C), C = B_{R^c}^{1/h} = exp((S_l − ln b)/h), all through
-/// L = ln(b + C) so that C may over- or underflow harmlessly.  `g_out` (may be null)
+/// g_R = b + λρ, ρ = b/(b + C), C = B_{R^c}^{1/h} = exp((S_l − ln b)/h).  C may over- or
+/// underflow, so it is never formed: with d = ln C − ln b and e = exp(−|d|) ≤ 1,
+/// ρ = 1/(1 + e) and 1 − ρ = e/(1 + e) when C ≤ b (the roles swap when C > b), and
+/// 1/(b + C) = ρ/b.  This is the cost of the whole closed loop (2^{|P|} − 1 relations per
+/// evaluation), so each relation takes two transcendental calls, ln b_R and one exp; for
+/// double, ln G is also the logarithm of a product of the g_R kept in range with frexp,
+/// which replaces a logarithm per relation by one per evaluation.  `g_out` (may be null)
 /// receives g_R per relation (index 0 unused).
 template <class T, class Pair>
 T relation_obstacle(const NavModel<Pair>& m, const NavWork<T>& w, bool want_gradient,
@@ -583,29 +588,53 @@ T relation_obstacle(const NavModel<Pair>& m, const NavWork<T>& w, bool want_grad
     w.part[R] = log(w.b[R]);
     w.level_sum[m.relation_level[R]] += w.part[R];
   }
+  constexpr bool kProduct = std::is_same<T, double>::value;
   T ln_G = T(0);
+  double product = 1.0;  // Π g_R · 2^{-exponent} (double only)
+  int exponent = 0;
   for (std::size_t R = 1; R <= nrel; ++R) {
     const std::size_t l = m.relation_level[R];
     const bool single = m.level_size[l] == 1u;
     const T b = w.b[R];
     const T lnb = w.part[R];
-    const T lnC = single ? T(0) : (w.level_sum[l] - lnb) * inv_h;
-    const T L = log_add_exp(lnb, lnC);
-    const T rho = exp(lnb - L);
-    const T one_minus_rho = exp(lnC - L);
+    const T d = single ? -lnb : (w.level_sum[l] - lnb) * inv_h - lnb;  // ln C − ln b
+    T rho, one_minus_rho;
+    if (d > T(0)) {
+      const T e = exp(-d);  // b/C
+      one_minus_rho = T(1) / (T(1) + e);
+      rho = e * one_minus_rho;
+    } else {
+      const T e = exp(d);  // C/b
+      rho = T(1) / (T(1) + e);
+      one_minus_rho = e * rho;
+    }
     const T g = b + lambda * rho;
-    ln_G += log(g);
+    if constexpr (kProduct) {
+      product *= g;
+      if ((R & 7u) == 0u) {  // eight factors stay far inside the double range
+        int e2 = 0;
+        product = std::frexp(product, &e2);
+        exponent += e2;
+      }
+    } else {
+      ln_G += log(g);
+    }
     if (g_out != nullptr) g_out[R] = g;
     if (want_gradient) {
-      const T inv_bc = exp(-L);  // 1/(b + C)
-      const T a = (T(1) + lambda * one_minus_rho * inv_bc) / g;
+      const T inv_bc = rho / b;  // 1/(b + C)
+      const T inv_g = T(1) / g;
+      const T a = (T(1) + lambda * one_minus_rho * inv_bc) * inv_g;
       T tau_b = T(0);
       if (!single) {
-        w.kappa[l] += -lambda * rho * one_minus_rho * inv_h / g;
-        tau_b = -lambda * one_minus_rho * inv_bc * inv_h / g;
+        const T t = lambda * one_minus_rho * inv_h * inv_g;
+        w.kappa[l] -= t * rho;
+        tau_b = -t * inv_bc;
       }
       w.part[R] = a - tau_b;
     }
+  }
+  if constexpr (kProduct) {
+    ln_G = std::log(product) + static_cast<double>(exponent) * 0.6931471805599453;
   }
   if (!want_gradient) return ln_G;
   // W_p = Σ_{R∋p} ω_R with ω_R = a_R − τ_R/b_R + κ_l/b_R.
@@ -1001,7 +1030,7 @@ Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* 
 
 #endif  // LTLC_RUNTIME_H
 
-#if LTLC_RUNTIME_VERSION != 1
+#if LTLC_RUNTIME_VERSION != 2
 #error "ltlc: generated headers of different ltlc versions in one translation unit"
 #endif
 
@@ -1104,7 +1133,7 @@ inline constexpr double kEps3 = 0.5;  // ε3: fading time of eq. (6), corrected 
 inline constexpr double kSamplePeriod = 0.01;  // T_s: Δ steps at t_k = k·T_s (s)
 inline constexpr double kHorizon = 30.0;  // the spec's simulated time (s)
 inline constexpr double kGoalTolerance = 0.01;  // converged: every ‖x_i − g_i‖ ≤ this
-inline constexpr double kLnGFar = 67.17857855394485;  // ln G_far = ln Π_R g_R at β̂ ≡ 1 (normalised; 0 otherwise)
+inline constexpr double kLnGFar = 67.1785785539449;  // ln G_far = ln Π_R g_R at β̂ ≡ 1 (normalised; 0 otherwise)
 using Pair = ltlc::runtime::NavPair<std::uint8_t>;
 // r_i per robot
 inline constexpr std::array<double, 4> kRobotRadius{{
