@@ -9,10 +9,14 @@ namespace ltlc::automata {
 
 const char* to_string(ApRole r) {
   switch (r) {
-    case ApRole::Unspecified: return "unspecified";
-    case ApRole::Observation: return "observation";
-    case ApRole::Controller: return "controller";
-    case ApRole::Global: return "global";
+    case ApRole::Unspecified:
+      return "unspecified";
+    case ApRole::Observation:
+      return "observation";
+    case ApRole::Controller:
+      return "controller";
+    case ApRole::Global:
+      return "global";
   }
   return "unspecified";
 }
@@ -30,11 +34,19 @@ void quiet_gbc(int, bddGbcStat*) {}
 void ensure_bdd_initialized() {
   static bool done = [] {
     if (!bdd_isrunning()) {
-      // A large operation cache matters more than the node table: the
-      // subset construction and the tableau are cache-bound (measured 3-5x).
-      bdd_init(1 << 18, 1 << 18);
-      bdd_setmaxincrease(1 << 22);
+      // Start small and grow with the work: bdd_init writes every node and
+      // every cache entry, so a table sized for the largest job costs a
+      // small formula more than its whole translation (2^18 nodes and six
+      // 2^18-entry caches were 40 MiB of page faults and ~60 ms per
+      // process).  BuDDy doubles the node table whenever a garbage
+      // collection frees less than minfreenodes percent, and with a cache
+      // ratio the operation caches grow with it (one cache entry per four
+      // nodes: the subset construction and the tableau are cache-bound).
+      // The sizes are primes, which BuDDy otherwise searches for (its
+      // Miller-Rabin test was a tenth of the start-up).
+      bdd_init(8191, 2039);
       bdd_setcacheratio(4);
+      bdd_setmaxincrease(1 << 22);
       bdd_setvarnum(8);
     }
     bdd_error_hook(bdd_error_handler);
@@ -260,7 +272,8 @@ Automaton rebuild(const Automaton& aut, const std::vector<StateId>& old_of_new,
   res.name = aut.name;
   constexpr StateId kNone = ~StateId{0};
   std::vector<StateId> new_of_old(aut.num_states(), kNone);
-  for (std::size_t i = 0; i < old_of_new.size(); ++i) new_of_old[old_of_new[i]] = static_cast<StateId>(i);
+  for (std::size_t i = 0; i < old_of_new.size(); ++i)
+    new_of_old[old_of_new[i]] = static_cast<StateId>(i);
   res.new_states(old_of_new.size());
   if (!aut.state_names.empty()) {
     for (StateId o : old_of_new) res.state_names.push_back(aut.state_names[o]);
@@ -288,6 +301,8 @@ Automaton restrict_states(const Automaton& aut, const std::vector<bool>& keep,
   return rebuild(aut, order, old_of_new);
 }
 
-Automaton canonicalize(const Automaton& aut) { return rebuild(aut, reachable_states(aut), nullptr); }
+Automaton canonicalize(const Automaton& aut) {
+  return rebuild(aut, reachable_states(aut), nullptr);
+}
 
 }  // namespace ltlc::automata

@@ -16,3 +16,19 @@ ltlc_set_warnings(ltlc_cli)
 add_executable(ltlc main.cpp)
 target_link_libraries(ltlc PRIVATE ltlc_cli)
 ltlc_set_warnings(ltlc)
+# Start-up time: `ltlc translate -f p` is mostly process start, and the shared
+# libraries (SuiteSparse, LAPACK, libgfortran, libstdc++, BuDDy) cost ~4 of
+# its ~5 ms, in the dynamic loader and their initialisers.  The executable
+# links their static archives when they all exist (cmake/FindSuiteSparse.cmake,
+# cmake/FindBuDDy.cmake); sanitizer builds keep the shared libraries, which
+# the sanitizer runtimes expect.
+option(LTLC_STATIC_EXECUTABLE "Link the ltlc executable's third-party libraries statically" ON)
+if(LTLC_STATIC_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  if(SuiteSparse_STATIC_FOUND AND BuDDy_STATIC_LIBRARY)
+    set_target_properties(ltlc PROPERTIES LTLC_LINK_STATIC ON)
+    target_link_options(ltlc PRIVATE -static-libstdc++ -static-libgcc)
+  else()
+    message(STATUS "ltlc: static archives of SuiteSparse/LAPACK/BLAS/libgfortran/BuDDy "
+                   "not all found; the ltlc executable links shared libraries (slower start-up)")
+  endif()
+endif()

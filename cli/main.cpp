@@ -10,8 +10,9 @@ int main(int argc, char** argv) {
   CLI::App app{"ltlc: compile multi-robot LTL motion tasks into controllers", "ltlc"};
   app.set_version_flag("--version", std::string("ltlc ") + LTLC_VERSION_STRING);
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 1 a negative answer, 2 an error (bad input or usage).\n"
-             "Run `ltlc SUBCOMMAND --help` for each subcommand.");
+  app.footer(
+      "Exit status: 0 success, 1 a negative answer, 2 an error (bad input or usage).\n"
+      "Run `ltlc SUBCOMMAND --help` for each subcommand.");
   // --timeout and --json are known before any work starts: the handlers
   // render their message in the requested format.
   bool json = false;
@@ -25,7 +26,20 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.fallthrough();
   int exit_code = 0;
-  for (const ltlc::cli::Command& c : ltlc::cli::commands()) c.add(app, exit_code);
+  // Start-up time: building the options of all subcommands costs as much as
+  // translating a small formula, so only the subcommand named on the command
+  // line is built; all of them when none is named or help is asked for (the
+  // help lists every subcommand).
+  const ltlc::cli::Command* named = nullptr;
+  bool help = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string_view arg(argv[i]);
+    help = help || arg == "-h" || arg == "--help" || arg == "--help-all";
+    for (const ltlc::cli::Command& c : ltlc::cli::commands())
+      if (!named && arg == c.name) named = &c;
+  }
+  for (const ltlc::cli::Command& c : ltlc::cli::commands())
+    if (help || !named || named == &c) c.add(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

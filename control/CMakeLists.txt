@@ -4,7 +4,5 @@ ltlc_add_library(control
   DEPS ltlc::frontend Eigen3::Eigen
   PRIVATE_DEPS SuiteSparse::SPQR SuiteSparse::CHOLMOD Boost::headers)
 # SPQR calls LAPACK/BLAS; Debian's libspqr.so records them as DT_NEEDED, but link them
-# explicitly for static SuiteSparse builds.
-if(LAPACK_FOUND)
-  target_link_libraries(ltlc_control PRIVATE ${LAPACK_LIBRARIES})
-endif()
+# explicitly for static SuiteSparse builds (cmake/FindSuiteSparse.cmake).
+target_link_libraries(ltlc_control PRIVATE SuiteSparse::LAPACK)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(cmake ninja-build g++ clang
           libeigen3-dev libboost-graph-dev libboost-dev libsuitesparse-dev
           nlohmann-json3-dev libbdd-dev libcli11-dev libgtest-dev libbenchmark-dev
-          zlib1g-dev)
+          zlib1g-dev liblapack-dev libblas-dev libgfortran-12-dev)
 if [ "${1:-}" = "--test" ]; then
   # chromium: the animation test takes a headless screenshot;
   # spin, lbt: peer translators for the opt-in language comparison tests;
