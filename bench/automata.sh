@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Automata benchmark (not part of CI): ltlc translate vs spin -f vs lbt on
-# ../shared/bench/formulas/*.ltl, side by side in one run.  Writes the table
+# bench/formulas/*.ltl (bench/formulas/README.md), side by side in one run.  Writes the table
 # into docs/benchmarks.md (automata section) and per-formula numbers into
 # bench/results/automata.csv.
 #
@@ -31,7 +31,7 @@ if [ -z "$ltlc" ]; then
   cmake --preset release >/dev/null
   cmake --build --preset release --target ltlc >/dev/null
 fi
-formulas="${LTLC_BENCH_FORMULAS:-$root/../shared/bench/formulas}"
+formulas="${LTLC_BENCH_FORMULAS:-$root/bench/formulas}"
 exec python3 "$root/bench/automata_bench.py" --ltlc "$ltlc" --formulas "$formulas" \
   --doc "$root/docs/benchmarks.md" --csv "$root/bench/results/automata.csv" \
   --command "bench/automata.sh" "${args[@]+"${args[@]}"}"

@@ -1,16 +1,18 @@
 #pragma once
 /// \file
-/// Parser for LTL formulas in Spot's syntax plus the paper's Unicode operators.
+/// Parser for LTL formulas in Spot's syntax plus the paper's Unicode operators
+/// (docs/automata.md, "Formula syntax", lists every spelling).
 ///
-/// Precedence, from loosest to tightest: `->` `<->` (right associative), `|`,
-/// `xor`, `&`, `U W R M` (right associative), then the prefix operators
-/// `! X F G`.  Synonyms: `~` `!` `¬`; `&&` `/\` `∧`; `||` `\/` `∨`;
-/// `=>` `-->` `→` `⇒`; `<=>` `<-->` `↔` `⇔`; `^` `⊕` for xor; `[]` `□` for
-/// G; `<>` `◇` `◊` for F; `()` `○` for X; `𝒰` (the paper's "unless") for W;
-/// `1` `⊤` for true and `0` `⊥` for false.  An identifier that starts with
-/// capital F, G or X letters followed by a lowercase letter or `_` is split,
-/// as Spot does: `GFp0` is `G F p0`.  Atomic propositions are identifiers
-/// `[A-Za-z_][A-Za-z0-9_]*` or double-quoted strings (`\"` and `\\` escapes).
+/// Precedence, from loosest to tightest, as in Spot: `->` `<->` (right
+/// associative), `|`, `xor`, `&`, `*` (a conjunction), `U W R M` (right
+/// associative), then the prefix operators `! X F G X[n] F[n..m] G[n..m]`,
+/// then the postfix `=0` / `=1` of an atomic proposition.  Lexical rules
+/// (Note [lexical rules] in formula_parse.cpp): `true`/`false` in any case,
+/// `1`, `0`; atomic propositions are words of `[A-Za-z0-9_.]` not starting
+/// with a digit, or double-quoted strings; a word that starts with F, G or X
+/// (not followed by a digit) starts with that prefix operator (`GFp0` is
+/// `G F p0`, `Ftrue` is `F true`).  The bounded operators are expanded while
+/// parsing (`X[3]a` is `X X X a`).  SERE/PSL operators are rejected.
 
 #include <memory>
 #include <string>

@@ -12,7 +12,6 @@ function(ltlc_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
       LTLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      LTLC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
       LTLC_BINARY="$<TARGET_FILE:ltlc>")
   ltlc_set_warnings(${name})
   if(NOT ARG_LABELS)

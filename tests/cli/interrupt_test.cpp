@@ -78,12 +78,11 @@ std::vector<std::string> hidden_files(const fs::path& dir) {
 
 // A formula whose tableau takes many seconds (kr-n with n = 6).
 std::string slow_formula() {
-  std::ifstream in(std::string(LTLC_SHARED_DIR) + "/bench/formulas/fam_kr-n.ltl");
+  std::ifstream in(std::string(LTLC_SOURCE_DIR) + "/bench/formulas/fam_kr-n.ltl");
   std::string line;
   for (int i = 0; i < 6 && std::getline(in, line);) ++i;
   if (!line.empty()) return line;
-  // The shared benchmark is not part of the repository: a formula of the
-  // same family, written out.
+  // Unreadable benchmark file: a slow formula written out.
   return "F(a1 & F(a2 & F(a3 & F(a4 & F(a5 & F(a6 & F(a7 & F a8))))))) & "
          "F(b1 & F(b2 & F(b3 & F(b4 & F(b5 & F(b6 & F(b7 & F b8))))))) & "
          "F(c1 & F(c2 & F(c3 & F(c4 & F(c5 & F(c6 & F(c7 & F c8)))))))";
@@ -92,8 +91,8 @@ std::string slow_formula() {
 TEST(Timeout, StopsWithDiagnosticExitTwoAndNoOutput) {
   fs::path d = fresh_dir("timeout");
   for (bool after_subcommand : {false, true}) {
-    std::vector<std::string> args{"translate", "-f", slow_formula(), "--max-states", "100000000",
-                                  "-o", (d / "x.hoa").string()};
+    std::vector<std::string> args{"translate", "-f", slow_formula(),        "--max-states",
+                                  "100000000", "-o", (d / "x.hoa").string()};
     if (after_subcommand) {
       args.insert(args.begin() + 1, {"--timeout", "0.5"});
     } else {
@@ -111,8 +110,9 @@ TEST(Timeout, StopsWithDiagnosticExitTwoAndNoOutput) {
     EXPECT_TRUE(fs::is_empty(d)) << "files left in " << d;
   }
   // A generous limit changes nothing.
-  Child ok = spawn({"--timeout", "60", "translate", "-f", "G(a -> F b)", "-o", (d / "y.hoa").string()},
-                   d.parent_path() / (d.filename().string() + "-ok.log"));
+  Child ok =
+      spawn({"--timeout", "60", "translate", "-f", "G(a -> F b)", "-o", (d / "y.hoa").string()},
+            d.parent_path() / (d.filename().string() + "-ok.log"));
   EXPECT_EQ(wait_for(ok), 0) << slurp(ok.log);
   EXPECT_NE(slurp(d / "y.hoa").find("--END--"), std::string::npos);
 }
@@ -166,10 +166,9 @@ TEST(Interrupt, SignalWhileAnOutputIsPendingKeepsTheOldFile) {
 // each file is the old version or the complete new one.
 TEST(Interrupt, RunKilledMidwayLeavesOldOrNewFilesOnly) {
   const std::string spec = std::string(LTLC_SOURCE_DIR) + "/specs/loizou2004.ltlc";
-  const std::vector<std::string> files{"automaton.hoa", "nonblocking.hoa", "automaton.dot",
-                                       "delta.json",    "delta.md",        "trace.csv",
-                                       "summary.json",  "figure.svg",      "animation.html",
-                                       "junit.xml"};
+  const std::vector<std::string> files{
+      "automaton.hoa", "nonblocking.hoa", "automaton.dot", "delta.json",     "delta.md",
+      "trace.csv",     "summary.json",    "figure.svg",    "animation.html", "junit.xml"};
   const std::string spec_before = slurp(spec);
   fs::path ref = fresh_dir("ref");
   // The shortest of two complete runs: the stop points below fall inside it
@@ -179,7 +178,8 @@ TEST(Interrupt, RunKilledMidwayLeavesOldOrNewFilesOnly) {
     auto t0 = std::chrono::steady_clock::now();
     Child r = spawn({"run", "-q", spec, "-o", ref.string()}, ref.string() + ".log");
     ASSERT_EQ(wait_for(r), 0) << slurp(r.log);
-    full = std::min(full, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    full = std::min(full,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   int stopped_midway = 0;
   for (int sig : {SIGINT, SIGTERM, SIGKILL}) {

@@ -134,9 +134,10 @@ TEST(Parser, SynonymsUnicodeAndSpotShorthands) {
   EXPECT_EQ(P("XF(a)"), P("X F a"));
   EXPECT_EQ(P("GF!p1"), P("G F !p1"));
   EXPECT_EQ(P("Foo"), Formula::F(Formula::ap("oo")));  // Spot's rule: F glued to a name
-  EXPECT_EQ(P("FOO"), Formula::ap("FOO"));             // uppercase continuation: an atom
-  EXPECT_EQ(P("\"a b\" & \"q\\\"x\""),
-            Formula::And({Formula::ap("a b"), Formula::ap("q\"x")}));
+  EXPECT_EQ(P("FOO"), Formula::F(Formula::ap("OO")));  // whatever follows (Spot: FINISHED)
+  EXPECT_EQ(P("Ftrue"), Formula::tt());                // a constant after the letter
+  EXPECT_EQ(P("X0"), Formula::ap("X0"));               // a digit after the letter: a name
+  EXPECT_EQ(P("\"a b\" & \"q\\\"x\""), Formula::And({Formula::ap("a b"), Formula::ap("q\"x")}));
 }
 
 TEST(Printer, ParenthesisesOperandsOfBinaryOperators) {
@@ -221,10 +222,10 @@ TEST(Parser, LongFlatChainsAreLinear) {
 }
 
 TEST(Parser, EveryBenchmarkFormulaParsesAndRoundTrips) {
-  std::filesystem::path dir = std::filesystem::path(LTLC_SHARED_DIR) / "bench" / "formulas";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no " << dir;
+  std::filesystem::path dir = std::filesystem::path(LTLC_SOURCE_DIR) / "bench" / "formulas";
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".ltl") continue;
     std::ifstream in(entry.path());
     std::string line;
     while (std::getline(in, line)) {
@@ -235,6 +236,141 @@ TEST(Parser, EveryBenchmarkFormulaParsesAndRoundTrips) {
     }
   }
   EXPECT_GE(count, 200);
+}
+
+// Reads the expected column of parse_corpus.txt: a prefix term such as
+// (U "a" (X t)), written without the parser under test.
+class TermReader {
+ public:
+  explicit TermReader(std::string_view s) : s_(s) {}
+  Formula read() {
+    skip();
+    if (pos_ >= s_.size()) throw InvalidArgument("term: unexpected end");
+    char c = s_[pos_];
+    if (c == '"') return Formula::ap(quoted());
+    if (c == 't' || c == 'f') {
+      ++pos_;
+      return Formula::constant(c == 't');
+    }
+    if (c != '(') throw InvalidArgument("term: unexpected '" + std::string(1, c) + "'");
+    ++pos_;
+    std::size_t b = pos_;
+    while (pos_ < s_.size() && s_[pos_] != ' ') ++pos_;
+    std::string op(s_.substr(b, pos_ - b));
+    std::vector<Formula> args;
+    for (skip(); pos_ < s_.size() && s_[pos_] != ')'; skip()) args.push_back(read());
+    ++pos_;
+    auto bin = [&](Op o) {
+      if (args.size() != 2) throw InvalidArgument("term: " + op + " takes two operands");
+      return Formula::binop(o, args[0], args[1]);
+    };
+    if (op == "!") return Formula::Not(args.at(0));
+    if (op == "X") return Formula::X(args.at(0));
+    if (op == "F") return Formula::F(args.at(0));
+    if (op == "G") return Formula::G(args.at(0));
+    if (op == "&") return Formula::And(args);
+    if (op == "|") return Formula::Or(args);
+    if (op == "^") return bin(Op::Xor);
+    if (op == "->") return bin(Op::Implies);
+    if (op == "<->") return bin(Op::Equiv);
+    if (op == "U") return bin(Op::Until);
+    if (op == "W") return bin(Op::WeakUntil);
+    if (op == "R") return bin(Op::Release);
+    if (op == "M") return bin(Op::StrongRelease);
+    throw InvalidArgument("term: unknown operator " + op);
+  }
+  bool at_end() {
+    skip();
+    return pos_ >= s_.size();
+  }
+
+ private:
+  void skip() {
+    while (pos_ < s_.size() && s_[pos_] == ' ') ++pos_;
+  }
+  std::string quoted() {
+    std::string out;
+    for (++pos_; pos_ < s_.size() && s_[pos_] != '"'; ++pos_) {
+      if (s_[pos_] == '\\') ++pos_;
+      out += s_[pos_];
+    }
+    ++pos_;
+    return out;
+  }
+  std::string_view s_;
+  std::size_t pos_ = 0;
+};
+
+// The corpus's input column escapes tab, newline and carriage return.
+std::string unescape(std::string_view s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '\\' || i + 1 == s.size()) {
+      out += s[i];
+      continue;
+    }
+    char c = s[++i];
+    out += c == 't' ? '\t' : c == 'n' ? '\n' : c == 'r' ? '\r' : c;
+  }
+  return out;
+}
+
+TEST(Parser, CorpusParsesAsExpected) {
+  std::ifstream in(std::string(LTLC_SOURCE_DIR) + "/tests/frontend/parse_corpus.txt");
+  ASSERT_TRUE(in) << "tests/frontend/parse_corpus.txt";
+  std::string line;
+  int count = 0, lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    auto tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << "line " << lineno;
+    std::string input = unescape(std::string_view(line).substr(0, tab));
+    TermReader reader(std::string_view(line).substr(tab + 1));
+    Formula expected = reader.read();
+    ASSERT_TRUE(reader.at_end()) << "line " << lineno;
+    Diagnostics d;
+    auto file = std::make_shared<const SourceFile>("<corpus>", input);
+    ParsedFormula p = parse_formula(file, d);
+    ASSERT_TRUE(p.ok()) << "line " << lineno << ": " << input << "\n" << render_text(d);
+    EXPECT_EQ(p.formula, expected) << "line " << lineno << ": " << input << "\n  parsed as   "
+                                   << S(p.formula) << "\n  expected    " << S(expected);
+    // The printer's output re-parses to the same formula, in both syntaxes.
+    EXPECT_EQ(P(S(p.formula)), p.formula) << "line " << lineno << ": " << S(p.formula);
+    EXPECT_EQ(P(to_string(p.formula, Syntax::Unicode)), p.formula) << "line " << lineno;
+    ++count;
+  }
+  EXPECT_GE(count, 500);
+}
+
+TEST(Parser, BoundedOperatorErrorsAreLocated) {
+  auto diag_of = [](std::string_view text) {
+    Diagnostics d;
+    auto file = std::make_shared<const SourceFile>("f.ltl", std::string(text));
+    EXPECT_FALSE(parse_formula(file, d).ok()) << text;
+    return d.items().empty() ? Diagnostic{} : d.items()[0];
+  };
+  Diagnostic big = diag_of("X[1000000000]a");
+  EXPECT_EQ(big.code, "bound-too-large");
+  EXPECT_EQ(big.range.begin, 2u);
+  EXPECT_EQ(big.range.end, 12u);
+  Diagnostic order = diag_of("F[5..2]a");
+  EXPECT_EQ(order.code, "bad-bound");
+  EXPECT_EQ(order.range.begin, 2u);
+  EXPECT_EQ(diag_of("F[3]a").code, "bad-bound");     // F needs a range
+  EXPECT_EQ(diag_of("X[1..2]a").code, "bad-bound");  // X takes one bound
+  EXPECT_EQ(diag_of("G[1..x]a").code, "bad-bound");
+  EXPECT_EQ(diag_of("X[2a").code, "bad-bound");
+  EXPECT_EQ(diag_of("X[2]").code, "missing-operand");
+  EXPECT_EQ(diag_of("X[99999999999999999999999]a").code, "bound-too-large");
+  // F[0..254] three times would be 254^3 copies of a.
+  EXPECT_EQ(diag_of("F[0..200]F[0..200]F[0..200]a").code, "formula-too-large");
+  // X[254] four times nests deeper than the 1000 levels allowed.
+  EXPECT_EQ(diag_of("X[254]X[254]X[254]X[254]a").code, "nesting-too-deep");
+  EXPECT_EQ(diag_of("a /* open").code, "bad-token");
+  EXPECT_EQ(diag_of("{a;b}[*]").code, "bad-token");
+  EXPECT_EQ(diag_of("a |-> b").code, "bad-token");
+  EXPECT_EQ(diag_of("(a)=0").code, "unexpected-token");  // =0 only after a proposition
 }
 
 TEST(Property, PrintThenParseIsIdentity) {
@@ -284,8 +420,8 @@ TEST(Property, IdentitiesPreserveMeaning) {
   for (int i = 0; i < 2000; ++i) {
     Formula x = testing::random_formula(rng, 1 + static_cast<int>(rng() % 4), 2);
     Formula y = testing::random_formula(rng, 1 + static_cast<int>(rng() % 4), 2);
-    for (Op op : {Op::Until, Op::WeakUntil, Op::Release, Op::StrongRelease, Op::Implies,
-                  Op::Equiv, Op::Xor}) {
+    for (Op op : {Op::Until, Op::WeakUntil, Op::Release, Op::StrongRelease, Op::Implies, Op::Equiv,
+                  Op::Xor}) {
       Formula built = Formula::binop(op, x, y);
       // Evaluate op(x, y) by hand on the lasso.
       for (int k = 0; k < 4; ++k) {
@@ -293,9 +429,15 @@ TEST(Property, IdentitiesPreserveMeaning) {
         bool expected;
         bool xv = testing::holds(x, w, 0), yv = testing::holds(y, w, 0);
         switch (op) {
-          case Op::Implies: expected = !xv || yv; break;
-          case Op::Equiv: expected = xv == yv; break;
-          case Op::Xor: expected = xv != yv; break;
+          case Op::Implies:
+            expected = !xv || yv;
+            break;
+          case Op::Equiv:
+            expected = xv == yv;
+            break;
+          case Op::Xor:
+            expected = xv != yv;
+            break;
           default: {
             // Path semantics, written out once more.
             std::size_t pos = 0;
@@ -305,11 +447,21 @@ TEST(Property, IdentitiesPreserveMeaning) {
             for (std::size_t s = 0; s <= w.letters.size() && !decided; ++s) {
               bool a = testing::holds(x, w, pos), b = testing::holds(y, w, pos);
               if (until) {
-                if (b) { expected = true; decided = true; }
-                else if (!a) { expected = false; decided = true; }
+                if (b) {
+                  expected = true;
+                  decided = true;
+                } else if (!a) {
+                  expected = false;
+                  decided = true;
+                }
               } else {
-                if (!b) { expected = false; decided = true; }
-                else if (a) { expected = true; decided = true; }
+                if (!b) {
+                  expected = false;
+                  decided = true;
+                } else if (a) {
+                  expected = true;
+                  decided = true;
+                }
               }
               pos = w.successor(pos);
             }
