@@ -3,7 +3,7 @@
 #include <deque>
 #include <map>
 
-#include "automata/emptiness.h"
+#include "automata/scc.h"
 #include "automata/simplify.h"
 
 namespace ltlc::automata {
@@ -41,11 +41,7 @@ Automaton degeneralize(const Automaton& aut) {
   // n + 1 instead of 2n + 1).
   // Entering a non-accepting SCC, no set is read (level 0: no accepting copy
   // of a state that no accepting run stays in).
-  std::vector<std::size_t> comp;
-  const std::size_t ncomp = strongly_connected_components(aut, comp);
-  std::vector<AccMarks> inside(ncomp, 0);
-  for (const Edge& e : aut.edges())
-    if (e.cond != bddfalse && comp[e.src] == comp[e.dst]) inside[comp[e.src]] |= e.acc;
+  const SccInfo scc(aut);
   const AccMarks all = aut.all_acc();
   std::map<std::pair<StateId, unsigned>, StateId> index;
   std::deque<std::pair<StateId, unsigned>> queue;
@@ -69,9 +65,9 @@ Automaton degeneralize(const Automaton& aut) {
     for (EdgeId e : aut.out(q)) {
       const Edge& ed = aut.edge(e);
       if (ed.cond == bddfalse) continue;
-      const AccMarks marks = comp[q] == comp[ed.dst]           ? ed.acc
-                             : (inside[comp[ed.dst]] & all) == all ? all
-                                                                  : AccMarks{0};
+      const AccMarks marks = scc.inner(ed)                              ? ed.acc
+                             : (scc.marks(scc.of(ed.dst)) & all) == all ? all
+                                                                        : AccMarks{0};
       unsigned j = start;
       while (j < n && (marks >> j & 1u)) ++j;
       res.new_edge(src, get(ed.dst, j), ed.cond, accepting ? 1u : 0u);

@@ -7,6 +7,7 @@
 
 #include "automata/bdd_partition.h"
 #include "automata/emptiness.h"
+#include "automata/scc.h"
 #include "automata/simplify.h"
 #include "frontend/diagnostic.h"
 
@@ -27,9 +28,12 @@ std::vector<std::pair<StateId, bdd>> merged_out(const Automaton& aut, StateId s)
   for (EdgeId e : aut.out(s)) {
     const Edge& ed = aut.edge(e);
     if (ed.cond == bddfalse) continue;
-    auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == ed.dst; });
-    if (it == out.end()) out.emplace_back(ed.dst, ed.cond);
-    else it->second |= ed.cond;
+    auto it =
+        std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == ed.dst; });
+    if (it == out.end())
+      out.emplace_back(ed.dst, ed.cond);
+    else
+      it->second |= ed.cond;
   }
   return out;
 }
@@ -188,8 +192,10 @@ Automaton minimize_dfa(const Automaton& det, const std::vector<bool>& final,
       for (auto& [d, g] : succ[s]) {
         const std::size_t c = cls[d];  // (clang 14 cannot capture structured bindings)
         auto it = std::find_if(byc.begin(), byc.end(), [c](const auto& p) { return p.first == c; });
-        if (it == byc.end()) byc.emplace_back(cls[d], g);
-        else it->second |= g;
+        if (it == byc.end())
+          byc.emplace_back(cls[d], g);
+        else
+          it->second |= g;
       }
       std::sort(byc.begin(), byc.end(),
                 [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -239,8 +245,10 @@ Automaton minimize_dfa(const Automaton& det, const std::vector<bool>& final,
       if (cls[d] == sink_cls) continue;
       const std::size_t c = cls[d];  // (clang 14 cannot capture structured bindings)
       auto it = std::find_if(byc.begin(), byc.end(), [c](const auto& p) { return p.first == c; });
-      if (it == byc.end()) byc.emplace_back(cls[d], g);
-      else it->second |= g;
+      if (it == byc.end())
+        byc.emplace_back(cls[d], g);
+      else
+        it->second |= g;
     }
     for (auto& [c, g] : byc) res.new_edge(static_cast<StateId>(i), new_id[c], g);
   }
@@ -276,32 +284,25 @@ std::optional<Automaton> minimize_wdba(const Automaton& aut, std::size_t max_sta
   if (!p_opt) return std::nullopt;
   const Automaton& p = *p_opt;
   const std::size_t n = p.num_states();
-  std::vector<std::size_t> comp;
-  std::size_t ncomp = strongly_connected_components(p, comp);
-  std::vector<bool> has_cycle(ncomp, false);
-  std::vector<std::vector<std::size_t>> comp_succ(ncomp);
+  const SccInfo scc(p);
+  const std::size_t ncomp = scc.count();
+  const std::vector<std::size_t>& comp = scc.components();
+  // Components with a letter missing on some state: the implicit sink follows.
   std::vector<bool> to_sink(ncomp, false);
   for (StateId s = 0; s < n; ++s) {
     bdd any = bddfalse;
-    for (EdgeId e : p.out(s)) {
-      const Edge& ed = p.edge(e);
-      any |= ed.cond;
-      if (comp[ed.dst] == comp[s]) has_cycle[comp[s]] = true;
-      else comp_succ[comp[s]].push_back(comp[ed.dst]);
-    }
+    for (EdgeId e : p.out(s)) any |= p.edge(e).cond;
     if (any != bddtrue) to_sink[comp[s]] = true;
   }
   // Acceptance of each SCC with a cycle, by one lasso word through its first state.
-  std::vector<StateId> first_state(ncomp, ~StateId{0});
-  for (StateId s = 0; s < n; ++s)
-    if (first_state[comp[s]] == ~StateId{0}) first_state[comp[s]] = s;
   const bdd vars = aut.ap_varset();
   std::vector<bool> accepting(ncomp, false);
   for (std::size_t c = 0; c < ncomp; ++c) {
-    if (!has_cycle[c]) continue;
-    StateId q = first_state[c];
+    if (!scc.has_cycle(c)) continue;
+    StateId q = scc.states(c).front();
     std::vector<EdgeId> prefix;
-    if (q != p.initial()) prefix = shortest_path(p, p.initial(), q, [](const Edge&) { return true; });
+    if (q != p.initial())
+      prefix = shortest_path(p, p.initial(), q, [](const Edge&) { return true; });
     std::vector<EdgeId> cycle =
         shortest_path(p, q, q, [&](const Edge& e) { return comp[e.src] == c && comp[e.dst] == c; });
     if (cycle.empty() || (q != p.initial() && prefix.empty()))
@@ -322,10 +323,8 @@ std::optional<Automaton> minimize_wdba(const Automaton& aut, std::size_t max_sta
   std::vector<std::size_t> pending(ncomp, 0);
   std::vector<std::vector<std::size_t>> comp_pred(ncomp);
   for (std::size_t c = 0; c < ncomp; ++c) {
-    std::sort(comp_succ[c].begin(), comp_succ[c].end());
-    comp_succ[c].erase(std::unique(comp_succ[c].begin(), comp_succ[c].end()), comp_succ[c].end());
-    pending[c] = comp_succ[c].size();
-    for (std::size_t d : comp_succ[c]) comp_pred[d].push_back(c);
+    pending[c] = scc.successors(c).size();
+    for (std::size_t d : scc.successors(c)) comp_pred[d].push_back(c);
   }
   const std::size_t k = 2 * (ncomp + 2);
   std::vector<std::size_t> color(ncomp, 0);
@@ -338,10 +337,13 @@ std::optional<Automaton> minimize_wdba(const Automaton& aut, std::size_t max_sta
     ready.pop_front();
     ++done;
     std::size_t m = to_sink[c] ? k - 1 : k;
-    for (std::size_t d : comp_succ[c]) m = std::min(m, color[d]);
-    if (!has_cycle[c]) color[c] = m;
-    else if (accepting[c]) color[c] = m % 2 == 0 ? m : m - 1;
-    else color[c] = m % 2 == 1 ? m : m - 1;
+    for (std::size_t d : scc.successors(c)) m = std::min(m, color[d]);
+    if (!scc.has_cycle(c))
+      color[c] = m;
+    else if (accepting[c])
+      color[c] = m % 2 == 0 ? m : m - 1;
+    else
+      color[c] = m % 2 == 1 ? m : m - 1;
     for (std::size_t pc : comp_pred[c])
       if (--pending[pc] == 0) ready.push_back(pc);
   }
@@ -352,11 +354,10 @@ std::optional<Automaton> minimize_wdba(const Automaton& aut, std::size_t max_sta
   Automaton m = minimize_dfa(p, final, &fin);
   // Acceptance: state-based, edges leaving final states; 0 sets if no
   // non-final state lies on a cycle.
-  std::vector<std::size_t> mcomp;
-  strongly_connected_components(m, mcomp);
+  const SccInfo mscc(m);
   bool rejecting_cycle = false;
   for (const Edge& e : m.edges())
-    if (mcomp[e.src] == mcomp[e.dst] && !fin[e.src]) rejecting_cycle = true;
+    if (e.cond != bddfalse && mscc.inner(e) && !fin[e.src]) rejecting_cycle = true;
   if (rejecting_cycle) {
     m.set_num_acc_sets(1);
     for (EdgeId e = 0; e < m.num_edges(); ++e) m.edge(e).acc = fin[m.edge(e).src] ? 1u : 0u;
@@ -393,24 +394,16 @@ Automaton complement_deterministic_weak(const Automaton& det) {
     }
   }
   if (sink) res.new_edge(*sink, *sink, bddtrue);
-  std::vector<std::size_t> comp;
-  std::size_t ncomp = strongly_connected_components(res, comp);
-  const AccMarks all = det.all_acc();
-  std::vector<bool> has_cycle(ncomp, false);
-  std::vector<AccMarks> marks(ncomp, 0);
-  for (const Edge& e : res.edges())
-    if (comp[e.src] == comp[e.dst]) {
-      has_cycle[comp[e.src]] = true;
-      marks[comp[e.src]] |= e.acc;
-    }
-  std::vector<bool> acc_comp(ncomp, false);
-  for (std::size_t c = 0; c < ncomp; ++c) acc_comp[c] = has_cycle[c] && (marks[c] & all) == all;
-  if (sink) acc_comp[comp[*sink]] = false;
+  // `res` still has det's acceptance sets, so the components' verdicts are det's.
+  res.set_num_acc_sets(det.num_acc_sets());
+  const SccInfo scc(res);
+  std::vector<bool> acc_comp(scc.count(), false);
+  for (std::size_t c = 0; c < scc.count(); ++c) acc_comp[c] = scc.accepting(c);
+  if (sink) acc_comp[scc.of(*sink)] = false;
   res.set_num_acc_sets(1);
   for (EdgeId e = 0; e < res.num_edges(); ++e) {
     Edge& ed = res.edge(e);
-    bool internal = comp[ed.src] == comp[ed.dst];
-    ed.acc = internal && !acc_comp[comp[ed.src]] ? 1u : 0u;
+    ed.acc = scc.inner(ed) && !acc_comp[scc.of(ed.src)] ? 1u : 0u;
   }
   return res;
 }

@@ -1,29 +1,21 @@
 #include "automata/emptiness.h"
 
 #include <algorithm>
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/strong_components.hpp>
 #include <deque>
 #include <map>
 
+#include "automata/scc.h"
 #include "frontend/diagnostic.h"
 
 namespace ltlc::automata {
 
 // ---------------------------------------------------------------------------
-// SCCs through Boost.Graph
+// SCCs (automata/scc.h)
 
 std::size_t strongly_connected_components(const Automaton& aut, std::vector<std::size_t>& comp) {
-  // The adaptor: a BGL adjacency list mirroring the automaton's live edges,
-  // in the automaton's edge order (so Tarjan's traversal is deterministic).
-  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
-  Graph g(aut.num_states());
-  for (const Edge& e : aut.edges())
-    if (e.cond != bddfalse) boost::add_edge(e.src, e.dst, g);
-  comp.assign(aut.num_states(), 0);
-  if (aut.num_states() == 0) return 0;
-  return static_cast<std::size_t>(boost::strong_components(
-      g, boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, g))));
+  SccInfo info(aut);
+  comp = info.components();
+  return info.count();
 }
 
 // ---------------------------------------------------------------------------
@@ -116,21 +108,13 @@ std::optional<std::vector<EdgeId>> bfs_path(const Automaton& aut, StateId from, 
 std::optional<AcceptingRun> find_accepting_run(const Automaton& aut) {
   std::vector<StateId> order = reachable_states(aut);
   if (order.empty()) return std::nullopt;
-  std::vector<std::size_t> comp;
-  std::size_t ncomp = strongly_connected_components(aut, comp);
-  std::vector<AccMarks> marks(ncomp, 0);
-  std::vector<bool> has_cycle(ncomp, false);
-  for (const Edge& e : aut.edges()) {
-    if (e.cond == bddfalse || comp[e.src] != comp[e.dst]) continue;
-    has_cycle[comp[e.src]] = true;
-    marks[comp[e.src]] |= e.acc;
-  }
+  const SccInfo scc(aut);
+  const std::vector<std::size_t>& comp = scc.components();
   const AccMarks all = aut.all_acc();
   // The first reachable state (BFS order) whose SCC is accepting.
   std::optional<StateId> entry;
   for (StateId s : order) {
-    std::size_t c = comp[s];
-    if (has_cycle[c] && (marks[c] & all) == all) {
+    if (scc.accepting(scc.of(s))) {
       entry = s;
       break;
     }
@@ -145,8 +129,8 @@ std::optional<AcceptingRun> find_accepting_run(const Automaton& aut) {
       found_prefix = true;
       break;
     }
-    auto p = bfs_path(aut, i, [](const Edge&) { return true; },
-                      [&](const Edge& e) { return e.dst == *entry; });
+    auto p = bfs_path(
+        aut, i, [](const Edge&) { return true; }, [&](const Edge& e) { return e.dst == *entry; });
     if (p) {
       run.prefix = std::move(*p);
       found_prefix = true;

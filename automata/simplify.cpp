@@ -6,33 +6,11 @@
 #include <tuple>
 
 #include "automata/emptiness.h"
+#include "automata/scc.h"
 
 namespace ltlc::automata {
 
 namespace {
-
-struct SccInfo {
-  std::vector<std::size_t> comp;
-  std::vector<bool> has_cycle;
-  std::vector<AccMarks> marks;  // union of the marks of internal edges
-  std::size_t count = 0;
-  bool accepting(std::size_t c, AccMarks all) const {
-    return has_cycle[c] && (marks[c] & all) == all;
-  }
-};
-
-SccInfo scc_info(const Automaton& aut) {
-  SccInfo info;
-  info.count = strongly_connected_components(aut, info.comp);
-  info.has_cycle.assign(info.count, false);
-  info.marks.assign(info.count, 0);
-  for (const Edge& e : aut.edges()) {
-    if (e.cond == bddfalse || info.comp[e.src] != info.comp[e.dst]) continue;
-    info.has_cycle[info.comp[e.src]] = true;
-    info.marks[info.comp[e.src]] |= e.acc;
-  }
-  return info;
-}
 
 Automaton empty_like(const Automaton& aut) {
   Automaton res(aut.dict());
@@ -58,8 +36,10 @@ ClassEdges class_edges(const Automaton& aut, StateId s, const std::vector<std::s
     auto it = std::find_if(merged.begin(), merged.end(), [&](const auto& t) {
       return std::get<0>(t) == d && std::get<1>(t) == ed.acc;
     });
-    if (it == merged.end()) merged.emplace_back(d, ed.acc, ed.cond);
-    else std::get<2>(*it) |= ed.cond;
+    if (it == merged.end())
+      merged.emplace_back(d, ed.acc, ed.cond);
+    else
+      std::get<2>(*it) |= ed.cond;
   }
   return merged;
 }
@@ -91,8 +71,7 @@ Automaton quotient_frame(const Automaton& aut, const std::vector<StateId>& rep) 
 // set equal to an earlier kept one on all those edges is redundant.
 Automaton prune(const Automaton& aut, bool reduce_marks) {
   if (aut.initial_states().empty()) return aut;
-  const AccMarks all = aut.all_acc();
-  SccInfo info = scc_info(aut);
+  const SccInfo info(aut);
   std::vector<StateId> reach = reachable_states(aut);
   std::vector<bool> reachable(aut.num_states(), false);
   for (StateId s : reach) reachable[s] = true;
@@ -103,7 +82,7 @@ Automaton prune(const Automaton& aut, bool reduce_marks) {
   std::vector<bool> useful(aut.num_states(), false);
   std::deque<StateId> queue;
   for (StateId s : reach)
-    if (info.accepting(info.comp[s], all)) {
+    if (info.accepting(info.of(s))) {
       useful[s] = true;
       queue.push_back(s);
     }
@@ -124,18 +103,18 @@ Automaton prune(const Automaton& aut, bool reduce_marks) {
   Automaton res = restrict_states(aut, useful, &old_of_new);
   if (!reduce_marks) return res;
   // SCCs are unchanged by the restriction (an SCC is useful as a whole).
-  auto comp_of = [&](StateId s) { return info.comp[old_of_new[s]]; };
+  auto comp_of = [&](StateId s) { return info.of(old_of_new[s]); };
   bool rejecting_cycle = false;
-  std::vector<bool> seen_comp(info.count, false);
+  std::vector<bool> seen_comp(info.count(), false);
   for (StateId s = 0; s < res.num_states(); ++s) {
     std::size_t c = comp_of(s);
     if (!seen_comp[c]) {
       seen_comp[c] = true;
-      if (info.has_cycle[c] && !info.accepting(c, all)) rejecting_cycle = true;
+      if (info.has_cycle(c) && !info.accepting(c)) rejecting_cycle = true;
     }
   }
   auto internal_accepting = [&](const Edge& e) {
-    return comp_of(e.src) == comp_of(e.dst) && info.accepting(comp_of(e.src), all);
+    return comp_of(e.src) == comp_of(e.dst) && info.accepting(comp_of(e.src));
   };
   for (EdgeId id = 0; id < res.num_edges(); ++id) {
     Edge& e = res.edge(id);
@@ -194,8 +173,10 @@ Automaton merge_parallel_edges(const Automaton& aut) {
       auto it = std::find_if(merged.begin(), merged.end(), [&](const auto& t) {
         return std::get<0>(t) == ed.dst && std::get<1>(t) == ed.acc;
       });
-      if (it == merged.end()) merged.emplace_back(ed.dst, ed.acc, ed.cond);
-      else std::get<2>(*it) |= ed.cond;
+      if (it == merged.end())
+        merged.emplace_back(ed.dst, ed.acc, ed.cond);
+      else
+        std::get<2>(*it) |= ed.cond;
     }
     for (auto& [d, m, g] : merged) res.new_edge(s, d, g, m);
   }
@@ -230,8 +211,10 @@ Automaton merge_bisimilar(const Automaton& aut) {
         auto it = std::find_if(m.begin(), m.end(), [&](const auto& t) {
           return std::get<0>(t) == c && std::get<1>(t) == ed.acc;
         });
-        if (it == m.end()) m.emplace_back(c, ed.acc, ed.cond);
-        else std::get<2>(*it) |= ed.cond;
+        if (it == m.end())
+          m.emplace_back(c, ed.acc, ed.cond);
+        else
+          std::get<2>(*it) |= ed.cond;
       }
       std::sort(m.begin(), m.end(), [](const auto& a, const auto& b) {
         return std::tie(std::get<0>(a), std::get<1>(a)) < std::tie(std::get<0>(b), std::get<1>(b));
@@ -364,8 +347,8 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
     if (std::find(init.begin(), init.end(), c) == init.end()) init.push_back(c);
   }
   for (StateId c : init) {
-    bool dominated = std::any_of(init.begin(), init.end(),
-                                 [&](StateId o) { return o != c && above[c][o]; });
+    bool dominated =
+        std::any_of(init.begin(), init.end(), [&](StateId o) { return o != c && above[c][o]; });
     if (!dominated) res.add_initial(c);
   }
   for (std::size_t c = 0; c < k; ++c)
@@ -427,15 +410,10 @@ Automaton simplify(const Automaton& aut) {
 }
 
 bool is_weak(const Automaton& aut) {
-  SccInfo info = scc_info(aut);
+  const SccInfo info(aut);
   const AccMarks all = aut.all_acc();
-  std::vector<bool> all_edges_full(info.count, true);
-  for (const Edge& e : aut.edges()) {
-    if (e.cond == bddfalse || info.comp[e.src] != info.comp[e.dst]) continue;
-    if ((e.acc & all) != all) all_edges_full[info.comp[e.src]] = false;
-  }
-  for (std::size_t c = 0; c < info.count; ++c)
-    if (info.has_cycle[c] && (info.marks[c] & all) == all && !all_edges_full[c]) return false;
+  for (std::size_t c = 0; c < info.count(); ++c)
+    if (info.accepting(c) && (info.common_marks(c) & all) != all) return false;
   return true;
 }
 

@@ -10,9 +10,8 @@ int main(int argc, char** argv) {
   CLI::App app{"ltlc: compile multi-robot LTL motion tasks into controllers", "ltlc"};
   app.set_version_flag("--version", std::string("ltlc ") + LTLC_VERSION_STRING);
   app.require_subcommand(1);
-  app.footer(
-      "Exit status: 0 success, 1 a negative answer, 2 an error (bad input or usage).\n"
-      "Run `ltlc SUBCOMMAND --help` for each subcommand.");
+  app.footer("Exit status: 0 success, 1 a negative answer, 2 an error (bad input or usage).\n"
+             "Run `ltlc SUBCOMMAND --help` for each subcommand.");
   // --timeout and --json are known before any work starts: the handlers
   // render their message in the requested format.
   bool json = false;

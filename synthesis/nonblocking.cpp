@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <boost/graph/breadth_first_search.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
-#include <boost/graph/strong_components.hpp>
 #include <deque>
 #include <limits>
 #include <map>
 #include <utility>
 
+#include "automata/scc.h"
 #include "frontend/diagnostic.h"
 #include "synthesis/guard_walk.h"
 
@@ -72,42 +72,30 @@ std::optional<ObservationBits> blocking_valuation(const Arena& ar, const Signatu
 // Note [acceptance reachability]: a state can reach acceptance when it
 // reaches a strongly connected component whose internal edges carry every
 // acceptance set (for 0 sets: any component with an internal edge, i.e. a
-// cycle).  Boost.Graph computes the components and the reverse reachability
-// on CSR copies of the live subgraph; no BGL type leaves this file.
+// cycle).  The components are automata::SccInfo's over the live subgraph;
+// Boost.Graph computes the reverse reachability on a CSR copy; no BGL type
+// leaves this file.
 using CsrGraph = boost::compressed_sparse_row_graph<boost::directedS>;
 
 std::vector<bool> reaches_acceptance(const Arena& ar, const std::vector<bool>& alive,
                                      AccMarks all_acc, const std::vector<bool>* edge_ok = nullptr) {
   const Automaton& aut = *ar.aut;
   std::size_t n = aut.num_states();
-  std::vector<std::pair<std::size_t, std::size_t>> fwd, bwd;
-  std::vector<EdgeId> ids;
-  for (EdgeId e = 0; e < aut.num_edges(); ++e) {
+  auto kept = [&](EdgeId e) {
     const Edge& ed = aut.edge(e);
-    if (!ar.live[e] || !alive[ed.src] || !alive[ed.dst]) continue;
-    if (edge_ok && !(*edge_ok)[e]) continue;
-    fwd.emplace_back(ed.src, ed.dst);
-    bwd.emplace_back(ed.dst, ed.src);
-    ids.push_back(e);
-  }
-  CsrGraph g(boost::edges_are_unsorted_multi_pass, fwd.begin(), fwd.end(), n);
-  std::vector<std::size_t> comp(n);
-  boost::strong_components(g, boost::make_iterator_property_map(comp.begin(),
-                                                                 get(boost::vertex_index, g)));
-  std::vector<AccMarks> marks(n, 0);
-  std::vector<bool> has_cycle(n, false);
-  for (EdgeId e : ids) {
-    const Edge& ed = aut.edge(e);
-    if (comp[ed.src] != comp[ed.dst]) continue;
-    has_cycle[comp[ed.src]] = true;
-    marks[comp[ed.src]] |= ed.acc;
-  }
+    return ar.live[e] && alive[ed.src] && alive[ed.dst] && (!edge_ok || (*edge_ok)[e]);
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> bwd;
+  for (EdgeId e = 0; e < aut.num_edges(); ++e)
+    if (kept(e)) bwd.emplace_back(aut.edge(e).dst, aut.edge(e).src);
+  const automata::SccInfo scc(aut, kept);
   CsrGraph rg(boost::edges_are_unsorted_multi_pass, bwd.begin(), bwd.end(), n);
   std::vector<boost::default_color_type> color(n, boost::white_color);
   auto cmap = boost::make_iterator_property_map(color.begin(), get(boost::vertex_index, rg));
   boost::queue<std::size_t> buffer;
   for (std::size_t s = 0; s < n; ++s) {
-    if (!alive[s] || !has_cycle[comp[s]] || (marks[comp[s]] & all_acc) != all_acc) continue;
+    if (!alive[s] || !scc.has_cycle(scc.of(s)) || (scc.marks(scc.of(s)) & all_acc) != all_acc)
+      continue;
     if (color[s] != boost::white_color) continue;
     boost::breadth_first_visit(rg, s, buffer, boost::default_bfs_visitor(), cmap);
   }
