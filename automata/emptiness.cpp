@@ -32,10 +32,21 @@ Automaton product(const Automaton& a, const Automaton& b) {
   res.set_num_acc_sets(a.num_acc_sets() + b.num_acc_sets());
   std::map<std::pair<StateId, StateId>, StateId> index;
   std::deque<std::pair<StateId, StateId>> queue;
+  // A pair stands for the conjunction of its states, when both are named.
+  const bool named = !a.state_names.empty() && !b.state_names.empty();
+  auto paren = [](const std::string& n) {
+    return n.find(' ') != std::string::npos ? "(" + n + ")" : n;
+  };
   auto get = [&](StateId x, StateId y) {
     auto [it, fresh] = index.emplace(std::make_pair(x, y), 0);
     if (fresh) {
       it->second = res.new_state();
+      if (named) {
+        const std::string &nx = a.state_names[x], &ny = b.state_names[y];
+        res.state_names.push_back(nx == "true"   ? ny
+                                  : ny == "true" ? nx
+                                                 : paren(nx) + " & " + paren(ny));
+      }
       queue.emplace_back(x, y);
     }
     return it->second;

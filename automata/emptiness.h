@@ -22,7 +22,8 @@ namespace ltlc::automata {
 /// intersect, labelled with the conjunction.  Acceptance sets: a's sets, then
 /// b's shifted by a.num_acc_sets().  Both automata must share the same
 /// PropDict (throws InvalidArgument otherwise, or if the product would need
-/// more than 32 acceptance sets).  The propositions are a's then b's.
+/// more than 32 acceptance sets).  The propositions are a's then b's.  When
+/// both automata name their states, a pair is named "x & y".
 Automaton product(const Automaton& a, const Automaton& b);
 
 /// An accepting lasso run: `prefix` edges from an initial state, then `cycle`

@@ -5,6 +5,7 @@
 #include <map>
 #include <tuple>
 
+#include "automata/bdd_partition.h"
 #include "automata/emptiness.h"
 #include "automata/scc.h"
 
@@ -250,9 +251,148 @@ Automaton merge_bisimilar(const Automaton& aut) {
 }
 
 namespace {
+// Note [marks of transient states]: a state on no cycle is visited at
+// most once by any run, so the marks of its outgoing edges never decide
+// acceptance.  When its edges equal those of a state on a cycle up to
+// marks (same guards to the same states), it has that state's language,
+// and every edge into it can be redirected there.  (Spot's simulation ends
+// with the same merge of "trivial SCCs".)
+Automaton merge_transient_states(const Automaton& aut) {
+  const std::size_t n = aut.num_states();
+  if (n <= 1) return aut;
+  const SccInfo scc(aut);
+  // Out-edges per destination with guards OR-ed, marks ignored.
+  auto signature = [&](StateId s) {
+    std::vector<std::pair<StateId, bdd>> sig;
+    for (EdgeId e : aut.out(s)) {
+      const Edge& ed = aut.edge(e);
+      if (ed.cond == bddfalse) continue;
+      auto it =
+          std::find_if(sig.begin(), sig.end(), [&](const auto& p) { return p.first == ed.dst; });
+      if (it == sig.end())
+        sig.emplace_back(ed.dst, ed.cond);
+      else
+        it->second |= ed.cond;
+    }
+    std::sort(sig.begin(), sig.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::pair<StateId, int>> key;
+    for (auto& [d, g] : sig) key.emplace_back(d, g.id());
+    return std::make_pair(key, sig);  // sig keeps the guards' nodes alive
+  };
+  std::map<std::vector<std::pair<StateId, int>>, StateId> cyclic;
+  std::vector<decltype(signature(0))> sigs;
+  sigs.reserve(n);
+  for (StateId s = 0; s < n; ++s) sigs.push_back(signature(s));
+  for (StateId s = 0; s < n; ++s)
+    if (scc.has_cycle(scc.of(s))) cyclic.emplace(sigs[s].first, s);
+  std::vector<StateId> redirect(n);
+  bool any = false;
+  for (StateId s = 0; s < n; ++s) {
+    redirect[s] = s;
+    if (scc.has_cycle(scc.of(s))) continue;
+    auto it = cyclic.find(sigs[s].first);
+    if (it == cyclic.end()) continue;
+    redirect[s] = it->second;
+    any = true;
+  }
+  if (!any) return aut;
+  Automaton res = aut;
+  for (EdgeId e = 0; e < res.num_edges(); ++e) res.edge(e).dst = redirect[res.edge(e).dst];
+  std::vector<StateId> init;
+  for (StateId s : aut.initial_states()) init.push_back(redirect[s]);
+  res.set_initial(init.front());
+  for (StateId s : init) res.add_initial(s);
+  return canonicalize(res);
+}
+
 // Budget of reduce_direct_simulation, in guard operations (about 1-2 s).
 constexpr double kSimulationWork = 2e8;
 }  // namespace
+
+// Note [simulation by signatures]: the greatest (forward or backward)
+// direct simulation is computed on classes, as Spot's simulation does
+// (after Etessami & Holzmann's algorithm): the signature of a state is the
+// BDD  OR over its edges (to its successors, or from its predecessors when
+// going backward) of  guard & missing(marks) & above(class of the other
+// end),  where missing(m) is the conjunction of one variable per
+// acceptance set *not* in m, and above(c) the conjunction of one variable
+// per class that simulates c.  Both are monotone, so a term implies
+// another exactly when its letters, marks and class are dominated; hence
+// t simulates s for the current relation iff sig(s) => sig(t).  States are
+// split by (class, signature), the relation between the new classes is
+// recomputed by implication of signatures (within the previous relation),
+// and the loop stops when neither changes: the relation only shrinks, so
+// this is the greatest fixpoint.  Going backward, initial states add one
+// more variable to their signature (an initial state is only simulated by
+// initial states).  One round costs about (edges + classes²) BDD
+// operations, instead of (edges)² per pair of states.
+std::vector<std::vector<char>> greatest_simulation(const Automaton& aut, bool backward) {
+  const std::size_t n = aut.num_states();
+  const unsigned nacc = aut.num_acc_sets();
+  std::vector<std::vector<std::tuple<bdd, StateId, AccMarks>>> moves(n);
+  for (const Edge& e : aut.edges()) {
+    if (e.cond == bddfalse) continue;
+    if (backward)
+      moves[e.dst].emplace_back(e.cond, e.src, e.acc);
+    else
+      moves[e.src].emplace_back(e.cond, e.dst, e.acc);
+  }
+  std::vector<bool> initial(n, false);
+  for (StateId s : aut.initial_states()) initial[s] = true;
+  auto acc_var = [](unsigned i) { return bdd_ithvar(detail::scratch_var(i)); };
+  const bdd init_var = bdd_ithvar(detail::scratch_var(nacc));
+  auto class_var = [&](std::size_t c) { return bdd_ithvar(detail::scratch_var(nacc + 1 + c)); };
+  auto missing = [&](AccMarks m) {
+    bdd r = bddtrue;
+    for (unsigned i = 0; i < nacc; ++i)
+      if (!(m >> i & 1u)) r &= acc_var(i);
+    return r;
+  };
+  std::vector<std::size_t> cls(n, 0);
+  std::size_t k = 1;
+  std::vector<std::vector<char>> above(1, std::vector<char>(1, 1));  // above[i][j]: j simulates i
+  std::vector<bdd> sig(n);
+  for (std::size_t round = 0; round <= n + 1; ++round) {
+    std::vector<bdd> rel(k, bddtrue);
+    for (std::size_t c = 0; c < k; ++c)
+      for (std::size_t x = 0; x < k; ++x)
+        if (above[c][x]) rel[c] &= class_var(x);
+    for (StateId s = 0; s < n; ++s) {
+      bdd sg = bddfalse;
+      for (auto& [g, o, m] : moves[s]) sg |= g & missing(m) & rel[cls[o]];
+      if (backward && initial[s]) sg |= init_var;
+      sig[s] = sg;
+    }
+    std::map<std::pair<std::size_t, int>, std::size_t> index;
+    std::vector<std::size_t> ncls(n);
+    std::vector<StateId> rep;
+    for (StateId s = 0; s < n; ++s) {
+      auto [it, fresh] = index.emplace(std::make_pair(cls[s], sig[s].id()), rep.size());
+      if (fresh) rep.push_back(s);
+      ncls[s] = it->second;
+    }
+    const std::size_t nk = rep.size();
+    std::vector<std::vector<char>> nabove(nk, std::vector<char>(nk, 0));
+    bool relation_changed = nk != k;
+    for (std::size_t i = 0; i < nk; ++i)
+      for (std::size_t j = 0; j < nk; ++j) {
+        const bool was = above[cls[rep[i]]][cls[rep[j]]] != 0;
+        bool now = was && (i == j || sig[rep[i]] == sig[rep[j]] ||
+                           bdd_imp(sig[rep[i]], sig[rep[j]]) == bddtrue);
+        nabove[i][j] = now;
+        if (nk == k && now != was) relation_changed = true;
+      }
+    cls = std::move(ncls);
+    above = std::move(nabove);
+    k = nk;
+    if (!relation_changed) break;
+  }
+  std::vector<std::vector<char>> sim(n, std::vector<char>(n, 0));
+  for (StateId s = 0; s < n; ++s)
+    for (StateId t = 0; t < n; ++t) sim[s][t] = above[cls[s]][cls[t]];
+  return sim;
+}
 
 // Note [direct simulation]:
 // The greatest direct simulation is computed as a greatest fixpoint on
@@ -269,37 +409,8 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
   // One pass over all pairs costs about (number of edges)² guard operations.
   const double edges = static_cast<double>(aut.num_edges());
   if (edges * edges > kSimulationWork) return aut;
-  std::vector<bdd> enabled(n, bddfalse);
-  for (const Edge& e : aut.edges()) enabled[e.src] |= e.cond;
-  std::vector<std::vector<char>> sim(n, std::vector<char>(n, 0));  // sim[s][t]: t simulates s
-  for (StateId s = 0; s < n; ++s)
-    for (StateId t = 0; t < n; ++t)
-      sim[s][t] = enabled[s] == enabled[t] || bdd_imp(enabled[s], enabled[t]) == bddtrue;
-  auto covered = [&](StateId s, StateId t) {
-    for (EdgeId e : aut.out(s)) {
-      const Edge& es = aut.edge(e);
-      if (es.cond == bddfalse) continue;
-      bdd cover = bddfalse;
-      for (EdgeId f : aut.out(t)) {
-        const Edge& et = aut.edge(f);
-        if ((es.acc & ~et.acc) == 0 && sim[es.dst][et.dst]) {
-          cover |= et.cond;
-          if (cover == bddtrue) break;
-        }
-      }
-      if (bdd_imp(es.cond, cover) != bddtrue) return false;
-    }
-    return true;
-  };
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (StateId s = 0; s < n; ++s)
-      for (StateId t = 0; t < n; ++t)
-        if (s != t && sim[s][t] && !covered(s, t)) {
-          sim[s][t] = 0;
-          changed = true;
-        }
-  }
+  // sim[s][t]: t simulates s (Note [simulation by signatures]).
+  const std::vector<std::vector<char>> sim = greatest_simulation(aut, false);
   // Classes: mutually simulating states, numbered by first state.
   std::vector<std::size_t> cls(n, ~std::size_t{0});
   std::size_t k = 0;
@@ -357,6 +468,129 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
   return res;
 }
 
+// Note [backward simulation]:
+// t backward-simulates s (s <= t) when s initial implies t initial and
+// every edge s' -(a, m)-> s into s is matched, letter by letter, by an edge
+// t' -(a, m')-> t into t with m' ⊇ m and s' <= t' (the reverse simulation
+// of Somenzi & Bloem, CAV 2000, with transition marks; Spot's
+// "cosimulation").  The greatest such relation is computed as the forward
+// one, on incoming edges.  Mutually similar states are merged, keeping the
+// edges of every member (their futures differ; their pasts agree).  The
+// quotient has the same language: an accepting run of the quotient lifts,
+// prefix by prefix, to runs of the original from an initial state with at
+// least the same marks (backwards along the relation, which ends in an
+// initial state by the first condition), and König's lemma gives one
+// infinite run with all of those prefixes.
+Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_states) {
+  const std::size_t n = aut.num_states();
+  if (n <= 1 || n > max_states) return aut;
+  const double edges = static_cast<double>(aut.num_edges());
+  if (edges * edges > kSimulationWork) return aut;
+  // sim[s][t]: s <= t (Note [simulation by signatures], backward).
+  const std::vector<std::vector<char>> sim = greatest_simulation(aut, true);
+  std::vector<std::size_t> cls(n, ~std::size_t{0});
+  std::size_t k = 0;
+  for (StateId s = 0; s < n; ++s) {
+    if (cls[s] != ~std::size_t{0}) continue;
+    cls[s] = k;
+    for (StateId t = s + 1; t < n; ++t)
+      if (cls[t] == ~std::size_t{0} && sim[s][t] && sim[t][s]) cls[t] = k;
+    ++k;
+  }
+  if (k == n) return aut;
+  std::vector<StateId> rep(k, ~StateId{0});
+  for (StateId s = 0; s < n; ++s)
+    if (rep[cls[s]] == ~StateId{0}) rep[cls[s]] = s;
+  Automaton res = quotient_frame(aut, rep);
+  // A merged state stands for the union of its members' futures.
+  if (!aut.state_names.empty()) {
+    std::vector<std::vector<StateId>> members(k);
+    for (StateId s = 0; s < n; ++s) members[cls[s]].push_back(s);
+    for (std::size_t c = 0; c < k; ++c) {
+      if (members[c].size() < 2) continue;
+      std::string name;
+      for (StateId s : members[c]) {
+        if (!name.empty()) name += " | ";
+        const std::string& part = aut.state_names[s];
+        name += part.find(' ') != std::string::npos ? "(" + part + ")" : part;
+      }
+      res.state_names[c] = name;
+    }
+  }
+  for (StateId s : aut.initial_states()) res.add_initial(static_cast<StateId>(cls[s]));
+  for (StateId s = 0; s < n; ++s)
+    for (EdgeId e : aut.out(s)) {
+      const Edge& ed = aut.edge(e);
+      if (ed.cond == bddfalse) continue;
+      res.new_edge(static_cast<StateId>(cls[s]), static_cast<StateId>(cls[ed.dst]), ed.cond,
+                   ed.acc);
+    }
+  return merge_parallel_edges(res);
+}
+
+// Note [delayed branching]: when a state has two edges with the same label
+// and marks to two states that no other edge enters, the choice between
+// them can be made one step later: the two become one state with both
+// sets of outgoing edges (its language is the union of theirs, which is
+// all the source could reach through them).  Spot applies the same
+// rewriting after its translation ("delay branching").
+Automaton delay_branching(const Automaton& aut) {
+  const std::size_t n = aut.num_states();
+  std::vector<std::size_t> in_count(n, 0);
+  for (const Edge& e : aut.edges())
+    if (e.cond != bddfalse) ++in_count[e.dst];
+  for (StateId s : aut.initial_states()) ++in_count[s];  // initial states are entered too
+  std::vector<StateId> merged_into(n);
+  for (StateId s = 0; s < n; ++s) merged_into[s] = s;
+  std::vector<bool> target(n, false);  // receives another state's edges
+  bool any = false;
+  for (StateId x = 0; x < n; ++x) {
+    auto out = aut.out(x);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const Edge& a = aut.edge(out[i]);
+      if (a.cond == bddfalse || in_count[a.dst] != 1 || a.dst == x || merged_into[a.dst] != a.dst)
+        continue;
+      for (std::size_t j = i + 1; j < out.size(); ++j) {
+        const Edge& b = aut.edge(out[j]);
+        if (b.cond != a.cond || b.acc != a.acc || b.dst == a.dst || b.dst == x ||
+            in_count[b.dst] != 1 || merged_into[b.dst] != b.dst || target[b.dst])
+          continue;
+        merged_into[b.dst] = a.dst;  // b.dst's edges move to a.dst
+        target[a.dst] = true;
+        any = true;
+        break;
+      }
+    }
+  }
+  if (!any) return aut;
+  Automaton res(aut.dict());
+  for (std::size_t ap : aut.aps()) res.add_ap(ap);
+  res.set_num_acc_sets(aut.num_acc_sets());
+  res.prefer_state_acc = aut.prefer_state_acc;
+  res.name = aut.name;
+  res.state_names = aut.state_names;
+  res.new_states(n);
+  for (StateId s : aut.initial_states()) res.add_initial(s);
+  for (StateId s = 0; s < n; ++s) {
+    if (merged_into[s] != s && !res.state_names.empty()) {
+      StateId t = merged_into[s];
+      auto paren = [](const std::string& p) {
+        return p.find(' ') != std::string::npos ? "(" + p + ")" : p;
+      };
+      res.state_names[t] = paren(res.state_names[t]) + " | " + paren(aut.state_names[s]);
+    }
+  }
+  for (StateId s = 0; s < n; ++s)
+    for (EdgeId e : aut.out(s)) {
+      const Edge& ed = aut.edge(e);
+      if (ed.cond == bddfalse) continue;
+      // The edge into a merged-away state disappears (its twin remains).
+      if (merged_into[ed.dst] != ed.dst) continue;
+      res.new_edge(merged_into[s], ed.dst, ed.cond, ed.acc);
+    }
+  return canonicalize(merge_parallel_edges(res));
+}
+
 Automaton canonical(const Automaton& aut) {
   Automaton sorted(aut.dict());
   for (std::size_t ap : aut.aps()) sorted.add_ap(ap);
@@ -402,8 +636,9 @@ Automaton simplify(const Automaton& aut) {
     // Bisimulation first: linear per round, and it shrinks what the
     // quadratic simulation has to compare (which skips automata over its
     // size and work limits).
-    cur = merge_parallel_edges(
-        reduce_direct_simulation(merge_bisimilar(prune(cur)), kSimulationLimit));
+    cur = merge_bisimilar(delay_branching(prune(cur)));
+    cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
+    cur = merge_parallel_edges(reduce_backward_simulation(cur, kSimulationLimit));
     if (cur.num_states() == ns && cur.num_edges() == ne && cur.num_acc_sets() == na) break;
   }
   return canonical(cur);

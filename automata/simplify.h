@@ -34,22 +34,33 @@ Automaton merge_bisimilar(const Automaton& aut);
 
 /// Quotient by direct simulation equivalence, then removal of edges to
 /// "little brothers" (Somenzi & Bloem, CAV 2000; Etessami & Holzmann,
-/// CONCUR 2000; Spot applies the same reduction, Babiak et al., TACAS 2012).  State t directly simulates s
-/// when every edge s -(a, m)-> s' is matched, letter by letter, by an edge
-/// t -(a, m')-> t' with m' ⊇ m and t' simulating s'.  Mutually simulating
-/// states are merged; an edge s -(g1, m1)-> d1 loses the letters of any
-/// edge s -(g2, m2)-> d2 with d2 simulating d1, m2 ⊇ m1 and (d1, m1) ≠
-/// (d2, m2).  Both preserve the language; the result is never larger than
-/// merge_bisimilar's.  Automata with more than `max_states` states are
-/// returned unchanged (the fixpoint is O(n²) pairs per pass).
+/// CONCUR 2000; Spot applies the same reduction, Babiak et al., TACAS 2012).  State t directly
+/// simulates s when every edge s -(a, m)-> s' is matched, letter by letter, by an edge t -(a, m')->
+/// t' with m' ⊇ m and t' simulating s'.  Mutually simulating states are merged; an edge s -(g1,
+/// m1)-> d1 loses the letters of any edge s -(g2, m2)-> d2 with d2 simulating d1, m2 ⊇ m1 and (d1,
+/// m1) ≠ (d2, m2).  Both preserve the language; the result is never larger than merge_bisimilar's.
+/// Automata with more than `max_states` states are returned unchanged (the fixpoint is O(n²) pairs
+/// per pass).
 Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states = 2048);
+
+/// Quotient by backward direct simulation equivalence (Note [backward
+/// simulation]): states whose incoming edges match each other, letter by
+/// letter with at least the same marks, from backward-similar sources, are
+/// merged with all their outgoing edges.  Same language; automata with
+/// more than `max_states` states are returned unchanged.
+Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_states = 2048);
+
+/// Merges the two targets of a state's two edges with equal label and marks
+/// when no other edge enters them (Note [delayed branching]).  Same language.
+Automaton delay_branching(const Automaton& aut);
 
 /// Canonical form: the out-edges of each state are sorted by (guard text,
 /// marks, destination name) and states renumbered in BFS order from the
 /// initial state(s), so equal automata print identically in every process.
 Automaton canonical(const Automaton& aut);
 
-/// prune, merge_bisimilar, reduce_direct_simulation (within its limits) and
+/// prune, delay_branching, merge_bisimilar, reduce_direct_simulation and
+/// reduce_backward_simulation (within their limits) and
 /// merge_parallel_edges iterated until the number
 /// of states and edges no longer changes, then canonical.
 Automaton simplify(const Automaton& aut);

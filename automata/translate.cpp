@@ -4,11 +4,13 @@
 #include <deque>
 #include <map>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "automata/bdd_partition.h"
 #include "automata/degeneralize.h"
 #include "automata/determinize.h"
 #include "automata/emptiness.h"
+#include "automata/ltl_simplify.h"
 #include "automata/simplify.h"
 #include "frontend/formula_print.h"
 #include "frontend/formula_rewrite.h"
@@ -17,10 +19,14 @@ namespace ltlc::automata {
 
 const char* to_string(TranslateStatus s) {
   switch (s) {
-    case TranslateStatus::Ok: return "ok";
-    case TranslateStatus::TooManyStates: return "too-many-states";
-    case TranslateStatus::NoDeterministic: return "no-deterministic-automaton";
-    case TranslateStatus::TooManyAccSets: return "too-many-acceptance-sets";
+    case TranslateStatus::Ok:
+      return "ok";
+    case TranslateStatus::TooManyStates:
+      return "too-many-states";
+    case TranslateStatus::NoDeterministic:
+      return "no-deterministic-automaton";
+    case TranslateStatus::TooManyAccSets:
+      return "too-many-acceptance-sets";
   }
   return "ok";
 }
@@ -118,7 +124,8 @@ bool implies(const Formula& x, const Formula& y, int depth = 0) {
     case Op::Until:  // a U b => F b
       if (y.is(Op::Eventually) && implies(x[1], y[0], depth)) return true;
       break;
-    default: break;
+    default:
+      break;
   }
   switch (y.op()) {
     case Op::Eventually:  // b => F b
@@ -126,7 +133,8 @@ bool implies(const Formula& x, const Formula& y, int depth = 0) {
     case Op::Until:
     case Op::WeakUntil:  // b => a U b, b => a W b
       return implies(x, y[1], depth);
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -153,6 +161,14 @@ class ImpliesCache {
   std::unordered_map<std::pair<Formula, Formula>, bool, Hash> memo_;
 };
 
+// Note [dropping implied obligations]: a successor's conjunct implied by
+// another one is dropped, but only by the conservative rules above, in
+// which the implying conjunct keeps track of the dropped one's
+// eventualities (G F a and F a share the promise of F a; a U b fulfils F b
+// when it is fulfilled).  A general implication check would be unsound
+// here: X F a implies F a, yet replacing F a by a later X F a at every
+// step (as G(... X X F a) regenerates it) defers the eventuality forever
+// without ever postponing it, and the run would be accepted.
 Formula make_conjunction(std::vector<Formula> parts, ImpliesCache& implied) {
   Formula f = Formula::And(std::move(parts));
   if (!f.is(Op::And)) return f;
@@ -199,13 +215,21 @@ constexpr std::size_t kSmallBudget = 4096;
 // eventuality is postponed forever.
 class Tableau {
  public:
-  Tableau(std::shared_ptr<PropDict> dict, std::size_t max_states)
-      : dict_(std::move(dict)), max_states_(max_states), aut_(dict_) {}
+  Tableau(std::shared_ptr<PropDict> dict, std::size_t max_states, bool rewrite = true)
+      : dict_(std::move(dict)),
+        max_states_(max_states),
+        rewrite_(rewrite),
+        aut_(dict_),
+        simplifier_(dict_) {}
 
-  TableauError build(const Formula& original) {
+  // `prepared`, if given, is the formula to start from (already rewritten
+  // and in negation normal form); `original` names the automaton.
+  TableauError build(const Formula& original, const Formula* prepared = nullptr) {
     for (const std::string& ap : original.atomic_propositions()) aut_.add_ap(ap);
     aut_.name = ltl::to_string(original);
-    Formula init = ltl::reduce_basics(ltl::to_nnf(original));
+    Formula init = prepared   ? *prepared
+                   : rewrite_ ? simplifier_.simplify(original)
+                              : ltl::to_nnf(original);
     StateId s0 = state_of(init);
     aut_.set_initial(s0);
     std::vector<std::tuple<StateId, StateId, AccMarks, bdd>> edges;  // promised marks
@@ -213,21 +237,9 @@ class Tableau {
       if (error_ != TableauError::None) return error_;
       StateId s = queue_.front();
       queue_.pop_front();
-      bdd e = expansions_[s];
-      if (error_ != TableauError::None) return error_;
-      std::vector<std::tuple<StateId, AccMarks, bdd>> out;
-      std::map<std::pair<StateId, AccMarks>, std::size_t> out_index;
-      for (const auto& [guard, cof] : partition_.classes(e)) {
-        const Isop::Result& cover = isop_.run(cof, cof);
-        for (const bdd& cube : cover.cubes) {
-          auto [d, promised] = resolve_cube(cube);
-          if (error_ != TableauError::None) return error_;
-          auto [it, fresh] = out_index.emplace(std::make_pair(d, promised), out.size());
-          if (fresh) out.emplace_back(d, promised, guard);
-          else std::get<2>(out[it->second]) |= guard;
-        }
-      }
-      for (auto& [d, p, g] : out) edges.emplace_back(s, d, p, g);
+      const std::vector<Move>* out = moves(s);
+      if (out == nullptr) return error_;
+      for (const Move& m : *out) edges.emplace_back(s, m.dst, m.promised, m.guard);
     }
     aut_.set_num_acc_sets(num_eventualities_);
     const AccMarks all = aut_.all_acc();
@@ -235,7 +247,81 @@ class Tableau {
     return TableauError::None;
   }
 
+  // Note [tableau in context]: the product of the formula's tableau with
+  // `context`, explored from the pair of initial states, where the tableau
+  // side is expanded only in the states the product reaches: letters that
+  // the context forbids never create tableau states.  Acceptance sets: the
+  // context's, then one per eventuality.  The result is in `product()`.
+  TableauError build_in_context(const Formula& original, const Formula& prepared,
+                                const Automaton& context) {
+    Automaton& prod = product_;
+    for (std::size_t ap : context.aps()) prod.add_ap(ap);
+    for (const std::string& ap : original.atomic_propositions()) prod.add_ap(ap);
+    prod.name = ltl::to_string(original);
+    const unsigned kc = context.num_acc_sets();
+    const bool named = !context.state_names.empty();
+    std::map<std::pair<StateId, StateId>, StateId> index;
+    std::deque<std::pair<StateId, StateId>> todo;
+    auto get = [&](StateId f, StateId c) -> std::optional<StateId> {
+      auto it = index.find({f, c});
+      if (it != index.end()) return it->second;
+      if (index.size() >= max_states_) {
+        error_ = TableauError::TooManyStates;
+        return std::nullopt;
+      }
+      StateId id = prod.new_state();
+      index.emplace(std::make_pair(f, c), id);
+      const std::string& fn = aut_.state_names[f];
+      const std::string cn = named ? context.state_names[c] : std::string("true");
+      auto paren = [](const std::string& n) {
+        return n.find(' ') != std::string::npos ? "(" + n + ")" : n;
+      };
+      prod.state_names.push_back(cn == "true" ? fn : paren(fn) + " & " + paren(cn));
+      todo.emplace_back(f, c);
+      return id;
+    };
+    StateId f0 = state_of(prepared);
+    if (error_ != TableauError::None) return error_;
+    for (StateId c0 : context.initial_states()) {
+      auto id = get(f0, c0);
+      if (!id) return error_;
+      prod.add_initial(*id);
+    }
+    struct Pending {
+      StateId src, dst;
+      bdd guard;
+      AccMarks promised, context_marks;
+    };
+    std::vector<Pending> edges;
+    while (!todo.empty()) {
+      auto [f, c] = todo.front();
+      todo.pop_front();
+      const StateId src = index.at({f, c});
+      const std::vector<Move>* out = moves(f);
+      if (out == nullptr) return error_;
+      for (const Move& m : *out) {
+        for (EdgeId ce : context.out(c)) {
+          const Edge& e = context.edge(ce);
+          bdd g = m.guard & e.cond;
+          if (g == bddfalse) continue;
+          auto dst = get(m.dst, e.dst);
+          if (!dst) return error_;
+          edges.push_back({src, *dst, g, m.promised, e.acc});
+        }
+      }
+    }
+    if (kc + num_eventualities_ > kMaxAccSets) return TableauError::TooManyAccSets;
+    prod.set_num_acc_sets(kc + num_eventualities_);
+    const AccMarks all_t =
+        num_eventualities_ >= 32 ? ~AccMarks{0} : ((AccMarks{1} << num_eventualities_) - 1);
+    for (const Pending& e : edges)
+      prod.new_edge(e.src, e.dst, e.guard,
+                    e.context_marks | (kc >= 32 ? 0 : ((all_t & ~e.promised) << kc)));
+    return TableauError::None;
+  }
+
   Automaton& automaton() { return aut_; }
+  Automaton& product() { return product_; }
 
  private:
   struct Scratch {
@@ -243,6 +329,37 @@ class Tableau {
     bool is_promise = false;
     unsigned acc = 0;
   };
+
+  // One transition of a formula state: letters, destination, postponed
+  // eventualities.
+  struct Move {
+    StateId dst;
+    AccMarks promised;
+    bdd guard;
+  };
+
+  // The transitions of formula state `s` (memoised), or nullptr on error.
+  const std::vector<Move>* moves(StateId s) {
+    if (s < moves_.size() && moves_[s]) return &*moves_[s];
+    bdd e = expansions_[s];
+    std::vector<Move> out;
+    std::map<std::pair<StateId, AccMarks>, std::size_t> out_index;
+    for (const auto& [guard, cof] : partition_.classes(e)) {
+      const Isop::Result& cover = isop_.run(cof, cof);
+      for (const bdd& cube : cover.cubes) {
+        auto [d, promised] = resolve_cube(cube);
+        if (error_ != TableauError::None) return nullptr;
+        auto [it, fresh] = out_index.emplace(std::make_pair(d, promised), out.size());
+        if (fresh)
+          out.push_back({d, promised, guard});
+        else
+          out[it->second].guard |= guard;
+      }
+    }
+    if (moves_.size() <= s) moves_.resize(s + 1);
+    moves_[s] = std::move(out);
+    return &*moves_[s];
+  }
 
   // Destination and postponed eventualities of a cube over scratch variables.
   std::pair<StateId, AccMarks> resolve_cube(const bdd& cube) {
@@ -258,8 +375,10 @@ class Tableau {
         throw InvalidArgument("translate: internal error (proposition in a cofactor)");
       if (positive) {
         const Scratch& sc = scratch_[it->second];
-        if (sc.is_promise) promised |= AccMarks{1} << sc.acc;
-        else next.push_back(sc.f);
+        if (sc.is_promise)
+          promised |= AccMarks{1} << sc.acc;
+        else
+          next.push_back(sc.f);
       }
       c = positive ? bdd_high(c) : bdd_low(c);
     }
@@ -320,9 +439,15 @@ class Tableau {
     if (it != memo_.end()) return it->second;
     bdd r;
     switch (f.op()) {
-      case Op::False: r = bddfalse; break;
-      case Op::True: r = bddtrue; break;
-      case Op::Ap: r = dict_->literal(dict_->intern(f.ap_name())); break;
+      case Op::False:
+        r = bddfalse;
+        break;
+      case Op::True:
+        r = bddtrue;
+        break;
+      case Op::Ap:
+        r = dict_->literal(dict_->intern(f.ap_name()));
+        break;
       case Op::Not:
         if (!f[0].is(Op::Ap)) throw InvalidArgument("translate: formula not in NNF");
         r = !dict_->literal(dict_->intern(f[0].ap_name()));
@@ -335,16 +460,29 @@ class Tableau {
         r = bddfalse;
         for (const Formula& c : f.children()) r |= tr(c);
         break;
-      case Op::Next: r = scratch(f[0], false); break;
-      case Op::Eventually: r = tr(f[0]) | (scratch(f, false) & scratch(f, true)); break;
-      case Op::Always: r = tr(f[0]) & scratch(f, false); break;
-      case Op::Until: r = tr(f[1]) | (tr(f[0]) & scratch(f, false) & scratch(f, true)); break;
-      case Op::WeakUntil: r = tr(f[1]) | (tr(f[0]) & scratch(f, false)); break;
-      case Op::Release: r = tr(f[1]) & (tr(f[0]) | scratch(f, false)); break;
+      case Op::Next:
+        r = scratch(f[0], false);
+        break;
+      case Op::Eventually:
+        r = tr(f[0]) | (scratch(f, false) & scratch(f, true));
+        break;
+      case Op::Always:
+        r = tr(f[0]) & scratch(f, false);
+        break;
+      case Op::Until:
+        r = tr(f[1]) | (tr(f[0]) & scratch(f, false) & scratch(f, true));
+        break;
+      case Op::WeakUntil:
+        r = tr(f[1]) | (tr(f[0]) & scratch(f, false));
+        break;
+      case Op::Release:
+        r = tr(f[1]) & (tr(f[0]) | scratch(f, false));
+        break;
       case Op::StrongRelease:
         r = tr(f[1]) & (tr(f[0]) | (scratch(f, false) & scratch(f, true)));
         break;
-      default: throw InvalidArgument("translate: formula not in NNF");
+      default:
+        throw InvalidArgument("translate: formula not in NNF");
     }
     memo_.emplace(f, r);
     return r;
@@ -352,8 +490,12 @@ class Tableau {
 
   std::shared_ptr<PropDict> dict_;
   std::size_t max_states_;
+  bool rewrite_;
   Automaton aut_;
+  Automaton product_{dict_};
+  std::deque<std::optional<std::vector<Move>>> moves_;  // deque: stable references
   std::unordered_map<Formula, StateId> state_index_;
+  LtlSimplifier simplifier_;
   ImpliesCache implied_;
   std::unordered_map<int, StateId> state_of_expansion_;  // keyed by BDD id
   std::vector<bdd> expansions_;                          // keeps those ids alive
@@ -377,11 +519,111 @@ void fail(TranslateResult& res, TranslateStatus st, std::string message) {
 
 }  // namespace
 
+namespace {
+
+// The simplified automaton of one prepared (rewritten, NNF) formula in
+// `context` (Note [tableau in context]), or nullopt beyond `max_states` or
+// 32 acceptance sets.  A result without acceptance sets (a safety
+// property) becomes its minimal deterministic automaton when that is no
+// larger: products of deterministic parts stay small.
+std::optional<Automaton> part_in_context(const Formula& part, const Automaton& context,
+                                         const std::shared_ptr<PropDict>& dict,
+                                         std::size_t max_states) {
+  Tableau t(dict, max_states, false);
+  if (t.build_in_context(part, part, context) != TableauError::None) return std::nullopt;
+  Automaton a = simplify(t.product());
+  if (a.num_acc_sets() == 0) {
+    auto det = determinize_safety(a, std::min<std::size_t>(max_states, kSmallBudget));
+    if (det && det->num_states() <= a.num_states()) {
+      Automaton d = std::move(*det);
+      d.name = a.name;
+      return d;
+    }
+  }
+  return a;
+}
+
+// Distinct eventualities (U, F, M subformulas) of an NNF formula: each is
+// one acceptance set, and pending ones multiply the tableau's states.
+std::size_t eventualities(const Formula& f) {
+  std::unordered_set<std::size_t> seen, ev;
+  std::vector<const Formula*> stack{&f};
+  while (!stack.empty()) {
+    const Formula* g = stack.back();
+    stack.pop_back();
+    if (!seen.insert(g->id()).second) continue;
+    if (g->is(Op::Until) || g->is(Op::Eventually) || g->is(Op::StrongRelease)) ev.insert(g->id());
+    for (const Formula& c : g->children()) stack.push_back(&c);
+  }
+  return ev.size();
+}
+
+// Rank of a conjunct in the product order: invariants first (they restrict
+// the letters every later product explores), then the rest with the fewest
+// eventualities first (the product is pruned before the hardest part).
+int conjunct_rank(const Formula& f) {
+  if (f.is_boolean()) return 0;
+  if (f.is_syntactic_safety()) return 1;
+  return 2;
+}
+
+// Note [conjunctions]: a conjunction is also translated part by part: the
+// parts, invariants first, are added one at a time, each by its tableau in
+// the context of the automaton of the parts before it (Note [tableau in
+// context]), which is simplified (and determinized when it is a safety
+// property) before the next part.  Letters the earlier parts forbid never
+// create tableau states of the later ones, and states that cannot reach
+// acceptance go as soon as the parts that kill them are in (fam_kr-n: the
+// tableau of the whole formula explores thousands of such states, and its
+// largest conjunct alone is exponential; fam_gh-r: seven 3-state parts,
+// reduced after each step).  translate() keeps the smaller
+// of this and the tableau of the whole formula.  nullopt when an
+// intermediate product exceeds `max_states` or 32 acceptance sets.
+std::optional<Automaton> translate_conjunction(const Formula& prepared, const Formula& original,
+                                               const std::shared_ptr<PropDict>& dict,
+                                               std::size_t max_states) {
+  std::vector<Formula> parts = prepared.children();
+  std::vector<std::tuple<int, std::size_t, std::size_t, std::size_t>> key;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    key.emplace_back(conjunct_rank(parts[i]), eventualities(parts[i]), parts[i].tree_size(), i);
+  std::sort(key.begin(), key.end());
+  std::vector<Formula> ordered;
+  for (auto& k : key) ordered.push_back(parts[std::get<3>(k)]);
+  parts = std::move(ordered);
+  // The context starts as the automaton of `true`.
+  std::optional<Automaton> acc;
+  {
+    Automaton top(dict);
+    top.new_state();
+    top.set_initial(0);
+    top.new_edge(0, 0, bddtrue);
+    top.state_names = {"true"};
+    acc = std::move(top);
+  }
+  for (const Formula& p : parts) {
+    acc = part_in_context(p, *acc, dict, max_states);
+    if (!acc) return std::nullopt;
+  }
+  // The formula's proposition order (the product lists the parts' ones).
+  Automaton out(dict);
+  for (const std::string& ap : original.atomic_propositions()) out.add_ap(ap);
+  for (std::size_t ap : acc->aps()) out.add_ap(ap);
+  out.set_num_acc_sets(acc->num_acc_sets());
+  out.name = ltl::to_string(original);
+  out.state_names = acc->state_names;
+  out.new_states(acc->num_states());
+  for (StateId s : acc->initial_states()) out.add_initial(s);
+  for (const Edge& e : acc->edges()) out.new_edge(e.src, e.dst, e.cond, e.acc);
+  return canonical(out);
+}
+
+}  // namespace
+
 std::optional<Automaton> translate_tableau(const ltl::Formula& f,
                                            const std::shared_ptr<PropDict>& dict,
-                                           std::size_t max_states) {
+                                           std::size_t max_states, bool rewrite) {
   if (!dict) throw InvalidArgument("translate: null PropDict");
-  Tableau t(dict, max_states);
+  Tableau t(dict, max_states, rewrite);
   if (t.build(f) != TableauError::None) return std::nullopt;
   return std::move(t.automaton());
 }
@@ -407,21 +649,45 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
   TranslateResult res;
   const std::string text = ltl::to_string(f);
   try {
-    Tableau t(dict, opt.max_states);
-    switch (t.build(f)) {
-      case TableauError::None: break;
+    // Propositions are registered in the formula's order before anything
+    // else interns them (the rewriting does, for its BDDs): guards print in
+    // that order.
+    for (const std::string& ap : f.atomic_propositions()) dict->intern(ap);
+    const Formula prepared = opt.rewrite ? LtlSimplifier(dict).simplify(f) : ltl::to_nnf(f);
+    // A conjunction is also translated part by part (Note [conjunctions]);
+    // the tableau of the whole formula then only has to beat it, within a
+    // budget scaled to it.
+    std::optional<Automaton> composed;
+    if (opt.simplify && prepared.is(Op::And))
+      composed = translate_conjunction(prepared, f, dict, opt.max_states);
+    // (The tableau of the whole formula is rarely smaller once it has
+    // explored four times as many states: simplification merges, and the
+    // product already removed what cannot reach acceptance.)
+    const std::size_t tableau_budget =
+        composed ? std::min(opt.max_states, 64 + 4 * composed->num_states()) : opt.max_states;
+    Tableau t(dict, tableau_budget, opt.rewrite);
+    std::optional<Automaton> whole;
+    switch (t.build(f, &prepared)) {
+      case TableauError::None:
+        whole = opt.simplify ? simplify(t.automaton()) : canonical(t.automaton());
+        break;
       case TableauError::TooManyStates:
+        if (composed) break;
         fail(res, TranslateStatus::TooManyStates,
              "the automaton of '" + text + "' has more than " + std::to_string(opt.max_states) +
                  " states (raise --max-states)");
         return res;
       case TableauError::TooManyAccSets:
+        if (composed) break;
         fail(res, TranslateStatus::TooManyAccSets,
              "'" + text + "' has more than 32 eventualities (U, F, M subformulas)");
         return res;
     }
-    Automaton tgba = opt.simplify ? simplify(t.automaton()) : canonical(t.automaton());
-    res.method = "tableau";
+    const bool use_composed = composed && (!whole || composed->num_states() < whole->num_states() ||
+                                           (composed->num_states() == whole->num_states() &&
+                                            composed->num_edges() < whole->num_edges()));
+    Automaton tgba = use_composed ? std::move(*composed) : std::move(*whole);
+    res.method = use_composed ? "tableau of each conjunct, product" : "tableau";
     Automaton out = tgba;
     const ltl::FormulaClass cls = f.syntactic_class();
     if (opt.determinism != Determinism::Nondeterministic) {
@@ -431,15 +697,16 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
             tgba, small ? std::min<std::size_t>(opt.max_states, kSmallBudget) : opt.max_states);
         if (small && (!det || det->num_states() > tgba.num_states())) {
           res.method = det ? "safety: nondeterministic (smaller than the minimal deterministic "
-                             "automaton, " + std::to_string(det->num_states()) + " states)"
+                             "automaton, " +
+                                 std::to_string(det->num_states()) + " states)"
                            : "safety: nondeterministic (the deterministic automaton has more "
-                             "than " + std::to_string(kSmallBudget) + " states)";
+                             "than " +
+                                 std::to_string(kSmallBudget) + " states)";
           det.reset();  // `out` stays the TGBA
         } else if (!det) {
           fail(res, TranslateStatus::TooManyStates,
-               "the deterministic automaton of the safety formula '" + text +
-                   "' has more than " + std::to_string(opt.max_states) +
-                   " states (raise --max-states)");
+               "the deterministic automaton of the safety formula '" + text + "' has more than " +
+                   std::to_string(opt.max_states) + " states (raise --max-states)");
           res.automaton = tgba;
           return res;
         }
@@ -450,8 +717,12 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
           res.method = "safety: minimal deterministic (subset construction + Moore minimisation)";
         }
       } else {
-        const bool try_wdba = opt.determinism == Determinism::Deterministic ||
-                        cls <= ltl::FormulaClass::Obligation;
+        // Every formula is tried, as Spot's postprocessor does at its high
+        // level: the construction is exact on obligation languages, which
+        // need not be syntactic obligations (X(F!Xa xor F(a W Xb)) R !Ga has
+        // a 2-state WDBA), and the equivalence check below rejects the rest.
+        const bool try_wdba = true;
+        const bool syntactic_obligation = cls <= ltl::FormulaClass::Obligation;
         bool wdba_ok = false;
         bool wdba_too_big = false;
         if (try_wdba) {
@@ -464,7 +735,7 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
           if (!w) {
             wdba_too_big = true;
           } else {
-            Tableau neg(dict, opt.max_states);
+            Tableau neg(dict, opt.max_states, opt.rewrite);
             if (neg.build(ltl::Formula::Not(f)) == TableauError::None) {
               Automaton an = simplify(neg.automaton());
               wdba_ok = is_empty(product(*w, an)) &&
@@ -473,9 +744,10 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
               wdba_too_big = true;
             }
             if (wdba_ok && small && w->num_states() > tgba.num_states()) {
-              res.method = "obligation: nondeterministic (smaller than the minimal weak "
-                           "deterministic automaton, " + std::to_string(w->num_states()) +
-                           " states)";  // `out` stays the TGBA
+              res.method =
+                  "obligation: nondeterministic (smaller than the minimal weak "
+                  "deterministic automaton, " +
+                  std::to_string(w->num_states()) + " states)";  // `out` stays the TGBA
             } else if (wdba_ok) {
               out = std::move(*w);
               out.name = tgba.name;
@@ -484,7 +756,8 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
             }
           }
         }
-        if (try_wdba && !wdba_ok)
+        if (try_wdba && !wdba_ok &&
+            (syntactic_obligation || opt.determinism == Determinism::Deterministic))
           res.method = wdba_too_big ? "tableau (WDBA construction over budget)"
                                     : "tableau (the WDBA is not equivalent: not an obligation)";
         if (!wdba_ok && opt.determinism == Determinism::Deterministic) {
@@ -496,13 +769,15 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
               why = "the weak deterministic construction exceeded " +
                     std::to_string(opt.max_states) + " states";
             } else {
-              why = "its language is not an obligation property (the weak deterministic "
-                    "automaton built by powerset construction is not equivalent), and the "
-                    "translation is not deterministic";
+              why =
+                  "its language is not an obligation property (the weak deterministic "
+                  "automaton built by powerset construction is not equivalent), and the "
+                  "translation is not deterministic";
               if (cls == ltl::FormulaClass::Persistence)
-                why += "; the formula is in the syntactic persistence class, like F G p, "
-                       "whose languages have no deterministic Büchi automaton unless they are "
-                       "also recurrence properties";
+                why +=
+                    "; the formula is in the syntactic persistence class, like F G p, "
+                    "whose languages have no deterministic Büchi automaton unless they are "
+                    "also recurrence properties";
               else
                 why += "; ltlc does not determinize recurrence properties";
             }

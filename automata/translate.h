@@ -61,6 +61,10 @@ struct TranslateOptions {
   bool buchi = false;
   /// Run the simplifications of step 3 (off only for testing).
   bool simplify = true;
+  /// Rewrite the formula first (automata/ltl_simplify.h; off only for
+  /// testing: the tests check the rewriting against the unrewritten
+  /// translation).
+  bool rewrite = true;
   /// Upper bound on the states of any intermediate automaton (tableau,
   /// powerset); exceeding it gives status TooManyStates.
   std::size_t max_states = 100000;
@@ -105,6 +109,6 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
 /// than `max_states` states or more than 32 eventualities.
 std::optional<Automaton> translate_tableau(const ltl::Formula& f,
                                            const std::shared_ptr<PropDict>& dict,
-                                           std::size_t max_states = 100000);
+                                           std::size_t max_states = 100000, bool rewrite = true);
 
 }  // namespace ltlc::automata

@@ -18,6 +18,8 @@ enum Prop : std::uint16_t {
   kRecurrence = 1 << 4,
   kPersistence = 1 << 5,
   kNnf = 1 << 6,
+  kEventual = 1 << 7,   // pure eventuality: left-append closed, F f = f
+  kUniversal = 1 << 8,  // purely universal: suffix closed, G f = f
 };
 
 struct Node {
@@ -73,6 +75,7 @@ std::size_t mix(std::size_t h, std::size_t v) {
 }
 
 std::uint16_t compute_props(Op op, const std::vector<Formula>& c);
+std::uint16_t compute_event_univ(Op op, const std::vector<Formula>& c);
 
 }  // namespace
 
@@ -106,7 +109,7 @@ class FormulaFactoryAccess {
     }
     n->size = size;
     n->depth = depth + 1;
-    n->props = compute_props(op, n->children);
+    n->props = compute_props(op, n->children) | compute_event_univ(op, n->children);
     t.nodes.insert(n);
     return Formula(n);
   }
@@ -228,6 +231,44 @@ std::uint16_t compute_props(Op op, const std::vector<Formula>& c) {
   return 0;
 }
 
+// Note [eventual and universal]: the syntactic classes of pure
+// eventualities (E) and purely universal formulas (U) of Etessami &
+// Holzmann (CONCUR 2000), as Spot's manual gives them:
+//   E ::= true | false | X E | F f | G E | E & E | E | E | !U | f U E
+//         | true U f | E R E | E W E | E M E | f M true
+//   U ::= true | false | X U | F U | G f | U & U | U | U | !E | U U U
+//         | f R U | false R f | U W U | f W false | U M U
+// (f any formula).  ->, <-> and xor are classified through their
+// expansion; <-> and xor only when both operands are in both classes.
+std::uint16_t compute_event_univ(Op op, const std::vector<Formula>& c) {
+  using namespace detail;
+  constexpr std::uint16_t kE = kEventual, kU = kUniversal, kEU = kE | kU;
+  auto e = [&](std::size_t i) { return (p(c[i]) & kE) != 0; };
+  auto u = [&](std::size_t i) { return (p(c[i]) & kU) != 0; };
+  auto flag = [&](bool ev, bool un) {
+    return static_cast<std::uint16_t>((ev ? kE : 0) | (un ? kU : 0));
+  };
+  switch (op) {
+    case Op::False:
+    case Op::True: return kEU;
+    case Op::Ap: return 0;
+    case Op::Not: return flag(u(0), e(0));
+    case Op::Next: return p(c[0]) & kEU;
+    case Op::Eventually: return flag(true, u(0));
+    case Op::Always: return flag(e(0), true);
+    case Op::And:
+    case Op::Or: return all_of(c, kEU);
+    case Op::Implies: return flag(u(0) && e(1), e(0) && u(1));
+    case Op::Equiv:
+    case Op::Xor: return (e(0) && u(0) && e(1) && u(1)) ? kEU : 0;
+    case Op::Until: return flag(e(1) || c[0].is_true(), u(0) && u(1));
+    case Op::WeakUntil: return flag(e(0) && e(1), (u(0) && u(1)) || c[1].is_false());
+    case Op::Release: return flag(e(0) && e(1), u(1) || c[0].is_false());
+    case Op::StrongRelease: return flag((e(0) && e(1)) || c[1].is_true(), u(0) && u(1));
+  }
+  return 0;
+}
+
 // Obligation, recurrence and persistence contain safety and guarantee.
 std::uint16_t close_props(std::uint16_t x) {
   using namespace detail;
@@ -288,6 +329,8 @@ bool Formula::is_syntactic_persistence() const {
   return close_props(node_->props) & detail::kPersistence;
 }
 bool Formula::is_nnf() const { return node_->props & detail::kNnf; }
+bool Formula::is_eventual() const { return node_->props & detail::kEventual; }
+bool Formula::is_universal() const { return node_->props & detail::kUniversal; }
 
 FormulaClass Formula::syntactic_class() const {
   if (is_boolean()) return FormulaClass::Boolean;

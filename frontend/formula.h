@@ -130,6 +130,12 @@ class Formula {
   bool is_syntactic_persistence() const;
   /// True if no Not appears above a non-atom and no ->, <->, xor appears.
   bool is_nnf() const;
+  /// Pure eventuality (left-append closed: F f has the models of f) and
+  /// purely universal formula (suffix closed: G f has the models of f), by
+  /// the syntactic rules of Etessami & Holzmann, CONCUR 2000 (Note
+  /// [eventual and universal] in formula.cpp).  Both: "suspendable".
+  bool is_eventual() const;
+  bool is_universal() const;
   FormulaClass syntactic_class() const;
 
   /// Atomic propositions in order of first occurrence (left to right in the

@@ -108,7 +108,7 @@ TEST(Translate, BuchiSizes) {
   EXPECT_EQ(ba("F p | G q"), 3u);
   EXPECT_EQ(ba("FGp1 | FGp2 | FGp3"), 4u);
   EXPECT_EQ(ba("Fp1 & Fp2 & Fp3"), 8u);
-  EXPECT_EQ(ba("GFp1 | FGp2"), 5u);
+  EXPECT_EQ(ba("GFp1 | FGp2"), 4u);  // F(G p2 | G F p1): the choice is made in the F loop
 }
 
 TEST(Translate, NoDeterministicForFGp) {

@@ -1,0 +1,122 @@
+// simplify_ltl: hand-derived rewrites of single rules, and two second
+// opinions on random formulas: the independent lasso evaluator
+// (frontend/lasso.h), and product emptiness of the translation of the
+// simplified formula with the translation of the original's negation.
+#include "automata/ltl_simplify.h"
+
+#include <gtest/gtest.h>
+
+#include "automata/emptiness.h"
+#include "automata/translate.h"
+#include "frontend/formula_parse.h"
+#include "frontend/formula_print.h"
+#include "random_ltl.h"
+
+namespace ltlc::automata {
+namespace {
+
+using ltl::Formula;
+
+std::string simp(std::string_view s) {
+  auto dict = std::make_shared<PropDict>();
+  return ltl::to_string(simplify_ltl(ltl::parse_formula_or_throw(s), dict));
+}
+std::string nnf(std::string_view s) {
+  return ltl::to_string(ltl::to_nnf(ltl::parse_formula_or_throw(s)));
+}
+
+TEST(SimplifyLtl, BasicRules) {
+  EXPECT_EQ(simp("F(a U b)"), nnf("F b"));
+  EXPECT_EQ(simp("F(a M b)"), nnf("F(a & b)"));
+  EXPECT_EQ(simp("G(a R b)"), nnf("G b"));
+  EXPECT_EQ(simp("G(a W b)"), nnf("G(a | b)"));
+  EXPECT_EQ(simp("F X a"), nnf("X F a"));
+  EXPECT_EQ(simp("G X a"), nnf("X G a"));
+  EXPECT_EQ(simp("G F(a | X b)"), nnf("G F(a | b)"));
+  EXPECT_EQ(simp("F G(a & X b)"), nnf("F G(a & b)"));
+  EXPECT_EQ(simp("F G(a & F b)"), nnf("G(F b & F G a)"));  // FG a & GF b, then G(e) & q = G(e & q)
+  EXPECT_EQ(simp("X a U X b"), nnf("X(a U b)"));
+  EXPECT_EQ(simp("a U G a"), nnf("G a"));
+  EXPECT_EQ(simp("a U (b | G a)"), nnf("a W b"));
+  EXPECT_EQ(simp("a U (b & a)"), nnf("b M a"));
+  EXPECT_EQ(simp("a R (b | a)"), nnf("b W a"));
+  EXPECT_EQ(simp("F b & (a U b)"), nnf("a U b"));
+  EXPECT_EQ(simp("G a | (a U b)"), nnf("a W b"));
+  EXPECT_EQ(simp("a & X G a"), nnf("G a"));
+  EXPECT_EQ(simp("a | X F a"), nnf("F a"));
+  EXPECT_EQ(simp("F a | F b"), nnf("F(a | b)"));
+  EXPECT_EQ(simp("G a & G b"), nnf("G(a & b)"));
+}
+
+TEST(SimplifyLtl, EventualAndUniversalRules) {
+  EXPECT_EQ(simp("X G F a"), nnf("G F a"));
+  EXPECT_EQ(simp("F G F a"), nnf("G F a"));
+  EXPECT_EQ(simp("a U F b"), nnf("F b"));
+  EXPECT_EQ(simp("G a W b"), nnf("G a | b"));
+  EXPECT_EQ(simp("a R G b"), nnf("G b"));
+  // The suspendable family G(p0 & X F(p1 & X F p2)): one state with three sets.
+  EXPECT_EQ(simp("G(p0 & X F(p1 & X F p2))"), nnf("G(p0 & F p1 & F p2)"));
+  EXPECT_EQ(simp("G(p0 & XF(p1 & XF(p2 & XF p3)))"), nnf("G(p0 & F p1 & F p2 & F p3)"));
+  EXPECT_EQ(simp("G(a | G F b)"), nnf("G a | G F b"));
+}
+
+TEST(SimplifyLtl, ImplicationRules) {
+  EXPECT_EQ(simp("a & (a | b)"), nnf("a"));
+  EXPECT_EQ(simp("G a & F a"), nnf("G a"));
+  EXPECT_EQ(simp("a U (a & b)"), nnf("b M a"));
+  EXPECT_EQ(simp("(a & b) U a"), nnf("a"));
+  EXPECT_EQ(simp("!a U a"), nnf("F a"));
+  EXPECT_EQ(simp("a W (b W c)"), nnf("a W (b W c)"));
+  EXPECT_EQ(simp("a & !a"), "false");
+  EXPECT_EQ(simp("G a & F !a"), "false");
+  EXPECT_EQ(simp("G a | F !a"), "true");
+  EXPECT_EQ(simp("(a U b) | b"), nnf("a U b"));
+  EXPECT_EQ(simp("(a R b) & b"), nnf("a R b"));
+}
+
+TEST(SimplifyLtl, PreservesMeaningOnRandomLassos) {
+  const std::uint64_t seed = testing::base_seed(20261217);
+  std::mt19937_64 rng(seed);
+  int changed = 0;
+  for (int i = 0; i < 6000; ++i) {
+    Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 20), 3);
+    auto dict = std::make_shared<PropDict>();
+    Formula r = simplify_ltl(f, dict);
+    ASSERT_TRUE(r.is_nnf()) << ltl::to_string(f);
+    if (r != ltl::to_nnf(f)) ++changed;
+    for (int k = 0; k < 12; ++k) {
+      ltl::Lasso w = testing::random_lasso(rng, 3);
+      ASSERT_EQ(ltl::holds(f, w), ltl::holds(r, w))
+          << "seed " << seed << ": " << ltl::to_string(f) << " simplified to " << ltl::to_string(r)
+          << " on " << ltl::to_string(w);
+    }
+  }
+  EXPECT_GT(changed, 1500);  // the rules fire, not only the identity
+}
+
+TEST(SimplifyLtl, SimplifiedTimesNegationIsEmpty) {
+  const std::uint64_t seed = testing::base_seed(1217);
+  std::mt19937_64 rng(seed);
+  TranslateOptions raw;
+  raw.determinism = Determinism::Nondeterministic;
+  raw.rewrite = false;
+  for (int i = 0; i < 400; ++i) {
+    Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 14), 3);
+    auto dict = std::make_shared<PropDict>();
+    Formula r = simplify_ltl(f, dict);
+    auto a = translate(r, dict, raw);
+    auto na = translate(Formula::Not(f), dict, raw);
+    ASSERT_TRUE(a.ok() && na.ok()) << ltl::to_string(f);
+    EXPECT_TRUE(is_empty(product(*a.automaton, *na.automaton)))
+        << "seed " << seed << ": " << ltl::to_string(f) << " -> " << ltl::to_string(r);
+    // And the other way: the negation of the simplified formula excludes f.
+    auto nr = translate(Formula::Not(r), dict, raw);
+    auto fa = translate(f, dict, raw);
+    ASSERT_TRUE(nr.ok() && fa.ok());
+    EXPECT_TRUE(is_empty(product(*fa.automaton, *nr.automaton)))
+        << "seed " << seed << ": " << ltl::to_string(f) << " -> " << ltl::to_string(r);
+  }
+}
+
+}  // namespace
+}  // namespace ltlc::automata
