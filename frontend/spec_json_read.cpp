@@ -1,235 +1,20 @@
-#include "frontend/spec_json.h"
-
+// Reading the JSON form of a spec (frontend/spec_json.h).
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "frontend/formula_parse.h"
-#include "frontend/formula_print.h"
+#include "frontend/spec_json.h"
+#include "frontend/spec_params.h"
+#include "frontend/spec_parse.h"
 
 namespace ltlc::spec {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-// ---------------------------------------------------------------- writing
-
-Json point_json(Point p) { return Json::array({p.x, p.y}); }
-
-std::string coordinate_name(const CoordinateRef& c) {
-  return std::string(c.axis == Axis::X ? "x(" : "y(") + c.robot.name + ")";
-}
-
-Json variable_json(const Variable& v) {
-  Json j;
-  switch (v.kind) {
-    case Variable::Kind::Coordinate:
-      j["kind"] = v.coordinate.axis == Axis::X ? "x" : "y";
-      j["robot"] = v.coordinate.robot.name;
-      break;
-    case Variable::Kind::RobotDistance:
-      j["kind"] = "dist";
-      j["robot"] = v.coordinate.robot.name;
-      j["other"] = v.other.name;
-      break;
-    case Variable::Kind::PointDistance:
-      j["kind"] = "dist";
-      j["robot"] = v.coordinate.robot.name;
-      j["point"] = point_json(v.point);
-      break;
-    case Variable::Kind::Timer:
-      j["kind"] = "timer";
-      j["controller"] = v.controller;
-      break;
-  }
-  return j;
-}
-
-// Iterative over the expression tree would be overkill: depth is bounded by
-// the readers (SpecParseOptions::max_depth).
-Json expr_json(const ObserverExpr& e) {
-  Json j;
-  switch (e.kind) {
-    case ObserverExpr::Kind::Constraint: {
-      j["op"] = to_string(e.constraint.op);
-      Json terms = Json::array();
-      for (const Constraint::Term& t : e.constraint.terms) {
-        terms.push_back(
-            Json{{"coefficient", t.coefficient}, {"variable", variable_json(t.variable)}});
-      }
-      j["terms"] = terms;
-      j["constant"] = e.constraint.constant;
-      break;
-    }
-    case ObserverExpr::Kind::Not:
-      j["not"] = expr_json(e.children.at(0));
-      break;
-    case ObserverExpr::Kind::And:
-    case ObserverExpr::Kind::Or: {
-      Json arr = Json::array();
-      for (const ObserverExpr& c : e.children) arr.push_back(expr_json(c));
-      j[e.kind == ObserverExpr::Kind::And ? "and" : "or"] = arr;
-      break;
-    }
-  }
-  return j;
-}
-
-// Like Json::dump(2), but arrays of scalars (points, matrix rows, vectors)
-// stay on one line so that matrices read as matrices.
-void write_compact(const Json& j, std::string& out, int indent) {
-  auto scalar_array = [](const Json& a) {
-    return std::all_of(a.begin(), a.end(), [](const Json& e) { return !e.is_structured(); });
-  };
-  const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
-  if (j.is_object()) {
-    if (j.empty()) {
-      out += "{}";
-      return;
-    }
-    out += "{\n";
-    bool first = true;
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      if (!first) out += ",\n";
-      first = false;
-      out += pad + Json(it.key()).dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace) + ": ";
-      write_compact(it.value(), out, indent + 2);
-    }
-    out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "}";
-  } else if (j.is_array()) {
-    if (j.empty()) {
-      out += "[]";
-    } else if (scalar_array(j)) {
-      out += "[";
-      for (std::size_t i = 0; i < j.size(); ++i) {
-        if (i) out += ", ";
-        out += j[i].dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
-      }
-      out += "]";
-    } else {
-      out += "[\n";
-      for (std::size_t i = 0; i < j.size(); ++i) {
-        if (i) out += ",\n";
-        out += pad;
-        write_compact(j[i], out, indent + 2);
-      }
-      out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "]";
-    }
-  } else {
-    out += j.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
-  }
-}
-
-}  // namespace
-
-std::string spec_to_json(const Spec& s) {
-  Json j;
-  j["format"] = "ltlc-spec";
-  j["version"] = kSpecJsonVersion;
-  j["name"] = s.name;
-  j["workspace"] = Json{{"shape", "disk"},
-                        {"center", point_json(s.workspace.center)},
-                        {"radius", s.workspace.radius}};
-  Json robots = Json::array();
-  for (const Robot& r : s.robots) {
-    robots.push_back(Json{{"name", r.name},
-                          {"radius", r.radius},
-                          {"start", point_json(r.start)},
-                          {"goal", point_json(r.goal)}});
-  }
-  j["robots"] = robots;
-  Json preds = Json::array();
-  for (const Predicate& p : s.predicates)
-    preds.push_back(Json{{"name", p.name}, {"role", to_string(p.role)}});
-  j["predicates"] = preds;
-  const GlobalController& g = s.global;
-  j["global"] = Json{{"predicate", g.predicate},
-                     {"navigation", to_string(g.kind)},
-                     {"k", g.k},
-                     {"lambda", g.lambda},
-                     {"h", g.h},
-                     {"saturation_distance", g.saturation_distance},
-                     {"gain", g.gain},
-                     {"eps1", g.eps1},
-                     {"eps2", g.eps2},
-                     {"eps3", g.eps3}};
-  Json ctrls = Json::array();
-  for (const ControllerLaw& c : s.controllers) {
-    Json cj;
-    cj["predicate"] = c.predicate;
-    Json moves = Json::array();
-    for (const RobotRef& r : c.moves) moves.push_back(r.name);
-    cj["moves"] = moves;
-    cj["gain"] = c.gain;
-    cj["offset_scale"] = c.offset_scale;
-    if (c.form == LawForm::Matrix) {
-      cj["form"] = "matrix";
-      Json a = Json::array();
-      for (std::size_t r = 0; r < c.matrix_rows; ++r) {
-        Json row = Json::array();
-        for (std::size_t col = 0; col < c.matrix_cols && r * c.matrix_cols + col < c.a.size();
-             ++col) {
-          row.push_back(c.a[r * c.matrix_cols + col]);
-        }
-        a.push_back(row);
-      }
-      cj["A"] = a;
-      cj["B"] = c.b;
-    } else if (c.form == LawForm::Equations) {
-      cj["form"] = "equations";
-      Json eqs = Json::array();
-      for (const Equation& e : c.equations) {
-        Json terms = Json::array();
-        for (const Equation::Term& t : e.terms) {
-          terms.push_back(
-              Json{{"coefficient", t.coefficient}, {"coordinate", coordinate_name(t.coordinate)}});
-        }
-        eqs.push_back(Json{{"text", to_string(e)}, {"terms", terms}, {"constant", e.constant}});
-      }
-      cj["equations"] = eqs;
-    } else {
-      cj["form"] = "none";
-    }
-    // Resolved rows over the stacked state (informational; not read back):
-    // row r of `A` drives stacked coordinate `coordinates[r]`.
-    Json coords = Json::array(), ra = Json::array(), rb = Json::array();
-    std::size_t n = s.dimension();
-    for (std::size_t r = 0; r < c.row_coordinates.size(); ++r) {
-      coords.push_back(c.row_coordinates[r]);
-      Json row = Json::array();
-      for (std::size_t col = 0; col < n && r * n + col < c.rows_a.size(); ++col) {
-        row.push_back(c.rows_a[r * n + col]);
-      }
-      ra.push_back(row);
-      rb.push_back(r < c.rows_b.size() ? c.rows_b[r] : 0.0);
-    }
-    cj["rows"] = Json{{"coordinates", coords}, {"A", ra}, {"B", rb}};
-    ctrls.push_back(cj);
-  }
-  j["controllers"] = ctrls;
-  Json obs = Json::array();
-  for (const Observer& o : s.observers) {
-    obs.push_back(
-        Json{{"predicate", o.predicate}, {"text", to_string(o.expr)}, {"expr", expr_json(o.expr)}});
-  }
-  j["observers"] = obs;
-  j["simulation"] = Json{{"sampling_period", s.sim.sampling_period},
-                         {"horizon", s.sim.horizon},
-                         {"rtol", s.sim.rtol},
-                         {"atol", s.sim.atol},
-                         {"goal_tolerance", s.sim.goal_tolerance}};
-  j["formula"] = ltl::to_string(s.formula);
-  j["task"] = ltl::to_string(s.task);
-  std::string out;
-  write_compact(j, out, 0);
-  return out;
-}
-
-// ---------------------------------------------------------------- reading
-
-namespace {
 
 // Note [json spans]: nlohmann-json does not keep source positions, so a small
 // scanner of our own maps every JSON pointer ("/robots/0/radius") to the byte
@@ -467,23 +252,7 @@ class JsonReader {
       for (const Predicate& p : s.predicates) {
         if (p.role == Role::Global && p.name == gc.predicate) gc.range = p.range;
       }
-      std::string kind;
-      if (string_field(*g, "/global", "navigation", kind, false)) {
-        if (auto k = navigation_kind_from_string(kind))
-          gc.kind = *k;
-        else
-          schema("/global/navigation",
-                 "unknown navigation kind \"" + kind +
-                     "\"; expected \"normalized\", \"printed\" or \"pairwise\"");
-      }
-      static const char* const kNames[] = {"k",    "lambda", "h",    "saturation_distance",
-                                           "gain", "eps1",   "eps2", "eps3"};
-      double* fields[] = {&gc.k,    &gc.lambda, &gc.h,    &gc.saturation_distance,
-                          &gc.gain, &gc.eps1,   &gc.eps2, &gc.eps3};
-      for (std::size_t i = 0; i < 8; ++i) {
-        number_field(*g, "/global", kNames[i], *fields[i], false);
-        gc.value_ranges.set(kNames[i], at(std::string("/global/") + kNames[i]));
-      }
+      parameters(*g, "/global", ParamBlock::Global, gc);
     }
     if (const Json* cs = array_field(root, "", "controllers", false)) {
       for (std::size_t i = 0; i < cs->size(); ++i) {
@@ -517,14 +286,7 @@ class JsonReader {
     }
     if (const Json* sim = object_field(root, "", "simulation", false)) {
       s.sim.range = at("/simulation");
-      static const char* const kNames[] = {"sampling_period", "horizon", "rtol", "atol",
-                                           "goal_tolerance"};
-      double* fields[] = {&s.sim.sampling_period, &s.sim.horizon, &s.sim.rtol, &s.sim.atol,
-                          &s.sim.goal_tolerance};
-      for (std::size_t i = 0; i < 5; ++i) {
-        number_field(*sim, "/simulation", kNames[i], *fields[i], false);
-        s.sim.value_ranges.set(kNames[i], at(std::string("/simulation/") + kNames[i]));
-      }
+      parameters(*sim, "/simulation", ParamBlock::Simulation, s.sim);
     }
     std::vector<ltl::ApOccurrence> aps;
     bool formula_ok = false;
@@ -537,6 +299,36 @@ class JsonReader {
   }
 
  private:
+  // The optional parameters of block `b` (frontend/spec_params.h) in object
+  // `obj` at JSON pointer `ptr`, with the range of each value.
+  template <class Owner>
+  void parameters(const Json& obj, const std::string& ptr, ParamBlock b, Owner& o) {
+    for (const ParamInfo* p : parameters_of(b)) {
+      const std::string key(p->name);
+      if constexpr (std::is_same_v<Owner, GlobalController>) {
+        if (p->domain == ParamDomain::Navigation) {
+          std::string kind;
+          if (!string_field(obj, ptr, key.c_str(), kind, false)) continue;
+          if (auto k = navigation_kind_from_string(kind)) {
+            o.*p->kind = *k;
+          } else {
+            std::string expected;
+            const std::vector<std::string> choices = parameter_choices(*p);
+            for (std::size_t i = 0; i < choices.size(); ++i) {
+              if (i) expected += i + 1 == choices.size() ? " or " : ", ";
+              expected += "\"" + choices[i] + "\"";
+            }
+            schema(ptr + "/" + key, "unknown " + std::string(p->meaning) + " \"" + kind +
+                                        "\"; expected " + expected);
+          }
+          continue;
+        }
+      }
+      number_field(obj, ptr, key.c_str(), number_of(*p, o), false);
+      o.value_ranges.set(p->name, at(ptr + "/" + key));
+    }
+  }
+
   SourceRange at(const std::string& ptr) const {
     if (auto sp = spans_.find(ptr)) return {file_, sp->first, sp->second};
     // The closest enclosing value that exists.
@@ -654,10 +446,7 @@ class JsonReader {
       }
       c.value_ranges.set("moves", at(p + "/moves"));
     }
-    number_field(cj, p, "gain", c.gain, false);
-    c.value_ranges.set("gain", at(p + "/gain"));
-    number_field(cj, p, "offset_scale", c.offset_scale, false);
-    c.value_ranges.set("offset_scale", at(p + "/offset_scale"));
+    parameters(cj, p, ParamBlock::Controller, c);
     std::string form;
     string_field(cj, p, "form", form, true);
     if (form == "matrix") {
@@ -906,6 +695,17 @@ std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file
     diags.error("json-schema", {file, 0, 0}, std::string("malformed spec JSON: ") + e.what());
     return std::nullopt;
   }
+}
+
+std::optional<Spec> read_spec(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags,
+                              const SpecParseOptions& opt) {
+  if (!file) throw InvalidArgument("read_spec: null file");
+  const std::string& name = file->name();
+  const std::string& t = file->text();
+  std::size_t first = t.find_first_not_of(" \t\r\n");
+  bool json = (name.size() >= 5 && name.compare(name.size() - 5, 5, ".json") == 0) ||
+              (first != std::string::npos && t[first] == '{');
+  return json ? spec_from_json(file, diags, opt) : parse_spec(file, diags, opt);
 }
 
 }  // namespace ltlc::spec
