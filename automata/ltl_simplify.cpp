@@ -222,6 +222,10 @@ Formula group(const Formula& f) {
 constexpr std::size_t kMaxPairwiseOperands = 16;
 // Recursion bound of the syntactic implication check.
 constexpr int kMaxImplicationDepth = 24;
+// Containment checks translate both formulas: only small ones, a bounded
+// number of times per rewriting.
+constexpr std::size_t kMaxContainmentSize = 40;
+constexpr int kMaxContainmentChecks = 400;
 
 }  // namespace
 
@@ -231,9 +235,31 @@ struct LtlSimplifier::Impl {
       : dict_(std::move(dict)), opt_(opt) {}
 
   Formula run(const Formula& f) { return simp(ltl::to_nnf(f)); }
-  bool implies(const Formula& f, const Formula& g) { return imp(f, g, 0); }
+  // Syntactically, else by the containment oracle (small formulas).
+  bool implies(const Formula& f, const Formula& g) {
+    if (imp(f, g, 0)) return true;
+    return contained(f, g);
+  }
+  bool implies_syntactically(const Formula& f, const Formula& g) { return imp(f, g, 0); }
 
  private:
+  bool contained(const Formula& f, const Formula& g) {
+    if (!opt_.contained || f.tree_size() > kMaxContainmentSize ||
+        g.tree_size() > kMaxContainmentSize)
+      return false;
+    auto key = std::make_pair(f.id(), g.id());
+    auto it = lcc_memo_.find(key);
+    if (it != lcc_memo_.end()) return it->second;
+    if (lcc_checks_ >= kMaxContainmentChecks) return false;
+    ++lcc_checks_;
+    keep_.push_back(f);
+    keep_.push_back(g);
+    bool r = opt_.contained(f, g);
+    lcc_memo_.emplace(key, r);
+    return r;
+  }
+  bool equivalent(const Formula& f, const Formula& g) { return contained(f, g) && contained(g, f); }
+
   // ---- negation normal form of a negation ----
   Formula neg(const Formula& f) {
     auto it = neg_memo_.find(f.id());
@@ -510,12 +536,14 @@ struct LtlSimplifier::Impl {
     // X q = q for suspendable q (which covers X F G a = F G a, X G F a = G F a).
     if (opt_.event_univ && suspendable(a)) return a;
     if (a.is_false()) return a;
+    if (opt_.implications && equivalent(f, a)) return a;  // X a = a (by containment)
     return f;
   }
 
   Formula rule_f(const Formula& f) {
     const Formula& a = f[0];
-    if (opt_.event_univ && a.is_eventual()) return a;  // F e = e
+    if (opt_.event_univ && a.is_eventual()) return a;    // F e = e
+    if (opt_.implications && contained(f, a)) return a;  // F a = a when F a => a
     if (!opt_.basics) return f;
     switch (a.op()) {
       case Op::Until:
@@ -586,7 +614,8 @@ struct LtlSimplifier::Impl {
 
   Formula rule_g(const Formula& f) {
     const Formula& a = f[0];
-    if (opt_.event_univ && a.is_universal()) return a;  // G u = u
+    if (opt_.event_univ && a.is_universal()) return a;   // G u = u
+    if (opt_.implications && contained(a, f)) return a;  // G a = a when a => G a
     if (!opt_.basics) return f;
     switch (a.op()) {
       case Op::Release:
@@ -692,6 +721,13 @@ struct LtlSimplifier::Impl {
     if (opt_.event_univ && b.is_eventual()) return b;  // f U e = e
     if (opt_.basics) {
       if (a.is(Op::Next) && b.is(Op::Next)) return X(U(a[0], b[0]));
+      // (X f) U b = b | X(b M f) for Boolean b: the X moves out.  With
+      // (X f) W b = b | X(b R f), (X f) M b = b & X(b U f) and
+      // (X f) R b = b & X(b W f), from the one-step expansions (e.g.
+      // g = (X f) R b = b & X(f | g), so X's operand is f | (b & X(...)),
+      // i.e. b W f).  Spot applies them by default although they may
+      // enlarge the formula.
+      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean()) return Or({b, X(M(b, a[0]))});
       if (b == G(a)) return b;  // f U G f = G f
       if (b.is(Op::Or) && contains(b.children(), G(a))) {
         // f U (g | G f) = f W g
@@ -739,8 +775,16 @@ struct LtlSimplifier::Impl {
   Formula rule_w(const Formula& f) {
     const Formula &a = f[0], &b = f[1];
     if (opt_.event_univ && a.is_universal()) return Or({a, b});  // u W g = u | g
+    // e1 W e2 = G e1 | e2 for pure eventualities (f U e = e).  (The same
+    // holds for any f, but keeping f W e as one obligation gives smaller
+    // automata: F(p2 & X(p2 W F!p1)) has 4 states, its G-split form 5.)
+    if (opt_.event_univ && b.is_eventual() &&
+        ((opt_.join_eventualities && a.is_eventual()) || opt_.split_weak_until))
+      return Or({G(a), b});
     if (opt_.basics) {
       if (a.is(Op::Next) && b.is(Op::Next)) return X(W(a[0], b[0]));
+      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean())
+        return Or({b, X(R(b, a[0]))});  // (X f) W b
       if (b == G(a)) return b;
       if (b.is(Op::Or) && contains(b.children(), G(a))) {
         std::vector<Formula> rest;
@@ -780,7 +824,9 @@ struct LtlSimplifier::Impl {
     if (opt_.event_univ && b.is_universal()) return b;  // f R u = u
     if (opt_.basics) {
       if (a.is(Op::Next) && b.is(Op::Next)) return X(R(a[0], b[0]));
-      if (b == F(a)) return b;  // f R F f = F f
+      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean())
+        return And({b, X(W(b, a[0]))});  // (X f) R b
+      if (b == F(a)) return b;           // f R F f = F f
       if (b.is(Op::And) && contains(b.children(), F(a))) {
         // f R (g & F f) = f M g
         std::vector<Formula> rest;
@@ -821,8 +867,15 @@ struct LtlSimplifier::Impl {
   Formula rule_m(const Formula& f) {
     const Formula &a = f[0], &b = f[1];
     if (opt_.event_univ && a.is_eventual()) return And({a, b});  // e M g = e & g
+    // u1 M u2 = F u1 & u2 for purely universal formulas (dual of the rule
+    // for W).
+    if (opt_.event_univ && b.is_universal() &&
+        ((opt_.join_eventualities && a.is_universal()) || opt_.split_weak_until))
+      return And({F(a), b});
     if (opt_.basics) {
       if (a.is(Op::Next) && b.is(Op::Next)) return X(M(a[0], b[0]));
+      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean())
+        return And({b, X(U(b, a[0]))});  // (X f) M b
       if (b == F(a)) return b;
       if (b.is(Op::And) && contains(b.children(), F(a))) {
         std::vector<Formula> rest;
@@ -996,6 +1049,23 @@ struct LtlSimplifier::Impl {
       }
     }
     if (opt_.event_univ) {
+      // F f1 | ... | F fn | q1 | ... = F(f1 | ... | fn | q1 | ...) when
+      // there are no other operands (suspendable q: F q = q).
+      bool all_f_or_q = true, any_f = false, any_q = false;
+      for (const Formula& c : cs) {
+        if (c.is(Op::Eventually) && !suspendable(c))
+          any_f = true;
+        else if (suspendable(c))
+          any_q = true;
+        else
+          all_f_or_q = false;
+      }
+      if (opt_.join_eventualities && all_f_or_q && any_f && any_q) {
+        std::vector<Formula> inner;
+        for (const Formula& c : cs)
+          inner.push_back(c.is(Op::Eventually) && !suspendable(c) ? c[0] : c);
+        return F(Or(std::move(inner)));
+      }
       // F(u) | q = F(u | q) for a purely universal u and suspendable q.
       for (std::size_t i = 0; i < cs.size(); ++i) {
         if (!cs[i].is(Op::Eventually) || !cs[i][0].is_universal()) continue;
@@ -1052,7 +1122,8 @@ struct LtlSimplifier::Impl {
   LtlSimplifyOptions opt_;
   std::unordered_map<std::size_t, Formula> memo_, neg_memo_;
   std::unordered_map<std::size_t, bdd> bdd_memo_;
-  std::map<std::pair<std::size_t, std::size_t>, bool> imp_memo_;
+  std::map<std::pair<std::size_t, std::size_t>, bool> imp_memo_, lcc_memo_;
+  int lcc_checks_ = 0;
   std::vector<Formula> keep_;  // keeps the memo keys' nodes (and so their ids) alive
   int nesting_ = 0;
 };
@@ -1063,7 +1134,9 @@ LtlSimplifier::LtlSimplifier(std::shared_ptr<PropDict> dict, const LtlSimplifyOp
 }
 LtlSimplifier::~LtlSimplifier() = default;
 Formula LtlSimplifier::simplify(const Formula& f) { return impl_->run(f); }
-bool LtlSimplifier::implies(const Formula& f, const Formula& g) { return impl_->implies(f, g); }
+bool LtlSimplifier::implies(const Formula& f, const Formula& g) {
+  return impl_->implies_syntactically(f, g);
+}
 
 Formula simplify_ltl(const Formula& f, const std::shared_ptr<PropDict>& dict,
                      const LtlSimplifyOptions& opt) {

@@ -9,6 +9,7 @@
 /// (TR 2003) and Babiak et al. (TACAS 2012).  Implications are proved
 /// syntactically (Somenzi & Bloem's rules, extended), Boolean ones with BDDs.
 
+#include <functional>
 #include <memory>
 
 #include "automata/automaton.h"
@@ -24,6 +25,24 @@ struct LtlSimplifyOptions {
   bool event_univ = true;
   /// Rules that need f => g (a & b = a if a => b, a U b = F b if !a => b, ...).
   bool implications = true;
+  /// Also rewrite f W e = G f | e for any f when e is a pure eventuality, and
+  /// f M u = F f & u when u is purely universal (by default only when both
+  /// operands are): one obligation becomes two, which is smaller for some
+  /// formulas and larger for others (translate() tries both).
+  bool split_weak_until = false;
+  /// e1 W e2 = G e1 | e2 for pure eventualities, its dual u1 M u2 = F u1 & u2,
+  /// and F f1 | ... | F fn | q1 | ... = F(f1 | ... | fn | q1 | ...) for
+  /// suspendable q: smaller on most formulas, not on all.
+  bool join_eventualities = true;
+  /// The rules that move X out of U, W, R, M with a Boolean right operand
+  /// ((X f) U b = b | X(b M f), ...), which may enlarge the formula.
+  bool lift_next = true;
+  /// Language containment checks (Tauriainen, TR 2003; Spot's "containment
+  /// checks"): when set, f => g is also proved by this oracle, which must
+  /// answer true only if L(f) ⊆ L(g) (both in negation normal form), and X f,
+  /// F f, G f are replaced by f when equivalent.  Used on small formulas
+  /// only (kMaxContainmentSize nodes), at most kMaxContainmentChecks times.
+  std::function<bool(const ltl::Formula&, const ltl::Formula&)> contained;
 };
 
 /// A rewriter with its caches; one per translation (formulas are

@@ -481,7 +481,8 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
 // least the same marks (backwards along the relation, which ends in an
 // initial state by the first condition), and König's lemma gives one
 // infinite run with all of those prefixes.
-Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_states) {
+Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_states,
+                                     bool prune_edges) {
   const std::size_t n = aut.num_states();
   if (n <= 1 || n > max_states) return aut;
   const double edges = static_cast<double>(aut.num_edges());
@@ -497,7 +498,6 @@ Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_state
       if (cls[t] == ~std::size_t{0} && sim[s][t] && sim[t][s]) cls[t] = k;
     ++k;
   }
-  if (k == n) return aut;
   std::vector<StateId> rep(k, ~StateId{0});
   for (StateId s = 0; s < n; ++s)
     if (rep[cls[s]] == ~StateId{0}) rep[cls[s]] = s;
@@ -518,13 +518,43 @@ Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_state
     }
   }
   for (StateId s : aut.initial_states()) res.add_initial(static_cast<StateId>(cls[s]));
+  // Edges between classes, parallel ones merged, grouped by destination.
+  std::map<std::tuple<StateId, StateId, AccMarks>, bdd> merged;
   for (StateId s = 0; s < n; ++s)
     for (EdgeId e : aut.out(s)) {
       const Edge& ed = aut.edge(e);
       if (ed.cond == bddfalse) continue;
-      res.new_edge(static_cast<StateId>(cls[s]), static_cast<StateId>(cls[ed.dst]), ed.cond,
-                   ed.acc);
+      bdd& g = merged[{static_cast<StateId>(cls[ed.dst]), static_cast<StateId>(cls[s]), ed.acc}];
+      g = g.id() == bddfalse.id() ? ed.cond : (g | ed.cond);
     }
+  // Little brothers, backward: an edge x1 -(a, m1)-> d loses the letters
+  // of any edge x2 -(a, m2)-> d with x1 <= x2 and m2 ⊇ m1: a run through
+  // the first can take the second instead, after a prefix into x2 with at
+  // least the marks of its prefix into x1 (only a finite prefix changes).
+  // The order on (class, marks) is strict on distinct pairs, so every
+  // letter keeps its maximal edges.
+  bool pruned_any = false;
+  std::vector<std::tuple<StateId, StateId, AccMarks, bdd>> kept;  // src, dst, marks, guard
+  for (auto it = merged.begin(); it != merged.end();) {
+    const StateId d = std::get<0>(it->first);
+    auto end = it;
+    while (end != merged.end() && std::get<0>(end->first) == d) ++end;
+    for (auto a = it; a != end; ++a) {
+      const auto& [d1, x1, m1] = a->first;
+      bdd dominated = bddfalse;
+      for (auto b = it; b != end; ++b) {
+        if (a == b) continue;
+        const auto& [d2, x2, m2] = b->first;
+        if (prune_edges && sim[rep[x1]][rep[x2]] && (m1 & ~m2) == 0) dominated |= b->second;
+      }
+      bdd keep = a->second & !dominated;
+      if (keep != a->second) pruned_any = true;
+      if (keep != bddfalse) kept.emplace_back(x1, d1, m1, keep);
+    }
+    it = end;
+  }
+  if (k == n && !pruned_any) return aut;
+  for (auto& [x, d, m, g] : kept) res.new_edge(x, d, g, m);
   return merge_parallel_edges(res);
 }
 
@@ -628,7 +658,7 @@ Automaton canonical(const Automaton& aut) {
 // Automata above this size only get the bisimulation quotient.
 constexpr std::size_t kSimulationLimit = 4096;
 
-Automaton simplify(const Automaton& aut) {
+Automaton simplify(const Automaton& aut, bool backward_pruning) {
   Automaton cur = aut;
   for (int round = 0; round < 16; ++round) {
     std::size_t ns = cur.num_states(), ne = cur.num_edges();
@@ -638,7 +668,7 @@ Automaton simplify(const Automaton& aut) {
     // size and work limits).
     cur = merge_bisimilar(delay_branching(prune(cur)));
     cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
-    cur = merge_parallel_edges(reduce_backward_simulation(cur, kSimulationLimit));
+    cur = merge_parallel_edges(reduce_backward_simulation(cur, kSimulationLimit, backward_pruning));
     if (cur.num_states() == ns && cur.num_edges() == ne && cur.num_acc_sets() == na) break;
   }
   return canonical(cur);

@@ -46,9 +46,12 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states 
 /// Quotient by backward direct simulation equivalence (Note [backward
 /// simulation]): states whose incoming edges match each other, letter by
 /// letter with at least the same marks, from backward-similar sources, are
-/// merged with all their outgoing edges.  Same language; automata with
-/// more than `max_states` states are returned unchanged.
-Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_states = 2048);
+/// merged with all their outgoing edges.  With `prune_edges`, an edge
+/// x1 -(a, m1)-> d also loses the letters of an edge x2 -(a, m2)-> d with
+/// x1 <= x2 and m2 ⊇ m1 (backward little brothers).  Same language;
+/// automata with more than `max_states` states are returned unchanged.
+Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_states = 2048,
+                                     bool prune_edges = true);
 
 /// Merges the two targets of a state's two edges with equal label and marks
 /// when no other edge enters them (Note [delayed branching]).  Same language.
@@ -62,8 +65,11 @@ Automaton canonical(const Automaton& aut);
 /// prune, delay_branching, merge_bisimilar, reduce_direct_simulation and
 /// reduce_backward_simulation (within their limits) and
 /// merge_parallel_edges iterated until the number
-/// of states and edges no longer changes, then canonical.
-Automaton simplify(const Automaton& aut);
+/// of states and edges no longer changes, then canonical.  `backward_pruning`
+/// is reduce_backward_simulation's `prune_edges`: it removes edges, which
+/// usually lets later rounds merge more, but not always (translate() tries
+/// both on small formulas).
+Automaton simplify(const Automaton& aut, bool backward_pruning = true);
 
 /// True if every SCC is homogeneous (a "weak" automaton, Dax et al. 2007):
 /// either every internal edge carries all acceptance sets (every cycle

@@ -528,10 +528,10 @@ namespace {
 // larger: products of deterministic parts stay small.
 std::optional<Automaton> part_in_context(const Formula& part, const Automaton& context,
                                          const std::shared_ptr<PropDict>& dict,
-                                         std::size_t max_states) {
+                                         std::size_t max_states, bool backward_pruning) {
   Tableau t(dict, max_states, false);
   if (t.build_in_context(part, part, context) != TableauError::None) return std::nullopt;
-  Automaton a = simplify(t.product());
+  Automaton a = simplify(t.product(), backward_pruning);
   if (a.num_acc_sets() == 0) {
     auto det = determinize_safety(a, std::min<std::size_t>(max_states, kSmallBudget));
     if (det && det->num_states() <= a.num_states()) {
@@ -581,7 +581,7 @@ int conjunct_rank(const Formula& f) {
 // intermediate product exceeds `max_states` or 32 acceptance sets.
 std::optional<Automaton> translate_conjunction(const Formula& prepared, const Formula& original,
                                                const std::shared_ptr<PropDict>& dict,
-                                               std::size_t max_states) {
+                                               std::size_t max_states, bool backward_pruning) {
   std::vector<Formula> parts = prepared.children();
   std::vector<std::tuple<int, std::size_t, std::size_t, std::size_t>> key;
   for (std::size_t i = 0; i < parts.size(); ++i)
@@ -601,7 +601,7 @@ std::optional<Automaton> translate_conjunction(const Formula& prepared, const Fo
     acc = std::move(top);
   }
   for (const Formula& p : parts) {
-    acc = part_in_context(p, *acc, dict, max_states);
+    acc = part_in_context(p, *acc, dict, max_states, backward_pruning);
     if (!acc) return std::nullopt;
   }
   // The formula's proposition order (the product lists the parts' ones).
@@ -615,6 +615,84 @@ std::optional<Automaton> translate_conjunction(const Formula& prepared, const Fo
   for (StateId s : acc->initial_states()) out.add_initial(s);
   for (const Edge& e : acc->edges()) out.new_edge(e.src, e.dst, e.cond, e.acc);
   return canonical(out);
+}
+
+}  // namespace
+
+namespace {
+
+// Note [containment checks]: the rewriting may ask whether L(f) ⊆ L(g)
+// for small subformulas; the answer is the emptiness of A(f) x A(!g),
+// both the pruned, unrewritten tableaux (cached per formula).  A tableau
+// over its budget answers "unknown", which the rules read as false.
+class ContainmentOracle {
+ public:
+  explicit ContainmentOracle(std::shared_ptr<PropDict> dict) : dict_(std::move(dict)) {}
+  bool operator()(const Formula& f, const Formula& g) {
+    const Automaton* a = automaton(f);
+    const Automaton* ng = a ? automaton(ltl::to_nnf(Formula::Not(g))) : nullptr;
+    if (!a || !ng || a->num_acc_sets() + ng->num_acc_sets() > kMaxAccSets) return false;
+    return is_empty(product(*a, *ng));
+  }
+
+ private:
+  static constexpr std::size_t kBudget = 256;
+  const Automaton* automaton(const Formula& f) {
+    auto it = cache_.find(f);
+    if (it != cache_.end()) return it->second ? &*it->second : nullptr;
+    Tableau t(dict_, kBudget, false);
+    std::optional<Automaton> a;
+    if (t.build(f, &f) == TableauError::None) a = prune(t.automaton());
+    auto [pos, fresh] = cache_.emplace(f, std::move(a));
+    (void)fresh;
+    return pos->second ? &*pos->second : nullptr;
+  }
+  std::shared_ptr<PropDict> dict_;
+  std::unordered_map<Formula, std::optional<Automaton>> cache_;
+};
+
+}  // namespace
+
+namespace {
+
+// Formulas up to this size are translated from every rewriting variant.
+constexpr std::size_t kMaxVariantSize = 60;
+
+struct TgbaCandidate {
+  std::optional<Automaton> aut;
+  TableauError error = TableauError::None;
+  bool composed = false;
+};
+
+// The simplified TGBA of `prepared` (a rewritten form of `f`): the smaller
+// of the tableau of the whole formula and, for a conjunction, its
+// part-by-part translation (Note [conjunctions]).
+TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
+                         const std::shared_ptr<PropDict>& dict, const TranslateOptions& opt,
+                         bool backward_pruning) {
+  TgbaCandidate out;
+  std::optional<Automaton> composed;
+  if (opt.simplify && prepared.is(Op::And))
+    composed = translate_conjunction(prepared, f, dict, opt.max_states, backward_pruning);
+  // (The tableau of the whole formula is rarely smaller once it has
+  // explored four times as many states: simplification merges, and the
+  // product already removed what cannot reach acceptance.)
+  const std::size_t tableau_budget =
+      composed ? std::min(opt.max_states, 64 + 4 * composed->num_states()) : opt.max_states;
+  Tableau t(dict, tableau_budget, opt.rewrite);
+  std::optional<Automaton> whole;
+  TableauError err = t.build(f, &prepared);
+  if (err == TableauError::None)
+    whole = opt.simplify ? simplify(t.automaton(), backward_pruning) : canonical(t.automaton());
+  else if (!composed) {
+    out.error = err;
+    return out;
+  }
+  out.composed = composed && (!whole || composed->num_states() < whole->num_states() ||
+                              (composed->num_states() == whole->num_states() &&
+                               composed->num_edges() < whole->num_edges()));
+  out.aut = out.composed ? std::move(composed) : std::move(whole);
+  return out;
 }
 
 }  // namespace
@@ -653,40 +731,73 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     // else interns them (the rewriting does, for its BDDs): guards print in
     // that order.
     for (const std::string& ap : f.atomic_propositions()) dict->intern(ap);
-    const Formula prepared = opt.rewrite ? LtlSimplifier(dict).simplify(f) : ltl::to_nnf(f);
-    // A conjunction is also translated part by part (Note [conjunctions]);
-    // the tableau of the whole formula then only has to beat it, within a
-    // budget scaled to it.
-    std::optional<Automaton> composed;
-    if (opt.simplify && prepared.is(Op::And))
-      composed = translate_conjunction(prepared, f, dict, opt.max_states);
-    // (The tableau of the whole formula is rarely smaller once it has
-    // explored four times as many states: simplification merges, and the
-    // product already removed what cannot reach acceptance.)
-    const std::size_t tableau_budget =
-        composed ? std::min(opt.max_states, 64 + 4 * composed->num_states()) : opt.max_states;
-    Tableau t(dict, tableau_budget, opt.rewrite);
-    std::optional<Automaton> whole;
-    switch (t.build(f, &prepared)) {
+    // Note [rewriting variants]: rules that pay off on some formulas cost
+    // a state on others (f W e = G f | e: one obligation or two), so small
+    // formulas are translated from each variant of the rewriting and the
+    // smallest automaton is kept.
+    ContainmentOracle oracle(dict);
+    struct Variant {
+      Formula prepared;
+      bool backward_pruning;
+    };
+    std::vector<Variant> candidates;
+    if (opt.rewrite) {
+      LtlSimplifyOptions rewriting;
+      rewriting.contained = [&oracle](const Formula& a, const Formula& b) { return oracle(a, b); };
+      candidates.push_back({LtlSimplifier(dict, rewriting).simplify(f), true});
+      if (f.tree_size() <= kMaxVariantSize) {
+        auto add = [&](const LtlSimplifyOptions& o, bool backward_pruning) {
+          Formula v = LtlSimplifier(dict, o).simplify(f);
+          for (const Variant& c : candidates)
+            if (c.prepared == v && c.backward_pruning == backward_pruning) return;
+          candidates.push_back({v, backward_pruning});
+        };
+        LtlSimplifyOptions split = rewriting;
+        split.split_weak_until = true;
+        add(split, true);
+        // The rewriting without containment checks, without moving X out
+        // of U/W/R/M and without joining eventualities, and the automaton
+        // simplification without backward little brothers: each of those
+        // enlarges some formula's automaton (!F((p4 -> (F(G(p0 | p1) M
+        // Gp1) W 0)) W (0 R Gp3)): 2 states without the rewriting rules,
+        // 3 with them), so small formulas never lose by them.
+        LtlSimplifyOptions plain;
+        plain.lift_next = false;
+        plain.join_eventualities = false;
+        add(plain, true);
+        add(plain, false);
+      }
+    } else {
+      candidates.push_back({ltl::to_nnf(f), true});
+    }
+    std::optional<TgbaCandidate> best;
+    for (const Variant& v : candidates) {
+      TgbaCandidate c = build_tgba(f, v.prepared, dict, opt, v.backward_pruning);
+      if (c.error != TableauError::None) {
+        if (!best) best = std::move(c);
+        continue;
+      }
+      if (!best || best->error != TableauError::None ||
+          c.aut->num_states() < best->aut->num_states() ||
+          (c.aut->num_states() == best->aut->num_states() &&
+           c.aut->num_edges() < best->aut->num_edges()))
+        best = std::move(c);
+    }
+    switch (best->error) {
       case TableauError::None:
-        whole = opt.simplify ? simplify(t.automaton()) : canonical(t.automaton());
         break;
       case TableauError::TooManyStates:
-        if (composed) break;
         fail(res, TranslateStatus::TooManyStates,
              "the automaton of '" + text + "' has more than " + std::to_string(opt.max_states) +
                  " states (raise --max-states)");
         return res;
       case TableauError::TooManyAccSets:
-        if (composed) break;
         fail(res, TranslateStatus::TooManyAccSets,
              "'" + text + "' has more than 32 eventualities (U, F, M subformulas)");
         return res;
     }
-    const bool use_composed = composed && (!whole || composed->num_states() < whole->num_states() ||
-                                           (composed->num_states() == whole->num_states() &&
-                                            composed->num_edges() < whole->num_edges()));
-    Automaton tgba = use_composed ? std::move(*composed) : std::move(*whole);
+    const bool use_composed = best->composed;
+    Automaton tgba = std::move(*best->aut);
     res.method = use_composed ? "tableau of each conjunct, product" : "tableau";
     Automaton out = tgba;
     const ltl::FormulaClass cls = f.syntactic_class();

@@ -94,6 +94,67 @@ TEST(SimplifyLtl, PreservesMeaningOnRandomLassos) {
   EXPECT_GT(changed, 1500);  // the rules fire, not only the identity
 }
 
+// The optional rules, each derived by hand from the one-step expansions
+// (docs/automata.md, "Formula rewriting").
+TEST(SimplifyLtl, OptionalRules) {
+  auto with = [](std::string_view s, const LtlSimplifyOptions& o) {
+    auto dict = std::make_shared<PropDict>();
+    return ltl::to_string(simplify_ltl(ltl::parse_formula_or_throw(s), dict, o));
+  };
+  LtlSimplifyOptions def, plain, split;
+  plain.lift_next = false;
+  plain.join_eventualities = false;
+  split.split_weak_until = true;
+  EXPECT_EQ(with("(X a) U b", def), nnf("b | X(b M a)"));
+  EXPECT_EQ(with("(X a) U b", plain), nnf("X a U b"));
+  EXPECT_EQ(with("(X a) R b", def), nnf("b & X(b W a)"));
+  // G F a | F b, then F(GF a | b) as F q = q for the suspendable G F a.
+  EXPECT_EQ(with("F a W F b", def), nnf("F(b | G F a)"));
+  EXPECT_EQ(with("F a W F b", plain), nnf("F a W F b"));
+  EXPECT_EQ(with("a W F b", def), nnf("a W F b"));
+  EXPECT_EQ(with("a W F b", split), nnf("G a | F b"));
+  EXPECT_EQ(with("a M G b", split), nnf("F a & G b"));
+}
+
+// Every rewriting variant that translate() tries, including the rules
+// that ask a containment oracle (here: emptiness of the product of the
+// unrewritten translations of f and !g), keeps the meaning.
+TEST(SimplifyLtl, VariantsPreserveMeaningOnRandomLassos) {
+  const std::uint64_t seed = testing::base_seed(20261218);
+  std::mt19937_64 rng(seed);
+  TranslateOptions raw;
+  raw.determinism = Determinism::Nondeterministic;
+  raw.rewrite = false;
+  int by_oracle = 0;
+  for (int i = 0; i < 1500; ++i) {
+    Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 14), 3);
+    auto dict = std::make_shared<PropDict>();
+    LtlSimplifyOptions plain, split, oracle;
+    plain.lift_next = false;
+    plain.join_eventualities = false;
+    split.split_weak_until = true;
+    oracle.contained = [&](const Formula& a, const Formula& b) {
+      auto ta = translate(a, dict, raw);
+      auto tnb = translate(Formula::Not(b), dict, raw);
+      return ta.ok() && tnb.ok() && is_empty(product(*ta.automaton, *tnb.automaton));
+    };
+    const Formula without = simplify_ltl(f, dict);
+    std::vector<Formula> variants = {simplify_ltl(f, dict, plain), simplify_ltl(f, dict, split),
+                                     simplify_ltl(f, dict, oracle)};
+    if (variants.back() != without) ++by_oracle;
+    for (const Formula& r : variants) {
+      ASSERT_TRUE(r.is_nnf()) << ltl::to_string(f);
+      for (int k = 0; k < 12; ++k) {
+        ltl::Lasso w = testing::random_lasso(rng, 3);
+        ASSERT_EQ(ltl::holds(f, w), ltl::holds(r, w))
+            << "seed " << seed << ": " << ltl::to_string(f) << " rewritten to " << ltl::to_string(r)
+            << " on " << ltl::to_string(w);
+      }
+    }
+  }
+  EXPECT_GT(by_oracle, 10);  // the containment rules fire
+}
+
 TEST(SimplifyLtl, SimplifiedTimesNegationIsEmpty) {
   const std::uint64_t seed = testing::base_seed(1217);
   std::mt19937_64 rng(seed);
