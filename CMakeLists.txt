@@ -49,11 +49,9 @@ include(CMakePackageConfigHelpers)
 set(LTLC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ltlc)
 set(LTLC_EXPORTED_TARGETS ltlc)
 foreach(stage IN ITEMS runtime frontend automata synthesis control verify pipeline)
-  if(TARGET ltlc_${stage})
-    list(APPEND LTLC_EXPORTED_TARGETS ltlc_${stage})
-    install(DIRECTORY ${stage}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ltlc/${stage}
-            FILES_MATCHING PATTERN "*.h")
-  endif()
+  list(APPEND LTLC_EXPORTED_TARGETS ltlc_${stage})
+  install(DIRECTORY ${stage}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ltlc/${stage}
+          FILES_MATCHING PATTERN "*.h")
 endforeach()
 install(TARGETS ${LTLC_EXPORTED_TARGETS} EXPORT ltlcTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

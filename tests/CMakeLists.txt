@@ -22,15 +22,11 @@ function(ltlc_add_test name)
 endfunction()
 
 foreach(stage IN ITEMS runtime frontend automata synthesis control verify pipeline cli codegen)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt")
-    add_subdirectory(${stage})
-  endif()
+  add_subdirectory(${stage})
 endforeach()
 # tests/fuzz replay: the kept fuzzing inputs as regression tests (the
 # fuzzers themselves are built by the top level with LTLC_BUILD_FUZZERS).
 if(NOT LTLC_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/golden/CMakeLists.txt")
-  add_subdirectory(golden)
-endif()
+add_subdirectory(golden)

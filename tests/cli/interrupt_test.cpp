@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 #include <vector>
+#include "tests/support/files.h"
 
 extern char** environ;
 
@@ -30,12 +31,7 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return ltlc::test::read_file(p); }
 
 struct Child {
   pid_t pid = -1;
@@ -92,8 +88,8 @@ std::string slow_formula() {
 TEST(Timeout, StopsWithDiagnosticExitTwoAndNoOutput) {
   fs::path d = fresh_dir("timeout");
   for (bool after_subcommand : {false, true}) {
-    std::vector<std::string> args{"translate", "-f", slow_formula(), "--max-states", "100000000",
-                                  "-o", (d / "x.hoa").string()};
+    std::vector<std::string> args{"translate", "-f", slow_formula(),        "--max-states",
+                                  "100000000", "-o", (d / "x.hoa").string()};
     if (after_subcommand) {
       args.insert(args.begin() + 1, {"--timeout", "0.5"});
     } else {
@@ -111,8 +107,9 @@ TEST(Timeout, StopsWithDiagnosticExitTwoAndNoOutput) {
     EXPECT_TRUE(fs::is_empty(d)) << "files left in " << d;
   }
   // A generous limit changes nothing.
-  Child ok = spawn({"--timeout", "60", "translate", "-f", "G(a -> F b)", "-o", (d / "y.hoa").string()},
-                   d.parent_path() / (d.filename().string() + "-ok.log"));
+  Child ok =
+      spawn({"--timeout", "60", "translate", "-f", "G(a -> F b)", "-o", (d / "y.hoa").string()},
+            d.parent_path() / (d.filename().string() + "-ok.log"));
   EXPECT_EQ(wait_for(ok), 0) << slurp(ok.log);
   EXPECT_NE(slurp(d / "y.hoa").find("--END--"), std::string::npos);
 }
@@ -166,10 +163,9 @@ TEST(Interrupt, SignalWhileAnOutputIsPendingKeepsTheOldFile) {
 // each file is the old version or the complete new one.
 TEST(Interrupt, RunKilledMidwayLeavesOldOrNewFilesOnly) {
   const std::string spec = std::string(LTLC_SOURCE_DIR) + "/specs/loizou2004.ltlc";
-  const std::vector<std::string> files{"automaton.hoa", "nonblocking.hoa", "automaton.dot",
-                                       "delta.json",    "delta.md",        "trace.csv",
-                                       "summary.json",  "figure.svg",      "animation.html",
-                                       "junit.xml"};
+  const std::vector<std::string> files{
+      "automaton.hoa", "nonblocking.hoa", "automaton.dot", "delta.json",     "delta.md",
+      "trace.csv",     "summary.json",    "figure.svg",    "animation.html", "junit.xml"};
   const std::string spec_before = slurp(spec);
   fs::path ref = fresh_dir("ref");
   // The shortest of two complete runs: the stop points below fall inside it
@@ -179,7 +175,8 @@ TEST(Interrupt, RunKilledMidwayLeavesOldOrNewFilesOnly) {
     auto t0 = std::chrono::steady_clock::now();
     Child r = spawn({"run", "-q", spec, "-o", ref.string()}, ref.string() + ".log");
     ASSERT_EQ(wait_for(r), 0) << slurp(r.log);
-    full = std::min(full, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    full = std::min(full,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   int stopped_midway = 0;
   for (int sig : {SIGINT, SIGTERM, SIGKILL}) {

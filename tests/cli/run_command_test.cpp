@@ -11,6 +11,7 @@
 #include <regex>
 #include <sstream>
 #include <vector>
+#include "tests/support/files.h"
 
 namespace {
 
@@ -23,8 +24,8 @@ struct Result {
 
 Result ltlc(const std::string& args) {
   static int calls = 0;
-  fs::path log = fs::temp_directory_path() /
-                 ("ltlc-run-test-" + std::to_string(::getpid()) + "-" + std::to_string(calls++) + ".log");
+  fs::path log = fs::temp_directory_path() / ("ltlc-run-test-" + std::to_string(::getpid()) + "-" +
+                                              std::to_string(calls++) + ".log");
   std::string cmd = std::string(LTLC_BINARY) + " " + args + " > " + log.string() + " 2>&1";
   int rc = std::system(cmd.c_str());
   std::ifstream in(log);
@@ -33,15 +34,11 @@ Result ltlc(const std::string& args) {
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return ltlc::test::read_file(p); }
 
 fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("ltlc-run-test-" + std::to_string(::getpid()) + "-" + name);
+  fs::path d =
+      fs::temp_directory_path() / ("ltlc-run-test-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(d);
   return d;
 }
@@ -54,9 +51,9 @@ TEST(RunCommand, PaperExampleEndToEndIsDeterministic) {
   ASSERT_EQ(ra.status, 0) << ra.out;
   Result rb = ltlc("run -q " + kPaper + " -o " + b.string());
   ASSERT_EQ(rb.status, 0) << rb.out;
-  for (const char* f : {"automaton.hoa", "nonblocking.hoa", "automaton.dot", "delta.json",
-                        "delta.md", "trace.csv", "summary.json", "figure.svg", "animation.html",
-                        "junit.xml"}) {
+  for (const char* f :
+       {"automaton.hoa", "nonblocking.hoa", "automaton.dot", "delta.json", "delta.md", "trace.csv",
+        "summary.json", "figure.svg", "animation.html", "junit.xml"}) {
     ASSERT_TRUE(fs::exists(a / f)) << f;
     if (std::string(f) != "junit.xml") {  // JUnit carries the trace path and timings
       EXPECT_EQ(slurp(a / f), slurp(b / f)) << f << " differs between output folders";
@@ -72,7 +69,8 @@ TEST(RunCommand, PaperExampleEndToEndIsDeterministic) {
 
 TEST(RunCommand, SpecThatMustBeRefinedExitsOne) {
   fs::path d = fresh_dir("refine");
-  Result r = ltlc("run -q " + std::string(LTLC_SOURCE_DIR) + "/specs/refine_needed.ltlc -o " + d.string());
+  Result r =
+      ltlc("run -q " + std::string(LTLC_SOURCE_DIR) + "/specs/refine_needed.ltlc -o " + d.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_FALSE(fs::exists(d / "trace.csv"));  // no simulation of an unrealizable task
 }
@@ -92,15 +90,17 @@ TEST(SimulateCommand, OverridesChangeTheRun) {
   fs::path a = fresh_dir("k1a"), b = fresh_dir("k1b");
   ASSERT_EQ(ltlc("simulate -q " + kPaper + " -o " + a.string()).status, 0);
   // docs/navigation.md §9: scaling (k1, k_lin, eps1) by c runs the same path about c times faster.
-  Result r = ltlc("simulate -q " + kPaper + " -o " + b.string() +
-                  " --set k1=4 --set gain.pf1=12 --set gain.pst4=12 --set gain.pf2=12 --set eps1=0.02");
+  Result r =
+      ltlc("simulate -q " + kPaper + " -o " + b.string() +
+           " --set k1=4 --set gain.pf1=12 --set gain.pst4=12 --set gain.pf2=12 --set eps1=0.02");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(slurp(a / "trace.csv"), slurp(b / "trace.csv"));
   auto converge_time = [](const std::string& json) {
     auto at = json.find("\"time_to_converge\": ");
     return std::stod(json.substr(at + 20));
   };
-  double ta = converge_time(slurp(a / "summary.json")), tb = converge_time(slurp(b / "summary.json"));
+  double ta = converge_time(slurp(a / "summary.json")),
+         tb = converge_time(slurp(b / "summary.json"));
   EXPECT_LT(tb, 0.75 * ta) << ta << " vs " << tb;
 }
 
@@ -123,7 +123,8 @@ TEST(CheckCommand, ObserverConformance) {
     rows.push_back(cells);
   }
   auto col = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
+    return static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), name) -
+                                    rows[0].begin());
   };
   const std::size_t pd14 = col("pd14"), x1 = col("x_R1"), x4 = col("x_R4");
   auto write = [&](const fs::path& p) {
@@ -138,7 +139,8 @@ TEST(CheckCommand, ObserverConformance) {
   write(d / "flipped.csv");
   Result flipped = ltlc("check --spec " + kPaper + " -- " + (d / "flipped.csv").string());
   EXPECT_EQ(flipped.status, 1);
-  EXPECT_TRUE(std::regex_search(flipped.out, std::regex("observer_conformance +violated +violated at step 10")))
+  EXPECT_TRUE(std::regex_search(flipped.out,
+                                std::regex("observer_conformance +violated +violated at step 10")))
       << flipped.out;
   EXPECT_NE(flipped.out.find("expected pd14=0, got pd14=1"), std::string::npos) << flipped.out;
   // Exactly at the threshold the rounded trace cannot decide: not a violation.
@@ -147,7 +149,8 @@ TEST(CheckCommand, ObserverConformance) {
   rows[11][x4] = "0.2";
   write(d / "edge.csv");
   Result edge = ltlc("check --spec " + kPaper + " --no-physical -- " + (d / "edge.csv").string());
-  EXPECT_TRUE(std::regex_search(edge.out, std::regex("observer_conformance +satisfied"))) << edge.out;
+  EXPECT_TRUE(std::regex_search(edge.out, std::regex("observer_conformance +satisfied")))
+      << edge.out;
   EXPECT_NE(edge.out.find("1 sample values not decidable"), std::string::npos) << edge.out;
   // Beyond the margin it can.
   rows[11][x1] = "0.6";
@@ -160,11 +163,14 @@ TEST(CheckCommand, ObserverConformance) {
   fs::path t3 = fresh_dir("observers-timer");
   ASSERT_EQ(ltlc("simulate -q " + timer3 + " -o " + t3.string()).status, 0);
   Result timed = ltlc("check --spec " + timer3 + " -- " + (t3 / "trace.csv").string());
-  EXPECT_TRUE(std::regex_search(timed.out, std::regex("observer_conformance +satisfied"))) << timed.out;
+  EXPECT_TRUE(std::regex_search(timed.out, std::regex("observer_conformance +satisfied")))
+      << timed.out;
   // Only the sample where the timer reaches its threshold is undecided.
-  EXPECT_TRUE(std::regex_search(timed.out, std::regex("; [0-3] sample values not decidable"))) << timed.out;
+  EXPECT_TRUE(std::regex_search(timed.out, std::regex("; [0-3] sample values not decidable")))
+      << timed.out;
   // --no-observers drops the property.
-  Result off = ltlc("check --spec " + kPaper + " --no-observers -- " + (d / "flipped.csv").string());
+  Result off =
+      ltlc("check --spec " + kPaper + " --no-observers -- " + (d / "flipped.csv").string());
   EXPECT_EQ(off.out.find("observer_conformance"), std::string::npos) << off.out;
 }
 

@@ -10,14 +10,11 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/files.h"
+
 namespace ltlc::markdown {
 
-inline std::string read_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using ltlc::test::read_file;
 
 // GitHub's anchor of a heading: lower case, punctuation dropped, blanks to '-'.
 inline std::string anchor_of(const std::string& heading) {

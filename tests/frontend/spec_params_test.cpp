@@ -12,16 +12,12 @@
 #include "frontend/spec_json.h"
 #include "frontend/spec_params.h"
 #include "frontend/spec_parse.h"
+#include "tests/support/files.h"
 
 namespace ltlc::spec {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using ltlc::test::read_file;
 
 std::vector<std::string> split_row(const std::string& line) {
   std::vector<std::string> cells;

@@ -12,16 +12,12 @@
 #include "frontend/spec.h"
 #include "frontend/spec_parse.h"
 #include "frontend/spec_suggest.h"
+#include "tests/support/files.h"
 
 namespace ltlc::spec {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using ltlc::test::read_file;
 
 std::shared_ptr<const SourceFile> source(std::string text, std::string name = "test.ltlc") {
   return std::make_shared<const SourceFile>(std::move(name), std::move(text));

@@ -11,16 +11,12 @@
 
 #include "frontend/spec_json.h"
 #include "frontend/spec_parse.h"
+#include "tests/support/files.h"
 
 namespace ltlc::spec {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using ltlc::test::read_file;
 
 std::uint64_t base_seed() {
   if (const char* s = std::getenv("LTLC_SEED")) return std::strtoull(s, nullptr, 10);
@@ -250,8 +246,9 @@ TEST(SpecRobustness, LargeInputsStayLinear) {
 TEST(SpecRobustness, ManyNamesStayFast) {
   // 20000 observation predicates, 20000 undeclared propositions, 20000
   // references to unknown robots: every lookup must be sub-linear.
-  std::string text = "task t\nworkspace center (0, 0) radius 1\n"
-                     "robot R radius 0.1 start (0, 0) goal (0.5, 0)\nglobal g\n";
+  std::string text =
+      "task t\nworkspace center (0, 0) radius 1\n"
+      "robot R radius 0.1 start (0, 0) goal (0.5, 0)\nglobal g\n";
   std::string formula = "formula G g";
   for (int i = 0; i < 20000; ++i) {
     text += "observation o" + std::to_string(i) + ": x(Q" + std::to_string(i) + ") > 0\n";

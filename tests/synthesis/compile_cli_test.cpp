@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include "tests/support/files.h"
 
 namespace {
 
@@ -18,20 +19,16 @@ namespace fs = std::filesystem;
 const char* const kFiles[] = {"automaton.hoa", "nonblocking.hoa", "automaton.dot", "delta.json",
                               "delta.md"};
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return ltlc::test::read_file(p); }
 
 class CompileCli : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(LTLC_BINARY)) GTEST_SKIP() << "ltlc not built";
-    dir_ = fs::temp_directory_path() /
-           ("ltlc_compile_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("ltlc_compile_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
