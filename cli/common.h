@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "frontend/diagnostic.h"
+#include "pipeline/source.h"
 
 namespace ltlc::cli {
 
@@ -20,28 +21,26 @@ inline constexpr int kExitOk = 0;        ///< yes / pass / realizable
 inline constexpr int kExitNegative = 1;  ///< a negative answer (unrealizable, violated, rejected)
 inline constexpr int kExitError = 2;     ///< bad input or usage
 
-/// Reads a file, or standard input for "-".  On failure returns nullptr and
-/// appends an `io-error` diagnostic.
-std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags);
+/// Reads a file, or standard input for "-" (pipeline/source.h).
+using pipeline::read_source;
 
-/// One formula to parse: a byte range of a source (a `-f` argument, or one
-/// line of a `-F` file; `line` is 0 for arguments).
-struct FormulaSource {
-  std::shared_ptr<const SourceFile> file;
-  std::size_t begin = 0, end = 0;
-  std::uint32_t line = 0;
-};
-
-/// The formulas of `-f` arguments and of `-F` files (one per line; blank lines
-/// and `#` comments skipped; "-" is standard input). Unreadable files add an
-/// `io-error` diagnostic.
-std::vector<FormulaSource> collect_formula_sources(const std::vector<std::string>& formulas,
-                                                   const std::vector<std::string>& files,
-                                                   Diagnostics& diags);
+/// Formulas of -f arguments and -F files (pipeline/source.h).
+using pipeline::collect_formula_sources;
+using pipeline::FormulaSource;
 
 /// Writes `content` to `path` atomically: a temporary file in the same
 /// directory, fsync, then rename.  Returns an error message or empty.
 std::string write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+/// Creates `dir` and writes every file into it atomically, each on its own
+/// (a stop between two leaves each file old or new).  Returns an error or empty.
+std::string write_files(const std::filesystem::path& dir,
+                        const std::vector<std::pair<std::string, std::string>>& files);
+
+/// The same, but the set is published all or none: every file is written to a
+/// temporary first, then all are renamed with signals blocked.
+std::string write_file_set(const std::filesystem::path& dir,
+                           const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Renders diagnostics to stderr: JSON if `json`, else text (coloured on a tty).
 void print_diagnostics(const Diagnostics& diags, bool json);

@@ -7,15 +7,16 @@
 #include <limits>
 
 #include "frontend/diagnostic.h"
+#include "frontend/number_format.h"
 
 namespace ltlc::control {
 
-// Note [hybrid time model]: the supervisor runs only at t_k = k·T_s (mrnf.md §8.12), so
+// Note [hybrid time model]: the supervisor runs only at t_k = k·T_s (docs/navigation.md §8.12), so
 // the right-hand side is smooth in t between samples except at the corners of the ramps
 // (c1, c2±, c3, fading). Dormand–Prince error control handles those by shrinking the
-// step; below `min_step` a step is forced without error control (mrnf.md §8.10) so that a
+// step; below `min_step` a step is forced without error control (docs/navigation.md §8.10) so that a
 // corner cannot stall the run. A trial step whose stages or end point leave the open free
-// space is rejected and halved (mrnf.md §8.6); if that reaches the floor the run stops
+// space is rejected and halved (docs/navigation.md §8.6); if that reaches the floor the run stops
 // with a Collision / Infeasible error rather than stepping through an obstacle.
 
 const char* to_string(StopReason reason) {
@@ -163,7 +164,8 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       static_cast<std::uint32_t>(std::floor(params.horizon / params.sample_period + 1e-9)) + 1;
   double dt = params.sample_period / 4.0;
   for (std::uint32_t k = 0; k < samples; ++k) {
-    const double tk = k * params.sample_period;
+    // t_k = k·T_s as the decimal it is (frontend/number_format.h): 2.01, not 2.0100000000000002.
+    const double tk = decimal_multiple(k, params.sample_period);
     // Observers and supervisor at the sample (zero-order hold on the controller set).
     ObservationBits obs = 0;
     for (std::size_t o = 0; o < observers.size(); ++o) {
@@ -220,7 +222,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       break;
     }
     // Integrate to the next sample.
-    const double t_next = (k + 1) * params.sample_period;
+    const double t_next = decimal_multiple(std::int64_t{k} + 1, params.sample_period);
     State xs(x.data(), x.data() + x.size());
     // The right-hand side changed at the sample (new controller set): the FSAL derivative
     // of the previous interval is stale, so start from a fresh one and pass it explicitly.

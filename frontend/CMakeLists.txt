@@ -1,10 +1,12 @@
 ltlc_add_library(frontend
   SOURCES
     diagnostic.cpp
+    diagnostic_codes.cpp
     formula.cpp
     formula_parse.cpp
     formula_print.cpp
     formula_rewrite.cpp
+    number_format.cpp
     spec.cpp
     spec_check.cpp
     spec_json_read.cpp
