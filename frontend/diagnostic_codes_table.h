@@ -32,6 +32,12 @@ LTLC_DIAGNOSTIC(bad_token, "bad-token", Error, "docs/cli.md#formulas", Golden,
                 "a character that is not LTL, or a bad quoted name")
 LTLC_DIAGNOSTIC(nesting_too_deep, "nesting-too-deep", Error, "docs/cli.md#formulas", Golden,
                 "a formula or observer nested deeper than the limit")
+LTLC_DIAGNOSTIC(bad_bound, "bad-bound", Error, "docs/cli.md#formulas", Golden,
+                "a malformed X[n], F[n..m] or G[n..m] bound")
+LTLC_DIAGNOSTIC(bound_too_large, "bound-too-large", Error, "docs/cli.md#formulas", Golden,
+                "a bound of X[n], F[n..m] or G[n..m] above 254")
+LTLC_DIAGNOSTIC(formula_too_large, "formula-too-large", Error, "docs/cli.md#formulas", Golden,
+                "a bounded operator whose expansion is too large")
 
 // ---- docs/cli.md, "Spec syntax"
 LTLC_DIAGNOSTIC(unknown_keyword, "unknown-keyword", Error, "docs/cli.md#spec-syntax", Golden,
