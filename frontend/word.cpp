@@ -18,8 +18,8 @@ bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; 
 class WordParser {
  public:
   WordParser(const std::shared_ptr<const SourceFile>& file, std::size_t begin, std::size_t end,
-             Diagnostics& diags)
-      : file_(file), text_(file->text()), pos_(begin), end_(end), diags_(diags) {}
+             Diagnostics& diags, WordSyntax syntax)
+      : file_(file), text_(file->text()), pos_(begin), end_(end), diags_(diags), syntax_(syntax) {}
 
   ParsedWord run() {
     ParsedWord out;
@@ -44,6 +44,16 @@ class WordParser {
       std::size_t te = le;
       while (te > lb && is_space(text_[te - 1])) --te;
       if (te == lb) {
+        // A finite word ends at the end of the input (after an optional `;`).
+        if (le >= end_ && !in_cycle && syntax_.allow_finite) {
+          if (out.word.prefix.empty()) {
+            diags_.error("word-syntax", {file_, lb, lb},
+                         "empty word: give letters separated by ';', optionally ending with "
+                         "cycle{...}");
+            return out;
+          }
+          break;
+        }
         if (le >= end_ && !in_cycle) {
           diags_.error("word-missing-cycle", {file_, end_, end_},
                        "a word needs a cycle{...} part, e.g. `a;cycle{b}`");
@@ -64,6 +74,7 @@ class WordParser {
       (in_cycle ? out.word.cycle : out.word.prefix).push_back(f.formula);
       out.letter_ranges.push_back({file_, lb, te});
       if (le >= end_) {
+        if (!in_cycle && syntax_.allow_finite) break;
         if (in_cycle) {
           diags_.error("word-syntax", {file_, cycle_begin_, cycle_brace_ + 1},
                        "unterminated cycle{: missing '}'");
@@ -133,21 +144,23 @@ class WordParser {
   const std::string& text_;
   std::size_t pos_, end_;
   Diagnostics& diags_;
+  WordSyntax syntax_;
   std::size_t cycle_begin_ = 0, cycle_brace_ = 0;
 };
 
 }  // namespace
 
 ParsedWord parse_word(const std::shared_ptr<const SourceFile>& file, std::size_t begin,
-                      std::size_t end, Diagnostics& diags) {
+                      std::size_t end, Diagnostics& diags, WordSyntax syntax) {
   if (!file) throw InvalidArgument("parse_word: null file");
   end = std::min(end, file->text().size());
   if (begin > end) throw InvalidArgument("parse_word: begin > end");
-  return WordParser(file, begin, end, diags).run();
+  return WordParser(file, begin, end, diags, syntax).run();
 }
 
-ParsedWord parse_word(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags) {
-  return parse_word(file, 0, file ? file->text().size() : 0, diags);
+ParsedWord parse_word(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags,
+                      WordSyntax syntax) {
+  return parse_word(file, 0, file ? file->text().size() : 0, diags, syntax);
 }
 
 Word parse_word_or_throw(const std::string& text) {

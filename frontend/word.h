@@ -22,7 +22,8 @@ namespace ltlc::ltl {
 /// prefix · cycle^ω, letters being Boolean formulas.
 struct Word {
   std::vector<Formula> prefix;
-  std::vector<Formula> cycle;  ///< non-empty in a well-formed word
+  std::vector<Formula>
+      cycle;  ///< non-empty in a well-formed word (empty: a finite word, WordSyntax)
 };
 
 struct ParsedWord {
@@ -32,15 +33,23 @@ struct ParsedWord {
   bool ok = false;
 };
 
+/// What a word may look like.
+struct WordSyntax {
+  /// Also accept a word without `cycle{...}` (a finite sequence of letters,
+  /// `cycle` then empty; a trailing `;` is allowed), as trace files do.
+  bool allow_finite = false;
+};
+
 /// Parses the bytes [begin, end) of `file`.  Diagnostic codes:
-/// `word-syntax` (misplaced `;`, `{`, `}` or text after the cycle),
-/// `word-missing-cycle`, `word-empty-cycle`, `word-empty-letter`,
+/// `word-syntax` (misplaced `;`, `{`, `}` or text after the cycle, an empty
+/// finite word), `word-missing-cycle`, `word-empty-cycle`, `word-empty-letter`,
 /// `word-temporal-letter` (a letter with X, F, G, U, ...), and the formula
 /// parser's own codes for a malformed letter, each with the letter's
 /// file:line:column.
 ParsedWord parse_word(const std::shared_ptr<const SourceFile>& file, std::size_t begin,
-                      std::size_t end, Diagnostics& diags);
-ParsedWord parse_word(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags);
+                      std::size_t end, Diagnostics& diags, WordSyntax syntax = {});
+ParsedWord parse_word(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags,
+                      WordSyntax syntax = {});
 
 /// Convenience for tests and trusted input; throws InvalidArgument with the
 /// rendered diagnostics on error.

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Streaming trace readers: CSV with a header row, JSON Lines, and Spot
-/// lasso words (docs/check.md, "Trace formats" and "Trace schema").
+/// Streaming trace readers: CSV with a header row (trace_csv.cpp), JSON
+/// Lines (trace_jsonl.cpp), and Spot lasso words or finite words
+/// (trace_word.cpp) (docs/check.md, "Trace formats" and "Trace schema").
 ///
 /// A reader is opened on a file (or standard input), told which fields the
 /// properties need (bind), then yields one Sample per step.  Memory stays

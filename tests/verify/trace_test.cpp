@@ -230,6 +230,32 @@ TEST(Word, NonConcreteLettersAreErrors) {
   EXPECT_EQ(first_error(d3), "word-contradiction");
 }
 
+TEST(Word, FiniteWordsShareTheLassoSyntaxCommentsAndLocations) {
+  // One scanner (frontend/word.h) for both kinds of word: a finite word may
+  // end with ';', '#' comments are skipped, errors keep their line and column.
+  Diagnostics d;
+  auto w = parse_word(std::make_shared<const SourceFile>(
+                          "w", "# a finite trace\na & !b;   # first\n\"x;y\";\n!a;\n"),
+                      d);
+  ASSERT_TRUE(w) << render_text(d);
+  EXPECT_FALSE(w->has_cycle);
+  ASSERT_EQ(w->lasso.prefix.size(), 3u);
+  EXPECT_EQ(w->lasso.aps.size(), 3u);
+  Diagnostics empty;
+  EXPECT_FALSE(parse_word(std::make_shared<const SourceFile>("w", "  # nothing\n"), empty));
+  EXPECT_EQ(first_error(empty), "word-syntax");
+  Diagnostics bad;
+  EXPECT_FALSE(parse_word(std::make_shared<const SourceFile>("w", "a;\nb | c;d"), bad));
+  EXPECT_EQ(first_error(bad), "word-letter-not-concrete");
+  EXPECT_NE(render_text(bad).find("w:2:1:"), std::string::npos) << render_text(bad);
+  Diagnostics temporal;
+  EXPECT_FALSE(parse_word(std::make_shared<const SourceFile>("w", "a;X b"), temporal));
+  EXPECT_EQ(first_error(temporal), "word-temporal-letter");
+  Diagnostics brace;
+  EXPECT_FALSE(parse_word(std::make_shared<const SourceFile>("w", "a;b}"), brace));
+  EXPECT_EQ(first_error(brace), "word-syntax");
+}
+
 TEST(Word, ReaderYieldsPrefixThenOneCycleAndLoopStart) {
   auto r = read_all("a;cycle{b;a&b}", TraceFormat::Word, {{"a", FieldKind::Boolean}, {"b", FieldKind::Boolean}});
   ASSERT_EQ(r.samples.size(), 3u);
