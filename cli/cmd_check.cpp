@@ -26,7 +26,7 @@ struct CheckCommandOptions {
   std::vector<std::string> automata;
   std::string spec;
   std::string format = "auto";
-  std::string semantics = "ltl3";
+  std::string semantics = "rvltl";
   bool json = false;
   std::string junit;
   bool strict = false;
@@ -205,7 +205,9 @@ bool parse_goal(const std::string& text, std::string& name, verify::Point2& p) {
 int run(const CheckCommandOptions& o) {
   Diagnostics diags;
   verify::CheckConfig cfg;
-  cfg.semantics = o.semantics == "ltlf" ? verify::Semantics::Ltlf : verify::Semantics::Ltl3;
+  cfg.semantics = o.semantics == "ltlf"   ? verify::Semantics::Ltlf
+                  : o.semantics == "ltl3" ? verify::Semantics::Ltl3
+                                          : verify::Semantics::Rv;
   cfg.stop_on_violation = o.stop_on_violation;
   cfg.max_states = o.max_states;
   if (o.traces.empty()) diags.error("usage", {}, "no trace given (use TRACE... or - for stdin)");
@@ -224,6 +226,11 @@ int run(const CheckCommandOptions& o) {
       t.name = "ltl";
       t.formula = spec->task;
       t.source = ltl::to_string(spec->task);
+      for (const spec::Predicate& pr : spec->predicates) {
+        if (pr.role == spec::Role::Controller) t.controllers.push_back(pr.name);
+        else if (pr.role == spec::Role::Observation) t.observations.push_back(pr.name);
+        else t.globals.push_back(pr.name);
+      }
       cfg.temporal.push_back(std::move(t));
     }
   }
@@ -400,12 +407,14 @@ void add_check_command(CLI::App& app, int& exit_code) {
   sub->add_option("--format", opt->format, "Trace format (default: from the extension)")
       ->check(CLI::IsMember({"auto", "csv", "jsonl", "word"}))
       ->default_str("auto");
-  sub->add_option("--semantics", opt->semantics, "Finite-trace semantics: ltl3 (default) or ltlf")
-      ->check(CLI::IsMember({"ltl3", "ltlf"}))
-      ->default_str("ltl3");
+  sub->add_option("--semantics", opt->semantics,
+                  "Finite-trace semantics: rvltl (default: four-valued RV-LTL), ltl3 or ltlf")
+      ->check(CLI::IsMember({"rvltl", "ltl3", "ltlf"}))
+      ->default_str("rvltl");
   sub->add_flag("--json", opt->json, "JSON report on standard output");
   sub->add_option("--junit", opt->junit, "Also write a JUnit XML report to FILE")->type_name("FILE");
-  sub->add_flag("--strict", opt->strict, "Inconclusive verdicts fail (exit 3, JUnit failure)");
+  sub->add_flag("--strict", opt->strict,
+                "Presumably violated and inconclusive verdicts fail (exit 3, JUnit failure)");
   sub->add_flag("--stop-on-violation", opt->stop_on_violation, "Stop reading a trace at its first violation");
   sub->add_option("--radius", opt->radius, "Robot radius: check no_collision between the x_R/y_R robots");
   sub->add_option("--workspace", opt->workspace, "Disk workspace CX,CY,R: check containment")
@@ -431,11 +440,14 @@ void add_check_command(CLI::App& app, int& exit_code) {
   sub->add_option("--max-line-bytes", opt->max_line_bytes, "Longest accepted trace line")->default_str("1048576");
   sub->add_option("--max-states", opt->max_states, "Upper bound on automaton states")->default_str("100000");
   sub->footer(
-      "Verdicts (docs/check.md): violated at step i (sticky), satisfied (no continuation can\n"
-      "fail, or the exact verdict of a lasso word), inconclusive (pending obligations listed).\n"
-      "Exit status: 0 every property passes (inconclusive counts as a pass unless --strict),\n"
-      "1 some property is violated, 2 an error (bad trace, bad formula, usage),\n"
-      "3 with --strict: no violation but some property is inconclusive.");
+      "Verdicts (docs/check.md, RV-LTL): violated at step i (sticky), satisfied (no continuation\n"
+      "can fail, or the exact verdict of a lasso word), presumably satisfied / presumably\n"
+      "violated (undecided; the finite trace satisfies it / an eventuality is pending),\n"
+      "inconclusive (--semantics ltl3; pending obligations listed).\n"
+      "Exit status: 0 every property passes (presumably violated and inconclusive count as a\n"
+      "pass unless --strict), 1 some property is violated, 2 an error (bad trace, bad formula,\n"
+      "usage), 3 with --strict: no violation but some property is presumably violated or\n"
+      "inconclusive.");
   sub->callback([opt, &exit_code] { exit_code = run(*opt); });
 }
 

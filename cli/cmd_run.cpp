@@ -88,14 +88,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"paper", "game"}))
       ->default_str("paper");
   sub->add_option("--set", opt->sets, "Override a simulation parameter (see `ltlc simulate`)");
-  sub->add_flag("--strict", opt->strict, "Inconclusive verdicts fail the check (exit 3)");
+  sub->add_flag("--strict", opt->strict, "Presumably violated and inconclusive verdicts fail the check (exit 3)");
   sub->add_flag("-q,--quiet", opt->quiet, "No stage banners or progress");
   sub->footer(
       "Writes automaton.hoa, nonblocking.hoa, automaton.dot, delta.json, delta.md (compile),\n"
       "trace.csv, summary.json, figure.svg, animation.html (simulate) and junit.xml (check).\n"
       "Exit status: 0 realizable, converged and every property holds; 1 the specification must\n"
       "be refined, a property is violated or the robots did not converge; 2 an error;\n"
-      "3 inconclusive under --strict.");
+      "3 presumably violated or inconclusive under --strict.");
   sub->callback([opt, &exit_code] { exit_code = run(*opt); });
 }
 

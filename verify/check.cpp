@@ -16,18 +16,39 @@ namespace ltlc::verify {
 
 const char* to_string(Verdict v) {
   switch (v) {
-    case Verdict::Satisfied: return "satisfied";
-    case Verdict::Violated: return "violated";
-    case Verdict::Inconclusive: return "inconclusive";
-    case Verdict::Error: return "error";
+    case Verdict::Satisfied:
+      return "satisfied";
+    case Verdict::Violated:
+      return "violated";
+    case Verdict::Inconclusive:
+      return "inconclusive";
+    case Verdict::Error:
+      return "error";
+    case Verdict::PresumablySatisfied:
+      return "presumably-satisfied";
+    case Verdict::PresumablyViolated:
+      return "presumably-violated";
   }
   return "error";
 }
 
-const char* to_string(Semantics s) { return s == Semantics::Ltlf ? "ltlf" : "ltl3"; }
+const char* to_string(Semantics s) {
+  switch (s) {
+    case Semantics::Rv:
+      return "rvltl";
+    case Semantics::Ltl3:
+      return "ltl3";
+    case Semantics::Ltlf:
+      return "ltlf";
+  }
+  return "rvltl";
+}
 
 struct Checker::Prepared {
   TemporalSpec spec;
+  /// Letter bits of the controllers and of the observations (with roles).
+  Letter controller_bits = 0, observation_bits = 0, global_bits = 0;
+  bool has_roles = false;
   std::shared_ptr<automata::PropDict> dict;
   std::optional<automata::Automaton> pos_storage, neg_storage;
   const automata::Automaton* pos = nullptr;
@@ -58,14 +79,18 @@ class TemporalChecker final : public PropertyChecker {
 
   void request(std::vector<Field>& fields) override {
     idx_.clear();
-    for (const std::string& a : p_.aps) idx_.push_back(add_field(fields, a, FieldKind::Boolean, true));
+    for (const std::string& a : p_.aps)
+      idx_.push_back(add_field(fields, a, FieldKind::Boolean, true));
   }
   void bound(const std::vector<Field>& fields, const TraceReader& reader) override {
     for (auto& i : idx_) i = slot(fields, i);
     loop_start_ = reader.loop_start();
     if (p_.monitor) m_ = p_.monitor->initial();
-    if (p_.progressor) residual_ = p_.progressor->initial();
-    if (p_.monitor && sem_ == Semantics::Ltl3 && !loop_start_) {
+    if (p_.progressor) {
+      residual_ = p_.progressor->initial();
+      tracker_.emplace(*p_.progressor);
+    }
+    if (p_.monitor && sem_ != Semantics::Ltlf && !loop_start_) {
       Ltl3 v = p_.monitor->verdict(m_);
       if (v != Ltl3::Unknown) decide_initial(v);
     }
@@ -75,7 +100,7 @@ class TemporalChecker final : public PropertyChecker {
     Letter a = 0;
     for (std::size_t i = 0; i < idx_.size(); ++i) a |= Letter{s.bools[idx_[i]] != 0} << i;
     ++samples_;
-    last_sample_ = s;
+    last_ = {s.step, s.time, s.line, a};
     if (loop_start_) {
       letters_.push_back(a);
       return;
@@ -85,12 +110,13 @@ class TemporalChecker final : public PropertyChecker {
     Ltl3Monitor& mon = *p_.monitor;
     Ltl3Monitor::MacroId before = m_;
     m_ = mon.step(m_, a);
+    before_ = before;
     Ltl3 v = mon.verdict(m_);
     if (v == Ltl3::Bottom) {
-      violation(s, before, a, residual_);
+      violation(s, before, a, tracker_ ? tracker_->current() : ltl::Formula());
       return;
     }
-    if (p_.progressor) residual_ = p_.progressor->progress(residual_, a);
+    if (tracker_) tracker_->step(a);
     if (v == Ltl3::Top) {
       decided_ = true;
       result_.verdict = Verdict::Satisfied;
@@ -108,6 +134,7 @@ class TemporalChecker final : public PropertyChecker {
     if (loop_start_) return finish_lasso();
     if (sem_ == Semantics::Ltlf) return finish_ltlf();
     if (decided_) return result_;
+    if (sem_ == Semantics::Rv && samples_ > 0) return finish_presumptive();
     result_.verdict = Verdict::Inconclusive;
     result_.summary = "inconclusive after " + std::to_string(samples_) +
                       " samples: no violation, but some continuation could still fail";
@@ -116,17 +143,44 @@ class TemporalChecker final : public PropertyChecker {
   }
 
  private:
+  // Note [presumptive verdict]: RV-LTL refines LTL3's "?" by the verdict of
+  // the finite trace itself: for a formula, FLTL (Manna & Pnueli's finite
+  // LTL, X strong), which is LTLf, computed as holds_at_last(ψ, a) with ψ the
+  // obligation before the last letter a (Note [ltlf verdict]); so
+  // G(req -> F serve) is presumably satisfied iff every req was served
+  // within the trace.  An automaton given without a formula has no FLTL
+  // reading; its analogue is that some run ends with an edge that carries
+  // every acceptance set (Ltl3Monitor::accepting_step).
+  PropertyResult finish_presumptive() {
+    bool holds =
+        tracker_ ? tracker_->holds_at_end() : p_.monitor->accepting_step(before_, last_.letter);
+    if (holds) {
+      result_.verdict = Verdict::PresumablySatisfied;
+      result_.summary = "presumably satisfied after " + std::to_string(samples_) +
+                        " samples: no violation, and the finite trace satisfies it (every "
+                        "eventuality discharged)";
+      return result_;
+    }
+    result_.verdict = Verdict::PresumablyViolated;
+    result_.summary = "presumably violated after " + std::to_string(samples_) +
+                      " samples: no violation yet, but the trace ends with an eventuality pending";
+    add_pending();
+    return result_;
+  }
+
   void add_pending() {
     const Ltl3Monitor& mon = *p_.monitor;
     std::string states;
     for (automata::StateId q : mon.pos_states(m_)) {
       states += (states.empty() ? "" : ", ") + mon.state_label(q);
     }
-    result_.pending.push_back("automaton state" + std::string(mon.pos_states(m_).size() > 1 ? "s " : " ") +
-                              states);
-    if (p_.progressor) result_.pending.push_back("residual obligation: " + ltl::to_string(residual_));
+    result_.pending.push_back("automaton state" +
+                              std::string(mon.pos_states(m_).size() > 1 ? "s " : " ") + states);
+    if (tracker_)
+      result_.pending.push_back("residual obligation: " + ltl::to_string(tracker_->current()));
     if (!mon.top_detectable()) {
-      result_.pending.push_back("(without the automaton of the negation, 'satisfied' cannot be detected)");
+      result_.pending.push_back(
+          "(without the automaton of the negation, 'satisfied' cannot be detected)");
     }
   }
 
@@ -146,10 +200,12 @@ class TemporalChecker final : public PropertyChecker {
   }
 
   void fill_letter(Witness& w, Letter a) const {
-    for (std::size_t i = 0; i < p_.aps.size(); ++i) w.valuation.emplace_back(p_.aps[i], (a >> i) & 1);
+    for (std::size_t i = 0; i < p_.aps.size(); ++i)
+      w.valuation.emplace_back(p_.aps[i], (a >> i) & 1);
   }
 
-  void violation(const Sample& s, Ltl3Monitor::MacroId before, Letter a, const ltl::Formula& residual) {
+  void violation(const Sample& s, Ltl3Monitor::MacroId before, Letter a,
+                 const ltl::Formula& residual) {
     decided_ = true;
     const Ltl3Monitor& mon = *p_.monitor;
     Witness w;
@@ -161,26 +217,75 @@ class TemporalChecker final : public PropertyChecker {
     for (const Ltl3Monitor::Allowed& al : mon.allowed(before)) {
       w.allowed.push_back("from " + std::to_string(al.state) + ": " + al.guard);
     }
-    if (auto near = mon.nearest(before, a)) {
-      w.nearest = near->first.guard;
-      for (std::size_t b : near->second.flips) {
-        bool got = (a >> b) & 1;
-        w.differences.push_back({p_.aps[b], !got, got});
-      }
-    }
-    if (p_.progressor) w.details.push_back("obligation before this step: " + ltl::to_string(residual));
+    explain_guard(w, before, a);
+    if (p_.progressor)
+      w.details.push_back("obligation before this step: " + ltl::to_string(residual));
     result_.verdict = Verdict::Violated;
     result_.decided_at = s.step;
     result_.summary = "violated at " + at_step(s.step, s.time);
     if (!w.differences.empty()) {
       std::string d;
       for (const Difference& x : w.differences) {
-        d += (d.empty() ? "" : ", ") + std::string("expected ") + x.predicate + "=" + (x.expected ? "1" : "0") +
-             ", got " + x.predicate + "=" + (x.got ? "1" : "0");
+        d += (d.empty() ? "" : ", ") + std::string("expected ") + x.predicate + "=" +
+             (x.expected ? "1" : "0") + ", got " + x.predicate + "=" + (x.got ? "1" : "0");
       }
+      if (w.blame == "controllers")
+        d = "the controllers broke the guard: " + d;
+      else if (w.blame == "global")
+        d = "the global controller was off: " + d;
+      else if (w.blame == "observations")
+        d = "no controller vector meets an allowed guard under the observations read "
+            "(the environment's move): " +
+            d;
       result_.summary += ": " + d;
     }
     result_.witness = std::move(w);
+  }
+
+  // Note [blame]: with the predicates' roles known, the nearest allowed guard
+  // is first sought by changing controllers only (observations and the
+  // global predicate as read).  If one exists, the controller vector broke
+  // the guard and the witness names those controllers.  Otherwise, if
+  // switching the global predicate on (with controllers) would do, the
+  // global controller was off.  Otherwise no controller vector could have
+  // continued under these observations: the environment's move broke it,
+  // and the nearest guard over all predicates is reported, each with its role.
+  void explain_guard(Witness& w, Ltl3Monitor::MacroId before, Letter a) const {
+    const Ltl3Monitor& mon = *p_.monitor;
+    auto fill = [&](const std::pair<Ltl3Monitor::Allowed, NearestAssignment>& near) {
+      w.nearest = near.first.guard;
+      for (std::size_t b : near.second.flips) {
+        bool got = (a >> b) & 1;
+        w.differences.push_back({p_.aps[b], !got, got, role_of(b)});
+      }
+    };
+    if (p_.has_roles) {
+      const Letter system = p_.controller_bits | p_.global_bits;
+      if (p_.controller_bits != 0)
+        if (auto near = mon.nearest(before, a, p_.controller_bits)) {
+          w.blame = "controllers";
+          fill(*near);
+          return;
+        }
+      if (p_.global_bits != 0)
+        if (auto near = mon.nearest(before, a, system)) {
+          w.blame = "global";
+          fill(*near);
+          return;
+        }
+    }
+    if (auto near = mon.nearest(before, a)) {
+      if (p_.has_roles) w.blame = "observations";
+      fill(*near);
+    }
+  }
+
+  std::string role_of(std::size_t bit) const {
+    if (!p_.has_roles) return {};
+    if ((p_.controller_bits >> bit) & 1) return "controller";
+    if ((p_.observation_bits >> bit) & 1) return "observation";
+    if ((p_.global_bits >> bit) & 1) return "global";
+    return {};
   }
 
   // Note [ltlf verdict]: with ψ the obligation before sample k (letter a),
@@ -199,7 +304,8 @@ class TemporalChecker final : public PropertyChecker {
       w.time = s.time;
       w.line = s.line;
       fill_letter(w, a);
-      w.details.push_back("the formula required the trace to end after step " + std::to_string(s.step - 1));
+      w.details.push_back("the formula required the trace to end after step " +
+                          std::to_string(s.step - 1));
       result_.verdict = Verdict::Violated;
       result_.decided_at = s.step;
       result_.summary = "violated at " + at_step(s.step, s.time) + ": the trace should have ended";
@@ -218,7 +324,8 @@ class TemporalChecker final : public PropertyChecker {
       w.details.push_back("obligation before this step: " + ltl::to_string(residual_));
       result_.verdict = Verdict::Violated;
       result_.decided_at = s.step;
-      result_.summary = "violated at " + at_step(s.step, s.time) + " (no finite continuation can satisfy it)";
+      result_.summary =
+          "violated at " + at_step(s.step, s.time) + " (no finite continuation can satisfy it)";
       result_.witness = std::move(w);
       return;
     }
@@ -226,7 +333,8 @@ class TemporalChecker final : public PropertyChecker {
       decided_ = true;
       result_.verdict = Verdict::Satisfied;
       result_.decided_at = s.step;
-      result_.summary = "satisfied at " + at_step(s.step, s.time) + ": every finite continuation satisfies it";
+      result_.summary =
+          "satisfied at " + at_step(s.step, s.time) + ": every finite continuation satisfies it";
       return;
     }
     must_end_ = next.is_false();
@@ -243,22 +351,22 @@ class TemporalChecker final : public PropertyChecker {
       result_.pending.push_back("no samples were read");
       return result_;
     }
-    const Sample& s = last_sample_;
     if (last_ok_) {
       result_.verdict = Verdict::Satisfied;
-      result_.summary = "satisfied: the finite trace of " + std::to_string(samples_) + " samples is a model (LTLf)";
+      result_.summary = "satisfied: the finite trace of " + std::to_string(samples_) +
+                        " samples is a model (LTLf)";
     } else {
       Witness w;
-      w.step = s.step;
-      w.time = s.time;
-      w.line = s.line;
-      Letter a = 0;
-      for (std::size_t i = 0; i < idx_.size(); ++i) a |= Letter{s.bools[idx_[i]] != 0} << i;
-      fill_letter(w, a);
-      w.details.push_back("the trace ends here with an open obligation: " + ltl::to_string(prev_residual_));
+      w.step = last_.step;
+      w.time = last_.time;
+      w.line = last_.line;
+      fill_letter(w, last_.letter);
+      w.details.push_back("the trace ends here with an open obligation: " +
+                          ltl::to_string(prev_residual_));
       result_.verdict = Verdict::Violated;
-      result_.decided_at = s.step;
-      result_.summary = "violated at the end of the trace, " + at_step(s.step, s.time) + " (LTLf)";
+      result_.decided_at = last_.step;
+      result_.summary =
+          "violated at the end of the trace, " + at_step(last_.step, last_.time) + " (LTLf)";
       result_.witness = std::move(w);
     }
     return result_;
@@ -283,7 +391,8 @@ class TemporalChecker final : public PropertyChecker {
       for (std::size_t b = 0; b < p_.aps.size(); ++b) v[b] = (letters_[i] >> b) & 1;
       (i < loop ? word.prefix : word.cycle).push_back(std::move(v));
     }
-    bool accepted = p_.spec.formula ? ltl::holds(*p_.spec.formula, word) : automata::accepts_lasso(*p_.pos, word);
+    bool accepted = p_.spec.formula ? ltl::holds(*p_.spec.formula, word)
+                                    : automata::accepts_lasso(*p_.pos, word);
     Ltl3Monitor& mon = *p_.monitor;
     Ltl3Monitor::MacroId m = mon.initial();
     std::set<std::pair<Ltl3Monitor::MacroId, std::size_t>> seen;
@@ -327,13 +436,7 @@ class TemporalChecker final : public PropertyChecker {
       for (const Ltl3Monitor::Allowed& al : mon.allowed(bad_before)) {
         w.allowed.push_back("from " + std::to_string(al.state) + ": " + al.guard);
       }
-      if (auto near = mon.nearest(bad_before, a)) {
-        w.nearest = near->first.guard;
-        for (std::size_t b : near->second.flips) {
-          bool got = (a >> b) & 1;
-          w.differences.push_back({p_.aps[b], !got, got});
-        }
-      }
+      explain_guard(w, bad_before, a);
       if (p != *bad) {
         w.details.push_back("step " + std::to_string(*bad) + " is position " + std::to_string(p) +
                             " of the word (in a repetition of the cycle)");
@@ -341,8 +444,10 @@ class TemporalChecker final : public PropertyChecker {
       result_.decided_at = *bad;
       result_.summary = "violated at step " + std::to_string(*bad) + " of the lasso word (exact)";
     } else {
-      w.details.push_back("no finite prefix is bad: the violation is in the infinite repetition of the cycle");
-      result_.summary = "violated: the lasso word u.v^w is not a model (exact; no finite bad prefix)";
+      w.details.push_back(
+          "no finite prefix is bad: the violation is in the infinite repetition of the cycle");
+      result_.summary =
+          "violated: the lasso word u.v^w is not a model (exact; no finite bad prefix)";
     }
     w.details.push_back("word: " + word_text);
     result_.witness = std::move(w);
@@ -358,7 +463,14 @@ class TemporalChecker final : public PropertyChecker {
   ltl::Formula residual_, prev_residual_;
   bool decided_ = false, must_end_ = false, last_ok_ = false;
   std::uint64_t samples_ = 0;
-  Sample last_sample_;
+  struct Last {
+    std::uint64_t step = 0;
+    double time = 0;
+    std::uint64_t line = 0;
+    Letter letter = 0;
+  } last_;
+  Ltl3Monitor::MacroId before_ = 0;  ///< the macro-state before the last letter
+  std::optional<ProgressionTracker> tracker_;
   PropertyResult result_;
 };
 
@@ -385,11 +497,13 @@ Checker::Checker(CheckConfig config, Diagnostics& diags) : config_(std::move(con
         p->error = "more than 64 propositions";
       } else {
         automata::TranslateResult pos = automata::translate(*ts.formula, p->dict, opt);
-        automata::TranslateResult neg = automata::translate(ltl::Formula::Not(*ts.formula), p->dict, opt);
+        automata::TranslateResult neg =
+            automata::translate(ltl::Formula::Not(*ts.formula), p->dict, opt);
         if (!pos.ok() || !neg.ok()) {
           const automata::TranslateResult& bad = pos.ok() ? neg : pos;
-          p->error = bad.diagnostics.empty() ? std::string("translation failed: ") + automata::to_string(bad.status)
-                                             : bad.diagnostics.items().front().message;
+          p->error = bad.diagnostics.empty()
+                         ? std::string("translation failed: ") + automata::to_string(bad.status)
+                         : bad.diagnostics.items().front().message;
         } else {
           p->pos_storage = std::move(*pos.automaton);
           p->neg_storage = std::move(*neg.automaton);
@@ -404,16 +518,35 @@ Checker::Checker(CheckConfig config, Diagnostics& diags) : config_(std::move(con
     } else if (ts.automaton) {
       p->pos = ts.automaton.get();
       for (std::size_t ap : p->pos->aps()) p->aps.push_back(p->pos->props().name(ap));
-      if (p->aps.size() > kMaxLetterAps) p->error = "more than 64 propositions";
-      else p->monitor = std::make_unique<Ltl3Monitor>(*p->pos, nullptr, p->aps);
+      if (p->aps.size() > kMaxLetterAps)
+        p->error = "more than 64 propositions";
+      else
+        p->monitor = std::make_unique<Ltl3Monitor>(*p->pos, nullptr, p->aps);
       if (config_.semantics == Semantics::Ltlf && p->error.empty()) {
-        p->error = "--semantics ltlf needs a formula (an omega-automaton has no finite-trace semantics)";
+        p->error =
+            "--semantics ltlf needs a formula (an omega-automaton has no finite-trace semantics)";
       }
     } else {
-      throw InvalidArgument("TemporalSpec '" + ts.name + "' has neither a formula nor an automaton");
+      throw InvalidArgument("TemporalSpec '" + ts.name +
+                            "' has neither a formula nor an automaton");
+    }
+    if (!ts.controllers.empty() || !ts.observations.empty()) {
+      p->has_roles = true;
+      for (std::size_t b = 0; b < p->aps.size(); ++b) {
+        auto in = [&](const std::vector<std::string>& v) {
+          return std::find(v.begin(), v.end(), p->aps[b]) != v.end();
+        };
+        if (in(ts.controllers))
+          p->controller_bits |= Letter{1} << b;
+        else if (in(ts.observations))
+          p->observation_bits |= Letter{1} << b;
+        else if (in(ts.globals))
+          p->global_bits |= Letter{1} << b;
+      }
     }
     if (!p->error.empty()) {
-      diags.error("property-error", {}, "property '" + ts.name + "' (" + ts.source + "): " + p->error);
+      diags.error("property-error", {},
+                  "property '" + ts.name + "' (" + ts.source + "): " + p->error);
     }
     temporal_.push_back(std::move(p));
   }
@@ -442,8 +575,10 @@ TraceResult Checker::check(TraceReader& reader) {
   std::vector<std::size_t> failed;  // indices into names of properties that cannot run
   for (const auto& p : temporal_) {
     names.push_back(p->spec.name);
-    if (p->error.empty()) checkers.push_back(std::make_unique<TemporalChecker>(*p, config_.semantics));
-    else checkers.push_back(nullptr);
+    if (p->error.empty())
+      checkers.push_back(std::make_unique<TemporalChecker>(*p, config_.semantics));
+    else
+      checkers.push_back(nullptr);
   }
   if (reader.format() != TraceFormat::Word) {
     for (auto& c : physical_checkers(config_.physical)) {
@@ -466,7 +601,8 @@ TraceResult Checker::check(TraceReader& reader) {
   if (!reader.bind(fields, result.diagnostics)) {
     result.complete = false;
     for (std::size_t i = 0; i < names.size(); ++i) {
-      result.properties.push_back(error_result(names[i], "the trace lacks a column this property needs"));
+      result.properties.push_back(
+          error_result(names[i], "the trace lacks a column this property needs"));
     }
     return result;
   }
@@ -509,14 +645,17 @@ TraceResult Checker::check(TraceReader& reader) {
     }
     PropertyResult r = checkers[i]->finish();
     // After a read error only verdicts decided on the prefix before it stand.
-    bool final_verdict = r.verdict == Verdict::Violated || (r.verdict == Verdict::Satisfied && r.decided_at);
-    if (read_error && !final_verdict) r = error_result(names[i], "the trace has an error before a verdict was reached");
+    bool final_verdict =
+        r.verdict == Verdict::Violated || (r.verdict == Verdict::Satisfied && r.decided_at);
+    if (read_error && !final_verdict)
+      r = error_result(names[i], "the trace has an error before a verdict was reached");
     result.properties.push_back(std::move(r));
   }
   return result;
 }
 
-TraceResult Checker::check_file(const std::string& path, TraceFormat format, const ReaderOptions& opt) {
+TraceResult Checker::check_file(const std::string& path, TraceFormat format,
+                                const ReaderOptions& opt) {
   Diagnostics diags;
   std::unique_ptr<TraceReader> reader = open_trace(path, format, diags, opt);
   if (!reader) {
@@ -526,7 +665,8 @@ TraceResult Checker::check_file(const std::string& path, TraceFormat format, con
     r.semantics = to_string(config_.semantics);
     r.complete = false;
     r.diagnostics = diags;
-    for (const std::string& n : property_names(format)) r.properties.push_back(error_result(n, "the trace cannot be read"));
+    for (const std::string& n : property_names(format))
+      r.properties.push_back(error_result(n, "the trace cannot be read"));
     return r;
   }
   TraceResult r = check(*reader);
@@ -543,7 +683,8 @@ int exit_status(const std::vector<TraceResult>& results, bool strict) {
     for (const PropertyResult& p : t.properties) {
       error = error || p.verdict == Verdict::Error;
       violated = violated || p.verdict == Verdict::Violated;
-      inconclusive = inconclusive || p.verdict == Verdict::Inconclusive;
+      inconclusive = inconclusive || p.verdict == Verdict::Inconclusive ||
+                     p.verdict == Verdict::PresumablyViolated;
     }
   }
   if (error) return 2;

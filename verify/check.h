@@ -23,6 +23,10 @@ namespace ltlc::verify {
 /// How a finite trace is judged (lasso words with a cycle always get the
 /// exact ω-verdict).
 enum class Semantics : std::uint8_t {
+  /// Four-valued RV-LTL (Bauer, Leucker & Schallhart 2010): LTL3's verdict
+  /// when it is final; otherwise presumably satisfied or presumably violated
+  /// by the finite-trace (FLTL) verdict of the prefix read.  The default.
+  Rv,
   Ltl3,  ///< three-valued: violated / satisfied (good prefix) / inconclusive (Bauer et al. 2011)
   Ltlf,  ///< the trace is the whole behaviour; X is the strong next (De Giacomo & Vardi 2013)
 };
@@ -30,14 +34,19 @@ const char* to_string(Semantics s);
 
 /// One temporal property: a formula, or an automaton given by the user.
 struct TemporalSpec {
-  std::string name;                        ///< "ltl", "automaton", ...
-  std::optional<ltl::Formula> formula;     ///< translated by the Checker (φ and ¬φ)
+  std::string name;                     ///< "ltl", "automaton", ...
+  std::optional<ltl::Formula> formula;  ///< translated by the Checker (φ and ¬φ)
   std::shared_ptr<const automata::Automaton> automaton;  ///< used when no formula
-  std::string source;                      ///< the formula text / file, for reports
+  std::string source;                                    ///< the formula text / file, for reports
+  /// Roles of the propositions (`ltlc check --spec`): a violation's witness
+  /// then says whether the controllers or the observations broke the guard.
+  std::vector<std::string> controllers;
+  std::vector<std::string> observations;
+  std::vector<std::string> globals;
 };
 
 struct CheckConfig {
-  Semantics semantics = Semantics::Ltl3;
+  Semantics semantics = Semantics::Rv;
   std::vector<TemporalSpec> temporal;
   PhysicalConfig physical;
   DeltaOracle* delta = nullptr;  ///< not owned; null: no delta_conformance property
@@ -65,7 +74,8 @@ class Checker {
   TraceResult check(TraceReader& reader);
   /// Opens `path` ("-" = stdin) and checks it; open errors give a
   /// TraceResult whose properties are all Error.
-  TraceResult check_file(const std::string& path, TraceFormat format, const ReaderOptions& opt = {});
+  TraceResult check_file(const std::string& path, TraceFormat format,
+                         const ReaderOptions& opt = {});
 
   /// Names of the properties reported for a trace of the given format, in order.
   std::vector<std::string> property_names(TraceFormat format) const;
@@ -79,7 +89,7 @@ class Checker {
 
 /// Exit status for a set of results (docs/check.md): 2 if any trace or
 /// property has an error, else 1 if any property is violated, else 3 if
-/// `strict` and any property is inconclusive, else 0.
+/// `strict` and any property is presumably violated or inconclusive, else 0.
 int exit_status(const std::vector<TraceResult>& results, bool strict);
 
 }  // namespace ltlc::verify

@@ -75,6 +75,58 @@ class Progressor {
   bool have_last_ = false;
 };
 
+/// Streaming progression of one formula over one trace, as a lazily built
+/// automaton: each distinct obligation gets a small id and the successor of
+/// (id, letter) is computed once by the Progressor (a dense table per id for
+/// up to 10 propositions, a hash map beyond), so a sample costs one table
+/// look-up.  Keeps the obligation before and after the last letter, which is
+/// what the finite-trace (FLTL/LTLf) verdict of the prefix needs.  Memory is
+/// bounded: past `max_ids` obligations the tables restart from the two live ones.
+class ProgressionTracker {
+ public:
+  /// `p` must outlive the tracker.
+  explicit ProgressionTracker(Progressor& p);
+  /// Reads one letter.
+  void step(Letter a);
+  std::uint64_t letters() const { return letters_; }
+  /// The obligation on the rest of the trace (the formula before any letter).
+  const ltl::Formula& current() const { return formulas_[cur_]; }
+  /// The obligation before the last letter read (requires letters() > 0).
+  const ltl::Formula& previous() const { return formulas_[prev_]; }
+  Letter last_letter() const { return last_letter_; }
+  /// Whether the trace read so far satisfies the formula as a finite trace
+  /// (LTLf / FLTL, strong X).  Requires letters() > 0.
+  bool holds_at_end() const;
+
+  std::size_t max_ids = std::size_t{1} << 16;
+
+ private:
+  using Id = std::uint32_t;
+  static constexpr Id kUnknown = ~Id{0};
+  Id intern(const ltl::Formula& f);
+  void restart();
+
+  Progressor* p_;
+  bool dense_;
+  std::vector<ltl::Formula> formulas_;
+  std::unordered_map<std::size_t, Id> id_of_;  ///< formula id → obligation id
+  std::vector<Id> dense_next_;                 ///< [id << aps | letter], when dense_
+  struct Key {
+    Id id;
+    Letter letter;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const noexcept {
+      return k.id * 0x9e3779b97f4a7c15ULL ^ (k.letter * 0xc2b2ae3d27d4eb4fULL);
+    }
+  };
+  std::unordered_map<Key, Id, KeyHash> sparse_next_;
+  Id cur_ = 0, prev_ = 0;
+  Letter last_letter_ = 0;
+  std::uint64_t letters_ = 0;
+};
+
 /// LTLf truth of `f` on the finite, non-empty trace `trace` (letters over
 /// `aps`), by backward dynamic programming.  Throws InvalidArgument for an
 /// empty trace or a proposition of `f` missing from `aps`.

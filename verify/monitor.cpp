@@ -17,9 +17,12 @@ using automata::StateId;
 
 const char* to_string(Ltl3 v) {
   switch (v) {
-    case Ltl3::Unknown: return "?";
-    case Ltl3::Top: return "top";
-    case Ltl3::Bottom: return "bottom";
+    case Ltl3::Unknown:
+      return "?";
+    case Ltl3::Top:
+      return "top";
+    case Ltl3::Bottom:
+      return "bottom";
   }
   return "?";
 }
@@ -51,7 +54,8 @@ std::vector<bool> live_states(const Automaton& aut) {
     for (StateId s : members[c]) {
       for (EdgeId e : aut.out(s)) {
         const automata::Edge& ed = aut.edge(e);
-        if (ed.cond != bddfalse && comp[ed.dst] != c && live_comp[comp[ed.dst]]) live_comp[c] = true;
+        if (ed.cond != bddfalse && comp[ed.dst] != c && live_comp[comp[ed.dst]])
+          live_comp[c] = true;
       }
     }
   }
@@ -77,7 +81,8 @@ Ltl3Monitor::Ltl3Monitor(const Automaton& pos, const Automaton* neg, std::vector
   auto check_aps = [&](const Automaton& aut) {
     for (std::size_t ap : aut.aps()) {
       if (std::find(aps_.begin(), aps_.end(), dict.name(ap)) == aps_.end()) {
-        throw InvalidArgument("Ltl3Monitor: proposition '" + dict.name(ap) + "' is not in the letter");
+        throw InvalidArgument("Ltl3Monitor: proposition '" + dict.name(ap) +
+                              "' is not in the letter");
       }
     }
   };
@@ -110,7 +115,9 @@ bool Ltl3Monitor::eval(const bdd& guard, Letter a) const {
   int r = guard.id();
   while (r > 1) {
     int v = bdd_var(r);
-    int b = static_cast<std::size_t>(v) < bit_of_var_.size() ? bit_of_var_[static_cast<std::size_t>(v)] : -1;
+    int b = static_cast<std::size_t>(v) < bit_of_var_.size()
+                ? bit_of_var_[static_cast<std::size_t>(v)]
+                : -1;
     bool value = b >= 0 && ((a >> b) & 1);
     r = value ? bdd_high(r) : bdd_low(r);
   }
@@ -142,9 +149,12 @@ Ltl3Monitor::MacroId Ltl3Monitor::intern(std::vector<StateId> pos, std::vector<S
   Macro m;
   m.pos = std::move(pos);
   m.neg = std::move(neg);
-  if (m.pos.empty()) m.verdict = Ltl3::Bottom;
-  else if (neg_ && m.neg.empty()) m.verdict = Ltl3::Top;
-  else if (safety_top_ && universal(m.pos)) m.verdict = Ltl3::Top;
+  if (m.pos.empty())
+    m.verdict = Ltl3::Bottom;
+  else if (neg_ && m.neg.empty())
+    m.verdict = Ltl3::Top;
+  else if (safety_top_ && universal(m.pos))
+    m.verdict = Ltl3::Top;
   if (dense_) m.dense.assign(std::size_t{1} << aps_.size(), std::numeric_limits<MacroId>::max());
   MacroId id = static_cast<MacroId>(macros_.size());
   macros_.push_back(std::move(m));
@@ -174,7 +184,8 @@ bool Ltl3Monitor::universal(const std::vector<StateId>& from) {
     queue.pop_front();
     for (Letter a = 0; a < letters && result; ++a) {
       std::vector<StateId> t = successors(*pos_, pos_live_, s, a);
-      if (t.empty()) result = false;
+      if (t.empty())
+        result = false;
       else if (seen.insert(t).second) {
         if (seen.size() > kMaxSubsets) {
           result = false;  // too big to decide: report ? (sound)
@@ -206,7 +217,8 @@ Ltl3Monitor::MacroId Ltl3Monitor::step(MacroId m, Letter a) {
     std::vector<StateId> q;
     if (neg_) q = successors(*neg_, neg_live_, macros_[m].neg, a);
     to = intern(std::move(p), std::move(q));
-    if (dense_) macros_[m].dense[a] = to;
+    if (dense_)
+      macros_[m].dense[a] = to;
     else {
       if (sparse_.size() > (std::size_t{1} << 22)) sparse_.clear();
       sparse_.emplace(std::make_pair(std::uint64_t{m}, a), to);
@@ -230,7 +242,18 @@ std::vector<Ltl3Monitor::Allowed> Ltl3Monitor::allowed(MacroId m) const {
   return out;
 }
 
-std::optional<NearestAssignment> Ltl3Monitor::nearest_assignment(const bdd& guard, Letter a) const {
+bool Ltl3Monitor::accepting_step(MacroId m, Letter a) const {
+  const automata::AccMarks all = pos_->all_acc();
+  for (StateId s : macros_[m].pos)
+    for (EdgeId e : pos_->out(s)) {
+      const automata::Edge& ed = pos_->edge(e);
+      if (pos_live_[ed.dst] && (ed.acc & all) == all && eval(ed.cond, a)) return true;
+    }
+  return false;
+}
+
+std::optional<NearestAssignment> Ltl3Monitor::nearest_assignment(const bdd& guard, Letter a,
+                                                                 Letter flippable) const {
   if (guard == bddfalse) return std::nullopt;
   // Note [nearest guard]: dynamic program over the BDD: the cost of a node
   // is the fewest letter bits to flip to reach `true` from it; variables
@@ -238,11 +261,18 @@ std::optional<NearestAssignment> Ltl3Monitor::nearest_assignment(const bdd& guar
   constexpr std::size_t kInf = std::numeric_limits<std::size_t>::max() / 2;
   std::map<int, std::size_t> cost;
   auto bit_of = [&](int v) {
-    return static_cast<std::size_t>(v) < bit_of_var_.size() ? bit_of_var_[static_cast<std::size_t>(v)] : -1;
+    return static_cast<std::size_t>(v) < bit_of_var_.size()
+               ? bit_of_var_[static_cast<std::size_t>(v)]
+               : -1;
   };
   auto value_of = [&](int v) {
     int b = bit_of(v);
     return b >= 0 && ((a >> b) & 1);
+  };
+  // Flipping a bit outside `flippable` is impossible (infinite cost).
+  auto flip_cost = [&](int v) {
+    int b = bit_of(v);
+    return b < 0 || ((flippable >> b) & 1) ? std::size_t{1} : kInf;
   };
   std::function<std::size_t(int)> dist = [&](int r) -> std::size_t {
     if (r == 0) return kInf;
@@ -251,17 +281,20 @@ std::optional<NearestAssignment> Ltl3Monitor::nearest_assignment(const bdd& guar
     int v = bdd_var(r);
     bool val = value_of(v);
     std::size_t lo = dist(bdd_low(r)), hi = dist(bdd_high(r));
-    std::size_t c = std::min(lo + (val ? 1 : 0), hi + (val ? 0 : 1));
+    std::size_t c = std::min(std::min(kInf, lo + (val ? flip_cost(v) : 0)),
+                             std::min(kInf, hi + (val ? 0 : flip_cost(v))));
     cost[r] = c;
     return c;
   };
   NearestAssignment na;
   na.distance = dist(guard.id());
+  if (na.distance >= kInf) return std::nullopt;
   int r = guard.id();
   while (r > 1) {
     int v = bdd_var(r);
     bool val = value_of(v);
-    std::size_t lo = dist(bdd_low(r)) + (val ? 1 : 0), hi = dist(bdd_high(r)) + (val ? 0 : 1);
+    std::size_t lo = std::min(kInf, dist(bdd_low(r)) + (val ? flip_cost(v) : 0));
+    std::size_t hi = std::min(kInf, dist(bdd_high(r)) + (val ? 0 : flip_cost(v)));
     bool take_high = hi < lo || (hi == lo && val);  // ties: keep the value read
     if (take_high != val && bit_of(v) >= 0) na.flips.push_back(static_cast<std::size_t>(bit_of(v)));
     r = take_high ? bdd_high(r) : bdd_low(r);
@@ -270,11 +303,11 @@ std::optional<NearestAssignment> Ltl3Monitor::nearest_assignment(const bdd& guar
   return na;
 }
 
-std::optional<std::pair<Ltl3Monitor::Allowed, NearestAssignment>> Ltl3Monitor::nearest(MacroId m,
-                                                                                      Letter a) const {
+std::optional<std::pair<Ltl3Monitor::Allowed, NearestAssignment>> Ltl3Monitor::nearest(
+    MacroId m, Letter a, Letter flippable) const {
   std::optional<std::pair<Allowed, NearestAssignment>> best;
   for (const Allowed& al : allowed(m)) {
-    auto na = nearest_assignment(pos_->edge(al.edge).cond, a);
+    auto na = nearest_assignment(pos_->edge(al.edge).cond, a, flippable);
     if (!na) continue;
     if (!best || na->distance < best->second.distance) best = std::make_pair(al, *na);
   }

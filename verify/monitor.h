@@ -70,6 +70,12 @@ class Ltl3Monitor {
   std::size_t num_macro_states() const { return macros_.size(); }
   const automata::Automaton& positive() const { return *pos_; }
 
+  /// The finite-trace reading of acceptance for an automaton given without a
+  /// formula (RV-LTL's presumptive verdict, docs/check.md): some run on the
+  /// prefix, in `m` before its last letter `a`, takes an edge into a live
+  /// state that carries every acceptance set (any edge when there are none).
+  bool accepting_step(MacroId m, Letter a) const;
+
   /// One allowed way to continue from a state: an edge of A_φ into a live state.
   struct Allowed {
     automata::StateId state;
@@ -79,7 +85,10 @@ class Ltl3Monitor {
   /// The edges that were possible in `m` (into live states), in state then edge order.
   std::vector<Allowed> allowed(MacroId m) const;
   /// Nearest allowed guard to `a` among allowed(m): the edge and the flips.
-  std::optional<std::pair<Allowed, NearestAssignment>> nearest(MacroId m, Letter a) const;
+  /// Only the letter bits in `flippable` may change (the others keep their
+  /// value); nullopt if no allowed guard can be met that way.
+  std::optional<std::pair<Allowed, NearestAssignment>> nearest(MacroId m, Letter a,
+                                                               Letter flippable = ~Letter{0}) const;
   /// Readable name of a state of A_φ: "3" or "3 (G pf2)" when the
   /// translation named it.
   std::string state_label(automata::StateId s) const;
@@ -103,7 +112,8 @@ class Ltl3Monitor {
                                             Letter a) const;
   MacroId intern(std::vector<automata::StateId> pos, std::vector<automata::StateId> neg);
   bool universal(const std::vector<automata::StateId>& from);
-  std::optional<NearestAssignment> nearest_assignment(const bdd& guard, Letter a) const;
+  std::optional<NearestAssignment> nearest_assignment(const bdd& guard, Letter a,
+                                                      Letter flippable) const;
 
   const automata::Automaton* pos_;
   const automata::Automaton* neg_;

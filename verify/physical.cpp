@@ -45,7 +45,8 @@ std::vector<std::string> robots_in_columns(const std::vector<std::string>& colum
   for (const std::string& c : columns) {
     if (c.size() > 2 && c.compare(0, 2, "x_") == 0) {
       std::string name = c.substr(2);
-      if (std::find(columns.begin(), columns.end(), "y_" + name) != columns.end()) out.push_back(name);
+      if (std::find(columns.begin(), columns.end(), "y_" + name) != columns.end())
+        out.push_back(name);
     }
   }
   return out;
@@ -134,8 +135,8 @@ class CollisionChecker final : public CoordinateChecker {
                               " apart (centres), need r_" + a + " + r_" + b + " = " + fmt(need));
           if (between) {
             w.details.push_back("closest approach between step " + std::to_string(s.step - 1) +
-                                " and step " + std::to_string(s.step) + " at fraction s = " + fmt(s_at) +
-                                " of the segment (linear interpolation)");
+                                " and step " + std::to_string(s.step) + " at fraction s = " +
+                                fmt(s_at) + " of the segment (linear interpolation)");
           }
           w.details.push_back(a + " at " + where(pos_[i]) + ", " + b + " at " + where(pos_[j]));
           witness_ = std::move(w);
@@ -162,7 +163,8 @@ class CollisionChecker final : public CoordinateChecker {
       r.pending.push_back("no samples were read");
     } else {
       r.verdict = Verdict::Satisfied;
-      r.summary = pos_.size() < 2 ? "fewer than two robots" : "minimum clearance " + fmt(min_margin_);
+      r.summary =
+          pos_.size() < 2 ? "fewer than two robots" : "minimum clearance " + fmt(min_margin_);
     }
     return r;
   }
@@ -250,11 +252,12 @@ class PhiChecker final : public PropertyChecker {
         w.step = s.step;
         w.time = s.time;
         w.line = s.line;
-        w.details.push_back("phi rises from " + fmt(prev_) + " at step " + std::to_string(s.step - 1) +
-                            " to " + fmt(phi) + " (by " + fmt(phi - prev_) + ", tolerance " + fmt(tol_) + ")");
+        w.details.push_back("phi rises from " + fmt(prev_) + " at step " +
+                            std::to_string(s.step - 1) + " to " + fmt(phi) + " (by " +
+                            fmt(phi - prev_) + ", tolerance " + fmt(tol_) + ")");
         witness_ = std::move(w);
-        summary_ = "phi increases at step " + std::to_string(s.step) + " (t=" + fmt(s.time) + ") by " +
-                   fmt(phi - prev_);
+        summary_ = "phi increases at step " + std::to_string(s.step) + " (t=" + fmt(s.time) +
+                   ") by " + fmt(phi - prev_);
       }
     }
     prev_ = phi;
@@ -334,8 +337,9 @@ class ConvergenceChecker final : public CoordinateChecker {
     if (!inside && (reached_ || past_deadline)) {
       violated_ = true;
       Witness w = at(s);
-      w.details.push_back("robot " + cfg_.robots[who].name + " at " + where(pos_[who]) + " is " + fmt(worst) +
-                          " from its goal " + where(*cfg_.robots[who].goal) + ", epsilon " + fmt(eps));
+      w.details.push_back("robot " + cfg_.robots[who].name + " at " + where(pos_[who]) + " is " +
+                          fmt(worst) + " from its goal " + where(*cfg_.robots[who].goal) +
+                          ", epsilon " + fmt(eps));
       if (reached_) {
         w.details.push_back("the team was within epsilon at step " + std::to_string(reached_step_) +
                             " (t=" + fmt(reached_time_) + ") and left it again");
@@ -343,8 +347,8 @@ class ConvergenceChecker final : public CoordinateChecker {
                    std::to_string(s.step) + " (t=" + fmt(s.time) + ")";
       } else {
         summary_ = "not converged by the deadline T=" + fmt(*cfg_.deadline) + ": at step " +
-                   std::to_string(s.step) + " (t=" + fmt(s.time) + ") robot " + cfg_.robots[who].name +
-                   " is " + fmt(worst) + " from its goal";
+                   std::to_string(s.step) + " (t=" + fmt(s.time) + ") robot " +
+                   cfg_.robots[who].name + " is " + fmt(worst) + " from its goal";
       }
       witness_ = std::move(w);
     }
@@ -361,12 +365,15 @@ class ConvergenceChecker final : public CoordinateChecker {
       set_violated(r, witness_, summary_);
     } else if (reached_) {
       r.verdict = Verdict::Satisfied;
-      r.summary = "within " + fmt(eps) + " of the goals from step " + std::to_string(reached_step_) +
-                  " (t=" + fmt(reached_time_) + ") on";
+      r.summary = "within " + fmt(eps) + " of the goals from step " +
+                  std::to_string(reached_step_) + " (t=" + fmt(reached_time_) + ") on";
       r.decided_at = reached_step_;
     } else {
-      r.verdict = Verdict::Inconclusive;
-      r.summary = samples_ == 0 ? "no samples" : "not converged yet: final distance " + fmt(last_worst_);
+      // Convergence is an eventuality (F G near the goals): a trace that
+      // ends away from the goals has it pending (RV-LTL's presumably violated).
+      r.verdict = samples_ == 0 ? Verdict::Inconclusive : Verdict::PresumablyViolated;
+      r.summary =
+          samples_ == 0 ? "no samples" : "not converged yet: final distance " + fmt(last_worst_);
       r.pending.push_back("reach within " + fmt(eps) + " of the goals" +
                           (cfg_.deadline ? " by t=" + fmt(*cfg_.deadline) : std::string()) +
                           " (trace ends at t=" + fmt(last_time_) + ")");
@@ -431,14 +438,16 @@ class DeltaChecker final : public PropertyChecker {
       fail(s, "recorded state '" + s.texts[state_] + "', expected '" + current_ + "'", {});
       return;
     }
-    auto expected = oracle_.delta(current_, obs, std::span<const bool>(bool_buf_p_.get(), prev_size_));
+    auto expected =
+        oracle_.delta(current_, obs, std::span<const bool>(bool_buf_p_.get(), prev_size_));
     if (!expected) {
       fail(s, "no label can be activated in state '" + current_ + "' under these observations", {});
       return;
     }
     std::vector<Difference> diffs;
     for (std::size_t i = 0; i < c.size() && i < expected->size(); ++i) {
-      if (c[i] != (*expected)[i]) diffs.push_back({ctl_names_[i], (*expected)[i], c[i]});
+      if (c[i] != (*expected)[i])
+        diffs.push_back({ctl_names_[i], (*expected)[i], c[i], "controller"});
     }
     if (!diffs.empty()) {
       fail(s, "controller vector differs from Delta('" + current_ + "', O)", diffs);
@@ -496,8 +505,10 @@ class DeltaChecker final : public PropertyChecker {
     w.time = s.time;
     w.line = s.line;
     w.states.push_back(current_);
-    for (std::size_t i = 0; i < obs_.size(); ++i) w.valuation.emplace_back(obs_names_[i], s.bools[obs_[i]]);
-    for (std::size_t i = 0; i < ctl_.size(); ++i) w.valuation.emplace_back(ctl_names_[i], s.bools[ctl_[i]]);
+    for (std::size_t i = 0; i < obs_.size(); ++i)
+      w.valuation.emplace_back(obs_names_[i], s.bools[obs_[i]]);
+    for (std::size_t i = 0; i < ctl_.size(); ++i)
+      w.valuation.emplace_back(ctl_names_[i], s.bools[ctl_[i]]);
     w.details.push_back(why);
     w.differences = std::move(diffs);
     witness_ = std::move(w);
@@ -559,7 +570,7 @@ class ObserverChecker final : public PropertyChecker {
         continue;
       }
       const bool got = s.bools[obs_[i]] != 0;
-      if (*expected != got) diffs.push_back({names_[i], *expected, got});
+      if (*expected != got) diffs.push_back({names_[i], *expected, got, "observation"});
     }
     if (diffs.empty()) return;
     violated_ = true;
@@ -568,7 +579,8 @@ class ObserverChecker final : public PropertyChecker {
     witness_.line = s.line;
     for (std::size_t i = 0; i < obs_.size(); ++i)
       witness_.valuation.emplace_back(names_[i], s.bools[obs_[i]] != 0);
-    std::string why = "the recorded observation differs from its observer at the recorded positions";
+    std::string why =
+        "the recorded observation differs from its observer at the recorded positions";
     for (const Difference& d : diffs) {
       std::size_t i = static_cast<std::size_t>(
           std::find(names_.begin(), names_.end(), d.predicate) - names_.begin());
@@ -624,8 +636,10 @@ class ObserverChecker final : public PropertyChecker {
 
 std::vector<std::unique_ptr<PropertyChecker>> physical_checkers(const PhysicalConfig& config) {
   std::vector<std::unique_ptr<PropertyChecker>> out;
-  if (config.collision && !config.robots.empty()) out.push_back(std::make_unique<CollisionChecker>(config));
-  if (config.workspace && !config.robots.empty()) out.push_back(std::make_unique<WorkspaceChecker>(config));
+  if (config.collision && !config.robots.empty())
+    out.push_back(std::make_unique<CollisionChecker>(config));
+  if (config.workspace && !config.robots.empty())
+    out.push_back(std::make_unique<WorkspaceChecker>(config));
   if (config.phi_tolerance) out.push_back(std::make_unique<PhiChecker>(*config.phi_tolerance));
   bool goals = !config.robots.empty() &&
                std::all_of(config.robots.begin(), config.robots.end(),

@@ -2,12 +2,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <algorithm>
-#include <cstdlib>
 
 namespace {
 
@@ -40,41 +40,55 @@ class CheckCli : public ::testing::Test {
     write("broken.csv", "t,a,b\n0,1,0\n1,7,1\n");
     write("w.word", "a;cycle{a & b}");
   }
-  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
   std::string p(const std::string& name) { return (dir_ / name).string(); }
   std::filesystem::path dir_;
 };
 
 TEST_F(CheckCli, ExitCodes) {
   EXPECT_EQ(run_check(p("ok.csv") + " -f 'G a'").status, 0);
-  EXPECT_EQ(run_check(p("ok.csv") + " -f 'G a' --strict").status, 3);
+  // G a on a finite trace: presumably satisfied (RV-LTL), a pass even with
+  // --strict; LTL3 leaves it inconclusive, which --strict fails.
+  EXPECT_EQ(run_check(p("ok.csv") + " -f 'G a' --strict").status, 0);
+  EXPECT_EQ(run_check(p("ok.csv") + " -f 'G a' --strict --semantics ltl3").status, 3);
   EXPECT_EQ(run_check(p("ok.csv") + " -f 'a U b'  --strict").status, 0);
+  // G F !b: !b is pending at the end (b holds last): presumably violated.
+  CliRun pending = run_check(p("ok.csv") + " -f 'G F !b' --strict");
+  EXPECT_EQ(pending.status, 3);
+  EXPECT_NE(pending.out.find("presumably-violated"), std::string::npos) << pending.out;
+  EXPECT_EQ(run_check(p("ok.csv") + " -f 'G F !b'").status, 0);
   CliRun bad = run_check(p("bad.csv") + " -f 'G a'");
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.out.find("violated at step 1 (t=1): expected a=1, got a=0"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("violated at step 1 (t=1): expected a=1, got a=0"), std::string::npos)
+      << bad.out;
   CliRun broken = run_check(p("broken.csv") + " -f 'G a'");
   EXPECT_EQ(broken.status, 2);
   EXPECT_NE(broken.out.find("broken.csv:3:3: error: column 'a' must be 0, 1, true or false"),
             std::string::npos)
       << broken.out;
   EXPECT_EQ(run_check(p("ok.csv") + " -f 'G (a'").status, 2);
-  EXPECT_EQ(run_check(p("ok.csv") + " -f 'G c'").status, 2);  // no column c
+  EXPECT_EQ(run_check(p("ok.csv") + " -f 'G c'").status, 2);    // no column c
   EXPECT_EQ(run_check(p("ok.csv")).status, 2);                  // nothing to check
-  EXPECT_EQ(run_check(p("w.word") + " -f 'F G b'").status, 0);   // exact lasso verdict
+  EXPECT_EQ(run_check(p("w.word") + " -f 'F G b'").status, 0);  // exact lasso verdict
   EXPECT_EQ(run_check(p("w.word") + " -f 'G F !b'").status, 1);
   EXPECT_EQ(run_check(p("ok.csv") + " " + p("bad.csv") + " -f 'G a'").status, 1);
 }
 
 TEST_F(CheckCli, JunitAndJson) {
-  CliRun r = run_check(p("ok.csv") + " " + p("bad.csv") + " -f 'G a' --json --junit " + p("report.xml"));
+  CliRun r = run_check(p("ok.csv") + " " + p("bad.csv") +
+                       " -f 'G a' --semantics ltl3 --json --junit " + p("report.xml"));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("\"verdict\": \"violated\""), std::string::npos) << r.out;
   std::ifstream in(dir_ / "report.xml");
   std::stringstream ss;
   ss << in.rdbuf();
   std::string xml = ss.str();
-  EXPECT_NE(xml.find("<testsuites name=\"ltlc check\" tests=\"2\" failures=\"1\" errors=\"0\" skipped=\"1\""),
-            std::string::npos)
+  EXPECT_NE(
+      xml.find(
+          "<testsuites name=\"ltlc check\" tests=\"2\" failures=\"1\" errors=\"0\" skipped=\"1\""),
+      std::string::npos)
       << xml;
   EXPECT_NE(xml.find("type=\"ltlc.violation\""), std::string::npos);
 }
@@ -103,7 +117,8 @@ class SimulatedRun : public ::testing::Test {
     spec_ = std::string(LTLC_SOURCE_DIR) + "/specs/loizou2004.ltlc";
     static bool simulated = false;  // one simulation for the whole suite
     if (!simulated) {
-      std::string cmd = std::string(LTLC_BINARY) + " simulate " + spec_ + " -o " + dir_.string() + " >/dev/null 2>&1";
+      std::string cmd = std::string(LTLC_BINARY) + " simulate " + spec_ + " -o " + dir_.string() +
+                        " >/dev/null 2>&1";
       ASSERT_EQ(std::system(cmd.c_str()), 0);
       simulated = true;
     }
@@ -148,8 +163,9 @@ TEST_F(SimulatedRun, PassesCheck) {
   CliRun r = run_check((dir_ / "trace.csv").string() + " --spec " + spec_ + " --json");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.out.find("\"verdict\": \"violated\""), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\"property\": \"delta_conformance\",\n          \"verdict\": \"satisfied\""),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("\"property\": \"delta_conformance\",\n          \"verdict\": \"satisfied\""),
+      std::string::npos)
       << r.out;
 }
 

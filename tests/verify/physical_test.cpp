@@ -81,12 +81,14 @@ std::vector<Row> paper_run() {
 }
 
 std::string to_csv(const std::vector<Row>& rows) {
-  std::string s = "t,x_r1,y_r1,x_r2,y_r2,x_r3,y_r3,x_r4,y_r4,state,g,pf1,pst4,pd14,pf2,phi,beta,u_norm\n";
+  std::string s =
+      "t,x_r1,y_r1,x_r2,y_r2,x_r3,y_r3,x_r4,y_r4,state,g,pf1,pst4,pd14,pf2,phi,beta,u_norm\n";
   char buf[512];
   for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "%.4f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%s,%d,%d,%d,%d,%d,%.12g,0,1\n", r.t,
-                  r.x[0], r.y[0], r.x[1], r.y[1], r.x[2], r.y[2], r.x[3], r.y[3], r.state.c_str(), r.g, r.pf1,
-                  r.pst4, r.pd14, r.pf2, r.phi);
+    std::snprintf(buf, sizeof buf,
+                  "%.4f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%s,%d,%d,%d,%d,%d,%.12g,0,1\n", r.t,
+                  r.x[0], r.y[0], r.x[1], r.y[1], r.x[2], r.y[2], r.x[3], r.y[3], r.state.c_str(),
+                  r.g, r.pf1, r.pst4, r.pd14, r.pf2, r.phi);
     s += buf;
   }
   return s;
@@ -105,7 +107,8 @@ class PaperDelta final : public DeltaOracle {
   }
   std::optional<std::vector<bool>> delta(std::string_view s, std::span<const bool> obs,
                                          std::span<const bool>) override {
-    if (s == "A") return obs[0] ? std::vector<bool>{false, false, false} : std::vector<bool>{true, true, false};
+    if (s == "A")
+      return obs[0] ? std::vector<bool>{false, false, false} : std::vector<bool>{true, true, false};
     return std::vector<bool>{false, false, true};
   }
   std::optional<std::string> next_state(std::string_view s, std::span<const bool> obs,
@@ -161,17 +164,27 @@ TEST(PaperRun, TheUnmutatedRunPasses) {
   TraceResult r = run_check(paper_run(), paper_config(&delta));
   ASSERT_EQ(r.properties.size(), 6u);
   EXPECT_EQ(r.steps, static_cast<std::uint64_t>(kSteps));
-  EXPECT_EQ(prop(r, "ltl").verdict, Verdict::Inconclusive);  // G g never becomes true on a finite trace
-  EXPECT_NE(prop(r, "ltl").pending.back().find("residual obligation: G"), std::string::npos)
-      << prop(r, "ltl").pending.back();
-  for (const char* p : {"no_collision", "workspace", "phi_nonincreasing", "convergence", "delta_conformance"}) {
+  // G g never becomes true on a finite trace (LTL3: inconclusive), but the
+  // trace discharged every eventuality: RV-LTL's presumably satisfied.
+  EXPECT_EQ(prop(r, "ltl").verdict, Verdict::PresumablySatisfied) << prop(r, "ltl").summary;
+  EXPECT_TRUE(prop(r, "ltl").pending.empty());
+  for (const char* p :
+       {"no_collision", "workspace", "phi_nonincreasing", "convergence", "delta_conformance"}) {
     EXPECT_EQ(prop(r, p).verdict, Verdict::Satisfied) << p << ": " << prop(r, p).summary;
   }
   // Margins: the closest pair is r1/r2 (or r3/r4) at 0.2 apart, radii 0.05 each.
   EXPECT_NEAR(*prop(r, "no_collision").margin, 0.1, 1e-9);
   EXPECT_GT(*prop(r, "workspace").margin, 0.0);
   EXPECT_EQ(exit_status({r}, false), 0);
-  EXPECT_EQ(exit_status({r}, true), 3);
+  EXPECT_EQ(exit_status({r}, true), 0);  // --strict passes a finished run
+  // The three-valued LTL3 verdict of the same run, for comparison.
+  CheckConfig ltl3 = paper_config(&delta);
+  ltl3.semantics = Semantics::Ltl3;
+  TraceResult r3 = run_check(paper_run(), ltl3);
+  EXPECT_EQ(prop(r3, "ltl").verdict, Verdict::Inconclusive);
+  EXPECT_NE(prop(r3, "ltl").pending.back().find("residual obligation: G"), std::string::npos)
+      << prop(r3, "ltl").pending.back();
+  EXPECT_EQ(exit_status({r3}, true), 3);
 }
 
 TEST(PaperRun, FlippedControllerBitFailsAtThatStep) {
@@ -217,6 +230,64 @@ TEST(PaperRun, FlippedFormationBitInStateA) {
   EXPECT_EQ(prop(r, "delta_conformance").witness->step, 40u);
 }
 
+TEST(PaperRun, WithRolesTheWitnessBlamesTheControllers) {
+  // The same flip as above, with the spec's roles: restoring pst4 (a
+  // controller) is an allowed guard under the observations read, so the
+  // witness blames the controllers and names pst4, not the observation pd14.
+  std::vector<Row> rows = paper_run();
+  rows[40].pst4 = 0;
+  PaperDelta delta;
+  CheckConfig cfg = paper_config(&delta);
+  cfg.temporal[0].controllers = {"pf1", "pst4", "pf2"};
+  cfg.temporal[0].observations = {"pd14"};
+  cfg.temporal[0].globals = {"g"};
+  TraceResult r = run_check(rows, cfg);
+  const PropertyResult& ltl = prop(r, "ltl");
+  ASSERT_EQ(ltl.verdict, Verdict::Violated);
+  EXPECT_EQ(ltl.witness->blame, "controllers");
+  ASSERT_EQ(ltl.witness->differences.size(), 1u);
+  EXPECT_EQ(ltl.witness->differences[0].predicate, "pst4");
+  EXPECT_EQ(ltl.witness->differences[0].role, "controller");
+  EXPECT_NE(ltl.summary.find("the controllers broke the guard: expected pst4=1"), std::string::npos)
+      << ltl.summary;
+  // The global predicate off: no controller vector helps, switching g on does.
+  rows = paper_run();
+  rows[150].g = 0;
+  TraceResult rg = run_check(rows, cfg);
+  const PropertyResult& g = prop(rg, "ltl");
+  EXPECT_EQ(g.witness->blame, "global");
+  EXPECT_EQ(g.witness->differences.at(0).predicate, "g");
+  EXPECT_EQ(g.witness->differences.at(0).role, "global");
+}
+
+TEST(Roles, AnObservationNoControllerCanAnswerIsTheEnvironmentsMove) {
+  // G(o -> X !o2) & G c: after o, o2 breaks the guard whatever the
+  // controllers do; a c = 0 alone is the controllers' fault.
+  CheckConfig cfg;
+  TemporalSpec t;
+  t.name = "ltl";
+  t.formula = ltl::parse_formula_or_throw("G(o -> X !o2) & G c");
+  t.controllers = {"c"};
+  t.observations = {"o", "o2"};
+  cfg.temporal.push_back(t);
+  auto check = [&](const std::string& csv) {
+    Diagnostics d;
+    Checker checker(cfg, d);
+    auto reader = open_trace_text("r.csv", csv, TraceFormat::Csv, d);
+    return checker.check(*reader).properties.at(0);
+  };
+  PropertyResult env = check("o,o2,c\n1,0,1\n0,1,1\n");
+  ASSERT_EQ(env.verdict, Verdict::Violated);
+  EXPECT_EQ(env.witness->blame, "observations");
+  ASSERT_EQ(env.witness->differences.size(), 1u);
+  EXPECT_EQ(env.witness->differences[0].predicate, "o2");
+  EXPECT_EQ(env.witness->differences[0].role, "observation");
+  PropertyResult ctl = check("o,o2,c\n1,0,1\n0,0,0\n");
+  ASSERT_EQ(ctl.verdict, Verdict::Violated);
+  EXPECT_EQ(ctl.witness->blame, "controllers");
+  EXPECT_EQ(ctl.witness->differences.at(0).predicate, "c");
+}
+
 TEST(PaperRun, SkippedObservationFailsWhereTheControllersSwitch) {
   std::vector<Row> rows = paper_run();
   rows[kSwitch].pd14 = 0;  // the observer missed pd14; the controllers still switched
@@ -242,7 +313,7 @@ TEST(PaperRun, WrongRecordedStateFailsDeltaConformance) {
   rows[kSwitch + 3].state = "B";  // should be C
   PaperDelta delta;
   TraceResult r = run_check(rows, paper_config(&delta));
-  EXPECT_EQ(prop(r, "ltl").verdict, Verdict::Inconclusive);
+  EXPECT_EQ(prop(r, "ltl").verdict, Verdict::PresumablySatisfied);
   const PropertyResult& dc = prop(r, "delta_conformance");
   ASSERT_EQ(dc.verdict, Verdict::Violated);
   EXPECT_EQ(dc.witness->step, static_cast<std::uint64_t>(kSwitch + 3));
@@ -261,7 +332,7 @@ TEST(PaperRun, TeleportedRobotCollidesAtThatStep) {
   EXPECT_EQ(c.witness->step, static_cast<std::uint64_t>(k));
   EXPECT_NE(c.summary.find("robots r1 and r2"), std::string::npos) << c.summary;
   EXPECT_LT(*c.margin, -0.04 + 1e-9);
-  EXPECT_EQ(prop(r, "ltl").verdict, Verdict::Inconclusive);
+  EXPECT_EQ(prop(r, "ltl").verdict, Verdict::PresumablySatisfied);
 }
 
 TEST(PaperRun, CollisionBetweenSamplesIsFoundOnTheSegment) {
@@ -301,11 +372,15 @@ TEST(PaperRun, PhiIncreaseWorkspaceExitAndConvergence) {
   const PropertyResult& conv = prop(late, "convergence");
   ASSERT_EQ(conv.verdict, Verdict::Violated);
   EXPECT_EQ(conv.witness->step, 101u);  // t = 5.05 > 5
-  // Without a deadline and a trace that stops early: inconclusive.
+  // Without a deadline and a trace that stops early: the eventuality is
+  // pending at the end (presumably violated; --strict fails on it).
   cfg.physical.deadline.reset();
   std::vector<Row> early = paper_run();
   early.resize(50);
-  EXPECT_EQ(prop(run_check(early, cfg), "convergence").verdict, Verdict::Inconclusive);
+  TraceResult e = run_check(early, cfg);
+  EXPECT_EQ(prop(e, "convergence").verdict, Verdict::PresumablyViolated);
+  EXPECT_FALSE(prop(e, "convergence").pending.empty());
+  EXPECT_EQ(exit_status({e}, true), 3);
 }
 
 TEST(PaperRun, StopOnViolationReadsOnlyThePrefix) {

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <map>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "automata/hoa.h"
 #include "frontend/formula_parse.h"
@@ -61,8 +61,8 @@ class XmlReader {
   }
   std::string name() {
     std::size_t b = i_;
-    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '-' || s_[i_] == '_' ||
-                              s_[i_] == '.' || s_[i_] == ':'))
+    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '-' ||
+                              s_[i_] == '_' || s_[i_] == '.' || s_[i_] == ':'))
       ++i_;
     if (b == i_) throw std::runtime_error("expected a name at " + std::to_string(i_));
     return s_.substr(b, i_ - b);
@@ -151,9 +151,10 @@ void check_junit(const std::string& xml, bool strict) {
     auto props = kids(*s, "properties");
     ASSERT_EQ(props.size(), 1u);
     std::map<std::string, std::string> pm;
-    for (const Element* p : kids(*props[0], "property")) pm[p->attrs.at("name")] = p->attrs.at("value");
+    for (const Element* p : kids(*props[0], "property"))
+      pm[p->attrs.at("name")] = p->attrs.at("value");
     EXPECT_EQ(pm.at("ltlc.version"), "9.9.9");
-    EXPECT_EQ(pm.at("semantics"), "ltl3");
+    EXPECT_EQ(pm.at("semantics"), "rvltl");
     for (const Element* tc : kids(*s, "testcase")) {
       ++st;
       EXPECT_EQ(tc->attrs.at("classname"), s->attrs.at("name"));
@@ -205,7 +206,41 @@ TEST(JUnit, StructureAndCountsAreConsistent) {
   EXPECT_EQ(exit_status(results, false), 2);
 }
 
-TEST(JUnit, InconclusiveIsSkippedOrStrictFailure) {
+TEST(JUnit, UndecidedVerdictsAreSkippedOrStrictFailures) {
+  // G a & F b on a trace where b never holds: LTL3 says inconclusive, RV-LTL
+  // presumably violated (F b pending); both are skipped, or failures with
+  // --strict.  G a alone is presumably satisfied: a pass in both modes.
+  for (Semantics sem : {Semantics::Ltl3, Semantics::Rv}) {
+    CheckConfig cfg;
+    cfg.semantics = sem;
+    TemporalSpec t;
+    t.name = "ltl";
+    t.formula = ltl::parse_formula_or_throw("G a & F b");
+    cfg.temporal.push_back(t);
+    Diagnostics d;
+    Checker checker(cfg, d);
+    auto reader = open_trace_text("t.csv", "a,b\n1,0\n1,0\n", TraceFormat::Csv, d);
+    std::vector<TraceResult> results{checker.check(*reader)};
+    const char* kind = sem == Semantics::Rv ? "presumably-violated" : "inconclusive";
+    EXPECT_EQ(to_string(results[0].properties[0].verdict), std::string(kind));
+    ReportOptions opt;
+    Element lax = XmlReader(junit_report(results, opt)).document();
+    EXPECT_EQ(num(lax, "skipped"), 1u);
+    EXPECT_EQ(num(lax, "failures"), 0u);
+    const Element* tc = kids(*kids(lax, "testsuite")[0], "testcase")[0];
+    const std::string msg = kids(*tc, "skipped")[0]->attrs.at("message");
+    EXPECT_EQ(msg.rfind(std::string(kind) + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find("pending: automaton state"), std::string::npos) << msg;
+    opt.strict = true;
+    Element strict = XmlReader(junit_report(results, opt)).document();
+    EXPECT_EQ(num(strict, "skipped"), 0u);
+    EXPECT_EQ(num(strict, "failures"), 1u);
+    EXPECT_EQ(
+        kids(*kids(*kids(strict, "testsuite")[0], "testcase")[0], "failure")[0]->attrs.at("type"),
+        std::string("ltlc.") + kind);
+    EXPECT_EQ(exit_status(results, false), 0);
+    EXPECT_EQ(exit_status(results, true), 3);
+  }
   CheckConfig cfg;
   TemporalSpec t;
   t.name = "ltl";
@@ -215,18 +250,13 @@ TEST(JUnit, InconclusiveIsSkippedOrStrictFailure) {
   Checker checker(cfg, d);
   auto reader = open_trace_text("t.csv", "a\n1\n1\n", TraceFormat::Csv, d);
   std::vector<TraceResult> results{checker.check(*reader)};
+  EXPECT_EQ(results[0].properties[0].verdict, Verdict::PresumablySatisfied);
   ReportOptions opt;
-  Element lax = XmlReader(junit_report(results, opt)).document();
-  EXPECT_EQ(num(lax, "skipped"), 1u);
-  EXPECT_EQ(num(lax, "failures"), 0u);
-  const Element* tc = kids(*kids(lax, "testsuite")[0], "testcase")[0];
-  EXPECT_NE(kids(*tc, "skipped")[0]->attrs.at("message").find("pending: automaton state"), std::string::npos);
   opt.strict = true;
   Element strict = XmlReader(junit_report(results, opt)).document();
   EXPECT_EQ(num(strict, "skipped"), 0u);
-  EXPECT_EQ(num(strict, "failures"), 1u);
-  EXPECT_EQ(exit_status(results, false), 0);
-  EXPECT_EQ(exit_status(results, true), 3);
+  EXPECT_EQ(num(strict, "failures"), 0u);
+  EXPECT_EQ(exit_status(results, true), 0);
 }
 
 TEST(JsonAndText, CarryTheWitness) {
@@ -244,7 +274,8 @@ TEST(JsonAndText, CarryTheWitness) {
   EXPECT_EQ(j["traces"][1]["diagnostics"][0]["code"], "io-error");
   std::string text = text_report(results, opt);
   EXPECT_NE(text.find("expected a=1, got a=0"), std::string::npos) << text;
-  EXPECT_NE(text.find("2 traces, 8 properties: 2 satisfied, 2 violated, 0 inconclusive, 4 errors"),
+  EXPECT_NE(text.find("2 traces, 8 properties: 2 satisfied, 0 presumably satisfied, 0 presumably "
+                      "violated, 2 violated, 0 inconclusive, 4 errors"),
             std::string::npos)
       << text;
   EXPECT_EQ(json_report(results, opt), json_report(sample_results(), opt));  // deterministic
@@ -339,7 +370,8 @@ TEST(Monitor, ManyPropositionsUseTheSparseTable) {
   Checker checker(cfg, d);
   std::string csv = "q0,q1,q2,q3,q4,q5,q6,q7,q8,q9,q10,q11\n";
   for (int k = 0; k < 50; ++k) {
-    for (int i = 0; i < 12; ++i) csv += std::string(i ? "," : "") + (k < 49 && (k + i) % 5 == 0 ? "1" : "0");
+    for (int i = 0; i < 12; ++i)
+      csv += std::string(i ? "," : "") + (k < 49 && (k + i) % 5 == 0 ? "1" : "0");
     csv += "\n";
   }
   auto reader = open_trace_text("t.csv", csv, TraceFormat::Csv, d);

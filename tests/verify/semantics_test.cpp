@@ -21,6 +21,7 @@
 // automaton via accepts_lasso) against the naive test evaluator.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include "automata/emptiness.h"
@@ -61,17 +62,17 @@ Automaton prefix_automaton(const std::shared_ptr<PropDict>& dict, const std::vec
   for (const std::string& p : kAps) a.add_ap(p);
   automata::StateId first = a.new_states(u.size() + 1);
   for (std::size_t i = 0; i < u.size(); ++i) {
-    a.new_edge(first + static_cast<automata::StateId>(i), first + static_cast<automata::StateId>(i + 1),
-               letter_bdd(*dict, u[i]));
+    a.new_edge(first + static_cast<automata::StateId>(i),
+               first + static_cast<automata::StateId>(i + 1), letter_bdd(*dict, u[i]));
   }
-  a.new_edge(first + static_cast<automata::StateId>(u.size()), first + static_cast<automata::StateId>(u.size()),
-             bddtrue);
+  a.new_edge(first + static_cast<automata::StateId>(u.size()),
+             first + static_cast<automata::StateId>(u.size()), bddtrue);
   a.set_initial(first);
   return a;
 }
 
-Ltl3 oracle_ltl3(const Automaton& tab_pos, const Automaton& tab_neg, const std::shared_ptr<PropDict>& dict,
-                 const std::vector<Letter>& u) {
+Ltl3 oracle_ltl3(const Automaton& tab_pos, const Automaton& tab_neg,
+                 const std::shared_ptr<PropDict>& dict, const std::vector<Letter>& u) {
   Automaton pre = prefix_automaton(dict, u);
   if (automata::is_empty(automata::product(pre, tab_pos))) return Ltl3::Bottom;
   if (automata::is_empty(automata::product(pre, tab_neg))) return Ltl3::Top;
@@ -80,7 +81,8 @@ Ltl3 oracle_ltl3(const Automaton& tab_pos, const Automaton& tab_neg, const std::
 
 testing::Lasso make_lasso(const std::vector<Letter>& letters, std::size_t loop) {
   testing::Lasso w;
-  for (Letter a : letters) w.letters.push_back({static_cast<bool>(a & 1), static_cast<bool>(a & 2)});
+  for (Letter a : letters)
+    w.letters.push_back({static_cast<bool>(a & 1), static_cast<bool>(a & 2)});
   w.loop_start = loop;
   return w;
 }
@@ -134,8 +136,10 @@ TEST(Ltl3, MonitorNeverContradictsAFoundLassoExtension) {
           int total = wl + vl;
           for (int code = 0; code < (1 << (2 * total)); ++code) {
             std::vector<Letter> word = u;
-            for (int k = 0; k < total; ++k) word.push_back(static_cast<Letter>((code >> (2 * k)) & 3));
-            bool h = testing::holds(f, make_lasso(word, u.size() + static_cast<std::size_t>(wl)), 0);
+            for (int k = 0; k < total; ++k)
+              word.push_back(static_cast<Letter>((code >> (2 * k)) & 3));
+            bool h =
+                testing::holds(f, make_lasso(word, u.size() + static_cast<std::size_t>(wl)), 0);
             (h ? some_sat : some_viol) = true;
             if (some_sat && some_viol) break;
           }
@@ -181,8 +185,8 @@ TEST(Ltlf, DynamicProgramOnKnownCases) {
   EXPECT_TRUE(ltlf_holds(P("F p0"), kAps, t));
   EXPECT_FALSE(ltlf_holds(P("G p0"), kAps, t));
   EXPECT_TRUE(ltlf_holds(P("X !p0"), kAps, t));
-  EXPECT_FALSE(ltlf_holds(P("X X X p0"), kAps, t));     // strong next at the end
-  EXPECT_TRUE(ltlf_holds(P("!X X X p0"), kAps, t));     // its negation: weak next
+  EXPECT_FALSE(ltlf_holds(P("X X X p0"), kAps, t));  // strong next at the end
+  EXPECT_TRUE(ltlf_holds(P("!X X X p0"), kAps, t));  // its negation: weak next
   EXPECT_TRUE(ltlf_holds(P("p1 W p0"), kAps, t));
   EXPECT_FALSE(ltlf_holds(P("p1 U p1"), kAps, t));
   EXPECT_TRUE(ltlf_holds(P("G F p0"), kAps, t));  // the last position has p0
@@ -191,13 +195,14 @@ TEST(Ltlf, DynamicProgramOnKnownCases) {
 std::string csv_of(const std::vector<Letter>& trace) {
   std::string s = "t,p0,p1\n";
   for (std::size_t i = 0; i < trace.size(); ++i) {
-    s += std::to_string(i) + "," + std::to_string(trace[i] & 1) + "," + std::to_string((trace[i] >> 1) & 1) + "\n";
+    s += std::to_string(i) + "," + std::to_string(trace[i] & 1) + "," +
+         std::to_string((trace[i] >> 1) & 1) + "\n";
   }
   return s;
 }
 
-PropertyResult check_text(const ltl::Formula& f, const std::string& text, TraceFormat fmt, Semantics sem,
-                          bool via_automaton = false) {
+PropertyResult check_text(const ltl::Formula& f, const std::string& text, TraceFormat fmt,
+                          Semantics sem, bool via_automaton = false) {
   CheckConfig cfg;
   cfg.semantics = sem;
   TemporalSpec t;
@@ -274,8 +279,111 @@ TEST(Checker, LtlfVerdictMatchesTheDynamicProgram) {
     PropertyResult r = check_text(f, csv_of(trace), TraceFormat::Csv, Semantics::Ltlf);
     bool expected = ltlf_holds(f, kAps, trace);
     ASSERT_EQ(r.verdict, expected ? Verdict::Satisfied : Verdict::Violated)
-        << ltl::to_string(f) << "\n" << csv_of(trace) << r.summary;
+        << ltl::to_string(f) << "\n"
+        << csv_of(trace) << r.summary;
   }
+}
+
+// RV-LTL (Bauer, Leucker & Schallhart 2010): the LTL3 verdict when it is
+// final, else presumably satisfied iff the finite trace satisfies φ in FLTL
+// (= LTLf, strong X).  Oracles: the tableau emptiness check above for LTL3
+// and the backward dynamic program ltlf_holds for the finite-trace part.
+TEST(Checker, RvVerdictIsLtl3RefinedByTheFiniteTraceVerdict) {
+  std::mt19937_64 rng(17);
+  int presumed_true = 0, presumed_false = 0;
+  for (int iter = 0; iter < 400; ++iter) {
+    ltl::Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 7), 2);
+    auto dict = std::make_shared<PropDict>();
+    for (const auto& p : kAps) dict->intern(p);
+    auto tpos = automata::translate_tableau(f, dict, 2000);
+    auto tneg = automata::translate_tableau(ltl::Formula::Not(f), dict, 2000);
+    if (!tpos || !tneg) continue;
+    std::vector<Letter> trace = random_trace(rng, 1 + rng() % 7);
+    Ltl3 final_v = Ltl3::Unknown;
+    for (std::size_t j = 0; j <= trace.size() && final_v == Ltl3::Unknown; ++j)
+      final_v = oracle_ltl3(
+          *tpos, *tneg, dict,
+          std::vector<Letter>(trace.begin(), trace.begin() + static_cast<std::ptrdiff_t>(j)));
+    PropertyResult r = check_text(f, csv_of(trace), TraceFormat::Csv, Semantics::Rv);
+    std::string ctx = ltl::to_string(f) + " on " + csv_of(trace);
+    if (final_v == Ltl3::Bottom) {
+      EXPECT_EQ(r.verdict, Verdict::Violated) << ctx;
+    } else if (final_v == Ltl3::Top) {
+      EXPECT_EQ(r.verdict, Verdict::Satisfied) << ctx;
+    } else if (ltlf_holds(f, kAps, trace)) {
+      EXPECT_EQ(r.verdict, Verdict::PresumablySatisfied) << ctx;
+      EXPECT_TRUE(r.pending.empty()) << ctx;
+      ++presumed_true;
+    } else {
+      EXPECT_EQ(r.verdict, Verdict::PresumablyViolated) << ctx;
+      EXPECT_FALSE(r.pending.empty()) << ctx;
+      ++presumed_false;
+    }
+  }
+  EXPECT_GT(presumed_true, 15);
+  EXPECT_GT(presumed_false, 20);
+}
+
+// Whether some run of `aut` on `trace` through states with a non-empty
+// language ends with an edge carrying every acceptance set, by explicit
+// enumeration of the runs (the monitor tracks subsets instead).
+bool some_run_ends_accepting(const Automaton& aut, const std::vector<Letter>& trace,
+                             const std::shared_ptr<PropDict>& dict) {
+  std::vector<bool> live(aut.num_states());
+  for (automata::StateId q = 0; q < aut.num_states(); ++q) {
+    Automaton from = aut;
+    from.set_initial(q);
+    live[q] = !automata::is_empty(from);
+  }
+  std::function<bool(automata::StateId, std::size_t)> run = [&](automata::StateId q,
+                                                                std::size_t k) {
+    for (automata::EdgeId e : aut.out(q)) {
+      const automata::Edge& ed = aut.edge(e);
+      if (!live[ed.dst] || (ed.cond & letter_bdd(*dict, trace[k])) == bddfalse) continue;
+      if (k + 1 == trace.size()) {
+        if ((ed.acc & aut.all_acc()) == aut.all_acc()) return true;
+      } else if (run(ed.dst, k + 1)) {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (automata::StateId q0 : aut.initial_states())
+    if (live[q0] && run(q0, 0)) return true;
+  return false;
+}
+
+TEST(Checker, RvVerdictOfAnAutomatonMatchesRunEnumeration) {
+  std::mt19937_64 rng(23);
+  int presumed = 0;
+  for (int iter = 0; iter < 120; ++iter) {
+    ltl::Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 6), 2);
+    auto dict = std::make_shared<PropDict>();
+    for (const auto& p : kAps) dict->intern(p);
+    auto tr = automata::translate(f, dict);
+    auto tpos = automata::translate_tableau(f, dict, 2000);
+    auto tneg = automata::translate_tableau(ltl::Formula::Not(f), dict, 2000);
+    if (!tr.ok() || !tpos || !tneg) continue;
+    std::vector<Letter> trace = random_trace(rng, 1 + rng() % 6);
+    Ltl3 final_v = Ltl3::Unknown;
+    for (std::size_t j = 0; j <= trace.size() && final_v == Ltl3::Unknown; ++j)
+      final_v = oracle_ltl3(
+          *tpos, *tneg, dict,
+          std::vector<Letter>(trace.begin(), trace.begin() + static_cast<std::ptrdiff_t>(j)));
+    PropertyResult r = check_text(f, csv_of(trace), TraceFormat::Csv, Semantics::Rv, true);
+    std::string ctx = ltl::to_string(f) + " on " + csv_of(trace);
+    if (final_v == Ltl3::Bottom) {
+      EXPECT_EQ(r.verdict, Verdict::Violated) << ctx;
+      continue;
+    }
+    // Without the automaton of ¬φ, ⊤ is only detected for safety automata.
+    if (final_v == Ltl3::Top && r.verdict == Verdict::Satisfied) continue;
+    bool expected = some_run_ends_accepting(*tr.automaton, trace, dict);
+    EXPECT_EQ(r.verdict, expected ? Verdict::PresumablySatisfied : Verdict::PresumablyViolated)
+        << ctx;
+    ++presumed;
+  }
+  EXPECT_GT(presumed, 40);
 }
 
 std::string word_of(const std::vector<Letter>& letters, std::size_t loop) {
@@ -285,7 +393,8 @@ std::string word_of(const std::vector<Letter>& letters, std::size_t loop) {
   };
   for (std::size_t i = 0; i < loop; ++i) s += letter(letters[i]) + ";";
   s += "cycle{";
-  for (std::size_t i = loop; i < letters.size(); ++i) s += (i > loop ? ";" : "") + letter(letters[i]);
+  for (std::size_t i = loop; i < letters.size(); ++i)
+    s += (i > loop ? ";" : "") + letter(letters[i]);
   return s + "}";
 }
 
