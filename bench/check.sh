@@ -1,20 +1,25 @@
 #!/bin/sh
 # Throughput and memory of `ltlc check` on generated traces (docs/benchmarks.md,
-# section "check").  Not part of CI.
+# section "Check").  Not part of CI.
 #
 #   bench/check.sh [ROWS...]        default: 1000000 10000000
 #   LTLC=path/to/ltlc               default: build/release/cli/ltlc
 #   BENCH_DIR=dir                   where the traces go (default: a temp dir, removed)
+#   REPEAT=n                        runs per measurement, the fastest is kept (default 3)
 #
 # Two traces per size, both with the paper's example (eq. 8) as the formula,
 # the monitor kept undecided to the end (the run stays in the W part, then
 # G pf2): predicate-only CSV (t + 5 predicates), and CSV with 4 robots
 # (8 coordinates) checked for collisions between samples (--radius 0.05).
-# Reports wall time, steps/s, MB/s and the maximum resident set size
-# (/usr/bin/time -v), so a flat RSS across sizes shows constant memory.
+# Each whole process is timed (/usr/bin/time: wall, user and system CPU,
+# maximum resident set size, so a flat RSS across sizes shows constant
+# memory).  The baseline, measured in the same run on the same file, is
+# `wc -l`: reading the file and finding its lines, the floor of any
+# line-based reader; the last column is ltlc's CPU time over wc's.
 set -eu
 LTLC=${LTLC:-build/release/cli/ltlc}
 SIZES=${*:-1000000 10000000}
+REPEAT=${REPEAT:-3}
 if [ -z "${BENCH_DIR:-}" ]; then
   DIR=$(mktemp -d)
   trap 'rm -rf "$DIR"' EXIT
@@ -50,22 +55,38 @@ gen_coordinates() {  # rows file: 4 robots on concentric circles, never touching
   }' > "$2"
 }
 
+# Runs "$@" REPEAT times; prints "wall user sys rss" of the run with the least CPU.
+timed() {
+  best=""
+  i=0
+  while [ "$i" -lt "$REPEAT" ]; do
+    /usr/bin/time -f "%e %U %S %M" -o "$DIR/time.txt" "$@" > "$DIR/out.txt" 2>/dev/null || true
+    line=$(cat "$DIR/time.txt")
+    if [ -z "$best" ] || [ "$(echo "$line $best" | awk '{ print ($2 + $3 < $6 + $7) }')" = 1 ]; then
+      best=$line
+      cp "$DIR/out.txt" "$DIR/best.txt"
+    fi
+    i=$((i + 1))
+  done
+  echo "$best"
+}
+
 measure() {  # label file rows args...
   label=$1 file=$2 rows=$3
   shift 3
   bytes=$(wc -c < "$file")
-  /usr/bin/time -v "$LTLC" check "$file" -f "$FORMULA" "$@" > "$DIR/out.txt" 2> "$DIR/time.txt" || true
-  wall=$(awk -F': ' '/Elapsed \(wall clock\)/ { n = split($2, p, ":"); s = 0; for (i = 1; i <= n; i++) s = s * 60 + p[i]; print s }' "$DIR/time.txt")
-  user=$(awk -F': ' '/User time/ { print $2 }' "$DIR/time.txt")
-  rss=$(awk -F': ' '/Maximum resident set size/ { print $2 }' "$DIR/time.txt")
-  verdict=$(awk '$1 == "ltl" { print $2 }' "$DIR/out.txt")
-  awk -v l="$label" -v r="$rows" -v b="$bytes" -v w="$wall" -v u="$user" -v m="$rss" -v v="$verdict" 'BEGIN {
-    printf "| %s | %d | %.0f | %.2f | %.2f | %.1f M | %.0f | %.1f | %s |\n", l, r, b / 1e6, w, u, r / w / 1e6, b / w / 1e6, m / 1024, v
+  base=$(timed wc -l "$file")
+  run=$(timed "$LTLC" check "$file" -f "$FORMULA" "$@")
+  verdict=$(awk '$1 == "ltl" { print $2 }' "$DIR/best.txt")
+  echo "$run $base" | awk -v l="$label" -v r="$rows" -v b="$bytes" -v v="$verdict" '{
+    cpu = $2 + $3; base = $6 + $7
+    printf "| %s | %d | %.0f | %.2f | %.2f | %.2f | %.1f M | %.1f M | %.1f | %.2f | %.1fx | %s |\n",
+      l, r, b / 1e6, $1, $2, $3, r / $1 / 1e6, r / cpu / 1e6, $4 / 1024, base, cpu / (base > 0 ? base : 0.01), v
   }'
 }
 
-echo "| trace | rows | MB | wall s | user s | steps/s | MB/s | max RSS MiB | ltl verdict |"
-echo "|---|---|---|---|---|---|---|---|---|"
+echo "| trace | rows | MB | wall s | user s | sys s | steps/s (wall) | steps/s (CPU) | max RSS MiB | wc -l CPU s | CPU / wc -l | ltl verdict |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for n in $SIZES; do
   gen_predicates "$n" "$DIR/pred_$n.csv"
   measure "predicates only" "$DIR/pred_$n.csv" "$n"

@@ -1,6 +1,8 @@
 #include "verify/check.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 #include <map>
 #include <set>
 
@@ -84,6 +86,8 @@ class TemporalChecker final : public PropertyChecker {
   }
   void bound(const std::vector<Field>& fields, const TraceReader& reader) override {
     for (auto& i : idx_) i = slot(fields, i);
+    contiguous_ = true;
+    for (std::size_t i = 0; i < idx_.size(); ++i) contiguous_ = contiguous_ && idx_[i] == i;
     loop_start_ = reader.loop_start();
     if (p_.monitor) m_ = p_.monitor->initial();
     if (p_.progressor) {
@@ -96,11 +100,58 @@ class TemporalChecker final : public PropertyChecker {
     }
   }
 
+  // The per-sample path: build the letter; a letter repeated after a step
+  // that changed nothing (same macro-state, same obligation) changes nothing
+  // again (traces hold their values for many samples), so only the
+  // position is recorded.  Everything else is in step_letter.
   void observe(const Sample& s) override {
     Letter a = 0;
-    for (std::size_t i = 0; i < idx_.size(); ++i) a |= Letter{s.bools[idx_[i]] != 0} << i;
+    const std::uint8_t* const bools = s.bools.data();
+    const std::size_t n = idx_.size();
+    if (contiguous_ && n <= 8) {
+      a = pack8(bools, n);
+    } else if (contiguous_) {
+      for (std::size_t i = 0; i < n; ++i) a |= Letter{bools[i] != 0} << i;
+    } else {
+      const std::size_t* const idx = idx_.data();
+      for (std::size_t i = 0; i < n; ++i) a |= Letter{bools[idx[i]] != 0} << i;
+    }
     ++samples_;
+    const bool repeat = a == last_.letter && unchanged_;
     last_ = {s.step, s.time, s.line, a};
+    if (repeat) return;
+    step_letter(s, a);
+  }
+
+  // Bit i = byte i (0 or 1, as the readers store predicates) for n <= 8
+  // bytes: two overlapping loads (bytes they share are equal, so OR-ing them
+  // is harmless) and one multiplication that moves byte i's low bit to bit
+  // 56 + i (the partial products never overlap, so nothing carries).
+  static Letter pack8(const std::uint8_t* b, std::size_t n) {
+    if constexpr (std::endian::native != std::endian::little) {
+      Letter a = 0;
+      for (std::size_t i = 0; i < n; ++i) a |= Letter{b[i] != 0} << i;
+      return a;
+    }
+    std::uint64_t w;
+    if (n >= 4) {
+      std::uint32_t lo, hi;
+      std::memcpy(&lo, b, 4);
+      std::memcpy(&hi, b + n - 4, 4);
+      w = lo | (std::uint64_t{hi} << (8 * (n - 4)));
+    } else if (n >= 2) {
+      std::uint16_t lo, hi;
+      std::memcpy(&lo, b, 2);
+      std::memcpy(&hi, b + n - 2, 2);
+      w = lo | (std::uint64_t{hi} << (8 * (n - 2)));
+    } else {
+      w = n ? b[0] : 0;
+    }
+    return ((w & 0x0101010101010101u) * 0x0102040810204080u) >> 56;
+  }
+
+  [[gnu::noinline]] void step_letter(const Sample& s, Letter a) {
+    unchanged_ = false;
     if (loop_start_) {
       letters_.push_back(a);
       return;
@@ -116,7 +167,11 @@ class TemporalChecker final : public PropertyChecker {
       violation(s, before, a, tracker_ ? tracker_->current() : ltl::Formula());
       return;
     }
-    if (tracker_) tracker_->step(a);
+    unchanged_ = m_ == before && samples_ > 1;
+    if (tracker_) {
+      tracker_->step(a);
+      unchanged_ = unchanged_ && tracker_->self_loop();
+    }
     if (v == Ltl3::Top) {
       decided_ = true;
       result_.verdict = Verdict::Satisfied;
@@ -470,6 +525,8 @@ class TemporalChecker final : public PropertyChecker {
     Letter letter = 0;
   } last_;
   Ltl3Monitor::MacroId before_ = 0;  ///< the macro-state before the last letter
+  bool unchanged_ = false;   ///< the last letter left macro-state and obligation as they were
+  bool contiguous_ = false;  ///< the letter's predicates are Sample::bools[0 .. n)
   std::optional<ProgressionTracker> tracker_;
   PropertyResult result_;
 };
@@ -609,25 +666,29 @@ TraceResult Checker::check(TraceReader& reader) {
   for (auto& c : checkers) {
     if (c) c->bound(fields, reader);
   }
+  // The checkers still undecided, fed every sample; a decided one leaves
+  // the list (its verdict can no longer change).
+  std::vector<PropertyChecker*> active;
+  for (auto& c : checkers)
+    if (c && !c->decided()) active.push_back(c.get());
   Sample s;
   bool stopped = false;
-  while (reader.next(s, result.diagnostics)) {
+  if (active.empty() && !reader.loop_start()) stopped = true;
+  while (!stopped && reader.next(s, result.diagnostics)) {
     ++result.steps;
-    bool all_decided = true;
-    bool any_violation = false;
-    for (auto& c : checkers) {
-      if (!c) continue;
-      if (!c->decided()) c->observe(s);
-      all_decided = all_decided && c->decided();
-      any_violation = any_violation || c->violated();
+    bool some_decided = false;
+    for (PropertyChecker* c : active) {
+      c->observe(s);
+      some_decided = some_decided || c->decided();
     }
-    if (config_.stop_on_violation && any_violation) {
-      stopped = true;
-      break;
+    if (config_.stop_on_violation) {
+      for (auto& c : checkers)
+        if (c && c->violated()) stopped = true;
+      if (stopped) break;
     }
-    if (all_decided && !reader.loop_start()) {
-      stopped = true;
-      break;
+    if (some_decided) {
+      std::erase_if(active, [](PropertyChecker* c) { return c->decided(); });
+      if (active.empty() && !reader.loop_start()) stopped = true;
     }
   }
   if (stopped) {

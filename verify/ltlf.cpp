@@ -180,6 +180,12 @@ void ProgressionTracker::restart() {
 }
 
 void ProgressionTracker::step(Letter a) {
+  // The last step was a self-loop on the same letter: it is again (traces
+  // repeat letters, and obligations like G f & G g loop on them).
+  if (letters_ != 0 && a == last_letter_ && prev_ == cur_) {
+    ++letters_;
+    return;
+  }
   const unsigned width = static_cast<unsigned>(p_->aps().size());
   Id next = kUnknown;
   if (dense_) {

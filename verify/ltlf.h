@@ -94,6 +94,8 @@ class ProgressionTracker {
   /// The obligation before the last letter read (requires letters() > 0).
   const ltl::Formula& previous() const { return formulas_[prev_]; }
   Letter last_letter() const { return last_letter_; }
+  /// Whether the last letter left the obligation unchanged.
+  bool self_loop() const { return letters_ != 0 && prev_ == cur_; }
   /// Whether the trace read so far satisfies the formula as a finite trace
   /// (LTLf / FLTL, strong X).  Requires letters() > 0.
   bool holds_at_end() const;

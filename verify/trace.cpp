@@ -57,9 +57,10 @@ namespace {
 
 std::unique_ptr<TraceReader> make_line_reader(std::string name,
                                               std::unique_ptr<detail::LineSource> src,
-                                              TraceFormat format, Diagnostics& diags) {
+                                              TraceFormat format, Diagnostics& diags,
+                                              const ReaderOptions& opt) {
   if (format == TraceFormat::Csv)
-    return detail::make_csv_reader(std::move(name), std::move(src), diags);
+    return detail::make_csv_reader(std::move(name), std::move(src), diags, opt.csv_fast_path);
   return detail::make_jsonl_reader(std::move(name), std::move(src), diags);
 }
 
@@ -95,7 +96,7 @@ std::unique_ptr<TraceReader> open_trace(const std::string& path, TraceFormat for
   if (path != "-") ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
 #endif
   auto src = std::make_unique<detail::LineSource>(fd, path != "-", opt);
-  return make_line_reader(std::move(name), std::move(src), format, diags);
+  return make_line_reader(std::move(name), std::move(src), format, diags, opt);
 }
 
 std::unique_ptr<TraceReader> open_trace_text(std::string name, std::string text, TraceFormat format,
@@ -103,7 +104,7 @@ std::unique_ptr<TraceReader> open_trace_text(std::string name, std::string text,
   if (format == TraceFormat::Word)
     return detail::make_word_reader(std::move(name), std::move(text), diags);
   auto src = std::make_unique<detail::LineSource>(std::move(text), opt);
-  return make_line_reader(std::move(name), std::move(src), format, diags);
+  return make_line_reader(std::move(name), std::move(src), format, diags, opt);
 }
 
 }  // namespace ltlc::verify

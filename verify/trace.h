@@ -59,6 +59,10 @@ struct Sample {
 struct ReaderOptions {
   std::size_t max_line_bytes = 1 << 20;  ///< a longer line is a `line-too-long` error
   std::size_t block_bytes = 1 << 20;     ///< read size
+  /// CSV: scan plain rows in place (verify/trace_csv.cpp, Note [csv fast
+  /// path]).  Off, every row takes the general path; the results are the
+  /// same (tested), only slower.
+  bool csv_fast_path = true;
 };
 
 /// A streaming reader.  Usage: open → bind → next() until false.
@@ -96,9 +100,8 @@ std::unique_ptr<TraceReader> open_trace(const std::string& path, TraceFormat for
                                         Diagnostics& diags, const ReaderOptions& opt = {});
 /// A reader over text already in memory (tests, small inputs); `name` is
 /// used in diagnostics.
-std::unique_ptr<TraceReader> open_trace_text(std::string name, std::string text,
-                                             TraceFormat format, Diagnostics& diags,
-                                             const ReaderOptions& opt = {});
+std::unique_ptr<TraceReader> open_trace_text(std::string name, std::string text, TraceFormat format,
+                                             Diagnostics& diags, const ReaderOptions& opt = {});
 
 /// A parsed lasso word (Spot syntax `a&!b;b;cycle{a;!a}`): each letter must be
 /// a conjunction of literals (or `1`/`true`); propositions a letter does not

@@ -1,6 +1,7 @@
 // CSV traces: a header row, then one row per sample (docs/check.md, "Trace
 // formats").  Only the bound columns are decoded.
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cstring>
 #include <map>
@@ -59,8 +60,8 @@ bool split_csv(std::string_view line, std::vector<FieldRange>& out, std::size_t&
 
 class CsvReader final : public TraceReader {
  public:
-  CsvReader(std::string name, std::unique_ptr<LineSource> src)
-      : TraceReader(std::move(name)), src_(std::move(src)) {}
+  CsvReader(std::string name, std::unique_ptr<LineSource> src, bool fast_path)
+      : TraceReader(std::move(name)), src_(std::move(src)), fast_path_(fast_path) {}
 
   bool read_header(Diagnostics& diags) {
     std::string_view line;
@@ -129,6 +130,33 @@ class CsvReader final : public TraceReader {
       present_[i] = true;
       of_column_[static_cast<std::size_t>(it - columns_.begin())] = slots_[i];
     }
+    std::vector<Action> cols;
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      const Slot& slot = of_column_[c];
+      Action a{Act::Skip, {slot.index}};
+      if (c == time_index_)
+        a.kind = slot.index == kNoSlot || slot.kind == FieldKind::Number ? Act::Time : Act::General;
+      else if (slot.index != kNoSlot)
+        a.kind = slot.kind == FieldKind::Boolean  ? Act::Bool
+                 : slot.kind == FieldKind::Number ? Act::Number
+                                                  : Act::Text;
+      cols.push_back(a);
+    }
+    // Four predicate columns in a row, not the last of the row, become one
+    // Bool4 action (read as one 8-byte word "d,d,d,d,").
+    actions_.clear();
+    for (std::size_t c = 0; c < cols.size();) {
+      if (std::endian::native == std::endian::little && c + 4 < cols.size() &&
+          cols[c].kind == Act::Bool && cols[c + 1].kind == Act::Bool &&
+          cols[c + 2].kind == Act::Bool && cols[c + 3].kind == Act::Bool) {
+        actions_.push_back(
+            {Act::Bool4,
+             {cols[c].slot[0], cols[c + 1].slot[0], cols[c + 2].slot[0], cols[c + 3].slot[0]}});
+        c += 4;
+      } else {
+        actions_.push_back(cols[c++]);
+      }
+    }
     return ok;
   }
 
@@ -136,14 +164,367 @@ class CsvReader final : public TraceReader {
     return field < present_.size() && present_[field];
   }
 
+  // Note [csv fast path]: three ways to read a row, tried in order.
+  //  1. The row layout of the previous row (Note [csv row layout]): a few
+  //     word compares and loads at known offsets.
+  //  2. The scanner (scan_row): the row scanned once in place in the line
+  //     source's buffer (LineSource::window: complete lines, the last one
+  //     ending in '\n'), with a per-column action decided at bind(): skip
+  //     the field, read a 0/1 (four at once for four predicate columns in a
+  //     row), or read a plain decimal number (eight digits at once).
+  //  3. The general path (read_line): anything else — a blank or comment
+  //     line, quotes, blanks around a value, `true`/`false`, exponents, a bad
+  //     value, a wrong field count, time going backwards.  It accepts the
+  //     same rows with the same values as 1 and 2 and reports every error
+  //     with its location, so 1 and 2 change the speed, never the result
+  //     (tests: Csv.*PathAndGeneralPathAgree).
+  // Only path 1 is inline in next(); the rest is in next_general, so that
+  // the common case needs few registers.
   bool next(Sample& s, Diagnostics& diags) override {
+    if (has_window_ && layout_.valid && s.bools.size() == counts_[0] &&
+        s.numbers.size() == counts_[1] && layout_row(s)) [[likely]] {
+      if (cur_ == lim_) [[unlikely]]
+        end_window();
+      return true;
+    }
+    return next_general(s, diags);
+  }
+
+ private:
+  enum class Act : std::uint8_t { Skip, Bool, Bool4, Number, Text, Time, General };
+  struct Action {
+    Act kind = Act::Skip;
+    std::size_t slot[4] = {kNoSlot, kNoSlot, kNoSlot, kNoSlot};  ///< [0] unless Bool4
+  };
+
+  // 10^k, exact in a double for k <= 22.
+  static constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  static bool is_end(char c) { return c == ',' || c == '\n' || c == '\r'; }
+  static bool is_digit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
+
+  // Reads the run of decimal digits at q into m (m = m * 10^n + digits),
+  // eight at a time: the bytes xor '0' are the digit values, the first byte
+  // above 9 ends the run, and three multiplications combine the digits
+  // (Lemire, "Fast number parsing", 2018).  The buffer is padded, so the
+  // 8-byte load never leaves it.  False past 18 digits in all.
+  [[gnu::always_inline]] static bool read_digits(const char*& q, std::uint64_t& m, int& digits) {
+    static constexpr std::uint64_t kScale[9] = {1,      10,      100,      1000,     10000,
+                                                100000, 1000000, 10000000, 100000000};
+    for (;;) {
+      std::uint64_t w;
+      std::memcpy(&w, q, sizeof w);
+      const std::uint64_t t = w ^ 0x3030303030303030u;
+      const std::uint64_t stop =
+          (((t & 0x7F7F7F7F7F7F7F7Fu) + 0x7676767676767676u) | t) & 0x8080808080808080u;
+      const int n = stop ? std::countr_zero(stop) >> 3 : 8;
+      if (n == 0) return true;
+      digits += n;
+      if (digits > 18) return false;
+      std::uint64_t v = t << (8 * (8 - n));  // n digits, leading zeros before them
+      v = (v * 2561) >> 8;
+      v = ((v & 0x00FF00FF00FF00FFu) * 6553601) >> 16;
+      v = ((v & 0x0000FFFF0000FFFFu) * 42949672960001u) >> 32;
+      m = m * kScale[n] + v;
+      q += n;
+      if (n < 8) return true;
+    }
+  }
+
+  // A plain decimal [+-]digits[.digits] with at most 18 digits whose
+  // mantissa is at most 2^53: mantissa / 10^fraction is then the correctly
+  // rounded value (both operands are exact doubles and IEEE division rounds
+  // correctly; Clinger, PLDI 1990), i.e. what std::from_chars returns.
+  [[gnu::always_inline]] static bool fast_number(const char*& p, double& v) {
+    const char* q = p;
+    bool neg = false;
+    if (*q == '-' || *q == '+') {
+      neg = *q == '-';
+      ++q;
+    }
+    std::uint64_t m = 0;
+    int digits = 0;
+    if (!read_digits(q, m, digits) || digits == 0) return false;
+    int frac = 0;
+    if (*q == '.') {
+      ++q;
+      const int before = digits;
+      if (!read_digits(q, m, digits)) return false;
+      frac = digits - before;
+      if (frac == 0) return false;
+    }
+    if (!is_end(*q) || m > (std::uint64_t{1} << 53) || frac > 22) return false;
+    double x = static_cast<double>(m);
+    if (frac) x /= kPow10[frac];
+    v = neg ? -x : x;
+    p = q;
+    return true;
+  }
+
+  // Everything the loop touches is in locals: stores through the uint8_t
+  // predicate slots may alias any object, so members would be reloaded.
+  bool fast_row(Sample& s) {
+    const char* const row = cur_;
+    if (!scan_row(s)) return false;
+    learn_layout(row, cur_);
+    return true;
+  }
+
+  bool scan_row(Sample& s) {
+    const char* p = cur_;
+    const char c0 = *p;
+    if (c0 == '\n' || c0 == '\r' || c0 == '#' || c0 == ' ' || c0 == '\t') return false;
+    double time = static_cast<double>(step_);
+    const Action* a = actions_.data();
+    const Action* const last = a + actions_.size() - 1;
+    std::uint8_t* const bools = s.bools.data();
+    double* const numbers = s.numbers.data();
+    for (;; ++a) {
+      switch (a->kind) {
+        case Act::Skip:
+          for (char c = *p; !is_end(c); c = *++p)
+            if (c == '"') return false;
+          break;
+        case Act::Bool: {
+          const char c = *p;
+          if ((c != '0' && c != '1') || !is_end(p[1])) return false;
+          bools[a->slot[0]] = static_cast<std::uint8_t>(c - '0');
+          ++p;
+          break;
+        }
+        case Act::Bool4: {
+          // Bytes 0, 2, 4, 6 are '0' or '1' (0x30/0x31), bytes 1, 3, 5, 7
+          // commas; the buffer is padded, so the load never leaves it.
+          std::uint64_t w;
+          std::memcpy(&w, p, sizeof w);
+          if ((w & 0xFF00FF00FF00FF00u) != 0x2C002C002C002C00u ||
+              (w & 0x00FE00FE00FE00FEu) != 0x0030003000300030u)
+            return false;
+          bools[a->slot[0]] = static_cast<std::uint8_t>(w & 1);
+          bools[a->slot[1]] = static_cast<std::uint8_t>((w >> 16) & 1);
+          bools[a->slot[2]] = static_cast<std::uint8_t>((w >> 32) & 1);
+          bools[a->slot[3]] = static_cast<std::uint8_t>((w >> 48) & 1);
+          p += 7;  // at the fourth comma
+          break;
+        }
+        case Act::Number:
+          if (!fast_number(p, numbers[a->slot[0]])) return false;
+          break;
+        case Act::Time:
+          if (!fast_number(p, time)) return false;
+          if (a->slot[0] != kNoSlot) numbers[a->slot[0]] = time;
+          break;
+        case Act::Text: {
+          const char* b = p;
+          if (*p == '"' || *p == ' ' || *p == '\t') return false;
+          for (char c = *p; !is_end(c); c = *++p)
+            if (c == '"') return false;
+          const char* e = p;
+          while (e > b && (e[-1] == ' ' || e[-1] == '\t')) --e;
+          s.texts[a->slot[0]].assign(b, e);
+          break;
+        }
+        case Act::General:
+          return false;
+      }
+      if (a == last) break;
+      if (*p != ',') return false;
+      ++p;
+    }
+    if (*p == '\r') ++p;
+    if (*p != '\n') return false;
+    if (time_index_ != kNoSlot) {
+      if (step_ > 0 && time < last_time_) return false;
+      last_time_ = time;
+    }
+    s.time = time;
+    s.step = step_++;
+    s.line = line_base_ + ++pending_;
+    cur_ = p + 1;
+    return true;
+  }
+
+  // Note [csv row layout]: traces of fixed-width rows (0/1 predicates, a
+  // step or time column of constant width) repeat one byte layout for many
+  // rows.  After a row the scanner accepted, its layout is kept: length,
+  // where the delimiters are, where each bound predicate's character is,
+  // where the time field and its '.' are (only for rows of Skip/Bool/Time
+  // columns, at most 64 bytes, ending in a bare '\n').  A later row of the
+  // same length whose bytes equal to ',', '\n' or '"' are exactly the
+  // layout's delimiters has the same fields at the same places, so it is
+  // read without a scan: 8 bytes at a time for the delimiters, then the
+  // predicate characters (each must be '0' or '1') and the time digits
+  // (each must be a digit) at their offsets.  Any mismatch falls back to
+  // the scanner, so the layout changes the speed, never the result.
+  // Checked per 8-byte word: the delimiters and the predicate characters
+  // (up to their low bit) by one mask and compare; the bytes of unbound
+  // fields, which may hold anything but a delimiter or a quote, only when
+  // the word has some.
+  struct RowLayout {
+    bool valid = false;
+    std::uint32_t length = 0;  ///< bytes, the final '\n' included
+    std::uint32_t words = 0;
+    std::uint64_t fixed_mask[8] = {};   ///< 0xFF at delimiters, 0xFE at predicate characters
+    std::uint64_t fixed_value[8] = {};  ///< ',' / '\n' there, '0' at predicate characters
+    std::uint64_t skip[8] = {};         ///< 0x80 at the bytes of unbound fields
+    std::uint32_t nbools = 0;
+    std::uint16_t bool_at[64] = {};
+    std::uint32_t bool_slot[64] = {};
+    bool has_time = false;
+    std::uint16_t time_at = 0, int_len = 0, frac_len = 0;  ///< "int.frac" or "int"
+    std::size_t time_slot = kNoSlot;
+  };
+
+  // 0x80 at each byte of x equal to c (exact: no carry crosses a byte).
+  static std::uint64_t bytes_equal(std::uint64_t x, char c) {
+    const std::uint64_t z = x ^ (0x0101010101010101u * static_cast<unsigned char>(c));
+    return ~(((z & 0x7F7F7F7F7F7F7F7Fu) + 0x7F7F7F7F7F7F7F7Fu) | z) & 0x8080808080808080u;
+  }
+
+  // The value of the n <= 8 digits at q, or false if one is not a digit.
+  [[gnu::always_inline]] static bool digits_at(const char* q, unsigned n, std::uint64_t& v) {
+    std::uint64_t w;
+    std::memcpy(&w, q, sizeof w);
+    std::uint64_t t = (w ^ 0x3030303030303030u) << (8 * (8 - n));  // the n digits, at the top
+    const std::uint64_t bad =
+        (((t & 0x7F7F7F7F7F7F7F7Fu) + 0x7676767676767676u) | t) & 0x8080808080808080u;
+    if (bad) return false;
+    t = (t * 2561) >> 8;
+    t = ((t & 0x00FF00FF00FF00FFu) * 6553601) >> 16;
+    v = ((t & 0x0000FFFF0000FFFFu) * 42949672960001u) >> 32;
+    return true;
+  }
+
+  void learn_layout(const char* row, const char* next) {
+    layout_.valid = false;
+    const std::size_t len = static_cast<std::size_t>(next - row);
+    if (len > 64 || len < 2 || row[len - 2] == '\r') return;
+    RowLayout l;
+    l.length = static_cast<std::uint32_t>(len);
+    l.words = static_cast<std::uint32_t>((len + 7) / 8);
+    std::size_t col = 0, start = 0;
+    auto field = [&](std::size_t b, std::size_t e) {  // column `col` is row[b, e)
+      const Slot& slot = of_column_[col];
+      if (col == time_index_) {
+        if (slot.index != kNoSlot && slot.kind != FieldKind::Number) return false;
+        std::size_t dot = e;
+        for (std::size_t k = b; k < e; ++k)
+          if (row[k] == '.') dot = k;
+        const std::size_t ni = dot - b, nf = dot == e ? 0 : e - dot - 1;
+        if (ni == 0 || ni > 8 || nf > 8 || (dot != e && nf == 0)) return false;
+        if (dot != e) {
+          l.fixed_mask[dot / 8] |= std::uint64_t{0xFF} << (8 * (dot % 8));
+          l.fixed_value[dot / 8] |= std::uint64_t{'.'} << (8 * (dot % 8));
+        }
+        l.has_time = true;
+        l.time_at = static_cast<std::uint16_t>(b);
+        l.int_len = static_cast<std::uint16_t>(ni);
+        l.frac_len = static_cast<std::uint16_t>(nf);
+        l.time_slot = slot.index;
+        return true;
+      }
+      if (slot.index == kNoSlot) {
+        for (std::size_t k = b; k < e; ++k) l.skip[k / 8] |= std::uint64_t{0x80} << (8 * (k % 8));
+        return true;
+      }
+      if (slot.kind != FieldKind::Boolean || e != b + 1) return false;
+      l.fixed_mask[b / 8] |= std::uint64_t{0xFE} << (8 * (b % 8));
+      l.fixed_value[b / 8] |= std::uint64_t{'0'} << (8 * (b % 8));
+      l.bool_at[l.nbools] = static_cast<std::uint16_t>(b);
+      l.bool_slot[l.nbools++] = static_cast<std::uint32_t>(slot.index);
+      return true;
+    };
+    for (std::size_t k = 0; k < len; ++k) {
+      if (row[k] != ',' && row[k] != '\n') continue;
+      l.fixed_mask[k / 8] |= std::uint64_t{0xFF} << (8 * (k % 8));
+      l.fixed_value[k / 8] |= std::uint64_t{static_cast<unsigned char>(row[k])} << (8 * (k % 8));
+      if (!field(start, k)) return;
+      ++col;
+      start = k + 1;
+    }
+    if (col != columns_.size()) return;
+    l.valid = true;
+    layout_ = l;
+  }
+
+  [[gnu::always_inline]] bool layout_row(Sample& s) {
+    const RowLayout& l = layout_;
+    const char* const p = cur_;
+    if (static_cast<std::size_t>(lim_ - p) < l.length || p[0] == '#') return false;
+    for (std::uint32_t w = 0; w < l.words; ++w) {
+      std::uint64_t x;
+      std::memcpy(&x, p + 8 * w, sizeof x);
+      if ((x & l.fixed_mask[w]) != l.fixed_value[w]) return false;
+      if (l.skip[w] &&
+          ((bytes_equal(x, ',') | bytes_equal(x, '\n') | bytes_equal(x, '"')) & l.skip[w]))
+        return false;
+    }
+    // Locals: the byte stores may alias the layout.
+    std::uint8_t* const bools = s.bools.data();
+    const std::uint16_t* const at = l.bool_at;
+    const std::uint32_t* const slot = l.bool_slot;
+    for (std::uint32_t k = 0, n = l.nbools; k < n; ++k)
+      bools[slot[k]] = static_cast<std::uint8_t>(p[at[k]] & 1);
+    double time = static_cast<double>(step_);
+    if (l.has_time) {
+      std::uint64_t ip = 0, fp = 0;
+      if (!digits_at(p + l.time_at, l.int_len, ip)) return false;
+      if (l.frac_len) {
+        if (!digits_at(p + l.time_at + l.int_len + 1, l.frac_len, fp)) return false;
+        static constexpr std::uint64_t kScale[9] = {1,      10,      100,      1000,     10000,
+                                                    100000, 1000000, 10000000, 100000000};
+        // At most 16 digits: the mantissa stays below 2^53 (Clinger's exact case).
+        time = static_cast<double>(ip * kScale[l.frac_len] + fp) / kPow10[l.frac_len];
+      } else {
+        time = static_cast<double>(ip);
+      }
+      if (step_ > 0 && time < last_time_) return false;
+      last_time_ = time;
+      if (l.time_slot != kNoSlot) s.numbers[l.time_slot] = time;
+    }
+    s.time = time;
+    s.step = step_++;
+    s.line = line_base_ + ++pending_;
+    cur_ = p + l.length;
+    return true;
+  }
+
+  void end_window() {
+    src_->consume(cur_, pending_);
+    pending_ = 0;
+    has_window_ = false;
+  }
+
+  // Sizes the sample, gets a window, and reads the row there or (without a
+  // window, or for a row the fast path does not take) by the general path.
+  [[gnu::noinline]] bool next_general(Sample& s, Diagnostics& diags) {
+    if (s.bools.size() != counts_[0] || s.numbers.size() != counts_[1] ||
+        s.texts.size() != counts_[2])
+      size_sample(s, counts_);
+    if (!fast_path_) return read_line(s, diags);
+    if (!has_window_) {
+      has_window_ = src_->window(cur_, lim_, diags, name_);
+      if (!has_window_) return !diags.has_errors() && read_line(s, diags);
+      line_base_ = src_->line_number();
+    }
+    if (fast_row(s)) {
+      if (cur_ == lim_) end_window();
+      return true;
+    }
+    end_window();
+    return read_line(s, diags);
+  }
+
+  // The general path: one line from the line source (blank and comment
+  // lines skipped), every field decoded with full diagnostics.
+  bool read_line(Sample& s, Diagnostics& diags) {
     std::string_view line;
     for (;;) {
       if (!src_->next(line, diags, name_)) return false;
       if (line.empty() || line.front() == '#' || is_blank(line)) continue;
       break;
     }
-    size_sample(s, counts_);
     s.step = step_++;
     s.line = src_->line_number();
     s.time = static_cast<double>(s.step);
@@ -177,7 +558,6 @@ class CsvReader final : public TraceReader {
     return check_time(s, diags, line);
   }
 
- private:
   bool fail(Diagnostics& diags, std::string_view line, std::size_t b, std::size_t e,
             const char* code, std::string msg) {
     diags.add(excerpt_error(code, name_, src_->line_number(), line, b, e, std::move(msg)));
@@ -286,13 +666,21 @@ class CsvReader final : public TraceReader {
   std::vector<FieldRange> ranges_;
   std::uint64_t step_ = 0;
   double last_time_ = 0;
+  std::vector<Action> actions_;
+  bool fast_path_ = true;
+  bool has_window_ = false;
+  const char* cur_ = nullptr;    ///< next unread row in the window
+  const char* lim_ = nullptr;    ///< end of the window
+  std::uint64_t pending_ = 0;    ///< rows read by the fast path, not yet consumed
+  std::uint64_t line_base_ = 0;  ///< the line source's line number when the window was taken
+  RowLayout layout_;
 };
 
 }  // namespace
 
 std::unique_ptr<TraceReader> make_csv_reader(std::string name, std::unique_ptr<LineSource> src,
-                                             Diagnostics& diags) {
-  auto r = std::make_unique<CsvReader>(std::move(name), std::move(src));
+                                             Diagnostics& diags, bool fast_path) {
+  auto r = std::make_unique<CsvReader>(std::move(name), std::move(src), fast_path);
   if (!r->read_header(diags)) return nullptr;
   return r;
 }

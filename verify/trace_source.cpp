@@ -12,17 +12,39 @@ namespace ltlc::verify::detail {
 
 LineSource::LineSource(int fd, bool owned, const ReaderOptions& opt)
     : fd_(fd), owned_(owned), max_line_(opt.max_line_bytes) {
-  buf_.resize(opt.max_line_bytes + std::max<std::size_t>(opt.block_bytes, 4096) + 1);
+  buf_.resize(opt.max_line_bytes + std::max<std::size_t>(opt.block_bytes, 4096) + 1 + kPad);
 }
 
 LineSource::LineSource(std::string text, const ReaderOptions& opt)
     : fd_(-1), owned_(false), max_line_(opt.max_line_bytes), eof_(true) {
   buf_.assign(text.begin(), text.end());
   end_ = buf_.size();
+  buf_.resize(end_ + kPad, '\0');
 }
 
 LineSource::~LineSource() {
   if (owned_ && fd_ >= 0) ::close(fd_);
+}
+
+bool LineSource::fill(Diagnostics& diags, const std::string& name) {
+  if (pos_ > 0) {
+    std::memmove(buf_.data(), buf_.data() + pos_, end_ - pos_);
+    end_ -= pos_;
+    pos_ = 0;
+  }
+  const std::size_t room = buf_.size() - kPad - end_;
+  if (room == 0) return true;  // full: the caller sees a line longer than the limit
+  ssize_t n;
+  do {
+    n = ::read(fd_, buf_.data() + end_, room);
+  } while (n < 0 && errno == EINTR);
+  if (n < 0) {
+    diags.error("io-error", {}, "cannot read '" + name + "': " + std::strerror(errno));
+    return false;
+  }
+  if (n == 0) eof_ = true;
+  end_ += static_cast<std::size_t>(n);
+  return true;
 }
 
 bool LineSource::next(std::string_view& line, Diagnostics& diags, const std::string& name) {
@@ -46,22 +68,32 @@ bool LineSource::next(std::string_view& line, Diagnostics& diags, const std::str
       return true;
     }
     if (eof_) return false;
-    // Compact and refill.
-    if (pos_ > 0) {
-      std::memmove(buf_.data(), buf_.data() + pos_, end_ - pos_);
-      end_ -= pos_;
-      pos_ = 0;
-    }
-    ssize_t n;
-    do {
-      n = ::read(fd_, buf_.data() + end_, buf_.size() - end_);
-    } while (n < 0 && errno == EINTR);
-    if (n < 0) {
-      diags.error("io-error", {}, "cannot read '" + name + "': " + std::strerror(errno));
+    if (!fill(diags, name)) return false;
+  }
+}
+
+bool LineSource::window(const char*& begin, const char*& end, Diagnostics& diags,
+                        const std::string& name) {
+  for (;;) {
+    if (pos_ < end_) {
+      const char* base = buf_.data();
+      const void* last = ::memrchr(base + pos_, '\n', end_ - pos_);
+      if (last) {
+        begin = base + pos_;
+        end = static_cast<const char*>(last) + 1;
+        return true;
+      }
+      if (eof_) {
+        buf_[end_++] = '\n';  // the spare byte
+        continue;
+      }
+      if (end_ - pos_ > max_line_) return false;
+    } else if (eof_) {
       return false;
     }
-    if (n == 0) eof_ = true;
-    end_ += static_cast<std::size_t>(n);
+    const std::size_t before = end_ - pos_;
+    if (!fill(diags, name)) return false;
+    if (end_ - pos_ == before && !eof_) return false;  // no room: an over-long line
   }
 }
 

@@ -44,7 +44,29 @@ class LineSource {
   /// the end, or with an error (`line-too-long`, `io-error`) appended.
   bool next(std::string_view& line, Diagnostics& diags, const std::string& name);
 
+  /// The complete unread lines in the buffer, [begin, end), refilled when
+  /// none is left; `end[-1]` is always '\n' (a last line without one gets it
+  /// appended), so a scanner needs no bounds checks inside a line.  False at
+  /// the end of the input, after a read error (appended to `diags`), or when
+  /// the next line is longer than the limit (next() then reports it).
+  /// At least 8 readable bytes follow `end`.  For the CSV fast path, which
+  /// scans rows in place and reports how far it got with consume().
+  bool window(const char*& begin, const char*& end, Diagnostics& diags, const std::string& name);
+  /// The caller has read `lines` whole lines of the last window, up to
+  /// `upto` (the start of the next unread line).
+  void consume(const char* upto, std::uint64_t lines) {
+    pos_ = static_cast<std::size_t>(upto - buf_.data());
+    line_ += lines;
+  }
+
  private:
+  /// Compacts the buffer and reads one more block (keeping kPad spare bytes).
+  bool fill(Diagnostics& diags, const std::string& name);
+
+  /// Bytes kept beyond the data: one for the '\n' window() may append, the
+  /// rest so that a scanner may load a word starting inside a line.
+  static constexpr std::size_t kPad = 16;
+
   int fd_;
   bool owned_;
   std::size_t max_line_;
@@ -75,7 +97,7 @@ const char* kind_name(FieldKind k);
 /// Readers over a line source; nullptr after a diagnostic about the header
 /// (CSV) or the first record (JSON Lines).
 std::unique_ptr<TraceReader> make_csv_reader(std::string name, std::unique_ptr<LineSource> src,
-                                             Diagnostics& diags);
+                                             Diagnostics& diags, bool fast_path = true);
 std::unique_ptr<TraceReader> make_jsonl_reader(std::string name, std::unique_ptr<LineSource> src,
                                                Diagnostics& diags);
 /// A reader over a word held in memory; nullptr after the word's diagnostics.

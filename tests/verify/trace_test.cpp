@@ -1,8 +1,11 @@
 // Trace readers: CSV, JSON Lines, Spot words; diagnostics at file:line:column.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <random>
 
 #include "verify/excerpt.h"
 #include "verify/trace.h"
@@ -46,7 +49,9 @@ TEST(Csv, ReadsPredicatesNumbersTextAndTime) {
       "\n"
       "1,true,0,2,\"C,D\",0.25\n";
   auto r = read_all(text, TraceFormat::Csv,
-                    {{"a", FieldKind::Boolean}, {"b", FieldKind::Boolean}, {"x_r1", FieldKind::Number},
+                    {{"a", FieldKind::Boolean},
+                     {"b", FieldKind::Boolean},
+                     {"x_r1", FieldKind::Number},
                      {"state", FieldKind::Text}});
   ASSERT_TRUE(r.bound) << render_text(r.diags);
   ASSERT_FALSE(r.diags.has_errors()) << render_text(r.diags);
@@ -174,31 +179,193 @@ TEST(Jsonl, FlatNestedAndSparseRecordsHoldTheLastValue) {
       "{\"t\": 0.1, \"b\": true}\n"
       "\n"
       "{\"t\": 0.2, \"ap\": {\"a\": 0}, \"x_r1\": 1.5}\n";
-  auto r = read_all(text, TraceFormat::Jsonl,
-                    {{"a", FieldKind::Boolean}, {"b", FieldKind::Boolean}, {"x_r1", FieldKind::Number}});
+  auto r =
+      read_all(text, TraceFormat::Jsonl,
+               {{"a", FieldKind::Boolean}, {"b", FieldKind::Boolean}, {"x_r1", FieldKind::Number}});
   ASSERT_FALSE(r.diags.has_errors()) << render_text(r.diags);
   ASSERT_EQ(r.samples.size(), 3u);
   EXPECT_EQ(r.samples[1].bools, (std::vector<std::uint8_t>{1, 1}));  // a held
-  EXPECT_DOUBLE_EQ(r.samples[1].numbers[0], 0.5);                     // x held
+  EXPECT_DOUBLE_EQ(r.samples[1].numbers[0], 0.5);                    // x held
   EXPECT_EQ(r.samples[2].bools, (std::vector<std::uint8_t>{0, 1}));
   EXPECT_DOUBLE_EQ(r.samples[2].time, 0.2);
   EXPECT_EQ(r.samples[2].line, 5u);
 }
 
 TEST(Jsonl, Errors) {
-  auto missing = read_all("{\"a\": 1}\n{\"b\": 1}\n", TraceFormat::Jsonl, {{"b", FieldKind::Boolean}});
+  auto missing =
+      read_all("{\"a\": 1}\n{\"b\": 1}\n", TraceFormat::Jsonl, {{"b", FieldKind::Boolean}});
   EXPECT_EQ(first_error(missing.diags), "missing-column");
-  auto syntax = read_all("{\"a\": 1}\n{\"a\": 1,}\n", TraceFormat::Jsonl, {{"a", FieldKind::Boolean}});
+  auto syntax =
+      read_all("{\"a\": 1}\n{\"a\": 1,}\n", TraceFormat::Jsonl, {{"a", FieldKind::Boolean}});
   EXPECT_EQ(first_error(syntax.diags), "jsonl-syntax");
   EXPECT_NE(render_text(syntax.diags).find("trace:2:"), std::string::npos);
-  auto type = read_all("{\"a\": 1}\n{\"a\": \"yes\"}\n", TraceFormat::Jsonl, {{"a", FieldKind::Boolean}});
+  auto type =
+      read_all("{\"a\": 1}\n{\"a\": \"yes\"}\n", TraceFormat::Jsonl, {{"a", FieldKind::Boolean}});
   EXPECT_EQ(first_error(type.diags), "jsonl-value");
   EXPECT_NE(render_text(type.diags).find("trace:2:2:"), std::string::npos)
       << render_text(type.diags);
   auto notobj = read_all("[1]\n", TraceFormat::Jsonl, {});
   EXPECT_EQ(first_error(notobj.diags), "jsonl-syntax");
-  auto time = read_all("{\"t\": 0, \"a\": 1}\n{\"a\": 0}\n", TraceFormat::Jsonl, {{"a", FieldKind::Boolean}});
+  auto time = read_all("{\"t\": 0, \"a\": 1}\n{\"a\": 0}\n", TraceFormat::Jsonl,
+                       {{"a", FieldKind::Boolean}});
   EXPECT_EQ(first_error(time.diags), "jsonl-time");
+}
+
+// The CSV fast path (rows scanned in place, Note [csv fast path]) against
+// the general path on random traces mixing what the fast path takes (0/1,
+// plain decimals, unbound columns, CRLF) with what it hands over (quotes,
+// blanks, true/false, exponents, long mantissas, comments, blank lines, bad
+// values, wrong field counts, time going backwards): the same samples, the
+// same diagnostics, with blocks small enough to split rows across refills.
+TEST(Csv, FastPathAndGeneralPathAgree) {
+  std::mt19937_64 rng(41);
+  auto pick = [&](std::initializer_list<const char*> xs) {
+    return std::string(xs.begin()[rng() % xs.size()]);
+  };
+  int errors = 0;
+  for (int iter = 0; iter < 300; ++iter) {
+    std::string text = "t,a,x,b,c,d,e,s,y\n";
+    const int rows = 1 + static_cast<int>(rng() % 40);
+    double t = 0;
+    for (int k = 0; k < rows; ++k) {
+      const unsigned kind = rng() % 40;
+      if (kind == 0) {
+        text += "# comment\n";
+        continue;
+      }
+      if (kind == 1) {
+        text += "\n";
+        continue;
+      }
+      t += (rng() % 3) * 0.25;
+      std::string time = kind == 2 ? "1e0" : kind == 3 ? std::to_string(t - 5) : std::to_string(t);
+      auto b = [&] {
+        unsigned r = rng() % 60;
+        return r == 0 ? pick({"true", " 1", "0 ", "\"1\"", "2", ""})
+                      : std::string(r % 2 ? "1" : "0");
+      };
+      auto num = [&] {
+        unsigned r = rng() % 30;
+        if (r == 0)
+          return pick({"1e-3", "12345678901234567890", " 2.5", "-0", "+.5", "5.", "x", "nan"});
+        return std::to_string(static_cast<int>(rng() % 20000) - 10000) + "." +
+               std::to_string(rng() % 1000);
+      };
+      std::string row = time + "," + b() + "," + num() + "," + b() + "," + b() + "," + b() + "," +
+                        b() + "," + pick({"A", "B2", "\"C,D\"", " E "}) + "," + num();
+      if (kind == 4) row += ",9";
+      if (kind == 5) row = row.substr(0, row.rfind(','));
+      text += row + (rng() % 5 == 0 ? "\r\n" : "\n");
+    }
+    if (rng() % 2) text.pop_back();  // no final newline
+    std::vector<Field> fields = {{"e", FieldKind::Boolean}, {"a", FieldKind::Boolean},
+                                 {"x", FieldKind::Number},  {"b", FieldKind::Boolean},
+                                 {"c", FieldKind::Boolean}, {"d", FieldKind::Boolean},
+                                 {"s", FieldKind::Text}};
+    ReaderOptions fast, general;
+    fast.block_bytes = general.block_bytes = 64 + rng() % 200;
+    fast.max_line_bytes = general.max_line_bytes = 512;
+    general.csv_fast_path = false;
+    Read f = read_all(text, TraceFormat::Csv, fields, fast);
+    Read g = read_all(text, TraceFormat::Csv, fields, general);
+    ASSERT_EQ(render_text(f.diags), render_text(g.diags)) << text;
+    ASSERT_EQ(f.samples.size(), g.samples.size()) << text;
+    for (std::size_t i = 0; i < f.samples.size(); ++i) {
+      const Sample &x = f.samples[i], &y = g.samples[i];
+      ASSERT_EQ(x.step, y.step);
+      ASSERT_EQ(x.line, y.line) << text;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(x.time), std::bit_cast<std::uint64_t>(y.time)) << text;
+      ASSERT_EQ(x.bools, y.bools) << text;
+      ASSERT_EQ(x.texts, y.texts) << text;
+      ASSERT_EQ(x.numbers.size(), y.numbers.size());
+      for (std::size_t j = 0; j < x.numbers.size(); ++j)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(x.numbers[j]),
+                  std::bit_cast<std::uint64_t>(y.numbers[j]))
+            << text;
+    }
+    errors += f.diags.has_errors();
+  }
+  EXPECT_GT(errors, 50);
+}
+
+// The same agreement on fixed-width predicate rows, which take the row-layout
+// path (Note [csv row layout]), with single bytes mutated into delimiters,
+// quotes, comment marks, blanks, CR, exponents or wrong digits.
+TEST(Csv, RowLayoutPathAndGeneralPathAgree) {
+  std::mt19937_64 rng(47);
+  int mutated = 0;
+  for (int iter = 0; iter < 400; ++iter) {
+    std::string text = rng() % 2 ? "t,a,u,b,c,d,e\n" : "a,u,b,c,d,e,t\n";
+    const bool time_last = text[0] == 'a';
+    const bool decimal = rng() % 2;
+    const int rows = 1 + static_cast<int>(rng() % 60);
+    for (int k = 0; k < rows; ++k) {
+      char tbuf[32];
+      std::snprintf(tbuf, sizeof tbuf, decimal ? "%03d.%02d" : "%05d", 100 + k, k % 100);
+      std::string t = tbuf, row;
+      auto b = [&] { return std::string(rng() % 2 ? "1" : "0"); };
+      std::string u = std::string(1 + rng() % 3, 'x');
+      row = time_last ? b() + "," + u + "," + b() + "," + b() + "," + b() + "," + b() + "," + t
+                      : t + "," + b() + "," + u + "," + b() + "," + b() + "," + b() + "," + b();
+      if (rng() % 8 == 0) {
+        static const std::string kMutations("\",#\r 2.e-x9\0", 12);
+        row[rng() % row.size()] = kMutations[rng() % kMutations.size()];
+        ++mutated;
+      }
+      text += row + "\n";
+    }
+    std::vector<Field> fields = {{"e", FieldKind::Boolean},
+                                 {"a", FieldKind::Boolean},
+                                 {"b", FieldKind::Boolean},
+                                 {"c", FieldKind::Boolean},
+                                 {"d", FieldKind::Boolean}};
+    if (rng() % 3 == 0) fields.push_back({"t", FieldKind::Number});
+    ReaderOptions fast, general;
+    fast.block_bytes = general.block_bytes = 64 + rng() % 300;
+    general.csv_fast_path = false;
+    Read f = read_all(text, TraceFormat::Csv, fields, fast);
+    Read g = read_all(text, TraceFormat::Csv, fields, general);
+    ASSERT_EQ(render_text(f.diags), render_text(g.diags)) << text;
+    ASSERT_EQ(f.samples.size(), g.samples.size()) << text;
+    for (std::size_t i = 0; i < f.samples.size(); ++i) {
+      const Sample &x = f.samples[i], &y = g.samples[i];
+      ASSERT_EQ(x.step, y.step);
+      ASSERT_EQ(x.line, y.line) << text;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(x.time), std::bit_cast<std::uint64_t>(y.time)) << text;
+      ASSERT_EQ(x.bools, y.bools) << text;
+      ASSERT_EQ(x.numbers.size(), y.numbers.size());
+      for (std::size_t j = 0; j < x.numbers.size(); ++j)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(x.numbers[j]),
+                  std::bit_cast<std::uint64_t>(y.numbers[j]));
+    }
+  }
+  EXPECT_GT(mutated, 500);
+}
+
+// The fast path's decimal conversion is exact: the same double as
+// std::from_chars for plain decimals up to 18 digits (mantissa <= 2^53).
+TEST(Csv, FastDecimalsEqualFromChars) {
+  std::mt19937_64 rng(43);
+  std::string text = "t,v\n";
+  std::vector<double> expected;
+  for (int k = 0; k < 20000; ++k) {
+    std::string v = (rng() % 2 ? "-" : "") + std::to_string(rng() % 100000000);
+    if (rng() % 3) {
+      std::string frac = std::to_string(rng() % 10000000000ull);
+      v += "." + frac.substr(0, 1 + rng() % frac.size());
+    }
+    double d = 0;
+    std::from_chars(v.data(), v.data() + v.size(), d);
+    expected.push_back(d);
+    text += std::to_string(k) + "," + v + "\n";
+  }
+  Read r = read_all(text, TraceFormat::Csv, {{"v", FieldKind::Number}});
+  ASSERT_FALSE(r.diags.has_errors()) << render_text(r.diags);
+  ASSERT_EQ(r.samples.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(r.samples[i].numbers[0]),
+              std::bit_cast<std::uint64_t>(expected[i]))
+        << i;
 }
 
 TEST(Word, LassoAndFiniteWords) {
@@ -257,7 +424,8 @@ TEST(Word, FiniteWordsShareTheLassoSyntaxCommentsAndLocations) {
 }
 
 TEST(Word, ReaderYieldsPrefixThenOneCycleAndLoopStart) {
-  auto r = read_all("a;cycle{b;a&b}", TraceFormat::Word, {{"a", FieldKind::Boolean}, {"b", FieldKind::Boolean}});
+  auto r = read_all("a;cycle{b;a&b}", TraceFormat::Word,
+                    {{"a", FieldKind::Boolean}, {"b", FieldKind::Boolean}});
   ASSERT_EQ(r.samples.size(), 3u);
   EXPECT_EQ(r.samples[2].bools, (std::vector<std::uint8_t>{1, 1}));
   Diagnostics d;
