@@ -45,7 +45,7 @@ struct CheckCommandOptions {
   std::size_t max_states = 100000;
   // Delta conformance (with --spec)
   std::vector<std::string> sets;
-  std::string mode = "paper";
+  std::string mode = "game";
   bool no_lookahead = false;
   bool no_delta = false;
   bool no_observers = false;
@@ -431,7 +431,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
       ->type_name("KEY=VALUE");
   sub->add_option("--mode", opt->mode, "With --spec: synthesis mode of the Δ table (as for ltlc simulate)")
       ->check(CLI::IsMember({"paper", "game"}))
-      ->default_str("paper");
+      ->default_str("game");
   sub->add_flag("--no-lookahead", opt->no_lookahead, "With --spec: Δ without the E6 lookahead (as ltlc simulate)");
   sub->add_flag("--no-delta", opt->no_delta, "With --spec: do not check delta_conformance");
   sub->add_flag("--no-observers", opt->no_observers,

@@ -18,8 +18,8 @@ struct CodegenCommandOptions {
   std::string out_dir;
   std::string name_space;
   std::string scalar = "double";
-  std::string mode = "paper";
-  std::string policy = "fewest-first";
+  std::string mode = "game";
+  std::string policy = "auto";
   bool no_lookahead = false;
   bool selftest = false;
   bool json = false;
@@ -41,7 +41,7 @@ int run(const CodegenCommandOptions& o) {
   else diags.error("usage", {}, "--mode must be 'paper' or 'game'");
   if (o.policy == "fewest-first") popt.policy = synthesis::Policy::FewestFirst;
   else if (o.policy == "sticky") popt.policy = synthesis::Policy::Sticky;
-  else diags.error("usage", {}, "--policy must be 'fewest-first' or 'sticky'");
+  else if (o.policy != "auto") diags.error("usage", {}, "--policy must be 'auto', 'fewest-first' or 'sticky'");
   if (diags.has_errors()) return fail();
 
   auto file = read_source(o.file, diags);
@@ -106,9 +106,10 @@ void add_codegen_command(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand(
       "codegen", "Generate a header-only C++17 controller (<stem>_controller.h) for a task");
   sub->add_option("spec", opt->file, "Input: the task spec (.ltlc; '-' for stdin)")->required();
-  sub->add_option("--mode", opt->mode, "Processing: non-blocking pruning, 'paper' or 'game'")
+  sub->add_option("--mode", opt->mode, "Processing: synthesis mode, 'game' (the GR(1) game) or 'paper'")
       ->capture_default_str();
-  sub->add_option("--policy", opt->policy, "Processing: Δ choice policy, 'fewest-first' or 'sticky'")
+  sub->add_option("--policy", opt->policy,
+                  "Processing: Δ choice policy, 'auto', 'fewest-first' or 'sticky'")
       ->capture_default_str();
   sub->add_flag("--no-lookahead", opt->no_lookahead,
                 "Processing: free controllers stay off instead of taking the next state's values "

@@ -24,8 +24,8 @@ namespace {
 struct CompileOptions {
   std::string spec;
   std::string out_dir;
-  std::string mode = "paper";
-  std::string policy = "fewest-first";
+  std::string mode = "game";
+  std::string policy = "auto";
   bool json = false;
 };
 
@@ -110,7 +110,8 @@ int run_checked(const CompileOptions& o, Diagnostics& diags) {
   // so delta.json is exactly the table they use.
   synthesis::PipelineOptions popt;
   popt.mode = o.mode == "game" ? synthesis::Mode::Game : synthesis::Mode::Paper;
-  popt.policy = o.policy == "sticky" ? synthesis::Policy::Sticky : synthesis::Policy::FewestFirst;
+  if (o.policy == "sticky") popt.policy = synthesis::Policy::Sticky;
+  else if (o.policy == "fewest-first") popt.policy = synthesis::Policy::FewestFirst;
   synthesis::PipelineResult pr = synthesis::compile_task(*sp, popt, diags);
   if (pr.status == synthesis::PipelineStatus::Error || !pr.task) {
     print_diagnostics(diags, o.json);
@@ -199,14 +200,17 @@ void add_compile_command(CLI::App& app, int& exit_code) {
       "compile", "Compile a spec: automaton, largest non-blocking sub-automaton and Δ table");
   sub->add_option("spec", opt->spec, "The spec (.ltlc, or its JSON form; '-' for stdin)")->required();
   sub->add_option("-o,--output", opt->out_dir, "Output directory")->required();
-  sub->add_option("--mode", opt->mode, "paper: the paper's non-blocking pruning; game: solve the "
-                                       "Büchi game so that acceptance is guaranteed")
+  sub->add_option("--mode", opt->mode,
+                  "game (default): solve the GR(1) game, so that every run the environment can "
+                  "force is accepting; paper: the paper's non-blocking pruning")
       ->check(CLI::IsMember({"paper", "game"}))
-      ->default_str("paper");
+      ->default_str("game");
   sub->add_option("--policy", opt->policy,
-                  "Δ choice policy: fewest-first (DESIGN.md 6) or sticky (keep the current vector)")
-      ->check(CLI::IsMember({"fewest-first", "sticky"}))
-      ->default_str("fewest-first");
+                  "Δ choice policy: fewest-first, sticky (keep the current vector while it "
+                  "enables an allowed edge), or auto (default: sticky in game mode on tasks with "
+                  "acceptance, else fewest-first)")
+      ->check(CLI::IsMember({"auto", "fewest-first", "sticky"}))
+      ->default_str("auto");
   sub->add_flag("--json", opt->json, "Print the summary as JSON (diagnostics as JSON on stderr)");
   sub->footer(
       "Writes automaton.hoa, nonblocking.hoa, automaton.dot, delta.json (schema ltlc-delta/1)\n"

@@ -14,7 +14,7 @@ namespace {
 struct RunOptions {
   std::string spec;
   std::string out_dir;
-  std::string mode = "paper";
+  std::string mode = "game";
   std::vector<std::string> sets;
   bool strict = false;
   bool quiet = false;
@@ -86,7 +86,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->required();
   sub->add_option("--mode", opt->mode, "Synthesis mode")
       ->check(CLI::IsMember({"paper", "game"}))
-      ->default_str("paper");
+      ->default_str("game");
   sub->add_option("--set", opt->sets, "Override a simulation parameter (see `ltlc simulate`)");
   sub->add_flag("--strict", opt->strict, "Presumably violated and inconclusive verdicts fail the check (exit 3)");
   sub->add_flag("-q,--quiet", opt->quiet, "No stage banners or progress");

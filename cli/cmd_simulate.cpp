@@ -23,7 +23,7 @@ struct SimulateOptions {
   bool json = false;
   bool no_lookahead = false;
   bool quiet = false;
-  std::string mode = "paper";
+  std::string mode = "game";
 };
 
 int run(const SimulateOptions& o) {
@@ -75,7 +75,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
                   "Override a parameter, e.g. --set k1=3 --set gain.pf1=4 (repeatable)");
   sub->add_option("--mode", opt->mode, "Synthesis mode")
       ->check(CLI::IsMember({"paper", "game"}))
-      ->default_str("paper");
+      ->default_str("game");
   sub->add_flag("--no-lookahead", opt->no_lookahead,
                 "Controllers a label leaves free stay off (default: apply the next state's Δ "
                 "at once, errata E6)");

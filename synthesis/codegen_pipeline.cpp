@@ -52,17 +52,31 @@ PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& optio
     return out;
   }
   std::vector<std::pair<std::string, std::string>> meanings = name_states(*tr.automaton);
-  NonBlocking nb = prune(*tr.automaton, {.mode = options.mode});
+  std::vector<automata::Automaton> monitors;
+  if (!options.assumptions.empty()) {
+    if (options.mode == Mode::Paper) {
+      diags.warning("assumptions-ignored", options.assumptions.front().range,
+                    "paper mode prunes the task automaton alone: the assumptions are not used "
+                    "(the game mode, the default, uses them)");
+    } else {
+      monitors = assumption_monitors(options.assumptions, dict, diags);
+      if (diags.has_errors()) return out;
+    }
+  }
+  PruneOptions prune_options{.mode = options.mode};
+  for (const automata::Automaton& m : monitors) prune_options.assumptions.push_back(&m);
+  NonBlocking nb = prune(*tr.automaton, prune_options);
   if (nb.status != Realizability::Realizable) {
     out.status = PipelineStatus::Unrealizable;
     out.explanation = explain(*tr.automaton, nb);
-    out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), {}, std::move(meanings)});
+    out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), {}, std::move(meanings),
+                                  std::move(monitors)});
     return out;
   }
-  DeltaTable table = build_delta(nb, {.policy = options.policy});
+  DeltaTable table = build_delta(nb, {.policy = options.policy.value_or(default_policy(nb))});
   out.status = PipelineStatus::Ok;
-  out.task.emplace(
-      CompiledTask{std::move(*tr.automaton), std::move(nb), std::move(table), std::move(meanings)});
+  out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), std::move(table),
+                                std::move(meanings), std::move(monitors)});
   return out;
 }
 

@@ -14,14 +14,20 @@
 #include "automata/automaton.h"
 #include "frontend/diagnostic.h"
 #include "frontend/spec.h"
+#include "synthesis/assumptions.h"
 #include "synthesis/delta_table.h"
 #include "synthesis/nonblocking.h"
 
 namespace ltlc::synthesis {
 
 struct PipelineOptions {
-  Mode mode = Mode::Paper;
-  Policy policy = Policy::FewestFirst;
+  /// The game (the default) guarantees the task under the assumptions;
+  /// Mode::Paper is the paper's pruning (docs/synthesis.md, "Modes").
+  Mode mode = Mode::Game;
+  /// Δ's choice policy; unset: default_policy(nb).
+  std::optional<Policy> policy;
+  /// Environment assumptions (game mode).
+  std::vector<Assumption> assumptions = {};
 };
 
 /// Everything later stages need: the input automaton, its pruned
@@ -35,6 +41,9 @@ struct CompiledTask {
   NonBlocking nb;
   DeltaTable table;
   std::vector<std::pair<std::string, std::string>> state_formulas;
+  /// The deterministic monitors of the assumptions (game mode; `nb` points
+  /// into none of them after prune, they are kept for reports).
+  std::vector<automata::Automaton> monitors = {};
 };
 
 enum class PipelineStatus : std::uint8_t {

@@ -65,6 +65,7 @@ Json steps_json(const NonBlocking& nb, const std::vector<ForcingStep>& steps,
     x["state"] = st.state;
     x["name"] = input_name(input, st.state);
     if (nb.mode == Mode::Game) x["level"] = st.level;
+    if (!st.monitors.empty()) x["monitors"] = st.monitors;
     x["observations"] = observations_json(nb.signature, st.observation);
     if (st.edge) {
       x["edge"] = *st.edge;
@@ -102,9 +103,12 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diag
   j["observations"] = sig.observation_names;
   j["controllers"] = sig.controller_names;
   j["acceptance_sets"] = aut.num_acc_sets();
+  if (!nb.monitor_names.empty()) j["assumptions"] = nb.monitor_names;
   j["initial_states"] = aut.initial_states();
-  if (t.initial) j["initial"] = *t.initial;
-  else j["initial"] = nullptr;
+  if (t.initial)
+    j["initial"] = *t.initial;
+  else
+    j["initial"] = nullptr;
   Json states = Json::array();
   for (StateId s = 0; s < t.num_states(); ++s) {
     Json st;
@@ -114,6 +118,9 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diag
       if (name == t.state_names[s]) st["formula"] = formula;
     if (s < nb.original_state.size()) st["original"] = nb.original_state[s];
     if (s < nb.level.size()) st["level"] = nb.level[s];
+    if (s < nb.monitor_state.size() && !nb.monitor_state[s].empty())
+      st["monitors"] = nb.monitor_state[s];
+    if (s < nb.state_rank.size() && aut.num_acc_sets() > 0) st["rank"] = nb.state_rank[s];
     const DeltaTable::Row& r = t.rows[s];
     st["reads"] = names_json(sig.observation_names, r.reads);
     Json entries = Json::array();
@@ -191,6 +198,8 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diag
     x["ends_in"] = to_string(ex.ends_in);
     x["end_state"] = ex.end_state;
     x["end_name"] = input_name(input, ex.end_state);
+    if (!ex.end_monitors.empty()) x["end_monitors"] = ex.end_monitors;
+    if (ex.avoided_set) x["avoided_set"] = *ex.avoided_set;
     x["prefix"] = steps_json(nb, ex.prefix, input);
     x["cycle"] = steps_json(nb, ex.cycle, input);
     j["explanation"] = x;
@@ -233,8 +242,10 @@ std::string valuation_header(const Signature& sig, ObservationBits o) {
 std::string md_escape(const std::string& s) {
   std::string r;
   for (char ch : s) {
-    if (ch == '|') r += "\\|";
-    else r += ch;
+    if (ch == '|')
+      r += "\\|";
+    else
+      r += ch;
   }
   return r;
 }
@@ -247,13 +258,13 @@ std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t,
   std::string out = "# Δ(s, O)\n\n";
   out += "Mode `" + std::string(to_string(nb.mode)) + "`, policy `" + to_string(t.policy) + "`. ";
   out += "Controller vectors are ordered (";
-  for (std::size_t i = 0; i < sig.controller_names.size(); ++i)
-    {
+  for (std::size_t i = 0; i < sig.controller_names.size(); ++i) {
     if (i) out += ", ";
     out += sig.controller_names[i];
   }
-  out += "); `∅` means no controller is required (the set of active controllers is empty); "
-         "`→ X` is the successor state.";
+  out +=
+      "); `∅` means no controller is required (the set of active controllers is empty); "
+      "`→ X` is the successor state.";
   if (t.initial) out += " Initial state: " + md_escape(t.state_names[*t.initial]) + ".";
   out += "\n\n";
   if (sig.observations.size() <= 6) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <deque>
+#include <map>
+#include <optional>
 
 #include "synthesis/guard_walk.h"
 
@@ -10,11 +12,19 @@ namespace ltlc::synthesis {
 
 const char* to_string(Policy p) { return p == Policy::Sticky ? "sticky" : "fewest-first"; }
 
+Policy default_policy(const NonBlocking& nb) {
+  return nb.mode == Mode::Game && nb.automaton.num_acc_sets() > 0 ? Policy::Sticky
+                                                                  : Policy::FewestFirst;
+}
+
 const char* to_string(StepStatus s) {
   switch (s) {
-    case StepStatus::Ok: return "ok";
-    case StepStatus::NoActivatableLabel: return "no-activatable-label";
-    case StepStatus::InvalidState: return "invalid-state";
+    case StepStatus::Ok:
+      return "ok";
+    case StepStatus::NoActivatableLabel:
+      return "no-activatable-label";
+    case StepStatus::InvalidState:
+      return "invalid-state";
   }
   return "ok";
 }
@@ -72,7 +82,8 @@ DeltaTable build_delta(const NonBlocking& nb, const DeltaOptions& options) {
       detail::enabled_candidates(aut, guards, allowed, t.edge_progress, s, o, vm, cands);
       DeltaTable::Cell c;
       c.first_cube = static_cast<std::uint32_t>(t.cubes.size());
-      for (const detail::Candidate& k : cands) t.cubes.push_back({k.mask, k.value, k.successor, k.edge});
+      for (const detail::Candidate& k : cands)
+        t.cubes.push_back({k.mask, k.value, k.successor, k.edge});
       c.num_cubes = static_cast<std::uint32_t>(cands.size());
       detail::best_choices(cands);
       c.first_choice = static_cast<std::uint32_t>(t.choices.size());
@@ -138,6 +149,133 @@ std::string name_list(const std::vector<std::string>& names) {
   return out;
 }
 
+// The closed loop of Δ from `initial` over (state, current vector), every
+// observation valuation, with the E6 lookahead as the simulator applies it;
+// a reachable cycle whose edges all miss some acceptance set i, rendered as
+// "A -(o)-> B -(!o)-> A".  Tarjan on the graph without the edges of set i.
+std::optional<std::pair<unsigned, std::string>> non_accepting_cycle(const NonBlocking& nb,
+                                                                    const DeltaTable& table,
+                                                                    StateId initial) {
+  const Signature& sig = table.signature;
+  struct Arc {
+    std::size_t to;
+    automata::AccMarks acc;
+    ObservationBits obs;
+  };
+  std::map<std::pair<StateId, ControllerBits>, std::size_t> id;
+  std::vector<std::pair<StateId, ControllerBits>> nodes;
+  std::vector<std::vector<Arc>> arcs;
+  std::vector<std::size_t> work;
+  auto get = [&](StateId s, ControllerBits v) {
+    auto [it, fresh] = id.emplace(std::make_pair(s, v), nodes.size());
+    if (fresh) {
+      nodes.emplace_back(s, v);
+      arcs.emplace_back();
+      work.push_back(it->second);
+    }
+    return it->second;
+  };
+  constexpr std::size_t kLimit = 100000;
+  get(initial, 0);
+  while (!work.empty() && nodes.size() < kLimit) {
+    std::size_t u = work.back();
+    work.pop_back();
+    auto [s, v] = nodes[u];
+    const DeltaTable::Row& r = table.rows[s];
+    std::uint32_t n = std::uint32_t{1} << std::popcount(r.reads);
+    for (std::uint32_t k = 0; k < n; ++k) {
+      ObservationBits o = unpack_bits(k, r.reads);
+      StepResult res = step(table, s, o, v);
+      if (res.status != StepStatus::Ok) continue;
+      std::size_t to = get(res.next, apply_lookahead(table, res, o));
+      arcs[u].push_back({to, nb.automaton.edge(res.edge).acc, o});
+    }
+  }
+  const std::size_t n = nodes.size();
+  for (unsigned set = 0; set < nb.automaton.num_acc_sets(); ++set) {
+    std::vector<int> idx(n, -1), low(n, 0), comp(n, -1);
+    std::vector<bool> on(n, false);
+    std::vector<std::size_t> st;
+    int counter = 0, ncomp = 0;
+    // Iterative Tarjan (the graph can be deep).
+    for (std::size_t root = 0; root < n; ++root) {
+      if (idx[root] >= 0) continue;
+      std::vector<std::pair<std::size_t, std::size_t>> call{{root, 0}};
+      idx[root] = low[root] = counter++;
+      st.push_back(root);
+      on[root] = true;
+      while (!call.empty()) {
+        auto& [u, k] = call.back();
+        if (k < arcs[u].size()) {
+          const Arc& a = arcs[u][k++];
+          if ((a.acc >> set) & 1u) continue;
+          if (idx[a.to] < 0) {
+            idx[a.to] = low[a.to] = counter++;
+            st.push_back(a.to);
+            on[a.to] = true;
+            call.push_back({a.to, 0});
+          } else if (on[a.to]) {
+            low[u] = std::min(low[u], idx[a.to]);
+          }
+          continue;
+        }
+        if (low[u] == idx[u]) {
+          for (;;) {
+            std::size_t w = st.back();
+            st.pop_back();
+            on[w] = false;
+            comp[w] = ncomp;
+            if (w == u) break;
+          }
+          ++ncomp;
+        }
+        std::size_t done = u;
+        call.pop_back();
+        if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[done]);
+      }
+    }
+    for (std::size_t u = 0; u < n; ++u)
+      for (const Arc& a : arcs[u]) {
+        if (((a.acc >> set) & 1u) || comp[a.to] != comp[u]) continue;
+        // A cycle through this arc: BFS inside the component from its
+        // target back to u.
+        std::vector<std::size_t> prev(n, n);
+        std::vector<ObservationBits> via(n, 0);
+        std::vector<bool> seen(n, false);
+        std::deque<std::size_t> q{a.to};
+        seen[a.to] = true;
+        bool found = a.to == u;
+        while (!q.empty() && !found) {
+          std::size_t x = q.front();
+          q.pop_front();
+          for (const Arc& b : arcs[x]) {
+            if (((b.acc >> set) & 1u) || comp[b.to] != comp[u] || seen[b.to]) continue;
+            seen[b.to] = true;
+            prev[b.to] = x;
+            via[b.to] = b.obs;
+            if (b.to == u) {
+              found = true;
+              break;
+            }
+            q.push_back(b.to);
+          }
+        }
+        auto hop = [&](std::size_t from, ObservationBits o, std::size_t to) {
+          const ObservationBits reads = table.rows[nodes[from].first].reads;
+          return " -(" + (reads ? observation_to_string(sig, o, reads) : std::string("any")) +
+                 ")-> " + table.state_names[nodes[to].first];
+        };
+        std::vector<std::size_t> back;  // the targets from a.to (excluded) to u
+        for (std::size_t x = u; x != a.to; x = prev[x]) back.push_back(x);
+        std::reverse(back.begin(), back.end());
+        std::string text = table.state_names[nodes[u].first] + hop(u, a.obs, a.to);
+        for (std::size_t x : back) text += hop(prev[x], via[x], x);
+        return std::make_pair(set, text);
+      }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Diagnostics delta_warnings(const automata::Automaton& input, const NonBlocking& nb,
@@ -166,9 +304,10 @@ Diagnostics delta_warnings(const automata::Automaton& input, const NonBlocking& 
                             ? input.state_names[s]
                             : std::to_string(s));
     if (!names.empty())
-      out.warning("state-unreachable", {},
-                  std::to_string(names.size()) +
-                      " automaton state(s) unreachable from the initial state: " + name_list(names));
+      out.warning(
+          "state-unreachable", {},
+          std::to_string(names.size()) +
+              " automaton state(s) unreachable from the initial state: " + name_list(names));
   }
   if (initial && *initial < table.num_states()) {
     std::vector<bool> seen(table.num_states(), false);
@@ -190,7 +329,8 @@ Diagnostics delta_warnings(const automata::Automaton& input, const NonBlocking& 
         for (std::uint32_t k = 0; k < c.num_choices; ++k)
           visit(table.choices[c.first_choice + k].successor);
         if (table.policy == Policy::Sticky)
-          for (std::uint32_t k = 0; k < c.num_cubes; ++k) visit(table.cubes[c.first_cube + k].successor);
+          for (std::uint32_t k = 0; k < c.num_cubes; ++k)
+            visit(table.cubes[c.first_cube + k].successor);
       }
     }
     std::vector<std::string> names;
@@ -201,7 +341,13 @@ Diagnostics delta_warnings(const automata::Automaton& input, const NonBlocking& 
                   std::to_string(names.size()) + " kept state(s) never entered under Δ from " +
                       table.state_names[*initial] + ": " + name_list(names));
   }
-  (void)nb;
+  if (nb.mode == Mode::Paper && nb.automaton.num_acc_sets() > 0 && initial &&
+      *initial < table.num_states())
+    if (auto cycle = non_accepting_cycle(nb, table, *initial))
+      out.warning("delta-non-accepting-cycle", {},
+                  "paper mode ignores acceptance, and Δ can run forever without acceptance set " +
+                      std::to_string(cycle->first) + ": " + cycle->second +
+                      " (the game mode, the default, guarantees acceptance)");
   return out;
 }
 

@@ -107,6 +107,14 @@ constexpr std::uint32_t unpack_bits(std::uint32_t packed, std::uint32_t mask) {
   return r;
 }
 
+/// The policy compile uses unless told otherwise: in game mode, on a task
+/// with acceptance sets, Sticky — a vector once applied is kept while it
+/// still enables a strategy edge, i.e. while it makes progress (same rank or
+/// better in the attractor), which stops the switching at every sample a
+/// rank-based strategy would do; otherwise FewestFirst (on safety tasks
+/// every edge is progress, and the paper's table is fewest-first).
+Policy default_policy(const NonBlocking& nb);
+
 struct DeltaOptions {
   Policy policy = Policy::FewestFirst;
   /// A state may read at most this many observations (2^n cells).

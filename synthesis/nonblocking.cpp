@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "frontend/diagnostic.h"
+#include "synthesis/gr1.h"
 #include "synthesis/guard_walk.h"
 
 namespace ltlc::synthesis {
@@ -22,9 +23,12 @@ const char* to_string(Mode m) { return m == Mode::Game ? "game" : "paper"; }
 
 const char* to_string(RemovalReason r) {
   switch (r) {
-    case RemovalReason::CannotReachAcceptance: return "cannot-reach-acceptance";
-    case RemovalReason::Blocked: return "blocked";
-    case RemovalReason::Losing: return "losing";
+    case RemovalReason::CannotReachAcceptance:
+      return "cannot-reach-acceptance";
+    case RemovalReason::Blocked:
+      return "blocked";
+    case RemovalReason::Losing:
+      return "losing";
   }
   return "blocked";
 }
@@ -92,8 +96,8 @@ std::vector<bool> reaches_acceptance(const Arena& ar, const std::vector<bool>& a
   }
   CsrGraph g(boost::edges_are_unsorted_multi_pass, fwd.begin(), fwd.end(), n);
   std::vector<std::size_t> comp(n);
-  boost::strong_components(g, boost::make_iterator_property_map(comp.begin(),
-                                                                 get(boost::vertex_index, g)));
+  boost::strong_components(
+      g, boost::make_iterator_property_map(comp.begin(), get(boost::vertex_index, g)));
   std::vector<AccMarks> marks(n, 0);
   std::vector<bool> has_cycle(n, false);
   for (EdgeId e : ids) {
@@ -149,7 +153,8 @@ std::vector<std::uint32_t> distance_progress(const Arena& ar, const Automaton& a
     for (EdgeId e = 0; e < aut.num_edges(); ++e) {
       const Edge& ed = aut.edge(e);
       std::uint32_t de = (ed.acc >> i & 1u) ? 0 : std::min(kFar, d[ed.dst] + 1);
-      prog[e] = std::min<std::uint32_t>(prog[e] + de, std::numeric_limits<std::uint32_t>::max() / 2);
+      prog[e] =
+          std::min<std::uint32_t>(prog[e] + de, std::numeric_limits<std::uint32_t>::max() / 2);
     }
   }
   return prog;
@@ -164,8 +169,8 @@ void fill_names(Automaton& kept, const Automaton& src, const std::vector<StateId
 // Paper mode.
 
 void explain_paper(const Arena& ar, const Signature& sig, const detail::VarMap& vm,
-                   const std::vector<bool>& alive, const std::vector<Removal>& removed,
-                   StateId s0, Explanation& ex) {
+                   const std::vector<bool>& alive, const std::vector<Removal>& removed, StateId s0,
+                   Explanation& ex) {
   const Automaton& aut = *ar.aut;
   std::size_t n = aut.num_states();
   // Note [forcing depth]: rank 0 = removed because no accepting cycle is
@@ -289,11 +294,15 @@ NonBlocking prune_paper(const Automaton& aut, Signature sig) {
   nb.original_state = old_of_new;
   nb.level.assign(old_of_new.size(), 0);
   nb.kept = alive;
+  // restrict_states keeps the edges between kept states in source order.
+  for (StateId o : old_of_new)
+    for (EdgeId e : aut.out(o))
+      if (alive[aut.edge(e).dst]) nb.original_edge.push_back(e);
   nb.strategy_edge.assign(nb.automaton.num_edges(), true);
   Arena kept_arena(nb.automaton, sg);
   nb.progress = distance_progress(kept_arena, nb.automaton);
-  nb.status = nb.automaton.initial_states().empty() ? Realizability::MustRefine
-                                                    : Realizability::Realizable;
+  nb.status =
+      nb.automaton.initial_states().empty() ? Realizability::MustRefine : Realizability::Realizable;
   if (nb.status == Realizability::MustRefine && !aut.initial_states().empty()) {
     Explanation ex;
     explain_paper(ar, sg, vm, alive, nb.removed, aut.initial_states().front(), ex);
@@ -302,258 +311,15 @@ NonBlocking prune_paper(const Automaton& aut, Signature sig) {
   return nb;
 }
 
-// ---------------------------------------------------------------------------
-// Game mode.
-
-// Note [Büchi game]: W = νZ. μY. CPre((acc ∧ Z) ∨ Y) with
-// CPre(T)(s) = ∀O ∃C ∃e: guard_e(O, C, G=1) ∧ T(e), the classic nested
-// fixpoint for Büchi games (e.g. Grädel, Thomas, Wilke, "Automata, Logics,
-// and Infinite Games", ch. 2).  The inner attractor is computed in layers;
-// the layer (rank) of each winning state defines the memoryless strategy:
-// take an accepting edge into W, or an edge to a smaller rank.
-struct BuchiSolution {
-  std::vector<bool> win;
-  std::vector<std::uint32_t> rank;  // 1.. for winning states, 0 otherwise
-  unsigned iterations = 0;
-};
-
-BuchiSolution solve_buchi(const Arena& ar, const Signature& sig, const detail::VarMap& vm) {
-  const Automaton& aut = *ar.aut;
-  std::size_t n = aut.num_states();
-  BuchiSolution sol;
-  std::vector<bool> z(n, true);
-  for (;;) {
-    ++sol.iterations;
-    std::vector<std::uint32_t> rank(n, 0);
-    std::vector<StateId> check;
-    for (StateId s = 0; s < n; ++s)
-      if (z[s]) check.push_back(s);
-    std::vector<bool> mark(n, false);
-    for (std::uint32_t layer = 1; !check.empty(); ++layer) {
-      std::vector<StateId> joined;
-      for (StateId s : check) {
-        auto o = blocking_valuation(ar, sig, vm, s, [&](EdgeId e) {
-          StateId d = aut.edge(e).dst;
-          return z[d] && (ar.acc[e] || rank[d] != 0);
-        });
-        if (!o) joined.push_back(s);
-      }
-      for (StateId s : joined) rank[s] = layer;
-      std::vector<StateId> next;
-      for (StateId s : joined)
-        for (EdgeId e : ar.in[s]) {
-          StateId p = aut.edge(e).src;
-          if (z[p] && rank[p] == 0 && !mark[p]) {
-            mark[p] = true;
-            next.push_back(p);
-          }
-        }
-      for (StateId p : next) mark[p] = false;
-      std::sort(next.begin(), next.end());
-      check = std::move(next);
-    }
-    std::vector<bool> nz(n);
-    for (StateId s = 0; s < n; ++s) nz[s] = rank[s] != 0;
-    if (nz == z) {
-      sol.win = std::move(z);
-      sol.rank = std::move(rank);
-      return sol;
-    }
-    z = std::move(nz);
-  }
-}
-
-// Note [counter-strategy]: the environment's winning region of the co-Büchi
-// objective is μX. νY. EPre(X ∨ (¬acc ∧ Y)) with EPre(T)(s) = ∃O ∀C ∀e
-// enabled: T(e).  Its witnesses give a memoryless strategy; played against
-// ltlc's default answers (fewest controllers, ...) from the initial state it
-// yields a lasso whose cycle has no accepting edge, or a block.
-void explain_game(const Arena& ar, const Signature& sig, const detail::VarMap& vm,
-                  const std::vector<StateId>& orig, const std::vector<unsigned>& lvl,
-                  const std::vector<EdgeId>& orig_edge, StateId s0, Explanation& ex) {
-  const Automaton& aut = *ar.aut;
-  std::size_t n = aut.num_states();
-  std::vector<bool> x(n, false);
-  std::vector<ObservationBits> strat(n, 0);
-  for (unsigned layer = 1;; ++layer) {
-    std::vector<bool> y(n);
-    for (StateId s = 0; s < n; ++s) y[s] = !x[s];
-    std::vector<ObservationBits> w(n, 0);
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (StateId s = 0; s < n; ++s) {
-        if (!y[s]) continue;
-        auto o = blocking_valuation(ar, sig, vm, s, [&](EdgeId e) {
-          StateId d = aut.edge(e).dst;
-          return !(x[d] || (!ar.acc[e] && y[d]));
-        });
-        if (o) {
-          w[s] = *o;
-        } else {
-          y[s] = false;
-          changed = true;
-        }
-      }
-    }
-    bool any = false;
-    for (StateId s = 0; s < n; ++s)
-      if (y[s]) {
-        x[s] = true;
-        strat[s] = w[s];
-        any = true;
-      }
-    if (!any) break;
-    ex.forcing_depth = layer;
-  }
-  std::map<StateId, std::size_t> seen;
-  std::vector<ForcingStep> play;
-  std::vector<detail::Candidate> cands;
-  StateId s = s0;
-  for (;;) {
-    if (auto it = seen.find(s); it != seen.end()) {
-      ex.prefix.assign(play.begin(), play.begin() + static_cast<std::ptrdiff_t>(it->second));
-      ex.cycle.assign(play.begin() + static_cast<std::ptrdiff_t>(it->second), play.end());
-      ex.ends_in = RemovalReason::Losing;
-      ex.end_state = orig[s];
-      ex.end_level = lvl[s];
-      return;
-    }
-    seen.emplace(s, play.size());
-    ForcingStep st;
-    st.state = orig[s];
-    st.level = lvl[s];
-    st.observation = strat[s];
-    detail::enabled_candidates(aut, ar.guard, ar.live, {}, s, strat[s], vm, cands);
-    detail::best_choices(cands);
-    if (cands.empty() || !x[s]) {
-      play.push_back(st);
-      ex.prefix = std::move(play);
-      ex.ends_in = RemovalReason::Blocked;
-      ex.end_state = orig[s];
-      ex.end_level = lvl[s];
-      return;
-    }
-    st.edge = orig_edge[cands.front().edge];
-    st.controllers = cands.front().controllers;
-    play.push_back(st);
-    s = cands.front().successor;
-  }
-}
-
-NonBlocking prune_game(const Automaton& aut, Signature sig) {
-  NonBlocking nb(Automaton(aut.dict()));
-  nb.mode = Mode::Game;
-  nb.signature = std::move(sig);
-  const Signature& sg = nb.signature;
-  std::vector<StateId> orig;
-  std::vector<unsigned> lvl;
-  std::vector<EdgeId> orig_edge;
-  Automaton arena_aut = aut.num_acc_sets() >= 2 ? degeneralize(aut, &orig, &lvl, &orig_edge) : aut;
-  if (aut.num_acc_sets() < 2) {
-    for (StateId s = 0; s < aut.num_states(); ++s) orig.push_back(s);
-    lvl.assign(aut.num_states(), 0);
-    for (EdgeId e = 0; e < aut.num_edges(); ++e) orig_edge.push_back(e);
-  }
-  Arena ar(arena_aut, sg);
-  ar.acc.resize(arena_aut.num_edges());
-  for (EdgeId e = 0; e < arena_aut.num_edges(); ++e)
-    ar.acc[e] = arena_aut.num_acc_sets() == 0 || (arena_aut.edge(e).acc & 1u);
-  detail::VarMap vm(sg, aut.props());
-  BuchiSolution sol = solve_buchi(ar, sg, vm);
-  nb.rounds = sol.iterations;
-
-  std::vector<StateId> old_of_new;
-  nb.automaton = automata::restrict_states(arena_aut, sol.win, &old_of_new);
-  fill_names(nb.automaton, arena_aut, old_of_new);
-  std::vector<StateId> new_of_old(arena_aut.num_states(), kUnranked);
-  for (std::size_t i = 0; i < old_of_new.size(); ++i) {
-    new_of_old[old_of_new[i]] = static_cast<StateId>(i);
-    nb.original_state.push_back(orig[old_of_new[i]]);
-    nb.level.push_back(lvl[old_of_new[i]]);
-  }
-  // Strategy edges and progress on the kept automaton.  restrict_states keeps
-  // the edges between kept states in source order, as we enumerate them here.
-  for (StateId o : old_of_new)
-    for (EdgeId e : arena_aut.out(o)) {
-      StateId d = arena_aut.edge(e).dst;
-      if (new_of_old[d] == kUnranked) continue;
-      bool ok = ar.live[e] && ((ar.acc[e]) || sol.rank[d] < sol.rank[o]);
-      nb.strategy_edge.push_back(ok);
-      nb.progress.push_back(ar.acc[e] ? 0 : sol.rank[d]);
-    }
-  nb.kept.assign(aut.num_states(), false);
-  for (StateId p = 0; p < arena_aut.num_states(); ++p)
-    if (lvl[p] == 0) {
-      if (sol.win[p]) nb.kept[orig[p]] = true;
-      else nb.removed.push_back({orig[p], 0, RemovalReason::Losing, std::nullopt});
-    }
-  std::sort(nb.removed.begin(), nb.removed.end(),
-            [](const Removal& a, const Removal& b) { return a.state < b.state; });
-  nb.status = nb.automaton.initial_states().empty() ? Realizability::MustRefine
-                                                    : Realizability::Realizable;
-  if (nb.status == Realizability::MustRefine && !arena_aut.initial_states().empty()) {
-    Explanation ex;
-    explain_game(ar, sg, vm, orig, lvl, orig_edge, arena_aut.initial_states().front(), ex);
-    nb.explanation = std::move(ex);
-  }
-  return nb;
-}
-
 }  // namespace
 
-Automaton degeneralize(const Automaton& aut, std::vector<StateId>* original,
-                       std::vector<unsigned>* level, std::vector<EdgeId>* original_edge) {
-  unsigned n = aut.num_acc_sets();
-  if (n < 2) throw InvalidArgument("degeneralize: the automaton has fewer than 2 acceptance sets");
-  Automaton res(aut.dict());
-  for (std::size_t ap : aut.aps()) res.add_ap(ap);
-  res.set_num_acc_sets(1);
-  res.name = aut.name;
-  std::map<std::pair<StateId, unsigned>, StateId> id;
-  std::vector<std::pair<StateId, unsigned>> pairs;
-  std::deque<StateId> q;
-  auto get = [&](StateId s, unsigned l) {
-    auto [it, fresh] = id.emplace(std::make_pair(s, l), static_cast<StateId>(pairs.size()));
-    if (fresh) {
-      pairs.emplace_back(s, l);
-      res.new_state();
-      res.state_names.push_back(state_label(aut, s) + "#" + std::to_string(l));
-      q.push_back(it->second);
-    }
-    return it->second;
-  };
-  std::vector<EdgeId> emap;
-  for (StateId s : aut.initial_states()) res.add_initial(get(s, 0));
-  while (!q.empty()) {
-    StateId p = q.front();
-    q.pop_front();
-    auto [s, l] = pairs[p];
-    for (EdgeId e : aut.out(s)) {
-      const Edge& ed = aut.edge(e);
-      unsigned j = l;
-      while (j < n && (ed.acc >> j & 1u)) ++j;
-      bool accepting = j == n;
-      StateId d = get(ed.dst, accepting ? 0 : j);
-      res.new_edge(p, d, ed.cond, accepting ? 1u : 0u);
-      emap.push_back(e);
-    }
-  }
-  if (original) {
-    original->clear();
-    for (auto [s, l] : pairs) original->push_back(s);
-  }
-  if (level) {
-    level->clear();
-    for (auto [s, l] : pairs) level->push_back(l);
-  }
-  if (original_edge) *original_edge = std::move(emap);
-  return res;
-}
-
 NonBlocking prune(const Automaton& aut, const PruneOptions& options) {
-  Signature sig = signature_of(aut, options.unspecified_as);
-  return options.mode == Mode::Game ? prune_game(aut, std::move(sig))
-                                    : prune_paper(aut, std::move(sig));
+  if (options.mode == Mode::Game) {
+    Gr1Options g;
+    g.unspecified_as = options.unspecified_as;
+    return solve_gr1(aut, options.assumptions, g);
+  }
+  return prune_paper(aut, signature_of(aut, options.unspecified_as));
 }
 
 std::string explain(const Automaton& aut, const NonBlocking& nb) {
@@ -572,16 +338,26 @@ std::string explain(const Automaton& aut, const NonBlocking& nb) {
         out += "blocked under " + observation_to_string(sig, *r.blocking_observation) +
                " (no controller vector enables an edge into the kept states)";
         break;
-      case RemovalReason::Losing: out += "losing (the environment can prevent acceptance)"; break;
+      case RemovalReason::Losing:
+        out += "losing (the environment can prevent acceptance)";
+        break;
     }
     if (nb.mode == Mode::Paper) out += " [round " + std::to_string(r.round) + "]";
     out += "\n";
   }
   if (!nb.explanation) return out;
   const Explanation& ex = *nb.explanation;
+  auto where = [&](StateId s, const std::vector<StateId>& monitors) {
+    std::string t = state_label(aut, s);
+    if (!monitors.empty()) {
+      t += " (assumption monitors in";
+      for (StateId m : monitors) t += " " + std::to_string(m);
+      t += ")";
+    }
+    return t;
+  };
   auto step_text = [&](const ForcingStep& st) {
-    std::string t = "    at " + state_label(aut, st.state);
-    if (nb.mode == Mode::Game && aut.num_acc_sets() >= 2) t += "#" + std::to_string(st.level);
+    std::string t = "    at " + where(st.state, st.monitors);
     t += " the environment plays " + observation_to_string(sig, st.observation);
     if (st.edge) {
       const Edge& ed = aut.edge(*st.edge);
@@ -602,7 +378,9 @@ std::string explain(const Automaton& aut, const NonBlocking& nb) {
     out += "  the environment's counter-strategy, played against ltlc's default answers:\n";
     for (const ForcingStep& st : ex.prefix) out += step_text(st);
     if (!ex.cycle.empty()) {
-      out += "  then forever (no accepting edge):\n";
+      out += "  then forever (no edge of acceptance set " +
+             std::to_string(ex.avoided_set.value_or(0)) +
+             (nb.monitor_names.empty() ? "" : ", while every assumption holds") + "):\n";
       for (const ForcingStep& st : ex.cycle) out += step_text(st);
     }
   }

@@ -21,7 +21,7 @@ namespace ltlc::synthesis {
 
 enum class Mode : std::uint8_t {
   Paper,  ///< greatest ∀O∃C-closed set whose states can reach acceptance (the paper's A^NB)
-  Game,   ///< winning region of the (generalized) Büchi game: acceptance is guaranteed
+  Game,   ///< winning region of the GR(1) game (synthesis/gr1.h): acceptance is guaranteed
 };
 const char* to_string(Mode m);
 
@@ -29,6 +29,9 @@ struct PruneOptions {
   Mode mode = Mode::Paper;
   /// Role given to propositions declared with ApRole::Unspecified.
   automata::ApRole unspecified_as = automata::ApRole::Observation;
+  /// Game mode: the deterministic monitors of the environment's assumptions
+  /// (not owned; same PropDict as the automaton).  Paper mode ignores them.
+  std::vector<const automata::Automaton*> assumptions = {};
 };
 
 enum class RemovalReason : std::uint8_t {
@@ -58,6 +61,8 @@ struct Removal {
 struct ForcingStep {
   StateId state = 0;
   unsigned level = 0;
+  /// Game mode with assumptions: the state of each assumption monitor.
+  std::vector<StateId> monitors;
   ObservationBits observation = 0;
   std::optional<EdgeId> edge;  ///< edge of the input automaton
   ControllerBits controllers = 0;
@@ -81,6 +86,11 @@ struct Explanation {
   /// Length of the environment's forcing strategy (paper mode: the number of
   /// observations that suffice against every answer of ltlc).
   unsigned forcing_depth = 0;
+  /// Game mode, a lasso: the acceptance set of the task the cycle never
+  /// visits (while the environment meets every assumption on it).
+  std::optional<unsigned> avoided_set;
+  /// Game mode, where it ends: the states of the assumption monitors.
+  std::vector<StateId> end_monitors;
 };
 
 enum class Realizability : std::uint8_t {
@@ -99,20 +109,31 @@ struct NonBlocking {
   /// one acceptance set).  State names are the input's (with "#level" in a
   /// degeneralized product), or the input state number.
   automata::Automaton automaton;
-  /// For each kept state: the input automaton's state and degeneralization level.
+  /// For each kept state: the input automaton's state and, in game mode,
+  /// the strategy's memory (the index of the acceptance set pursued next).
   std::vector<StateId> original_state;
   std::vector<unsigned> level;
+  /// Game mode, for each kept state: the state of each assumption monitor
+  /// (empty without assumptions), and its rank in the strategy's attractor
+  /// (lower is closer to the next acceptance; edges of progress 0 accept).
+  std::vector<std::vector<StateId>> monitor_state;
+  std::vector<std::uint32_t> state_rank;
+  /// For each edge of `automaton`: the input automaton's edge behind it.
+  std::vector<EdgeId> original_edge;
+  /// Game mode: the assumption monitors (their `name` is the conjunct).
+  std::vector<std::string> monitor_names;
   /// Over the input automaton's states: kept (in paper mode; in game mode,
   /// kept at level 0).
   std::vector<bool> kept;
   /// For each edge of `automaton`: may Δ use it?  Always true in paper mode;
-  /// in game mode only the edges of the winning strategy (accepting, or
-  /// decreasing the attractor rank).
+  /// in game mode only the edges of the winning strategy: the next
+  /// acceptance set, a smaller rank, or waiting at no worse rank while an
+  /// assumption's justice does not hold (docs/synthesis.md).
   std::vector<bool> strategy_edge;
   /// For each edge of `automaton`: progress towards acceptance, lower is
   /// better (Δ's third key).  Paper mode: Σ over acceptance sets of the edge
-  /// distance to the next edge of that set; game mode: 0 for accepting edges,
-  /// else the attractor rank of the target.
+  /// distance to the next edge of that set; game mode: 0 for edges of the
+  /// acceptance set pursued, else the attractor rank of the target.
   std::vector<std::uint32_t> progress;
   /// Paper mode: the states that fell, in removal order.  Game mode: the
   /// losing states of the input automaton at level 0 (reason Losing).
@@ -123,19 +144,10 @@ struct NonBlocking {
 };
 
 /// Computes the largest non-blocking sub-automaton (paper mode) or the
-/// winning region (game mode) of `aut`.  Never throws on user-level problems:
+/// winning region of the GR(1) game (game mode, solve_gr1 with
+/// options.assumptions) of `aut`.  Never throws on user-level problems:
 /// an empty result is an answer (status MustRefine, with explanation).
 NonBlocking prune(const automata::Automaton& aut, const PruneOptions& options = {});
-
-/// Degeneralizes a TGBA with n ≥ 2 acceptance sets into a transition-based
-/// Büchi automaton over states (s, level), reachable part from (init, 0):
-/// an edge from level i advances the level past the consecutive sets i, i+1,
-/// ... it carries; reaching n marks the edge accepting and resets to 0.
-/// `original` / `level` receive the pair of each product state,
-/// `original_edge` the input edge of each product edge.
-automata::Automaton degeneralize(const automata::Automaton& aut, std::vector<StateId>* original,
-                                 std::vector<unsigned>* level,
-                                 std::vector<EdgeId>* original_edge = nullptr);
 
 /// Multi-line human-readable account of a MustRefine result (the removed
 /// states with their rounds and reasons, then the explanation); empty for

@@ -29,9 +29,10 @@ class CompileCli : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(LTLC_BINARY)) GTEST_SKIP() << "ltlc not built";
-    dir_ = fs::temp_directory_path() /
-           ("ltlc_compile_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("ltlc_compile_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -78,15 +79,27 @@ TEST_F(CompileCli, ContradictionMustBeRefined) {
   EXPECT_EQ(run(spec.string() + " -o " + (dir_ / "o").string()), 1);
   std::string out = slurp(dir_ / "stdout.txt");
   EXPECT_NE(out.find("must be refined"), std::string::npos) << out;
-  EXPECT_NE(out.find("blocked under pd14"), std::string::npos) << out;
+  EXPECT_NE(out.find("the environment plays pd14; no controller vector enables any edge"),
+            std::string::npos)
+      << out;
   EXPECT_NE(slurp(dir_ / "o/delta.json").find("\"status\": \"must-refine\""), std::string::npos);
+  EXPECT_EQ(run(spec.string() + " --mode paper -o " + (dir_ / "p").string()), 1);
+  out = slurp(dir_ / "stdout.txt");
+  EXPECT_NE(out.find("blocked under pd14"), std::string::npos) << out;
 }
 
-TEST_F(CompileCli, LivenessOnlyGameModeRefuses) {
+// G F (pd14 & pf1): the default (game) mode refuses (the environment keeps
+// pd14 off); paper mode keeps the state and says that Δ can loop without
+// acceptance.
+TEST_F(CompileCli, LivenessTaskGameRefusesPaperWarns) {
   fs::path spec = variant("G F (pd14 & pf1)");
-  EXPECT_EQ(run(spec.string() + " -o " + (dir_ / "p").string()), 0);
-  EXPECT_EQ(run(spec.string() + " --mode game -o " + (dir_ / "g").string()), 1);
+  EXPECT_EQ(run(spec.string() + " -o " + (dir_ / "g").string()), 1);
   EXPECT_NE(slurp(dir_ / "stdout.txt").find("then forever"), std::string::npos);
+  EXPECT_EQ(run(spec.string() + " --mode paper -o " + (dir_ / "p").string()), 0);
+  std::string err = slurp(dir_ / "stderr.txt");
+  EXPECT_NE(err.find("[delta-non-accepting-cycle]"), std::string::npos) << err;
+  EXPECT_NE(err.find("A -(!pd14)-> A"), std::string::npos) << err;
+  EXPECT_NE(slurp(dir_ / "p/delta.json").find("delta-non-accepting-cycle"), std::string::npos);
 }
 
 TEST_F(CompileCli, BadInputLeavesNoFiles) {

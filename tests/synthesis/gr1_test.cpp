@@ -1,0 +1,550 @@
+// The GR(1) solver (synthesis/gr1.h) against a brute-force explicit solver
+// on random games: a random task automaton (guards as explicit DNFs) and
+// random deterministic assumption monitors given as explicit successor
+// tables over the letters.  The brute force enumerates letters and product
+// states and computes the textbook fixpoint
+//   νZ. ∧_j μY. ∨_i νX. CPre((J^s_j ∧ Z') ∨ Y' ∨ (¬J^e_i ∧ X'))
+// with X started from all states; it never touches a BDD quantifier.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <random>
+#include <set>
+
+#include "synthesis/delta_table.h"
+#include "synthesis/gr1.h"
+#include "synthesis/nonblocking.h"
+#include "tests/synthesis/test_util.h"
+
+namespace ltlc::synthesis {
+namespace {
+
+using testing::eval_dnf;
+using testing::random_automaton;
+using testing::RandomAut;
+using testing::valuation;
+
+// A deterministic monitor as an explicit table: succ[state][letter] is the
+// successor (or -1: the letter violates the assumption) and marks[state][letter]
+// the justice sets of that move.  `aut` is the same monitor as an automaton.
+struct Monitor {
+  std::vector<std::vector<int>> succ;
+  std::vector<std::vector<unsigned>> marks;
+  unsigned nsets = 0;
+  automata::Automaton aut;
+};
+
+std::uint32_t letter(std::uint32_t o, std::uint32_t c, std::size_t nobs) { return o | (c << nobs); }
+
+Monitor random_monitor(std::mt19937& rng, const RandomAut& r) {
+  const std::size_t nobs = r.obs.size(), nctrl = r.ctrl.size();
+  const std::uint32_t nl = std::uint32_t{1} << (nobs + nctrl);
+  Monitor m{{}, {}, static_cast<unsigned>(rng() % 2), automata::Automaton(r.aut.dict())};
+  const unsigned n = 1 + rng() % 3;
+  m.succ.assign(n, std::vector<int>(nl, -1));
+  m.marks.assign(n, std::vector<unsigned>(nl, 0));
+  for (unsigned s = 0; s < n; ++s)
+    for (std::uint32_t l = 0; l < nl; ++l) {
+      if (rng() % 8 == 0) continue;  // a violation
+      m.succ[s][l] = static_cast<int>(rng() % n);
+      m.marks[s][l] = m.nsets ? static_cast<unsigned>(rng() % 2) : 0u;
+    }
+  for (std::size_t p : r.props) m.aut.add_ap(p);
+  m.aut.new_states(n);
+  m.aut.set_initial(0);
+  m.aut.set_num_acc_sets(m.nsets);
+  m.aut.name = "monitor";
+  auto& d = r.aut.props();
+  for (unsigned s = 0; s < n; ++s) {
+    std::map<std::pair<int, unsigned>, bdd> group;  // (dst, marks) -> letters
+    for (std::uint32_t l = 0; l < nl; ++l) {
+      if (m.succ[s][l] < 0) continue;
+      bdd cube = bddtrue;
+      for (std::size_t i = 0; i < nobs; ++i)
+        cube &= ((l >> i) & 1u) ? d.literal(r.props[r.obs[i]]) : !d.literal(r.props[r.obs[i]]);
+      for (std::size_t i = 0; i < nctrl; ++i)
+        cube &= ((l >> (nobs + i)) & 1u) ? d.literal(r.props[r.ctrl[i]])
+                                         : !d.literal(r.props[r.ctrl[i]]);
+      auto [it, fresh] = group.emplace(std::make_pair(m.succ[s][l], m.marks[s][l]), bddfalse);
+      it->second |= cube;
+    }
+    for (const auto& [k, g] : group) m.aut.new_edge(s, static_cast<StateId>(k.first), g, k.second);
+  }
+  return m;
+}
+
+// The game by explicit enumeration.
+struct Brute {
+  const RandomAut& r;
+  const std::vector<Monitor>& ms;
+  std::size_t nobs, nctrl;
+  std::uint32_t nl;
+  std::vector<std::vector<StateId>> tuples;  // all product states
+  std::map<std::vector<StateId>, std::size_t> index;
+  std::vector<bool> alive;  // the monitors' part can still meet the assumptions
+
+  Brute(const RandomAut& ra, const std::vector<Monitor>& mons)
+      : r(ra),
+        ms(mons),
+        nobs(ra.obs.size()),
+        nctrl(ra.ctrl.size()),
+        nl(std::uint32_t{1} << (nobs + nctrl)) {
+    std::vector<StateId> t(1 + ms.size(), 0);
+    std::function<void(std::size_t)> gen = [&](std::size_t k) {
+      if (k == t.size()) {
+        index[t] = tuples.size();
+        tuples.push_back(t);
+        return;
+      }
+      std::size_t n = k == 0 ? r.aut.num_states() : ms[k - 1].succ.size();
+      for (StateId s = 0; s < n; ++s) {
+        t[k] = s;
+        gen(k + 1);
+      }
+    };
+    gen(0);
+    // Monitor part alive: greatest set with some letter into it.
+    alive.assign(tuples.size(), true);
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t s = 0; s < tuples.size(); ++s) {
+        if (!alive[s]) continue;
+        bool some = false;
+        for (std::uint32_t l = 0; l < nl && !some; ++l) {
+          auto d = mon_next(tuples[s], l);
+          if (d && alive[index.at(*d)]) some = true;
+        }
+        if (!some) {
+          // the guarantee component does not matter: clear all with this monitor part
+          for (std::size_t x = 0; x < tuples.size(); ++x)
+            if (std::equal(tuples[x].begin() + 1, tuples[x].end(), tuples[s].begin() + 1))
+              if (alive[x]) alive[x] = false;
+          changed = true;
+        }
+      }
+    }
+  }
+
+  // Monitors' successor tuple (guarantee component copied) or nullopt.
+  std::optional<std::vector<StateId>> mon_next(const std::vector<StateId>& t,
+                                               std::uint32_t l) const {
+    std::vector<StateId> d = t;
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      int x = ms[k].succ[t[k + 1]][l];
+      if (x < 0) return std::nullopt;
+      d[k + 1] = static_cast<StateId>(x);
+    }
+    return d;
+  }
+  bool legal(const std::vector<StateId>& t, std::uint32_t l) const {
+    auto d = mon_next(t, l);
+    return d && alive[index.at(*d)];
+  }
+  std::uint64_t env_marks(const std::vector<StateId>& t, std::uint32_t l) const {
+    std::uint64_t m = 0;
+    std::size_t q = 0;
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      for (unsigned x = 0; x < ms[k].nsets; ++x)
+        if ((ms[k].marks[t[k + 1]][l] >> x) & 1u) m |= std::uint64_t{1} << (q + x);
+      q += ms[k].nsets;
+    }
+    return m;
+  }
+  std::size_t num_env_justice() const {
+    std::size_t q = 0;
+    for (const Monitor& m : ms) q += m.nsets;
+    return q;
+  }
+  bool enabled(EdgeId e, std::uint32_t l) const {
+    return eval_dnf(r.guard[e], valuation(r, l & ((1u << nobs) - 1), l >> nobs));
+  }
+
+  // CPre of an edge predicate ok(s, letter, guarantee edge, dst index).
+  template <typename Ok>
+  std::vector<bool> cpre(Ok ok) const {
+    std::vector<bool> out(tuples.size(), false);
+    for (std::size_t s = 0; s < tuples.size(); ++s) {
+      if (!alive[s]) continue;
+      const auto& t = tuples[s];
+      bool all = true;
+      for (std::uint32_t o = 0; o < (1u << nobs) && all; ++o) {
+        bool any_legal = false, good = false;
+        for (std::uint32_t c = 0; c < (1u << nctrl) && !good; ++c) {
+          std::uint32_t l = letter(o, c, nobs);
+          if (!legal(t, l)) continue;
+          any_legal = true;
+          auto mt = *mon_next(t, l);
+          for (EdgeId e : r.aut.out(t[0])) {
+            if (!enabled(e, l)) continue;
+            std::vector<StateId> d = mt;
+            d[0] = r.aut.edge(e).dst;
+            if (ok(t, l, e, index.at(d))) {
+              good = true;
+              break;
+            }
+          }
+        }
+        if (any_legal && !good) all = false;
+      }
+      out[s] = all;
+    }
+    return out;
+  }
+
+  std::vector<bool> solve() const {
+    const std::size_t n = tuples.size();
+    const unsigned ng = r.aut.num_acc_sets();
+    const std::size_t nj = std::max(1u, ng), ne = num_env_justice(),
+                      m = std::max<std::size_t>(1, ne);
+    std::vector<bool> z = alive;
+    for (;;) {
+      std::vector<bool> znew = z;
+      for (std::size_t j = 0; j < nj; ++j) {
+        std::vector<bool> y(n, false);
+        for (;;) {
+          std::vector<bool> ynew(n, false);
+          for (std::size_t i = 0; i < m; ++i) {
+            std::vector<bool> x(n, true);
+            for (;;) {
+              std::vector<bool> xn = cpre(
+                  [&](const std::vector<StateId>& t, std::uint32_t l, EdgeId e, std::size_t d) {
+                    bool js = ng == 0 || ((r.aut.edge(e).acc >> j) & 1u);
+                    bool je = ne == 0 || ((env_marks(t, l) >> i) & 1u);
+                    return (js && z[d]) || y[d] || (!je && x[d]);
+                  });
+              if (xn == x) break;
+              x = xn;
+            }
+            for (std::size_t s = 0; s < n; ++s) ynew[s] = ynew[s] || x[s];
+          }
+          if (ynew == y) break;
+          y = ynew;
+        }
+        for (std::size_t s = 0; s < n; ++s) znew[s] = znew[s] && y[s];
+      }
+      if (znew == z) return z;
+      z = znew;
+    }
+  }
+};
+
+struct Game {
+  RandomAut r;
+  std::vector<Monitor> ms;
+  std::vector<const automata::Automaton*> ptrs;
+};
+
+Game random_game(std::mt19937& rng) {
+  Game g{random_automaton(rng, 4, 2, false), {}, {}};
+  const unsigned nm = rng() % 3;
+  for (unsigned k = 0; k < nm; ++k) g.ms.push_back(random_monitor(rng, g.r));
+  for (const Monitor& m : g.ms) g.ptrs.push_back(&m.aut);
+  return g;
+}
+
+TEST(Gr1, WinningRegionEqualsBruteForceOnRandomGames) {
+  std::mt19937 rng(2006);
+  int realizable = 0, unrealizable = 0, with_justice = 0;
+  for (int iter = 0; iter < 2400; ++iter) {
+    Game g = random_game(rng);
+    Brute b(g.r, g.ms);
+    std::vector<bool> w = b.solve();
+    NonBlocking nb = prune(g.r.aut, {.mode = Mode::Game, .assumptions = g.ptrs});
+    std::vector<StateId> init(1 + g.ms.size(), 0);
+    const bool win0 = w[b.index.at(init)];
+    ASSERT_EQ(nb.status == Realizability::Realizable, win0) << "iteration " << iter;
+    (win0 ? realizable : unrealizable)++;
+    if (b.num_env_justice() > 0) ++with_justice;
+    // The kept states are the winning states reachable from the initial one
+    // through edges into winning states (all winning states without monitors
+    // and with at most one acceptance set).
+    std::set<std::vector<StateId>> want;
+    if (g.ms.empty() && g.r.aut.num_acc_sets() <= 1) {
+      for (std::size_t s = 0; s < b.tuples.size(); ++s)
+        if (w[s]) want.insert(b.tuples[s]);
+    } else if (win0) {
+      std::vector<std::vector<StateId>> stack{init};
+      want.insert(init);
+      while (!stack.empty()) {
+        auto t = stack.back();
+        stack.pop_back();
+        for (std::uint32_t l = 0; l < b.nl; ++l) {
+          if (!b.legal(t, l)) continue;
+          for (EdgeId e : g.r.aut.out(t[0])) {
+            if (!b.enabled(e, l)) continue;
+            auto d = *b.mon_next(t, l);
+            d[0] = g.r.aut.edge(e).dst;
+            if (w[b.index.at(d)] && want.insert(d).second) stack.push_back(d);
+          }
+        }
+      }
+    }
+    std::set<std::vector<StateId>> got;
+    for (StateId s = 0; s < nb.automaton.num_states(); ++s) {
+      std::vector<StateId> t{nb.original_state[s]};
+      t.insert(t.end(), nb.monitor_state[s].begin(), nb.monitor_state[s].end());
+      got.insert(t);
+    }
+    ASSERT_EQ(got, want) << "iteration " << iter;
+  }
+  EXPECT_GT(realizable, 300);
+  EXPECT_GT(unrealizable, 300);
+  EXPECT_GT(with_justice, 500);
+}
+
+// Whatever the environment plays within its assumptions, a Δ over the
+// strategy's edges meets every acceptance set infinitely often unless the
+// environment stops meeting one of its justice conditions: the closed loop
+// over (state, current vector) has no cycle that carries every environment
+// justice condition and misses an acceptance set of the task.  For both
+// policies (any choice among strategy edges is winning).
+TEST(Gr1, DeltaWinsAgainstEveryFairEnvironment) {
+  std::mt19937 rng(7);
+  int checked = 0;
+  for (int iter = 0; iter < 600; ++iter) {
+    Game g = random_game(rng);
+    NonBlocking nb = prune(g.r.aut, {.mode = Mode::Game, .assumptions = g.ptrs});
+    if (nb.status != Realizability::Realizable) continue;
+    Brute b(g.r, g.ms);
+    for (Policy pol : {Policy::FewestFirst, Policy::Sticky}) {
+      DeltaTable t = build_delta(nb, {.policy = pol});
+      const std::uint32_t nv = std::uint32_t{1} << b.nctrl;
+      struct Arc {
+        std::size_t to;
+        automata::AccMarks g;
+        std::uint64_t e;
+      };
+      std::map<std::pair<StateId, std::uint32_t>, std::size_t> node;
+      std::vector<std::pair<StateId, std::uint32_t>> nodes;
+      std::vector<std::vector<Arc>> arcs;
+      std::vector<std::size_t> stack;
+      auto get = [&](StateId s, std::uint32_t v) {
+        auto [it, fresh] = node.emplace(std::make_pair(s, v), nodes.size());
+        if (fresh) {
+          nodes.emplace_back(s, v);
+          arcs.emplace_back();
+          stack.push_back(it->second);
+        }
+        return it->second;
+      };
+      for (StateId s0 : nb.automaton.initial_states()) get(s0, 0);
+      while (!stack.empty()) {
+        std::size_t u = stack.back();
+        stack.pop_back();
+        auto [s, v] = nodes[u];
+        std::vector<StateId> tuple{nb.original_state[s]};
+        tuple.insert(tuple.end(), nb.monitor_state[s].begin(), nb.monitor_state[s].end());
+        for (std::uint32_t o = 0; o < (1u << b.nobs); ++o) {
+          bool env_legal = false;
+          for (std::uint32_t c = 0; c < nv; ++c)
+            env_legal = env_legal || b.legal(tuple, letter(o, c, b.nobs));
+          StepResult res = step(t, s, o, v);
+          if (!env_legal) continue;  // the environment broke an assumption
+          ASSERT_EQ(res.status, StepStatus::Ok) << "iteration " << iter << ": Δ blocks";
+          const std::uint32_t l = letter(o, res.controllers, b.nobs);
+          ASSERT_TRUE(b.legal(tuple, l)) << "Δ breaks an assumption itself";
+          EdgeId oe = nb.original_edge[res.edge];
+          ASSERT_TRUE(b.enabled(oe, l));
+          std::size_t to = get(res.next, res.controllers);
+          arcs[u].push_back({to, g.r.aut.edge(oe).acc, b.env_marks(tuple, l)});
+        }
+      }
+      // A fair cycle missing set j: an SCC (of the arcs without j) whose
+      // internal arcs carry every environment justice condition.
+      const unsigned ng = g.r.aut.num_acc_sets();
+      const std::size_t ne = b.num_env_justice();
+      for (unsigned j = 0; j < ng; ++j) {
+        const std::size_t n = nodes.size();
+        std::vector<int> idx(n, -1), low(n, 0), comp(n, -1);
+        std::vector<bool> on(n, false);
+        std::vector<std::size_t> st;
+        int counter = 0, ncomp = 0;
+        std::function<void(std::size_t)> tarjan = [&](std::size_t u) {
+          idx[u] = low[u] = counter++;
+          st.push_back(u);
+          on[u] = true;
+          for (const Arc& a : arcs[u]) {
+            if ((a.g >> j) & 1u) continue;
+            if (idx[a.to] < 0) {
+              tarjan(a.to);
+              low[u] = std::min(low[u], low[a.to]);
+            } else if (on[a.to]) {
+              low[u] = std::min(low[u], idx[a.to]);
+            }
+          }
+          if (low[u] == idx[u]) {
+            for (;;) {
+              std::size_t w = st.back();
+              st.pop_back();
+              on[w] = false;
+              comp[w] = ncomp;
+              if (w == u) break;
+            }
+            ++ncomp;
+          }
+        };
+        for (std::size_t u = 0; u < n; ++u)
+          if (idx[u] < 0) tarjan(u);
+        std::vector<std::uint64_t> cover(static_cast<std::size_t>(ncomp), 0);
+        std::vector<bool> cyc(static_cast<std::size_t>(ncomp), false);
+        for (std::size_t u = 0; u < n; ++u)
+          for (const Arc& a : arcs[u])
+            if (!((a.g >> j) & 1u) && comp[a.to] == comp[u]) {
+              cyc[static_cast<std::size_t>(comp[u])] = true;
+              cover[static_cast<std::size_t>(comp[u])] |= a.e;
+            }
+        const std::uint64_t all = ne >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << ne) - 1;
+        for (int c = 0; c < ncomp; ++c)
+          ASSERT_FALSE(cyc[static_cast<std::size_t>(c)] &&
+                       (cover[static_cast<std::size_t>(c)] & all) == all)
+              << "iteration " << iter << ": a fair cycle of the closed loop misses acceptance set "
+              << j;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 300);
+}
+
+// The counter-strategy of a losing task is a play the environment can force:
+// every step legal, every answer enabled, the lasso closes, its cycle avoids
+// the named acceptance set and meets every assumption's justice.
+TEST(Gr1, CounterStrategiesAreFairLassosAvoidingAnAcceptanceSet) {
+  std::mt19937 rng(11);
+  int lassos = 0, blocks = 0;
+  for (int iter = 0; iter < 800; ++iter) {
+    Game g = random_game(rng);
+    NonBlocking nb = prune(g.r.aut, {.mode = Mode::Game, .assumptions = g.ptrs});
+    if (nb.status == Realizability::Realizable) continue;
+    ASSERT_TRUE(nb.explanation) << iter;
+    Brute b(g.r, g.ms);
+    const Explanation& ex = *nb.explanation;
+    std::vector<ForcingStep> play = ex.prefix;
+    play.insert(play.end(), ex.cycle.begin(), ex.cycle.end());
+    ASSERT_FALSE(play.empty());
+    EXPECT_EQ(play.front().state, 0u);
+    std::vector<std::uint64_t> cycle_marks;
+    for (std::size_t k = 0; k < play.size(); ++k) {
+      const ForcingStep& st = play[k];
+      std::vector<StateId> t{st.state};
+      t.insert(t.end(), st.monitors.begin(), st.monitors.end());
+      ASSERT_EQ(t.size(), 1 + g.ms.size());
+      bool env_legal = false;
+      for (std::uint32_t c = 0; c < (1u << b.nctrl); ++c)
+        env_legal = env_legal || b.legal(t, letter(st.observation, c, b.nobs));
+      ASSERT_TRUE(env_legal) << "the environment breaks an assumption";
+      if (!st.edge) {
+        ASSERT_EQ(k + 1, play.size());
+        for (std::uint32_t c = 0; c < (1u << b.nctrl); ++c) {
+          std::uint32_t l = letter(st.observation, c, b.nobs);
+          if (!b.legal(t, l)) continue;
+          for (EdgeId e : g.r.aut.out(st.state)) ASSERT_FALSE(b.enabled(e, l));
+        }
+        ++blocks;
+        continue;
+      }
+      const std::uint32_t l = letter(st.observation, st.controllers, b.nobs);
+      ASSERT_TRUE(b.legal(t, l));
+      ASSERT_EQ(g.r.aut.edge(*st.edge).src, st.state);
+      ASSERT_TRUE(b.enabled(*st.edge, l));
+      auto d = *b.mon_next(t, l);
+      d[0] = g.r.aut.edge(*st.edge).dst;
+      const ForcingStep& nx = k + 1 < play.size() ? play[k + 1] : ex.cycle.front();
+      if (k + 1 < play.size() || !ex.cycle.empty()) {
+        std::vector<StateId> nt{nx.state};
+        nt.insert(nt.end(), nx.monitors.begin(), nx.monitors.end());
+        ASSERT_EQ(d, nt) << "the play does not follow its edges";
+      }
+      if (k >= ex.prefix.size()) {
+        ASSERT_TRUE(ex.avoided_set);
+        if (g.r.aut.num_acc_sets() > 0) {
+          ASSERT_FALSE((g.r.aut.edge(*st.edge).acc >> *ex.avoided_set) & 1u)
+              << "the cycle visits the set it should avoid";
+        }
+        cycle_marks.push_back(b.env_marks(t, l));
+      }
+    }
+    if (!ex.cycle.empty()) {
+      ++lassos;
+      std::uint64_t cover = 0;
+      for (std::uint64_t m : cycle_marks) cover |= m;
+      const std::size_t ne = b.num_env_justice();
+      const std::uint64_t all = (std::uint64_t{1} << ne) - 1;
+      ASSERT_EQ(cover & all, all) << "the environment's cycle is not fair";
+      if (g.r.aut.num_acc_sets() == 0) FAIL() << "a safety task lost by a cycle";
+    }
+  }
+  EXPECT_GT(lassos, 30);
+  EXPECT_GT(blocks, 30);
+}
+
+// Assumptions the system could break itself do not help it: with
+// G !(c & o) assumed (the environment never raises o while c is on), the
+// task G F (c & o) stays unrealizable, because ltlc may not answer o with c.
+TEST(Gr1, NoWinningByBreakingAnAssumption) {
+  auto d = std::make_shared<automata::PropDict>();
+  automata::Automaton task(d);
+  const std::size_t o = d->intern("gr1_o", automata::ApRole::Observation);
+  const std::size_t c = d->intern("gr1_c", automata::ApRole::Controller);
+  task.add_ap(o);
+  task.add_ap(c);
+  task.new_state();
+  task.set_initial(0);
+  task.set_num_acc_sets(1);
+  bdd bo = d->literal(o), bc = d->literal(c);
+  task.new_edge(0, 0, bo & bc, 1);
+  task.new_edge(0, 0, !(bo & bc), 0);
+  automata::Automaton mon(d);
+  mon.add_ap(o);
+  mon.add_ap(c);
+  mon.new_state();
+  mon.set_initial(0);
+  mon.name = "G !(o & c)";
+  mon.new_edge(0, 0, !(bo & bc));
+  NonBlocking nb = prune(task, {.mode = Mode::Game, .assumptions = {&mon}});
+  EXPECT_EQ(nb.status, Realizability::MustRefine);
+  // Without the assumption also unrealizable (the environment keeps o off);
+  // with G F o assumed instead, realizable: answer o with c.
+  automata::Automaton gfo(d);
+  gfo.add_ap(o);
+  gfo.new_state();
+  gfo.set_initial(0);
+  gfo.set_num_acc_sets(1);
+  gfo.name = "G F o";
+  gfo.new_edge(0, 0, bo, 1);
+  gfo.new_edge(0, 0, !bo, 0);
+  EXPECT_EQ(prune(task, {.mode = Mode::Game}).status, Realizability::MustRefine);
+  NonBlocking fair = prune(task, {.mode = Mode::Game, .assumptions = {&gfo}});
+  EXPECT_EQ(fair.status, Realizability::Realizable);
+  // Two assumptions the system could make contradictory (c now forces both
+  // o and !o next): it may not play c, so G F c is lost.
+  automata::Automaton t2(d);
+  t2.add_ap(c);
+  t2.new_state();
+  t2.set_initial(0);
+  t2.set_num_acc_sets(1);
+  t2.new_edge(0, 0, bc, 1);
+  t2.new_edge(0, 0, !bc, 0);
+  auto next_is = [&](bool value) {  // G (c -> X o) or G (c -> X !o)
+    automata::Automaton m(d);
+    m.add_ap(o);
+    m.add_ap(c);
+    m.new_states(2);
+    m.set_initial(0);
+    bdd want = value ? bo : !bo;
+    m.new_edge(0, 0, !bc);
+    m.new_edge(0, 1, bc);
+    m.new_edge(1, 0, want & !bc);
+    m.new_edge(1, 1, want & bc);
+    return m;
+  };
+  automata::Automaton m1 = next_is(true), m2 = next_is(false);
+  EXPECT_EQ(prune(t2, {.mode = Mode::Game}).status, Realizability::Realizable);
+  EXPECT_EQ(prune(t2, {.mode = Mode::Game, .assumptions = {&m1, &m2}}).status,
+            Realizability::MustRefine);
+}
+
+}  // namespace
+}  // namespace ltlc::synthesis
