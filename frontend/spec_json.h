@@ -14,7 +14,7 @@
 
 #include "frontend/diagnostic.h"
 #include "frontend/spec.h"
-#include "frontend/spec_parse.h"
+#include "frontend/spec_check.h"
 
 namespace ltlc::spec {
 
@@ -32,5 +32,11 @@ std::string spec_to_json(const Spec& spec);
 /// diagnostic points at the offending JSON value.
 std::optional<Spec> spec_from_json(const std::shared_ptr<const SourceFile>& file,
                                    Diagnostics& diags, const SpecParseOptions& opt = {});
+
+/// Reads a spec in either form: the JSON form if the file's name ends in
+/// `.json` or its text starts with '{', the spec language (parse_spec)
+/// otherwise.
+std::optional<Spec> read_spec(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags,
+                              const SpecParseOptions& opt = {});
 
 }  // namespace ltlc::spec
