@@ -100,8 +100,11 @@ std::string summary(const spec::Spec& s) {
   }
   out << "  simulation  sampling period " << format_number(s.sim.sampling_period) << ", horizon "
       << format_number(s.sim.horizon) << ", rtol " << format_number(s.sim.rtol) << ", atol "
-      << format_number(s.sim.atol) << ", goal tolerance " << format_number(s.sim.goal_tolerance)
-      << "\n";
+      << format_number(s.sim.atol) << ", goal tolerance " << format_number(s.sim.goal_tolerance);
+  if (s.sim.min_dwell > 0) out << ", min dwell " << format_number(s.sim.min_dwell);
+  out << "\n";
+  for (const spec::AssumptionDecl& a : s.assumptions)
+    out << "  assume      " << ltl::to_string(a.formula) << "\n";
   out << "  formula     " << ltl::to_string(s.formula) << "\n";
   out << "  task        " << ltl::to_string(s.task) << "  ["
       << ltl::to_string(s.task.syntactic_class()) << "]\n";

@@ -27,6 +27,7 @@
 
 #include "frontend/diagnostic.h"
 #include "frontend/formula.h"
+#include "frontend/formula_parse.h"
 
 namespace ltlc::spec {
 
@@ -246,8 +247,20 @@ struct SimulationSettings {
   double rtol = 1e-6;             ///< relative tolerance of the adaptive integrator
   double atol = 1e-9;             ///< absolute tolerance of the adaptive integrator
   double goal_tolerance = 0.01;   ///< a robot is "at its goal" within this distance
+  /// Minimum time a controller vector stays applied after a switch (seconds;
+  /// 0: none; docs/synthesis.md, "Minimum dwell").
+  double min_dwell = 0;
   SourceRange range;              ///< the `simulation` declaration (invalid if absent)
   ParameterRanges value_ranges;   ///< by parameter name ("sampling_period", ...)
+};
+
+/// An `assume` declaration: what the environment (the physics) guarantees,
+/// over observation and controller predicates (docs/spec-language.md).
+struct AssumptionDecl {
+  ltl::Formula formula;
+  std::string text;                    ///< the formula's source text
+  SourceRange range;                   ///< the formula
+  std::vector<ltl::ApOccurrence> aps;  ///< its propositions' occurrences, for located checks
 };
 
 /// A whole task.
@@ -260,6 +273,7 @@ struct Spec {
   std::vector<ControllerLaw> controllers;  ///< one per controller predicate, declaration order
   std::vector<Observer> observers;         ///< one per observation predicate, declaration order
   SimulationSettings sim;
+  std::vector<AssumptionDecl> assumptions;  ///< in declaration order
   ltl::Formula formula;      ///< the formula as the user wrote it
   ltl::Formula task;         ///< G global & formula (the compiled task formula)
   std::string formula_text;  ///< the formula's source text

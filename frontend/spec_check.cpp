@@ -40,6 +40,7 @@ class Checker {
     check_observers();
     check_simulation();
     if (aps) check_formula(*aps);
+    check_assumptions();
   }
 
  private:
@@ -242,6 +243,9 @@ class Checker {
         case DomainProblem::BelowOne:
           error("invalid-parameter", at,
                 head + "; the " + std::string(p->meaning) + " must be at least 1");
+          break;
+        case DomainProblem::Negative:
+          error("invalid-parameter", at, head + "; expected a number >= 0 (0: none)");
           break;
       }
     }
@@ -608,6 +612,12 @@ class Checker {
             "the horizon " + num(s.horizon) + " is shorter than one sampling period (" +
                 num(s.sampling_period) + ")");
     }
+    if (std::isfinite(s.min_dwell) && std::isfinite(s.horizon) && s.horizon > 0 &&
+        s.min_dwell > s.horizon) {
+      error("invalid-parameter", pr.find("min_dwell", fb),
+            "the minimum dwell time " + num(s.min_dwell) + " is longer than the horizon (" +
+                num(s.horizon) + "): no controller could ever switch");
+    }
   }
 
   // True if `name` occurs with negative polarity in f.
@@ -649,6 +659,8 @@ class Checker {
     }
     std::vector<std::string> used_list = spec_.formula.atomic_propositions();
     std::set<std::string> used(used_list.begin(), used_list.end());
+    for (const AssumptionDecl& a : spec_.assumptions)
+      for (const std::string& p : a.formula.atomic_propositions()) used.insert(p);
     for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
       const Predicate& p = spec_.predicates[i];
       if (p.role == Role::Global) continue;  // □global is implied
@@ -676,6 +688,35 @@ class Checker {
       spec_.task = ltl::Formula::And({ltl::Formula::G(ltl::Formula::ap(g)), spec_.formula});
     else
       spec_.task = spec_.formula;
+  }
+
+  // An assumption talks about observations and controllers (what the
+  // environment guarantees, possibly in reaction to the controllers); the
+  // global predicate always holds, so there is nothing to assume about it.
+  // Whether each conjunct has a deterministic automaton is decided by the
+  // synthesis stage (synthesis/assumptions.h), at the same locations.
+  void check_assumptions() {
+    std::vector<std::string> declared;
+    for (const auto& [name, i] : predicates_) declared.push_back(name);
+    for (const AssumptionDecl& a : spec_.assumptions) {
+      std::set<std::string> reported;
+      for (const ltl::ApOccurrence& o : a.aps) {
+        if (!reported.insert(o.name).second) continue;
+        const Predicate* p = predicate(o.name);
+        if (!p) {
+          Diagnostic& d = error("undeclared-predicate", o.range,
+                                "predicate '" + o.name +
+                                    "' is used in an assumption but not declared");
+          if (auto m = suggest(o.name, declared))
+            d.notes.push_back({predicate(*m)->range, "did you mean '" + *m + "'?"});
+        } else if (p->role == Role::Global) {
+          error("assume-global", o.range,
+                "the assumption talks about the global predicate '" + o.name +
+                    "', which always holds: there is nothing to assume about it")
+              .notes.push_back({p->range, "declared global here"});
+        }
+      }
+    }
   }
 
   static bool preceded_by_negation(const SourceRange& r) {

@@ -288,6 +288,16 @@ class JsonReader {
       s.sim.range = at("/simulation");
       parameters(*sim, "/simulation", ParamBlock::Simulation, s.sim);
     }
+    if (const Json* as = array_field(root, "", "assumptions", false)) {
+      for (std::size_t i = 0; i < as->size(); ++i) {
+        const std::string p = "/assumptions/" + std::to_string(i);
+        if (!(*as)[i].is_string()) {
+          schema(p, "an assumption must be a string (an LTL formula)");
+          continue;
+        }
+        assumption((*as)[i].get<std::string>(), p, s);
+      }
+    }
     std::vector<ltl::ApOccurrence> aps;
     bool formula_ok = false;
     std::string ftext;
@@ -642,6 +652,24 @@ class JsonReader {
     s.formula = pf.formula;
     aps = std::move(pf.aps);
     return true;
+  }
+
+  // An assumption string, parsed like the formula (in place when it has no
+  // escapes); a malformed one is reported and dropped.
+  void assumption(const std::string& text, const std::string& ptr, Spec& s) {
+    SourceRange r = at(ptr);
+    std::shared_ptr<const SourceFile> src = file_;
+    std::size_t b = r.begin + 1, e = r.end > 0 ? r.end - 1 : 0;
+    if (e < b || file_->text().compare(b, e - b, text) != 0) {
+      src = std::make_shared<const SourceFile>(file_->name() + ":" + ptr, text);
+      b = 0;
+      e = text.size();
+    }
+    ltl::ParseOptions po;
+    po.max_depth = opt_.max_formula_depth;
+    ltl::ParsedFormula pf = ltl::parse_formula(src, b, e, diags_, po);
+    if (!pf.ok()) return;
+    s.assumptions.push_back({pf.formula, text, SourceRange{src, b, e}, std::move(pf.aps)});
   }
 
   std::shared_ptr<const SourceFile> file_;

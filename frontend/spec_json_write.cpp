@@ -225,6 +225,11 @@ std::string spec_to_json(const Spec& s) {
   Json sim = Json::object();
   add_parameters(sim, ParamBlock::Simulation, s.sim);
   j["simulation"] = sim;
+  if (!s.assumptions.empty()) {
+    Json as = Json::array();
+    for (const AssumptionDecl& a : s.assumptions) as.push_back(ltl::to_string(a.formula));
+    j["assumptions"] = as;
+  }
   j["formula"] = ltl::to_string(s.formula);
   j["task"] = ltl::to_string(s.task);
   std::string out;

@@ -76,6 +76,10 @@ const std::vector<ParamInfo>& table() {
                  "absolute tolerance of the adaptive integrator", &S::atol),
       simulation("goal_tolerance", "goal_tolerance", D::Positive, "goal tolerance",
                  "a robot is at its goal within this distance", &S::goal_tolerance),
+      simulation("min_dwell", "min_dwell", D::NonNegative, "minimum dwell time",
+                 "a controller vector, once applied, stays at least this long while it still "
+                 "makes progress (seconds; 0: none; at most the horizon)",
+                 &S::min_dwell),
   };
   return t;
 }
@@ -217,6 +221,7 @@ DomainProblem domain_problem(const ParamInfo& p, double v) {
   if (p.domain == D::Navigation) return DomainProblem::None;
   if (!std::isfinite(v)) return DomainProblem::NotFinite;
   if (p.domain == D::Finite) return DomainProblem::None;
+  if (p.domain == D::NonNegative) return v < 0 ? DomainProblem::Negative : DomainProblem::None;
   if (!(v > 0)) return DomainProblem::NotPositive;
   if (p.domain == D::AtLeastOne && v < 1) return DomainProblem::BelowOne;
   return DomainProblem::None;
@@ -266,6 +271,8 @@ bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
       return bad(std::string(p->set_name) + " must be positive, got " + text);
     case DomainProblem::BelowOne:
       return bad(std::string(p->set_name) + " must be at least 1, got " + text);
+    case DomainProblem::Negative:
+      return bad(std::string(p->set_name) + " must not be negative, got " + text);
   }
   switch (p->block) {
     case B::Global:

@@ -35,8 +35,9 @@ const char* to_string(ParamBlock b);
 enum class ParamDomain : std::uint8_t {
   Positive,    ///< a finite number > 0
   AtLeastOne,  ///< a finite number >= 1
-  Finite,      ///< any finite number
-  Navigation,  ///< a navigation-function kind (NavigationKind)
+  Finite,       ///< any finite number
+  NonNegative,  ///< a finite number >= 0 (0: the feature is off)
+  Navigation,   ///< a navigation-function kind (NavigationKind)
 };
 
 /// One row of the table.
@@ -92,6 +93,7 @@ enum class DomainProblem : std::uint8_t {
   None,         ///< the value is accepted
   NotFinite,    ///< NaN or infinite
   NotPositive,  ///< <= 0 (Positive and AtLeastOne)
+  Negative,     ///< < 0 (NonNegative)
   BelowOne,     ///< in (0, 1) (AtLeastOne)
 };
 DomainProblem domain_problem(const ParamInfo& p, double v);

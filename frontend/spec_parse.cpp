@@ -289,6 +289,7 @@ class SpecParser {
         {"controller", &SpecParser::controller_decl},
         {"observation", &SpecParser::observation_decl},
         {"simulation", &SpecParser::simulation_decl},
+        {"assume", &SpecParser::assume_decl},
         {"formula", &SpecParser::formula_decl},
     };
     return k;
@@ -1053,14 +1054,18 @@ class SpecParser {
     throw LineError{};
   }
 
-  // ---- formula ----
-  // The formula is the rest of the declaration (with its indented continuation
+  // ---- formula, assume ----
+  // A formula is the rest of its declaration (with its indented continuation
   // lines), parsed by ltl::parse_formula over that byte range so that formula
   // diagnostics point into the spec.  Comments inside are blanked in a shadow
   // copy of the text of the same length (so offsets are unchanged).
-  void formula_decl() {
-    Token kw = cur_;
-    bool first = once(formula_seen_, kw, "formula");
+  struct FormulaText {
+    std::size_t begin = 0, end = 0;        ///< the formula's bytes, blanks trimmed
+    std::shared_ptr<const SourceFile> src;  ///< the spec, or its shadow copy
+  };
+
+  // Reads the formula text after keyword `kw` and continues lexing after it.
+  FormulaText formula_text(const Token& kw) {
     const std::string& s = file_->text();
     std::size_t p = kw.end;
     std::size_t content_end = p;
@@ -1103,21 +1108,21 @@ class SpecParser {
     std::size_t stop = p;
     lex_.seek(stop, stop == 0);
     advance();
-    std::size_t begin = kw.end;
-    while (begin < content_end && is_blank(s[begin])) ++begin;
-    if (!first) return;
-    spec_.formula_range = range(begin, content_end);
-    if (begin >= content_end) {
-      diags_.error("empty-formula", range(kw), "expected a formula after 'formula'");
-      return;
-    }
-    spec_.formula_text = s.substr(begin, content_end - begin);
-    std::shared_ptr<const SourceFile> src = file_;
-    if (!shadow.empty()) src = std::make_shared<const SourceFile>(file_->name(), std::move(shadow));
+    FormulaText t;
+    t.begin = kw.end;
+    while (t.begin < content_end && is_blank(s[t.begin])) ++t.begin;
+    t.end = std::max(t.begin, content_end);
+    t.src = file_;
+    if (!shadow.empty()) t.src = std::make_shared<const SourceFile>(file_->name(), std::move(shadow));
+    return t;
+  }
+
+  // Parses a formula text; its diagnostics and occurrences point into the spec.
+  ltl::ParsedFormula parse_formula_text(const FormulaText& t) {
     Diagnostics fd;
     ltl::ParseOptions po;
     po.max_depth = opt_.max_formula_depth;
-    ltl::ParsedFormula pf = ltl::parse_formula(src, begin, content_end, fd, po);
+    ltl::ParsedFormula pf = ltl::parse_formula(t.src, t.begin, t.end, fd, po);
     for (Diagnostic d : fd) {
       if (d.range.valid()) d.range.file = file_;
       for (Note& n : d.notes) {
@@ -1125,11 +1130,41 @@ class SpecParser {
       }
       diags_.add(std::move(d));
     }
+    for (ltl::ApOccurrence& a : pf.aps) a.range.file = file_;
+    return pf;
+  }
+
+  void formula_decl() {
+    Token kw = cur_;
+    bool first = once(formula_seen_, kw, "formula");
+    FormulaText t = formula_text(kw);
+    if (!first) return;
+    spec_.formula_range = range(t.begin, t.end);
+    if (t.begin >= t.end) {
+      diags_.error("empty-formula", range(kw), "expected a formula after 'formula'");
+      return;
+    }
+    spec_.formula_text = file_->text().substr(t.begin, t.end - t.begin);
+    ltl::ParsedFormula pf = parse_formula_text(t);
     if (!pf.ok()) return;
     spec_.formula = pf.formula;
     aps_ = std::move(pf.aps);
-    for (ltl::ApOccurrence& a : aps_) a.range.file = file_;
     formula_ok_ = true;
+  }
+
+  // `assume FORMULA`, repeatable: what the environment guarantees (its
+  // checks are in frontend/spec_check.cpp; the game uses it).
+  void assume_decl() {
+    Token kw = cur_;
+    FormulaText t = formula_text(kw);
+    if (t.begin >= t.end) {
+      diags_.error("empty-formula", range(kw), "expected a formula after 'assume'");
+      return;
+    }
+    ltl::ParsedFormula pf = parse_formula_text(t);
+    if (!pf.ok()) return;  // reported; the assumption is dropped
+    spec_.assumptions.push_back({pf.formula, file_->text().substr(t.begin, t.end - t.begin),
+                                 range(t.begin, t.end), std::move(pf.aps)});
   }
 
   void finish_missing_sections() {

@@ -52,15 +52,19 @@ PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& optio
     return out;
   }
   std::vector<std::pair<std::string, std::string>> meanings = name_states(*tr.automaton);
+  std::vector<Assumption> assumptions;
+  for (const spec::AssumptionDecl& a : spec.assumptions) assumptions.push_back({a.formula, a.range});
+  assumptions.insert(assumptions.end(), options.assumptions.begin(), options.assumptions.end());
   std::vector<automata::Automaton> monitors;
-  if (!options.assumptions.empty()) {
+  if (!assumptions.empty()) {
     if (options.mode == Mode::Paper) {
-      diags.warning("assumptions-ignored", options.assumptions.front().range,
+      diags.warning("assumptions-ignored", assumptions.front().range,
                     "paper mode prunes the task automaton alone: the assumptions are not used "
                     "(the game mode, the default, uses them)");
     } else {
-      monitors = assumption_monitors(options.assumptions, dict, diags);
-      if (diags.has_errors()) return out;
+      const std::size_t errors = diags.error_count();
+      monitors = assumption_monitors(assumptions, dict, diags);
+      if (diags.error_count() > errors) return out;
     }
   }
   PruneOptions prune_options{.mode = options.mode};

@@ -49,6 +49,8 @@ std::string accepts_text(const ParamInfo& p) {
       return "≥ 1";
     case ParamDomain::Finite:
       return "finite";
+    case ParamDomain::NonNegative:
+      return "≥ 0";
     case ParamDomain::Navigation: {
       std::string out;
       for (const std::string& c : parameter_choices(p))
@@ -305,11 +307,11 @@ TEST(SpecParams, BadOverridesAreErrorsAndChangeNothing) {
       {"k1", "--set expects key=value, got 'k1'"},
       {"nosuch=1",
        "unknown parameter 'nosuch' (known: navigation, k, lambda, h, ds, k1, eps1, eps2, eps3, "
-       "T_s, horizon, rtol, atol, goal_tolerance, gain.<controller>, "
+       "T_s, horizon, rtol, atol, goal_tolerance, min_dwell, gain.<controller>, "
        "offset_scale.<controller>)"},
       {"moves.c=1",
        "unknown parameter 'moves.c' (known: navigation, k, lambda, h, ds, k1, eps1, "
-       "eps2, eps3, T_s, horizon, rtol, atol, goal_tolerance, gain.<controller>, "
+       "eps2, eps3, T_s, horizon, rtol, atol, goal_tolerance, min_dwell, gain.<controller>, "
        "offset_scale.<controller>)"},
   };
   for (const auto& [item, message] : cases) {
