@@ -138,6 +138,10 @@ ClosedLoopRun run_closed_loop(const spec::Spec& spec, const synthesis::CompiledT
   std::optional<synthesis::StateId> current;
   synthesis::ControllerBits vector = 0;
   bool failed = false;
+  // Δ with the lookahead and the spec's minimum dwell (docs/synthesis.md).
+  synthesis::DeltaStepper stepper(
+      table, options.lookahead,
+      synthesis::dwell_samples_for(spec.sim.min_dwell, model.sim.sample_period));
   auto supervisor = [&](std::uint32_t sample, const Eigen::VectorXd&,
                         control::ObservationBits obs64) -> control::SupervisorOutput {
     auto obs = static_cast<synthesis::ObservationBits>(obs64);
@@ -153,7 +157,7 @@ ClosedLoopRun run_closed_loop(const spec::Spec& spec, const synthesis::CompiledT
     }
     if (failed || !current) return {vector, -1};
     synthesis::StateId s = *current;
-    synthesis::StepResult r = synthesis::step(table, s, obs, vector);
+    synthesis::StepResult r = stepper.step(s, obs, vector);
     if (r.status != synthesis::StepStatus::Ok) {
       failed = true;
       run.supervisor_error = "at sample " + std::to_string(sample) + ", state " +
@@ -161,7 +165,7 @@ ClosedLoopRun run_closed_loop(const spec::Spec& spec, const synthesis::CompiledT
                              " under " + synthesis::observation_to_string(sig, obs);
       return {vector, static_cast<std::int32_t>(s)};
     }
-    vector = options.lookahead ? synthesis::apply_lookahead(table, r, obs) : r.controllers;
+    vector = r.controllers;
     if (r.next != s) {
       run.transitions.push_back({sample, sample * model.sim.sample_period, table.state_names[s],
                                  table.state_names[r.next]});
@@ -265,6 +269,11 @@ std::string summary_to_json(const spec::Spec& spec, const ClosedLoopRun& run) {
     switches.push_back({{"t", tr.samples[k].t}, {"active", active}});
   }
   j["controller_switches"] = switches;
+  // Changes of the applied vector (the first one is not a change) per
+  // second of simulated time.
+  const double duration = tr.samples.empty() ? 0.0 : tr.samples.back().t;
+  const std::size_t changes = switches.empty() ? 0 : switches.size() - 1;
+  j["switches_per_second"] = duration > 0 ? static_cast<double>(changes) / duration : 0.0;
   j["rhs_evaluations"] = tr.rhs_evaluations;
   j["rejected_steps"] = tr.rejected_steps;
   j["forced_steps"] = tr.forced_steps;

@@ -57,8 +57,11 @@ struct CheckCommandOptions {
 // `state` column holds table.state_names[s_k].
 class SynthesisDelta final : public verify::DeltaOracle {
  public:
-  SynthesisDelta(synthesis::CompiledTask task, std::string global, bool lookahead)
-      : task_(std::move(task)), global_(std::move(global)), lookahead_(lookahead) {}
+  SynthesisDelta(synthesis::CompiledTask task, std::string global, bool lookahead,
+                 std::uint64_t dwell_samples)
+      : task_(std::move(task)),
+        global_(std::move(global)),
+        stepper_(task_.table, lookahead, dwell_samples) {}
   std::vector<std::string> observations() const override { return task_.nb.signature.observation_names; }
   std::vector<std::string> controllers() const override { return task_.nb.signature.controller_names; }
   std::string global() const override { return global_; }
@@ -73,10 +76,9 @@ class SynthesisDelta final : public verify::DeltaOracle {
     if (!s) return std::nullopt;
     synthesis::ControllerBits prev = 0;
     for (std::size_t i = 0; i < previous.size(); ++i) prev |= synthesis::ControllerBits{previous[i]} << i;
-    last_ = synthesis::step(task_.table, *s, obs_bits(obs), prev);
+    last_ = stepper_.step(*s, obs_bits(obs), prev);
     if (last_.status != synthesis::StepStatus::Ok) return std::nullopt;
-    synthesis::ControllerBits v =
-        lookahead_ ? synthesis::apply_lookahead(task_.table, last_, obs_bits(obs)) : last_.controllers;
+    synthesis::ControllerBits v = last_.controllers;
     std::vector<bool> out(controllers().size());
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = (v >> i) & 1;
     return out;
@@ -102,7 +104,7 @@ class SynthesisDelta final : public verify::DeltaOracle {
   }
   synthesis::CompiledTask task_;
   std::string global_;
-  bool lookahead_;
+  synthesis::DeltaStepper stepper_;  // refers to task_.table
   synthesis::StepResult last_;
 };
 
@@ -291,7 +293,9 @@ int run(const CheckCommandOptions& o) {
     Diagnostics sdiags;
     synthesis::PipelineResult pr = synthesis::compile_task(*spec, popt, sdiags);
     if (pr.status == synthesis::PipelineStatus::Ok && pr.task) {
-      delta = std::make_unique<SynthesisDelta>(std::move(*pr.task), spec->global.predicate, !o.no_lookahead);
+      delta = std::make_unique<SynthesisDelta>(
+          std::move(*pr.task), spec->global.predicate, !o.no_lookahead,
+          synthesis::dwell_samples_for(spec->sim.min_dwell, spec->sim.sampling_period));
       cfg.delta = delta.get();
     } else {
       diags.warning("no-delta-table", {},

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include "synthesis/guard_walk.h"
 
@@ -56,12 +58,16 @@ DeltaTable build_delta(const NonBlocking& nb, const DeltaOptions& options) {
   const Signature& sig = t.signature;
   detail::VarMap vm(sig, aut.props());
   std::vector<bdd> guards;
-  std::vector<bool> allowed(aut.num_edges(), false);
+  std::vector<bool> allowed(aut.num_edges(), false), dwell(aut.num_edges(), false);
   guards.reserve(aut.num_edges());
   for (EdgeId e = 0; e < aut.num_edges(); ++e) {
     const automata::Edge& ed = aut.edge(e);
     guards.push_back(sig.globals.empty() ? ed.cond : bdd_restrict(ed.cond, sig.global_cube));
     allowed[e] = guards.back() != bddfalse && (e >= nb.strategy_edge.size() || nb.strategy_edge[e]);
+    // Note [dwell edges]: the other edges into kept states whose target is
+    // no worse in the strategy's rank (progress holds the target's rank).
+    dwell[e] = guards.back() != bddfalse && !allowed[e] && ed.src < nb.state_rank.size() &&
+               e < nb.progress.size() && nb.progress[e] <= nb.state_rank[ed.src];
   }
   const ControllerBits all = sig.all_controllers();
   std::vector<detail::Candidate> cands;
@@ -69,7 +75,7 @@ DeltaTable build_delta(const NonBlocking& nb, const DeltaOptions& options) {
   for (StateId s = 0; s < aut.num_states(); ++s) {
     ObservationBits reads = 0;
     for (EdgeId e : aut.out(s))
-      if (allowed[e]) reads |= detail::support_observations(guards[e], vm);
+      if (allowed[e] || dwell[e]) reads |= detail::support_observations(guards[e], vm);
     if (static_cast<unsigned>(std::popcount(reads)) > options.max_read_observations)
       throw InvalidArgument("build_delta: state " + t.state_names[s] + " reads " +
                             std::to_string(std::popcount(reads)) +
@@ -90,6 +96,11 @@ DeltaTable build_delta(const NonBlocking& nb, const DeltaOptions& options) {
       for (const detail::Candidate& k : cands)
         t.choices.push_back({k.controllers, all & ~k.mask, k.successor, k.edge});
       c.num_choices = static_cast<std::uint32_t>(cands.size());
+      detail::enabled_candidates(aut, guards, dwell, t.edge_progress, s, o, vm, cands);
+      c.first_dwell = static_cast<std::uint32_t>(t.dwell_cubes.size());
+      for (const detail::Candidate& k : cands)
+        t.dwell_cubes.push_back({k.mask, k.value, k.successor, k.edge});
+      c.num_dwell = static_cast<std::uint32_t>(cands.size());
       t.cells.push_back(c);
     }
   }
@@ -122,11 +133,50 @@ StepResult step(const DeltaTable& table, StateId current, ObservationBits obs,
   return {pick->successor, pick->controllers, pick->free, pick->edge, StepStatus::Ok};
 }
 
+StepResult step_dwelling(const DeltaTable& table, StateId current, ObservationBits obs,
+                         ControllerBits current_vector) {
+  if (current >= table.rows.size())
+    return {current, current_vector, 0, 0, StepStatus::InvalidState};
+  const DeltaTable::Row& row = table.rows[current];
+  const DeltaTable::Cell& c = table.cells[row.first_cell + pack_bits(obs, row.reads)];
+  if (c.num_choices == 0) return {current, current_vector, 0, 0, StepStatus::NoActivatableLabel};
+  const ControllerBits all = table.signature.all_controllers();
+  for (const auto& [list, first, n] :
+       {std::tuple{&table.cubes, c.first_cube, c.num_cubes},
+        std::tuple{&table.dwell_cubes, c.first_dwell, c.num_dwell}})
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const EnabledCube& k = (*list)[first + i];
+      if ((current_vector & k.mask) == k.value)
+        return {k.successor, current_vector & all, all & ~k.mask, k.edge, StepStatus::Ok};
+    }
+  return step(table, current, obs, current_vector);
+}
+
 ControllerBits apply_lookahead(const DeltaTable& table, const StepResult& r, ObservationBits obs) {
   if (r.status != StepStatus::Ok || r.free == 0) return r.controllers;
   StepResult n = step(table, r.next, obs, r.controllers);
   if (n.status != StepStatus::Ok) return r.controllers;
   return (r.controllers & ~r.free) | (n.controllers & r.free);
+}
+
+DeltaStepper::DeltaStepper(const DeltaTable& table, bool lookahead, std::uint64_t dwell_samples)
+    : table_(&table), lookahead_(lookahead), dwell_(dwell_samples) {}
+
+StepResult DeltaStepper::step(StateId current, ObservationBits obs, ControllerBits current_vector) {
+  const bool dwelling = started_ && since_switch_ < dwell_;
+  StepResult r = dwelling ? step_dwelling(*table_, current, obs, current_vector)
+                          : synthesis::step(*table_, current, obs, current_vector);
+  if (r.status != StepStatus::Ok) return r;
+  const bool kept = dwelling && r.controllers == (current_vector & table_->signature.all_controllers());
+  if (lookahead_ && !kept) r.controllers = apply_lookahead(*table_, r, obs);
+  since_switch_ = started_ && r.controllers == current_vector ? since_switch_ + 1 : 1;
+  started_ = true;
+  return r;
+}
+
+std::uint64_t dwell_samples_for(double seconds, double period) {
+  if (!(seconds > 0) || !(period > 0)) return 0;
+  return static_cast<std::uint64_t>(std::ceil(seconds / period - 1e-9));
 }
 
 std::optional<StateId> choose_initial(const NonBlocking& nb, const DeltaTable& table,

@@ -73,11 +73,16 @@ struct DeltaTable {
     std::uint32_t num_choices = 0;  ///< the best choices (all with the fewest controllers), ordered
     std::uint32_t first_cube = 0;
     std::uint32_t num_cubes = 0;  ///< every enabled allowed edge, ordered by (progress, edge, cube)
+    /// Game mode: the enabled edges that are not strategy edges but lead to
+    /// a kept state of no worse rank (step_dwelling), same order.
+    std::uint32_t first_dwell = 0;
+    std::uint32_t num_dwell = 0;
   };
   std::vector<Row> rows;
   std::vector<Cell> cells;
   std::vector<Choice> choices;
   std::vector<EnabledCube> cubes;
+  std::vector<EnabledCube> dwell_cubes;
   std::optional<StateId> initial;  ///< set by choose_initial
 
   std::size_t num_states() const { return rows.size(); }
@@ -148,11 +153,45 @@ struct StepResult {
 StepResult step(const DeltaTable& table, StateId current, ObservationBits obs,
                 ControllerBits current_vector);
 
+/// Δ while the vector now applied has been applied for less than the
+/// minimum dwell time (docs/synthesis.md, "Minimum dwell"): the vector is
+/// kept if it enables a strategy edge, or an edge into a kept state of no
+/// worse rank (the switch can wait); otherwise step()'s answer (it cannot).
+/// The run never leaves the kept states and its rank never grows during a
+/// dwell.
+StepResult step_dwelling(const DeltaTable& table, StateId current, ObservationBits obs,
+                         ControllerBits current_vector);
+
 /// Paper errata E6 "lookahead": the controllers a step leaves free take the
 /// values Δ(next, obs) gives them (with `r.controllers` as the current vector),
 /// so a don't-care step (the paper's ∅) already applies the next state's
 /// vector.  Returns r.controllers unchanged when nothing is free.
 ControllerBits apply_lookahead(const DeltaTable& table, const StepResult& r, ObservationBits obs);
+
+/// Δ as the closed loop applies it, sample by sample: step() (or, within
+/// the minimum dwell after a switch, step_dwelling()), then the E6
+/// lookahead on the controllers the label leaves free (not while a dwell
+/// keeps the vector).  The simulator and the checker's Δ replay share it,
+/// so they agree on every sample.  Allocation-free.
+class DeltaStepper {
+ public:
+  /// `dwell_samples`: how many samples a new vector is kept at least (0 or
+  /// 1: no minimum dwell); dwell_samples_for() computes it from seconds.
+  DeltaStepper(const DeltaTable& table, bool lookahead, std::uint64_t dwell_samples);
+  /// One sample; `r.controllers` is the vector to apply.
+  StepResult step(StateId current, ObservationBits obs, ControllerBits current_vector);
+
+ private:
+  const DeltaTable* table_;
+  bool lookahead_;
+  std::uint64_t dwell_;
+  std::uint64_t since_switch_ = 0;
+  bool started_ = false;
+};
+
+/// Samples in a minimum dwell of `seconds` at sampling period `period`
+/// (0 for no dwell).
+std::uint64_t dwell_samples_for(double seconds, double period);
 
 /// Paper S_{0,f}: the first initial state of nb.automaton for which some
 /// label can be activated under the initial observations `o0`; nullopt if none.

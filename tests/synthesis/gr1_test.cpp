@@ -408,6 +408,60 @@ TEST(Gr1, DeltaWinsAgainstEveryFairEnvironment) {
   EXPECT_GT(checked, 300);
 }
 
+// During a minimum dwell Δ keeps the vector whenever it enables a strategy
+// edge or an edge to a kept state of no worse rank, and never anything else.
+TEST(Gr1, DwellKeepsTheVectorOnlyWithoutLosingGround) {
+  std::mt19937 rng(13);
+  int kept = 0, switched = 0;
+  for (int iter = 0; iter < 400; ++iter) {
+    Game g = random_game(rng);
+    NonBlocking nb = prune(g.r.aut, {.mode = Mode::Game, .assumptions = g.ptrs});
+    if (nb.status != Realizability::Realizable) continue;
+    Brute b(g.r, g.ms);
+    DeltaTable t = build_delta(nb, {.policy = default_policy(nb)});
+    for (StateId s = 0; s < nb.automaton.num_states(); ++s) {
+      std::vector<StateId> tuple{nb.original_state[s]};
+      tuple.insert(tuple.end(), nb.monitor_state[s].begin(), nb.monitor_state[s].end());
+      for (std::uint32_t o = 0; o < (1u << b.nobs); ++o)
+        for (std::uint32_t v = 0; v < (1u << b.nctrl); ++v) {
+          StepResult d = step_dwelling(t, s, o, v);
+          StepResult n = step(t, s, o, v);
+          ASSERT_EQ(d.status, n.status);
+          if (d.status != StepStatus::Ok) continue;
+          const std::uint32_t l = letter(o, d.controllers, b.nobs);
+          ASSERT_TRUE(b.legal(tuple, l));
+          ASSERT_TRUE(b.enabled(nb.original_edge[d.edge], l))
+              << "iteration " << iter;
+          ASSERT_EQ(nb.automaton.edge(d.edge).src, s);
+          const bool no_worse = nb.strategy_edge[d.edge] || nb.progress[d.edge] <= nb.state_rank[s];
+          ASSERT_TRUE(no_worse) << "a dwell step loses ground";
+          // Any edge the vector enables into a kept state of no worse rank keeps it.
+          bool could_keep = false;
+          for (EdgeId e : nb.automaton.out(s))
+            if ((nb.strategy_edge[e] || nb.progress[e] <= nb.state_rank[s]) &&
+                b.legal(tuple, letter(o, v, b.nobs)) &&
+                b.enabled(nb.original_edge[e], letter(o, v, b.nobs))) {
+              auto dst = *b.mon_next(tuple, letter(o, v, b.nobs));
+              dst[0] = g.r.aut.edge(nb.original_edge[e]).dst;
+              std::vector<StateId> kd{nb.original_state[nb.automaton.edge(e).dst]};
+              kd.insert(kd.end(), nb.monitor_state[nb.automaton.edge(e).dst].begin(),
+                        nb.monitor_state[nb.automaton.edge(e).dst].end());
+              if (kd == dst) could_keep = true;
+            }
+          if (could_keep) {
+            ASSERT_EQ(d.controllers, v) << "the dwell switches although it need not";
+            ++kept;
+          } else {
+            ASSERT_EQ(d.controllers, n.controllers);
+            ++switched;
+          }
+        }
+    }
+  }
+  EXPECT_GT(kept, 200);
+  EXPECT_GT(switched, 200);
+}
+
 // The counter-strategy of a losing task is a play the environment can force:
 // every step legal, every answer enabled, the lasso closes, its cycle avoids
 // the named acceptance set and meets every assumption's justice.
