@@ -219,9 +219,11 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diag
 
 namespace {
 
-std::string cell_text(const DeltaTable& t, StateId s, ObservationBits o) {
+std::string cell_text(const NonBlocking& nb, const DeltaTable& t, StateId s, ObservationBits o) {
   auto best = t.best(s, o);
-  if (best.empty()) return "blocked";
+  // In the game with assumptions an empty cell is an observation the
+  // assumptions rule out (no allowed letter), not a block of ltlc's.
+  if (best.empty()) return nb.monitor_names.empty() ? "blocked" : "—";
   const Choice& c = best.front();
   const Signature& sig = t.signature;
   std::string v = c.controllers == 0 ? "∅" : controllers_to_string(sig, c.controllers);
@@ -276,7 +278,7 @@ std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t,
     out += "\n";
     for (StateId s = 0; s < t.num_states(); ++s) {
       out += "| " + md_escape(t.state_names[s]) + " |";
-      for (std::uint32_t o = 0; o < n; ++o) out += " " + md_escape(cell_text(t, s, o)) + " |";
+      for (std::uint32_t o = 0; o < n; ++o) out += " " + md_escape(cell_text(nb, t, s, o)) + " |";
       out += "\n";
     }
   } else {
@@ -288,9 +290,17 @@ std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t,
         ObservationBits o = unpack_bits(i, r.reads);
         out += "| " + md_escape(t.state_names[s]) + " | " +
                md_escape(observation_to_string(sig, o, r.reads)) + " | " +
-               md_escape(cell_text(t, s, o)) + " |\n";
+               md_escape(cell_text(nb, t, s, o)) + " |\n";
       }
     }
+  }
+  if (!nb.monitor_names.empty()) {
+    out += "\n`—`: an observation the assumptions rule out (the environment broke one). A state "
+           "name is the task automaton's state, then the state of each assumption monitor with "
+           "more than one state, then `#j`, the acceptance set pursued next (with two or more). "
+           "Assumptions, in order:\n\n";
+    for (std::size_t k = 0; k < nb.monitor_names.size(); ++k)
+      out += std::to_string(k + 1) + ". `" + md_escape(nb.monitor_names[k]) + "`\n";
   }
   if (!meanings.empty()) {
     out += "\nStates (each stands for the LTL formula that must still hold from it):\n\n";

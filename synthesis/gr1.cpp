@@ -436,10 +436,13 @@ std::pair<unsigned, bool> advance(unsigned j, AccMarks marks, unsigned nsets) {
   return {k, false};
 }
 
-std::string product_name(const Automaton& g, const std::vector<StateId>& tuple, unsigned level,
-                         bool show_level) {
+// "A", "A.1.0" (the states of the monitors that have more than one), "#j"
+// (the memory, with two or more acceptance sets).
+std::string product_name(const Automaton& g, std::span<const Automaton* const> monitors,
+                         const std::vector<StateId>& tuple, unsigned level, bool show_level) {
   std::string n = label(g, tuple[0]);
-  for (std::size_t k = 1; k < tuple.size(); ++k) n += "." + std::to_string(tuple[k]);
+  for (std::size_t k = 1; k < tuple.size(); ++k)
+    if (monitors[k - 1]->num_states() > 1) n += "." + std::to_string(tuple[k]);
   if (show_level) n += "#" + std::to_string(level);
   return n;
 }
@@ -719,7 +722,7 @@ NonBlocking solve_gr1(const Automaton& guarantee, std::span<const Automaton* con
     nb.original_state.push_back(tuple[0]);
     nb.level.push_back(j);
     nb.monitor_state.emplace_back(tuple.begin() + 1, tuple.end());
-    nb.automaton.state_names.push_back(product_name(guarantee, tuple, j, show_level));
+    nb.automaton.state_names.push_back(product_name(guarantee, assumptions, tuple, j, show_level));
   }
   for (const auto& t : inits)
     if (auto it = id.find({t, 0}); it != id.end()) nb.automaton.add_initial(it->second);

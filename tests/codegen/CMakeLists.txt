@@ -25,7 +25,7 @@ set(codegen_variants)
 foreach(spec IN LISTS LTLC_CODEGEN_SPECS)
   get_filename_component(stem ${spec} NAME_WE)
   if(NOT stem IN_LIST LTLC_CODEGEN_UNREALIZABLE)
-    list(APPEND codegen_variants "${spec}|${stem}||FewestFirst|")
+    list(APPEND codegen_variants "${spec}|${stem}||FewestFirst|--policy=fewest-first")
   endif()
 endforeach()
 # The sticky policy and the no-lookahead option on two specs.

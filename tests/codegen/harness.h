@@ -102,6 +102,12 @@ void check_random_sequences(const Loaded& l, unsigned sequences, unsigned length
           break;
         }
       }
+      // With assumptions, observations they rule out end a sequence at once
+      // (an empty cell): draw another one, so that the sequences go deep.
+      for (int tries = 0; tries < 16 && !l.task.nb.monitor_names.empty() && nobs &&
+                          t.best(*cur, o).empty();
+           ++tries)
+        o = rng() & ((1u << nobs) - 1);
       const synthesis::StepResult want = synthesis::step(t, *cur, o, vec);
       const typename A::Step got = A::controller_step(gen, o);
       ASSERT_EQ(got.status, static_cast<std::uint32_t>(want.status)) << "seq " << q << " k " << k;
