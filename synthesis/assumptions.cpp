@@ -1,6 +1,7 @@
 #include "synthesis/assumptions.h"
 
 #include "automata/translate.h"
+#include "frontend/diagnostic_codes.h"
 #include "frontend/formula_print.h"
 
 namespace ltlc::synthesis {
@@ -20,12 +21,12 @@ std::vector<automata::Automaton> assumption_monitors(
     for (const std::string& p : a.formula.atomic_propositions()) {
       auto i = dict->find(p);
       if (!i || dict->role(*i) == automata::ApRole::Unspecified) {
-        diags.error("assume-unknown-predicate", a.range,
+        diags.error(diag::assume_unknown_predicate, a.range,
                     "the assumption talks about '" + p +
                         "', which is neither an observation nor a controller of the task");
         ok = false;
       } else if (dict->role(*i) == automata::ApRole::Global) {
-        diags.error("assume-global", a.range,
+        diags.error(diag::assume_global, a.range,
                     "the assumption talks about the global predicate '" + p +
                         "', which always holds: there is nothing to assume about it");
         ok = false;
@@ -43,13 +44,13 @@ std::vector<automata::Automaton> assumption_monitors(
         if (d.ok() && d.automaton && d.automaton->is_deterministic()) tr = std::move(d);
       }
       if (!tr.ok() && tr.status == automata::TranslateStatus::TooManyStates) {
-        diags.error("assume-too-large", a.range,
+        diags.error(diag::assume_too_large, a.range,
                     "the assumption '" + text + "' needs more automaton states than allowed");
         continue;
       }
       if (!tr.ok() || !tr.automaton || !tr.automaton->is_deterministic() ||
           tr.automaton->initial_states().size() != 1) {
-        Diagnostic& d = diags.error("assume-no-deterministic-automaton", a.range,
+        Diagnostic& d = diags.error(diag::assume_no_deterministic_automaton, a.range,
                                     "the assumption '" + text +
                                         "' has no deterministic automaton ltlc can monitor (" +
                                         ltl::to_string(c.syntactic_class()) + " formula)");

@@ -1,6 +1,7 @@
 #include "synthesis/codegen_pipeline.h"
 
 #include "automata/translate.h"
+#include "frontend/diagnostic_codes.h"
 
 namespace ltlc::synthesis {
 
@@ -8,9 +9,12 @@ namespace {
 
 automata::ApRole ap_role(spec::Role r) {
   switch (r) {
-    case spec::Role::Observation: return automata::ApRole::Observation;
-    case spec::Role::Controller: return automata::ApRole::Controller;
-    case spec::Role::Global: return automata::ApRole::Global;
+    case spec::Role::Observation:
+      return automata::ApRole::Observation;
+    case spec::Role::Controller:
+      return automata::ApRole::Controller;
+    case spec::Role::Global:
+      return automata::ApRole::Global;
   }
   return automata::ApRole::Unspecified;
 }
@@ -18,7 +22,8 @@ automata::ApRole ap_role(spec::Role r) {
 // A, B, ..., Z, AA, AB, ... (spreadsheet columns).
 std::string letter_name(std::size_t i) {
   std::string s;
-  for (std::size_t n = i + 1; n > 0; n = (n - 1) / 26) s.insert(s.begin(), char('A' + (n - 1) % 26));
+  for (std::size_t n = i + 1; n > 0; n = (n - 1) / 26)
+    s.insert(s.begin(), char('A' + (n - 1) % 26));
   return s;
 }
 
@@ -53,12 +58,13 @@ PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& optio
   }
   std::vector<std::pair<std::string, std::string>> meanings = name_states(*tr.automaton);
   std::vector<Assumption> assumptions;
-  for (const spec::AssumptionDecl& a : spec.assumptions) assumptions.push_back({a.formula, a.range});
+  for (const spec::AssumptionDecl& a : spec.assumptions)
+    assumptions.push_back({a.formula, a.range});
   assumptions.insert(assumptions.end(), options.assumptions.begin(), options.assumptions.end());
   std::vector<automata::Automaton> monitors;
   if (!assumptions.empty()) {
     if (options.mode == Mode::Paper) {
-      diags.warning("assumptions-ignored", assumptions.front().range,
+      diags.warning(diag::assumptions_ignored, assumptions.front().range,
                     "paper mode prunes the task automaton alone: the assumptions are not used "
                     "(the game mode, the default, uses them)");
     } else {
@@ -73,8 +79,8 @@ PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& optio
   if (nb.status != Realizability::Realizable) {
     out.status = PipelineStatus::Unrealizable;
     out.explanation = explain(*tr.automaton, nb);
-    out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), {}, std::move(meanings),
-                                  std::move(monitors)});
+    out.task.emplace(CompiledTask{
+        std::move(*tr.automaton), std::move(nb), {}, std::move(meanings), std::move(monitors)});
     return out;
   }
   DeltaTable table = build_delta(nb, {.policy = options.policy.value_or(default_policy(nb))});

@@ -8,6 +8,7 @@
 #include <optional>
 #include <tuple>
 
+#include "frontend/diagnostic_codes.h"
 #include "synthesis/guard_walk.h"
 
 namespace ltlc::synthesis {
@@ -107,30 +108,32 @@ DeltaTable build_delta(const NonBlocking& nb, const DeltaOptions& options) {
   return t;
 }
 
+namespace {
+
+// Δ's tables as the runtime sees them (runtime/ltlc_runtime.h): the stepping
+// code is the one the generated controllers embed.
+runtime::DeltaTables<DeltaTable::Row, DeltaTable::Cell, Choice, EnabledCube, StateId> view(
+    const DeltaTable& t, std::span<const StateId> initial = {}) {
+  return {t.rows.data(),
+          t.rows.size(),
+          t.cells.data(),
+          t.choices.data(),
+          t.cubes.data(),
+          initial.data(),
+          initial.size(),
+          t.signature.all_controllers(),
+          t.policy == Policy::Sticky};
+}
+
+StepResult from_runtime(const runtime::StepResult& r) {
+  return {r.next, r.controllers, r.free, r.edge, static_cast<StepStatus>(r.status)};
+}
+
+}  // namespace
+
 StepResult step(const DeltaTable& table, StateId current, ObservationBits obs,
                 ControllerBits current_vector) {
-  if (current >= table.rows.size())
-    return {current, current_vector, 0, 0, StepStatus::InvalidState};
-  const DeltaTable::Row& row = table.rows[current];
-  const DeltaTable::Cell& c = table.cells[row.first_cell + pack_bits(obs, row.reads)];
-  if (c.num_choices == 0) return {current, current_vector, 0, 0, StepStatus::NoActivatableLabel};
-  const ControllerBits all = table.signature.all_controllers();
-  if (table.policy == Policy::Sticky) {
-    for (std::uint32_t i = 0; i < c.num_cubes; ++i) {
-      const EnabledCube& k = table.cubes[c.first_cube + i];
-      if ((current_vector & k.mask) == k.value)
-        return {k.successor, current_vector & all, all & ~k.mask, k.edge, StepStatus::Ok};
-    }
-  }
-  const Choice* pick = &table.choices[c.first_choice];
-  for (std::uint32_t i = 0; i < c.num_choices; ++i) {
-    const Choice& ch = table.choices[c.first_choice + i];
-    if (ch.controllers == current_vector) {
-      pick = &ch;
-      break;
-    }
-  }
-  return {pick->successor, pick->controllers, pick->free, pick->edge, StepStatus::Ok};
+  return from_runtime(runtime::step(view(table), current, obs, current_vector));
 }
 
 StepResult step_dwelling(const DeltaTable& table, StateId current, ObservationBits obs,
@@ -141,9 +144,8 @@ StepResult step_dwelling(const DeltaTable& table, StateId current, ObservationBi
   const DeltaTable::Cell& c = table.cells[row.first_cell + pack_bits(obs, row.reads)];
   if (c.num_choices == 0) return {current, current_vector, 0, 0, StepStatus::NoActivatableLabel};
   const ControllerBits all = table.signature.all_controllers();
-  for (const auto& [list, first, n] :
-       {std::tuple{&table.cubes, c.first_cube, c.num_cubes},
-        std::tuple{&table.dwell_cubes, c.first_dwell, c.num_dwell}})
+  for (const auto& [list, first, n] : {std::tuple{&table.cubes, c.first_cube, c.num_cubes},
+                                       std::tuple{&table.dwell_cubes, c.first_dwell, c.num_dwell}})
     for (std::uint32_t i = 0; i < n; ++i) {
       const EnabledCube& k = (*list)[first + i];
       if ((current_vector & k.mask) == k.value)
@@ -153,10 +155,9 @@ StepResult step_dwelling(const DeltaTable& table, StateId current, ObservationBi
 }
 
 ControllerBits apply_lookahead(const DeltaTable& table, const StepResult& r, ObservationBits obs) {
-  if (r.status != StepStatus::Ok || r.free == 0) return r.controllers;
-  StepResult n = step(table, r.next, obs, r.controllers);
-  if (n.status != StepStatus::Ok) return r.controllers;
-  return (r.controllers & ~r.free) | (n.controllers & r.free);
+  const runtime::StepResult raw{r.next, r.controllers, r.free, r.edge,
+                                static_cast<runtime::StepStatus>(r.status)};
+  return runtime::apply_lookahead(view(table), raw, obs);
 }
 
 DeltaStepper::DeltaStepper(const DeltaTable& table, bool lookahead, std::uint64_t dwell_samples)
@@ -167,7 +168,8 @@ StepResult DeltaStepper::step(StateId current, ObservationBits obs, ControllerBi
   StepResult r = dwelling ? step_dwelling(*table_, current, obs, current_vector)
                           : synthesis::step(*table_, current, obs, current_vector);
   if (r.status != StepStatus::Ok) return r;
-  const bool kept = dwelling && r.controllers == (current_vector & table_->signature.all_controllers());
+  const bool kept =
+      dwelling && r.controllers == (current_vector & table_->signature.all_controllers());
   if (lookahead_ && !kept) r.controllers = apply_lookahead(*table_, r, obs);
   since_switch_ = started_ && r.controllers == current_vector ? since_switch_ + 1 : 1;
   started_ = true;
@@ -181,9 +183,10 @@ std::uint64_t dwell_samples_for(double seconds, double period) {
 
 std::optional<StateId> choose_initial(const NonBlocking& nb, const DeltaTable& table,
                                       ObservationBits o0) {
-  for (StateId s : nb.automaton.initial_states())
-    if (s < table.num_states() && !table.best(s, o0).empty()) return s;
-  return std::nullopt;
+  const runtime::InitialChoice c =
+      runtime::choose_initial(view(table, nb.automaton.initial_states()), o0);
+  if (!c.found) return std::nullopt;
+  return c.state;
 }
 
 namespace {
@@ -200,7 +203,7 @@ std::string name_list(const std::vector<std::string>& names) {
 }
 
 // The closed loop of Δ from `initial` over (state, current vector), every
-// observation valuation, with the E6 lookahead as the simulator applies it;
+// observation valuation, with the docs/errata.md E6 lookahead as the simulator applies it;
 // a reachable cycle whose edges all miss some acceptance set i, rendered as
 // "A -(o)-> B -(!o)-> A".  Tarjan on the graph without the edges of set i.
 std::optional<std::pair<unsigned, std::string>> non_accepting_cycle(const NonBlocking& nb,
@@ -394,7 +397,7 @@ Diagnostics delta_warnings(const automata::Automaton& input, const NonBlocking& 
   if (nb.mode == Mode::Paper && nb.automaton.num_acc_sets() > 0 && initial &&
       *initial < table.num_states())
     if (auto cycle = non_accepting_cycle(nb, table, *initial))
-      out.warning("delta-non-accepting-cycle", {},
+      out.warning(diag::delta_non_accepting_cycle, {},
                   "paper mode ignores acceptance, and Δ can run forever without acceptance set " +
                       std::to_string(cycle->first) + ": " + cycle->second +
                       " (the game mode, the default, guarantees acceptance)");

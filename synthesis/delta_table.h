@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The driving function Δ(s, O) of paper Sec. III as an explicit table, the
-/// choice policy of DESIGN.md item 6, and the allocation-free stepping
+/// choice policy of docs/design.md decision 6, and the allocation-free stepping
 /// function shared by the simulator, the generated code and the checker.
 ///
 /// Δ is a function of (state, observations, current controller vector): the
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "frontend/diagnostic.h"
+#include "runtime/ltlc_runtime.h"
 #include "synthesis/nonblocking.h"
 #include "synthesis/signature.h"
 
@@ -91,26 +92,10 @@ struct DeltaTable {
   std::span<const EnabledCube> enabled(StateId s, ObservationBits o) const;
 };
 
-/// Packs the bits of `o` selected by `mask` into the low bits (pext).
-constexpr std::uint32_t pack_bits(std::uint32_t o, std::uint32_t mask) {
-  std::uint32_t r = 0;
-  std::uint32_t out = 1;
-  for (std::uint32_t m = mask; m != 0; m &= m - 1) {
-    if (o & m & (~m + 1)) r |= out;
-    out <<= 1;
-  }
-  return r;
-}
-/// Inverse of pack_bits (pdep).
-constexpr std::uint32_t unpack_bits(std::uint32_t packed, std::uint32_t mask) {
-  std::uint32_t r = 0;
-  std::uint32_t in = 1;
-  for (std::uint32_t m = mask; m != 0; m &= m - 1) {
-    if (packed & in) r |= m & (~m + 1);
-    in <<= 1;
-  }
-  return r;
-}
+/// Packs the bits of `o` selected by `mask` into the low bits (pext), and the
+/// inverse (pdep): the runtime's, shared with the generated code.
+using runtime::pack_bits;
+using runtime::unpack_bits;
 
 /// The policy compile uses unless told otherwise: in game mode, on a task
 /// with acceptance sets, Sticky — a vector once applied is kept while it
@@ -162,14 +147,14 @@ StepResult step(const DeltaTable& table, StateId current, ObservationBits obs,
 StepResult step_dwelling(const DeltaTable& table, StateId current, ObservationBits obs,
                          ControllerBits current_vector);
 
-/// Paper errata E6 "lookahead": the controllers a step leaves free take the
+/// docs/errata.md E6 "lookahead": the controllers a step leaves free take the
 /// values Δ(next, obs) gives them (with `r.controllers` as the current vector),
 /// so a don't-care step (the paper's ∅) already applies the next state's
 /// vector.  Returns r.controllers unchanged when nothing is free.
 ControllerBits apply_lookahead(const DeltaTable& table, const StepResult& r, ObservationBits obs);
 
 /// Δ as the closed loop applies it, sample by sample: step() (or, within
-/// the minimum dwell after a switch, step_dwelling()), then the E6
+/// the minimum dwell after a switch, step_dwelling()), then the docs/errata.md E6
 /// lookahead on the controllers the label leaves free (not while a dwell
 /// keeps the vector).  The simulator and the checker's Δ replay share it,
 /// so they agree on every sample.  Allocation-free.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The largest non-blocking sub-automaton (paper Sec. III, DESIGN.md item 5)
+/// The largest non-blocking sub-automaton (paper Sec. III, docs/design.md decision 5)
 /// and, in game mode, the winning region of the Büchi game in which the
 /// environment picks the observations and ltlc then picks the controllers.
 ///
