@@ -16,16 +16,18 @@ namespace ltlc::cli {
 void add_stage_options(CLI::App* sub, StageOptions& o, bool lookahead, const std::string& prefix) {
   sub->add_option("--mode", o.mode,
                   prefix +
-                      "synthesis mode: paper (the paper's non-blocking pruning) or game (solve "
-                      "the Büchi game so that acceptance is guaranteed)")
+                      "synthesis mode: game (default: solve the GR(1) game, so that every run "
+                      "the environment can force is accepting) or paper (the paper's "
+                      "non-blocking pruning); docs/synthesis.md")
       ->check(CLI::IsMember({"paper", "game"}))
-      ->default_str("paper");
+      ->default_str("game");
   sub->add_option("--policy", o.policy,
                   prefix +
-                      "Δ choice policy: fewest-first or sticky (keep the current vector); "
-                      "docs/synthesis.md")
-      ->check(CLI::IsMember({"fewest-first", "sticky"}))
-      ->default_str("fewest-first");
+                      "Δ choice policy: fewest-first, sticky (keep the current vector while it "
+                      "enables an allowed edge) or auto (default: sticky in game mode on tasks "
+                      "with acceptance, else fewest-first); docs/synthesis.md")
+      ->check(CLI::IsMember({"auto", "fewest-first", "sticky"}))
+      ->default_str("auto");
   sub->add_option("--set", o.sets,
                   prefix + "override a parameter, e.g. --set k1=3 --set gain.pf1=4 (repeatable)")
       ->type_name("KEY=VALUE");
@@ -62,7 +64,10 @@ pipeline::CompileOptions compile_options(const std::string& mode, const std::str
                                          bool formation_checks) {
   pipeline::CompileOptions o;
   o.mode = mode == "game" ? synthesis::Mode::Game : synthesis::Mode::Paper;
-  o.policy = policy == "sticky" ? synthesis::Policy::Sticky : synthesis::Policy::FewestFirst;
+  if (policy == "sticky")
+    o.policy = synthesis::Policy::Sticky;
+  else if (policy == "fewest-first")
+    o.policy = synthesis::Policy::FewestFirst;
   o.formation_checks = formation_checks;
   return o;
 }

@@ -122,6 +122,11 @@ std::string summary_json(const Task& task, const ClosedLoopRun& run) {
     switches.push_back({{"t", tr.samples[k].t}, {"active", active}});
   }
   j["controller_switches"] = switches;
+  // Changes of the applied vector (the first entry is not a change) per second of
+  // simulated time.
+  const double duration = tr.samples.empty() ? 0.0 : tr.samples.back().t;
+  const std::size_t changes = switches.empty() ? 0 : switches.size() - 1;
+  j["switches_per_second"] = duration > 0 ? static_cast<double>(changes) / duration : 0.0;
   j["rhs_evaluations"] = tr.rhs_evaluations;
   j["rejected_steps"] = tr.rejected_steps;
   j["forced_steps"] = tr.forced_steps;

@@ -29,6 +29,8 @@ struct DeltaData {
   using Choice = runtime::DeltaChoice<std::uint32_t, std::uint32_t>;
   using Cube = runtime::DeltaCube<std::uint32_t, std::uint32_t>;
   using Tables = runtime::DeltaTables<Row, Cell, Choice, Cube, std::uint32_t>;
+  using DwellSpan = runtime::DwellSpan<std::uint32_t>;
+  using Dwell = runtime::DwellTables<DwellSpan, Cube>;
 
   synthesis::Policy policy = synthesis::Policy::FewestFirst;
   std::vector<std::string> state_names;        ///< index = state id
@@ -40,8 +42,14 @@ struct DeltaData {
   std::vector<Cube> cubes;
   std::vector<std::uint32_t> initial_states;  ///< in order (S_{0,f})
   runtime::Bits all_controllers = 0;
+  /// The minimum dwell (docs/synthesis.md, "Minimum dwell"): per cell, the edges that keep
+  /// a young vector besides Δ's own, and the dwell in samples (0: none).
+  std::vector<DwellSpan> dwell_cells;
+  std::vector<Cube> dwell_cubes;
+  std::uint32_t dwell_samples = 0;
 
   Tables tables() const;
+  Dwell dwell() const;
   std::optional<std::uint32_t> state_id(std::string_view name) const;
 };
 

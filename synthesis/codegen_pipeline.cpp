@@ -1,6 +1,7 @@
 #include "synthesis/codegen_pipeline.h"
 
 #include "automata/translate.h"
+#include "frontend/diagnostic_codes.h"
 
 namespace ltlc::synthesis {
 
@@ -8,9 +9,12 @@ namespace {
 
 automata::ApRole ap_role(spec::Role r) {
   switch (r) {
-    case spec::Role::Observation: return automata::ApRole::Observation;
-    case spec::Role::Controller: return automata::ApRole::Controller;
-    case spec::Role::Global: return automata::ApRole::Global;
+    case spec::Role::Observation:
+      return automata::ApRole::Observation;
+    case spec::Role::Controller:
+      return automata::ApRole::Controller;
+    case spec::Role::Global:
+      return automata::ApRole::Global;
   }
   return automata::ApRole::Unspecified;
 }
@@ -18,7 +22,8 @@ automata::ApRole ap_role(spec::Role r) {
 // A, B, ..., Z, AA, AB, ... (spreadsheet columns).
 std::string letter_name(std::size_t i) {
   std::string s;
-  for (std::size_t n = i + 1; n > 0; n = (n - 1) / 26) s.insert(s.begin(), char('A' + (n - 1) % 26));
+  for (std::size_t n = i + 1; n > 0; n = (n - 1) / 26)
+    s.insert(s.begin(), char('A' + (n - 1) % 26));
   return s;
 }
 
@@ -52,17 +57,36 @@ PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& optio
     return out;
   }
   std::vector<std::pair<std::string, std::string>> meanings = name_states(*tr.automaton);
-  NonBlocking nb = prune(*tr.automaton, {.mode = options.mode});
+  std::vector<Assumption> assumptions;
+  for (const spec::AssumptionDecl& a : spec.assumptions)
+    assumptions.push_back({a.formula, a.range});
+  assumptions.insert(assumptions.end(), options.assumptions.begin(), options.assumptions.end());
+  std::vector<automata::Automaton> monitors;
+  if (!assumptions.empty()) {
+    if (options.mode == Mode::Paper) {
+      diags.warning(diag::assumptions_ignored, assumptions.front().range,
+                    "paper mode prunes the task automaton alone: the assumptions are not used "
+                    "(the game mode, the default, uses them)");
+    } else {
+      const std::size_t errors = diags.error_count();
+      monitors = assumption_monitors(assumptions, dict, diags);
+      if (diags.error_count() > errors) return out;
+    }
+  }
+  PruneOptions prune_options{.mode = options.mode};
+  for (const automata::Automaton& m : monitors) prune_options.assumptions.push_back(&m);
+  NonBlocking nb = prune(*tr.automaton, prune_options);
   if (nb.status != Realizability::Realizable) {
     out.status = PipelineStatus::Unrealizable;
     out.explanation = explain(*tr.automaton, nb);
-    out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), {}, std::move(meanings)});
+    out.task.emplace(CompiledTask{
+        std::move(*tr.automaton), std::move(nb), {}, std::move(meanings), std::move(monitors)});
     return out;
   }
-  DeltaTable table = build_delta(nb, {.policy = options.policy});
+  DeltaTable table = build_delta(nb, {.policy = options.policy.value_or(default_policy(nb))});
   out.status = PipelineStatus::Ok;
-  out.task.emplace(
-      CompiledTask{std::move(*tr.automaton), std::move(nb), std::move(table), std::move(meanings)});
+  out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), std::move(table),
+                                std::move(meanings), std::move(monitors)});
   return out;
 }
 

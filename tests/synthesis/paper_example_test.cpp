@@ -68,7 +68,7 @@ TEST(PaperExample, RunOfFig4f) {
   const StateId want_state[] = {0, 0, 1, 2, 2, 2};
   const ControllerBits want_raw[] = {vec(1, 1, 0), vec(1, 1, 0), 0, vec(0, 0, 1), vec(0, 0, 1),
                                      vec(0, 0, 1)};
-  // Errata E6 lookahead: the don't-care step already applies Δ(B, ·).
+  // docs/errata.md E6 lookahead: the don't-care step already applies Δ(B, ·).
   const ControllerBits want_applied[] = {vec(1, 1, 0), vec(1, 1, 0), vec(0, 0, 1),
                                          vec(0, 0, 1), vec(0, 0, 1), vec(0, 0, 1)};
   StateId s = 0;
