@@ -13,6 +13,25 @@ option(LTLC_BUILD_BENCH "Build the benchmarks" OFF)
 option(LTLC_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 option(LTLC_WERROR "Treat warnings as errors on project code" ON)
 
+# The Python module `ltlc` (python/, docs/python.md): on by default when pybind11, a
+# Python with its headers and NumPy are found.  Debian's pybind11, NumPy and pytest are
+# packages of the system interpreter, which a pyenv or virtualenv earlier on PATH would
+# otherwise hide; pass -DPython_EXECUTABLE=... to build for another one.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 QUIET COMPONENTS Interpreter Development.Module NumPy)
+set(PYBIND11_FINDPYTHON ON)
+if(Python_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python_FOUND AND pybind11_FOUND)
+  set(LTLC_PYTHON_DEFAULT ON)
+else()
+  set(LTLC_PYTHON_DEFAULT OFF)
+endif()
+option(LTLC_PYTHON "Build the Python module ltlc (pybind11, NumPy)" ${LTLC_PYTHON_DEFAULT})
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -29,6 +48,9 @@ foreach(stage IN ITEMS runtime frontend automata synthesis control verify pipeli
   add_subdirectory(${stage})
 endforeach()
 add_subdirectory(cli)
+if(LTLC_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(LTLC_BUILD_TESTS)
   enable_testing()

@@ -30,28 +30,20 @@ const std::string& state_name(const Task& task, std::int32_t s) {
 
 }  // namespace
 
-std::string trace_csv(const Task& task, const ClosedLoopRun& run) {
+std::vector<std::uint8_t> trace_predicates(const Task& task, const ClosedLoopRun& run) {
   const synthesis::LawData& law = task.law;
-  std::string out = "t";
-  for (const TaskRobot& r : task.robots) out += ",x_" + r.name + ",y_" + r.name;
-  for (const std::string& c : law.timer_names) out += ",timer_" + c;
-  out += ",state";
-  for (const TraceColumn& c : task.columns) out += "," + c.name;
-  out += ",phi,beta,u_norm\n";
   const std::size_t dim = task.dimension();
   const runtime::ObserverProgram observers = law.spec_observer_program();
   std::vector<runtime::Truth> stack(observers.stack_size);
   std::vector<double> timers(law.timer_names.size());
+  std::vector<std::uint8_t> out;
+  out.reserve(run.trace.samples.size() * task.columns.size());
   for (const control::TraceSample& s : run.trace.samples) {
-    out += fmt(s.t);
-    for (std::size_t i = 0; i < dim; ++i) out += "," + fmt(s.x[static_cast<Eigen::Index>(i)]);
     for (std::size_t t = 0; t < timers.size(); ++t) {
       const std::size_t k = dim + t;
       timers[t] =
           k < static_cast<std::size_t>(s.x.size()) ? s.x[static_cast<Eigen::Index>(k)] : 0.0;
-      out += "," + fmt(timers[t]);
     }
-    out += "," + state_name(task, s.state);
     for (const TraceColumn& c : task.columns) {
       bool v = false;
       if (c.role == spec::Role::Global) {
@@ -64,9 +56,36 @@ std::string trace_csv(const Task& task, const ClosedLoopRun& run) {
         v = runtime::observer_holds(observers, static_cast<std::size_t>(c.observer), s.x.data(),
                                     timers.data(), stack.data());
       }
-      out += v ? ",1" : ",0";
+      out.push_back(v ? 1 : 0);
     }
+  }
+  return out;
+}
+
+std::string trace_csv(const Task& task, const ClosedLoopRun& run) {
+  const synthesis::LawData& law = task.law;
+  std::string out = "t";
+  for (const TaskRobot& r : task.robots) out += ",x_" + r.name + ",y_" + r.name;
+  for (const std::string& c : law.timer_names) out += ",timer_" + c;
+  out += ",state";
+  for (const TraceColumn& c : task.columns) out += "," + c.name;
+  out += ",phi,beta,u_norm\n";
+  const std::size_t dim = task.dimension();
+  const std::size_t timers = law.timer_names.size(), columns = task.columns.size();
+  const std::vector<std::uint8_t> predicates = trace_predicates(task, run);
+  std::size_t row = 0;
+  for (const control::TraceSample& s : run.trace.samples) {
+    out += fmt(s.t);
+    for (std::size_t i = 0; i < dim; ++i) out += "," + fmt(s.x[static_cast<Eigen::Index>(i)]);
+    for (std::size_t t = 0; t < timers; ++t) {
+      const std::size_t k = dim + t;
+      out += "," + fmt(k < static_cast<std::size_t>(s.x.size()) ? s.x[static_cast<Eigen::Index>(k)]
+                                                                : 0.0);
+    }
+    out += "," + state_name(task, s.state);
+    for (std::size_t c = 0; c < columns; ++c) out += predicates[row * columns + c] ? ",1" : ",0";
     out += "," + fmt(s.phi) + "," + fmt(s.beta) + "," + fmt(s.u_norm) + "\n";
+    ++row;
   }
   return out;
 }

@@ -4,6 +4,7 @@
 /// summary, figure.svg and animation.html.  All deterministic text (fixed number
 /// formatting, no time stamps, no paths).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,11 @@ namespace ltlc::pipeline {
 /// phi,beta,u_norm` with one 0/1 column per spec predicate (global always 1), numbers as
 /// %.9g.  The schema is documented in docs/control.md.
 std::string trace_csv(const Task& task, const ClosedLoopRun& run);
+
+/// The 0/1 predicate columns of trace.csv (Task::columns order), one row per sample,
+/// row-major: Δ's controller and observation bits, global always 1, an observation Δ
+/// does not read from its observer at the recorded state.
+std::vector<std::uint8_t> trace_predicates(const Task& task, const ClosedLoopRun& run);
 
 /// summary.json (schema ltlc-summary/1): convergence, times, clearances, monotonicity of φ,
 /// transitions and controller switches.

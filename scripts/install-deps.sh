@@ -6,12 +6,14 @@ set -euo pipefail
 packages=(cmake ninja-build g++ clang
           libeigen3-dev libboost-graph-dev libboost-dev libsuitesparse-dev
           nlohmann-json3-dev libbdd-dev libcli11-dev libgtest-dev libbenchmark-dev
-          zlib1g-dev)
+          zlib1g-dev
+          pybind11-dev python3-dev python3-numpy)
 if [ "${1:-}" = "--test" ]; then
   # chromium: the animation test takes a headless screenshot;
   # spin, lbt: peer translators for the opt-in language comparison tests;
-  # valgrind: memcheck on the end-to-end run (tests/cli/CMakeLists.txt).
-  packages+=(chromium spin lbt valgrind)
+  # valgrind: memcheck on the end-to-end run (tests/cli/CMakeLists.txt);
+  # python3-pytest: the Python module's tests; graphviz: its notebook drawing (tests/python).
+  packages+=(chromium spin lbt valgrind python3-pytest graphviz)
 fi
 missing=()
 for p in "${packages[@]}"; do

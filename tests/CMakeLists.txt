@@ -26,6 +26,10 @@ foreach(stage IN ITEMS runtime frontend automata synthesis control verify pipeli
     add_subdirectory(${stage})
   endif()
 endforeach()
+# The Python module's pytest suite (label python), with the module.
+if(LTLC_PYTHON)
+  add_subdirectory(python)
+endif()
 # tests/fuzz replay: the kept fuzzing inputs as regression tests (the
 # fuzzers themselves are built by the top level with LTLC_BUILD_FUZZERS).
 if(NOT LTLC_BUILD_FUZZERS)

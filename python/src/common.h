@@ -1,0 +1,85 @@
+#pragma once
+/// \file
+/// What every part of the Python module shares: the lock around BuDDy and the formula
+/// table, objects that are destroyed under it, diagnostics as Python objects and the
+/// exceptions that carry them.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+
+#include "frontend/diagnostic.h"
+
+namespace ltlc::python {
+
+namespace py = pybind11;
+
+/// BuDDy's package and the formula table are process-wide and not thread-safe
+/// (docs/architecture.md, "Threads"): every call that touches a formula, an automaton or
+/// a spec, and every destruction of one, holds this lock.  Calls that run long release the
+/// GIL while they hold it, so other Python threads go on; code that holds the lock never
+/// takes the GIL (which would deadlock against a thread that holds the GIL and waits for
+/// the lock).  Recursive: destroying a wrapper inside a locked call is allowed.
+std::recursive_mutex& symbolic_mutex();
+
+/// Deletes under the lock (the Python garbage collector may drop a formula at any time).
+struct SymbolicDeleter {
+  template <class T>
+  void operator()(T* p) const noexcept {
+    std::lock_guard<std::recursive_mutex> lock(symbolic_mutex());
+    delete p;
+  }
+};
+
+template <class T, class... Args>
+std::shared_ptr<T> make_symbolic(Args&&... args) {
+  return std::shared_ptr<T>(new T(std::forward<Args>(args)...), SymbolicDeleter{});
+}
+
+/// Runs `f` without the GIL and with the lock: for translations and compilations.  `f`
+/// must not touch Python objects.
+template <class F>
+auto locked_without_gil(F&& f) -> decltype(f()) {
+  py::gil_scoped_release release;
+  std::lock_guard<std::recursive_mutex> lock(symbolic_mutex());
+  return f();
+}
+
+/// Runs `f` with the lock, keeping the GIL: for short calls.
+template <class F>
+auto locked(F&& f) -> decltype(f()) {
+  std::lock_guard<std::recursive_mutex> lock(symbolic_mutex());
+  return f();
+}
+
+/// The exception types of the module (created in module.cpp): ltlc.Error and its
+/// subclasses SpecError and FormulaError; each instance has `diagnostics` (a list of
+/// ltlc.Diagnostic) and `text` (their rendering, file:line:column first).
+struct Exceptions {
+  py::object error, spec_error, formula_error;
+};
+Exceptions& exceptions();
+
+/// Raises `type` with the diagnostics (the errors first in the message).
+[[noreturn]] void raise_diagnostics(const py::object& type, const Diagnostics& diags);
+
+/// A Python list of ltlc.Diagnostic.
+py::list diagnostic_list(const Diagnostics& diags);
+
+void bind_diagnostics(py::module_& m);
+void bind_formulas(py::module_& m);
+void bind_spec(py::module_& m);
+void bind_task(py::module_& m);
+void bind_run(py::module_& m);
+void bind_check(py::module_& m);
+void bind_controller(py::module_& m);
+
+/// Parses a JSON text into Python objects (json.loads).
+py::object json_loads(const std::string& text);
+
+}  // namespace ltlc::python
