@@ -44,3 +44,12 @@ add_test(NAME python/docs_tutorial
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python/docs_tutorial PROPERTIES LABELS python TIMEOUT 300
                      ENVIRONMENT "${LTLC_PYTHON_TEST_ENV}")
+
+# The installed package (label install, like the codegen consumer test).
+add_test(NAME python/install
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSTAGE=${CMAKE_CURRENT_BINARY_DIR}/install_stage
+                 -DINSTALL_DIR=${LTLC_PYTHON_INSTALL_DIR} -DPYTHON=${Python_EXECUTABLE}
+                 -DSPEC=${PROJECT_SOURCE_DIR}/specs/loizou2004.ltlc
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(python/install PROPERTIES LABELS "python;install" TIMEOUT 300)

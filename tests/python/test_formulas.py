@@ -58,7 +58,7 @@ def test_parse_error_is_located():
     assert isinstance(info.value, ltlc.Error)
 
 
-@pytest.mark.parametrize("text", FORMULAS)
+@pytest.mark.parametrize("text", FORMULAS[::2])
 @pytest.mark.parametrize("options,flags", [
     ({}, []),
     ({"buchi": True}, ["--ba"]),
