@@ -314,7 +314,8 @@ void bind_formulas(py::module_& m) {
             });
         if (!out) {
           bool parse_error = false;
-          for (const Diagnostic& d : diags) parse_error |= d.range.valid();
+          for (const Diagnostic& d : diags)
+            parse_error |= d.severity == Severity::Error && d.range.valid();
           raise_diagnostics(parse_error ? exceptions().formula_error : exceptions().error, diags);
         }
         return out;
@@ -327,8 +328,9 @@ void bind_formulas(py::module_& m) {
       "simplified automaton), 'deterministic', 'prefer-deterministic' (what compile uses) or "
       "'nondeterministic'; buchi=True degeneralizes to one acceptance set; ins/outs give "
       "observation/controller roles (HOA controllable-AP). Releases the GIL. Raises "
-      "FormulaError for a formula that does not parse and Error when the translation gives "
-      "up (too-many-states).");
+      "FormulaError for a formula that does not parse, and Error when the translation gives "
+      "up (too-many-states) or, with determinism='deterministic', when the formula has no "
+      "deterministic automaton (no-deterministic-automaton).");
 }
 
 }  // namespace ltlc::python

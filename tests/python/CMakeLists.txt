@@ -1,10 +1,6 @@
 # pytest suites of the Python module (docs/python.md), label `python`: one ctest case per
 # test_*.py, and the tutorial of docs/python.md run as a doctest.  They import the package
 # from the build tree and compare with the artifacts of the ltlc executable.
-if(NOT TARGET ltlc_python)
-  return()
-endif()
-
 # The generated C++ controller of two specs, driven by a small program, is the reference
 # for ltlc.Controller (test_controller.py).
 set(oracle_sources)

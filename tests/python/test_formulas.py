@@ -148,6 +148,15 @@ def test_too_many_states_is_an_error():
     assert info.value.diagnostics[0].code == "too-many-states"
 
 
+def test_no_deterministic_automaton():
+    with pytest.raises(ltlc.Error) as info:
+        ltlc.translate("F G a", determinism="deterministic")
+    assert not isinstance(info.value, ltlc.FormulaError)
+    assert info.value.diagnostics[0].code == "no-deterministic-automaton"
+    assert run_cli("translate", "--deterministic", "-f", "F G a").returncode == 1
+    assert ltlc.translate("G F a", determinism="deterministic").is_deterministic
+
+
 def test_notebook_display(monkeypatch):
     a = ltlc.translate("a U b")
     import shutil

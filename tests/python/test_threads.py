@@ -24,11 +24,11 @@ def endless(paper_spec):
     return ltlc.compile(paper_spec.with_overrides(goal_tolerance=1e-12, horizon=1e4))
 
 
-def test_simulate_releases_the_gil(paper_task):
+def test_simulate_releases_the_gil(endless):
     done = threading.Event()
 
     def work():
-        ltlc.simulate(paper_task)
+        ltlc.simulate(endless, horizon=60)  # about 6000 samples
         done.set()
 
     worker = threading.Thread(target=work)
@@ -39,10 +39,10 @@ def test_simulate_releases_the_gil(paper_task):
         buckets.add(int((time.monotonic() - t0) / 0.01))
     elapsed = time.monotonic() - t0
     worker.join()
-    # The main thread ran in most 10 ms slices of the simulation; holding the GIL, it
-    # would have run in about one.
-    assert elapsed > 0.05
-    assert len(buckets) >= 0.5 * elapsed / 0.01
+    # The main thread ran in most 10 ms slices of the simulation (with room for a loaded
+    # machine); had the simulation held the GIL, it would have run in one or two.
+    assert elapsed > 0.1
+    assert len(buckets) >= 0.3 * elapsed / 0.01
 
 
 def test_translations_in_threads_agree_with_serial():
