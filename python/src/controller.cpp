@@ -49,9 +49,10 @@ struct PyController {
   }
 };
 
-/// The robot coordinates from (m, 2) or (2m,) numbers; ValueError otherwise.
+}  // namespace
+
 Eigen::VectorXd positions_of(const py::handle& x, std::size_t robots, const char* what,
-                             bool* pairs = nullptr) {
+                             bool* pairs) {
   using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
   Array a;
   try {
@@ -79,6 +80,8 @@ Eigen::VectorXd positions_of(const py::handle& x, std::size_t robots, const char
   if (pairs) *pairs = two;
   return Eigen::Map<const Eigen::VectorXd>(a.data(), static_cast<Eigen::Index>(2 * robots));
 }
+
+namespace {
 
 py::array_t<double> array_of(const Eigen::VectorXd& v, std::size_t robots, bool pairs) {
   py::array_t<double> a =

@@ -55,25 +55,8 @@ py::array_t<double> column(const PyRun& r,
 }
 
 std::vector<double> start_of(const py::object& start, std::size_t robots) {
-  py::array_t<double, py::array::c_style | py::array::forcecast> a;
-  try {
-    a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(start);
-  } catch (const py::error_already_set&) {
-    throw py::value_error("start: expected an array of numbers");
-  }
-  if (!a) throw py::value_error("start: expected an array of numbers");
-  const bool flat = a.ndim() == 1 && static_cast<std::size_t>(a.shape(0)) == 2 * robots;
-  const bool pairs =
-      a.ndim() == 2 && static_cast<std::size_t>(a.shape(0)) == robots && a.shape(1) == 2;
-  if (!flat && !pairs) {
-    std::string shape;
-    for (py::ssize_t i = 0; i < a.ndim(); ++i)
-      shape += (i ? ", " : "") + std::to_string(a.shape(i));
-    throw py::value_error("start: expected shape (" + std::to_string(robots) + ", 2) or (" +
-                          std::to_string(2 * robots) + ",), got (" + shape +
-                          (a.ndim() == 1 ? ",)" : ")"));
-  }
-  return std::vector<double>(a.data(), a.data() + a.size());
+  const Eigen::VectorXd v = positions_of(start, robots, "start");
+  return std::vector<double>(v.data(), v.data() + v.size());
 }
 
 std::shared_ptr<PyRun> run_task(const std::shared_ptr<PyTask>& task, bool lookahead,

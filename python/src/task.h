@@ -42,6 +42,11 @@ pipeline::CompileOptions compile_options(const std::string& mode, const std::str
 runtime::Bits bits_of(const py::handle& v, const std::vector<std::string>& names, const char* what);
 std::vector<std::string> names_of(runtime::Bits bits, const std::vector<std::string>& names);
 
+/// Robot coordinates from numbers of shape (m, 2) or (2m,) (`pairs`: it was (m, 2));
+/// ValueError naming `what` for another shape or a non-numeric dtype.
+Eigen::VectorXd positions_of(const py::handle& x, std::size_t robots, const char* what,
+                             bool* pairs = nullptr);
+
 /// One Δ step as Python sees it.
 struct PyStep {
   std::uint32_t next_id = 0;

@@ -120,7 +120,8 @@ def test_run_options(paper_spec):
     (np.zeros((3, 2)), r"expected shape \(4, 2\) or \(8,\), got \(3, 2\)"),
     (np.zeros(7), r"expected shape \(4, 2\) or \(8,\), got \(7,\)"),
     (np.zeros((4, 2, 1)), r"got \(4, 2, 1\)"),
-    ("abc", "expected an array of numbers"),
+    ("abc", "start: expected numbers, got dtype <U3|expected an array of numbers"),
+    (np.zeros((4, 2), bool), "start: expected numbers, got dtype bool"),
 ])
 def test_bad_start(paper_spec, bad, message):
     with pytest.raises(ValueError, match=message):

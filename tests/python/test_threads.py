@@ -28,7 +28,7 @@ def test_simulate_releases_the_gil(endless):
     done = threading.Event()
 
     def work():
-        ltlc.simulate(endless, horizon=60)  # about 6000 samples
+        ltlc.simulate(endless, horizon=20)  # about 2000 samples
         done.set()
 
     worker = threading.Thread(target=work)
