@@ -31,6 +31,7 @@ def test_paper_end_to_end(paper_spec, paper_run, paper_cli):
     assert run.summary["converged"] and run.summary["time_to_converge"] == pytest.approx(21.53)
     assert [(x["from"], x["to"]) for x in run.transitions] == [("A", "B")]
     assert run.transitions[0]["t"] == run.summary["transitions"][0]["t"]
+    assert run._repr_svg_() == run.figure_svg()  # a notebook shows the snapshots
 
 
 def test_summary_text_matches_cli(paper_run, tmp_path):
