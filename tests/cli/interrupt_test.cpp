@@ -74,12 +74,11 @@ std::vector<std::string> hidden_files(const fs::path& dir) {
 
 // A formula whose tableau takes many seconds (kr-n with n = 6).
 std::string slow_formula() {
-  std::ifstream in(std::string(LTLC_SHARED_DIR) + "/bench/formulas/fam_kr-n.ltl");
+  std::ifstream in(std::string(LTLC_SOURCE_DIR) + "/bench/formulas/fam_kr-n.ltl");
   std::string line;
   for (int i = 0; i < 6 && std::getline(in, line);) ++i;
   if (!line.empty()) return line;
-  // The shared benchmark is not part of the repository: a formula of the
-  // same family, written out.
+  // Unreadable benchmark file: a slow formula written out.
   return "F(a1 & F(a2 & F(a3 & F(a4 & F(a5 & F(a6 & F(a7 & F a8))))))) & "
          "F(b1 & F(b2 & F(b3 & F(b4 & F(b5 & F(b6 & F(b7 & F b8))))))) & "
          "F(c1 & F(c2 & F(c3 & F(c4 & F(c5 & F(c6 & F(c7 & F c8)))))))";
