@@ -112,6 +112,8 @@ LTLC_DIAGNOSTIC(robots_overlap, "robots-overlap", Error, "docs/cli.md#spec-seman
                 "two robots overlap at their starts or at their goals")
 LTLC_DIAGNOSTIC(invalid_radius, "invalid-radius", Error, "docs/cli.md#spec-semantics", Golden,
                 "a robot or workspace radius that is not positive")
+LTLC_DIAGNOSTIC(assume_global, "assume-global", Error, "docs/cli.md#spec-semantics", Golden,
+                "an assumption about the global predicate, which always holds")
 LTLC_DIAGNOSTIC(invalid_parameter, "invalid-parameter", Error, "docs/cli.md#spec-semantics",
                 Golden, "a parameter outside its range")
 
@@ -215,6 +217,20 @@ LTLC_DIAGNOSTIC(state_unreachable, "state-unreachable", Warning,
 LTLC_DIAGNOSTIC(state_unreachable_under_delta, "state-unreachable-under-delta", Warning,
                 "docs/cli.md#compile-and-simulate", Golden,
                 "a kept state is never entered when Δ drives")
+LTLC_DIAGNOSTIC(delta_non_accepting_cycle, "delta-non-accepting-cycle", Warning,
+                "docs/cli.md#compile-and-simulate", Golden,
+                "paper mode: Δ can run forever without an acceptance set")
+LTLC_DIAGNOSTIC(assumptions_ignored, "assumptions-ignored", Warning,
+                "docs/cli.md#compile-and-simulate", Golden,
+                "paper mode does not use the spec's assumptions")
+LTLC_DIAGNOSTIC(assume_no_deterministic_automaton, "assume-no-deterministic-automaton", Error,
+                "docs/cli.md#compile-and-simulate", Golden,
+                "an assumption conjunct without a deterministic automaton")
+LTLC_DIAGNOSTIC(assume_unknown_predicate, "assume-unknown-predicate", Error,
+                "docs/cli.md#compile-and-simulate", UnitTest,
+                "an assumption (given to the library) over a proposition the task lacks")
+LTLC_DIAGNOSTIC(assume_too_large, "assume-too-large", Error, "docs/cli.md#compile-and-simulate",
+                Unreachable, "an assumption conjunct needs more automaton states than allowed")
 
 // ---- docs/cli.md, "Code generation"
 LTLC_DIAGNOSTIC(codegen_bad_namespace, "codegen-bad-namespace", Error,

@@ -78,6 +78,10 @@ const std::vector<ParamInfo>& table() {
                  "absolute tolerance of the adaptive integrator", &S::atol),
       simulation("goal_tolerance", "goal_tolerance", D::Positive, "goal tolerance",
                  "a robot is at its goal within this distance", &S::goal_tolerance),
+      simulation("min_dwell", "min_dwell", D::NonNegative, "minimum dwell time",
+                 "a controller vector, once applied, stays at least this long while it still "
+                 "makes progress (seconds; 0: none; at most the horizon)",
+                 &S::min_dwell),
       simulation("observation_noise", "observation_noise", D::NonNegative, "observation noise",
                  "σ of the Gaussian noise added to each robot coordinate the observers read "
                  "(docs/sweep.md)",

@@ -36,7 +36,7 @@ enum class ParamDomain : std::uint8_t {
   Positive,     ///< a finite number > 0
   AtLeastOne,   ///< a finite number >= 1
   Finite,       ///< any finite number
-  NonNegative,  ///< a finite number >= 0
+  NonNegative,  ///< a finite number >= 0 (0: the feature is off)
   Integer,      ///< an integer in [0, 2^53] (a seed)
   Navigation,   ///< a navigation-function kind (NavigationKind)
 };

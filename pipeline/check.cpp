@@ -21,8 +21,10 @@ runtime::Bits bits_of(std::span<const bool> v) {
 }
 
 // Δ of the task, stepped the way the closed loop steps it (pipeline/closed_loop.cpp):
-// step(s, O, previous vector), then the lookahead of docs/errata.md E6 unless disabled.
-// The trace's `state` column holds the state names.
+// step(s, O, previous vector), then the lookahead of docs/errata.md E6 unless disabled,
+// with the task's minimum dwell (runtime::step_dwell; delta() is called once per sample,
+// in order, so the dwell counter follows the trace).  The trace's `state` column holds
+// the state names.
 class TaskDelta final : public verify::DeltaOracle {
  public:
   TaskDelta(const Task& task, bool lookahead) : task_(task), lookahead_(lookahead) {}
@@ -39,10 +41,10 @@ class TaskDelta final : public verify::DeltaOracle {
     const auto s = task_.delta.state_id(state);
     if (!s) return std::nullopt;
     const DeltaData::Tables t = task_.delta.tables();
-    last_ = runtime::step(t, *s, bits_of(obs), bits_of(previous));
+    last_ = runtime::step_dwell(t, task_.delta.dwell(), held_, *s, bits_of(obs), bits_of(previous),
+                                lookahead_);
     if (last_.status != runtime::StepStatus::Ok) return std::nullopt;
-    const runtime::Bits v =
-        lookahead_ ? runtime::apply_lookahead(t, last_, bits_of(obs)) : last_.controllers;
+    const runtime::Bits v = last_.controllers;
     std::vector<bool> out(task_.delta.controller_names.size());
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = (v >> i) & 1;
     return out;
@@ -58,6 +60,7 @@ class TaskDelta final : public verify::DeltaOracle {
  private:
   const Task& task_;
   bool lookahead_;
+  runtime::DwellState held_;
   runtime::StepResult last_{0, 0, 0, 0, runtime::StepStatus::InvalidState};
 };
 
@@ -153,6 +156,16 @@ CheckReport check(const CheckOptions& o, const spec::Spec* spec, const Task* tas
     t.name = "ltl";
     t.formula = spec->task;
     t.source = ltl::to_string(spec->task);
+    // The witness of a violation names the controllers separately from the
+    // observations (docs/check.md).
+    for (const spec::Predicate& pr : spec->predicates) {
+      if (pr.role == spec::Role::Controller)
+        t.controllers.push_back(pr.name);
+      else if (pr.role == spec::Role::Observation)
+        t.observations.push_back(pr.name);
+      else
+        t.globals.push_back(pr.name);
+    }
     cfg.temporal.push_back(std::move(t));
   }
   for (std::size_t i = 0; i < o.formulas.size(); ++i) {

@@ -31,7 +31,7 @@ struct CheckOptions {
   std::vector<std::string> formulas;  ///< LTL over the trace's predicate columns
   std::vector<std::string> automata;  ///< HOA files
   std::string format = "auto";        ///< auto (from the name), csv, jsonl, word
-  verify::Semantics semantics = verify::Semantics::Ltl3;
+  verify::Semantics semantics = verify::Semantics::Rv;
   bool stop_on_violation = false;
   std::size_t max_line_bytes = 1 << 20;
   std::size_t max_states = 100000;

@@ -17,8 +17,10 @@
 namespace ltlc::pipeline {
 
 struct CompileOptions {
-  synthesis::Mode mode = synthesis::Mode::Paper;
-  synthesis::Policy policy = synthesis::Policy::FewestFirst;
+  synthesis::Mode mode = synthesis::Mode::Game;
+  /// Δ's choice policy; unset: synthesis::default_policy (sticky in game mode on a task
+  /// with acceptance, else fewest-first).
+  std::optional<synthesis::Policy> policy;
   /// Analyse each linear controller's zero set first (pipeline/formation_checks.h);
   /// an inconsistent formation is an error.
   bool formation_checks = false;

@@ -31,6 +31,10 @@ DeltaData::Tables DeltaData::tables() const {
           initial_states.size(), all_controllers, policy == synthesis::Policy::Sticky};
 }
 
+DeltaData::Dwell DeltaData::dwell() const {
+  return {dwell_cells.data(), dwell_cubes.data(), dwell_samples};
+}
+
 std::optional<std::uint32_t> DeltaData::state_id(std::string_view name) const {
   for (std::size_t i = 0; i < state_names.size(); ++i) {
     if (state_names[i] == name) return static_cast<std::uint32_t>(i);
@@ -51,6 +55,9 @@ DeltaData delta_data(const synthesis::NonBlocking& nb, const synthesis::DeltaTab
   for (const auto& c : table.choices)
     d.choices.push_back({c.controllers, c.free, c.successor, c.edge});
   for (const auto& c : table.cubes) d.cubes.push_back({c.mask, c.value, c.successor, c.edge});
+  for (const auto& c : table.cells) d.dwell_cells.push_back({c.first_dwell, c.num_dwell});
+  for (const auto& c : table.dwell_cubes)
+    d.dwell_cubes.push_back({c.mask, c.value, c.successor, c.edge});
   for (synthesis::StateId s : nb.automaton.initial_states()) d.initial_states.push_back(s);
   return d;
 }
@@ -98,6 +105,8 @@ void set_continuous(Task& t, const spec::Spec& spec) {
   t.simulation.sampling_jitter = spec.sim.sampling_jitter;
   t.simulation.seed = static_cast<std::uint64_t>(spec.sim.seed);
   t.global_predicate = g.predicate;
+  t.delta.dwell_samples = static_cast<std::uint32_t>(
+      synthesis::dwell_samples_for(spec.sim.min_dwell, spec.sim.sampling_period));
   t.law = synthesis::law_data(spec, t.delta.observation_names, t.delta.controller_names);
 }
 

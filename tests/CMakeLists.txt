@@ -23,6 +23,10 @@ endfunction()
 foreach(stage IN ITEMS runtime frontend automata synthesis control verify pipeline cli codegen)
   add_subdirectory(${stage})
 endforeach()
+# The Python module's pytest suite (label python), with the module.
+if(LTLC_PYTHON)
+  add_subdirectory(python)
+endif()
 # tests/fuzz replay: the kept fuzzing inputs as regression tests (the
 # fuzzers themselves are built by the top level with LTLC_BUILD_FUZZERS).
 if(NOT LTLC_BUILD_FUZZERS)

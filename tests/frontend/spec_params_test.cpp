@@ -305,11 +305,11 @@ TEST(SpecParams, BadOverridesAreErrorsAndChangeNothing) {
       {"k1", "--set expects key=value, got 'k1'"},
       {"nosuch=1",
        "unknown parameter 'nosuch' (known: navigation, k, lambda, h, ds, k1, eps1, eps2, eps3, "
-       "T_s, horizon, rtol, atol, goal_tolerance, observation_noise, disturbance, "
+       "T_s, horizon, rtol, atol, goal_tolerance, min_dwell, observation_noise, disturbance, "
        "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>)"},
       {"moves.c=1",
        "unknown parameter 'moves.c' (known: navigation, k, lambda, h, ds, k1, eps1, "
-       "eps2, eps3, T_s, horizon, rtol, atol, goal_tolerance, observation_noise, disturbance, "
+       "eps2, eps3, T_s, horizon, rtol, atol, goal_tolerance, min_dwell, observation_noise, disturbance, "
        "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>)"},
       {"disturbance=-0.1", "disturbance must not be negative, got -0.1"},
       {"seed=1.5", "seed must be an integer in [0, 2^53], got 1.5"},

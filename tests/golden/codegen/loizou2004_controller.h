@@ -28,7 +28,8 @@
 //
 // Contents (see ltlc's docs/codegen.md, docs/control.md and docs/navigation.md):
 //   1. bits         pack_bits / unpack_bits / popcount
-//   2. Δ            step, apply_lookahead, choose_initial, supervise over explicit tables
+//   2. Δ            step, apply_lookahead, choose_initial, supervise (with a minimum dwell)
+//                   over explicit tables
 //   3. scalars      sat, switch_ramp, log_add_exp, softplus, saturate
 //   4. blending     c1, c2±, the guarded c2+·c3 (docs/errata.md E11), β, u = −k1∇φ + β·u2
 //   5. fading       the corrected eq. (6) (docs/errata.md E12) and the Fader state machine
@@ -269,6 +270,95 @@ constexpr StepResult supervise(const Tables& t, SupervisorState& s, Bits observa
   StepResult r = step(t, s.state, observations, s.controllers);
   if (r.status != StepStatus::Ok) return r;
   if (lookahead) r.controllers = apply_lookahead(t, r, observations);
+  s.state = r.next;
+  s.controllers = r.controllers;
+  return r;
+}
+
+/// Minimum dwell (ltlc's docs/synthesis.md, "Minimum dwell"): per cell of Δ (indexed as
+/// Tables::cells), the enabled edges that are not Δ's own but lead to a state of no worse
+/// rank, as controller cubes (DwellSpan {first, num} into `cubes`).  A vector applied for
+/// fewer than `samples` samples is kept while it enables one of Δ's edges (Tables::cubes)
+/// or one of these; otherwise Δ switches as step() says.
+template <class Index>
+struct DwellSpan {
+  Index first;
+  Index num;
+};
+template <class Span, class Cube>
+struct DwellTables {
+  const Span* cells;  ///< nullptr: no dwell cubes (then only Δ's own edges keep a vector)
+  const Cube* cubes;
+  std::uint32_t samples;  ///< 0 or 1: no minimum dwell
+};
+
+/// Samples since the applied vector last changed (0 before the first step).
+struct DwellState {
+  std::uint32_t held = 0;
+};
+
+namespace detail {
+template <class Tables, class Cube>
+constexpr bool keep_by_cubes(const Tables& t, const Cube* cubes, std::size_t first, std::size_t num,
+                             Bits current_vector, StepResult& out) noexcept {
+  for (std::size_t i = 0; i < num; ++i) {
+    const auto& k = cubes[first + i];
+    if ((current_vector & k.mask) == k.value) {
+      out = {detail::successor_of(k, 0), current_vector & t.all_controllers,
+             t.all_controllers & ~static_cast<Bits>(k.mask), static_cast<std::uint32_t>(k.edge),
+             StepStatus::Ok};
+      return true;
+    }
+  }
+  return false;
+}
+}  // namespace detail
+
+/// Δ in state `current` with the minimum dwell: while the applied vector is young
+/// (d.held < dw.samples) it is kept if it enables one of Δ's edges or a dwell edge (no
+/// lookahead then: nothing is switched); otherwise step() and, with `lookahead`,
+/// apply_lookahead.  Updates `d`.
+template <class Tables, class Dwell>
+constexpr StepResult step_dwell(const Tables& t, const Dwell& dw, DwellState& d,
+                                std::uint32_t current, Bits observations, Bits current_vector,
+                                bool lookahead) noexcept {
+  StepResult r{current, current_vector, 0u, 0u, StepStatus::InvalidState};
+  bool kept = false;
+  if (d.held > 0u && d.held < dw.samples && current < t.num_states) {
+    const auto& row = t.rows[current];
+    const std::size_t ci =
+        static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads);
+    const auto& c = t.cells[ci];
+    if (c.num_choices != 0u) {
+      kept = detail::keep_by_cubes(t, t.cubes, static_cast<std::size_t>(c.first_cube),
+                                   static_cast<std::size_t>(c.num_cubes), current_vector, r);
+      if (!kept && dw.cells != nullptr) {
+        kept = detail::keep_by_cubes(t, dw.cubes, static_cast<std::size_t>(dw.cells[ci].first),
+                                     static_cast<std::size_t>(dw.cells[ci].num), current_vector, r);
+      }
+    }
+  }
+  if (!kept) {
+    r = step(t, current, observations, current_vector);
+    if (r.status != StepStatus::Ok) return r;
+    if (lookahead) r.controllers = apply_lookahead(t, r, observations);
+  }
+  d.held = d.held > 0u && r.controllers == current_vector ? d.held + 1u : 1u;
+  return r;
+}
+
+/// supervise() with the minimum dwell of `dw` (step_dwell instead of step).
+template <class Tables, class Dwell>
+constexpr StepResult supervise(const Tables& t, const Dwell& dw, SupervisorState& s, DwellState& d,
+                               Bits observations, bool lookahead) noexcept {
+  if (!s.started) {
+    const InitialChoice init = choose_initial(t, observations);
+    if (!init.found) return {s.state, s.controllers, 0u, 0u, StepStatus::NoActivatableLabel};
+    s.state = init.state;
+    s.started = true;
+  }
+  StepResult r = step_dwell(t, dw, d, s.state, observations, s.controllers, lookahead);
+  if (r.status != StepStatus::Ok) return r;
   s.state = r.next;
   s.controllers = r.controllers;
   return r;
