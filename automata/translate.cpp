@@ -655,8 +655,14 @@ class ContainmentOracle {
 
 namespace {
 
-// Formulas up to this size are translated from every rewriting variant.
+// Formulas up to this size are translated from every rewriting variant,
+// unless the first variant's TGBA has more than kMaxVariantStates states:
+// the variants differ on small automata (on the 500 random formulas of
+// bench/formulas/random.ltl, whose automata have at most 55 states), never
+// on the parametrised families, where each costs as much as the first
+// (fam_and-f n = 8: 2.7 s per variant).
 constexpr std::size_t kMaxVariantSize = 60;
+constexpr std::size_t kMaxVariantStates = 128;
 
 struct TgbaCandidate {
   std::optional<Automaton> aut;
@@ -772,6 +778,8 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     }
     std::optional<TgbaCandidate> best;
     for (const Variant& v : candidates) {
+      if (best && best->error == TableauError::None && best->aut->num_states() > kMaxVariantStates)
+        break;
       TgbaCandidate c = build_tgba(f, v.prepared, dict, opt, v.backward_pruning);
       if (c.error != TableauError::None) {
         if (!best) best = std::move(c);

@@ -39,7 +39,7 @@ namespace ltlc::automata {
 
 enum class Determinism : std::uint8_t {
   /// Safety and obligation formulas (syntactic classes) get their minimal
-  /// deterministic automaton; others get the simplified TGBA (DESIGN.md 4).
+  /// deterministic automaton; others get the simplified TGBA (docs/design.md decision 4).
   Auto,
   /// As Auto, and additionally: the WDBA construction is tried for every
   /// formula; if the result is not deterministic, the status is

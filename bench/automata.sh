@@ -1,13 +1,21 @@
 #!/usr/bin/env bash
-# Automata benchmark (not part of CI): ltlc translate vs spin -f vs lbt on
-# bench/formulas/*.ltl (bench/formulas/README.md), side by side in one run.  Writes the table
-# into docs/benchmarks.md (automata section) and per-formula numbers into
+# Automata benchmark (not part of CI): ltlc translate side by side, in one
+# run, with whichever of Spot's ltl2tgba, LTL2BA, spin and lbt are on PATH,
+# on bench/formulas/*.ltl (bench/formulas/README.md says where each set
+# comes from), then the start-up of each tool on small formulas.  Writes the
+# automata section of docs/benchmarks.md and per-formula numbers into
 # bench/results/automata.csv.
 #
 #   bench/automata.sh [--ltlc PATH] [--repeat N] [--timeout SECONDS]
+#                     [--tools ltlc,ltlc_ba,spot,ltl2ba,spin,lbt] [--startup-runs N] [--ltlcross]
 #
-# Installs spin and lbt from Debian when missing, and builds a Release ltlc
-# (build/release, target ltlc only) unless --ltlc is given.
+# --ltlcross (with Spot on PATH) also runs ltlcross with ltl2tgba and ltlc as
+# its two translators on every formula and records its verdict.
+#
+# spin and lbt are Debian packages (apt-get install spin lbt); Spot and
+# LTL2BA are not, and are used when their executables (ltl2tgba, ltl2ba)
+# are on PATH.  Builds a Release ltlc (build/release, target ltlc only)
+# unless --ltlc is given.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -19,13 +27,6 @@ while [ $# -gt 0 ]; do
     *) args+=("$1"); shift ;;
   esac
 done
-missing=()
-command -v spin >/dev/null || missing+=(spin)
-command -v lbt >/dev/null || missing+=(lbt)
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "installing ${missing[*]} (Debian packages)" >&2
-  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
-fi
 if [ -z "$ltlc" ]; then
   ltlc="$root/build/release/cli/ltlc"
   cmake --preset release >/dev/null
@@ -34,4 +35,4 @@ fi
 formulas="${LTLC_BENCH_FORMULAS:-$root/bench/formulas}"
 exec python3 "$root/bench/automata_bench.py" --ltlc "$ltlc" --formulas "$formulas" \
   --doc "$root/docs/benchmarks.md" --csv "$root/bench/results/automata.csv" \
-  --command "bench/automata.sh" "${args[@]+"${args[@]}"}"
+  --command "bench/automata.sh${args[*]+ ${args[*]}}" "${args[@]+"${args[@]}"}"

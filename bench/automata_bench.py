@@ -1,15 +1,24 @@
 #!/usr/bin/env python3
-"""Automata benchmark: ltlc vs spin -f vs lbt on the formula families.
+"""Automata benchmark: ltlc vs Spot, LTL2BA, spin -f and lbt on the formula sets.
 
 Run through bench/automata.sh (which installs spin and lbt and builds ltlc).
-For every formula of FORMULA_DIR/*.ltl, in one run and side by side:
+For every formula of FORMULA_DIR/*.ltl, in one run and side by side, with
+each of these tools that is on PATH (--tools selects some):
 
   * ltlc translate --stats --json        (transition-based generalized Büchi)
   * ltlc translate --ba --stats --json   (state-based Büchi, as spin's)
+  * Spot's ltl2tgba (its default: a small transition-based generalized
+    Büchi automaton, the same kind as ltlc's default; states and edges from
+    --stats)
+  * LTL2BA -f  (never claim, from `ltlc parse --syntax spin`)
   * spin -f  (never claim; states = labels, edges = `-> goto` options + `skip`)
   * lbt      (LBT input from `ltlc parse --syntax lbt`, propositions renamed
               p0, p1, ... because lbt only reads such names; states and
               transitions counted from its output)
+
+Then the start-up: each tool on `p`, `GFa` and the paper's formula
+(FORMULA_DIR/paper.ltl, first line), --startup-runs processes each, median
+wall time and peak resident memory.
 
 Every tool is timed the same way: wall-clock time of the whole process
 (start-up included), best of --repeat runs; ltlc's own translation time is
@@ -21,6 +30,9 @@ per-formula numbers into bench/results/automata.csv.
 
 import argparse
 import csv
+import shlex
+import shutil
+import statistics
 import glob
 import json
 import os
@@ -105,6 +117,41 @@ def count_never_claim(text):
     return states, edges
 
 
+def spot_stats(formula, timeout):
+    p, dt, err = run(["ltl2tgba", "--stats=%s %e", "-f", formula], timeout=timeout)
+    if err or p.returncode != 0:
+        return None
+    s, e = p.stdout.split()
+    return {"states": int(s), "edges": int(e), "wall_ms": dt}
+
+
+def ltl2ba_stats(formula_spin, timeout):
+    p, dt, err = run(["ltl2ba", "-f", formula_spin], timeout=timeout)
+    if err or p.returncode != 0 or "never" not in p.stdout:
+        return None
+    s, e = count_never_claim(p.stdout)
+    return {"states": s, "edges": e, "wall_ms": dt}
+
+
+def startup(cmd, runs):
+    """Median wall time (ms) of `runs` processes and their peak resident set
+    (MiB), the latter from GNU time (a child forked from Python reports
+    Python's own resident set as its peak)."""
+    walls = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        walls.append((time.perf_counter() - t0) * 1000.0)
+        if p.returncode != 0:
+            return None
+    rss = None
+    if os.path.exists("/usr/bin/time"):
+        p = subprocess.run(["/usr/bin/time", "-f", "%M"] + cmd, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.PIPE, text=True)
+        rss = int(p.stderr.strip().splitlines()[-1]) / 1024.0
+    return statistics.median(walls), rss
+
+
 def spin_stats(formula_spin, timeout):
     p, dt, err = run(["spin", "-f", formula_spin], timeout=timeout)
     if err or p.returncode != 0 or "never" not in p.stdout:
@@ -166,7 +213,16 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--max-states", type=int, default=100000)
     ap.add_argument("--command", default="bench/automata.sh")
+    ap.add_argument("--tools", default="ltlc,ltlc_ba,spot,ltl2ba,spin,lbt",
+                    help="comma-separated subset of ltlc,ltlc_ba,spot,ltl2ba,spin,lbt")
+    ap.add_argument("--startup-runs", type=int, default=20)
+    ap.add_argument("--ltlcross", action="store_true",
+                    help="also run Spot's ltlcross on every formula with ltl2tgba and ltlc")
     args = ap.parse_args()
+    executable = {"spot": "ltl2tgba", "ltl2ba": "ltl2ba", "spin": "spin", "lbt": "lbt"}
+    tools = [t for t in args.tools.split(",")
+             if t in ("ltlc", "ltlc_ba") or (t in executable and shutil.which(executable[t]))]
+    base = "spot" if "spot" in tools else ("spin" if "spin" in tools else None)
 
     rows = []
     for path in sorted(glob.glob(os.path.join(args.formulas, "*.ltl"))):
@@ -175,22 +231,23 @@ def main():
             formulas = [l.strip() for l in fh if l.strip() and not l.lstrip().startswith("#")]
         for k, f in enumerate(formulas, 1):
             r = {"family": family, "index": k, "formula": f}
-            r["ltlc"] = best_of(args.repeat, lambda: ltlc_stats(args.ltlc, f, [], args.timeout,
-                                                                 args.max_states))
-            r["ltlc_ba"] = best_of(args.repeat, lambda: ltlc_stats(args.ltlc, f, ["--ba"],
-                                                                    args.timeout, args.max_states))
-            fs = ltlc_print(args.ltlc, f, "spin")
-            r["spin"] = best_of(args.repeat, lambda: spin_stats(fs, args.timeout)) if fs else None
-            fl = ltlc_print(args.ltlc, f, "lbt")
-            r["lbt"] = (best_of(args.repeat, lambda: lbt_stats(rename_for_lbt(fl), args.timeout))
-                        if fl else None)
+            fs = ltlc_print(args.ltlc, f, "spin") if {"spin", "ltl2ba"} & set(tools) else None
+            fl = ltlc_print(args.ltlc, f, "lbt") if "lbt" in tools else None
+            measure = {
+                "ltlc": lambda: ltlc_stats(args.ltlc, f, [], args.timeout, args.max_states),
+                "ltlc_ba": lambda: ltlc_stats(args.ltlc, f, ["--ba"], args.timeout,
+                                              args.max_states),
+                "spot": lambda: spot_stats(f, args.timeout),
+                "ltl2ba": lambda: ltl2ba_stats(fs, args.timeout) if fs else None,
+                "spin": lambda: spin_stats(fs, args.timeout) if fs else None,
+                "lbt": lambda: lbt_stats(rename_for_lbt(fl), args.timeout) if fl else None,
+            }
+            for t in tools:
+                r[t] = best_of(args.repeat, measure[t])
             rows.append(r)
-            print("%-16s %2d  ltlc=%s ba=%s spin=%s lbt=%s" % (
-                family, k,
-                *[("%d/%d" % (r[t]["states"], r[t]["edges"])) if r[t] else "n/a"
-                  for t in ("ltlc", "ltlc_ba", "spin", "lbt")]), file=sys.stderr)
-
-    tools = ["ltlc", "ltlc_ba", "spin", "lbt"]
+            print("%-16s %3d  %s" % (family, k, " ".join(
+                "%s=%s" % (t, ("%d/%d" % (r[t]["states"], r[t]["edges"])) if r[t] else "n/a")
+                for t in tools)), file=sys.stderr)
     os.makedirs(os.path.dirname(args.csv), exist_ok=True)
     with open(args.csv, "w", newline="") as fh:
         w = csv.writer(fh)
@@ -221,18 +278,21 @@ def main():
         miss = "" if a["n"] == total else " (%d/%d)" % (a["n"], total)
         return "%d%s | %d | %.0f" % (a["states"], miss, a["edges"], a["wall_ms"])
 
-    out = [BEGIN, "", "## Automata: ltlc vs spin and lbt", "",
+    label = {"ltlc": "ltlc", "ltlc_ba": "ltlc --ba", "spot": "Spot ltl2tgba",
+             "ltl2ba": "LTL2BA", "spin": "spin", "lbt": "lbt"}
+    out = [BEGIN, "", "## Automata: ltlc and other translators", "",
+           "Tools: " + ", ".join(label[t] for t in tools) + ".  "
            "Measured by `%s` (one run, all tools side by side; wall-clock time of each process "
            "including start-up, best of %d (runs over 1 s are not repeated); timeout %gs per run).  `ltlc` is the default "
            "transition-based generalized Büchi output, `ltlc --ba` the state-based Büchi "
-           "automaton (the same kind as spin's never claims); lbt outputs generalized Büchi "
+           "automaton (the same kind as spin's and LTL2BA's never claims); Spot's `ltl2tgba` "
+           "default is a transition-based generalized Büchi automaton; lbt outputs generalized Büchi "
            "automata with state acceptance.  Sums per family over the formulas a tool "
            "handled; `(k/n)` marks families where a tool failed on some formulas (Debian's spin "
            "has no `X`; timeouts).  Per-formula numbers: `bench/results/automata.csv`."
            % (args.command, args.repeat, args.timeout), "",
-           "| family | n | ltlc states | edges | ms | ltlc --ba states | edges | ms "
-           "| spin states | edges | ms | lbt states | edges | ms |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| family | n | " + " | ".join("%s states | edges | ms" % label[t] for t in tools) + " |",
+           "|---|---|" + "---|---|---|" * len(tools)]
     for fam in families:
         rs = [r for r in rows if r["family"] == fam]
         out.append("| %s | %d | %s |" % (fam, len(rs), " | ".join(cell(agg(rs, t), len(rs))
@@ -241,55 +301,128 @@ def main():
                                                                   for t in tools)))
     out.append("")
 
-    # Ratios against spin on the formulas both handled.
-    def ratio(tool):
-        both = [r for r in rows if r[tool] and r["spin"]]
+    # Ratios against the base tool (Spot if present, else spin) on the
+    # formulas both handled, over the formula lists and random formulas
+    # and over the parametrised families separately, then over all.
+    def ratio(tool, rs):
+        both = [r for r in rs if r.get(tool) and r.get(base)]
         if not both:
             return None
-        s = sum(r[tool]["states"] for r in both) / max(1, sum(r["spin"]["states"] for r in both))
-        e = sum(r[tool]["edges"] for r in both) / max(1, sum(r["spin"]["edges"] for r in both))
-        t = sum(r[tool]["wall_ms"] for r in both) / max(1e-9, sum(r["spin"]["wall_ms"] for r in both))
-        worse = [r for r in both if r[tool]["states"] > r["spin"]["states"]]
-        return len(both), s, e, t, worse
+        s = sum(r[tool]["states"] for r in both) / max(1, sum(r[base]["states"] for r in both))
+        e = sum(r[tool]["edges"] for r in both) / max(1, sum(r[base]["edges"] for r in both))
+        t = sum(r[tool]["wall_ms"] for r in both) / max(1e-9, sum(r[base]["wall_ms"] for r in both))
+        med = statistics.median(r[tool]["wall_ms"] for r in both)
+        worse = [r for r in both if r[tool]["states"] > r[base]["states"]]
+        return len(both), s, e, t, med, worse
 
-    out.append("Ratios against spin, on the formulas both tools translated:")
-    out.append("")
-    out.append("| tool | formulas | states / spin | edges / spin | time / spin "
-               "| formulas with more states than spin |")
-    out.append("|---|---|---|---|---|---|")
+    groups = [("random formulas", [r for r in rows if r["family"] == "random"]),
+              ("formula lists", [r for r in rows if r["family"] in ("dac", "eh", "sb", "paper")]),
+              ("parametrised families", [r for r in rows if r["family"].startswith("fam_")]),
+              ("all", rows)]
     worse_lists = {}
-    for t in ("ltlc", "ltlc_ba", "lbt"):
-        q = ratio(t)
-        if q is None:
-            continue
-        n, s, e, tm, worse = q
-        worse_lists[t] = worse
-        out.append("| %s | %d | %.2f | %.2f | %.2f | %d |" % (
-            t.replace("_ba", " --ba"), n, s, e, tm, len(worse)))
-    out.append("")
-    lb = [r for r in rows if r["ltlc_ba"] and r["lbt"]]
-    lbt_worse = [r for r in lb if r["ltlc_ba"]["states"] > r["lbt"]["states"]]
-    out.append("ltlc --ba has more states than lbt on %d of %d formulas both translated."
-               % (len(lbt_worse), len(lb)))
+    if base:
+        out.append("Against %s, on the formulas both tools translated (`≤ %s`: formulas "
+                   "with no more states; time: sum of whole-process times, and the median):"
+                   % (label[base], label[base]))
+        out.append("")
+        out.append("| formulas | tool | n | states / %s | edges / %s | ≤ %s | time / %s "
+                   "| median ms | median ms of %s |" % ((label[base],) * 5))
+        out.append("|---|---|---|---|---|---|---|---|---|")
+        for gname, rs in groups:
+            for t in tools:
+                if t == base:
+                    continue
+                q = ratio(t, rs)
+                if q is None:
+                    continue
+                n, s_, e, tm, med, worse = q
+                if gname == "all":
+                    worse_lists[t] = worse
+                bmed = statistics.median(r[base]["wall_ms"] for r in rs
+                                         if r.get(t) and r.get(base))
+                out.append("| %s | %s | %d | %.3f | %.3f | %.1f %% | %.2f | %.1f | %.1f |" % (
+                    gname, label[t], n, s_, e, 100.0 * (n - len(worse)) / n, tm, med, bmed))
+        out.append("")
+    if "ltlc_ba" in tools and "lbt" in tools:
+        lb = [r for r in rows if r["ltlc_ba"] and r["lbt"]]
+        lbt_worse = [r for r in lb if r["ltlc_ba"]["states"] > r["lbt"]["states"]]
+        out.append("ltlc --ba has more states than lbt on %d of %d formulas both translated."
+                   % (len(lbt_worse), len(lb)))
+    if "ltl2ba" in tools:
+        for t in ("ltlc", "ltlc_ba"):
+            if t not in tools:
+                continue
+            lb = [r for r in rows if r[t] and r["ltl2ba"]]
+            w = [r for r in lb if r[t]["states"] > r["ltl2ba"]["states"]]
+            out.append("%s has more states than LTL2BA on %d of %d formulas both translated "
+                       "(%d against %d states in total)." % (
+                           label[t], len(w), len(lb), sum(r[t]["states"] for r in lb),
+                           sum(r["ltl2ba"]["states"] for r in lb)))
     internal = [r["ltlc"]["internal_ms"] for r in rows if r["ltlc"] and r["ltlc"]["internal_ms"]]
     out.append("ltlc's own translation time (without process start-up) over all formulas: "
                "%.1f ms." % sum(internal))
     out.append("")
-    worst = sorted(worse_lists.get("ltlc_ba", []),
-                   key=lambda r: r["ltlc_ba"]["states"] - r["spin"]["states"], reverse=True)[:10]
+    worst_tool = "ltlc" if base == "spot" else "ltlc_ba"
+    worst = sorted(worse_lists.get(worst_tool, []),
+                   key=lambda r: r[worst_tool]["states"] - r[base]["states"], reverse=True)[:10]
     if worst:
-        out.append("Formulas where `ltlc --ba` has more states than spin (largest gaps first):")
+        out.append("Formulas where `%s` has more states than %s (largest gaps first):"
+                   % (label[worst_tool], label[base]))
         out.append("")
-        out.append("| family | formula | ltlc --ba | spin |")
+        out.append("| family | formula | %s | %s |" % (label[worst_tool], label[base]))
         out.append("|---|---|---|---|")
         for r in worst:
             out.append("| %s | `%s` | %d | %d |" % (r["family"], r["formula"].replace("|", "\\|"),
-                                                  r["ltlc_ba"]["states"], r["spin"]["states"]))
+                                                  r[worst_tool]["states"], r[base]["states"]))
         out.append("")
     failed = [r for r in rows if not r["ltlc"]]
     if failed:
         out.append("ltlc failed or timed out on: " + ", ".join(
             "%s #%d" % (r["family"], r["index"]) for r in failed) + ".")
+        out.append("")
+    # Start-up: small formulas, whole processes.
+    paper = ""
+    paper_file = os.path.join(args.formulas, "paper.ltl")
+    if os.path.exists(paper_file):
+        with open(paper_file) as fh:
+            paper = next((l.strip() for l in fh if l.strip() and not l.startswith("#")), "")
+    small = [("p", "p"), ("GFa", "G F a")] + ([("paper", paper)] if paper else [])
+    cmds = {"ltlc": lambda f: [args.ltlc, "translate", "-f", f],
+            "spot": lambda f: ["ltl2tgba", "-f", f],
+            "ltl2ba": lambda f: ["ltl2ba", "-f", ltlc_print(args.ltlc, f, "spin")],
+            "spin": lambda f: ["spin", "-f", ltlc_print(args.ltlc, f, "spin")]}
+    st_tools = [t for t in ("ltlc", "spot", "ltl2ba", "spin") if t in tools]
+    if args.startup_runs > 0:
+        out.append("Start-up (%d processes per formula and tool, one tool after the other in one run; "
+                   "median wall time, largest peak resident set):" % args.startup_runs)
+        out.append("")
+        out.append("| formula | " + " | ".join("%s ms | MiB" % label[t] for t in st_tools) + " |")
+        out.append("|---|" + "---|---|" * len(st_tools))
+        for name, f in small:
+            cells = []
+            for t in st_tools:
+                m = startup(cmds[t](f), args.startup_runs)
+                cells.append("n/a | n/a" if m is None else "%.1f | %s" % (
+                    m[0], "n/a" if m[1] is None else "%.1f" % m[1]))
+            out.append("| %s | %s |" % (name if name != "paper" else "the paper's (`%s`)" % f,
+                                        " | ".join(cells)))
+        out.append("")
+    if args.ltlcross and shutil.which("ltlcross") and shutil.which("ltl2tgba"):
+        files = sorted(glob.glob(os.path.join(args.formulas, "*.ltl")))
+        cmd = ["ltlcross", "-T", "%d" % max(1, int(args.timeout))]
+        for f in files:
+            cmd += ["-F", f]
+        cmd += ["ltl2tgba -f %f >%O", shlex.quote(os.path.abspath(args.ltlc)) + " translate -f %f >%O"]
+        p = subprocess.run(cmd, capture_output=True, text=True, cwd="/tmp")
+        lines = (p.stdout + p.stderr).splitlines()
+        errors = [l for l in lines if l.strip().startswith("error:")]
+        timeouts = [l for l in lines if "timeout" in l.lower() and "Running" not in l]
+        last = next((l.strip() for l in reversed(lines) if l.strip()), "")
+        out.append("Spot's `ltlcross` with `ltl2tgba` and `ltlc translate` as the two "
+                   "translators, on every formula above and its negation (cross products, "
+                   "emptiness and complement checks; timeout %ds per run): exit status %d, "
+                   "%d error lines, %d timeout lines; its last line: \"%s\"."
+                   % (max(1, int(args.timeout)), p.returncode, len(errors), len(timeouts), last))
         out.append("")
     out.append(END)
     section = "\n".join(out) + "\n"
