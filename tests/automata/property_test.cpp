@@ -151,6 +151,23 @@ TEST(Property, DirectSimulationPreservesLanguage) {
     }
     if (::testing::Test::HasFailure()) break;
   }
+  // The sample above is small in Debug builds; look further (same seed
+  // stream) for a formula the simulation reduces below bisimulation, so the
+  // comparison is never vacuous, and check that one's language too.
+  for (int i = 0; reduced == 0 && i < 3000 && !::testing::Test::HasFailure(); ++i) {
+    const int num_aps = 1 + static_cast<int>(rng() % 3);
+    ltl::Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 14), num_aps);
+    SCOPED_TRACE("seed " + std::to_string(seed) + " formula: " + ltl::to_string(f));
+    auto dict = std::make_shared<PropDict>();
+    auto tab = translate_tableau(f, dict);
+    ASSERT_TRUE(tab.has_value());
+    Automaton pruned = prune(*tab);
+    Automaton sim = reduce_direct_simulation(pruned);
+    if (sim.num_states() >= merge_bisimilar(pruned).num_states()) continue;
+    ++reduced;
+    Automaton neg = must_translate(ltl::Formula::Not(f), dict, Determinism::Nondeterministic);
+    EXPECT_TRUE(is_empty(product(sim, neg)));
+  }
   RecordProperty("reduced_below_bisimulation", reduced);
   EXPECT_GT(reduced, 0);
 }
