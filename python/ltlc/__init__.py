@@ -234,9 +234,9 @@ TraceLike = Union[str, "os.PathLike[str]", Run, Mapping[str, Any]]
 def check(trace: TraceLike, *, spec: Optional[Spec] = None, task: Optional[Task] = None,
           formula: Union[None, str, Formula, Iterable[Union[str, Formula]]] = None,
           automata: Iterable[Union[str, "os.PathLike[str]"]] = (), format: str = "auto",
-          semantics: str = "ltl3", strict: bool = False, lookahead: bool = True,
+          semantics: str = "rv", strict: bool = False, lookahead: bool = True,
           physical: bool = True, delta: bool = True, observers: bool = True,
-          mode: str = "paper", policy: str = "fewest-first",
+          mode: str = "game", policy: str = "auto",
           stop_on_violation: bool = False) -> CheckResult:
     """Checks one trace as `ltlc check` does and returns the verdicts with witnesses.
 

@@ -223,7 +223,7 @@ class Task:
     def controller(self, start: Optional[Positions] = None, lookahead: bool = True) -> Controller: ...
     def save(self, folder: Union[str, os.PathLike[str]]) -> list[str]: ...
 
-def compile(spec: Spec, *, mode: str = "paper", policy: str = "fewest-first",
+def compile(spec: Spec, *, mode: str = "game", policy: str = "auto",
             formation_checks: bool = True) -> Task: ...
 
 class Run:
@@ -275,7 +275,7 @@ class Run:
     def save(self, folder: Union[str, os.PathLike[str]]) -> list[str]: ...
     def _repr_svg_(self) -> Optional[str]: ...
 
-def simulate(spec: Union[Spec, Task], *, mode: str = "paper", policy: str = "fewest-first",
+def simulate(spec: Union[Spec, Task], *, mode: str = "game", policy: str = "auto",
              lookahead: bool = True, horizon: Optional[float] = None,
              start: Optional[Positions] = None,
              overrides: Optional[Mapping[str, Union[float, int, str]]] = None,

@@ -301,7 +301,7 @@ void bind_run(py::module_& m) {
         }
         return run_task(task, lookahead, horizon, start, progress);
       },
-      py::arg("spec"), py::kw_only(), py::arg("mode") = "paper", py::arg("policy") = "fewest-first",
+      py::arg("spec"), py::kw_only(), py::arg("mode") = "game", py::arg("policy") = "auto",
       py::arg("lookahead") = true, py::arg("horizon") = py::none(), py::arg("start") = py::none(),
       py::arg("overrides") = py::none(), py::arg("progress") = py::none(),
       "Simulates the closed loop of a spec (compiled first, as `ltlc simulate`) or of a "

@@ -17,12 +17,14 @@ pipeline::CompileOptions compile_options(const std::string& mode, const std::str
     o.mode = synthesis::Mode::Game;
   else
     throw py::value_error("mode must be 'paper' or 'game', not '" + mode + "'");
-  if (policy == "fewest-first")
+  if (policy == "auto")
+    o.policy.reset();  // synthesis::default_policy, as the command line's --policy auto
+  else if (policy == "fewest-first")
     o.policy = synthesis::Policy::FewestFirst;
   else if (policy == "sticky")
     o.policy = synthesis::Policy::Sticky;
   else
-    throw py::value_error("policy must be 'fewest-first' or 'sticky', not '" + policy + "'");
+    throw py::value_error("policy must be 'auto', 'fewest-first' or 'sticky', not '" + policy + "'");
   o.formation_checks = formation_checks;
   return o;
 }
@@ -295,9 +297,9 @@ void bind_task(py::module_& m) {
          bool formation_checks) {
         return compile_spec(spec, compile_options(mode, policy, formation_checks));
       },
-      py::arg("spec"), py::kw_only(), py::arg("mode") = "paper", py::arg("policy") = "fewest-first",
+      py::arg("spec"), py::kw_only(), py::arg("mode") = "game", py::arg("policy") = "auto",
       py::arg("formation_checks") = true,
-      "Compiles a spec as `ltlc compile` (mode 'paper' or 'game', policy 'fewest-first' or "
+      "Compiles a spec as `ltlc compile` (mode 'game' or 'paper', policy 'auto', 'fewest-first' or "
       "'sticky', formation_checks as compile does): the automaton, the non-blocking "
       "sub-automaton, Δ. A task that must be refined is a result (task.realizable is False, "
       "task.explanation says why), not an exception; a failed translation raises "
