@@ -15,7 +15,7 @@ struct CheckCommandOptions {
   std::vector<std::string> automata;
   std::string spec;
   std::string format = "auto";
-  std::string semantics = "ltl3";
+  std::string semantics = "rvltl";
   bool json = false;
   std::string junit;
   bool strict = false;
@@ -50,7 +50,9 @@ int run(const CheckCommandOptions& o) {
   c.formulas = o.formulas;
   c.automata = o.automata;
   c.format = o.format;
-  c.semantics = o.semantics == "ltlf" ? verify::Semantics::Ltlf : verify::Semantics::Ltl3;
+  c.semantics = o.semantics == "ltlf"   ? verify::Semantics::Ltlf
+                : o.semantics == "ltl3" ? verify::Semantics::Ltl3
+                                        : verify::Semantics::Rv;
   c.stop_on_violation = o.stop_on_violation;
   c.max_line_bytes = o.max_line_bytes;
   c.max_states = o.max_states;
@@ -94,13 +96,15 @@ void add_check_command(CLI::App& app, int& exit_code) {
   sub->add_option("--format", opt->format, "Trace format (default: from the extension)")
       ->check(CLI::IsMember({"auto", "csv", "jsonl", "word"}))
       ->default_str("auto");
-  sub->add_option("--semantics", opt->semantics, "Finite-trace semantics: ltl3 (default) or ltlf")
-      ->check(CLI::IsMember({"ltl3", "ltlf"}))
-      ->default_str("ltl3");
+  sub->add_option("--semantics", opt->semantics,
+                  "Finite-trace semantics: rvltl (default: four-valued RV-LTL), ltl3 or ltlf")
+      ->check(CLI::IsMember({"rvltl", "ltl3", "ltlf"}))
+      ->default_str("rvltl");
   sub->add_flag("--json", opt->json, "JSON report on standard output");
   sub->add_option("--junit", opt->junit, "Also write a JUnit XML report to FILE")
       ->type_name("FILE");
-  sub->add_flag("--strict", opt->strict, "Inconclusive verdicts fail (exit 3, JUnit failure)");
+  sub->add_flag("--strict", opt->strict,
+                "Presumably violated and inconclusive verdicts fail (exit 3, JUnit failure)");
   sub->add_flag("--stop-on-violation", opt->stop_on_violation,
                 "Stop reading a trace at its first violation");
   sub->add_option("--radius", opt->radius,
@@ -131,11 +135,14 @@ void add_check_command(CLI::App& app, int& exit_code) {
   sub->add_option("--max-states", opt->max_states, "Upper bound on automaton states")
       ->default_str("100000");
   sub->footer(
-      "Verdicts (docs/check.md): violated at step i (sticky), satisfied (no continuation can\n"
-      "fail, or the exact verdict of a lasso word), inconclusive (pending obligations listed).\n"
-      "Exit status: 0 every property passes (inconclusive counts as a pass unless --strict),\n"
-      "1 some property is violated, 2 an error (bad trace, bad formula, usage),\n"
-      "3 with --strict: no violation but some property is inconclusive.");
+      "Verdicts (docs/check.md, RV-LTL): violated at step i (sticky), satisfied (no continuation\n"
+      "can fail, or the exact verdict of a lasso word), presumably satisfied / presumably\n"
+      "violated (undecided; the finite trace satisfies it / an eventuality is pending),\n"
+      "inconclusive (--semantics ltl3; pending obligations listed).\n"
+      "Exit status: 0 every property passes (presumably violated and inconclusive count as a\n"
+      "pass unless --strict), 1 some property is violated, 2 an error (bad trace, bad formula,\n"
+      "usage), 3 with --strict: no violation but some property is presumably violated or\n"
+      "inconclusive.");
   sub->callback([opt, &exit_code] { exit_code = run(*opt); });
 }
 

@@ -18,8 +18,8 @@ struct CodegenCommandOptions {
   std::string out_dir;
   std::string name_space;
   std::string scalar = "double";
-  std::string mode = "paper";
-  std::string policy = "fewest-first";
+  std::string mode = "game";
+  std::string policy = "auto";
   bool no_lookahead = false;
   bool selftest = false;
   bool json = false;
@@ -37,8 +37,8 @@ int run(const CodegenCommandOptions& o) {
   }
   if (o.mode != "paper" && o.mode != "game")
     diags.error("usage", {}, "--mode must be 'paper' or 'game'");
-  if (o.policy != "fewest-first" && o.policy != "sticky")
-    diags.error("usage", {}, "--policy must be 'fewest-first' or 'sticky'");
+  if (o.policy != "auto" && o.policy != "fewest-first" && o.policy != "sticky")
+    diags.error("usage", {}, "--policy must be 'auto', 'fewest-first' or 'sticky'");
   if (diags.has_errors()) return fail();
   auto file = read_source(o.file, diags);
   std::optional<spec::Spec> spec;
@@ -79,10 +79,10 @@ void add_codegen_command(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand(
       "codegen", "Generate a header-only C++17 controller (<stem>_controller.h) for a task");
   sub->add_option("spec", opt->file, "Input: the task spec (.ltlc; '-' for stdin)")->required();
-  sub->add_option("--mode", opt->mode, "Processing: non-blocking pruning, 'paper' or 'game'")
+  sub->add_option("--mode", opt->mode, "Processing: synthesis mode, 'game' (the GR(1) game) or 'paper'")
       ->capture_default_str();
   sub->add_option("--policy", opt->policy,
-                  "Processing: Δ choice policy, 'fewest-first' or 'sticky'")
+                  "Processing: Δ choice policy, 'auto', 'fewest-first' or 'sticky'")
       ->capture_default_str();
   sub->add_flag("--no-lookahead", opt->no_lookahead,
                 "Processing: free controllers stay off instead of taking the next state's values "

@@ -66,7 +66,7 @@ int run(const RunOptions& o) {
                                  (std::filesystem::path(o.out_dir) / "junit.xml").string());
 
   if (simulate == kExitError || verdict == kExitError) return kExitError;
-  if (verdict != kExitOk) return verdict;  // 1 violated, 3 inconclusive under --strict
+  if (verdict != kExitOk) return verdict;  // 1 violated, 3 presumably violated under --strict
   return simulate;                         // 1 if the robots did not converge
 }
 
@@ -81,7 +81,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("spec", opt->spec, "The task spec (.ltlc)")->required();
   sub->add_option("-o,--output", opt->out_dir, "Output directory (created if needed)")->required();
   add_stage_options(sub, opt->stage, true);
-  sub->add_flag("--strict", opt->strict, "Inconclusive verdicts fail the check (exit 3)");
+  sub->add_flag("--strict", opt->strict, "Presumably violated and inconclusive verdicts fail the check (exit 3)");
   sub->add_flag("-q,--quiet", opt->quiet, "No stage banners or progress");
   sub->footer(
       "Writes automaton.hoa, nonblocking.hoa, automaton.dot, delta.json, delta.md (compile),\n"
@@ -89,7 +89,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       "The spec's overrides, the mode, the policy and the lookahead apply to every stage.\n"
       "Exit status: 0 realizable, converged and every property holds; 1 the specification must\n"
       "be refined, a property is violated or the robots did not converge; 2 an error;\n"
-      "3 inconclusive under --strict.");
+      "3 presumably violated or inconclusive under --strict.");
   sub->callback([opt, &exit_code] { exit_code = run(*opt); });
 }
 

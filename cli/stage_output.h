@@ -21,8 +21,8 @@ namespace ltlc::cli {
 /// The options of the stages that compile a spec, the same in every subcommand:
 /// --mode, --policy, --set and (where Δ is stepped) --no-lookahead.
 struct StageOptions {
-  std::string mode = "paper";
-  std::string policy = "fewest-first";
+  std::string mode = "game";
+  std::string policy = "auto";
   std::vector<std::string> sets;
   bool no_lookahead = false;
 };
@@ -32,7 +32,7 @@ struct StageOptions {
 void add_stage_options(CLI::App* sub, StageOptions& o, bool lookahead,
                        const std::string& prefix = "");
 
-/// The compile options of `--mode paper|game` and `--policy fewest-first|sticky`.
+/// The compile options of `--mode game|paper` and `--policy auto|fewest-first|sticky`.
 pipeline::CompileOptions compile_options(const std::string& mode, const std::string& policy,
                                          bool formation_checks = false);
 pipeline::CompileOptions compile_options(const StageOptions& o, bool formation_checks = false);

@@ -84,10 +84,12 @@ ControlModel build_control_model(const Task& task, const RunOptions& options) {
 ClosedLoopRun simulate(const Task& task, const RunOptions& options) {
   ControlModel model = build_control_model(task, options);
   const DeltaData::Tables delta = task.delta.tables();
+  const DeltaData::Dwell dwell = task.delta.dwell();
   ClosedLoopRun run;
   // The supervisor: Δ stepped at every sample (paper Sec. III, Prop. 1).  The trace
   // records s_k, the state in which the letter P_k is read.
   runtime::SupervisorState state;
+  runtime::DwellState held;
   bool failed = false;
   auto supervisor = [&](std::uint32_t sample, const Eigen::VectorXd&,
                         control::ObservationBits obs64) -> control::SupervisorOutput {
@@ -109,7 +111,8 @@ ClosedLoopRun simulate(const Task& task, const RunOptions& options) {
     }
     if (failed) return {state.controllers, -1};
     const std::uint32_t s = state.state;
-    const runtime::StepResult r = runtime::supervise(delta, state, obs, options.lookahead);
+    const runtime::StepResult r =
+        runtime::supervise(delta, dwell, state, held, obs, options.lookahead);
     if (r.status != runtime::StepStatus::Ok) {
       failed = true;
       run.supervisor_error =

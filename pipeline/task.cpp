@@ -31,6 +31,10 @@ DeltaData::Tables DeltaData::tables() const {
           initial_states.size(), all_controllers, policy == synthesis::Policy::Sticky};
 }
 
+DeltaData::Dwell DeltaData::dwell() const {
+  return {dwell_cells.data(), dwell_cubes.data(), dwell_samples};
+}
+
 std::optional<std::uint32_t> DeltaData::state_id(std::string_view name) const {
   for (std::size_t i = 0; i < state_names.size(); ++i) {
     if (state_names[i] == name) return static_cast<std::uint32_t>(i);
@@ -51,6 +55,9 @@ DeltaData delta_data(const synthesis::NonBlocking& nb, const synthesis::DeltaTab
   for (const auto& c : table.choices)
     d.choices.push_back({c.controllers, c.free, c.successor, c.edge});
   for (const auto& c : table.cubes) d.cubes.push_back({c.mask, c.value, c.successor, c.edge});
+  for (const auto& c : table.cells) d.dwell_cells.push_back({c.first_dwell, c.num_dwell});
+  for (const auto& c : table.dwell_cubes)
+    d.dwell_cubes.push_back({c.mask, c.value, c.successor, c.edge});
   for (synthesis::StateId s : nb.automaton.initial_states()) d.initial_states.push_back(s);
   return d;
 }
@@ -91,6 +98,8 @@ Task make_task(const spec::Spec& spec, const synthesis::CompiledTask& compiled) 
   t.simulation.goal_tolerance = spec.sim.goal_tolerance;
   t.global_predicate = g.predicate;
   t.delta = delta_data(compiled.nb, compiled.table);
+  t.delta.dwell_samples = static_cast<std::uint32_t>(
+      synthesis::dwell_samples_for(spec.sim.min_dwell, spec.sim.sampling_period));
   t.law = synthesis::law_data(spec, t.delta.observation_names, t.delta.controller_names);
   for (const spec::Predicate& p : spec.predicates) {
     TraceColumn c{p.name, p.role, -1, -1};

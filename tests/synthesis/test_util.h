@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for the synthesis tests: the paper's automaton (errata E4) built by
+// Helpers for the synthesis tests: the paper's automaton (docs/errata.md E4) built by
 // hand, and random automata whose guards are kept as explicit DNFs so that
 // brute-force checks never touch a BDD.
 
@@ -16,7 +16,7 @@ using automata::ApRole;
 using automata::Automaton;
 using automata::PropDict;
 
-/// The reconstructed automaton of eq. (8), errata E4/E5: guards are the
+/// The reconstructed automaton of eq. (8), docs/errata.md E4/E5: guards are the
 /// successor states' labels, A's self-loop excludes p_d14, all states accept.
 inline Automaton paper_automaton() {
   auto d = std::make_shared<PropDict>();
