@@ -15,7 +15,8 @@ using ObserverNode = ltlc::runtime::ObserverNode;
 using ObserverRange = ltlc::runtime::ObserverRange;
 
 inline constexpr std::size_t kTableBytes =
-    sizeof(kRows) + sizeof(kCells) + sizeof(kChoices) + sizeof(kCubes) + sizeof(kInitialStates);
+    sizeof(kRows) + sizeof(kCells) + sizeof(kChoices) + sizeof(kCubes) + sizeof(kInitialStates) +
+    (kDwellSamples > 1u ? sizeof(kDwellCells) + sizeof(kDwellCubes) : 0u);
 
 /// Structural invariants of the tables, checked at compile time.
 constexpr bool tables_consistent() noexcept {
@@ -27,6 +28,12 @@ constexpr bool tables_consistent() noexcept {
   for (const Cell& c : kCells) {
     if (c.num_choices != 0u && c.first_choice + c.num_choices > kChoices.size()) return false;
     if (c.num_cubes != 0u && c.first_cube + c.num_cubes > kCubes.size()) return false;
+  }
+  if (kDwellSamples > 1u) {
+    if (kDwellCells.size() != kCells.size()) return false;
+    for (const DwellSpan& c : kDwellCells) {
+      if (c.num != 0u && c.first + c.num > kDwellCubes.size()) return false;
+    }
   }
   for (const Choice& c : kChoices) {
     if (c.next >= kNumStates && kChoices.size() > 1u) return false;
@@ -52,6 +59,9 @@ static_assert(tables_consistent(), "ltlc: inconsistent generated tables");
 inline constexpr ltlc::runtime::DeltaTables<Row, Cell, Choice, Cube, State> kDelta{
     kRows.data(),  kNumStates,           kCells.data(),      kChoices.data(), kCubes.data(),
     kInitialStates.data(), kNumInitialStates, kAllControllers, kStickyPolicy};
+/// The minimum dwell (ltlc's docs/synthesis.md, "Minimum dwell"; kDwellSamples 0: none).
+inline constexpr ltlc::runtime::DwellTables<DwellSpan, DwellCube> kDwell{
+    kDwellSamples > 1u ? kDwellCells.data() : nullptr, kDwellCubes.data(), kDwellSamples};
 
 struct StepResult {
   State next;          // the state after this sample
@@ -99,9 +109,13 @@ constexpr InitialState choose_initial(Bits observations) noexcept {
 class Controller {
  public:
   constexpr Controller() noexcept = default;
-  constexpr void reset() noexcept { s_ = ltlc::runtime::SupervisorState{}; }
+  constexpr void reset() noexcept {
+    s_ = ltlc::runtime::SupervisorState{};
+    d_ = ltlc::runtime::DwellState{};
+  }
   constexpr StepResult step(Bits observations) noexcept {
-    return to_step_result(ltlc::runtime::supervise(kDelta, s_, observations, kLookahead));
+    return to_step_result(
+        ltlc::runtime::supervise(kDelta, kDwell, s_, d_, observations, kLookahead));
   }
   constexpr State state() const noexcept { return static_cast<State>(s_.state); }
   constexpr Bits controllers() const noexcept { return s_.controllers; }
@@ -109,6 +123,7 @@ class Controller {
 
  private:
   ltlc::runtime::SupervisorState s_{};
+  ltlc::runtime::DwellState d_{};
 };
 static_assert(std::is_trivially_copyable<Controller>::value, "ltlc: Controller");
 

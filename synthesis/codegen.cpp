@@ -56,9 +56,12 @@ std::string namespace_of(const spec::Spec& spec, const CodegenOptions& o) {
 struct DiscreteModel {
   std::vector<std::string> observation_names, controller_names, state_names;
   std::vector<std::string> observation_docs;  ///< the observer expression of each observation
-  Table rows, cells, choices, cubes, initial;
-  std::string state_type, cell_type, choice_type, cube_type, edge_type;
+  Table rows, cells, choices, cubes, initial, dwell_cells, dwell_cubes;
+  std::string state_type, cell_type, choice_type, cube_type, edge_type, dwell_cube_type;
   bool sticky = false;
+  /// The minimum dwell in samples (0: none); with one, the cubes and the dwell
+  /// cubes are emitted whatever the policy (runtime::step_dwell reads them).
+  std::uint32_t dwell_samples = 0;
   std::size_t num_states = 0, num_initial = 0;
 };
 
@@ -73,6 +76,9 @@ DiscreteModel discrete_model(const spec::Spec& spec, const CompiledTask& task) {
   const automata::Automaton& aut = task.nb.automaton;
   DiscreteModel d;
   d.sticky = t.policy == Policy::Sticky;
+  d.dwell_samples =
+      static_cast<std::uint32_t>(dwell_samples_for(spec.sim.min_dwell, spec.sim.sampling_period));
+  const bool with_cubes = d.sticky || d.dwell_samples > 1;
   d.observation_names = sig.observation_names;
   d.controller_names = sig.controller_names;
   for (const std::string& n : sig.observation_names) {
@@ -85,6 +91,7 @@ DiscreteModel discrete_model(const spec::Spec& spec, const CompiledTask& task) {
   d.cell_type = codegen::index_type(t.cells.size());
   d.choice_type = codegen::index_type(t.choices.size());
   d.cube_type = codegen::index_type(t.cubes.size());
+  d.dwell_cube_type = codegen::index_type(t.dwell_cubes.size());
   d.edge_type = codegen::index_type(std::max<std::size_t>(aut.num_edges(), 1));
   const unsigned nobs = static_cast<unsigned>(sig.observations.size());
   const unsigned nctl = static_cast<unsigned>(sig.controllers.size());
@@ -92,22 +99,54 @@ DiscreteModel discrete_model(const spec::Spec& spec, const CompiledTask& task) {
     return "S" + std::to_string(s) + " \"" + codegen::comment_text(t.state_names[s]) + "\"";
   };
 
-  d.rows = {"kRows[state]: the observations the state reads and its first cell "
-            "(paper Sec. III: Δ(s, O) depends only on the observations s's guards read).",
-            "Row", "kRows", {}, 2};
-  d.cells = {"kCells[kRows[s].first_cell + pack_bits(O, kRows[s].reads)]: the best choices of "
-             "Δ(s, O)\n(fewest active controllers first; docs/synthesis.md) and the enabled cubes.",
-             "Cell", "kCells", {}, 4};
-  d.choices = {"kChoices: Δ's candidate answers, best first; the l_active rule keeps the current "
-               "vector\nwhen it is among a cell's choices, else the cell's first choice is taken.",
-               "Choice", "kChoices", {}, 4};
-  d.cubes = {"kCubes: every enabled allowed edge of a cell as a controller cube (V & mask) == "
-             "value;\nthe sticky policy keeps the current vector if it matches one of them.",
-             "Cube", "kCubes", {}, 4};
+  d.rows = {
+      "kRows[state]: the observations the state reads and its first cell "
+      "(paper Sec. III: Δ(s, O) depends only on the observations s's guards read).",
+      "Row",
+      "kRows",
+      {},
+      2};
+  d.cells = {
+      "kCells[kRows[s].first_cell + pack_bits(O, kRows[s].reads)]: the best choices of "
+      "Δ(s, O)\n(fewest active controllers first; docs/synthesis.md) and the enabled cubes.",
+      "Cell",
+      "kCells",
+      {},
+      4};
+  d.choices = {
+      "kChoices: Δ's candidate answers, best first; the l_active rule keeps the current "
+      "vector\nwhen it is among a cell's choices, else the cell's first choice is taken.",
+      "Choice",
+      "kChoices",
+      {},
+      4};
+  d.cubes = {
+      "kCubes: every enabled allowed edge of a cell as a controller cube (V & mask) == "
+      "value;\nthe sticky policy keeps the current vector if it matches one of them.",
+      "Cube",
+      "kCubes",
+      {},
+      4};
+  d.dwell_cells = {
+      "kDwellCells (indexed like kCells): the cell's dwell cubes, the edges that "
+      "keep a vector\nduring its minimum dwell besides Δ's own (docs/synthesis.md, "
+      "\"Minimum dwell\").",
+      "DwellSpan",
+      "kDwellCells",
+      {},
+      2};
+  d.dwell_cubes = {
+      "kDwellCubes: enabled edges into a state of no worse rank, as controller "
+      "cubes.",
+      "DwellCube",
+      "kDwellCubes",
+      {},
+      4};
   for (StateId s = 0; s < t.num_states(); ++s) {
     const DeltaTable::Row& r = t.rows[s];
-    d.rows.rows.push_back({{bits_literal(r.reads, std::max(1u, nobs)), unsigned_literal(r.first_cell)},
-                           state_label(s)});
+    d.rows.rows.push_back(
+        {{bits_literal(r.reads, std::max(1u, nobs)), unsigned_literal(r.first_cell)},
+         state_label(s)});
     const std::uint32_t n = std::uint32_t{1} << std::popcount(r.reads);
     for (std::uint32_t i = 0; i < n; ++i) {
       const DeltaTable::Cell& c = t.cells[r.first_cell + i];
@@ -115,9 +154,12 @@ DiscreteModel discrete_model(const spec::Spec& spec, const CompiledTask& task) {
       std::string what = state_label(s) + " | " + obs_valuation(sig, o, r.reads);
       if (c.num_choices == 0) what += " | no activatable label";
       d.cells.rows.push_back({{unsigned_literal(c.first_choice), unsigned_literal(c.num_choices),
-                               unsigned_literal(d.sticky ? c.first_cube : 0),
-                               unsigned_literal(d.sticky ? c.num_cubes : 0)},
+                               unsigned_literal(with_cubes ? c.first_cube : 0),
+                               unsigned_literal(with_cubes ? c.num_cubes : 0)},
                               what});
+      if (d.dwell_samples > 1)
+        d.dwell_cells.rows.push_back(
+            {{unsigned_literal(c.first_dwell), unsigned_literal(c.num_dwell)}, what});
       for (std::uint32_t k = 0; k < c.num_choices; ++k) {
         const Choice& ch = t.choices[c.first_choice + k];
         std::string comment = state_label(s) + " -> S" + std::to_string(ch.successor) + " on [" +
@@ -130,17 +172,24 @@ DiscreteModel discrete_model(const spec::Spec& spec, const CompiledTask& task) {
       }
     }
   }
-  if (d.sticky) {
-    for (const EnabledCube& k : t.cubes)
-      d.cubes.rows.push_back({{bits_literal(k.mask, std::max(1u, nctl)),
-                               bits_literal(k.value, std::max(1u, nctl)),
-                               unsigned_literal(k.successor), unsigned_literal(k.edge)},
-                              "-> S" + std::to_string(k.successor) + " on [" +
-                                  automata::guard_to_string(aut, aut.edge(k.edge).cond) + "]"});
-  }
-  d.initial = {"The initial states in order (paper S_{0,f}: the first one with an activatable "
-               "label is s0).",
-               "State", "kInitialStates", {}, 1, true};
+  auto cube_rows = [&](const std::vector<EnabledCube>& cubes, Table& out) {
+    for (const EnabledCube& k : cubes)
+      out.rows.push_back(
+          {{bits_literal(k.mask, std::max(1u, nctl)), bits_literal(k.value, std::max(1u, nctl)),
+            unsigned_literal(k.successor), unsigned_literal(k.edge)},
+           "-> S" + std::to_string(k.successor) + " on [" +
+               automata::guard_to_string(aut, aut.edge(k.edge).cond) + "]"});
+  };
+  if (with_cubes) cube_rows(t.cubes, d.cubes);
+  if (d.dwell_samples > 1) cube_rows(t.dwell_cubes, d.dwell_cubes);
+  d.initial = {
+      "The initial states in order (paper S_{0,f}: the first one with an activatable "
+      "label is s0).",
+      "State",
+      "kInitialStates",
+      {},
+      1,
+      true};
   for (StateId s : aut.initial_states()) {
     d.initial.rows.push_back({{"State::S" + std::to_string(s)}, state_label(s)});
   }
@@ -210,12 +259,21 @@ ContinuousModel continuous_model(const spec::Spec& spec, std::size_t timers) {
   };
   Table radius{"r_i per robot", "double", "kRobotRadius", {}, 1, true};
   Table goal{"g, stacked like x (the global controller's target)", "double", "kGoal", {}, 1, true};
-  Table start{"The spec's start configuration x_0, stacked (a run may start elsewhere: "
-              "reference_gamma(x0))",
-              "double", "kStart", {}, 1, true};
+  Table start{
+      "The spec's start configuration x_0, stacked (a run may start elsewhere: "
+      "reference_gamma(x0))",
+      "double",
+      "kStart",
+      {},
+      1,
+      true};
   Table wall{"(R_W − r_i)² per robot", "double", "kWall", {}, 1, true};
-  Table ln_wall{"ln (R_W − r_i)² per robot (normalised w_i = β_0i/(R_W − r_i)²)", "double",
-                "kLnWall", {}, 1, true};
+  Table ln_wall{"ln (R_W − r_i)² per robot (normalised w_i = β_0i/(R_W − r_i)²)",
+                "double",
+                "kLnWall",
+                {},
+                1,
+                true};
   for (const spec::Robot& r : spec.robots) {
     radius.rows.push_back({{number(r.radius)}, r.name});
     goal.rows.push_back({{number(r.goal.x)}, "x(" + r.name + ")"});
@@ -226,29 +284,45 @@ ContinuousModel continuous_model(const spec::Spec& spec, std::size_t timers) {
     wall.rows.push_back({{number(rw * rw)}, r.name});
     ln_wall.rows.push_back({{number(std::log(rw * rw))}, r.name});
   }
-  Table pairs{"The pairs P = {(i, j) : i < j} in lexicographic order: robots, (r_i + r_j)², "
-              "d_s² − (r_i + r_j)²",
-              "Pair", "kPairs", {}, 4};
+  Table pairs{
+      "The pairs P = {(i, j) : i < j} in lexicographic order: robots, (r_i + r_j)², "
+      "d_s² − (r_i + r_j)²",
+      "Pair",
+      "kPairs",
+      {},
+      4};
   std::vector<runtime::NavPair<std::uint32_t>> pair_data;
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t j = i + 1; j < m; ++j) {
       const double rr = spec.robots[i].radius + spec.robots[j].radius;
       pair_data.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), rr * rr,
                            ds * ds - rr * rr});
-      pairs.rows.push_back({{unsigned_literal(i), unsigned_literal(j), number(rr * rr),
-                             number(ds * ds - rr * rr)},
-                            "p" + std::to_string(pairs.rows.size()) + " = (" +
-                                spec.robots[i].name + ", " + spec.robots[j].name + ")"});
+      pairs.rows.push_back(
+          {{unsigned_literal(i), unsigned_literal(j), number(rr * rr), number(ds * ds - rr * rr)},
+           "p" + std::to_string(pairs.rows.size()) + " = (" + spec.robots[i].name + ", " +
+               spec.robots[j].name + ")"});
     }
   }
   // Relations R ⊆ P are the bitmasks 1..2^|P|−1 (bit p = pair p); level l(R) = |R| and
   // b_R = b_{R without its lowest pair} + β̂_low.
-  Table level{"Level l(R) = |R| of relation R (a bitmask over kPairs)", "std::uint8_t",
-              "kRelationLevel", {}, 1, true};
-  Table low{"Lowest pair of R: b_R = b_{R & (R − 1)} + β̂_low", "std::uint8_t", "kRelationLow",
-            {}, 1, true};
+  Table level{"Level l(R) = |R| of relation R (a bitmask over kPairs)",
+              "std::uint8_t",
+              "kRelationLevel",
+              {},
+              1,
+              true};
+  Table low{"Lowest pair of R: b_R = b_{R & (R − 1)} + β̂_low",
+            "std::uint8_t",
+            "kRelationLow",
+            {},
+            1,
+            true};
   Table sizes{"C(|P|, l): relations per level; a single-relation level has B_{R^c} = 1",
-              "std::uint32_t", "kLevelSize", {}, 1, true};
+              "std::uint32_t",
+              "kLevelSize",
+              {},
+              1,
+              true};
   std::vector<std::uint8_t> level_data(nrel + 1, 0), low_data(nrel + 1, 0);
   std::vector<std::uint32_t> size_data(np + 1, 0);
   if (relations) {
@@ -268,17 +342,32 @@ ContinuousModel continuous_model(const spec::Spec& spec, std::size_t timers) {
   // ln G_far of the normalised form, computed by the runtime itself.
   double ln_g_far = 0;
   if (g.kind == spec::NavigationKind::Normalized && np > 0) {
-    std::vector<double> zero(2 * m, 0.0), b(nrel + 1), part(nrel + 1), pad(np + 1), level_sum(np + 1),
-        kappa(np + 1), bh(np + 1);
+    std::vector<double> zero(2 * m, 0.0), b(nrel + 1), part(nrel + 1), pad(np + 1),
+        level_sum(np + 1), kappa(np + 1), bh(np + 1);
     std::vector<std::uint32_t> close(np + 1);
-    const runtime::NavModel<runtime::NavPair<std::uint32_t>> model{
-        runtime::NavKind::Normalised, m,   0,   0,   zero.data(), zero.data(), zero.data(),
-        g.k, g.lambda, 1.0 / g.h, ds * ds, 0, 0, pair_data.data(), np, level_data.data(),
-        low_data.data(), size_data.data(), nrel};
-    const runtime::NavWork<double> work{zero.data(), zero.data(), zero.data(), bh.data(),
-                                        pad.data(),  pad.data(),  pad.data(),  pad.data(),
+    const runtime::NavModel<runtime::NavPair<std::uint32_t>> model{runtime::NavKind::Normalised,
+                                                                   m,
+                                                                   0,
+                                                                   0,
+                                                                   zero.data(),
+                                                                   zero.data(),
+                                                                   zero.data(),
+                                                                   g.k,
+                                                                   g.lambda,
+                                                                   1.0 / g.h,
+                                                                   ds * ds,
+                                                                   0,
+                                                                   0,
+                                                                   pair_data.data(),
+                                                                   np,
+                                                                   level_data.data(),
+                                                                   low_data.data(),
+                                                                   size_data.data(),
+                                                                   nrel};
+    const runtime::NavWork<double> work{zero.data(),  zero.data(),      zero.data(),  bh.data(),
+                                        pad.data(),   pad.data(),       pad.data(),   pad.data(),
                                         close.data(), level_sum.data(), kappa.data(), b.data(),
-                                        part.data(), zero.data(), zero.data()};
+                                        part.data(),  zero.data(),      zero.data()};
     ln_g_far = runtime::relation_far_value(model, work);
   }
   c.constants.push_back(
@@ -290,13 +379,26 @@ ContinuousModel continuous_model(const spec::Spec& spec, std::size_t timers) {
 /// The secondary laws, timers and observers: the runtime's tables (synthesis/law_data.h).
 std::vector<Table> law_tables(const LawData& d, std::size_t nctl) {
   Table ranges{"Per controller bit: [first, first + count) of kLinearTerms and kLinearOffsets",
-               "ltlc::runtime::LinearRange", "kLinearRanges", {}, 4};
+               "ltlc::runtime::LinearRange",
+               "kLinearRanges",
+               {},
+               4};
   Table terms{"Non-zero entries of A (row, column, value) per controller, row-major",
-              "ltlc::runtime::LinearTerm", "kLinearTerms", {}, 3};
+              "ltlc::runtime::LinearTerm",
+              "kLinearTerms",
+              {},
+              3};
   Table offsets{"Non-zero entries of s_B·B (row, value) per controller",
-                "ltlc::runtime::LinearOffset", "kLinearOffsets", {}, 2};
-  Table gains{"k of u = −k(Ax + B) per controller bit (docs/errata.md E9: k_lin)", "double",
-              "kLinearGain", {}, 1, true};
+                "ltlc::runtime::LinearOffset",
+                "kLinearOffsets",
+                {},
+                2};
+  Table gains{"k of u = −k(Ax + B) per controller bit (docs/errata.md E9: k_lin)",
+              "double",
+              "kLinearGain",
+              {},
+              1,
+              true};
   for (std::size_t c = 0; c < d.linear_ranges.size(); ++c) {
     const runtime::LinearRange& r = d.linear_ranges[c];
     const std::string& name = d.controller_names[c];
@@ -314,51 +416,75 @@ std::vector<Table> law_tables(const LawData& d, std::size_t nctl) {
                            name});
     gains.rows.push_back({{number(d.linear_gains[c])}, name});
   }
-  Table timer_names{"The virtual timers (paper Sec. IV: ẋ_virt = 1 while the controller is on) "
-                    "that the observers read: timer(c) per controller c",
-                    "const char*", "kTimerNames", {}, 1, true};
-  Table timer_bits{"Timer k runs while this controller bit is on (0: never)", "Bits",
-                   "kTimerControllerBit", {}, 1, true};
+  Table timer_names{
+      "The virtual timers (paper Sec. IV: ẋ_virt = 1 while the controller is on) "
+      "that the observers read: timer(c) per controller c",
+      "const char*",
+      "kTimerNames",
+      {},
+      1,
+      true};
+  Table timer_bits{"Timer k runs while this controller bit is on (0: never)",
+                   "Bits",
+                   "kTimerControllerBit",
+                   {},
+                   1,
+                   true};
   for (std::size_t k = 0; k < d.timer_names.size(); ++k) {
     timer_names.rows.push_back({{string_literal(d.timer_names[k])}, ""});
-    timer_bits.rows.push_back(
-        {{bits_literal(d.timer_controller_bits[k], std::max<unsigned>(1u, static_cast<unsigned>(nctl)))},
-         "timer(" + d.timer_names[k] + ")"});
+    timer_bits.rows.push_back({{bits_literal(d.timer_controller_bits[k],
+                                             std::max<unsigned>(1u, static_cast<unsigned>(nctl)))},
+                               "timer(" + d.timer_names[k] + ")"});
   }
   if (d.timer_names.empty()) timer_names.rows.push_back({{"\"\""}, "padding: none"});
-  Table oterms{"Observer terms: coefficient, variable (x[a]; ‖x_a − x_b‖; ‖x_a − (px, py)‖; "
-               "timers[a]), a, b, px, py",
-               "ltlc::runtime::ObserverTerm", "kObserverTerms", {}, 6};
+  Table oterms{
+      "Observer terms: coefficient, variable (x[a]; ‖x_a − x_b‖; ‖x_a − (px, py)‖; "
+      "timers[a]), a, b, px, py",
+      "ltlc::runtime::ObserverTerm",
+      "kObserverTerms",
+      {},
+      6};
   Table ocons{"Observer constraints: constant + Σ terms [first, first + count) compared with 0",
-              "ltlc::runtime::ObserverConstraint", "kObserverConstraints", {}, 4};
-  Table onodes{"Observers in postfix: a constraint (its index), ! (1 operand), & and | "
-               "(arg operands)",
-               "ltlc::runtime::ObserverNode", "kObserverNodes", {}, 2};
-  Table obs{"Per observation bit: [first, first + count) of kObserverNodes (0 nodes: no "
-            "observer, always false)",
-            "ltlc::runtime::ObserverRange", "kObservers", {}, 2};
+              "ltlc::runtime::ObserverConstraint",
+              "kObserverConstraints",
+              {},
+              4};
+  Table onodes{
+      "Observers in postfix: a constraint (its index), ! (1 operand), & and | "
+      "(arg operands)",
+      "ltlc::runtime::ObserverNode",
+      "kObserverNodes",
+      {},
+      2};
+  Table obs{
+      "Per observation bit: [first, first + count) of kObserverNodes (0 nodes: no "
+      "observer, always false)",
+      "ltlc::runtime::ObserverRange",
+      "kObservers",
+      {},
+      2};
   static const char* kVar[] = {"Coordinate", "RobotDistance", "PointDistance", "Timer"};
   static const char* kCmp[] = {"Less", "LessEqual", "Greater", "GreaterEqual"};
   static const char* kOp[] = {"Constraint", "Not", "And", "Or"};
   for (const runtime::ObserverTerm& t : d.observer_terms) {
-    oterms.rows.push_back({{number(t.coefficient),
-                            std::string("ltlc::runtime::VariableKind::") +
-                                kVar[static_cast<unsigned>(t.kind)],
-                            unsigned_literal(t.a), unsigned_literal(t.b), number(t.px),
-                            number(t.py)},
-                           ""});
+    oterms.rows.push_back(
+        {{number(t.coefficient),
+          std::string("ltlc::runtime::VariableKind::") + kVar[static_cast<unsigned>(t.kind)],
+          unsigned_literal(t.a), unsigned_literal(t.b), number(t.px), number(t.py)},
+         ""});
   }
   for (std::size_t k = 0; k < d.observer_constraints.size(); ++k) {
     const runtime::ObserverConstraint& c = d.observer_constraints[k];
-    ocons.rows.push_back({{number(c.constant), unsigned_literal(c.first_term),
-                           unsigned_literal(c.num_terms),
-                           std::string("ltlc::runtime::Comparison::") + kCmp[static_cast<unsigned>(c.op)]},
-                          "c" + std::to_string(k) + ": " + d.constraint_text[k]});
+    ocons.rows.push_back(
+        {{number(c.constant), unsigned_literal(c.first_term), unsigned_literal(c.num_terms),
+          std::string("ltlc::runtime::Comparison::") + kCmp[static_cast<unsigned>(c.op)]},
+         "c" + std::to_string(k) + ": " + d.constraint_text[k]});
   }
   for (const runtime::ObserverNode& n : d.observer_nodes) {
-    onodes.rows.push_back({{std::string("ltlc::runtime::ObserverOp::") + kOp[static_cast<unsigned>(n.op)],
-                            unsigned_literal(n.arg)},
-                           ""});
+    onodes.rows.push_back(
+        {{std::string("ltlc::runtime::ObserverOp::") + kOp[static_cast<unsigned>(n.op)],
+          unsigned_literal(n.arg)},
+         ""});
   }
   for (std::size_t i = 0; i < d.observation_ranges.size(); ++i) {
     const std::int32_t o = d.observation_observer[i];
@@ -394,16 +520,20 @@ void render_discrete(Writer& w, const DiscreteModel& d) {
   const std::size_t nobs = d.observation_names.size(), nctl = d.controller_names.size();
   w.comment("---- Discrete part: the automaton and Δ (paper Sec. III) ----");
   w.line("using Bits = std::uint32_t;");
-  constants(w, {size("kNumStates", d.num_states, ""), size("kNumObservations", nobs, ""),
+  constants(w, {size("kNumStates", d.num_states, ""),
+                size("kNumObservations", nobs, ""),
                 size("kNumControllers", nctl, ""),
-                {"bool", "kStickyPolicy", d.sticky ? "true" : "false", ""}});
+                {"bool", "kStickyPolicy", d.sticky ? "true" : "false", ""},
+                {"std::uint32_t", "kDwellSamples", std::to_string(d.dwell_samples) + "u",
+                 "minimum dwell in samples (0: none)"}});
   w.comment("Observation bits (bit i = observation i) with their observers.");
   for (std::size_t i = 0; i < nobs; ++i)
     w.line("inline constexpr Bits kObs_" + cpp_identifier(d.observation_names[i]) + " = " +
            bits_literal(std::uint32_t{1} << i, static_cast<unsigned>(nobs)) + ";  // " +
            codegen::comment_text(d.observation_docs[i]));
-  w.comment("Controller bits (bit i = controller predicate i); controllers a label leaves free "
-            "are off.");
+  w.comment(
+      "Controller bits (bit i = controller predicate i); controllers a label leaves free "
+      "are off.");
   for (std::size_t i = 0; i < nctl; ++i)
     w.line("inline constexpr Bits kCtl_" + cpp_identifier(d.controller_names[i]) + " = " +
            bits_literal(std::uint32_t{1} << i, static_cast<unsigned>(nctl)) + ";");
@@ -430,6 +560,10 @@ void render_discrete(Writer& w, const DiscreteModel& d) {
   w.table(d.cells);
   w.table(d.choices);
   w.table(d.cubes);
+  w.line("using DwellSpan = ltlc::runtime::DwellSpan<" + d.dwell_cube_type + ">;");
+  w.line("using DwellCube = ltlc::runtime::DeltaCube<" + d.state_type + ", " + d.edge_type + ">;");
+  w.table(d.dwell_cells);
+  w.table(d.dwell_cubes);
   w.table(d.initial);
   constants(w, {size("kNumInitialStates", d.num_initial, "")});
 }
@@ -443,8 +577,8 @@ Diagnostics check_codegen(const spec::Spec& spec, const CompiledTask& task,
     d.error("codegen-bad-namespace", {},
             "'" + options.name_space + "' is not a C++ namespace name (identifiers joined by ::)");
   if (options.scalar != "double" && options.scalar != "float")
-    d.error("codegen-bad-scalar", {}, "--scalar must be 'double' or 'float', not '" +
-                                          options.scalar + "'");
+    d.error("codegen-bad-scalar", {},
+            "--scalar must be 'double' or 'float', not '" + options.scalar + "'");
   const std::size_t m = spec.robots.size();
   if (m == 0) d.error("codegen-no-robots", spec.name_range, "the spec has no robots");
   if (spec.global.kind != spec::NavigationKind::Pairwise && m > 6)
@@ -494,8 +628,9 @@ std::string generate_controller_header(const spec::Spec& spec, const CompiledTas
   w.line();
   render_discrete(w, dm);
   w.line();
-  w.comment("---- Continuous part (paper Sec. IV): the team, φ's tables, secondary laws, "
-            "observers ----");
+  w.comment(
+      "---- Continuous part (paper Sec. IV): the team, φ's tables, secondary laws, "
+      "observers ----");
   constants(w, cm.constants);
   w.line("using Pair = ltlc::runtime::NavPair<std::uint8_t>;");
   for (const Table& t : cm.tables) w.table(t);
@@ -558,10 +693,10 @@ std::string generate_selftest(const spec::Spec& spec, const CompiledTask& task,
             (options.spec_file_name.empty() ? std::string("<spec>") : options.spec_file_name) +
             " -- do not edit.");
   w.comment("Spec SHA-256: " + options.spec_sha256);
-  w.comment(
-      "Self test of " + header_name + ": every (state, observations, current vector) case\n"
-      "against the answers of ltlc's synthesis::step / apply_lookahead / choose_initial.\n"
-      "Exit status 0: all agree; 1: a mismatch (printed).");
+  w.comment("Self test of " + header_name +
+            ": every (state, observations, current vector) case\n"
+            "against the answers of ltlc's synthesis::step / apply_lookahead / choose_initial.\n"
+            "Exit status 0: all agree; 1: a mismatch (printed).");
   w.line("#include <cstdio>");
   w.line();
   w.line("#include \"" + header_name + "\"");
@@ -570,17 +705,18 @@ std::string generate_selftest(const spec::Spec& spec, const CompiledTask& task,
   w.line();
   w.line("namespace g = " + ns + ";");
   w.line("struct Case {");
-  w.line("  std::uint32_t state, observations, current, next, controllers, free, edge, status, applied;");
+  w.line(
+      "  std::uint32_t state, observations, current, next, controllers, free, edge, status, "
+      "applied;");
   w.line("};");
   Table t{"", "Case", "kCases", {}, 9};
   for (const StepCase& c : cases)
-    t.rows.push_back({{unsigned_literal(c.state), unsigned_literal(c.observations),
-                       unsigned_literal(c.current), unsigned_literal(c.expected.next),
-                       unsigned_literal(c.expected.controllers), unsigned_literal(c.expected.free),
-                       unsigned_literal(c.expected.edge),
-                       unsigned_literal(static_cast<unsigned>(c.expected.status)),
-                       unsigned_literal(c.applied)},
-                      ""});
+    t.rows.push_back(
+        {{unsigned_literal(c.state), unsigned_literal(c.observations), unsigned_literal(c.current),
+          unsigned_literal(c.expected.next), unsigned_literal(c.expected.controllers),
+          unsigned_literal(c.expected.free), unsigned_literal(c.expected.edge),
+          unsigned_literal(static_cast<unsigned>(c.expected.status)), unsigned_literal(c.applied)},
+         ""});
   w.table(t);
   w.line("struct Init {");
   w.line("  std::uint32_t observations, found, state;");

@@ -92,6 +92,11 @@ void check_random_sequences(const Loaded& l, unsigned sequences, unsigned length
     typename A::Controller gen{};
     std::optional<synthesis::StateId> cur;
     synthesis::ControllerBits vec = 0;
+    // The library's Δ as the closed loop applies it (the spec's minimum dwell,
+    // the lookahead), from synthesis's own tables.
+    synthesis::DeltaStepper ref(
+        t, A::kLookahead,
+        synthesis::dwell_samples_for(l.spec.sim.min_dwell, l.spec.sim.sampling_period));
     // Sticky observation sequences (each bit flips with probability 1/4) reach deep states.
     std::uint32_t o = nobs ? rng() & ((1u << nobs) - 1) : 0;
     for (unsigned k = 0; k < length; ++k) {
@@ -107,16 +112,15 @@ void check_random_sequences(const Loaded& l, unsigned sequences, unsigned length
       }
       // With assumptions, observations they rule out end a sequence at once
       // (an empty cell): draw another one, so that the sequences go deep.
-      for (int tries = 0; tries < 16 && !l.task.nb.monitor_names.empty() && nobs &&
-                          t.best(*cur, o).empty();
+      for (int tries = 0;
+           tries < 16 && !l.task.nb.monitor_names.empty() && nobs && t.best(*cur, o).empty();
            ++tries)
         o = rng() & ((1u << nobs) - 1);
-      const synthesis::StepResult want = synthesis::step(t, *cur, o, vec);
+      const synthesis::StepResult want = ref.step(*cur, o, vec);
       const typename A::Step got = A::controller_step(gen, o);
       ASSERT_EQ(got.status, static_cast<std::uint32_t>(want.status)) << "seq " << q << " k " << k;
       if (want.status != synthesis::StepStatus::Ok) break;
-      const synthesis::ControllerBits applied =
-          A::kLookahead ? synthesis::apply_lookahead(t, want, o) : want.controllers;
+      const synthesis::ControllerBits applied = want.controllers;
       ASSERT_EQ(got.next, want.next) << "seq " << q << " k " << k;
       ASSERT_EQ(got.controllers, applied) << "seq " << q << " k " << k;
       ASSERT_EQ(A::controller_state(gen), want.next);
@@ -191,14 +195,16 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
     ASSERT_TRUE(close(gw.beta, lw.beta, 1e-12));
     if (lw.beta > 0) ++blended;
     const std::vector<double> gu = A::global_control(grad, u2);
-    for (std::size_t c = 0; c < n; ++c) ASSERT_TRUE(close(gu[c], lu[static_cast<Eigen::Index>(c)], 1e-12));
+    for (std::size_t c = 0; c < n; ++c)
+      ASSERT_TRUE(close(gu[c], lu[static_cast<Eigen::Index>(c)], 1e-12));
     // Fading (corrected eq. 6).
     std::vector<double> um(n);
     for (double& v : um) v = u(rng);
     const double t = tau(rng) * s.global.eps3;
     const Eigen::VectorXd lf = control::fade(t, s.global.eps3, to_eigen(um), to_eigen(u2));
     const std::vector<double> gf = A::fade(t, um, u2);
-    for (std::size_t c = 0; c < n; ++c) ASSERT_TRUE(close(gf[c], lf[static_cast<Eigen::Index>(c)], 1e-12));
+    for (std::size_t c = 0; c < n; ++c)
+      ASSERT_TRUE(close(gf[c], lf[static_cast<Eigen::Index>(c)], 1e-12));
     // Secondary controllers and timers for a random active set.
     const std::uint32_t bits = nctl ? static_cast<std::uint32_t>(rng()) & ((1u << nctl) - 1) : 0;
     const Eigen::VectorXd lsig = model.bank.signal(to_eigen(x), bits);
@@ -211,7 +217,8 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
     for (std::size_t k2 = 0; k2 < model.bank.timers(); ++k2)
       ASSERT_EQ(grates[k2], lrates[static_cast<Eigen::Index>(k2)]);
     // Observers over the full state (robots, then timers).
-    Eigen::VectorXd full = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n + model.bank.timers()));
+    Eigen::VectorXd full =
+        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n + model.bank.timers()));
     full.head(static_cast<Eigen::Index>(n)) = to_eigen(x);
     std::vector<double> timers(model.bank.timers(), 0.0);
     for (std::size_t k2 = 0; k2 < model.bank.timers(); ++k2) {
@@ -282,6 +289,8 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
   control::Fader fl(s.global.eps3);
   std::optional<synthesis::StateId> cur;
   synthesis::ControllerBits vl = 0;
+  synthesis::DeltaStepper ref(table, A::kLookahead,
+                              synthesis::dwell_samples_for(s.sim.min_dwell, s.sim.sampling_period));
   // Generated side.
   std::vector<double> xg(model.x0.data(), model.x0.data() + model.x0.size());
   typename A::Controller gen{};
@@ -292,7 +301,8 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
   auto lib_rhs = [&](const Eigen::VectorXd& x, double t) {
     Eigen::VectorXd d = Eigen::VectorXd::Zero(x.size());
     const control::NavEval e = model.nf.evaluate(x.head(static_cast<Eigen::Index>(n)));
-    d.head(static_cast<Eigen::Index>(n)) = control::global_control(e.grad, lib_u2star(x, t), model.blend);
+    d.head(static_cast<Eigen::Index>(n)) =
+        control::global_control(e.grad, lib_u2star(x, t), model.blend);
     if (nt) d.tail(static_cast<Eigen::Index>(nt)) = model.bank.timer_rates(vl);
     return d;
   };
@@ -316,10 +326,10 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
       if (model.observers[o].holds(xl)) ol |= 1u << o;
     if (k == 0) cur = synthesis::choose_initial(l.task.nb, table, ol);
     ASSERT_TRUE(cur.has_value());
-    const synthesis::StepResult r = synthesis::step(table, *cur, ol, vl);
+    const synthesis::StepResult r = ref.step(*cur, ol, vl);
     ASSERT_EQ(r.status, synthesis::StepStatus::Ok);
     const Eigen::VectorXd before = lib_u2star(xl, t);
-    vl = A::kLookahead ? synthesis::apply_lookahead(table, r, ol) : r.controllers;
+    vl = r.controllers;
     cur = r.next;
     fl.set_active(vl, t, before);
 

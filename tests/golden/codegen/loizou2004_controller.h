@@ -1111,6 +1111,7 @@ inline constexpr std::size_t kNumStates = 3;
 inline constexpr std::size_t kNumObservations = 1;
 inline constexpr std::size_t kNumControllers = 3;
 inline constexpr bool kStickyPolicy = false;
+inline constexpr std::uint32_t kDwellSamples = 0u;  // minimum dwell in samples (0: none)
 // Observation bits (bit i = observation i) with their observers.
 inline constexpr Bits kObs_pd14 = 0b1u;  // x(R1) - x(R4) >= 0.3
 // Controller bits (bit i = controller predicate i); controllers a label leaves free are off.
@@ -1163,6 +1164,17 @@ inline constexpr std::array<Choice, 5> kChoices{{
 // kCubes: every enabled allowed edge of a cell as a controller cube (V & mask) == value;
 // the sticky policy keeps the current vector if it matches one of them.
 inline constexpr std::array<Cube, 1> kCubes{{
+  {0, 0, 0, 0},  // padding: the table is empty
+}};
+using DwellSpan = ltlc::runtime::DwellSpan<std::uint8_t>;
+using DwellCube = ltlc::runtime::DeltaCube<std::uint8_t, std::uint8_t>;
+// kDwellCells (indexed like kCells): the cell's dwell cubes, the edges that keep a vector
+// during its minimum dwell besides Δ's own (docs/synthesis.md, "Minimum dwell").
+inline constexpr std::array<DwellSpan, 1> kDwellCells{{
+  {0, 0},  // padding: the table is empty
+}};
+// kDwellCubes: enabled edges into a state of no worse rank, as controller cubes.
+inline constexpr std::array<DwellCube, 1> kDwellCubes{{
   {0, 0, 0, 0},  // padding: the table is empty
 }};
 // The initial states in order (paper S_{0,f}: the first one with an activatable label is s0).
@@ -1496,7 +1508,8 @@ using ObserverNode = ltlc::runtime::ObserverNode;
 using ObserverRange = ltlc::runtime::ObserverRange;
 
 inline constexpr std::size_t kTableBytes =
-    sizeof(kRows) + sizeof(kCells) + sizeof(kChoices) + sizeof(kCubes) + sizeof(kInitialStates);
+    sizeof(kRows) + sizeof(kCells) + sizeof(kChoices) + sizeof(kCubes) + sizeof(kInitialStates) +
+    (kDwellSamples > 1u ? sizeof(kDwellCells) + sizeof(kDwellCubes) : 0u);
 
 /// Structural invariants of the tables, checked at compile time.
 constexpr bool tables_consistent() noexcept {
@@ -1508,6 +1521,12 @@ constexpr bool tables_consistent() noexcept {
   for (const Cell& c : kCells) {
     if (c.num_choices != 0u && c.first_choice + c.num_choices > kChoices.size()) return false;
     if (c.num_cubes != 0u && c.first_cube + c.num_cubes > kCubes.size()) return false;
+  }
+  if (kDwellSamples > 1u) {
+    if (kDwellCells.size() != kCells.size()) return false;
+    for (const DwellSpan& c : kDwellCells) {
+      if (c.num != 0u && c.first + c.num > kDwellCubes.size()) return false;
+    }
   }
   for (const Choice& c : kChoices) {
     if (c.next >= kNumStates && kChoices.size() > 1u) return false;
@@ -1533,6 +1552,9 @@ static_assert(tables_consistent(), "ltlc: inconsistent generated tables");
 inline constexpr ltlc::runtime::DeltaTables<Row, Cell, Choice, Cube, State> kDelta{
     kRows.data(),  kNumStates,           kCells.data(),      kChoices.data(), kCubes.data(),
     kInitialStates.data(), kNumInitialStates, kAllControllers, kStickyPolicy};
+/// The minimum dwell (ltlc's docs/synthesis.md, "Minimum dwell"; kDwellSamples 0: none).
+inline constexpr ltlc::runtime::DwellTables<DwellSpan, DwellCube> kDwell{
+    kDwellSamples > 1u ? kDwellCells.data() : nullptr, kDwellCubes.data(), kDwellSamples};
 
 struct StepResult {
   State next;          // the state after this sample
@@ -1580,9 +1602,13 @@ constexpr InitialState choose_initial(Bits observations) noexcept {
 class Controller {
  public:
   constexpr Controller() noexcept = default;
-  constexpr void reset() noexcept { s_ = ltlc::runtime::SupervisorState{}; }
+  constexpr void reset() noexcept {
+    s_ = ltlc::runtime::SupervisorState{};
+    d_ = ltlc::runtime::DwellState{};
+  }
   constexpr StepResult step(Bits observations) noexcept {
-    return to_step_result(ltlc::runtime::supervise(kDelta, s_, observations, kLookahead));
+    return to_step_result(
+        ltlc::runtime::supervise(kDelta, kDwell, s_, d_, observations, kLookahead));
   }
   constexpr State state() const noexcept { return static_cast<State>(s_.state); }
   constexpr Bits controllers() const noexcept { return s_.controllers; }
@@ -1590,6 +1616,7 @@ class Controller {
 
  private:
   ltlc::runtime::SupervisorState s_{};
+  ltlc::runtime::DwellState d_{};
 };
 static_assert(std::is_trivially_copyable<Controller>::value, "ltlc: Controller");
 
