@@ -10,6 +10,7 @@
 
 #include "automata/automaton.h"
 #include "synthesis/delta_table.h"
+#include "synthesis/gr1.h"
 #include "synthesis/nonblocking.h"
 
 namespace {
@@ -52,7 +53,7 @@ Automaton generate(std::size_t n, bool acc) {
     // (unless the state is to block under that observation).
     a.new_edge(static_cast<unsigned>(s), r(static_cast<unsigned>(n)), o & pool[r(256)],
                acc && r(4) == 0 ? 1u : 0u);
-    a.new_edge(static_cast<unsigned>(s), r(static_cast<unsigned>(n)), !o & pool[r(256)],
+    a.new_edge(static_cast<unsigned>(s), r(static_cast<unsigned>(n)), (!o) & pool[r(256)],
                acc && r(4) == 0 ? 1u : 0u);
     a.new_edge(static_cast<unsigned>(s), static_cast<unsigned>((s + 1) % n),
                blocking ? (o & pool[r(256)]) : pool[r(256)], acc && r(4) == 0 ? 1u : 0u);
@@ -71,9 +72,9 @@ void BM_PrunePaper(benchmark::State& st) {
   st.counters["states"] = static_cast<double>(a.num_states());
   st.counters["edges"] = static_cast<double>(a.num_edges());
   st.counters["kept"] = static_cast<double>(kept);
-  st.counters["ns/edge"] = benchmark::Counter(static_cast<double>(a.num_edges()),
-                                              benchmark::Counter::kIsIterationInvariantRate |
-                                                  benchmark::Counter::kInvert);
+  st.counters["ns/edge"] = benchmark::Counter(
+      static_cast<double>(a.num_edges()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_PruneGame(benchmark::State& st) {
@@ -86,9 +87,44 @@ void BM_PruneGame(benchmark::State& st) {
   }
   st.counters["states"] = static_cast<double>(a.num_states());
   st.counters["kept"] = static_cast<double>(kept);
-  st.counters["ns/edge"] = benchmark::Counter(static_cast<double>(a.num_edges()),
-                                              benchmark::Counter::kIsIterationInvariantRate |
-                                                  benchmark::Counter::kInvert);
+  st.counters["ns/edge"] = benchmark::Counter(
+      static_cast<double>(a.num_edges()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The GR(1) solver alone (the symbolic fixpoint, no explicit strategy), with
+// and without one liveness assumption monitor (G F o0: a one-state
+// deterministic Büchi automaton), and its BDD sizes; BM_PrunePaper on the
+// same automata is the baseline of the ratios in docs/benchmarks.md.
+void BM_Gr1(benchmark::State& st) {
+  Automaton a = generate(static_cast<std::size_t>(st.range(0)), true);
+  std::vector<Automaton> monitors;
+  if (st.range(1) != 0) {
+    Automaton m(a.dict());
+    m.add_ap(*a.dict()->find("o0"));
+    m.new_states(1);
+    m.set_initial(0);
+    m.set_num_acc_sets(1);
+    const bdd o0 = a.dict()->literal("o0");
+    m.new_edge(0, 0, o0, 1u);
+    m.new_edge(0, 0, !o0, 0u);
+    monitors.push_back(std::move(m));
+  }
+  std::vector<const Automaton*> ptrs;
+  for (const Automaton& m : monitors) ptrs.push_back(&m);
+  ltlc::synthesis::Gr1Stats stats;
+  for (auto _ : st) {
+    stats = {};
+    auto nb = ltlc::synthesis::solve_gr1(a, ptrs, {.extract = false}, &stats);
+    benchmark::DoNotOptimize(nb.status);
+  }
+  st.counters["states"] = static_cast<double>(a.num_states());
+  st.counters["bits"] = stats.state_bits;
+  st.counters["T_nodes"] = static_cast<double>(stats.transition_nodes);
+  st.counters["Z_nodes"] = static_cast<double>(stats.winning_nodes);
+  st.counters["peak_nodes"] = static_cast<double>(stats.peak_live_nodes);
+  st.counters["outer"] = stats.outer_iterations;
+  st.counters["cpre"] = stats.cpre_calls;
 }
 
 void BM_BuildDelta(benchmark::State& st) {
@@ -102,9 +138,9 @@ void BM_BuildDelta(benchmark::State& st) {
   }
   st.counters["kept"] = static_cast<double>(nb.automaton.num_states());
   st.counters["cells"] = static_cast<double>(cells);
-  st.counters["ns/edge"] = benchmark::Counter(static_cast<double>(nb.automaton.num_edges()),
-                                              benchmark::Counter::kIsIterationInvariantRate |
-                                                  benchmark::Counter::kInvert);
+  st.counters["ns/edge"] = benchmark::Counter(
+      static_cast<double>(nb.automaton.num_edges()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_Step(benchmark::State& st) {
@@ -126,7 +162,11 @@ void BM_Step(benchmark::State& st) {
 }  // namespace
 
 BENCHMARK(BM_PrunePaper)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrunePaper)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PruneGame)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Gr1)
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildDelta)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step);
 BENCHMARK_MAIN();
