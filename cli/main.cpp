@@ -25,7 +25,20 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.fallthrough();
   int exit_code = 0;
-  for (const ltlc::cli::Command& c : ltlc::cli::commands()) c.add(app, exit_code);
+  // Start-up time: building the options of all subcommands costs as much as
+  // translating a small formula, so only the subcommand named on the command
+  // line is built; all of them when none is named or help is asked for (the
+  // help lists every subcommand).
+  const ltlc::cli::Command* named = nullptr;
+  bool help = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string_view arg(argv[i]);
+    help = help || arg == "-h" || arg == "--help" || arg == "--help-all";
+    for (const ltlc::cli::Command& c : ltlc::cli::commands())
+      if (!named && arg == c.name) named = &c;
+  }
+  for (const ltlc::cli::Command& c : ltlc::cli::commands())
+    if (help || !named || named == &c) c.add(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

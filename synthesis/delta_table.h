@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// The driving function Δ(s, O) of paper Sec. III as an explicit table, the
-/// choice policy of docs/design.md decision 6, and the allocation-free stepping
-/// function shared by the simulator, the generated code and the checker.
+/// choice policy of docs/synthesis.md ("Δ(s, O) and the choice policy"), and
+/// the allocation-free stepping function shared by the simulator, the
+/// generated code and the checker.
 ///
 /// Δ is a function of (state, observations, current controller vector): the
 /// paper's l_active rule keeps the vector now applied when it is one of the

@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include "tests/support/files.h"
 
 namespace {
 
@@ -18,12 +19,7 @@ namespace fs = std::filesystem;
 const char* const kFiles[] = {"automaton.hoa", "nonblocking.hoa", "automaton.dot", "delta.json",
                               "delta.md"};
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return ltlc::test::read_file(p); }
 
 class CompileCli : public ::testing::Test {
  protected:

@@ -46,7 +46,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 1
+#define LTLC_RUNTIME_VERSION 2
 
 #include <array>
 #include <cmath>
@@ -1091,7 +1091,7 @@ Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* 
 
 #endif  // LTLC_RUNTIME_H
 
-#if LTLC_RUNTIME_VERSION != 1
+#if LTLC_RUNTIME_VERSION != 2
 #error "ltlc: generated headers of different ltlc versions in one translation unit"
 #endif
 
