@@ -234,7 +234,7 @@ TraceLike = Union[str, "os.PathLike[str]", Run, Mapping[str, Any]]
 def check(trace: TraceLike, *, spec: Optional[Spec] = None, task: Optional[Task] = None,
           formula: Union[None, str, Formula, Iterable[Union[str, Formula]]] = None,
           automata: Iterable[Union[str, "os.PathLike[str]"]] = (), format: str = "auto",
-          semantics: str = "ltl3", strict: bool = False, lookahead: bool = True,
+          semantics: str = "rvltl", strict: bool = False, lookahead: bool = True,
           physical: bool = True, delta: bool = True, observers: bool = True,
           mode: str = "paper", policy: str = "fewest-first",
           stop_on_violation: bool = False) -> CheckResult:

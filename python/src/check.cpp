@@ -135,12 +135,15 @@ void bind_check(py::module_& m) {
           throw py::value_error("format must be 'auto', 'csv', 'jsonl' or 'word', not '" + format +
                                 "'");
         c.format = format;
-        if (semantics == "ltl3")
+        if (semantics == "rvltl")
+          c.semantics = verify::Semantics::Rv;
+        else if (semantics == "ltl3")
           c.semantics = verify::Semantics::Ltl3;
         else if (semantics == "ltlf")
           c.semantics = verify::Semantics::Ltlf;
         else
-          throw py::value_error("semantics must be 'ltl3' or 'ltlf', not '" + semantics + "'");
+          throw py::value_error("semantics must be 'rvltl', 'ltl3' or 'ltlf', not '" + semantics +
+                                "'");
         c.stop_on_violation = stop_on_violation;
         c.physical = physical;
         c.compile = compile_options(mode, policy, false);
