@@ -27,7 +27,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 1
+#define LTLC_RUNTIME_VERSION 2
 
 #include <array>
 #include <cmath>
