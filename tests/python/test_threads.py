@@ -19,9 +19,9 @@ def paper_task(paper_spec):
 
 @pytest.fixture(scope="module")
 def endless(paper_spec):
-    """A run that does not converge (goal tolerance below what the flow reaches in its
-    horizon), so that it lasts until interrupted."""
-    return ltlc.compile(paper_spec.with_overrides(goal_tolerance=1e-12, horizon=1e4))
+    """A run that does not converge, so that it lasts until interrupted: the flow's final
+    errors stall at about 1e-14 (rounding at the goal), far above this goal tolerance."""
+    return ltlc.compile(paper_spec.with_overrides(goal_tolerance=1e-300, horizon=1e4))
 
 
 def test_simulate_releases_the_gil(endless):
