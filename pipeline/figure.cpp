@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <set>
 
+#include "verify/report.h"
+
 namespace ltlc::pipeline {
 
 namespace {
@@ -23,28 +25,7 @@ std::string num(double v, int digits = 4) {
   return s;
 }
 
-std::string escape_xml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+using verify::xml_escape;
 
 constexpr const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                                    "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
@@ -137,10 +118,10 @@ std::string render_figure_svg(const Scene& scene, const std::vector<Frame>& fram
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width, 1) + "\" height=\"" +
        num(height, 1) + "\" viewBox=\"0 0 " + num(width, 1) + " " + num(height, 1) +
        "\" font-family=\"sans-serif\">\n";
-  s += "<title>" + escape_xml(scene.title) + "</title>\n";
+  s += "<title>" + xml_escape(scene.title) + "</title>\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s += "<text x=\"" + num(gap, 1) + "\" y=\"20\" font-size=\"15\" font-weight=\"bold\">" +
-       escape_xml(scene.title) + "</text>\n";
+       xml_escape(scene.title) + "</text>\n";
   for (int p = 0; p < n; ++p) {
     const Frame& f = frames[picks[static_cast<std::size_t>(p)]];
     double ox = gap + (p % cols) * (pw + gap);
@@ -149,8 +130,8 @@ std::string render_figure_svg(const Scene& scene, const std::vector<Frame>& fram
     s += "<g class=\"panel\" id=\"panel-" + std::string(1, letter) + "\" transform=\"translate(" +
          num(ox, 1) + "," + num(oy, 1) + ")\">\n";
     s += "<text class=\"panel-title\" x=\"0\" y=\"15\" font-size=\"13\">(" +
-         std::string(1, letter) + ") t = " + num(f.t, 2) + " s, state " + escape_xml(f.state) +
-         (f.active.empty() ? "" : ", " + escape_xml(f.active)) + "</text>\n";
+         std::string(1, letter) + ") t = " + num(f.t, 2) + " s, state " + xml_escape(f.state) +
+         (f.active.empty() ? "" : ", " + xml_escape(f.active)) + "</text>\n";
     s += "<g transform=\"translate(0," + num(title_h, 1) + ")\">\n";
     s += "<clipPath id=\"clip-" + std::string(1, letter) + "\"><rect width=\"" + num(pw, 1) +
          "\" height=\"" + num(ph, 1) + "\"/></clipPath>\n";
@@ -183,11 +164,11 @@ std::string render_figure_svg(const Scene& scene, const std::vector<Frame>& fram
     for (std::size_t i = 0; i < scene.robots.size(); ++i) {
       const SceneRobot& r = scene.robots[i];
       double cx = X(f.xy[2 * i]), cy = Y(f.xy[2 * i + 1]);
-      s += "<circle class=\"robot\" data-robot=\"" + escape_xml(r.name) + "\" cx=\"" + num(cx) +
+      s += "<circle class=\"robot\" data-robot=\"" + xml_escape(r.name) + "\" cx=\"" + num(cx) +
            "\" cy=\"" + num(cy) + "\" r=\"" + num(r.radius * scale) + "\" fill=\"" + color(i) +
            "\"/>\n";
       s += "<text class=\"robot-label\" x=\"" + num(cx) + "\" y=\"" + num(cy + 3) +
-           "\" font-size=\"9\" text-anchor=\"middle\" fill=\"white\">" + escape_xml(r.name) +
+           "\" font-size=\"9\" text-anchor=\"middle\" fill=\"white\">" + xml_escape(r.name) +
            "</text>\n";
     }
     s += "</g>\n</g>\n</g>\n";
@@ -247,11 +228,11 @@ std::string render_animation_html(const Scene& scene, const std::vector<Frame>& 
 
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  h += "<title>" + escape_xml(scene.title) + "</title>\n";
+  h += "<title>" + xml_escape(scene.title) + "</title>\n";
   h += "<style>body{font-family:sans-serif;margin:16px;background:#fff}"
        "#view{border:1px solid #999;background:#fafafa}"
        "#controls{margin:8px 0}#status{font-family:monospace}</style>\n";
-  h += "</head>\n<body>\n<h1 style=\"font-size:18px\">" + escape_xml(scene.title) + "</h1>\n";
+  h += "</head>\n<body>\n<h1 style=\"font-size:18px\">" + xml_escape(scene.title) + "</h1>\n";
   h += "<svg id=\"view\" xmlns=\"http://www.w3.org/2000/svg\" width=\"800\" height=\"" +
        num(800 * (box.y1 - box.y0) / (box.x1 - box.x0), 1) + "\" viewBox=\"" + num(box.x0) + " " +
        num(-box.y1) + " " + num(box.x1 - box.x0) + " " + num(box.y1 - box.y0) + "\"></svg>\n";

@@ -10,6 +10,7 @@
 #include "frontend/number_format.h"
 #include "frontend/spec_json.h"
 #include "frontend/spec_params.h"
+#include "verify/report.h"
 
 namespace ltlc::pipeline {
 
@@ -208,21 +209,6 @@ std::string scatter(const std::vector<SampleResult>& rs, std::size_t p, const st
   return s + legend(f) + "</svg>\n";
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
-
 // ---- sample spec files ----
 
 struct Edit {
@@ -411,11 +397,11 @@ std::map<std::string, std::string> sweep_plots(const Sweep& sw,
 std::string sweep_report_html(const Sweep& sw, const std::vector<SampleResult>& rs,
                               const std::map<std::string, std::string>& plots) {
   std::string s = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>ltlc sweep: " +
-                  html_escape(sw.spec->name) +
+                  verify::xml_escape(sw.spec->name) +
                   "</title>\n<style>body{font-family:sans-serif;margin:2em}pre{background:#f4f4f4;"
                   "padding:1em}figure{display:inline-block;margin:0.5em}</style></head><body>\n";
-  s += "<h1>ltlc sweep: " + html_escape(sw.spec->name) + "</h1>\n<pre>" +
-       html_escape(sweep_summary_text(sw, rs)) + "</pre>\n";
+  s += "<h1>ltlc sweep: " + verify::xml_escape(sw.spec->name) + "</h1>\n<pre>" +
+       verify::xml_escape(sweep_summary_text(sw, rs)) + "</pre>\n";
   for (const auto& [name, svg] : plots) {
     s += "<figure>" + svg + "<figcaption>" + name + "</figcaption></figure>\n";
   }
@@ -426,7 +412,7 @@ std::string sweep_report_html(const Sweep& sw, const std::vector<SampleResult>& 
     if (!is_failure(r) || ++shown > 200) continue;
     const std::string f = "failures/sample_" + std::to_string(r.inputs.index) + ".ltlc";
     s += "<tr><td>" + std::to_string(r.inputs.index) + "</td><td>" + to_string(r.outcome) +
-         "</td><td>" + html_escape(r.reason) + "</td><td><a href=\"" + f + "\">" + f +
+         "</td><td>" + verify::xml_escape(r.reason) + "</td><td><a href=\"" + f + "\">" + f +
          "</a></td></tr>\n";
   }
   s += "</table>\n</body></html>\n";
