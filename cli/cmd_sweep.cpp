@@ -39,6 +39,8 @@ struct SweepCliOptions {
   std::uint32_t start_tries = 1000;
   std::vector<std::string> vary;
   std::optional<double> observation_noise, disturbance, jitter;
+  std::string isolation = "processes";
+  double sample_timeout = 0;
   bool keep_specs = false;
   bool resume = false;
   bool json = false;
@@ -142,6 +144,15 @@ int run(const SweepCliOptions& o) {
     }
     so.vary.push_back(*p);
   }
+  if (!(o.sample_timeout >= 0) || !std::isfinite(o.sample_timeout)) {
+    diags.error(diag::sweep_bad_option, {},
+                "--sample-timeout must be a finite number of seconds >= 0, got " +
+                    format_number(o.sample_timeout));
+  } else if (o.sample_timeout > 0 && o.isolation == "threads") {
+    diags.error(diag::sweep_bad_option, {},
+                "--sample-timeout needs --isolation processes: a thread that runs too long "
+                "cannot be stopped");
+  }
   // Option errors are reported together with those prepare_sweep finds below.
   const bool bad_vary = diags.has_errors();
 
@@ -167,6 +178,9 @@ int run(const SweepCliOptions& o) {
   const fs::path dir(o.out_dir);
   pipeline::SweepRunOptions ro;
   ro.jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  ro.isolation = o.isolation == "threads" ? pipeline::SweepIsolation::Threads
+                                          : pipeline::SweepIsolation::Processes;
+  ro.sample_timeout = o.sample_timeout;
   if (o.resume && fs::exists(dir / "runs.jsonl")) {
     std::istringstream in(read_text(dir / "runs.jsonl"));
     std::string line;
@@ -294,6 +308,17 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   sub->add_option("--jitter", opt->jitter,
                   "sampling instants late by U[0, JITTER) seconds (--set sampling_jitter=)");
   add_stage_options(sub, opt->stage, true);
+  sub->add_option("--isolation", opt->isolation,
+                  "processes: each sample runs in a pool of worker processes, so a crash or "
+                  "a runaway sample is recorded (crashed/timeout) and the campaign goes on; "
+                  "threads: threads of this process (no isolation)")
+      ->check(CLI::IsMember({"processes", "threads"}))
+      ->default_str("processes");
+  sub->add_option("--sample-timeout", opt->sample_timeout,
+                  "Kill a sample that runs longer than SECONDS of wall-clock time and record "
+                  "it as timeout (0: no limit; needs --isolation processes)")
+      ->type_name("SECONDS")
+      ->default_str("0");
   sub->add_flag("--keep-specs", opt->keep_specs,
                 "Also write every sample's spec to DIR/samples/ (failures are always written)");
   sub->add_flag("--resume", opt->resume,

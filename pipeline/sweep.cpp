@@ -1,9 +1,20 @@
 #include "pipeline/sweep.h"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstring>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -12,6 +23,7 @@
 #include "frontend/number_format.h"
 #include "frontend/spec_params.h"
 #include "pipeline/closed_loop.h"
+#include "pipeline/sweep_output.h"
 
 namespace ltlc::pipeline {
 
@@ -191,6 +203,10 @@ const char* to_string(SampleOutcome o) {
       return "invalid";
     case SampleOutcome::Error:
       return "error";
+    case SampleOutcome::Crashed:
+      return "crashed";
+    case SampleOutcome::Timeout:
+      return "timeout";
   }
   return "error";
 }
@@ -359,6 +375,311 @@ SampleResult run_sample(const Task& task, const SampleInputs& in, bool lookahead
   return r;
 }
 
+namespace {
+
+// A result for a sample whose run did not finish: no metrics.
+SampleResult unfinished(const SampleInputs& in, SampleOutcome outcome, std::string reason) {
+  SampleResult r;
+  r.inputs = in;
+  r.outcome = outcome;
+  r.min_clearance = r.min_wall_clearance = std::numeric_limits<double>::infinity();
+  r.reason = std::move(reason);
+  return r;
+}
+
+std::string signal_name(int sig) {
+  switch (sig) {
+    case SIGSEGV:
+      return "SIGSEGV";
+    case SIGABRT:
+      return "SIGABRT";
+    case SIGFPE:
+      return "SIGFPE";
+    case SIGBUS:
+      return "SIGBUS";
+    case SIGILL:
+      return "SIGILL";
+    case SIGKILL:
+      return "SIGKILL";
+    case SIGTERM:
+      return "SIGTERM";
+    default:
+      return "signal " + std::to_string(sig);
+  }
+}
+
+bool write_all(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+bool read_all(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r;
+    n -= static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
+// One forked worker: it reads a position k (into the batch) from `to_child`, runs that
+// sample and answers with the length and the runs.jsonl line of its result, which
+// parses back to the same result (sample_json_line), so the campaign's files do not
+// depend on the isolation.
+struct Worker {
+  pid_t pid = -1;
+  int to_child = -1, from_child = -1;
+  std::optional<std::size_t> busy;  ///< the position it is running
+  std::chrono::steady_clock::time_point since;
+};
+
+[[noreturn]] void worker_main(int in, int out, const std::function<SampleResult(std::size_t)>& run,
+                              const spec::Spec& spec) {
+  // Ctrl-C and the time limit belong to the parent, which stops the campaign; a worker
+  // left behind by a killed parent dies with it.
+  ::signal(SIGINT, SIG_IGN);
+  ::signal(SIGTERM, SIG_DFL);
+  ::signal(SIGALRM, SIG_DFL);
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() == 1) ::_exit(0);
+  std::uint64_t k = 0;
+  while (read_all(in, &k, sizeof k)) {
+    const std::string line = sample_json_line(spec, run(static_cast<std::size_t>(k)));
+    const std::uint64_t n = line.size();
+    if (!write_all(out, &n, sizeof n) || !write_all(out, line.data(), line.size())) break;
+  }
+  // No exit handlers or static destructors of the parent's state in the child.
+  ::_exit(0);
+}
+
+void run_in_processes(const Sweep& sweep, const std::vector<std::uint64_t>& indices,
+                      const std::function<SampleResult(std::size_t)>& run,
+                      const std::vector<bool>& skip,
+                      std::vector<std::optional<SampleResult>>& results,
+                      const SweepRunOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const std::size_t n = indices.size();
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!skip[k]) todo.push_back(k);
+  }
+  const std::size_t jobs = std::min<std::size_t>(std::max(1u, options.jobs), todo.size());
+  std::vector<Worker> workers(jobs);
+  auto close_worker = [](Worker& w, bool kill) {
+    if (w.pid <= 0) return 0;
+    if (kill) ::kill(w.pid, SIGKILL);
+    ::close(w.to_child);
+    ::close(w.from_child);
+    int status = 0;
+    while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    w.pid = -1;
+    w.busy.reset();
+    return status;
+  };
+  auto spawn = [&](Worker& w) {
+    int down[2], up[2];
+    if (::pipe2(down, O_CLOEXEC) != 0)
+      throw std::runtime_error("pipe: " + std::string(std::strerror(errno)));
+    if (::pipe2(up, O_CLOEXEC) != 0) {
+      ::close(down[0]);
+      ::close(down[1]);
+      throw std::runtime_error("pipe: " + std::string(std::strerror(errno)));
+    }
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      for (int fd : {down[0], down[1], up[0], up[1]}) ::close(fd);
+      throw std::runtime_error("fork: " + std::string(std::strerror(errno)));
+    }
+    if (pid == 0) {
+      ::close(down[1]);
+      ::close(up[0]);
+      // The other workers' pipes are this process's only by inheritance: without them
+      // a dead parent's workers see end of file.
+      for (const Worker& o : workers) {
+        if (o.pid > 0) {
+          ::close(o.to_child);
+          ::close(o.from_child);
+        }
+      }
+      worker_main(down[0], up[1], run, *sweep.spec);
+    }
+    ::close(down[0]);
+    ::close(up[1]);
+    w.pid = pid;
+    w.to_child = down[1];
+    w.from_child = up[0];
+    w.busy.reset();
+  };
+  // A write to a worker that died before reading must be an error, not a SIGPIPE.
+  struct sigaction ignore {
+  }, saved{};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore, &saved);
+  std::size_t next = 0, finished = 0;
+  auto record = [&](std::size_t k, SampleResult r) {
+    results[k] = std::move(r);
+    ++finished;
+    if (options.progress) options.progress(finished, n);
+  };
+  try {
+    for (Worker& w : workers) spawn(w);
+    while (finished < todo.size()) {
+      // Hand out work to idle workers.
+      for (Worker& w : workers) {
+        if (w.busy || next >= todo.size()) continue;
+        if (w.pid <= 0) spawn(w);
+        const std::uint64_t k = todo[next];
+        if (!write_all(w.to_child, &k, sizeof k)) {
+          // It died between samples: its next sample was never started; replace it.
+          close_worker(w, true);
+          continue;
+        }
+        ++next;
+        w.busy = static_cast<std::size_t>(k);
+        w.since = Clock::now();
+      }
+      std::vector<pollfd> fds;
+      std::vector<Worker*> who;
+      int wait_ms = -1;
+      const auto now = Clock::now();
+      for (Worker& w : workers) {
+        if (!w.busy) continue;
+        fds.push_back({w.from_child, POLLIN, 0});
+        who.push_back(&w);
+        if (options.sample_timeout > 0) {
+          const double left =
+              options.sample_timeout - std::chrono::duration<double>(now - w.since).count();
+          const int ms = std::max(0, static_cast<int>(std::ceil(left * 1000)));
+          wait_ms = wait_ms < 0 ? ms : std::min(wait_ms, ms);
+        }
+      }
+      if (fds.empty()) continue;  // every worker died while idle: respawned above
+      const int pr = ::poll(fds.data(), fds.size(), wait_ms);
+      if (pr < 0 && errno != EINTR)
+        throw std::runtime_error("poll: " + std::string(std::strerror(errno)));
+      for (std::size_t f = 0; f < fds.size(); ++f) {
+        Worker& w = *who[f];
+        const std::size_t k = *w.busy;
+        const SampleInputs& in = sweep.inputs[indices[k]];
+        if (fds[f].revents & (POLLIN | POLLHUP | POLLERR)) {
+          std::uint64_t len = 0;
+          std::string line;
+          bool ok = read_all(w.from_child, &len, sizeof len) && len < (1u << 30);
+          if (ok) {
+            line.resize(len);
+            ok = read_all(w.from_child, line.data(), len);
+          }
+          std::string err;
+          std::optional<SampleResult> r;
+          if (ok) r = parse_sample_json_line(line, err);
+          if (r) {
+            w.busy.reset();
+            record(k, std::move(*r));
+            continue;
+          }
+          const int status = close_worker(w, true);
+          std::string why;
+          if (WIFSIGNALED(status)) {
+            why = "the worker process running it was killed by " + signal_name(WTERMSIG(status));
+          } else if (WIFEXITED(status)) {
+            why = "the worker process running it exited with status " +
+                  std::to_string(WEXITSTATUS(status));
+          } else {
+            why = "the worker process running it stopped answering";
+          }
+          record(k, unfinished(in, SampleOutcome::Crashed, why));
+        } else if (options.sample_timeout > 0 &&
+                   std::chrono::duration<double>(Clock::now() - w.since).count() >=
+                       options.sample_timeout) {
+          close_worker(w, true);
+          record(k, unfinished(in, SampleOutcome::Timeout,
+                               "ran longer than the sample time limit of " +
+                                   format_number(options.sample_timeout) + " s and was killed"));
+        }
+      }
+    }
+  } catch (...) {
+    for (Worker& w : workers) close_worker(w, true);
+    ::sigaction(SIGPIPE, &saved, nullptr);
+    throw;
+  }
+  for (Worker& w : workers) close_worker(w, false);
+  ::sigaction(SIGPIPE, &saved, nullptr);
+}
+
+}  // namespace
+
+std::vector<SampleResult> run_samples(const Sweep& sweep, const std::vector<std::uint64_t>& indices,
+                                      const SweepRunOptions& options) {
+  const std::size_t n = indices.size();
+  std::vector<std::optional<SampleResult>> results(n);
+  const bool vary = !sweep.options.vary.empty() || spec_has_noise(*sweep.spec);
+  // The spec work, on this thread: one Task per sample when numbers other than the
+  // start change; otherwise the shared base task and a start.
+  std::vector<std::optional<Task>> tasks(n);
+  std::vector<bool> skip(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    const SampleInputs& in = sweep.inputs[indices[k]];
+    std::string err;
+    std::optional<spec::Spec> s = sample_spec(sweep, in, err);
+    if (!s) {
+      SampleResult r;
+      r.inputs = in;
+      r.outcome = SampleOutcome::Invalid;
+      r.reason = err;
+      results[k] = std::move(r);
+      skip[k] = true;
+      continue;
+    }
+    if (vary) tasks[k] = retune_task(*sweep.base, *s);
+  }
+  const std::function<SampleResult(std::size_t)> run = [&](std::size_t k) {
+    const Task& task = tasks[k] ? *tasks[k] : *sweep.base;
+    const SampleInputs& in = sweep.inputs[indices[k]];
+    return options.runner ? options.runner(task, in)
+                          : run_sample(task, in, sweep.options.lookahead);
+  };
+  if (options.isolation == SweepIsolation::Processes) {
+    run_in_processes(sweep, indices, run, skip, results, options);
+  } else {
+    std::mutex lock;
+    std::atomic<std::size_t> next{0};
+    std::uint64_t progressed = 0;
+    auto worker = [&] {
+      for (;;) {
+        const std::size_t k = next.fetch_add(1);
+        if (k >= n) return;
+        if (skip[k]) continue;
+        SampleResult r = run(k);
+        std::lock_guard<std::mutex> g(lock);
+        results[k] = std::move(r);
+        ++progressed;
+        if (options.progress) options.progress(progressed, n);
+      }
+    };
+    const unsigned jobs = std::max(1u, options.jobs);
+    std::vector<std::thread> pool;
+    for (unsigned j = 1; j < jobs && j < n; ++j) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+  }
+  std::vector<SampleResult> out;
+  out.reserve(n);
+  for (auto& r : results) out.push_back(std::move(*r));
+  return out;
+}
+
 std::vector<SampleResult> run_sweep(const Sweep& sweep, const SweepRunOptions& options) {
   const std::uint64_t n = sweep.inputs.size();
   std::vector<std::optional<SampleResult>> results(n);
@@ -369,49 +690,26 @@ std::vector<SampleResult> run_sweep(const Sweep& sweep, const SweepRunOptions& o
   for (std::uint64_t i = 0; i < n; ++i) {
     if (!results[i]) todo.push_back(i);
   }
-  std::mutex lock;
   std::uint64_t finished = n - todo.size();
   const unsigned jobs = std::max(1u, options.jobs);
   const std::uint64_t batch = std::max<std::uint64_t>(options.batch, jobs);
-  const bool vary = !sweep.options.vary.empty() || spec_has_noise(*sweep.spec);
+  SweepRunOptions local = options;
+  local.done.clear();
+  local.checkpoint = nullptr;
   for (std::uint64_t first = 0; first < todo.size(); first += batch) {
     const std::uint64_t last = std::min<std::uint64_t>(todo.size(), first + batch);
-    // The spec work of this batch, on this thread: one Task per sample when numbers
-    // other than the start change; otherwise the shared base task and a start.
-    std::vector<std::optional<Task>> tasks(last - first);
-    for (std::uint64_t k = first; k < last; ++k) {
-      const SampleInputs& in = sweep.inputs[todo[k]];
-      std::string err;
-      std::optional<spec::Spec> s = sample_spec(sweep, in, err);
-      if (!s) {
-        SampleResult r;
-        r.inputs = in;
-        r.outcome = SampleOutcome::Invalid;
-        r.reason = err;
-        results[in.index] = std::move(r);
-        continue;
-      }
-      if (vary) tasks[k - first] = retune_task(*sweep.base, *s);
+    const std::vector<std::uint64_t> indices(todo.begin() + static_cast<std::ptrdiff_t>(first),
+                                             todo.begin() + static_cast<std::ptrdiff_t>(last));
+    const std::uint64_t before = finished;
+    if (options.progress) {
+      local.progress = [&](std::uint64_t d, std::uint64_t) { options.progress(before + d, n); };
     }
-    std::atomic<std::uint64_t> next{first};
-    auto worker = [&] {
-      for (;;) {
-        const std::uint64_t k = next.fetch_add(1);
-        if (k >= last) return;
-        const SampleInputs& in = sweep.inputs[todo[k]];
-        if (results[in.index]) continue;  // Invalid
-        SampleResult r = run_sample(tasks[k - first] ? *tasks[k - first] : *sweep.base, in,
-                                    sweep.options.lookahead);
-        std::lock_guard<std::mutex> g(lock);
-        results[in.index] = std::move(r);
-        ++finished;
-        if (options.progress) options.progress(finished, n);
-      }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned j = 1; j < jobs; ++j) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    std::vector<SampleResult> batch_results = run_samples(sweep, indices, local);
+    for (SampleResult& r : batch_results) {
+      const std::uint64_t i = r.inputs.index;
+      results[i] = std::move(r);
+    }
+    finished = before + indices.size();
     if (options.checkpoint) {
       std::vector<const SampleResult*> sofar;
       for (const auto& r : results) {

@@ -84,10 +84,18 @@ enum class SampleOutcome : std::uint8_t {
   Blocked,         ///< Δ could not step (or no initial state)
   Invalid,         ///< the sampled parameters are outside their ranges (not simulated)
   Error,           ///< the run threw
+  Crashed,         ///< the worker process running it died (a signal, or exited)
+  Timeout,         ///< it ran longer than the per-sample time limit and was killed
 };
 const char* to_string(SampleOutcome o);
 std::optional<SampleOutcome> sample_outcome_from_string(std::string_view s);
-inline constexpr std::size_t kSampleOutcomes = 9;
+inline constexpr std::size_t kSampleOutcomes = 11;
+/// Whether a result carries simulation metrics (clearances, times): not for samples
+/// that were not simulated or whose run did not finish.
+inline bool has_metrics(SampleOutcome o) {
+  return o != SampleOutcome::Invalid && o != SampleOutcome::Error && o != SampleOutcome::Crashed &&
+         o != SampleOutcome::Timeout;
+}
 
 struct SampleResult {
   SampleInputs inputs;
@@ -128,8 +136,29 @@ std::optional<spec::Spec> sample_spec(const Sweep& sweep, const SampleInputs& in
 /// only the start varies) from the sample's start.  Never throws.
 SampleResult run_sample(const Task& task, const SampleInputs& in, bool lookahead);
 
+/// How the samples run in parallel (docs/sweep.md, "Isolation").
+enum class SweepIsolation : std::uint8_t {
+  /// Threads of this process: cheapest, but a sample that crashes takes the campaign
+  /// with it and a runaway one cannot be stopped.
+  Threads,
+  /// A pool of forked worker processes (POSIX): a sample that dies by a signal is
+  /// recorded as `crashed` and one that exceeds `sample_timeout` is killed and recorded
+  /// as `timeout`; the worker is replaced and the campaign goes on.
+  Processes,
+};
+
+/// Runs one sample in a worker: the default is the sample's own task (sample_spec,
+/// retune_task, run_sample).  Replaceable so that the tests can make a sample really
+/// crash or hang; not reachable from the command line.
+using SampleRunner = std::function<SampleResult(const Task& task, const SampleInputs& in)>;
+
 struct SweepRunOptions {
-  unsigned jobs = 1;  ///< threads (≥ 1)
+  unsigned jobs = 1;  ///< threads or worker processes (≥ 1)
+  SweepIsolation isolation = SweepIsolation::Threads;
+  /// Processes: wall-clock seconds one sample may take before its worker is killed
+  /// (0: no limit).
+  double sample_timeout = 0;
+  SampleRunner runner;  ///< empty: run_sample
   /// Samples already done (e.g. read back from runs.jsonl): kept, not run again.
   std::vector<SampleResult> done;
   /// Called after each batch with all results so far (index order, complete prefix
@@ -143,6 +172,13 @@ struct SweepRunOptions {
 
 /// Runs every sample not in `options.done`; the results in index order.
 std::vector<SampleResult> run_sweep(const Sweep& sweep, const SweepRunOptions& options);
+
+/// Runs the samples `indices` (into sweep.inputs) with the pool of `options` (jobs,
+/// isolation, sample_timeout, runner, progress; not done/checkpoint/batch); the results
+/// in the order of `indices`.  The building block of run_sweep and of the MPI
+/// distribution (pipeline/sweep_mpi.h).
+std::vector<SampleResult> run_samples(const Sweep& sweep, const std::vector<std::uint64_t>& indices,
+                                      const SweepRunOptions& options);
 
 // ---- statistics (docs/sweep.md, "Summary") ----
 

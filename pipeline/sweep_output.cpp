@@ -26,7 +26,7 @@ std::vector<double> sorted_finite(const std::vector<SampleResult>& rs, double Sa
   std::vector<double> v;
   for (const SampleResult& r : rs) {
     if (converged_only && r.outcome != SampleOutcome::Converged) continue;
-    if (r.outcome == SampleOutcome::Invalid || r.outcome == SampleOutcome::Error) continue;
+    if (!has_metrics(r.outcome)) continue;
     if (std::isfinite(r.*field)) v.push_back(r.*field);
   }
   std::sort(v.begin(), v.end());
@@ -49,7 +49,7 @@ Json quantiles(const std::vector<double>& v) {
 const SampleResult* worst(const std::vector<SampleResult>& rs, double SampleResult::*field) {
   const SampleResult* w = nullptr;
   for (const SampleResult& r : rs) {
-    if (r.outcome == SampleOutcome::Invalid || r.outcome == SampleOutcome::Error) continue;
+    if (!has_metrics(r.outcome)) continue;
     if (!std::isfinite(r.*field)) continue;
     if (!w || r.*field < w->*field) w = &r;
   }
@@ -184,7 +184,10 @@ std::string starts_plot(const Sweep& sw, const std::vector<SampleResult>& rs) {
 std::string scatter(const std::vector<SampleResult>& rs, std::size_t p, const std::string& name) {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const SampleResult& r : rs) {
-    if (p >= r.inputs.parameters.size() || !std::isfinite(r.min_clearance)) continue;
+    if (p >= r.inputs.parameters.size() || !has_metrics(r.outcome) ||
+        !std::isfinite(r.min_clearance)) {
+      continue;
+    }
     x0 = std::min(x0, r.inputs.parameters[p].second);
     x1 = std::max(x1, r.inputs.parameters[p].second);
     y0 = std::min(y0, r.min_clearance);
@@ -202,7 +205,10 @@ std::string scatter(const std::vector<SampleResult>& rs, std::size_t p, const st
   std::string s = svg_open(f, "min clearance vs " + name, name, "min clearance");
   for (std::size_t i = 0; i < rs.size() && i < kMaxPlotted; ++i) {
     const SampleResult& r = rs[i];
-    if (p >= r.inputs.parameters.size() || !std::isfinite(r.min_clearance)) continue;
+    if (p >= r.inputs.parameters.size() || !has_metrics(r.outcome) ||
+        !std::isfinite(r.min_clearance)) {
+      continue;
+    }
     s += "<circle cx=\"" + c2(f.px(r.inputs.parameters[p].second)) + "\" cy=\"" +
          c2(f.py(r.min_clearance)) + "\" r=\"2.5\" fill=\"" + colour(r.outcome) + "\"/>\n";
   }

@@ -4,7 +4,11 @@
 // compiled and simulated on its own, gives exactly the sweep's result.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <thread>
 #include <memory>
 
 #include "control/random.h"
@@ -260,6 +264,76 @@ TEST(Sweep, OutputsDoNotDependOnTheNumberOfThreadsAndLinesReadBack) {
   resumed.done = {r1[0], r1[3]};
   resumed.jobs = 2;
   EXPECT_EQ(runs_jsonl(p.spec, run_sweep(*sw, resumed)), runs_jsonl(p.spec, r1));
+}
+
+TEST(SweepIsolation, ProcessesGiveTheSameFilesAsThreads) {
+  const std::vector<std::string> sets{"horizon=1"};
+  const Paper p = paper(sets);
+  SweepOptions o = options(6, sets);
+  o.vary.push_back({"k1", VariedParameter::Distribution::Uniform, 1.5, 3});
+  Diagnostics d;
+  auto sw = prepare_sweep(p.spec, p.task, o, d);
+  ASSERT_TRUE(sw) << render_text(d);
+  SweepRunOptions threads, procs;
+  threads.jobs = 2;
+  procs.jobs = 3;
+  procs.batch = 4;
+  procs.isolation = SweepIsolation::Processes;
+  const auto rt = run_sweep(*sw, threads);
+  const auto rp = run_sweep(*sw, procs);
+  EXPECT_EQ(runs_jsonl(p.spec, rt), runs_jsonl(p.spec, rp));
+  EXPECT_EQ(sweep_summary_json(*sw, rt), sweep_summary_json(*sw, rp));
+}
+
+// A sample that really crashes (SIGSEGV, abort) or never returns, in a worker process:
+// recorded as crashed / timeout, its worker replaced, and every other sample's result
+// is the one it has without the bad samples.
+TEST(SweepIsolation, ACrashOrAHangIsRecordedAndTheCampaignGoesOn) {
+  const std::vector<std::string> sets{"horizon=0.5"};
+  const Paper p = paper(sets);
+  Diagnostics d;
+  auto sw = prepare_sweep(p.spec, p.task, options(8, sets), d);
+  ASSERT_TRUE(sw) << render_text(d);
+  SweepRunOptions plain;
+  const auto reference = run_sweep(*sw, plain);
+  SweepRunOptions ro;
+  ro.jobs = 2;
+  ro.batch = 5;  // the crashes and the hang fall into both batches
+  ro.isolation = SweepIsolation::Processes;
+  ro.sample_timeout = 1.0;
+  ro.runner = [&](const Task& task, const SampleInputs& in) {
+    if (in.index == 1) std::raise(SIGSEGV);
+    if (in.index == 4) std::abort();
+    if (in.index == 6) {
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
+    return run_sample(task, in, true);
+  };
+  const auto rs = run_sweep(*sw, ro);
+  ASSERT_EQ(rs.size(), 8u);
+  for (const SampleResult& r : rs) {
+    const std::uint64_t i = r.inputs.index;
+    if (i == 1 || i == 4) {
+      EXPECT_EQ(r.outcome, SampleOutcome::Crashed) << i;
+      EXPECT_NE(r.reason.find(i == 1 ? "SIGSEGV" : "SIGABRT"), std::string::npos) << r.reason;
+      EXPECT_FALSE(has_metrics(r.outcome));
+    } else if (i == 6) {
+      EXPECT_EQ(r.outcome, SampleOutcome::Timeout);
+      EXPECT_NE(r.reason.find("time limit of 1 s"), std::string::npos) << r.reason;
+    } else {
+      EXPECT_EQ(sample_json_line(p.spec, r), sample_json_line(p.spec, reference[i])) << i;
+    }
+  }
+  // The crashed samples read back from runs.jsonl (a resumed campaign keeps them).
+  for (const SampleResult& r : rs) {
+    std::string err;
+    auto back = parse_sample_json_line(sample_json_line(p.spec, r), err);
+    ASSERT_TRUE(back) << err;
+    EXPECT_EQ(back->outcome, r.outcome);
+  }
+  const std::string summary = sweep_summary_json(*sw, rs);
+  EXPECT_NE(summary.find("\"crashed\": 2"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"timeout\": 1"), std::string::npos) << summary;
 }
 
 }  // namespace
