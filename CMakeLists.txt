@@ -32,6 +32,16 @@ else()
 endif()
 option(LTLC_PYTHON "Build the Python module ltlc (pybind11, NumPy)" ${LTLC_PYTHON_DEFAULT})
 
+# MPI for campaigns across machines (`mpirun -np K ltlc sweep --mpi`, docs/sweep.md,
+# "MPI"): on by default when an MPI C library is found (Debian: libopenmpi-dev).
+# The C API from C++: not the deprecated C++ bindings (libmpi_cxx).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI QUIET COMPONENTS CXX)
+option(LTLC_MPI "Build ltlc sweep's MPI distribution (Open MPI)" ${MPI_CXX_FOUND})
+if(LTLC_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "LTLC_MPI=ON but no MPI library was found (Debian: libopenmpi-dev)")
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(nlohmann_json 3.11 REQUIRED)

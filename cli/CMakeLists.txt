@@ -6,6 +6,10 @@ add_executable(ltlc ${LTLC_CLI_SOURCES})
 target_include_directories(ltlc PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(ltlc PRIVATE ltlc::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
 ltlc_set_warnings(ltlc)
+if(LTLC_MPI)
+  target_link_libraries(ltlc PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(ltlc PRIVATE LTLC_HAVE_MPI=1)
+endif()
 # Start-up time: `ltlc translate -f p` is mostly process start, and the shared
 # libraries (SuiteSparse, LAPACK, libgfortran, libstdc++, BuDDy) cost ~4 of
 # its ~5 ms, in the dynamic loader and their initialisers.  The executable

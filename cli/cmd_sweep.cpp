@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -15,6 +16,7 @@
 #include "cli/common.h"
 #include "cli/load_spec.h"
 #include "cli/stage_output.h"
+#include "cli/sweep_mpi.h"
 #include "frontend/diagnostic_codes.h"
 #include "pipeline/compile.h"
 #include "pipeline/sweep.h"
@@ -41,6 +43,7 @@ struct SweepCliOptions {
   std::optional<double> observation_noise, disturbance, jitter;
   std::string isolation = "processes";
   double sample_timeout = 0;
+  bool mpi = false;
   bool keep_specs = false;
   bool resume = false;
   bool json = false;
@@ -106,6 +109,25 @@ int run(const SweepCliOptions& o) {
     print_diagnostics(diags, o.json);
     return kExitError;
   };
+  // Under mpirun every rank runs this command; without --mpi each would run the whole
+  // campaign into the same directory, so the launch itself asks for MPI.
+  std::unique_ptr<MpiSession> mpi;
+  if (o.mpi || launched_as_mpi_ranks()) {
+    if (!mpi_available()) {
+      return fail(diag::sweep_mpi_unavailable,
+                  std::string(o.mpi ? "--mpi was given"
+                                    : "this process is one of several MPI "
+                                      "ranks") +
+                      ", but this ltlc was built without MPI: configure with -DLTLC_MPI=ON "
+                      "(Debian: libopenmpi-dev), or run without mpirun");
+    }
+    try {
+      mpi = std::make_unique<MpiSession>();
+    } catch (const std::exception& e) {
+      return fail(diag::sweep_mpi_error, e.what());
+    }
+  }
+  const bool rank0 = !mpi || mpi->rank() == 0;
   // The campaign's overrides: --set, then the noise options.
   std::vector<std::string> sets = o.stage.sets;
   if (o.observation_noise)
@@ -173,7 +195,7 @@ int run(const SweepCliOptions& o) {
   }
 
   std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
+  if (rank0) fs::create_directories(o.out_dir, ec);
   if (ec) return fail(diag::io_error, "cannot create '" + o.out_dir + "': " + ec.message());
   const fs::path dir(o.out_dir);
   pipeline::SweepRunOptions ro;
@@ -181,7 +203,7 @@ int run(const SweepCliOptions& o) {
   ro.isolation = o.isolation == "threads" ? pipeline::SweepIsolation::Threads
                                           : pipeline::SweepIsolation::Processes;
   ro.sample_timeout = o.sample_timeout;
-  if (o.resume && fs::exists(dir / "runs.jsonl")) {
+  if (rank0 && o.resume && fs::exists(dir / "runs.jsonl")) {
     std::istringstream in(read_text(dir / "runs.jsonl"));
     std::string line;
     std::size_t lineno = 0;
@@ -217,7 +239,18 @@ int run(const SweepCliOptions& o) {
       checkpoint_error = err;
     }
   };
-  const std::vector<pipeline::SampleResult> results = pipeline::run_sweep(*sweep, ro);
+  std::vector<pipeline::SampleResult> results;
+  if (mpi) {
+    if (!mpi->all_ready(true)) return kExitError;  // another rank reported the error
+    try {
+      results = run_sweep_mpi(*sweep, ro, *mpi);
+    } catch (const std::exception& e) {
+      return fail(diag::sweep_mpi_error, e.what());
+    }
+    if (!rank0) return kExitOk;
+  } else {
+    results = pipeline::run_sweep(*sweep, ro);
+  }
   if (progress.enabled) std::fprintf(stderr, "\r%70s\r", "");
   if (!checkpoint_error.empty()) return fail(diag::io_error, checkpoint_error);
 
@@ -319,6 +352,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                   "it as timeout (0: no limit; needs --isolation processes)")
       ->type_name("SECONDS")
       ->default_str("0");
+  sub->add_flag("--mpi", opt->mpi,
+                "Spread the samples over the ranks of `mpirun -np K ltlc sweep --mpi ...` "
+                "(rank 0 writes the outputs; -j is per rank)");
   sub->add_flag("--keep-specs", opt->keep_specs,
                 "Also write every sample's spec to DIR/samples/ (failures are always written)");
   sub->add_flag("--resume", opt->resume,

@@ -290,3 +290,8 @@ LTLC_DIAGNOSTIC(sweep_start_rejected, "sweep-start-rejected", Error, "docs/cli.m
 LTLC_DIAGNOSTIC(sweep_resume_mismatch, "sweep-resume-mismatch", Error,
                 "docs/cli.md#sweep-campaigns", Golden,
                 "--resume with a runs.jsonl of another campaign")
+LTLC_DIAGNOSTIC(sweep_mpi_unavailable, "sweep-mpi-unavailable", Error,
+                "docs/cli.md#sweep-campaigns", UnitTest,
+                "sweep --mpi (or under mpirun) with an ltlc built without MPI")
+LTLC_DIAGNOSTIC(sweep_mpi_error, "sweep-mpi-error", Error, "docs/cli.md#sweep-campaigns",
+                Unreachable, "the MPI library failed (initialisation or a message)")

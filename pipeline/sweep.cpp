@@ -732,7 +732,8 @@ std::pair<double, double> wilson_interval(std::uint64_t k, std::uint64_t n, doub
   const double denom = 1 + z2 / nn;
   const double centre = (p + z2 / (2 * nn)) / denom;
   const double half = z / denom * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // The ends are exact at k = 0 and k = n, where rounding would leave 1e-17 off.
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 double quantile(const std::vector<double>& sorted, double q) {

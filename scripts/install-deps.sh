@@ -7,7 +7,8 @@ packages=(cmake ninja-build g++ clang
           libeigen3-dev libboost-graph-dev libboost-dev libsuitesparse-dev
           nlohmann-json3-dev libbdd-dev libcli11-dev libgtest-dev libbenchmark-dev
           zlib1g-dev liblapack-dev libblas-dev libgfortran-12-dev
-          pybind11-dev python3-dev python3-numpy)
+          pybind11-dev python3-dev python3-numpy
+          libopenmpi-dev openmpi-bin libnlopt-cxx-dev)
 if [ "${1:-}" = "--test" ]; then
   # chromium: the animation test takes a headless screenshot;
   # spin, lbt: peer translators for the opt-in language comparison tests;

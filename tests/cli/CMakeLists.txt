@@ -16,3 +16,8 @@ if(LTLC_VALGRIND AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
                    ${PROJECT_SOURCE_DIR}/specs/loizou2004.ltlc)
   set_tests_properties(valgrind/run_paper PROPERTIES LABELS "e2e;valgrind" TIMEOUT 900)
 endif()
+
+# mpirun for the MPI sweep tests (tests/cli/sweep_mpi_test.cpp), in MPI builds.
+if(LTLC_MPI AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(cli_tests PRIVATE LTLC_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
