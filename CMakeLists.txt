@@ -42,6 +42,8 @@ if(LTLC_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "LTLC_MPI=ON but no MPI library was found (Debian: libopenmpi-dev)")
 endif()
 
+# `ltlc sweep --falsify` (docs/sweep.md, "Falsification"); Debian: libnlopt-cxx-dev.
+find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(nlohmann_json 3.11 REQUIRED)

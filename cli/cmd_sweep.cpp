@@ -19,8 +19,10 @@
 #include "cli/sweep_mpi.h"
 #include "frontend/diagnostic_codes.h"
 #include "pipeline/compile.h"
+#include "pipeline/falsify.h"
 #include "pipeline/sweep.h"
 #include "pipeline/sweep_output.h"
+#include "verify/report.h"
 
 namespace ltlc::cli {
 
@@ -44,6 +46,7 @@ struct SweepCliOptions {
   std::string isolation = "processes";
   double sample_timeout = 0;
   bool mpi = false;
+  std::string falsify;
   bool keep_specs = false;
   bool resume = false;
   bool json = false;
@@ -175,6 +178,22 @@ int run(const SweepCliOptions& o) {
                 "--sample-timeout needs --isolation processes: a thread that runs too long "
                 "cannot be stopped");
   }
+  std::optional<pipeline::FalsifyMetric> metric;
+  if (!o.falsify.empty()) {
+    metric = pipeline::falsify_metric_from_string(o.falsify);
+    if (!metric) {
+      diags.error(diag::sweep_falsify_metric, {},
+                  "--falsify: unknown metric '" + o.falsify +
+                      "' (known: " + pipeline::falsify_metric_names() + ")");
+    } else if (so.starts.mode == pipeline::StartSampling::Mode::Spec && so.vary.empty()) {
+      diags.error(diag::sweep_falsify_metric, {},
+                  "--falsify needs a space to search: sampled starts (--starts free or box) "
+                  "or --vary");
+    } else if (o.mpi) {
+      diags.error(diag::sweep_bad_option, {},
+                  "--falsify runs its search in one process: drop --mpi");
+    }
+  }
   // Option errors are reported together with those prepare_sweep finds below.
   const bool bad_vary = diags.has_errors();
 
@@ -254,13 +273,42 @@ int run(const SweepCliOptions& o) {
   if (progress.enabled) std::fprintf(stderr, "\r%70s\r", "");
   if (!checkpoint_error.empty()) return fail(diag::io_error, checkpoint_error);
 
+  // Falsification: the search with the same number of simulations as the random
+  // samples above, whose worst case it is compared with.
+  std::optional<pipeline::FalsifyResult> falsified;
+  pipeline::FalsifyOptions fo;
+  std::string worst_name, worst_text;
+  if (metric) {
+    fo.metric = *metric;
+    fo.budget = o.samples;
+    fo.seed = o.seed;
+    falsified = pipeline::falsify(*sweep, fo);
+    if (!falsified->evaluations.empty()) {
+      worst_text = pipeline::falsify_spec_file(*sweep, fo, *falsified, worst_name);
+    }
+  }
+
   // The outputs: every file on its own atomically (runs.jsonl first: resume reads it).
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back("runs.jsonl", pipeline::runs_jsonl(*sp, results));
   files.emplace_back("summary.json", pipeline::sweep_summary_json(*sweep, results));
   const auto plots = pipeline::sweep_plots(*sweep, results);
   for (const auto& [name, svg] : plots) files.emplace_back(name, svg);
-  files.emplace_back("report.html", pipeline::sweep_report_html(*sweep, results, plots));
+  std::string report = pipeline::sweep_report_html(*sweep, results, plots);
+  if (falsified) {
+    files.emplace_back("falsify.json",
+                       pipeline::falsify_json(*sweep, fo, *falsified, results, worst_name));
+    std::string evals;
+    for (const pipeline::SampleResult& r : falsified->evaluations) {
+      evals += pipeline::sample_json_line(*sp, r) + "\n";
+    }
+    files.emplace_back("falsify_evaluations.jsonl", evals);
+    if (!worst_name.empty()) files.emplace_back(worst_name, worst_text);
+    const std::size_t body = report.rfind("</body>");
+    std::string text = pipeline::falsify_text(*sweep, fo, *falsified, results, worst_name);
+    report.insert(body, "<h2>Falsification</h2>\n<pre>" + verify::xml_escape(text) + "</pre>\n");
+  }
+  files.emplace_back("report.html", report);
   if (std::string err = write_files(dir, files); !err.empty()) return fail(diag::io_error, err);
   std::vector<std::pair<std::string, std::string>> failures, samples;
   std::set<std::string> failure_names;
@@ -295,8 +343,12 @@ int run(const SweepCliOptions& o) {
   if (o.json) {
     std::cout << files[1].second;
   } else {
-    std::cout << pipeline::sweep_summary_text(*sweep, results)
-              << "wrote runs.jsonl, summary.json, report.html";
+    std::cout << pipeline::sweep_summary_text(*sweep, results);
+    if (falsified) {
+      std::cout << pipeline::falsify_text(*sweep, fo, *falsified, results, worst_name);
+    }
+    std::cout << "wrote runs.jsonl, summary.json, report.html";
+    if (falsified) std::cout << ", falsify.json, " << worst_name;
     if (!failures.empty()) std::cout << ", " << failures.size() << " files in failures/";
     std::cout << " to " << o.out_dir << "\n";
   }
@@ -355,6 +407,11 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--mpi", opt->mpi,
                 "Spread the samples over the ranks of `mpirun -np K ltlc sweep --mpi ...` "
                 "(rank 0 writes the outputs; -j is per rank)");
+  sub->add_option("--falsify", opt->falsify,
+                  "Also search for the worst case of METRIC (min_clearance, "
+                  "min_wall_clearance, time_to_converge) with NLopt, with --samples "
+                  "simulations, and compare it with the random samples' worst")
+      ->type_name("METRIC");
   sub->add_flag("--keep-specs", opt->keep_specs,
                 "Also write every sample's spec to DIR/samples/ (failures are always written)");
   sub->add_flag("--resume", opt->resume,

@@ -293,5 +293,8 @@ LTLC_DIAGNOSTIC(sweep_resume_mismatch, "sweep-resume-mismatch", Error,
 LTLC_DIAGNOSTIC(sweep_mpi_unavailable, "sweep-mpi-unavailable", Error,
                 "docs/cli.md#sweep-campaigns", UnitTest,
                 "sweep --mpi (or under mpirun) with an ltlc built without MPI")
+LTLC_DIAGNOSTIC(sweep_falsify_metric, "sweep-falsify-metric", Error,
+                "docs/cli.md#sweep-campaigns", Golden,
+                "--falsify with an unknown metric or nothing to search")
 LTLC_DIAGNOSTIC(sweep_mpi_error, "sweep-mpi-error", Error, "docs/cli.md#sweep-campaigns",
                 Unreachable, "the MPI library failed (initialisation or a message)")

@@ -4,4 +4,4 @@ file(GLOB LTLC_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 ltlc_add_library(pipeline
   SOURCES ${LTLC_PIPELINE_SOURCES}
   DEPS ltlc::frontend ltlc::automata ltlc::synthesis ltlc::control ltlc::verify
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json NLopt::nlopt)

@@ -8,13 +8,16 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
-#include <thread>
+#include <limits>
 #include <memory>
+#include <thread>
 
 #include "control/random.h"
 #include "frontend/spec_params.h"
 #include "frontend/spec_parse.h"
+#include "pipeline/closed_loop.h"
 #include "pipeline/compile.h"
+#include "pipeline/falsify.h"
 #include "pipeline/simulate.h"
 #include "pipeline/source.h"
 #include "pipeline/sweep.h"
@@ -334,6 +337,50 @@ TEST(SweepIsolation, ACrashOrAHangIsRecordedAndTheCampaignGoesOn) {
   const std::string summary = sweep_summary_json(*sw, rs);
   EXPECT_NE(summary.find("\"crashed\": 2"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"timeout\": 1"), std::string::npos) << summary;
+}
+
+// The falsifier's worst case is the worst of its evaluations (a scan), every
+// evaluation is the sweep's own run of its inputs, and the worst case's spec file, read
+// back and compiled on its own, gives the same metric value.
+TEST(SweepFalsify, TheWorstCaseIsReproducedByItsSpecFile) {
+  const std::vector<std::string> sets{"horizon=2"};
+  const Paper p = paper(sets);
+  SweepOptions o = options(6, sets);
+  o.vary.push_back({"k1", VariedParameter::Distribution::Uniform, 1.5, 3});
+  Diagnostics d;
+  auto sw = prepare_sweep(p.spec, p.task, o, d);
+  ASSERT_TRUE(sw) << render_text(d);
+  FalsifyOptions fo;
+  fo.metric = FalsifyMetric::MinClearance;
+  fo.budget = 10;
+  fo.seed = 3;
+  const FalsifyResult f = falsify(*sw, fo);
+  ASSERT_EQ(f.evaluations.size(), 10u);
+  EXPECT_EQ(f.global_simulations + f.local_simulations, 10u);
+  double scan = std::numeric_limits<double>::infinity();
+  for (const SampleResult& r : f.evaluations) {
+    if (auto v = metric_value(fo.metric, r)) scan = std::min(scan, *v);
+  }
+  EXPECT_EQ(f.worst_value, scan);
+  EXPECT_EQ(*metric_value(fo.metric, f.evaluations[f.worst]), scan);
+  // Deterministic for a seed.
+  const FalsifyResult again = falsify(*sw, fo);
+  EXPECT_EQ(runs_jsonl(p.spec, again.evaluations), runs_jsonl(p.spec, f.evaluations));
+  // The spec file, read back, compiled and simulated alone.
+  std::string name;
+  const std::string text = falsify_spec_file(*sw, fo, f, name);
+  EXPECT_EQ(name, "worst.ltlc");
+  Diagnostics d2;
+  auto back = load_spec_text("worst.ltlc", text, d2);
+  ASSERT_TRUE(back) << render_text(d2) << text;
+  Compiled c = compile(*back, {}, d2);
+  ASSERT_TRUE(c.task) << render_text(d2);
+  const ClosedLoopRun run = simulate(*c.task);
+  EXPECT_EQ(run.trace.min_pair_clearance, f.worst_value);
+  // Unknown metric names are refused; the time metric orders the other way.
+  EXPECT_FALSE(falsify_metric_from_string("max_speed"));
+  EXPECT_TRUE(worse(FalsifyMetric::TimeToConverge, 5, 3));
+  EXPECT_TRUE(worse(FalsifyMetric::MinClearance, 0.01, 0.02));
 }
 
 }  // namespace
