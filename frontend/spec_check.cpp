@@ -235,6 +235,10 @@ class Checker {
       if (!p->is_number()) continue;
       const double v = number_of(*p, o);
       const SourceRange at = o.value_ranges.find(p->name, fallback);
+      if (p->domain == ParamDomain::PositiveOrOff && v == 0 &&
+          !o.value_ranges.find(p->name, SourceRange{}).valid()) {
+        continue;  // left out: the feature is off
+      }
       const std::string head = "'" + std::string(p->name) + "' of " + owner + " is " + num(v);
       switch (domain_problem(*p, v)) {
         case DomainProblem::None:
@@ -243,7 +247,12 @@ class Checker {
           error(diag::non_finite_number, at, head + "; expected a finite number");
           break;
         case DomainProblem::NotPositive:
-          error(diag::invalid_parameter, at, head + "; expected a positive number");
+          error(diag::invalid_parameter, at,
+                head + "; expected a positive number" +
+                    (p->domain == ParamDomain::PositiveOrOff
+                         ? std::string(" (leave the line out for no ") + std::string(p->meaning) +
+                               ")"
+                         : std::string()));
           break;
         case DomainProblem::BelowOne:
           error(diag::invalid_parameter, at,

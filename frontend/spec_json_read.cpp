@@ -336,7 +336,9 @@ class JsonReader {
         }
       }
       number_field(obj, ptr, key.c_str(), number_of(*p, o), false);
-      o.value_ranges.set(p->name, at(ptr + "/" + key));
+      // Only a value that is present is "written" (ParamDomain::PositiveOrOff
+      // tells a written 0 from a left-out one).
+      if (obj.is_object() && obj.contains(key)) o.value_ranges.set(p->name, at(ptr + "/" + key));
     }
   }
 

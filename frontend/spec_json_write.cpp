@@ -87,6 +87,8 @@ void add_parameters(Json& j, ParamBlock b, const Owner& o) {
         continue;
       }
     }
+    // Left out means off; a written 0 would read back as an error.
+    if (p->domain == ParamDomain::PositiveOrOff && number_of(*p, o) == 0) continue;
     j[key] = number_of(*p, o);
   }
 }

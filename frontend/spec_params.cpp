@@ -78,9 +78,9 @@ const std::vector<ParamInfo>& table() {
                  "absolute tolerance of the adaptive integrator", &S::atol),
       simulation("goal_tolerance", "goal_tolerance", D::Positive, "goal tolerance",
                  "a robot is at its goal within this distance", &S::goal_tolerance),
-      simulation("min_dwell", "min_dwell", D::NonNegative, "minimum dwell time",
+      simulation("min_dwell", "min_dwell", D::PositiveOrOff, "minimum dwell time",
                  "a controller vector, once applied, stays at least this long while it still "
-                 "makes progress (seconds; 0: none; at most the horizon)",
+                 "makes progress (seconds, > 0 and at most the horizon; left out: none)",
                  &S::min_dwell),
       simulation("observation_noise", "observation_noise", D::NonNegative, "observation noise",
                  "σ of the Gaussian noise added to each robot coordinate the observers read "
@@ -302,6 +302,10 @@ bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
     case DomainProblem::NotPositive:
       if (p->domain == D::AtLeastOne) {
         return bad(std::string(p->set_name) + " must be at least 1, got " + text);
+      }
+      if (p->domain == D::PositiveOrOff) {
+        return bad(std::string(p->set_name) + " must be positive, got " + text +
+                   " (a spec without it has no " + std::string(p->meaning) + ")");
       }
       return bad(std::string(p->set_name) + " must be positive, got " + text);
     case DomainProblem::BelowOne:

@@ -37,6 +37,10 @@ enum class ParamDomain : std::uint8_t {
   AtLeastOne,   ///< a finite number >= 1
   Finite,       ///< any finite number
   NonNegative,  ///< a finite number >= 0 (0: the feature is off)
+  /// A finite number > 0 where written; left out, the feature is off (the
+  /// member keeps 0).  Writing 0 is an error rather than a second spelling
+  /// of "off", so a typo such as `min_dwell 0` for `0.3` is not silent.
+  PositiveOrOff,
   Integer,      ///< an integer in [0, 2^53] (a seed)
   Navigation,   ///< a navigation-function kind (NavigationKind)
 };

@@ -47,6 +47,8 @@ std::string accepts_text(const ParamInfo& p) {
       return "finite";
     case ParamDomain::NonNegative:
       return "≥ 0";
+    case ParamDomain::PositiveOrOff:
+      return "> 0 (left out: off)";
     case ParamDomain::Integer:
       return "integer in [0, 2^53]";
     case ParamDomain::Navigation: {
@@ -121,7 +123,13 @@ TEST(SpecParams, TableIsConsistent) {
       EXPECT_EQ(p.global != nullptr, p.block == ParamBlock::Global);
       EXPECT_EQ(p.controller != nullptr, p.block == ParamBlock::Controller);
       EXPECT_EQ(p.simulation != nullptr, p.block == ParamBlock::Simulation);
-      EXPECT_EQ(domain_problem(p, default_number(p)), DomainProblem::None);
+      if (p.domain == ParamDomain::PositiveOrOff) {
+        // Off by default, and "off" cannot be written.
+        EXPECT_EQ(default_number(p), 0);
+        EXPECT_EQ(domain_problem(p, 0), DomainProblem::NotPositive);
+      } else {
+        EXPECT_EQ(domain_problem(p, default_number(p)), DomainProblem::None);
+      }
     }
     EXPECT_EQ(find_parameter(p.block, p.name), &p);
   }
@@ -145,12 +153,20 @@ TEST(SpecParams, Domains) {
 // A value of `p` in its domain that differs from the default.
 std::string other_value(const ParamInfo& p) {
   if (!p.is_number()) return "pairwise";
+  if (p.domain == ParamDomain::PositiveOrOff) return "0.25";
   std::ostringstream s;
   s << 2 * default_number(p);
   return s.str();
 }
 
-// A one-robot spec with every parameter written with `value(p)`.
+// The default as a spec would write it: "" (leave the line out) where the
+// default is "off".
+std::string written_default(const ParamInfo& p) {
+  return p.domain == ParamDomain::PositiveOrOff ? std::string() : default_text(p);
+}
+
+// A one-robot spec with every parameter written with `value(p)` (left out
+// where that is empty).
 template <class Fn>
 std::string spec_with(Fn value) {
   std::string text =
@@ -160,7 +176,8 @@ std::string spec_with(Fn value) {
   auto block = [&](ParamBlock b) {
     std::string out;
     for (const ParamInfo* p : parameters_of(b)) {
-      out += "  " + std::string(p->name) + " " + value(*p) + "\n";
+      const std::string v = value(*p);
+      if (!v.empty()) out += "  " + std::string(p->name) + " " + v + "\n";
     }
     return out;
   };
@@ -230,12 +247,15 @@ TEST(SpecParams, DefaultsApplyWhenNotWritten) {
 
 TEST(SpecParams, CheckerRejectsValuesOutsideTheDomain) {
   for (const ParamInfo& p : spec_parameters()) {
-    if (p.domain != ParamDomain::Positive && p.domain != ParamDomain::AtLeastOne) continue;
+    if (p.domain != ParamDomain::Positive && p.domain != ParamDomain::AtLeastOne &&
+        p.domain != ParamDomain::PositiveOrOff) {
+      continue;
+    }
     SCOPED_TRACE(std::string(p.name));
     for (const char* bad : {"0", "-2"}) {
       Diagnostics d;
       auto s = parse(spec_with([&](const ParamInfo& q) {
-                       return &q == &p ? std::string(bad) : default_text(q);
+                       return &q == &p ? std::string(bad) : written_default(q);
                      }),
                      d);
       EXPECT_FALSE(s);
@@ -251,7 +271,7 @@ TEST(SpecParams, CheckerRejectsValuesOutsideTheDomain) {
   Diagnostics d;
   parse(spec_with([](const ParamInfo& q) {
           return q.name == "k" && q.block == ParamBlock::Global ? std::string("0.5")
-                                                                : default_text(q);
+                                                                : written_default(q);
         }),
         d);
   ASSERT_EQ(d.error_count(), 1u) << render_text(d);
@@ -262,7 +282,7 @@ TEST(SpecParams, CheckerRejectsValuesOutsideTheDomain) {
 
 TEST(SpecParams, OverridesSetEveryParameterByEitherName) {
   Diagnostics d0;
-  const auto base = parse(spec_with(default_text), d0);
+  const auto base = parse(spec_with(written_default), d0);
   ASSERT_TRUE(base) << render_text(d0);
   for (const ParamInfo& p : spec_parameters()) {
     std::vector<std::string> keys{std::string(p.set_name), std::string(p.name)};
@@ -285,7 +305,7 @@ TEST(SpecParams, OverridesSetEveryParameterByEitherName) {
 
 TEST(SpecParams, BadOverridesAreErrorsAndChangeNothing) {
   Diagnostics d0;
-  const auto base = parse(spec_with(default_text), d0);
+  const auto base = parse(spec_with(written_default), d0);
   ASSERT_TRUE(base);
   const std::pair<const char*, const char*> cases[] = {
       {"k1=-3", "k1 must be positive, got -3"},
@@ -314,6 +334,8 @@ TEST(SpecParams, BadOverridesAreErrorsAndChangeNothing) {
       {"disturbance=-0.1", "disturbance must not be negative, got -0.1"},
       {"seed=1.5", "seed must be an integer in [0, 2^53], got 1.5"},
       {"seed=1e17", "seed must be an integer in [0, 2^53], got 1e17"},
+      {"min_dwell=0",
+       "min_dwell must be positive, got 0 (a spec without it has no minimum dwell time)"},
   };
   for (const auto& [item, message] : cases) {
     Spec s = *base;
@@ -336,6 +358,33 @@ TEST(SpecParams, BadOverridesAreErrorsAndChangeNothing) {
   EXPECT_EQ(d.error_count(), 2u);
   EXPECT_EQ(s.global.gain, 3);
   EXPECT_EQ(s.global.eps1, 0.02);
+}
+
+// A feature that is off when left out (ParamDomain::PositiveOrOff): the JSON
+// form leaves it out too, and a written 0 is an error in both forms.
+TEST(SpecParams, OffByOmissionRoundTripsAndRejectsZero) {
+  Diagnostics d;
+  auto s = parse(spec_with(written_default), d);
+  ASSERT_TRUE(s) << render_text(d);
+  EXPECT_EQ(s->sim.min_dwell, 0);
+  const std::string json = spec_to_json(*s);
+  EXPECT_EQ(json.find("min_dwell"), std::string::npos) << json;
+  Diagnostics dj;
+  auto back = spec_from_json(std::make_shared<const SourceFile>("t.json", json), dj);
+  ASSERT_TRUE(back) << render_text(dj);
+  EXPECT_EQ(back->sim.min_dwell, 0);
+
+  const std::string key = "\"simulation\": {";
+  const std::size_t at = json.find(key);
+  ASSERT_NE(at, std::string::npos) << json;
+  std::string zero = json;
+  zero.insert(at + key.size(), "\"min_dwell\": 0, ");
+  Diagnostics dz;
+  EXPECT_FALSE(spec_from_json(std::make_shared<const SourceFile>("t.json", zero), dz));
+  ASSERT_EQ(dz.error_count(), 1u) << render_text(dz);
+  EXPECT_EQ(dz.begin()->code, "invalid-parameter");
+  const Diagnostic& e = *dz.begin();
+  EXPECT_EQ(zero.substr(e.range.begin, e.range.end - e.range.begin), "0");
 }
 
 // Values each in their domain that do not fit together: the checker and the
