@@ -96,12 +96,17 @@ struct ClosedLoop {
   void operator()(const State& xs, State& dxdt, double t) {
     ++*evaluations;
     const Eigen::Map<const Eigen::VectorXd> x(xs.data(), static_cast<Eigen::Index>(xs.size()));
-    const auto n = static_cast<Eigen::Index>(nf->dimension());
     NavEval nav;
     BlendWeights w;
     const Eigen::VectorXd u = control(x, t, &nav, &w);
     if (!nav.feasible) infeasible_seen = true;
     dxdt.resize(xs.size());
+    derivative(u, dxdt);
+  }
+
+  /// ẋ from u: the robots' velocities (plus the disturbance), then the timer rates.
+  void derivative(const Eigen::VectorXd& u, State& dxdt) const {
+    const auto n = static_cast<Eigen::Index>(nf->dimension());
     Eigen::Map<Eigen::VectorXd> dx(dxdt.data(), static_cast<Eigen::Index>(dxdt.size()));
     dx.head(n) = u;
     if (disturbance != nullptr) dx.head(n) += *disturbance;
@@ -230,13 +235,17 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     row.state = sup.state;
     row.observations = obs;
     row.controllers = sup.controllers;
+    // u at the sample serves the trace row and, below, the first derivative of the
+    // interval: the right-hand side at (t_k, x) with the new controller set is
+    // exactly this u, so it is evaluated once.
+    Eigen::VectorXd u_k;
     {
       NavEval nav;
       BlendWeights w;
-      const Eigen::VectorXd u = loop.control(x, tk, &nav, &w);
+      u_k = loop.control(x, tk, &nav, &w);
       row.phi = nav.phi;
       row.beta = w.beta;
-      row.u_norm = u.norm();
+      row.u_norm = u_k.norm();
     }
     trace.samples.push_back(std::move(row));
     const Clearance c = clearance(nf, x);
@@ -265,8 +274,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     // of the previous interval is stale, so start from a fresh one and pass it explicitly.
     State dxs(xs.size()), trial(xs.size()), dtrial(xs.size());
     double t = tk;
-    loop.infeasible_seen = false;
-    loop(xs, dxs, t);
+    loop.derivative(u_k, dxs);
     while (t < t_next) {
       const double h = std::min(dt, t_next - t);
       const bool last = h == t_next - t;
@@ -297,7 +305,10 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
         dt = accepted ? std::max(h_io, params.min_step) : h_io;
       }
       const Eigen::Map<const Eigen::VectorXd> xt(trial.data(), static_cast<Eigen::Index>(trial.size()));
-      const bool free = !accepted || (!loop.infeasible_seen && nf.evaluate(xt.head(n)).feasible);
+      // Dormand–Prince's last stage (the FSAL derivative) is the right-hand side at the
+      // trial point itself, so infeasible_seen covers the end point without another
+      // evaluation of the navigation function.
+      const bool free = !accepted || !loop.infeasible_seen;
       if (accepted && free) {
         std::swap(xs, trial);
         std::swap(dxs, dtrial);
