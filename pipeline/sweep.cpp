@@ -565,6 +565,10 @@ void run_in_processes(const Sweep& sweep, const std::vector<std::uint64_t>& indi
         }
       }
       if (fds.empty()) continue;  // every worker died while idle: respawned above
+      if (options.cancelled) {
+        if (options.cancelled()) throw SweepCancelled{};
+        wait_ms = wait_ms < 0 ? 100 : std::min(wait_ms, 100);
+      }
       const int pr = ::poll(fds.data(), fds.size(), wait_ms);
       if (pr < 0 && errno != EINTR)
         throw std::runtime_error("poll: " + std::string(std::strerror(errno)));
@@ -655,9 +659,17 @@ std::vector<SampleResult> run_samples(const Sweep& sweep, const std::vector<std:
   } else {
     std::mutex lock;
     std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
     std::uint64_t progressed = 0;
+    const std::thread::id caller = std::this_thread::get_id();
     auto worker = [&] {
       for (;;) {
+        // The hook is asked on the calling thread only (a Python signal check must run
+        // there); the other threads see its answer.
+        if (options.cancelled && std::this_thread::get_id() == caller && options.cancelled()) {
+          stop = true;
+        }
+        if (stop) return;
         const std::size_t k = next.fetch_add(1);
         if (k >= n) return;
         if (skip[k]) continue;
@@ -672,7 +684,24 @@ std::vector<SampleResult> run_samples(const Sweep& sweep, const std::vector<std:
     std::vector<std::thread> pool;
     for (unsigned j = 1; j < jobs && j < n; ++j) pool.emplace_back(worker);
     worker();
+    // The calling thread keeps asking while the others finish their samples.
+    while (options.cancelled && !stop) {
+      bool busy = false;
+      {
+        std::lock_guard<std::mutex> g(lock);
+        std::size_t have = 0;
+        for (const auto& r : results) have += r ? 1 : 0;
+        busy = have < n;
+      }
+      if (!busy) break;
+      if (options.cancelled()) {
+        stop = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
     for (std::thread& t : pool) t.join();
+    if (stop) throw SweepCancelled{};
   }
   std::vector<SampleResult> out;
   out.reserve(n);

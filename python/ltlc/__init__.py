@@ -35,6 +35,7 @@ from ._ltlc import (  # noqa: F401  (re-exported)
     Spec,
     SpecError,
     StepResult,
+    SweepResult,
     Task,
     Verdict,
     __version__,
@@ -42,14 +43,16 @@ from ._ltlc import (  # noqa: F401  (re-exported)
     load_spec,
     parse,
     simulate,
+    sweep,
     translate,
 )
 from . import _ltlc
 
 __all__ = [
     "Automaton", "CheckResult", "Controller", "Diagnostic", "Edge", "Error", "Formula",
-    "FormulaError", "Predicate", "Robot", "Run", "Spec", "SpecError", "StepResult", "Task",
-    "Verdict", "check", "compile", "load_spec", "parse", "simulate", "translate",
+    "FormulaError", "Predicate", "Robot", "Run", "Spec", "SpecError", "StepResult",
+    "SweepResult", "Task", "Verdict", "check", "compile", "load_spec", "parse", "simulate",
+    "sweep", "translate",
     "__version__",
 ]
 

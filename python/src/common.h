@@ -78,6 +78,7 @@ void bind_task(py::module_& m);
 void bind_run(py::module_& m);
 void bind_check(py::module_& m);
 void bind_controller(py::module_& m);
+void bind_sweep(py::module_& m);
 
 /// Parses a JSON text into Python objects (json.loads).
 py::object json_loads(const std::string& text);

@@ -140,4 +140,5 @@ PYBIND11_MODULE(_ltlc, m) {
   lp::bind_run(m);
   lp::bind_check(m);
   lp::bind_controller(m);
+  lp::bind_sweep(m);
 }
