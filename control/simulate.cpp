@@ -81,6 +81,10 @@ struct ClosedLoop {
   bool infeasible_seen = false;
   std::uint64_t* evaluations;
   const Eigen::VectorXd* disturbance = nullptr;  ///< added to the robots' velocities
+  /// Whether the state of the latest evaluation is feasible.  A pointer, like
+  /// `evaluations`: odeint takes the system by value, so a flag in the object would be
+  /// set in its copy.
+  bool* last_feasible = nullptr;
 
   /// u and the diagnostics at one state.
   Eigen::VectorXd control(const Eigen::VectorXd& x, double t, NavEval* nav_out,
@@ -100,6 +104,7 @@ struct ClosedLoop {
     BlendWeights w;
     const Eigen::VectorXd u = control(x, t, &nav, &w);
     if (!nav.feasible) infeasible_seen = true;
+    if (last_feasible != nullptr) *last_feasible = nav.feasible;
     dxdt.resize(xs.size());
     derivative(u, dxdt);
   }
@@ -168,8 +173,9 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   Trace trace;
   Fader fader(blend.eps3);
   std::uint64_t evaluations = 0;
+  bool end_feasible = true;
   ClosedLoop loop{&nf, &blend, &bank, &fader, 0, false, &evaluations,
-                  params.disturbance > 0.0 ? &disturbance : nullptr};
+                  params.disturbance > 0.0 ? &disturbance : nullptr, &end_feasible};
   Eigen::VectorXd x = x0;
   {
     const Clearance c = clearance(nf, x);
@@ -305,10 +311,10 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
         dt = accepted ? std::max(h_io, params.min_step) : h_io;
       }
       const Eigen::Map<const Eigen::VectorXd> xt(trial.data(), static_cast<Eigen::Index>(trial.size()));
-      // Dormand–Prince's last stage (the FSAL derivative) is the right-hand side at the
-      // trial point itself, so infeasible_seen covers the end point without another
+      // Dormand–Prince's last evaluation (the FSAL derivative) is the right-hand side at
+      // the trial point itself, so its feasibility is the end point's, without another
       // evaluation of the navigation function.
-      const bool free = !accepted || !loop.infeasible_seen;
+      const bool free = !accepted || (!loop.infeasible_seen && end_feasible);
       if (accepted && free) {
         std::swap(xs, trial);
         std::swap(dxs, dtrial);

@@ -97,7 +97,8 @@ TEST(SweepMpi, UnavailableWithoutAnMpiBuild) {
   const fs::path d = fresh_dir("unavailable");
   const Result r = sh(std::string(LTLC_BINARY) + kCampaign + " --mpi -o " + d.string());
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("[sweep-mpi-unavailable]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(std::string("[") + "sweep-mpi-unavailable" + "]"), std::string::npos)
+      << r.out;
   EXPECT_FALSE(fs::exists(d));
 }
 #endif
