@@ -47,7 +47,7 @@ measure() {
 
 sweep=("$bin" sweep "$spec" -o "$tmp/out" -q --seed 1 --min-separation 0.2)
 echo "what,samples,wall_s,cpu_s,runs_per_wall_s,runs_per_cpu_s"
-for n in 5 20 "$samples"; do
+for n in 5 10 "$samples"; do
   measure "threads -j1" "$n" -- "${sweep[@]}" --samples "$n" -j 1 --isolation threads
 done
 for iso in threads processes; do
