@@ -456,8 +456,14 @@ constexpr std::size_t kMaxTreeSize = std::size_t{1} << 20;
 class Parser {
  public:
   Parser(const std::shared_ptr<const SourceFile>& file, std::size_t begin, std::size_t end,
-         Diagnostics& diags, const ParseOptions& opt, std::vector<ApOccurrence>& aps)
-      : file_(file), lex_(file->text(), begin, end), diags_(diags), opt_(opt), aps_(aps) {
+         Diagnostics& diags, const ParseOptions& opt, std::vector<ApOccurrence>& aps,
+         std::vector<FormulaSpan>& spans)
+      : file_(file),
+        lex_(file->text(), begin, end),
+        diags_(diags),
+        opt_(opt),
+        aps_(aps),
+        spans_(spans) {
     advance();
   }
 
@@ -492,6 +498,7 @@ class Parser {
   }
 
   void advance(bool in_brackets = false) {
+    prev_end_ = cur_.end;
     cur_ = lex_.next(in_brackets);
     if (cur_.kind == Tok::Psl) {
       fail(range(cur_), "bad-token",
@@ -589,6 +596,7 @@ class Parser {
     Token start = cur_;
     enter(start);
     Formula lhs = parse_unary();
+    spans_.push_back({lhs, {file_, start.begin, prev_end_}});
     for (;;) {
       int level = binary_level(cur_.kind);
       if (level < 0 || level < min_level) break;
@@ -612,6 +620,7 @@ class Parser {
       lhs = Formula::binop(binary_op(op_tok), std::move(lhs), std::move(rhs));
     }
     --depth_;
+    if (spans_.back().formula != lhs) spans_.push_back({lhs, {file_, start.begin, prev_end_}});
     return lhs;
   }
 
@@ -790,7 +799,9 @@ class Parser {
   Diagnostics& diags_;
   const ParseOptions& opt_;
   std::vector<ApOccurrence>& aps_;
+  std::vector<FormulaSpan>& spans_;
   Token cur_;
+  std::size_t prev_end_ = 0;  ///< end of the last token consumed
   std::uint32_t depth_ = 0;
 };
 
@@ -800,7 +811,7 @@ ParsedFormula parse_formula(const std::shared_ptr<const SourceFile>& file, std::
                             std::size_t end, Diagnostics& diags, const ParseOptions& opt) {
   ParsedFormula out;
   try {
-    Parser p(file, begin, std::min(end, file->text().size()), diags, opt, out.aps);
+    Parser p(file, begin, std::min(end, file->text().size()), diags, opt, out.aps, out.spans);
     out.formula = p.parse_all();
     out.ok_ = true;
   } catch (const ParseError&) {
@@ -808,6 +819,14 @@ ParsedFormula parse_formula(const std::shared_ptr<const SourceFile>& file, std::
     out.ok_ = false;
   }
   return out;
+}
+
+SourceRange ParsedFormula::range_of(const Formula& f, const SourceRange& fallback) const {
+  const FormulaSpan* best = nullptr;
+  for (const FormulaSpan& s : spans) {
+    if (s.formula == f && (!best || s.range.begin < best->range.begin)) best = &s;
+  }
+  return best ? best->range : fallback;
 }
 
 ParsedFormula parse_formula(const std::shared_ptr<const SourceFile>& file, Diagnostics& diags,

@@ -35,9 +35,22 @@ struct ApOccurrence {
   SourceRange range;
 };
 
+/// Where a subformula was written: every operand of a binary operator and the
+/// whole formula, innermost first.  Formulas are hash-consed, so a later
+/// stage (a conjunct an assumption is split into, say) finds its text by
+/// equality; a formula the parser rewrote while building (flattening,
+/// constant folding) may have no entry.
+struct FormulaSpan {
+  Formula formula;
+  SourceRange range;
+};
+
 struct ParsedFormula {
   Formula formula;  ///< `false` when there are errors
   std::vector<ApOccurrence> aps;
+  std::vector<FormulaSpan> spans;
+  /// The first-written occurrence of `f`, or `fallback`.
+  SourceRange range_of(const Formula& f, const SourceRange& fallback) const;
   bool ok() const { return ok_; }
   bool ok_ = false;
 };

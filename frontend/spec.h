@@ -267,6 +267,7 @@ struct AssumptionDecl {
   std::string text;                    ///< the formula's source text
   SourceRange range;                   ///< the formula
   std::vector<ltl::ApOccurrence> aps;  ///< its propositions' occurrences, for located checks
+  std::vector<ltl::FormulaSpan> spans;  ///< its subformulas' ranges (conjuncts, for located errors)
 };
 
 /// A whole task.

@@ -672,7 +672,8 @@ class JsonReader {
     po.max_depth = opt_.max_formula_depth;
     ltl::ParsedFormula pf = ltl::parse_formula(src, b, e, diags_, po);
     if (!pf.ok()) return;
-    s.assumptions.push_back({pf.formula, text, SourceRange{src, b, e}, std::move(pf.aps)});
+    s.assumptions.push_back(
+        {pf.formula, text, SourceRange{src, b, e}, std::move(pf.aps), std::move(pf.spans)});
   }
 
   std::shared_ptr<const SourceFile> file_;

@@ -1168,7 +1168,7 @@ class SpecParser {
     ltl::ParsedFormula pf = parse_formula_text(t);
     if (!pf.ok()) return;  // reported; the assumption is dropped
     spec_.assumptions.push_back({pf.formula, file_->text().substr(t.begin, t.end - t.begin),
-                                 range(t.begin, t.end), std::move(pf.aps)});
+                                 range(t.begin, t.end), std::move(pf.aps), std::move(pf.spans)});
   }
 
   void finish_missing_sections() {

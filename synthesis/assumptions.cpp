@@ -35,6 +35,12 @@ std::vector<automata::Automaton> assumption_monitors(
     if (!ok) continue;
     for (const ltl::Formula& c : conjuncts(a.formula)) {
       const std::string text = ltl::to_string(c);
+      // The conjunct's own text where the parser recorded it.
+      const ltl::FormulaSpan* span = nullptr;
+      for (const ltl::FormulaSpan& s : a.spans) {
+        if (s.formula == c && (!span || s.range.begin < span->range.begin)) span = &s;
+      }
+      const SourceRange at = span ? span->range : a.range;
       automata::TranslateResult tr = automata::translate(c, dict);
       if (tr.ok() && tr.automaton && !tr.automaton->is_deterministic()) {
         // The WDBA construction covers obligations the default misses.
@@ -44,13 +50,13 @@ std::vector<automata::Automaton> assumption_monitors(
         if (d.ok() && d.automaton && d.automaton->is_deterministic()) tr = std::move(d);
       }
       if (!tr.ok() && tr.status == automata::TranslateStatus::TooManyStates) {
-        diags.error(diag::assume_too_large, a.range,
+        diags.error(diag::assume_too_large, at,
                     "the assumption '" + text + "' needs more automaton states than allowed");
         continue;
       }
       if (!tr.ok() || !tr.automaton || !tr.automaton->is_deterministic() ||
           tr.automaton->initial_states().size() != 1) {
-        Diagnostic& d = diags.error(diag::assume_no_deterministic_automaton, a.range,
+        Diagnostic& d = diags.error(diag::assume_no_deterministic_automaton, at,
                                     "the assumption '" + text +
                                         "' has no deterministic automaton ltlc can monitor (" +
                                         ltl::to_string(c.syntactic_class()) + " formula)");

@@ -18,6 +18,7 @@
 #include "automata/automaton.h"
 #include "frontend/diagnostic.h"
 #include "frontend/formula.h"
+#include "frontend/formula_parse.h"
 
 namespace ltlc::synthesis {
 
@@ -25,6 +26,9 @@ namespace ltlc::synthesis {
 struct Assumption {
   ltl::Formula formula;
   SourceRange range;
+  /// Where its subformulas were written, so that a problem with one
+  /// conjunct points at that conjunct (empty: at `range`).
+  std::vector<ltl::FormulaSpan> spans = {};
 };
 
 /// The monitors of all conjuncts, in order (each named after its conjunct,

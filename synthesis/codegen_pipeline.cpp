@@ -59,7 +59,7 @@ PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& optio
   std::vector<std::pair<std::string, std::string>> meanings = name_states(*tr.automaton);
   std::vector<Assumption> assumptions;
   for (const spec::AssumptionDecl& a : spec.assumptions)
-    assumptions.push_back({a.formula, a.range});
+    assumptions.push_back({a.formula, a.range, a.spans});
   assumptions.insert(assumptions.end(), options.assumptions.begin(), options.assumptions.end());
   std::vector<automata::Automaton> monitors;
   if (!assumptions.empty()) {

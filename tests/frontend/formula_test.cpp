@@ -188,6 +188,25 @@ TEST(Parser, DiagnosticsPointAtTheProblem) {
   EXPECT_NE(render_text(d4).find("f.ltl:1:3:"), std::string::npos);
 }
 
+// The spans recorded for every operand: hand-derived byte ranges.
+TEST(Parser, SpansLocateEveryOperand) {
+  const std::string text = "G F a & (b U c) & X d";
+  auto file = std::make_shared<const SourceFile>("f", text);
+  Diagnostics d;
+  ParsedFormula pf = parse_formula(file, d);
+  ASSERT_TRUE(pf.ok());
+  auto text_of = [&](std::string_view f) {
+    SourceRange r = pf.range_of(parse_formula_or_throw(f), {});
+    return r.valid() ? text.substr(r.begin, r.end - r.begin) : std::string("<none>");
+  };
+  EXPECT_EQ(text_of("G F a"), "G F a");
+  EXPECT_EQ(text_of("b U c"), "(b U c)");
+  EXPECT_EQ(text_of("c"), "c");
+  EXPECT_EQ(text_of("X d"), "X d");
+  EXPECT_EQ(text_of(text), text);
+  EXPECT_EQ(text_of("F G z"), "<none>");
+}
+
 TEST(Parser, DeepNestingIsAnErrorNotAStackOverflow) {
   for (std::string unit : {"(", "!", "X ", "a U "}) {
     std::string text;

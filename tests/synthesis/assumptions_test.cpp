@@ -2,6 +2,8 @@
 // one deterministic automaton per conjunct, located diagnostics otherwise.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "frontend/formula_parse.h"
 #include "synthesis/assumptions.h"
 #include "synthesis/codegen_pipeline.h"
@@ -18,9 +20,14 @@ std::shared_ptr<automata::PropDict> dict() {
   return d;
 }
 
+// "assume TEXT" as a spec would hold it: the formula parsed in place, with
+// its subformulas' ranges.
 Assumption assume(const std::string& text) {
   auto file = std::make_shared<const SourceFile>("spec.ltlc", "assume " + text);
-  return {ltl::parse_formula_or_throw(text), SourceRange{file, 7, 7 + text.size()}};
+  Diagnostics d;
+  ltl::ParsedFormula pf = ltl::parse_formula(file, 7, file->text().size(), d);
+  if (!pf.ok()) throw std::runtime_error(render_text(d));
+  return {pf.formula, SourceRange{file, 7, 7 + text.size()}, std::move(pf.spans)};
 }
 
 TEST(Assumptions, EveryConjunctBecomesADeterministicMonitor) {
@@ -42,14 +49,18 @@ TEST(Assumptions, EveryConjunctBecomesADeterministicMonitor) {
 }
 
 TEST(Assumptions, BadAssumptionsAreLocatedErrors) {
+  // `at`: where the error points ("line:column:"), the conjunct at fault
+  // where the assumption has several.
   struct Case {
     const char* text;
     const char* code;
+    const char* at;
   } cases[] = {
-      {"F G as_o", "assume-no-deterministic-automaton"},
-      {"G F as_o & F G as_p", "assume-no-deterministic-automaton"},
-      {"G as_g", "assume-global"},
-      {"G F nobody", "assume-unknown-predicate"},
+      {"F G as_o", "assume-no-deterministic-automaton", "spec.ltlc:1:8:"},
+      {"G F as_o & F G as_p", "assume-no-deterministic-automaton", "spec.ltlc:1:19:"},
+      {"(F G as_p) & G F as_o", "assume-no-deterministic-automaton", "spec.ltlc:1:8:"},
+      {"G as_g", "assume-global", "spec.ltlc:1:8:"},
+      {"G F nobody", "assume-unknown-predicate", "spec.ltlc:1:8:"},
   };
   for (const Case& c : cases) {
     Diagnostics d;
@@ -57,7 +68,7 @@ TEST(Assumptions, BadAssumptionsAreLocatedErrors) {
     EXPECT_TRUE(ms.empty()) << c.text;
     ASSERT_TRUE(d.has_errors()) << c.text;
     EXPECT_EQ(d.items().front().code, c.code) << c.text;
-    EXPECT_NE(render_text(d).find("spec.ltlc:1:8:"), std::string::npos) << render_text(d);
+    EXPECT_NE(render_text(d).find(c.at), std::string::npos) << render_text(d);
   }
   Diagnostics d;
   assumption_monitors({assume("F G as_o")}, dict(), d);
