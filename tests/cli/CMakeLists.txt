@@ -17,7 +17,12 @@ if(LTLC_VALGRIND AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   set_tests_properties(valgrind/run_paper PROPERTIES LABELS "e2e;valgrind" TIMEOUT 900)
 endif()
 
-# mpirun for the MPI sweep tests (tests/cli/sweep_mpi_test.cpp), in MPI builds.
-if(LTLC_MPI AND MPIEXEC_EXECUTABLE)
-  target_compile_definitions(cli_tests PRIVATE LTLC_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+# mpirun for the MPI sweep tests (tests/cli/sweep_mpi_test.cpp), in MPI builds.  Not
+# under the sanitizers: Open MPI's own start-up allocations, which it never frees, would
+# fail LeakSanitizer in every rank.
+if(LTLC_MPI)
+  target_compile_definitions(cli_tests PRIVATE LTLC_TEST_MPI_BUILT=1)
+  if(MPIEXEC_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+    target_compile_definitions(cli_tests PRIVATE LTLC_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
 endif()

@@ -43,10 +43,13 @@ const std::string kCampaign = std::string(" sweep ") + LTLC_SOURCE_DIR +
                               "/specs/loizou2004.ltlc --samples 10 --seed 4 --min-separation "
                               "0.2 --vary k1=1.5..3 --disturbance 0.01 --set horizon=3 -q";
 
-#ifdef LTLC_TEST_MPIEXEC
+#if defined(LTLC_TEST_MPI_BUILT) && defined(LTLC_TEST_MPIEXEC)
+// As root in CI containers; no single-copy shared memory (CMA needs ptrace rights that
+// containers often lack).
 std::string mpirun(int ranks) {
   return std::string(LTLC_TEST_MPIEXEC) + " -np " + std::to_string(ranks) +
-         " --allow-run-as-root --oversubscribe " + LTLC_BINARY;
+         " --allow-run-as-root --oversubscribe --mca btl_vader_single_copy_mechanism none " +
+         LTLC_BINARY;
 }
 
 TEST(SweepMpi, TwoRanksWriteTheFilesOfOneProcessForAnyJobs) {
@@ -87,6 +90,11 @@ TEST(SweepMpi, BadInputIsReportedOnceAndEveryRankStops) {
   EXPECT_FALSE(fs::exists(d));
 }
 
+TEST(SweepMpi, UnavailableWithoutAnMpiBuild) { GTEST_SKIP() << "this ltlc is built with MPI"; }
+#elif defined(LTLC_TEST_MPI_BUILT)
+TEST(SweepMpi, TwoRanksWriteTheFilesOfOneProcessForAnyJobs) {
+  GTEST_SKIP() << "sanitizer build: the MPI runs are tested in the release build";
+}
 TEST(SweepMpi, UnavailableWithoutAnMpiBuild) { GTEST_SKIP() << "this ltlc is built with MPI"; }
 #else
 TEST(SweepMpi, TwoRanksWriteTheFilesOfOneProcessForAnyJobs) {

@@ -305,7 +305,11 @@ TEST(SweepIsolation, ACrashOrAHangIsRecordedAndTheCampaignGoesOn) {
   ro.isolation = SweepIsolation::Processes;
   ro.sample_timeout = 1.0;
   ro.runner = [&](const Task& task, const SampleInputs& in) {
-    if (in.index == 1) std::raise(SIGSEGV);
+    if (in.index == 1) {
+      // The default action, not a sanitizer's handler (which would exit with a status).
+      std::signal(SIGSEGV, SIG_DFL);
+      std::raise(SIGSEGV);
+    }
     if (in.index == 4) std::abort();
     if (in.index == 6) {
       for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
