@@ -5,6 +5,7 @@
 
 #include "automata/scc.h"
 #include "automata/simplify.h"
+#include "frontend/cancel.h"
 
 namespace ltlc::automata {
 
@@ -57,6 +58,7 @@ Automaton degeneralize(const Automaton& aut) {
   };
   for (StateId s : aut.initial_states()) res.add_initial(get(s, 0));
   while (!queue.empty()) {
+    check_cancel();
     auto [q, level] = queue.front();
     queue.pop_front();
     StateId src = index.at({q, level});

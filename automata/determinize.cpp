@@ -9,6 +9,7 @@
 #include "automata/emptiness.h"
 #include "automata/scc.h"
 #include "automata/simplify.h"
+#include "frontend/cancel.h"
 #include "frontend/diagnostic.h"
 
 namespace ltlc::automata {
@@ -96,6 +97,7 @@ std::optional<Automaton> powerset(const Automaton& aut, std::size_t max_states,
   init.erase(std::unique(init.begin(), init.end()), init.end());
   res.set_initial(get(init));
   while (!queue.empty() && !overflow) {
+    check_cancel();  // once per subset
     StateId id = queue.front();
     queue.pop_front();
     const std::vector<StateId> set = sets[id];
@@ -183,6 +185,7 @@ Automaton minimize_dfa(const Automaton& det, const std::vector<bool>& final,
   }
   std::size_t num_classes = 0;
   for (;;) {
+    check_cancel();  // once per refinement round
     using Sig = std::pair<std::size_t, std::vector<std::pair<std::size_t, int>>>;
     std::map<Sig, std::size_t> index;
     std::vector<std::size_t> next(n + 1);

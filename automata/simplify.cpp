@@ -8,6 +8,7 @@
 #include "automata/bdd_partition.h"
 #include "automata/emptiness.h"
 #include "automata/scc.h"
+#include "frontend/cancel.h"
 
 namespace ltlc::automata {
 
@@ -203,6 +204,7 @@ Automaton merge_bisimilar(const Automaton& aut) {
     std::map<std::pair<std::size_t, Sig>, std::size_t> index;
     std::vector<std::size_t> next(n);
     for (StateId s = 0; s < n; ++s) {
+      check_cancel();  // guards of many edges are or-ed here
       auto& m = edges_of[s];
       m.clear();
       for (EdgeId e : aut.out(s)) {
@@ -360,7 +362,10 @@ std::vector<std::vector<char>> greatest_simulation(const Automaton& aut, bool ba
         if (above[c][x]) rel[c] &= class_var(x);
     for (StateId s = 0; s < n; ++s) {
       bdd sg = bddfalse;
-      for (auto& [g, o, m] : moves[s]) sg |= g & missing(m) & rel[cls[o]];
+      for (auto& [g, o, m] : moves[s]) {
+        check_cancel();  // signatures can be large BDDs (Note [simulation by signatures])
+        sg |= g & missing(m) & rel[cls[o]];
+      }
       if (backward && initial[s]) sg |= init_var;
       sig[s] = sg;
     }
@@ -377,6 +382,7 @@ std::vector<std::vector<char>> greatest_simulation(const Automaton& aut, bool ba
     bool relation_changed = nk != k;
     for (std::size_t i = 0; i < nk; ++i)
       for (std::size_t j = 0; j < nk; ++j) {
+        if (j == 0) check_cancel();  // nk² implications of signatures per round
         const bool was = above[cls[rep[i]]][cls[rep[j]]] != 0;
         bool now = was && (i == j || sig[rep[i]] == sig[rep[j]] ||
                            bdd_imp(sig[rep[i]], sig[rep[j]]) == bddtrue);
@@ -430,6 +436,7 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
   bool pruned_any = false;
   std::vector<ClassEdges> out(k);
   for (std::size_t c = 0; c < k; ++c) {
+    check_cancel();
     ClassEdges& m = out[c];
     m = class_edges(aut, rep[c], cls);
     // Little brothers: (d1, m1) is dominated by (d2, m2) when d2 simulates
@@ -631,6 +638,7 @@ Automaton canonical(const Automaton& aut) {
   sorted.new_states(aut.num_states());
   for (StateId s : aut.initial_states()) sorted.add_initial(s);
   for (StateId s = 0; s < aut.num_states(); ++s) {
+    check_cancel();  // a state's edges are sorted by printed guard: can be long
     struct Key {
       std::string guard;
       AccMarks acc;
@@ -661,6 +669,7 @@ constexpr std::size_t kSimulationLimit = 4096;
 Automaton simplify(const Automaton& aut, bool backward_pruning) {
   Automaton cur = aut;
   for (int round = 0; round < 16; ++round) {
+    check_cancel();
     std::size_t ns = cur.num_states(), ne = cur.num_edges();
     unsigned na = cur.num_acc_sets();
     // Bisimulation first: linear per round, and it shrinks what the

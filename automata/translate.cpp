@@ -12,6 +12,7 @@
 #include "automata/emptiness.h"
 #include "automata/ltl_simplify.h"
 #include "automata/simplify.h"
+#include "frontend/cancel.h"
 #include "frontend/formula_print.h"
 #include "frontend/formula_rewrite.h"
 
@@ -265,6 +266,7 @@ class Tableau {
     auto get = [&](StateId f, StateId c) -> std::optional<StateId> {
       auto it = index.find({f, c});
       if (it != index.end()) return it->second;
+      check_cancel();  // once per product state
       if (index.size() >= max_states_) {
         error_ = TableauError::TooManyStates;
         return std::nullopt;
@@ -394,6 +396,7 @@ class Tableau {
     // Note [canonical states]: two state formulas with the same expansion
     // tr(f) have the same edges (same letters, successors and postponed
     // eventualities), so they are one state (as Spot's formula_canonizer).
+    check_cancel();  // once per new tableau state
     bdd expansion = tr(f);
     if (error_ != TableauError::None) return 0;
     auto same = state_of_expansion_.find(expansion.id());

@@ -1,5 +1,6 @@
 ltlc_add_library(frontend
   SOURCES
+    cancel.cpp
     diagnostic.cpp
     diagnostic_codes.cpp
     formula.cpp

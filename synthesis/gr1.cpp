@@ -9,6 +9,7 @@
 #include <memory>
 #include <utility>
 
+#include "frontend/cancel.h"
 #include "frontend/diagnostic.h"
 #include "synthesis/guard_walk.h"
 
@@ -220,6 +221,7 @@ void SymbolicGame::build() {
   }
   alive_ = mvalid;
   for (;;) {
+    check_cancel();
     bdd next = mvalid & bdd_appex(ta, prime(alive_), bddop_and, mquant);
     if (next == alive_) break;
     alive_ = next;
@@ -283,6 +285,7 @@ void SymbolicGame::solve() {
           bdd notj = je_.empty() ? bdd(bddfalse) : !je_[i];
           bdd x = z_;
           for (;;) {
+            check_cancel();  // the innermost fixpoint: one controllable predecessor each
             bdd xn = z_ & cpre(start | yp | (notj & prime(x)));
             if (xn == x) break;
             x = xn;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "automata/scc.h"
+#include "frontend/cancel.h"
 #include "frontend/diagnostic.h"
 #include "synthesis/gr1.h"
 #include "synthesis/guard_walk.h"
@@ -253,6 +254,7 @@ NonBlocking prune_paper(const Automaton& aut, Signature sig) {
   };
   for (StateId s = 0; s < n; ++s) push(s);
   for (;;) {
+    check_cancel();
     ++round;  // a blocking round, to its fixpoint
     bool any = false;
     while (!work.empty()) {

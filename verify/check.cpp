@@ -8,6 +8,7 @@
 
 #include "automata/emptiness.h"
 #include "automata/translate.h"
+#include "frontend/cancel.h"
 #include "frontend/formula_print.h"
 #include "frontend/lasso.h"
 #include "verify/format.h"
@@ -675,6 +676,7 @@ TraceResult Checker::check(TraceReader& reader) {
   bool stopped = false;
   if (active.empty() && !reader.loop_start()) stopped = true;
   while (!stopped && reader.next(s, result.diagnostics)) {
+    if ((result.steps & 4095) == 0) check_cancel();  // rarely: rows cost nanoseconds
     ++result.steps;
     bool some_decided = false;
     for (PropertyChecker* c : active) {

@@ -2,6 +2,7 @@
 // trace file or a trace in memory (the package turns NumPy columns into one), with the
 // spec's task formula, invariants, Δ and observer conformance.
 #include "pipeline/check.h"
+#include "python/src/interrupt.h"
 #include "python/src/task.h"
 
 namespace ltlc::python {
@@ -142,7 +143,8 @@ void bind_check(py::module_& m) {
         else if (semantics == "ltlf")
           c.semantics = verify::Semantics::Ltlf;
         else
-          throw py::value_error("semantics must be 'rv', 'ltl3' or 'ltlf', not '" + semantics + "'");
+          throw py::value_error("semantics must be 'rv', 'ltl3' or 'ltlf', not '" + semantics +
+                                "'");
         c.stop_on_violation = stop_on_violation;
         c.physical = physical;
         c.compile = compile_options(mode, policy, false);
@@ -155,7 +157,8 @@ void bind_check(py::module_& m) {
         auto out = std::make_shared<PyCheck>();
         const spec::Spec* sp = spec ? &spec->spec : nullptr;
         const pipeline::Task* tk = task && task->task ? task->task.get() : nullptr;
-        locked_without_gil([&] { out->report = pipeline::check(c, sp, tk); });
+        interruptible(
+            [&] { locked_without_gil([&] { out->report = pipeline::check(c, sp, tk); }); });
         if (out->report.diagnostics.has_errors()) {
           bool located = false;
           for (const Diagnostic& d : out->report.diagnostics) located |= d.range.valid();

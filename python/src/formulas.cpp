@@ -12,6 +12,7 @@
 #include "pipeline/formulas.h"
 #include "python/src/automaton.h"
 #include "python/src/common.h"
+#include "python/src/interrupt.h"
 
 namespace ltlc::python {
 
@@ -302,16 +303,17 @@ void bind_formulas(py::module_& m) {
         opt.outs = outs;
         Diagnostics diags;
         auto file = std::make_shared<const SourceFile>("<formula>", text);
-        std::shared_ptr<PyAutomaton> out =
-            locked_without_gil([&]() -> std::shared_ptr<PyAutomaton> {
-              pipeline::TranslateStageResult r = pipeline::translate_formulas(
-                  {pipeline::FormulaSource{file, 0, text.size(), 0}}, opt, diags);
-              if (diags.has_errors() || r.items.empty()) return nullptr;
-              pipeline::AutomatonItem& item = r.items.front();
-              auto a = wrap_automaton(std::move(item.automaton), item.input, item.method);
-              for (const Diagnostic& d : diags) a->warnings.push_back(d.message);
-              return a;
-            });
+        std::shared_ptr<PyAutomaton> out = interruptible([&] {
+          return locked_without_gil([&]() -> std::shared_ptr<PyAutomaton> {
+            pipeline::TranslateStageResult r = pipeline::translate_formulas(
+                {pipeline::FormulaSource{file, 0, text.size(), 0}}, opt, diags);
+            if (diags.has_errors() || r.items.empty()) return nullptr;
+            pipeline::AutomatonItem& item = r.items.front();
+            auto a = wrap_automaton(std::move(item.automaton), item.input, item.method);
+            for (const Diagnostic& d : diags) a->warnings.push_back(d.message);
+            return a;
+          });
+        });
         if (!out) {
           bool parse_error = false;
           for (const Diagnostic& d : diags)

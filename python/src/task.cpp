@@ -4,6 +4,7 @@
 #include "python/src/task.h"
 
 #include "python/src/automaton.h"
+#include "python/src/interrupt.h"
 #include "synthesis/delta_table.h"
 
 namespace ltlc::python {
@@ -24,7 +25,8 @@ pipeline::CompileOptions compile_options(const std::string& mode, const std::str
   else if (policy == "sticky")
     o.policy = synthesis::Policy::Sticky;
   else
-    throw py::value_error("policy must be 'auto', 'fewest-first' or 'sticky', not '" + policy + "'");
+    throw py::value_error("policy must be 'auto', 'fewest-first' or 'sticky', not '" + policy +
+                          "'");
   o.formation_checks = formation_checks;
   return o;
 }
@@ -35,17 +37,20 @@ std::shared_ptr<PyTask> compile_spec(const std::shared_ptr<PySpec>& spec,
   auto out = std::make_shared<PyTask>();
   out->spec = spec;
   out->options = options;
-  const bool ok = locked_without_gil([&] {
-    auto holder = make_symbolic<CompiledHolder>();
-    holder->compiled = pipeline::compile(spec->spec, options, diags);
-    if (holder->compiled.status == synthesis::PipelineStatus::Error || !holder->compiled.synthesis)
-      return false;
-    holder->report = pipeline::compile_report(spec->spec, holder->compiled);
-    if (holder->compiled.task)
-      out->task = std::make_shared<const pipeline::Task>(*holder->compiled.task);
-    out->warnings = holder->compiled.warnings;
-    out->holder = std::move(holder);
-    return true;
+  const bool ok = interruptible([&] {
+    return locked_without_gil([&] {
+      auto holder = make_symbolic<CompiledHolder>();
+      holder->compiled = pipeline::compile(spec->spec, options, diags);
+      if (holder->compiled.status == synthesis::PipelineStatus::Error ||
+          !holder->compiled.synthesis)
+        return false;
+      holder->report = pipeline::compile_report(spec->spec, holder->compiled);
+      if (holder->compiled.task)
+        out->task = std::make_shared<const pipeline::Task>(*holder->compiled.task);
+      out->warnings = holder->compiled.warnings;
+      out->holder = std::move(holder);
+      return true;
+    });
   });
   if (!ok) raise_diagnostics(exceptions().error, diags);
   return out;

@@ -111,3 +111,59 @@ def test_progress_callback_errors_propagate(paper_task):
 
     with pytest.raises(Stop):
         ltlc.simulate(paper_task, progress=progress)
+
+
+# A translation that runs for minutes (30 independent eventualities: the
+# automaton must remember which have been met), so that only an interrupt ends it.
+LONG_FORMULA = " & ".join(f"F p{i}" for i in range(30))
+
+LONG_SPEC = "\n".join(
+    ["task long", "workspace center (0, 0) radius 1.5",
+     "robot R1 radius 0.05 start (-1, 0) goal (1, 0)", "global g",
+     "controller c", "  moves R1", "  x(R1) = 0", "  y(R1) = 0"]
+    + [f"observation o{i}: x(R1) >= {i / 40}" for i in range(30)]
+    + ["formula G g & " + " & ".join(f"F o{i}" for i in range(30))]) + "\n"
+
+
+def interrupt_soon():
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    return timer
+
+
+@pytest.mark.parametrize("call", ["translate", "compile", "check"])
+def test_ctrl_c_interrupts_symbolic_calls(call):
+    """translate, compile and check hold the symbolic lock and so cannot ask Python for
+    signals: a SIGINT is polled by the library (python/src/interrupt.h)."""
+    spec = ltlc.load_spec(LONG_SPEC) if call == "compile" else None
+    columns = {"t": [0.0, 0.01], **{f"p{i}": [0, 1] for i in range(30)}}
+    t0 = time.monotonic()
+    timer = interrupt_soon()
+    with pytest.raises(KeyboardInterrupt):
+        if call == "translate":
+            ltlc.translate(LONG_FORMULA)
+        elif call == "compile":
+            ltlc.compile(spec)
+        else:
+            ltlc.check(columns, formula=LONG_FORMULA)
+    elapsed = time.monotonic() - t0
+    timer.join()
+    assert elapsed < 5
+    # Nothing was left half-built: the lock is free and the next call is exact.
+    a = ltlc.translate("G F a")
+    assert a.to_hoa() == ltlc.translate("G F a").to_hoa()
+    assert "States: 1" in a.to_hoa()
+
+
+def test_symbolic_calls_in_other_threads_ignore_ctrl_c():
+    """Only the main thread is interrupted (as Python does): a translation in a worker
+    thread finishes while the main thread gets the KeyboardInterrupt."""
+    result = []
+    worker = threading.Thread(target=lambda: result.append(ltlc.translate("G(a -> F b)")))
+    with pytest.raises(KeyboardInterrupt):
+        timer = interrupt_soon()
+        worker.start()
+        ltlc.translate(LONG_FORMULA)
+    timer.join()
+    worker.join()
+    assert len(result) == 1 and "States: 2" in result[0].to_hoa()
