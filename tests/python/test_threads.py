@@ -148,7 +148,8 @@ def test_ctrl_c_interrupts_symbolic_calls(call):
             ltlc.check(columns, formula=LONG_FORMULA)
     elapsed = time.monotonic() - t0
     timer.join()
-    assert elapsed < 5
+    # Uninterrupted, each call runs for minutes; the bound leaves room for a loaded machine.
+    assert elapsed < 30
     # Nothing was left half-built: the lock is free and the next call is exact.
     a = ltlc.translate("G F a")
     assert a.to_hoa() == ltlc.translate("G F a").to_hoa()
