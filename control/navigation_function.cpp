@@ -18,6 +18,11 @@ namespace ltlc::control {
 // (the only configurations a navigation function allows to persist) that is near-linear.
 // The close pairs go to the runtime in lexicographic order, the order in which the
 // generated code, which tests every pair, visits them: the sums are the same.
+// Obstacles are fixed participants of the same grid: a (robot, obstacle) term is exactly 1
+// once the gap reaches d_s, so each obstacle is entered, once, in every cell that meets
+// the square around it of half-side ρ + max r_i + d_s, and a robot looks at its own cell
+// only. An obstacle that would cover more than kMaxObstacleCells cells (large against d_s)
+// is a candidate for every robot instead; the runtime skips the far ones exactly.
 
 // Note [relations]: a relation is a non-empty subset of the pairs P, stored as the bitmask
 // R ∈ [1, 2^{|P|}) over pair indices; its level is popcount(R). b_R is filled by the
@@ -58,7 +63,27 @@ void validate(const Team& team, const Workspace& ws, const NavParams& params) {
     throw InvalidArgument("navigation function: " + std::to_string(team.goals.size()) +
                           " goals for " + std::to_string(m) + " robots");
   }
-  if (!(ws.radius > 0.0)) throw InvalidArgument("navigation function: workspace radius <= 0");
+  if (ws.rectangle) {
+    if (!(ws.upper.x() > ws.lower.x()) || !(ws.upper.y() > ws.lower.y())) {
+      throw InvalidArgument("navigation function: the workspace rectangle is empty");
+    }
+  } else if (!(ws.radius > 0.0)) {
+    throw InvalidArgument("navigation function: workspace radius <= 0");
+  }
+  for (std::size_t o = 0; o < ws.obstacles.size(); ++o) {
+    const Obstacle& ob = ws.obstacles[o];
+    const std::string who = "obstacle " + std::to_string(o + 1);
+    if (!(ob.radius > 0.0)) throw InvalidArgument("navigation function: " + who + " radius <= 0");
+    if (!(ws.clearance(ob.centre) > ob.radius)) {
+      throw InvalidArgument("navigation function: " + who + " is not inside the workspace");
+    }
+    for (std::size_t p = 0; p < o; ++p) {
+      if (!((ob.centre - ws.obstacles[p].centre).norm() > ob.radius + ws.obstacles[p].radius)) {
+        throw InvalidArgument("navigation function: obstacles " + std::to_string(p + 1) + " and " +
+                              std::to_string(o + 1) + " overlap");
+      }
+    }
+  }
   if (!(params.k >= 1.0)) throw InvalidArgument("navigation function: k must be >= 1");
   if (!(params.lambda > 0.0) || !(params.h > 0.0)) {
     throw InvalidArgument("navigation function: lambda and h must be > 0");
@@ -70,9 +95,16 @@ void validate(const Team& team, const Workspace& ws, const NavParams& params) {
     const std::string who = "robot " + std::to_string(i + 1);
     if (!(team.radii[i] > 0.0))
       throw InvalidArgument("navigation function: " + who + " radius <= 0");
-    if (!((team.goals[i] - ws.centre).norm() < ws.radius - team.radii[i])) {
+    if (!(ws.clearance(team.goals[i]) > team.radii[i])) {
       throw InvalidArgument("navigation function: the goal of " + who +
                             " is not inside the workspace");
+    }
+    for (std::size_t o = 0; o < ws.obstacles.size(); ++o) {
+      if (!((team.goals[i] - ws.obstacles[o].centre).norm() >
+            team.radii[i] + ws.obstacles[o].radius)) {
+        throw InvalidArgument("navigation function: the goal of " + who + " touches obstacle " +
+                              std::to_string(o + 1));
+      }
     }
     for (std::size_t j = i + 1; j < m; ++j) {
       const double rr = team.radii[i] + team.radii[j];
@@ -100,11 +132,57 @@ NavigationFunction::NavigationFunction(Team team, Workspace workspace, NavParams
   }
   for (std::size_t i = 0; i < m; ++i) {
     goal_.insert(goal_.end(), {team_.goals[i].x(), team_.goals[i].y()});
-    const double rw = workspace_.radius - team_.radii[i];
-    wall_.push_back(rw * rw);
-    ln_wall_.push_back(std::log(wall_.back()));
+    radius_.push_back(team_.radii[i]);
+    if (workspace_.rectangle) {
+      // β_0i at the centre: ((x1 − x0)/2 − r_i)²((y1 − y0)/2 − r_i)² (w_i = 1 there).
+      const double a = 0.5 * (workspace_.upper.x() - workspace_.lower.x()) - team_.radii[i];
+      const double b = 0.5 * (workspace_.upper.y() - workspace_.lower.y()) - team_.radii[i];
+      wall_.push_back(0.0);
+      ln_wall_.push_back(2.0 * std::log(a) + 2.0 * std::log(b));
+    } else {
+      const double rw = workspace_.radius - team_.radii[i];
+      wall_.push_back(rw * rw);
+      ln_wall_.push_back(std::log(wall_.back()));
+    }
   }
-  if (params_.kind == NavKind::Pairwise) return;
+  const double ds = params_.d_s;
+  double r_max = 0.0;
+  for (double r : team_.radii) r_max = std::max(r_max, r);
+  for (std::uint32_t o = 0; o < workspace_.obstacles.size(); ++o) {
+    obstacle_centre_.insert(obstacle_centre_.end(), {workspace_.obstacles[o].centre.x(),
+                                                     workspace_.obstacles[o].centre.y()});
+  }
+  for (std::uint32_t i = 0; i < m; ++i) {
+    for (std::uint32_t o = 0; o < workspace_.obstacles.size(); ++o) {
+      const double c = team_.radii[i] + workspace_.obstacles[o].radius;
+      obstacle_pairs_.push_back({i, o, c * c, (c + ds) * (c + ds) - c * c});
+    }
+  }
+  if (params_.kind == NavKind::Pairwise) {
+    constexpr std::int64_t kMaxObstacleCells = 64;
+    for (std::uint32_t o = 0; o < workspace_.obstacles.size(); ++o) {
+      const Obstacle& ob = workspace_.obstacles[o];
+      const double reach = ob.radius + r_max + ds;
+      const auto cell = [&](double v, double origin) {
+        return static_cast<std::int64_t>(std::floor((v - origin) / ds));
+      };
+      const std::int64_t ax = cell(ob.centre.x() - reach, workspace_.centre.x());
+      const std::int64_t bx = cell(ob.centre.x() + reach, workspace_.centre.x());
+      const std::int64_t ay = cell(ob.centre.y() - reach, workspace_.centre.y());
+      const std::int64_t by = cell(ob.centre.y() + reach, workspace_.centre.y());
+      if ((bx - ax + 1) * (by - ay + 1) > kMaxObstacleCells) {
+        obstacle_everywhere_.push_back(o);
+        continue;
+      }
+      for (std::int64_t cx = ax; cx <= bx; ++cx) {
+        for (std::int64_t cy = ay; cy <= by; ++cy) {
+          obstacle_cells_.push_back({(cx << 32) ^ (cy & 0xffffffffLL), o});
+        }
+      }
+    }
+    std::sort(obstacle_cells_.begin(), obstacle_cells_.end());
+    return;
+  }
   for (std::uint32_t i = 0; i < m; ++i) {
     for (std::uint32_t j = i + 1; j < m; ++j) {
       const double rr = team_.radii[i] + team_.radii[j];
@@ -125,12 +203,13 @@ NavigationFunction::NavigationFunction(Team team, Workspace workspace, NavParams
   if (params_.kind == NavKind::Normalised) {
     // G_far = Π_R g_R at β̂ ≡ 1.
     Work<double> w(m, np, relation_count_);
-    ln_g_far_ = runtime::relation_far_value(model(pairs_.data(), np), w.view());
+    ln_g_far_ = runtime::relation_far_value(model(pairs_.data(), np, nullptr, 0), w.view());
   }
 }
 
-runtime::NavModel<NavigationFunction::Pair> NavigationFunction::model(const Pair* pairs,
-                                                                      std::size_t num_pairs) const {
+runtime::NavModel<NavigationFunction::Pair> NavigationFunction::model(
+    const Pair* pairs, std::size_t num_pairs, const Pair* obstacle_pairs,
+    std::size_t num_obstacle_pairs) const {
   const double ds = params_.d_s;
   return {static_cast<runtime::NavKind>(params_.kind),
           robots(),
@@ -150,7 +229,49 @@ runtime::NavModel<NavigationFunction::Pair> NavigationFunction::model(const Pair
           relation_level_.data(),
           relation_low_.data(),
           level_size_.data(),
-          relation_count_};
+          relation_count_,
+          obstacle_pairs,
+          num_obstacle_pairs,
+          obstacle_centre_.data(),
+          workspace_.rectangle,
+          workspace_.lower.x(),
+          workspace_.lower.y(),
+          workspace_.upper.x(),
+          workspace_.upper.y(),
+          radius_.data()};
+}
+
+std::vector<NavigationFunction::Pair> NavigationFunction::close_obstacle_pairs(
+    std::span<const double> x) const {
+  const std::size_t m = robots();
+  const double ds = params_.d_s;
+  std::vector<Pair> out;
+  for (std::size_t c = 0; c < x.size(); ++c) {
+    if (!std::isfinite(x[c])) return obstacle_pairs_;  // the runtime reports the state infeasible
+  }
+  const std::size_t nobs = workspace_.obstacles.size();
+  std::vector<std::uint32_t> found;
+  for (std::size_t i = 0; i < m; ++i) {
+    found = obstacle_everywhere_;
+    const auto cx = static_cast<std::int64_t>(std::floor((x[2 * i] - workspace_.centre.x()) / ds));
+    const auto cy =
+        static_cast<std::int64_t>(std::floor((x[2 * i + 1] - workspace_.centre.y()) / ds));
+    const std::int64_t k = (cx << 32) ^ (cy & 0xffffffffLL);
+    for (auto it = std::lower_bound(obstacle_cells_.begin(), obstacle_cells_.end(),
+                                    std::pair<std::int64_t, std::uint32_t>{k, 0});
+         it != obstacle_cells_.end() && it->first == k; ++it) {
+      found.push_back(it->second);
+    }
+    std::sort(found.begin(), found.end());
+    for (std::uint32_t o : found) {
+      const Pair& p = obstacle_pairs_[i * nobs + o];
+      const double dx = x[2 * i] - obstacle_centre_[2 * o];
+      const double dy = x[2 * i + 1] - obstacle_centre_[2 * o + 1];
+      // Contact pairs are kept so that the runtime reports the state infeasible.
+      if (dx * dx + dy * dy < p.contact + p.beta_s) out.push_back(p);
+    }
+  }
+  return out;
 }
 
 std::vector<NavigationFunction::Pair> NavigationFunction::close_pairs(
@@ -229,8 +350,9 @@ std::vector<std::pair<double, double>> NavigationFunction::relation_values(
   const std::span<const double> xs(x.data(), static_cast<std::size_t>(x.size()));
   if (xs.size() != dimension()) throw_nav_dimension_mismatch(xs.size(), dimension());
   Work<double> w(robots(), pairs_.size(), relation_count_);
-  const auto v = runtime::navigation<double, Pair>(model(pairs_.data(), pairs_.size()), xs.data(),
-                                                   params_.gamma_ref, w.view(), nullptr, g.data());
+  const auto v = runtime::navigation<double, Pair>(
+      model(pairs_.data(), pairs_.size(), obstacle_pairs_.data(), obstacle_pairs_.size()),
+      xs.data(), params_.gamma_ref, w.view(), nullptr, g.data());
   std::vector<std::pair<double, double>> dump;
   if (!v.feasible) return dump;
   for (std::size_t R = 1; R <= relation_count_; ++R) dump.emplace_back(w.b[R], g[R]);

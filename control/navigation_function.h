@@ -11,8 +11,12 @@
 ///  * Normalised: (Π_R g_R(β̂)/G_far)·Π_i w_i, saturated proximities (the default).
 ///  * Pairwise:   Π_{pairs closer than d_s} ĝ_1(β̂_ij)/ĝ_1(1) · Π_i w_i.
 ///
+/// Static obstacles add one factor per (robot, obstacle) pair, and a rectangular workspace
+/// replaces β_0i by the product of the side distances (docs/navigation.md, "Obstacles",
+/// "Rectangular workspace").
+///
 /// Every kind returns φ = 1, ∇φ = 0 and feasible = false outside the open free space
-/// (any β_ij ≤ 0 or β_0i ≤ 0, or a non-finite coordinate).
+/// (any β_ij ≤ 0, β_0i ≤ 0 or robot–obstacle contact, or a non-finite coordinate).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -96,9 +100,13 @@ class NavigationFunction {
   struct Work;
   /// The runtime's view of this function; `pairs` replaces the pair table (Pairwise: the
   /// candidates of the grid search).
-  runtime::NavModel<Pair> model(const Pair* pairs, std::size_t num_pairs) const;
+  runtime::NavModel<Pair> model(const Pair* pairs, std::size_t num_pairs,
+                                const Pair* obstacle_pairs, std::size_t num_obstacle_pairs) const;
   /// Pairwise: the pairs whose centres are closer than d_s, in lexicographic order.
   std::vector<Pair> close_pairs(std::span<const double> x) const;
+  /// Pairwise: the (robot, obstacle) pairs whose gap is below d_s, in lexicographic order
+  /// (Note [pairwise grid]).
+  std::vector<Pair> close_obstacle_pairs(std::span<const double> x) const;
   template <class T>
   runtime::NavValue<T> run(std::span<const T> x, T* grad, T* relation_g) const;
 
@@ -113,6 +121,13 @@ class NavigationFunction {
   std::vector<std::uint32_t> level_size_;     ///< C(|P|, l), l = 0..|P|
   std::size_t relation_count_ = 0;
   double ln_g_far_ = 0.0;
+  std::vector<Pair> obstacle_pairs_;     ///< every (robot, obstacle) pair, lexicographic
+  std::vector<double> obstacle_centre_;  ///< (x, y) per obstacle
+  std::vector<double> radius_;           ///< r_i
+  /// Pairwise: obstacles by grid cell (key, obstacle), sorted, and the obstacles too large
+  /// to bucket, which are candidates for every robot.
+  std::vector<std::pair<std::int64_t, std::uint32_t>> obstacle_cells_;
+  std::vector<std::uint32_t> obstacle_everywhere_;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -161,23 +176,30 @@ struct NavigationFunction::Work {
 template <class T>
 runtime::NavValue<T> NavigationFunction::run(std::span<const T> x, T* grad, T* relation_g) const {
   if (x.size() != dimension()) throw_nav_dimension_mismatch(x.size(), dimension());
-  std::vector<Pair> candidates;
+  std::vector<Pair> candidates, obstacle_candidates;
   const Pair* pairs = pairs_.data();
   std::size_t num_pairs = pairs_.size();
+  const Pair* obstacle_pairs = obstacle_pairs_.data();
+  std::size_t num_obstacle_pairs = obstacle_pairs_.size();
   if (params_.kind == NavKind::Pairwise) {
     std::vector<double> values(x.size());
     for (std::size_t c = 0; c < x.size(); ++c) values[c] = value_of(x[c]);
     candidates = close_pairs(values);
     pairs = candidates.data();
     num_pairs = candidates.size();
+    if (!obstacle_pairs_.empty()) {
+      obstacle_candidates = close_obstacle_pairs(values);
+      obstacle_pairs = obstacle_candidates.data();
+      num_obstacle_pairs = obstacle_candidates.size();
+    }
   }
   // One work area per thread, reused across evaluations and functions (a closed loop
   // evaluates φ tens of thousands of times; allocating 15 arrays each time was a tenth
   // of its cost).  Evaluations do not nest, and each thread has its own.
   thread_local Work<T> w;
   w.reset(robots(), num_pairs, relation_count_);
-  return runtime::navigation<T, Pair>(model(pairs, num_pairs), x.data(), params_.gamma_ref,
-                                      w.view(), grad, relation_g);
+  return runtime::navigation<T, Pair>(model(pairs, num_pairs, obstacle_pairs, num_obstacle_pairs),
+                                      x.data(), params_.gamma_ref, w.view(), grad, relation_g);
 }
 
 template <class T>

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,17 +21,42 @@ struct Team {
   std::size_t size() const { return radii.size(); }
 };
 
-/// The workspace: a disk (docs/navigation.md §1; the paper gives none).
-struct Workspace {
+/// A static disk obstacle (docs/navigation.md, "Obstacles").
+struct Obstacle {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  double radius = 1.5;  ///< R_W
+  double radius = 0.0;  ///< ρ > 0
+};
+
+/// The workspace: a disk (docs/navigation.md §1; the paper gives none) or an axis-aligned
+/// rectangle (docs/navigation.md, "Rectangular workspace"), with static obstacles.
+struct Workspace {
+  Workspace() = default;
+  /// The disk of centre c and radius r (the paper's workspace).
+  Workspace(const Eigen::Vector2d& c, double r) : centre(c), radius(r) {}
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 1.5;  ///< R_W (disk)
+  bool rectangle = false;
+  Eigen::Vector2d lower = Eigen::Vector2d::Zero();  ///< (x0, y0) (rectangle)
+  Eigen::Vector2d upper = Eigen::Vector2d::Zero();  ///< (x1, y1) (rectangle)
+  std::vector<Obstacle> obstacles;
+  /// Distance from p to the boundary, positive inside (outside a rectangle: the most
+  /// negative side distance).
+  double clearance(const Eigen::Vector2d& p) const {
+    if (!rectangle) return radius - (p - centre).norm();
+    return std::min(std::min(p.x() - lower.x(), upper.x() - p.x()),
+                    std::min(p.y() - lower.y(), upper.y() - p.y()));
+  }
+  /// The centre of the disk or of the rectangle.
+  Eigen::Vector2d middle() const {
+    return rectangle ? Eigen::Vector2d(0.5 * (lower + upper)) : centre;
+  }
 };
 
 /// Which navigation function φ to use (docs/navigation.md §3, §5 and docs/control.md).
 enum class NavKind : std::uint8_t {
-  Printed,     ///< refs [7],[8] as printed: raw β_ij, RVF over all relations, β_0, no scaling
+  Printed,  ///< refs [7],[8] as printed: raw β_ij, RVF over all relations, β_0, no scaling
   Normalised,  ///< the default: saturated β̂_ij, G/G_far, w_i, γ̂ = γ/γ_ref (docs/navigation.md §5)
-  Pairwise,    ///< product of saturated pairwise RVF terms; grid neighbour search, large teams
+  Pairwise,  ///< product of saturated pairwise RVF terms; grid neighbour search, large teams
 };
 const char* to_string(NavKind kind);
 

@@ -39,7 +39,8 @@ using State = std::vector<double>;
 struct Clearance {
   double pair = std::numeric_limits<double>::infinity();
   double wall = std::numeric_limits<double>::infinity();
-  std::uint32_t pi = 0, pj = 0, wi = 0;
+  double obstacle = std::numeric_limits<double>::infinity();  ///< min ‖x_i − c_o‖ − r_i − ρ_o
+  std::uint32_t pi = 0, pj = 0, wi = 0, oi = 0, oo = 0;
   bool finite = true;
 };
 
@@ -52,10 +53,22 @@ Clearance clearance(const NavigationFunction& nf, const Eigen::VectorXd& x) {
   }
   for (std::size_t i = 0; i < m; ++i) {
     const Eigen::Vector2d xi = x.segment<2>(static_cast<Eigen::Index>(2 * i));
-    const double w = nf.workspace().radius - team.radii[i] - (xi - nf.workspace().centre).norm();
+    // The disk's expression in this order keeps the recorded clearances bit-identical.
+    const Workspace& ws = nf.workspace();
+    const double w = ws.rectangle ? ws.clearance(xi) - team.radii[i]
+                                  : ws.radius - team.radii[i] - (xi - ws.centre).norm();
     if (w < c.wall) {
       c.wall = w;
       c.wi = static_cast<std::uint32_t>(i);
+    }
+    for (std::size_t o = 0; o < ws.obstacles.size(); ++o) {
+      const double d =
+          (xi - ws.obstacles[o].centre).norm() - team.radii[i] - ws.obstacles[o].radius;
+      if (d < c.obstacle) {
+        c.obstacle = d;
+        c.oi = static_cast<std::uint32_t>(i);
+        c.oo = static_cast<std::uint32_t>(o);
+      }
     }
     // O(m²): clearance is diagnostics at samples only.
     for (std::size_t j = i + 1; j < m; ++j) {
@@ -111,7 +124,7 @@ struct ClosedLoop {
 
 StopReason classify(const Clearance& c) {
   if (!c.finite) return StopReason::NotFinite;
-  if (c.pair <= 0.0) return StopReason::Collision;
+  if (c.pair <= 0.0 || c.obstacle <= 0.0) return StopReason::Collision;
   return StopReason::Infeasible;
 }
 
@@ -121,6 +134,9 @@ std::string describe(const Clearance& c, double t) {
     std::snprintf(buf, sizeof buf, "non-finite state at t = %.6g", t);
   } else if (c.pair <= 0.0) {
     std::snprintf(buf, sizeof buf, "robots %u and %u collide at t = %.6g", c.pi + 1, c.pj + 1, t);
+  } else if (c.obstacle <= 0.0) {
+    std::snprintf(buf, sizeof buf, "robot %u touches obstacle %u at t = %.6g", c.oi + 1, c.oo + 1,
+                  t);
   } else {
     std::snprintf(buf, sizeof buf, "robot %u leaves the workspace at t = %.6g", c.wi + 1, t);
   }
@@ -170,7 +186,8 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     const Clearance c = clearance(nf, x);
     trace.min_pair_clearance = c.pair;
     trace.min_wall_clearance = c.wall;
-    if (!c.finite || c.pair <= 0.0 || c.wall <= 0.0) {
+    trace.min_obstacle_clearance = c.obstacle;
+    if (!c.finite || c.pair <= 0.0 || c.wall <= 0.0 || c.obstacle <= 0.0) {
       trace.reason = classify(c);
       trace.message = "initial state outside the free space: " + describe(c, 0.0);
       return trace;
@@ -242,6 +259,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     const Clearance c = clearance(nf, x);
     trace.min_pair_clearance = std::min(trace.min_pair_clearance, c.pair);
     trace.min_wall_clearance = std::min(trace.min_wall_clearance, c.wall);
+    trace.min_obstacle_clearance = std::min(trace.min_obstacle_clearance, c.obstacle);
     double worst = 0.0;
     for (std::size_t i = 0; i < nf.robots(); ++i) {
       const auto s = static_cast<Eigen::Index>(2 * i);
@@ -308,8 +326,9 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       if (!free) {
         if (h <= params.min_step) {
           const Clearance cc = clearance(nf, xt);
-          trace.reason = cc.finite && cc.pair > 0.0 && cc.wall > 0.0 ? StopReason::Collision
-                                                                      : classify(cc);
+          trace.reason = cc.finite && cc.pair > 0.0 && cc.wall > 0.0 && cc.obstacle > 0.0
+                             ? StopReason::Collision
+                             : classify(cc);
           trace.message = "cannot stay in the free space: " + describe(cc, t_trial);
           trace.rhs_evaluations = evaluations;
           return trace;

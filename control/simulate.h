@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,8 @@ struct Trace {
   double converged_at = -1.0;       ///< first sample time at which converged (−1: never)
   double min_pair_clearance = 0.0;  ///< min over samples of ‖x_i − x_j‖ − r_i − r_j
   double min_wall_clearance = 0.0;  ///< min over samples of R_W − r_i − ‖x_i − c‖
+  /// min over samples of ‖x_i − c_o‖ − r_i − ρ_o (+∞ without obstacles)
+  double min_obstacle_clearance = std::numeric_limits<double>::infinity();
   std::uint64_t rhs_evaluations = 0;
   std::uint64_t rejected_steps = 0;  ///< error-control and free-space rejections
   std::uint64_t forced_steps = 0;    ///< steps taken at the floor without error control

@@ -111,11 +111,24 @@ LTLC_DIAGNOSTIC(outside_workspace, "outside-workspace", Error, "docs/cli.md#spec
 LTLC_DIAGNOSTIC(robots_overlap, "robots-overlap", Error, "docs/cli.md#spec-semantics", Golden,
                 "two robots overlap at their starts or at their goals")
 LTLC_DIAGNOSTIC(invalid_radius, "invalid-radius", Error, "docs/cli.md#spec-semantics", Golden,
-                "a robot or workspace radius that is not positive")
+                "a robot, obstacle or workspace radius that is not positive")
 LTLC_DIAGNOSTIC(assume_global, "assume-global", Error, "docs/cli.md#spec-semantics", Golden,
                 "an assumption about the global predicate, which always holds")
 LTLC_DIAGNOSTIC(invalid_parameter, "invalid-parameter", Error, "docs/cli.md#spec-semantics",
                 Golden, "a parameter outside its range")
+LTLC_DIAGNOSTIC(invalid_workspace, "invalid-workspace", Error, "docs/cli.md#spec-semantics",
+                Golden, "a rectangle workspace with x1 <= x0 or y1 <= y0")
+LTLC_DIAGNOSTIC(duplicate_name, "duplicate-name", Error, "docs/cli.md#spec-semantics", Golden,
+                "two obstacles or regions with one name")
+LTLC_DIAGNOSTIC(obstacle_outside_workspace, "obstacle-outside-workspace", Error,
+                "docs/cli.md#spec-semantics", Golden,
+                "an obstacle that is not strictly inside the workspace")
+LTLC_DIAGNOSTIC(obstacles_overlap, "obstacles-overlap", Error, "docs/cli.md#spec-semantics",
+                Golden, "two obstacles that overlap or touch")
+LTLC_DIAGNOSTIC(robot_in_obstacle, "robot-in-obstacle", Error, "docs/cli.md#spec-semantics",
+                Golden, "a robot's start or goal overlaps an obstacle")
+LTLC_DIAGNOSTIC(narrow_passage, "narrow-passage", Warning, "docs/cli.md#spec-semantics", Golden,
+                "a gap between obstacles, or an obstacle and the boundary, narrower than a robot")
 
 // ---- docs/cli.md, "Input and command line"
 LTLC_DIAGNOSTIC(json_syntax, "json-syntax", Error, "docs/cli.md#input-and-command-line", Golden,

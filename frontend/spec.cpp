@@ -1,5 +1,6 @@
 #include "frontend/spec.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ltlc::spec {
@@ -64,6 +65,16 @@ const char* to_string(Comparison c) {
       return ">=";
   }
   return ">=";
+}
+
+double Workspace::clearance(Point p) const {
+  if (shape == WorkspaceShape::Disk) return radius - std::hypot(p.x - center.x, p.y - center.y);
+  return std::min(std::min(p.x - lower.x, upper.x - p.x), std::min(p.y - lower.y, upper.y - p.y));
+}
+
+Point Workspace::middle() const {
+  if (shape == WorkspaceShape::Disk) return center;
+  return {0.5 * (lower.x + upper.x), 0.5 * (lower.y + upper.y)};
 }
 
 const Robot* Spec::find_robot(std::string_view n) const {

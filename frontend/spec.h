@@ -48,13 +48,39 @@ struct Point {
   friend bool operator==(const Point&, const Point&) = default;
 };
 
+/// The shape of the workspace (docs/spec-language.md, "Workspace").
+enum class WorkspaceShape : std::uint8_t {
+  Disk,       ///< the paper's: centre and radius
+  Rectangle,  ///< axis-aligned: lower-left and upper-right corners
+};
+
 /// The workspace W: a disk (paper Sec. IV; the centre and radius are not in
-/// the paper; the paper's spec uses R_W = 1.5 centred at the origin).
+/// the paper; the paper's spec uses R_W = 1.5 centred at the origin) or an
+/// axis-aligned rectangle (docs/navigation.md, "Rectangular workspace").
 struct Workspace {
+  WorkspaceShape shape = WorkspaceShape::Disk;
+  Point center;                  ///< Disk
+  double radius = 0;             ///< Disk
+  Point lower;                   ///< Rectangle: (x0, y0)
+  Point upper;                   ///< Rectangle: (x1, y1), x1 > x0 and y1 > y0
+  SourceRange range;             ///< the `workspace` declaration
+  ParameterRanges value_ranges;  ///< "center", "radius", "lower", "upper"
+  /// Distance from p to the boundary, positive inside (for a rectangle, outside points
+  /// get the most negative side distance, a lower bound of minus the true distance).
+  double clearance(Point p) const;
+  /// The centre of the disk or of the rectangle.
+  Point middle() const;
+};
+
+/// A static disk obstacle {q : |q - center| <= radius} (docs/spec-language.md,
+/// "Obstacles"): the navigation function keeps every robot off it.
+struct Obstacle {
+  std::string name;
   Point center;
   double radius = 0;
-  SourceRange range;             ///< the `workspace` declaration
-  ParameterRanges value_ranges;  ///< "center", "radius"
+  SourceRange range;         ///< the name
+  SourceRange center_range;  ///< the centre point
+  SourceRange radius_range;  ///< the radius value
 };
 
 /// A disk-shaped robot R_i = {q : |q - x_i| <= r_i} (paper Sec. IV).
@@ -273,6 +299,7 @@ struct AssumptionDecl {
 struct Spec {
   std::string name;
   Workspace workspace;
+  std::vector<Obstacle> obstacles;    ///< in declaration order
   std::vector<Robot> robots;          ///< in declaration order = stacked-state order
   std::vector<Predicate> predicates;  ///< in declaration order
   GlobalController global;
@@ -280,9 +307,9 @@ struct Spec {
   std::vector<Observer> observers;         ///< one per observation predicate, declaration order
   SimulationSettings sim;
   std::vector<AssumptionDecl> assumptions;  ///< in declaration order
-  ltl::Formula formula;      ///< the formula as the user wrote it
-  ltl::Formula task;         ///< G global & formula (the compiled task formula)
-  std::string formula_text;  ///< the formula's source text
+  ltl::Formula formula;                     ///< the formula as the user wrote it
+  ltl::Formula task;                        ///< G global & formula (the compiled task formula)
+  std::string formula_text;                 ///< the formula's source text
   SourceRange name_range;
   SourceRange formula_range;
   /// The file the spec was read from (null for specs built in code).

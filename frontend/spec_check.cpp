@@ -39,6 +39,7 @@ class Checker {
     check_numbers();
     check_workspace();
     check_robots();
+    check_obstacles();
     check_predicates();
     check_global();
     check_controllers();
@@ -59,6 +60,9 @@ class Checker {
   Diagnostic& error(const DiagnosticCode& code, const SourceRange& r, std::string msg) {
     return diags_.error(code, located(r), std::move(msg));
   }
+  Diagnostic& warning(const DiagnosticCode& code, const SourceRange& r, std::string msg) {
+    return diags_.warning(code, located(r), std::move(msg));
+  }
 
   void finite(double v, const SourceRange& r, const std::string& what) {
     if (!std::isfinite(v)) {
@@ -69,10 +73,24 @@ class Checker {
   // NaN/inf can come from JSON (e.g. 1e999); the text parser rejects them earlier.
   void check_numbers() {
     const Workspace& w = spec_.workspace;
-    if (has_workspace()) {
+    if (has_workspace() && w.shape == WorkspaceShape::Disk) {
       finite(w.center.x, w.value_ranges.find("center", w.range), "the workspace centre");
       finite(w.center.y, w.value_ranges.find("center", w.range), "the workspace centre");
       finite(w.radius, w.value_ranges.find("radius", w.range), "the workspace radius");
+    }
+    if (has_workspace() && w.shape == WorkspaceShape::Rectangle) {
+      const SourceRange lo = w.value_ranges.find("lower", w.range);
+      const SourceRange hi = w.value_ranges.find("upper", w.range);
+      finite(w.lower.x, lo, "the lower-left corner of the workspace");
+      finite(w.lower.y, lo, "the lower-left corner of the workspace");
+      finite(w.upper.x, hi, "the upper-right corner of the workspace");
+      finite(w.upper.y, hi, "the upper-right corner of the workspace");
+    }
+    for (const Obstacle& o : spec_.obstacles) {
+      const SourceRange c = pick(o.center_range, o.range);
+      finite(o.center.x, c, "the centre of obstacle '" + o.name + "'");
+      finite(o.center.y, c, "the centre of obstacle '" + o.name + "'");
+      finite(o.radius, pick(o.radius_range, o.range), "the radius of obstacle '" + o.name + "'");
     }
     for (const Robot& r : spec_.robots) {
       finite(r.radius, pick(r.radius_range, r.range), "the radius of robot '" + r.name + "'");
@@ -104,18 +122,136 @@ class Checker {
   void check_workspace() {
     const Workspace& w = spec_.workspace;
     if (!has_workspace()) return;
-    if (std::isfinite(w.radius) && !(w.radius > 0)) {
+    if (w.shape == WorkspaceShape::Rectangle) {
+      const SourceRange hi = w.value_ranges.find("upper", w.range);
+      const SourceRange lo = w.value_ranges.find("lower", w.range);
+      for (int axis = 0; axis < 2; ++axis) {
+        const double a = axis == 0 ? w.lower.x : w.lower.y;
+        const double b = axis == 0 ? w.upper.x : w.upper.y;
+        if (!std::isfinite(a) || !std::isfinite(b) || b > a) continue;
+        const std::string c = axis == 0 ? "x" : "y";
+        error(diag::invalid_workspace, hi,
+              "the workspace rectangle is empty: " + c + "1 = " + num(b) + " <= " + c +
+                  "0 = " + num(a) + "; expected the lower-left corner, then the upper-right one")
+            .notes.push_back({lo, "the lower-left corner (x0, y0) is given here"});
+      }
+    } else if (std::isfinite(w.radius) && !(w.radius > 0)) {
       error(diag::invalid_radius, w.value_ranges.find("radius", w.range),
             "the workspace radius is " + num(w.radius) + "; expected a positive number");
+    }
+  }
+
+  bool workspace_usable() const {
+    const Workspace& w = spec_.workspace;
+    if (!has_workspace()) return false;
+    if (w.shape == WorkspaceShape::Rectangle) {
+      return std::isfinite(w.lower.x) && std::isfinite(w.lower.y) && std::isfinite(w.upper.x) &&
+             std::isfinite(w.upper.y) && w.upper.x > w.lower.x && w.upper.y > w.lower.y;
+    }
+    return std::isfinite(w.radius) && w.radius > 0 && std::isfinite(w.center.x) &&
+           std::isfinite(w.center.y);
+  }
+
+  static bool usable(const Obstacle& o) {
+    return std::isfinite(o.center.x) && std::isfinite(o.center.y) && std::isfinite(o.radius) &&
+           o.radius > 0;
+  }
+
+  SourceRange workspace_size_range() const {
+    const Workspace& w = spec_.workspace;
+    if (w.shape == WorkspaceShape::Rectangle) return w.range;
+    return w.value_ranges.find("radius", w.range);
+  }
+
+  // Obstacles are fixed participants of the navigation function (docs/navigation.md,
+  // "Obstacles"): a sphere world needs them strictly inside the workspace and pairwise
+  // disjoint; a gap narrower than a robot's diameter disconnects the free space (the
+  // robots cannot pass, so a goal beyond it is unreachable) and is a warning.  A gap equal
+  // to the diameter up to rounding (1 - 0.5 - 0.4 = 0.0999...) is not narrower.
+  void check_obstacles() {
+    std::map<std::string, std::size_t> names;
+    const bool ws_ok = workspace_usable();
+    double diameter = 0;
+    for (const Robot& r : spec_.robots) {
+      if (std::isfinite(r.radius) && r.radius > 0) diameter = std::max(diameter, 2 * r.radius);
+    }
+    for (std::size_t i = 0; i < spec_.obstacles.size(); ++i) {
+      const Obstacle& o = spec_.obstacles[i];
+      if (auto [it, fresh] = names.emplace(o.name, i); !fresh) {
+        error(diag::duplicate_name, o.range, "obstacle '" + o.name + "' is declared twice")
+            .notes.push_back({spec_.obstacles[it->second].range, "first declared here"});
+      }
+      if (std::isfinite(o.radius) && !(o.radius > 0)) {
+        error(diag::invalid_radius, pick(o.radius_range, o.range),
+              "obstacle '" + o.name + "' has radius " + num(o.radius) +
+                  "; expected a positive number");
+      }
+      if (!usable(o) || !ws_ok) continue;
+      const double gap = spec_.workspace.clearance(o.center) - o.radius;
+      if (!(gap > 0)) {
+        error(diag::obstacle_outside_workspace, pick(o.center_range, o.range),
+              "obstacle '" + o.name + "' is not strictly inside the workspace: the distance " +
+                  "from its centre to the boundary is " +
+                  derived(spec_.workspace.clearance(o.center), o.radius) + ", not more than " +
+                  "its radius " + num(o.radius))
+            .notes.push_back({workspace_size_range(), "the workspace is declared here"});
+      } else if (diameter > 0 && gap < diameter * (1 - 1e-9)) {
+        warning(diag::narrow_passage, pick(o.center_range, o.range),
+                "the gap between obstacle '" + o.name + "' and the workspace boundary is " +
+                    derived(gap, diameter) + ", narrower than a robot (diameter " + num(diameter) +
+                    "): no robot can pass there");
+      }
+      for (std::size_t j = 0; j < i; ++j) {
+        const Obstacle& p = spec_.obstacles[j];
+        if (!usable(p)) continue;
+        const double d = std::hypot(o.center.x - p.center.x, o.center.y - p.center.y);
+        const double g = d - o.radius - p.radius;
+        if (!(g > 0)) {
+          Diagnostic& e = error(
+              diag::obstacles_overlap, pick(o.center_range, o.range),
+              "obstacles '" + p.name + "' and '" + o.name + "' overlap: centre distance " +
+                  derived(d, o.radius + p.radius) + " <= " + num(p.radius) + " + " + num(o.radius));
+          e.notes.push_back({pick(p.center_range, p.range), "'" + p.name + "' is here"});
+          e.notes.push_back({{},
+                             "the navigation function needs disjoint obstacles: merge them "
+                             "into one disk or move them apart"});
+        } else if (diameter > 0 && g < diameter * (1 - 1e-9)) {
+          warning(diag::narrow_passage, pick(o.center_range, o.range),
+                  "the gap between obstacles '" + p.name + "' and '" + o.name + "' is " +
+                      derived(g, diameter) + ", narrower than a robot (diameter " + num(diameter) +
+                      "): no robot can pass between them")
+              .notes.push_back({pick(p.center_range, p.range), "'" + p.name + "' is here"});
+        }
+      }
+    }
+    for (const Robot& r : spec_.robots) {
+      if (!std::isfinite(r.radius) || !(r.radius > 0)) continue;
+      in_obstacle(r, r.start, r.start_range, "starts");
+      in_obstacle(r, r.goal, r.goal_range, "has its goal");
+    }
+  }
+
+  // Reports the first obstacle the robot's disk at `p` overlaps or touches.
+  void in_obstacle(const Robot& r, Point p, const SourceRange& at, const std::string& verb) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+    for (const Obstacle& o : spec_.obstacles) {
+      if (!usable(o)) continue;
+      const double d = std::hypot(p.x - o.center.x, p.y - o.center.y);
+      if (d <= r.radius + o.radius) {
+        error(diag::robot_in_obstacle, pick(at, r.range),
+              "robot '" + r.name + "' " + verb + " " + (d <= o.radius ? "inside" : "touching") +
+                  " obstacle '" + o.name + "': centre distance " + derived(d, r.radius + o.radius) +
+                  " <= " + num(r.radius) + " + " + num(o.radius))
+            .notes.push_back({pick(o.center_range, o.range), "'" + o.name + "' is here"});
+        return;
+      }
     }
   }
 
   bool usable_number(double v) const { return std::isfinite(v); }
 
   void check_robots() {
-    const Workspace& w = spec_.workspace;
-    bool ws_ok = has_workspace() && std::isfinite(w.radius) && w.radius > 0 &&
-                 std::isfinite(w.center.x) && std::isfinite(w.center.y);
+    bool ws_ok = workspace_usable();
     for (std::size_t i = 0; i < spec_.robots.size(); ++i) {
       const Robot& r = spec_.robots[i];
       if (std::size_t j = robots_.at(r.name); j != i) {
@@ -138,6 +274,17 @@ class Checker {
   void inside(const Robot& r, Point p, const SourceRange& at, const char* verb) {
     const Workspace& w = spec_.workspace;
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+    if (w.shape == WorkspaceShape::Rectangle) {
+      const double c = w.clearance(p);
+      if (c < r.radius) {
+        error(diag::outside_workspace, pick(at, r.range),
+              "robot '" + r.name + "' " + verb + " outside the workspace: its disk at (" +
+                  num(p.x) + ", " + num(p.y) + ") is " + derived(c, r.radius) +
+                  " from the nearest side, less than its radius " + num(r.radius))
+            .notes.push_back({w.range, "the workspace rectangle is declared here"});
+      }
+      return;
+    }
     double d = std::hypot(p.x - w.center.x, p.y - w.center.y);
     if (d + r.radius > w.radius) {
       error(diag::outside_workspace, pick(at, r.range),
@@ -710,9 +857,9 @@ class Checker {
         if (!reported.insert(o.name).second) continue;
         const Predicate* p = predicate(o.name);
         if (!p) {
-          Diagnostic& d = error(diag::undeclared_predicate, o.range,
-                                "predicate '" + o.name +
-                                    "' is used in an assumption but not declared");
+          Diagnostic& d =
+              error(diag::undeclared_predicate, o.range,
+                    "predicate '" + o.name + "' is used in an assumption but not declared");
           if (auto m = suggest(o.name, declared))
             d.notes.push_back({predicate(*m)->range, "did you mean '" + *m + "'?"});
         } else if (p->role == Role::Global) {

@@ -175,13 +175,42 @@ class JsonReader {
     s.name_range = at("/name");
     if (const Json* w = object_field(root, "", "workspace", true)) {
       s.workspace.range = at("/workspace");
-      if (w->contains("shape") && (*w)["shape"] != "disk") {
-        schema("/workspace/shape", "the only workspace shape is \"disk\"");
+      if (w->contains("shape") && (*w)["shape"] == "rectangle") {
+        s.workspace.shape = WorkspaceShape::Rectangle;
+        point_field(*w, "/workspace", "lower", s.workspace.lower, true);
+        s.workspace.value_ranges.set("lower", at("/workspace/lower"));
+        point_field(*w, "/workspace", "upper", s.workspace.upper, true);
+        s.workspace.value_ranges.set("upper", at("/workspace/upper"));
+      } else {
+        if (w->contains("shape") && (*w)["shape"] != "disk") {
+          schema("/workspace/shape", "the workspace shape is \"disk\" or \"rectangle\"");
+        }
+        point_field(*w, "/workspace", "center", s.workspace.center, false);
+        s.workspace.value_ranges.set("center", at("/workspace/center"));
+        number_field(*w, "/workspace", "radius", s.workspace.radius, true);
+        s.workspace.value_ranges.set("radius", at("/workspace/radius"));
       }
-      point_field(*w, "/workspace", "center", s.workspace.center, false);
-      s.workspace.value_ranges.set("center", at("/workspace/center"));
-      number_field(*w, "/workspace", "radius", s.workspace.radius, true);
-      s.workspace.value_ranges.set("radius", at("/workspace/radius"));
+    }
+    if (const Json* os = array_field(root, "", "obstacles", false)) {
+      for (std::size_t i = 0; i < os->size(); ++i) {
+        const std::string p = "/obstacles/" + std::to_string(i);
+        const Json& oj = (*os)[i];
+        if (!oj.is_object()) {
+          schema(p, "expected an obstacle object");
+          continue;
+        }
+        Obstacle o;
+        string_field(oj, p, "name", o.name, true);
+        o.range = at(p + "/name");
+        if (oj.contains("shape") && oj["shape"] != "disk") {
+          schema(p + "/shape", "the only obstacle shape is \"disk\"");
+        }
+        point_field(oj, p, "center", o.center, true);
+        o.center_range = at(p + "/center");
+        number_field(oj, p, "radius", o.radius, true);
+        o.radius_range = at(p + "/radius");
+        s.obstacles.push_back(std::move(o));
+      }
     }
     if (const Json* rs = array_field(root, "", "robots", true)) {
       if (rs->empty()) schema("/robots", "expected at least one robot");

@@ -144,9 +144,26 @@ std::string spec_to_json(const Spec& s) {
   j["format"] = "ltlc-spec";
   j["version"] = kSpecJsonVersion;
   j["name"] = s.name;
-  j["workspace"] = Json{{"shape", "disk"},
-                        {"center", point_json(s.workspace.center)},
-                        {"radius", s.workspace.radius}};
+  if (s.workspace.shape == WorkspaceShape::Rectangle) {
+    j["workspace"] = Json{{"shape", "rectangle"},
+                          {"lower", point_json(s.workspace.lower)},
+                          {"upper", point_json(s.workspace.upper)}};
+  } else {
+    j["workspace"] = Json{{"shape", "disk"},
+                          {"center", point_json(s.workspace.center)},
+                          {"radius", s.workspace.radius}};
+  }
+  // Written only when present, so the JSON of a spec without them is unchanged.
+  if (!s.obstacles.empty()) {
+    Json obstacles = Json::array();
+    for (const Obstacle& o : s.obstacles) {
+      obstacles.push_back(Json{{"name", o.name},
+                               {"shape", "disk"},
+                               {"center", point_json(o.center)},
+                               {"radius", o.radius}});
+    }
+    j["obstacles"] = obstacles;
+  }
   Json robots = Json::array();
   for (const Robot& r : s.robots) {
     robots.push_back(Json{{"name", r.name},

@@ -369,12 +369,35 @@ bool apply_overrides(Spec& spec, std::span<const std::string> items, Diagnostics
   const Workspace& w = spec.workspace;
   for (std::size_t i = 0; i < spec.robots.size(); ++i) {
     const Robot& r = spec.robots[i];
-    const double d = std::hypot(r.start.x - w.center.x, r.start.y - w.center.y);
-    if (d + r.radius > w.radius) {
-      diags.error(diag::bad_override, {},
-                  "with these overrides, robot '" + r.name + "' starts outside the workspace: " +
-                      format_compared(d + r.radius, w.radius) + " > " + format_number(w.radius));
-      ok = false;
+    if (w.shape == WorkspaceShape::Rectangle) {
+      const double c = w.clearance(r.start);
+      if (c < r.radius) {
+        diags.error(diag::bad_override, {},
+                    "with these overrides, robot '" + r.name +
+                        "' starts outside the workspace: its disk is " +
+                        format_compared(c, r.radius) + " from the nearest side, less than its " +
+                        "radius " + format_number(r.radius));
+        ok = false;
+      }
+    } else {
+      const double d = std::hypot(r.start.x - w.center.x, r.start.y - w.center.y);
+      if (d + r.radius > w.radius) {
+        diags.error(diag::bad_override, {},
+                    "with these overrides, robot '" + r.name + "' starts outside the workspace: " +
+                        format_compared(d + r.radius, w.radius) + " > " + format_number(w.radius));
+        ok = false;
+      }
+    }
+    for (const Obstacle& o : spec.obstacles) {
+      const double d = std::hypot(r.start.x - o.center.x, r.start.y - o.center.y);
+      if (d <= r.radius + o.radius) {
+        diags.error(diag::bad_override, {},
+                    "with these overrides, robot '" + r.name + "' starts touching obstacle '" +
+                        o.name + "': centre distance " + format_compared(d, r.radius + o.radius) +
+                        " <= " + format_number(r.radius + o.radius));
+        ok = false;
+        break;
+      }
     }
     for (std::size_t j = 0; j < i; ++j) {
       const Robot& a = spec.robots[j];

@@ -288,6 +288,7 @@ class SpecParser {
     static const DeclarationKind k[] = {
         {"task", &SpecParser::task_decl},
         {"workspace", &SpecParser::workspace_decl},
+        {"obstacle", &SpecParser::obstacle_decl},
         {"robot", &SpecParser::robot_decl},
         {"global", &SpecParser::global_decl},
         {"controller", &SpecParser::controller_decl},
@@ -363,6 +364,7 @@ class SpecParser {
     bool first = once(workspace_seen_, kw, "workspace");
     advance();
     skip_line_breaks();
+    if (is_word("rectangle")) return workspace_rectangle(kw, first);
     if (is_word("disk")) advance();
     Workspace ws;
     ws.range = range(kw);
@@ -392,6 +394,59 @@ class SpecParser {
     }
     if (!center_at.valid()) ws.center = {0, 0};  // default: centred at the origin
     if (first) spec_.workspace = ws;
+  }
+
+  // `workspace rectangle (x0, y0) (x1, y1)`: the lower-left and the upper-right corner
+  // (docs/spec-language.md, "Workspace"); their order is checked in spec_check.cpp.
+  void workspace_rectangle(const Token& kw, bool first) {
+    advance();
+    Workspace ws;
+    ws.shape = WorkspaceShape::Rectangle;
+    ws.range = range(kw);
+    SourceRange lr, ur;
+    ws.lower = point("the lower-left corner (x0, y0) of the workspace", lr);
+    ws.upper = point("the upper-right corner (x1, y1) of the workspace", ur);
+    ws.value_ranges.set("lower", lr);
+    ws.value_ranges.set("upper", ur);
+    end_of_declaration("the workspace rectangle");
+    if (first) spec_.workspace = ws;
+  }
+
+  // `obstacle NAME disk center (x, y) radius r` (docs/spec-language.md, "Obstacles").
+  void obstacle_decl() {
+    Token kw = cur_;
+    advance();
+    Name n = name("an obstacle name");
+    Obstacle o;
+    o.name = n.text;
+    o.range = n.range;
+    skip_line_breaks();
+    if (!is_word("disk")) expected("the obstacle's shape 'disk'");
+    advance();
+    SourceRange center_at, radius_at;
+    static const std::vector<std::string> attrs = {"center", "radius"};
+    for (skip_line_breaks(); cur_.kind == Tok::Ident; skip_line_breaks()) {
+      Token a = cur_;
+      if (a.text == "center" || a.text == "centre") {
+        duplicate_attribute(center_at, a);
+        advance();
+        o.center = point("the centre of obstacle " + quote(o.name), o.center_range);
+      } else if (a.text == "radius") {
+        duplicate_attribute(radius_at, a);
+        advance();
+        Num v = number("the radius of obstacle " + quote(o.name));
+        o.radius = v.value;
+        o.radius_range = v.range;
+      } else {
+        unknown_attribute(a, "obstacle", attrs);
+      }
+    }
+    end_of_declaration("the obstacle");
+    bool ok = true;
+    if (!center_at.valid())
+      ok = false, missing_attribute(kw, "obstacle", "center", "center (0, 0)");
+    if (!radius_at.valid()) ok = false, missing_attribute(kw, "obstacle", "radius", "radius 0.2");
+    if (ok) spec_.obstacles.push_back(std::move(o));
   }
 
   void duplicate_attribute(SourceRange& first, const Token& a) {
@@ -1064,7 +1119,7 @@ class SpecParser {
   // diagnostics point into the spec.  Comments inside are blanked in a shadow
   // copy of the text of the same length (so offsets are unchanged).
   struct FormulaText {
-    std::size_t begin = 0, end = 0;        ///< the formula's bytes, blanks trimmed
+    std::size_t begin = 0, end = 0;         ///< the formula's bytes, blanks trimmed
     std::shared_ptr<const SourceFile> src;  ///< the spec, or its shadow copy
   };
 
@@ -1117,7 +1172,8 @@ class SpecParser {
     while (t.begin < content_end && is_blank(s[t.begin])) ++t.begin;
     t.end = std::max(t.begin, content_end);
     t.src = file_;
-    if (!shadow.empty()) t.src = std::make_shared<const SourceFile>(file_->name(), std::move(shadow));
+    if (!shadow.empty())
+      t.src = std::make_shared<const SourceFile>(file_->name(), std::move(shadow));
     return t;
   }
 

@@ -209,9 +209,15 @@ CheckReport check(const CheckOptions& o, const spec::Spec* spec, const Task* tas
       ph.robots.push_back({r.name, r.radius, verify::Point2{r.goal.x, r.goal.y}});
     }
     ph.collision = true;
-    if (spec->workspace.radius > 0) {
+    if (spec->workspace.shape == spec::WorkspaceShape::Rectangle) {
+      ph.rectangle = verify::RectWorkspace{{spec->workspace.lower.x, spec->workspace.lower.y},
+                                           {spec->workspace.upper.x, spec->workspace.upper.y}};
+    } else if (spec->workspace.radius > 0) {
       ph.workspace = verify::DiskWorkspace{{spec->workspace.center.x, spec->workspace.center.y},
                                            spec->workspace.radius};
+    }
+    for (const spec::Obstacle& ob : spec->obstacles) {
+      ph.obstacles.push_back({ob.name, {ob.center.x, ob.center.y}, ob.radius});
     }
     ph.phi_tolerance = o.phi_tolerance.value_or(1e-6);
     ph.goal_epsilon = o.goal_epsilon.value_or(spec->sim.goal_tolerance);

@@ -52,6 +52,24 @@ Box view_box(const Scene& scene, const std::vector<Frame>& frames) {
   }
   for (const Frame& f : frames)
     for (std::size_t i = 0; i + 1 < f.xy.size(); i += 2) grow(f.xy[i], f.xy[i + 1]);
+  // The map (a rectangle, obstacles, regions) is part of the picture; the paper's open
+  // disk world is framed by its robots alone.
+  if (scene.rectangle) {
+    grow(scene.x0, scene.y0);
+    grow(scene.x1, scene.y1);
+  }
+  for (const SceneObstacle& o : scene.obstacles) {
+    grow(o.x - o.radius, o.y - o.radius);
+    grow(o.x + o.radius, o.y + o.radius);
+  }
+  for (const SceneRegion& g : scene.regions) {
+    if (!g.polygon) {
+      grow(g.x - g.radius, g.y - g.radius);
+      grow(g.x + g.radius, g.y + g.radius);
+    }
+    for (std::size_t i = 0; i + 1 < g.vertices.size(); i += 2)
+      grow(g.vertices[i], g.vertices[i + 1]);
+  }
   if (x0 > x1) {
     x0 = scene.workspace_x - scene.workspace_radius;
     x1 = scene.workspace_x + scene.workspace_radius;
@@ -68,6 +86,54 @@ Box view_box(const Scene& scene, const std::vector<Frame>& frames) {
     b.y1 = c + 0.2 * w;
   }
   return b;
+}
+
+// The workspace boundary, the regions and the obstacles of one panel (drawn under the
+// robots), in panel pixels.
+template <class FX, class FY>
+std::string map_svg(const Scene& scene, double scale, FX X, FY Y) {
+  std::string s;
+  if (scene.rectangle) {
+    s += "<rect class=\"workspace\" x=\"" + num(X(scene.x0)) + "\" y=\"" + num(Y(scene.y1)) +
+         "\" width=\"" + num((scene.x1 - scene.x0) * scale) + "\" height=\"" +
+         num((scene.y1 - scene.y0) * scale) +
+         "\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
+  } else {
+    s += "<circle class=\"workspace\" cx=\"" + num(X(scene.workspace_x)) + "\" cy=\"" +
+         num(Y(scene.workspace_y)) + "\" r=\"" + num(scene.workspace_radius * scale) +
+         "\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
+  }
+  for (const SceneRegion& g : scene.regions) {
+    const std::string style =
+        "\" fill=\"#f2e394\" fill-opacity=\"0.35\" stroke=\"#b59a00\" stroke-dasharray=\"4,2\"/>\n";
+    double lx = X(g.x), ly = Y(g.y);
+    if (g.polygon) {
+      std::string pts;
+      double sx = 0, sy = 0;
+      const std::size_t n = g.vertices.size() / 2;
+      for (std::size_t i = 0; i < n; ++i) {
+        pts +=
+            (i ? " " : "") + num(X(g.vertices[2 * i]), 2) + "," + num(Y(g.vertices[2 * i + 1]), 2);
+        sx += g.vertices[2 * i];
+        sy += g.vertices[2 * i + 1];
+      }
+      if (n > 0) lx = X(sx / static_cast<double>(n)), ly = Y(sy / static_cast<double>(n));
+      s += "<polygon class=\"region\" data-region=\"" + xml_escape(g.name) + "\" points=\"" + pts +
+           style;
+    } else {
+      s += "<circle class=\"region\" data-region=\"" + xml_escape(g.name) + "\" cx=\"" + num(lx) +
+           "\" cy=\"" + num(ly) + "\" r=\"" + num(g.radius * scale) + style;
+    }
+    s += "<text class=\"region-label\" x=\"" + num(lx) + "\" y=\"" + num(ly + 3) +
+         "\" font-size=\"9\" text-anchor=\"middle\" fill=\"#7a6700\">" + xml_escape(g.name) +
+         "</text>\n";
+  }
+  for (const SceneObstacle& o : scene.obstacles) {
+    s += "<circle class=\"obstacle\" data-obstacle=\"" + xml_escape(o.name) + "\" cx=\"" +
+         num(X(o.x)) + "\" cy=\"" + num(Y(o.y)) + "\" r=\"" + num(o.radius * scale) +
+         "\" fill=\"#888\" stroke=\"#444\"/>\n";
+  }
+  return s;
 }
 
 }  // namespace
@@ -138,9 +204,7 @@ std::string render_figure_svg(const Scene& scene, const std::vector<Frame>& fram
     s += "<rect width=\"" + num(pw, 1) + "\" height=\"" + num(ph, 1) +
          "\" fill=\"#fafafa\" stroke=\"#999\"/>\n";
     s += "<g clip-path=\"url(#clip-" + std::string(1, letter) + ")\">\n";
-    s += "<circle class=\"workspace\" cx=\"" + num(X(scene.workspace_x)) + "\" cy=\"" +
-         num(Y(scene.workspace_y)) + "\" r=\"" + num(scene.workspace_radius * scale) +
-         "\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
+    s += map_svg(scene, scale, X, Y);
     for (std::size_t i = 0; i < scene.robots.size(); ++i) {
       const SceneRobot& r = scene.robots[i];
       s += "<circle class=\"target\" cx=\"" + num(X(r.goal_x)) + "\" cy=\"" + num(Y(r.goal_y)) +
@@ -241,8 +305,16 @@ std::string render_animation_html(const Scene& scene, const std::vector<Frame>& 
        std::to_string(frames.empty() ? 0 : frames.size() - 1) +
        "\" value=\"0\" style=\"width:600px\"> <span id=\"status\"></span></div>\n";
   h += "<script>\n\"use strict\";\n";
-  h += "const WS={x:" + num(scene.workspace_x, 6) + ",y:" + num(scene.workspace_y, 6) +
-       ",r:" + num(scene.workspace_radius, 6) + "};\n";
+  if (scene.rectangle) {
+    h += "const WS={x:" + num(0.5 * (scene.x0 + scene.x1), 6) +
+         ",y:" + num(0.5 * (scene.y0 + scene.y1), 6) +
+         ",r:" + num(0.5 * std::max(scene.x1 - scene.x0, scene.y1 - scene.y0), 6) +
+         ",x0:" + num(scene.x0, 6) + ",y0:" + num(scene.y0, 6) + ",x1:" + num(scene.x1, 6) +
+         ",y1:" + num(scene.y1, 6) + "};\n";
+  } else {
+    h += "const WS={x:" + num(scene.workspace_x, 6) + ",y:" + num(scene.workspace_y, 6) +
+         ",r:" + num(scene.workspace_radius, 6) + "};\n";
+  }
   h += "const ROBOTS=" + robots + ";\n";
   h += "const STATES=" + json_strings(states) + ";\n";
   h += "const ACTIVE=" + json_strings(actives) + ";\n";
@@ -251,8 +323,33 @@ std::string render_animation_html(const Scene& scene, const std::vector<Frame>& 
 const view=document.getElementById("view");
 function el(name,attrs){const e=document.createElementNS(NS,name);for(const k in attrs)e.setAttribute(k,attrs[k]);view.appendChild(e);return e;}
 const span=Math.max(WS.r*0.004,0.002);
-el("circle",{cx:WS.x,cy:-WS.y,r:WS.r,fill:"none",stroke:"black","stroke-width":span});
-const trails=[],disks=[],labels=[];
+)JS";
+  if (scene.rectangle) {
+    h += "el(\"rect\",{x:WS.x0,y:-WS.y1,width:WS.x1-WS.x0,height:WS.y1-WS.y0,fill:\"none\","
+         "stroke:\"black\",\"stroke-width\":span});\n";
+  } else {
+    h += "el(\"circle\",{cx:WS.x,cy:-WS.y,r:WS.r,fill:\"none\",stroke:\"black\",\"stroke-width\":"
+         "span});\n";
+  }
+  // Regions and obstacles, only when the spec has them (the paper's page is unchanged).
+  for (const SceneRegion& g : scene.regions) {
+    const std::string style =
+        ",fill:\"#f2e394\",\"fill-opacity\":0.35,stroke:\"#b59a00\",\"stroke-width\":span}";
+    if (g.polygon) {
+      std::string pts;
+      for (std::size_t i = 0; i + 1 < g.vertices.size(); i += 2)
+        pts += (i ? " " : "") + num(g.vertices[i], 6) + "," + num(-g.vertices[i + 1], 6);
+      h += "el(\"polygon\",{points:\"" + pts + "\"" + style + ");\n";
+    } else {
+      h += "el(\"circle\",{cx:" + num(g.x, 6) + ",cy:" + num(-g.y, 6) + ",r:" + num(g.radius, 6) +
+           style + ");\n";
+    }
+  }
+  for (const SceneObstacle& o : scene.obstacles) {
+    h += "el(\"circle\",{cx:" + num(o.x, 6) + ",cy:" + num(-o.y, 6) + ",r:" + num(o.radius, 6) +
+         ",fill:\"#888\",stroke:\"#444\",\"stroke-width\":span});\n";
+  }
+  h += R"JS(const trails=[],disks=[],labels=[];
 ROBOTS.forEach((r,i)=>{
   el("circle",{cx:r.gx,cy:-r.gy,r:r.r,fill:"none",stroke:r.color,"stroke-width":span,"stroke-dasharray":(3*span)+","+(2*span)});
   trails.push(el("polyline",{fill:"none",stroke:r.color,"stroke-width":span,opacity:0.6,points:""}));

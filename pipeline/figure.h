@@ -15,10 +15,30 @@ struct SceneRobot {
   double goal_x = 0, goal_y = 0;
 };
 
+/// A static disk obstacle, drawn filled grey.
+struct SceneObstacle {
+  std::string name;
+  double x = 0, y = 0, radius = 0;
+};
+
+/// A named region of the spec, drawn as a light outline with its name: a disk
+/// (x, y, radius) or a polygon (vertices x1 y1 x2 y2 ...).
+struct SceneRegion {
+  std::string name;
+  bool polygon = false;
+  double x = 0, y = 0, radius = 0;
+  std::vector<double> vertices;
+};
+
 struct Scene {
   std::string title;
   double workspace_x = 0, workspace_y = 0, workspace_radius = 1;
+  /// A rectangular workspace [x0, x1] × [y0, y1] instead of the disk.
+  bool rectangle = false;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   std::vector<SceneRobot> robots;
+  std::vector<SceneObstacle> obstacles;
+  std::vector<SceneRegion> regions;
 };
 
 /// One sampling instant of the run.

@@ -115,6 +115,10 @@ std::string summary_json(const Task& task, const ClosedLoopRun& run) {
   j["final_errors"] = errors;
   j["min_clearance"] = tr.min_pair_clearance;
   j["min_wall_clearance"] = tr.min_wall_clearance;
+  // null without obstacles (docs/cli.md, summary.json).
+  j["min_obstacle_clearance"] = std::isfinite(tr.min_obstacle_clearance)
+                                    ? nlohmann::ordered_json(tr.min_obstacle_clearance)
+                                    : nlohmann::ordered_json(nullptr);
   double max_increase = 0;
   for (std::size_t k = 1; k < tr.samples.size(); ++k)
     max_increase = std::max(max_increase, tr.samples[k].phi - tr.samples[k - 1].phi);
@@ -160,8 +164,11 @@ std::string summary_text(const Task& task, const ClosedLoopRun& run) {
   s += "\n";
   if (tr.converged_at >= 0) s += "  converged at t = " + fixed(tr.converged_at, 2) + " s\n";
   s += "  min clearance " + fixed(tr.min_pair_clearance, 4) + ", min wall clearance " +
-       fixed(tr.min_wall_clearance, 4) + ", controller switches " +
-       std::to_string(tr.controller_switches) + "\n";
+       fixed(tr.min_wall_clearance, 4) +
+       (std::isfinite(tr.min_obstacle_clearance)
+            ? ", min obstacle clearance " + fixed(tr.min_obstacle_clearance, 4)
+            : std::string()) +
+       ", controller switches " + std::to_string(tr.controller_switches) + "\n";
   s += "  automaton: start " +
        (run.initial ? task.delta.state_names[*run.initial] : std::string("-"));
   for (const Transition& t : run.transitions)
@@ -179,6 +186,16 @@ Scene scene_of(const Task& task) {
   scene.workspace_x = task.workspace.centre.x();
   scene.workspace_y = task.workspace.centre.y();
   scene.workspace_radius = task.workspace.radius;
+  scene.rectangle = task.workspace.rectangle;
+  scene.x0 = task.workspace.lower.x();
+  scene.y0 = task.workspace.lower.y();
+  scene.x1 = task.workspace.upper.x();
+  scene.y1 = task.workspace.upper.y();
+  for (std::size_t o = 0; o < task.workspace.obstacles.size(); ++o) {
+    const control::Obstacle& ob = task.workspace.obstacles[o];
+    scene.obstacles.push_back({o < task.obstacle_names.size() ? task.obstacle_names[o] : "",
+                               ob.centre.x(), ob.centre.y(), ob.radius});
+  }
   for (const TaskRobot& r : task.robots)
     scene.robots.push_back({r.name, r.radius, r.goal_x, r.goal_y});
   return scene;

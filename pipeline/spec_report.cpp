@@ -44,8 +44,22 @@ std::string spec_summary(const spec::Spec& s) {
   using spec::format_number;
   std::ostringstream out;
   out << "task " << s.name << "\n";
-  out << "  workspace   disk, centre " << point(s.workspace.center) << ", radius "
-      << format_number(s.workspace.radius) << "\n";
+  if (s.workspace.shape == spec::WorkspaceShape::Rectangle) {
+    out << "  workspace   rectangle " << point(s.workspace.lower) << " " << point(s.workspace.upper)
+        << "\n";
+  } else {
+    out << "  workspace   disk, centre " << point(s.workspace.center) << ", radius "
+        << format_number(s.workspace.radius) << "\n";
+  }
+  if (!s.obstacles.empty()) {
+    out << "  obstacles   " << s.obstacles.size() << "\n";
+    std::size_t ow = 0;
+    for (const spec::Obstacle& o : s.obstacles) ow = std::max(ow, o.name.size());
+    for (const spec::Obstacle& o : s.obstacles) {
+      out << "    " << pad(o.name, ow + 1) << "disk, centre " << point(o.center) << ", radius "
+          << format_number(o.radius) << "\n";
+    }
+  }
   out << "  robots      " << s.robots.size() << " (stacked state dimension " << s.dimension()
       << ")\n";
   std::size_t w = 0;

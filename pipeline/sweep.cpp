@@ -73,6 +73,11 @@ struct StartSampler {
         if (s.mode == StartSampling::Mode::Box) {
           x = s.x0 + (s.x1 - s.x0) * draw(i, r, t, 0);
           y = s.y0 + (s.y1 - s.y0) * draw(i, r, t, 1);
+        } else if (spec.workspace.shape == spec::WorkspaceShape::Rectangle) {
+          // Uniform in the rectangle of centres that keep the robot inside.
+          const spec::Point lo = spec.workspace.lower, hi = spec.workspace.upper;
+          x = lo.x + rad + (hi.x - lo.x - 2 * rad) * draw(i, r, t, 0);
+          y = lo.y + rad + (hi.y - lo.y - 2 * rad) * draw(i, r, t, 1);
         } else {
           // Uniform in the disk of centres that keep the robot inside: radius R − r_i.
           const double rho = (R - rad) * std::sqrt(draw(i, r, t, 0));
@@ -80,7 +85,12 @@ struct StartSampler {
           x = cx + rho * std::cos(th);
           y = cy + rho * std::sin(th);
         }
-        bool ok = std::hypot(x - cx, y - cy) + rad < R;
+        // Rejection keeps the draw uniform in the free workspace: inside, off the
+        // obstacles, off the robots placed before.
+        bool ok = spec.workspace.clearance({x, y}) > rad;
+        for (const spec::Obstacle& o : spec.obstacles) {
+          if (!(std::hypot(x - o.center.x, y - o.center.y) > rad + o.radius)) ok = false;
+        }
         for (std::size_t q = 0; q < r && ok; ++q) {
           const double d = std::hypot(x - in.start[2 * q], y - in.start[2 * q + 1]);
           if (!(d >= s.min_separation && d > rad + spec.robots[q].radius)) ok = false;
@@ -239,6 +249,17 @@ std::optional<Sweep> prepare_sweep(const spec::Spec& spec, const Task& base,
     } else {
       for (double x : {st.x0, st.x1}) {
         for (double y : {st.y0, st.y1}) {
+          if (spec.workspace.shape == spec::WorkspaceShape::Rectangle) {
+            const double c = spec.workspace.clearance({x, y});
+            if (c <= rmax && ok) {
+              bad(diag::sweep_start_box,
+                  "the start box corner (" + format_number(x) + ", " + format_number(y) +
+                      ") is outside the workspace for a robot of radius " + format_number(rmax) +
+                      ": its distance to the nearest side is " + format_compared(c, rmax) +
+                      " <= " + format_number(rmax));
+            }
+            continue;
+          }
           const double d = std::hypot(x - cx, y - cy) + rmax;
           if (d >= R && ok) {
             bad(diag::sweep_start_box,

@@ -85,6 +85,15 @@ void set_continuous(Task& t, const spec::Spec& spec) {
     t.robots.push_back({r.name, r.radius, r.start.x, r.start.y, r.goal.x, r.goal.y});
   t.workspace.centre = Eigen::Vector2d(spec.workspace.center.x, spec.workspace.center.y);
   t.workspace.radius = spec.workspace.radius;
+  t.workspace.rectangle = spec.workspace.shape == spec::WorkspaceShape::Rectangle;
+  t.workspace.lower = Eigen::Vector2d(spec.workspace.lower.x, spec.workspace.lower.y);
+  t.workspace.upper = Eigen::Vector2d(spec.workspace.upper.x, spec.workspace.upper.y);
+  t.workspace.obstacles.clear();
+  t.obstacle_names.clear();
+  for (const spec::Obstacle& o : spec.obstacles) {
+    t.obstacle_names.push_back(o.name);
+    t.workspace.obstacles.push_back({Eigen::Vector2d(o.center.x, o.center.y), o.radius});
+  }
   const spec::GlobalController& g = spec.global;
   t.navigation.kind = nav_kind(g.kind);
   t.navigation.k = g.k;

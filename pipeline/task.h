@@ -79,7 +79,8 @@ struct Task {
   std::string name;
   std::vector<TaskRobot> robots;  ///< stacked-state order
   control::Workspace workspace;
-  control::NavParams navigation;  ///< gamma_ref is each run's, from its start
+  std::vector<std::string> obstacle_names;  ///< one per workspace.obstacles entry
+  control::NavParams navigation;            ///< gamma_ref is each run's, from its start
   control::BlendParams blend;
   control::SimulationParams simulation;
   synthesis::LawData law;  ///< secondary laws (controller bits), timers, observers

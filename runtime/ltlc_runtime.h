@@ -27,7 +27,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 2
+#define LTLC_RUNTIME_VERSION 3
 
 #include <array>
 #include <cmath>
@@ -532,8 +532,14 @@ class Fader {
 //   Normalised: (Π_R g_R(β̂)/G_far)·Π_i w_i with saturated β̂_ij = σ(β_ij/β_s) and
 //               w_i = β_0i/(R_W − r_i)².
 //   Pairwise:   Π over pairs closer than d_s of ĝ_1(β̂_ij)/ĝ_1(1), times Π_i w_i.
-// Outside the open free space (contact, leaving the disk workspace, or a non-finite
-// coordinate) φ = 1, ∇φ = 0 and feasible = false.
+// Static obstacles (docs/navigation.md, "Obstacles") multiply Ĝ by one factor per
+// (robot, obstacle) pair like the workspace term: β_io = ‖x_i − c_o‖² − (r_i + ρ_o)² for
+// Printed, its saturation σ(β_io/β_s,io) otherwise (exactly 1 once the gap reaches d_s).
+// A rectangular workspace (docs/navigation.md, "Rectangular workspace") replaces β_0i by
+// the product of the four distances to the sides shrunk by r_i (w_i: divided by its value
+// at the centre).
+// Outside the open free space (contact, touching an obstacle, leaving the workspace, or a
+// non-finite coordinate) φ = 1, ∇φ = 0 and feasible = false.
 
 enum class NavKind : std::uint8_t { Printed, Normalised, Pairwise };
 
@@ -572,6 +578,18 @@ struct NavModel {
   const std::uint8_t* relation_low;
   const std::uint32_t* level_size;
   std::size_t num_relations;
+  /// Static obstacles: one entry per (robot i, obstacle j) with (r_i + ρ_j)² and
+  /// β_s = (r_i + ρ_j + d_s)² − (r_i + ρ_j)², in lexicographic order (every pair, or the
+  /// candidates of a neighbour search: pairs whose gap is d_s or more contribute exactly 0
+  /// to the saturated kinds and are skipped).
+  const Pair* obstacle_pairs;
+  std::size_t num_obstacle_pairs;
+  const double* obstacle_centre;  ///< (x, y) per obstacle
+  /// Rectangular workspace [x0, x1] × [y0, y1] (otherwise the disk of centre/wall); `radius`
+  /// holds r_i, and ln_wall the logarithm of the product at the centre.
+  bool rectangle;
+  double x0, y0, x1, y1;
+  const double* radius;
 };
 
 /// Work arrays of one evaluation, provided by the caller.  Sizes: m for qx, qy, beta0;
@@ -605,7 +623,7 @@ struct NavValue {
   T ln_gamma_hat;             ///< ln(γ_d/γ_ref); −∞ at the goal
   T ln_G;                     ///< Σ_R ln g_R, or Σ_{close p} ln(ĝ_1(β̂_p)/ĝ_1(1)) (Pairwise)
   T ln_G_far;
-  T ln_workspace;  ///< Σ_i ln β_0i (Printed) or Σ_i ln w_i
+  T ln_workspace;  ///< Σ_i ln β_0i (Printed) or Σ_i ln w_i, plus the obstacle terms
 };
 
 /// γ_d(x) = Σ_i ‖x_i − g_i‖².
@@ -726,6 +744,39 @@ double relation_far_value(const NavModel<Pair>& m, const NavWork<double>& w) noe
   return relation_obstacle<double>(m, w, false, nullptr);
 }
 
+/// The factor of one (robot, obstacle) pair in Ĝ: adds its logarithm to `ln` and, with
+/// `want_gradient`, its gradient with respect to the robot's centre to (gx, gy).  Returns
+/// false (nothing added) when the saturated factor is exactly 1 (gap ≥ d_s).  The caller
+/// has checked that the pair is not in contact.
+template <class T, class Pair>
+bool obstacle_term(const NavModel<Pair>& m, const Pair& pr, const T* x, T& ln, T& gx, T& gy,
+                   bool want_gradient) noexcept {
+  using std::log;
+  const std::size_t i = static_cast<std::size_t>(pr.i), o = static_cast<std::size_t>(pr.j);
+  const T dx = x[2 * i] - T(m.obstacle_centre[2 * o]);
+  const T dy = x[2 * i + 1] - T(m.obstacle_centre[2 * o + 1]);
+  const T beta = dx * dx + dy * dy - T(pr.contact);
+  T f, slope;  // the factor and ∂f/∂β
+  if (m.kind == NavKind::Printed) {
+    f = beta;
+    slope = T(1);
+  } else {
+    const T z = beta / T(pr.beta_s);
+    if (!(z < T(1))) return false;
+    f = saturate(z);
+    slope = saturate_slope(z) / T(pr.beta_s);
+  }
+  ln += log(f);
+  if (want_gradient) {
+    const T c = T(2) * slope / f;
+    gx = c * dx;
+    gy = c * dy;
+  } else {
+    gx = gy = T(0);
+  }
+  return true;
+}
+
 /// φ (and ∇φ into `grad` unless null) at x (2m coordinates) for the run's γ_ref
 /// (reference_gamma).  `relation_g` (may be null) receives g_R per relation.
 template <class T, class Pair>
@@ -742,12 +793,31 @@ NavValue<T> navigation(const NavModel<Pair>& m, const T* x, double gamma_ref, co
   for (std::size_t c = 0; c < n; ++c) {
     if (!is_finite(x[c])) return out;
   }
-  // Workspace: β_0i = (R_W − r_i)² − ‖x_i − c‖².
+  // Workspace: β_0i = (R_W − r_i)² − ‖x_i − c‖², or for a rectangle the four side
+  // distances of the disk's centre shrunk by r_i (qx, qy: the lower ones, beta0: the product).
   for (std::size_t i = 0; i < robots; ++i) {
+    if (m.rectangle) {
+      const T r = T(m.radius[i]);
+      const T l1 = x[2 * i] - T(m.x0) - r, l2 = T(m.x1) - r - x[2 * i];
+      const T l3 = x[2 * i + 1] - T(m.y0) - r, l4 = T(m.y1) - r - x[2 * i + 1];
+      if (!(l1 > T(0)) || !(l2 > T(0)) || !(l3 > T(0)) || !(l4 > T(0))) return out;
+      w.qx[i] = l1;
+      w.qy[i] = l3;
+      w.beta0[i] = l1 * l2 * (l3 * l4);
+      continue;
+    }
     w.qx[i] = x[2 * i] - T(m.centre_x);
     w.qy[i] = x[2 * i + 1] - T(m.centre_y);
     w.beta0[i] = T(m.wall[i]) - (w.qx[i] * w.qx[i] + w.qy[i] * w.qy[i]);
     if (!(w.beta0[i] > T(0))) return out;
+  }
+  // Obstacles: contact is infeasible; the term itself is added with the workspace's.
+  for (std::size_t q = 0; q < m.num_obstacle_pairs; ++q) {
+    const auto& pr = m.obstacle_pairs[q];
+    const std::size_t i = static_cast<std::size_t>(pr.i), o = static_cast<std::size_t>(pr.j);
+    const T dx = x[2 * i] - T(m.obstacle_centre[2 * o]);
+    const T dy = x[2 * i + 1] - T(m.obstacle_centre[2 * o + 1]);
+    if (!(dx * dx + dy * dy - T(pr.contact) > T(0))) return out;
   }
   // Pairs: β_ij = ‖x_i − x_j‖² − (r_i + r_j)², saturated β̂ = σ(β/β_s) except Printed.
   // Pairwise keeps only the pairs closer than d_s (contact implies closeness), compacted
@@ -792,11 +862,16 @@ NavValue<T> navigation(const NavModel<Pair>& m, const T* x, double gamma_ref, co
   } else if (m.num_pairs > 0) {
     ln_G = relation_obstacle<T, Pair>(m, w, grad != nullptr, relation_g);
   }
-  // Workspace term: ln β_0i (Printed) or ln w_i = ln β_0i − ln (R_W − r_i)².
+  // Workspace term: ln β_0i (Printed) or ln w_i = ln β_0i − ln (R_W − r_i)² (for a
+  // rectangle, minus ln of β_0i at the centre), then the obstacle terms.
   T ln_ws = T(0);
   for (std::size_t i = 0; i < robots; ++i) {
     ln_ws += log(w.beta0[i]);
     if (m.kind != NavKind::Printed) ln_ws -= T(m.ln_wall[i]);
+  }
+  for (std::size_t q = 0; q < m.num_obstacle_pairs; ++q) {
+    T gx, gy;
+    obstacle_term(m, m.obstacle_pairs[q], x, ln_ws, gx, gy, false);
   }
   // γ̂ = γ_d/γ_ref and ∇γ̂ = 2(x − g)/γ_ref.
   const double gref = m.kind == NavKind::Printed ? 1.0 : gamma_ref;
@@ -841,9 +916,26 @@ NavValue<T> navigation(const NavModel<Pair>& m, const T* x, double gamma_ref, co
     w.dlnG[2 * j + 1] -= gy;
   }
   for (std::size_t i = 0; i < robots; ++i) {
+    if (m.rectangle) {
+      // ∇ln(l1 l2 l3 l4) = (1/l1 − 1/l2, 1/l3 − 1/l4); l2 = x1 − x0 − 2r − l1.
+      const T r2 = T(2 * m.radius[i]);
+      const T l1 = w.qx[i], l3 = w.qy[i];
+      const T l2 = T(m.x1 - m.x0) - r2 - l1, l4 = T(m.y1 - m.y0) - r2 - l3;
+      w.dlnG[2 * i] += T(1) / l1 - T(1) / l2;
+      w.dlnG[2 * i + 1] += T(1) / l3 - T(1) / l4;
+      continue;
+    }
     const T c = T(-2) / w.beta0[i];
     w.dlnG[2 * i] += c * w.qx[i];
     w.dlnG[2 * i + 1] += c * w.qy[i];
+  }
+  for (std::size_t q = 0; q < m.num_obstacle_pairs; ++q) {
+    const auto& pr = m.obstacle_pairs[q];
+    T unused = T(0), gx, gy;
+    if (obstacle_term(m, pr, x, unused, gx, gy, true)) {
+      w.dlnG[2 * static_cast<std::size_t>(pr.i)] += gx;
+      w.dlnG[2 * static_cast<std::size_t>(pr.i) + 1] += gy;
+    }
   }
   const T factor = exp(-ln_G_hat / k - (T(1) + T(1) / k) * sp);
   for (std::size_t c = 0; c < n; ++c) {

@@ -134,7 +134,9 @@ inline constexpr ltlc::runtime::NavModel<Pair> kNav{
     kGoal.data(),       kWall.data(),       kLnWall.data(),        kNavK,
     kNavLambda,         kNavInvH,           kSaturationDistanceSq, kLnGFar,
     kPairwiseFar,       kPairs.data(),      kNumPairs,             kRelationLevel.data(),
-    kRelationLow.data(), kLevelSize.data(), kNumRelations};
+    kRelationLow.data(), kLevelSize.data(), kNumRelations,         kObstaclePairs.data(),
+    kNumObstaclePairs,  kObstacleCentre.data(), kWorkspaceRectangle, kWorkspaceX0,
+    kWorkspaceY0,       kWorkspaceX1,       kWorkspaceY1,          kRobotRadius.data()};
 
 template <class T>
 struct NavResult {

@@ -230,6 +230,7 @@ ContinuousModel continuous_model(const spec::Spec& spec, std::size_t timers) {
   const bool relations = g.kind != spec::NavigationKind::Pairwise;
   const std::size_t nrel = relations ? (std::size_t{1} << np) - 1 : 0;
   const double ds = g.saturation_distance;
+  const bool rectangle = spec.workspace.shape == spec::WorkspaceShape::Rectangle;
   const char* kind = g.kind == spec::NavigationKind::Normalized ? "Normalised"
                      : g.kind == spec::NavigationKind::Printed  ? "Printed"
                                                                 : "Pairwise";
@@ -244,6 +245,14 @@ ContinuousModel continuous_model(const spec::Spec& spec, std::size_t timers) {
       real("kWorkspaceCenterX", spec.workspace.center.x, "workspace W: a disk"),
       real("kWorkspaceCenterY", spec.workspace.center.y, ""),
       real("kWorkspaceRadius", spec.workspace.radius, "R_W"),
+      {"bool", "kWorkspaceRectangle", rectangle ? "true" : "false",
+       "W = [x0, x1] × [y0, y1] instead of the disk (docs/navigation.md)"},
+      real("kWorkspaceX0", spec.workspace.lower.x, ""),
+      real("kWorkspaceY0", spec.workspace.lower.y, ""),
+      real("kWorkspaceX1", spec.workspace.upper.x, ""),
+      real("kWorkspaceY1", spec.workspace.upper.y, ""),
+      size("kNumObstacles", spec.obstacles.size(), "static disk obstacles"),
+      size("kNumObstaclePairs", m * spec.obstacles.size(), "(robot, obstacle) pairs"),
       real("kNavK", g.k, "NF exponent k (docs/errata.md E9: k_nf)"),
       real("kNavLambda", g.lambda, "RVF λ"),
       real("kNavInvH", 1.0 / g.h, "1/h of the RVF (h = " + number(g.h) + ")"),
@@ -280,9 +289,37 @@ ContinuousModel continuous_model(const spec::Spec& spec, std::size_t timers) {
     goal.rows.push_back({{number(r.goal.y)}, "y(" + r.name + ")"});
     start.rows.push_back({{number(r.start.x)}, "x(" + r.name + ")"});
     start.rows.push_back({{number(r.start.y)}, "y(" + r.name + ")"});
-    const double rw = spec.workspace.radius - r.radius;
-    wall.rows.push_back({{number(rw * rw)}, r.name});
-    ln_wall.rows.push_back({{number(std::log(rw * rw))}, r.name});
+    if (rectangle) {
+      // Unused for a rectangle; ln of β_0i at its centre normalises w_i.
+      const double a = 0.5 * (spec.workspace.upper.x - spec.workspace.lower.x) - r.radius;
+      const double b = 0.5 * (spec.workspace.upper.y - spec.workspace.lower.y) - r.radius;
+      wall.rows.push_back({{number(0.0)}, r.name});
+      ln_wall.rows.push_back({{number(2.0 * std::log(a) + 2.0 * std::log(b))}, r.name});
+    } else {
+      const double rw = spec.workspace.radius - r.radius;
+      wall.rows.push_back({{number(rw * rw)}, r.name});
+      ln_wall.rows.push_back({{number(std::log(rw * rw))}, r.name});
+    }
+  }
+  Table obstacle_centre{"Obstacle centres (x, y)", "double", "kObstacleCentre", {}, 1, true};
+  for (const spec::Obstacle& o : spec.obstacles) {
+    obstacle_centre.rows.push_back({{number(o.center.x)}, "x(" + o.name + ")"});
+    obstacle_centre.rows.push_back({{number(o.center.y)}, "y(" + o.name + ")"});
+  }
+  Table obstacle_pairs{
+      "The (robot, obstacle) pairs in lexicographic order: robot, obstacle, (r_i + ρ_o)², "
+      "(r_i + ρ_o + d_s)² − (r_i + ρ_o)²",
+      "Pair",
+      "kObstaclePairs",
+      {},
+      4};
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t o = 0; o < spec.obstacles.size(); ++o) {
+      const double rr = spec.robots[i].radius + spec.obstacles[o].radius;
+      obstacle_pairs.rows.push_back({{unsigned_literal(i), unsigned_literal(o), number(rr * rr),
+                                      number((rr + ds) * (rr + ds) - rr * rr)},
+                                     spec.robots[i].name + ", " + spec.obstacles[o].name});
+    }
   }
   Table pairs{
       "The pairs P = {(i, j) : i < j} in lexicographic order: robots, (r_i + r_j)², "
@@ -363,7 +400,16 @@ ContinuousModel continuous_model(const spec::Spec& spec, std::size_t timers) {
                                                                    level_data.data(),
                                                                    low_data.data(),
                                                                    size_data.data(),
-                                                                   nrel};
+                                                                   nrel,
+                                                                   nullptr,
+                                                                   0,
+                                                                   nullptr,
+                                                                   false,
+                                                                   0,
+                                                                   0,
+                                                                   0,
+                                                                   0,
+                                                                   nullptr};
     const runtime::NavWork<double> work{zero.data(),  zero.data(),      zero.data(),  bh.data(),
                                         pad.data(),   pad.data(),       pad.data(),   pad.data(),
                                         close.data(), level_sum.data(), kappa.data(), b.data(),
@@ -372,7 +418,8 @@ ContinuousModel continuous_model(const spec::Spec& spec, std::size_t timers) {
   }
   c.constants.push_back(
       real("kLnGFar", ln_g_far, "ln G_far = ln Π_R g_R at β̂ ≡ 1 (normalised; 0 otherwise)"));
-  c.tables = {radius, goal, start, wall, ln_wall, pairs, level, low, sizes};
+  c.tables = {radius, goal,  start,           wall,          ln_wall, pairs, level,
+              low,    sizes, obstacle_centre, obstacle_pairs};
   return c;
 }
 
@@ -588,6 +635,8 @@ Diagnostics check_codegen(const spec::Spec& spec, const CompiledTask& task,
                 "most 6 robots; use 'navigation pairwise' for " +
                 std::to_string(m));
   if (m > 255) d.error("codegen-too-many-robots", spec.name_range, "at most 255 robots");
+  if (spec.obstacles.size() > 255)
+    d.error("codegen-too-many-robots", spec.name_range, "at most 255 obstacles");
   if (task.table.num_states() == 0)
     d.error("codegen-empty-table", {}, "the task has no Δ table (unrealizable?)");
   return d;

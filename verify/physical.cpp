@@ -177,12 +177,94 @@ class CollisionChecker final : public CoordinateChecker {
   std::uint64_t samples_ = 0;
 };
 
+// Robots against static obstacles: the distance from an obstacle's centre to the robot's
+// path between samples (linear interpolation) is segment_min_distance of the two relative
+// positions, as for a pair of robots with one of them standing still.
+class ObstacleChecker final : public CoordinateChecker {
+ public:
+  using CoordinateChecker::CoordinateChecker;
+  std::string name() const override { return "no_obstacle_collision"; }
+  void observe(const Sample& s) override {
+    read(s);
+    for (std::size_t i = 0; i < pos_.size(); ++i) {
+      for (const DiskObstacle& o : cfg_.obstacles) {
+        const double need = cfg_.robots[i].radius + o.radius;
+        const Point2 d1{pos_[i].x - o.center.x, pos_[i].y - o.center.y};
+        double dist = std::hypot(d1.x, d1.y);
+        double s_at = 1;
+        bool between = false;
+        if (have_prev_ && cfg_.swept) {
+          const Point2 d0{prev_[i].x - o.center.x, prev_[i].y - o.center.y};
+          auto [dm, sm] = segment_min_distance(d0, d1);
+          if (dm < dist) {
+            dist = dm;
+            s_at = sm;
+            between = sm < 1;
+          }
+        }
+        const double margin = dist - need;
+        min_margin_ = std::min(min_margin_, margin);
+        if (!violated_ && margin < -cfg_.collision_tolerance) {
+          violated_ = true;
+          Witness w = at(s);
+          const std::string& a = cfg_.robots[i].name;
+          w.details.push_back("robot " + a + " is " + fmt(dist) + " from the centre of obstacle " +
+                              o.name + ", need r_" + a + " + rho_" + o.name + " = " + fmt(need));
+          if (between) {
+            w.details.push_back("closest approach between step " + std::to_string(s.step - 1) +
+                                " and step " + std::to_string(s.step) + " at fraction s = " +
+                                fmt(s_at) + " of the segment (linear interpolation)");
+          }
+          w.details.push_back(a + " at " + where(pos_[i]) + ", " + o.name + " at " +
+                              where(o.center));
+          witness_ = std::move(w);
+          summary_ = "robot " + a + " hits obstacle " + o.name + " at step " +
+                     std::to_string(s.step) + " (t=" + fmt(s.time) + "): distance " + fmt(dist) +
+                     " < " + fmt(need);
+        }
+      }
+    }
+    have_prev_ = true;
+    ++samples_;
+  }
+  bool decided() const override { return false; }
+  bool violated() const override { return violated_; }
+  PropertyResult finish() override {
+    PropertyResult r;
+    r.property = name();
+    r.margin_meaning = "min over robots, obstacles and time of distance - (r_i + rho_o)";
+    if (samples_ > 0 && !pos_.empty()) r.margin = min_margin_;
+    if (violated_) {
+      set_violated(r, witness_, summary_);
+    } else if (samples_ == 0) {
+      r.verdict = Verdict::Inconclusive;
+      r.summary = "no samples";
+      r.pending.push_back("no samples were read");
+    } else {
+      r.verdict = Verdict::Satisfied;
+      r.summary = "minimum obstacle clearance " + fmt(min_margin_);
+    }
+    return r;
+  }
+
+ private:
+  bool violated_ = false;
+  Witness witness_;
+  std::string summary_;
+  double min_margin_ = std::numeric_limits<double>::infinity();
+  std::uint64_t samples_ = 0;
+};
+
 class WorkspaceChecker final : public CoordinateChecker {
  public:
   using CoordinateChecker::CoordinateChecker;
   std::string name() const override { return "workspace"; }
   void observe(const Sample& s) override {
     read(s);
+    if (cfg_.rectangle) {
+      observe_rectangle(s, *cfg_.rectangle);
+      return;
+    }
     const DiskWorkspace& w = *cfg_.workspace;
     for (std::size_t i = 0; i < pos_.size(); ++i) {
       double d = std::hypot(pos_[i].x - w.center.x, pos_[i].y - w.center.y);
@@ -206,7 +288,8 @@ class WorkspaceChecker final : public CoordinateChecker {
   PropertyResult finish() override {
     PropertyResult r;
     r.property = name();
-    r.margin_meaning = "min over robots and time of R_W - (|x_i - c| + r_i)";
+    r.margin_meaning = cfg_.rectangle ? "min over robots, sides and time of the side distance - r_i"
+                                      : "min over robots and time of R_W - (|x_i - c| + r_i)";
     if (samples_ > 0 && !pos_.empty()) r.margin = min_margin_;
     if (violated_) {
       set_violated(r, witness_, summary_);
@@ -222,6 +305,28 @@ class WorkspaceChecker final : public CoordinateChecker {
   }
 
  private:
+  // A rectangle is convex: the samples decide the segments too.
+  void observe_rectangle(const Sample& s, const RectWorkspace& w) {
+    for (std::size_t i = 0; i < pos_.size(); ++i) {
+      const Point2 p = pos_[i];
+      const double side = std::min(std::min(p.x - w.lower.x, w.upper.x - p.x),
+                                   std::min(p.y - w.lower.y, w.upper.y - p.y));
+      const double margin = side - cfg_.robots[i].radius;
+      min_margin_ = std::min(min_margin_, margin);
+      if (!violated_ && margin < 0) {
+        violated_ = true;
+        Witness wit = at(s);
+        wit.details.push_back("robot " + cfg_.robots[i].name + " at " + where(p) +
+                              ": its disk of radius " + fmt(cfg_.robots[i].radius) + " is " +
+                              fmt(side) + " from the nearest side of the workspace rectangle");
+        witness_ = std::move(wit);
+        summary_ = "robot " + cfg_.robots[i].name + " leaves the workspace at step " +
+                   std::to_string(s.step) + " (t=" + fmt(s.time) + ")";
+      }
+    }
+    ++samples_;
+  }
+
   bool violated_ = false;
   Witness witness_;
   std::string summary_;
@@ -638,7 +743,9 @@ std::vector<std::unique_ptr<PropertyChecker>> physical_checkers(const PhysicalCo
   std::vector<std::unique_ptr<PropertyChecker>> out;
   if (config.collision && !config.robots.empty())
     out.push_back(std::make_unique<CollisionChecker>(config));
-  if (config.workspace && !config.robots.empty())
+  if (config.collision && !config.obstacles.empty() && !config.robots.empty())
+    out.push_back(std::make_unique<ObstacleChecker>(config));
+  if ((config.workspace || config.rectangle) && !config.robots.empty())
     out.push_back(std::make_unique<WorkspaceChecker>(config));
   if (config.phi_tolerance) out.push_back(std::make_unique<PhiChecker>(*config.phi_tolerance));
   bool goals = !config.robots.empty() &&

@@ -37,6 +37,19 @@ struct DiskWorkspace {
   double radius = 0;
 };
 
+/// A rectangular workspace [lower.x, upper.x] × [lower.y, upper.y].
+struct RectWorkspace {
+  Point2 lower;
+  Point2 upper;
+};
+
+/// A static disk obstacle (frontend/spec.h: spec::Obstacle).
+struct DiskObstacle {
+  std::string name;
+  Point2 center;
+  double radius = 0;
+};
+
 struct PhysicalConfig {
   std::vector<RobotGeometry> robots;
   /// no_collision: ‖x_i − x_j‖ ≥ r_i + r_j − tolerance at every sample and,
@@ -47,6 +60,11 @@ struct PhysicalConfig {
   /// workspace: every robot disk inside the workspace disk (convex, so the
   /// samples decide the segments too).
   std::optional<DiskWorkspace> workspace;
+  /// workspace, for a rectangle (checked instead of `workspace` when set).
+  std::optional<RectWorkspace> rectangle;
+  /// no_obstacle_collision (with `collision`): ‖x_i − c_o‖ ≥ r_i + ρ_o − tolerance at
+  /// every sample and, with `swept`, on the segment between consecutive samples.
+  std::vector<DiskObstacle> obstacles;
   /// phi_nonincreasing: φ_k ≤ φ_{k−1} + tolerance (Prop. 3's Lyapunov argument), from column `phi`.
   std::optional<double> phi_tolerance;
   /// convergence: every robot within `goal_epsilon` of its goal from some
@@ -129,8 +147,8 @@ class PropertyChecker {
   static std::size_t slot(const std::vector<Field>& fields, std::size_t field_index);
 };
 
-/// The physical checkers for `config` ("no_collision", "workspace",
-/// "phi_nonincreasing", "convergence"), in that order, only those enabled.
+/// The physical checkers for `config` ("no_collision", "no_obstacle_collision",
+/// "workspace", "phi_nonincreasing", "convergence"), in that order, only those enabled.
 std::vector<std::unique_ptr<PropertyChecker>> physical_checkers(const PhysicalConfig& config);
 
 /// The "delta_conformance" checker (does not own the oracle).

@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <random>
+#include <string>
 
 #include "control/dual.h"
 #include "control/navigation_function.h"
@@ -103,6 +105,31 @@ struct Case {
   NavigationFunction nf;
 };
 
+// Case names live as long as the test binary.
+const char* strdup_name(const std::string& s) {
+  static std::vector<std::unique_ptr<std::string>> names;
+  names.push_back(std::make_unique<std::string>(s));
+  return names.back()->c_str();
+}
+
+/// A disk workspace with two obstacles off the row of goals (y = 0.3).
+Workspace obstacle_disk() {
+  Workspace w{{0, 0}, 1.0};
+  w.obstacles = {{{0.0, -0.2}, 0.25}, {{-0.55, -0.45}, 0.12}};
+  return w;
+}
+
+/// A rectangle [-1.2, 1.3] × [-0.7, 0.9] with three obstacles (one large against d_s, so
+/// the pairwise grid lists it for every robot).
+Workspace obstacle_rectangle() {
+  Workspace w;
+  w.rectangle = true;
+  w.lower = {-1.2, -0.7};
+  w.upper = {1.3, 0.9};
+  w.obstacles = {{{0.1, -0.2}, 0.4}, {{-0.8, 0.55}, 0.1}, {{0.95, -0.35}, 0.2}};
+  return w;
+}
+
 std::vector<Case> all_cases() {
   std::vector<Case> cs;
   cs.push_back({"normalised-paper", NavigationFunction(paper_team(), paper_workspace(),
@@ -118,6 +145,17 @@ std::vector<Case> all_cases() {
   cs.push_back({"normalised-5", NavigationFunction(row_team(5), Workspace{{0.1, -0.1}, 1.0}, p)});
   p.kind = NavKind::Pairwise;
   cs.push_back({"pairwise-12", NavigationFunction(row_team(12), Workspace{{0, 0}, 1.5}, p)});
+  // Obstacles and rectangles (docs/navigation.md, "Obstacles", "Rectangular workspace").
+  for (NavKind kind : {NavKind::Normalised, NavKind::Printed, NavKind::Pairwise}) {
+    NavParams q = paper_params(kind);
+    q.gamma_ref = 1.5;
+    const std::string k = to_string(kind);
+    cs.push_back(
+        {strdup_name(k + "-disk-obstacles"), NavigationFunction(row_team(3), obstacle_disk(), q)});
+    cs.push_back(
+        {strdup_name(k + "-rectangle-obstacles"),
+         NavigationFunction(row_team(kind == NavKind::Pairwise ? 8 : 3), obstacle_rectangle(), q)});
+  }
   return cs;
 }
 
@@ -324,12 +362,14 @@ TEST(NavigationFunction, RvfBoundsAndLogSpaceAgainstDirectProducts) {
   std::mt19937_64 rng(3);
   NavParams p3 = paper_params(NavKind::Printed);
   std::vector<Case> cs;
-  cs.push_back({"normalised-paper", NavigationFunction(paper_team(), paper_workspace(), paper_params())});
+  cs.push_back(
+      {"normalised-paper", NavigationFunction(paper_team(), paper_workspace(), paper_params())});
   cs.push_back({"printed-3", NavigationFunction(row_team(3), Workspace{{0, 0}, 0.8}, p3)});
   NavParams q = paper_params();
   q.lambda = 3.0;
   q.h = 2.0;
-  cs.push_back({"normalised-3-lambda3-h2", NavigationFunction(row_team(3), Workspace{{0, 0}, 0.5}, q)});
+  cs.push_back(
+      {"normalised-3-lambda3-h2", NavigationFunction(row_team(3), Workspace{{0, 0}, 0.5}, q)});
   for (const auto& c : cs) {
     SCOPED_TRACE(c.name);
     const double lambda = c.nf.params().lambda;
@@ -417,11 +457,95 @@ TEST(NavigationFunction, PermutationSymmetry) {
   }
 }
 
+// The workspace and obstacle factors written out directly (docs/navigation.md, "Obstacles",
+// "Rectangular workspace"), against the runtime's ln_workspace; for the pairwise form this
+// also checks that the grid finds every obstacle within reach.
+TEST(NavigationFunction, ObstacleAndRectangleTermsAgainstDirectFormulas) {
+  std::mt19937_64 rng(7);
+  auto sigma = [](double z) { return z >= 1 ? 1.0 : 1 - std::pow(1 - z, 3); };
+  int counted = 0;
+  for (const auto& c : all_cases()) {
+    const Workspace& ws = c.nf.workspace();
+    if (ws.obstacles.empty()) continue;
+    SCOPED_TRACE(c.name);
+    const bool printed = c.nf.params().kind == NavKind::Printed;
+    const double ds = c.nf.params().d_s;
+    for (int s = 0; s < 40; ++s) {
+      const Eigen::VectorXd x = random_free(c.nf, rng, 1e-3);
+      double expect = 0;
+      for (std::size_t i = 0; i < c.nf.robots(); ++i) {
+        const Eigen::Vector2d p = x.segment<2>(static_cast<Eigen::Index>(2 * i));
+        const double r = c.nf.team().radii[i];
+        double b0, norm;
+        if (ws.rectangle) {
+          b0 = (p.x() - ws.lower.x() - r) * (ws.upper.x() - r - p.x()) *
+               (p.y() - ws.lower.y() - r) * (ws.upper.y() - r - p.y());
+          norm = std::pow(0.5 * (ws.upper.x() - ws.lower.x()) - r, 2) *
+                 std::pow(0.5 * (ws.upper.y() - ws.lower.y()) - r, 2);
+        } else {
+          b0 = std::pow(ws.radius - r, 2) - (p - ws.centre).squaredNorm();
+          norm = std::pow(ws.radius - r, 2);
+        }
+        expect += std::log(printed ? b0 : b0 / norm);
+        for (const Obstacle& o : ws.obstacles) {
+          const double contact = std::pow(r + o.radius, 2);
+          const double beta = (p - o.centre).squaredNorm() - contact;
+          const double beta_s = std::pow(r + o.radius + ds, 2) - contact;
+          expect += std::log(printed ? beta : sigma(beta / beta_s));
+        }
+      }
+      const auto lt = c.nf.log_terms(x);
+      ASSERT_TRUE(lt.feasible);
+      EXPECT_NEAR(lt.ln_workspace, expect, 1e-12 * (1 + std::abs(expect)));
+      ++counted;
+    }
+    // Touching an obstacle leaves the free space.
+    Eigen::VectorXd x = random_free(c.nf, rng, 1e-3);
+    const Obstacle& o = ws.obstacles.front();
+    x.segment<2>(0) = o.centre + (o.radius + c.nf.team().radii[0]) * Eigen::Vector2d(0.6, 0.8);
+    const NavEval e = c.nf.evaluate(x);
+    EXPECT_FALSE(e.feasible);
+    EXPECT_EQ(e.phi, 1.0);
+  }
+  EXPECT_EQ(counted, 6 * 40);
+}
+
+// A rectangle is left through any side: each of the four factors vanishes there.
+TEST(NavigationFunction, RectangleBoundary) {
+  const NavigationFunction nf(row_team(3), obstacle_rectangle(), paper_params(NavKind::Normalised));
+  const Eigen::VectorXd g = nf.goal();
+  const double r = nf.team().radii[0];
+  const Workspace& ws = nf.workspace();
+  struct Side {
+    Eigen::Vector2d contact, inward;
+  };
+  const Side sides[] = {{{ws.lower.x() + r, 0.3}, {1, 0}},
+                        {{ws.upper.x() - r, 0.3}, {-1, 0}},
+                        {{-0.5, ws.lower.y() + r}, {0, 1}},
+                        {{-0.2, ws.upper.y() - r}, {0, -1}}};
+  for (const Side& sd : sides) {
+    SCOPED_TRACE(std::to_string(sd.contact.x()) + ", " + std::to_string(sd.contact.y()));
+    Eigen::VectorXd x = g;
+    x.segment<2>(0) = sd.contact - 1e-9 * sd.inward;
+    EXPECT_FALSE(nf.evaluate(x).feasible);
+    EXPECT_EQ(nf.evaluate(x).phi, 1.0);
+    // Inside, φ rises towards the side and ∇φ points out of the rectangle.
+    x.segment<2>(0) = sd.contact + 1e-6 * sd.inward;
+    const NavEval near = nf.evaluate(x);
+    x.segment<2>(0) = sd.contact + 1e-2 * sd.inward;
+    const NavEval farther = nf.evaluate(x);
+    ASSERT_TRUE(near.feasible);
+    ASSERT_TRUE(farther.feasible);
+    EXPECT_GT(near.phi, farther.phi);
+    EXPECT_LT(near.grad.segment<2>(0).dot(sd.inward), 0.0);
+  }
+}
+
 TEST(NavigationFunction, Validation) {
   EXPECT_THROW(NavigationFunction(row_team(7), Workspace{{0, 0}, 2}, paper_params()),
                InvalidArgument);
-  EXPECT_NO_THROW(NavigationFunction(row_team(7), Workspace{{0, 0}, 2},
-                                     paper_params(NavKind::Pairwise)));
+  EXPECT_NO_THROW(
+      NavigationFunction(row_team(7), Workspace{{0, 0}, 2}, paper_params(NavKind::Pairwise)));
   NavParams p = paper_params();
   p.d_s = 0.1;  // = r_i + r_j
   EXPECT_THROW(NavigationFunction(paper_team(), paper_workspace(), p), InvalidArgument);

@@ -77,15 +77,24 @@ inline Eigen::VectorXd random_free(const NavigationFunction& nf, std::mt19937_64
   const std::size_t m = team.size();
   Eigen::VectorXd x(static_cast<Eigen::Index>(2 * m));
   for (;;) {
+    bool ok = true;
     for (std::size_t i = 0; i < m; ++i) {
       Eigen::Vector2d p;
-      do {
-        p = Eigen::Vector2d(u(rng), u(rng));
-      } while (p.norm() >= 1.0);
-      x.segment<2>(static_cast<Eigen::Index>(2 * i)) =
-          ws.centre + (ws.radius - team.radii[i] - margin) * p;
+      if (ws.rectangle) {
+        const Eigen::Vector2d half =
+            0.5 * (ws.upper - ws.lower) - Eigen::Vector2d::Constant(team.radii[i] + margin);
+        p = ws.middle() + Eigen::Vector2d(u(rng) * half.x(), u(rng) * half.y());
+      } else {
+        do {
+          p = Eigen::Vector2d(u(rng), u(rng));
+        } while (p.norm() >= 1.0);
+        p = ws.centre + (ws.radius - team.radii[i] - margin) * p;
+      }
+      x.segment<2>(static_cast<Eigen::Index>(2 * i)) = p;
+      for (const Obstacle& o : ws.obstacles) {
+        if ((p - o.centre).norm() <= team.radii[i] + o.radius + margin) ok = false;
+      }
     }
-    bool ok = true;
     for (std::size_t i = 0; i < m && ok; ++i) {
       for (std::size_t j = i + 1; j < m && ok; ++j) {
         ok = (x.segment<2>(static_cast<Eigen::Index>(2 * i)) -

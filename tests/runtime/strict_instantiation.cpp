@@ -42,6 +42,10 @@ static_assert(rt::choose_initial(kDelta, 1u).found, "constexpr choose_initial");
 
 constexpr std::array<rt::NavPair<std::uint8_t>, 1> kPairs{{{0u, 1u, 0.04, 0.05}}};
 constexpr std::array<double, 4> kGoal{{0.5, 0.0, -0.5, 0.0}};
+constexpr std::array<rt::NavPair<std::uint8_t>, 2> kObstaclePairs{
+    {{0u, 0u, 0.0225, 0.0675}, {1u, 0u, 0.0225, 0.0675}}};
+constexpr std::array<double, 2> kObstacleCentre{{0.0, 0.6}};
+constexpr std::array<double, 2> kRadius{{0.05, 0.05}};
 constexpr std::array<double, 2> kWall{{1.0, 1.0}};
 constexpr std::array<double, 2> kLnWall{{0.0, 0.0}};
 constexpr std::array<std::uint8_t, 2> kLevel{{0u, 1u}};
@@ -49,7 +53,7 @@ constexpr std::array<std::uint8_t, 2> kLow{{0u, 0u}};
 constexpr std::array<std::uint32_t, 2> kLevelSize{{1u, 1u}};
 
 template <class T>
-T exercise(rt::NavKind kind) {
+T exercise(rt::NavKind kind, bool rectangle) {
   const rt::NavModel<rt::NavPair<std::uint8_t>> m{kind,
                                                   2,
                                                   0.0,
@@ -68,7 +72,16 @@ T exercise(rt::NavKind kind) {
                                                   kLevel.data(),
                                                   kLow.data(),
                                                   kLevelSize.data(),
-                                                  1};
+                                                  1,
+                                                  kObstaclePairs.data(),
+                                                  2,
+                                                  kObstacleCentre.data(),
+                                                  rectangle,
+                                                  -1.0,
+                                                  -1.0,
+                                                  1.0,
+                                                  1.0,
+                                                  kRadius.data()};
   rt::NavArrays<T, 2, 1> arrays;
   std::array<T, 2> b{}, part{};
   const std::array<T, 4> x{{T(-0.2), T(0.1), T(0.3), T(-0.1)}};
@@ -111,10 +124,12 @@ T exercise(rt::NavKind kind) {
 }  // namespace
 
 float runtime_strict_float() {
-  return exercise<float>(rt::NavKind::Normalised) + exercise<float>(rt::NavKind::Printed) +
-         exercise<float>(rt::NavKind::Pairwise);
+  return exercise<float>(rt::NavKind::Normalised, false) +
+         exercise<float>(rt::NavKind::Printed, true) +
+         exercise<float>(rt::NavKind::Pairwise, false);
 }
 double runtime_strict_double() {
-  return exercise<double>(rt::NavKind::Normalised) + exercise<double>(rt::NavKind::Printed) +
-         exercise<double>(rt::NavKind::Pairwise);
+  return exercise<double>(rt::NavKind::Normalised, true) +
+         exercise<double>(rt::NavKind::Printed, false) +
+         exercise<double>(rt::NavKind::Pairwise, true);
 }

@@ -354,6 +354,45 @@ TEST(PaperRun, CollisionBetweenSamplesIsFoundOnTheSegment) {
   EXPECT_EQ(prop(run_check(rows, cfg), "no_collision").verdict, Verdict::Satisfied);
 }
 
+TEST(PaperRun, ObstacleCrossedBetweenSamplesIsFoundOnTheSegment) {
+  // Robot r1 jumps from p10 to p10 + (1, 0.4) between samples 10 and 11; an obstacle of
+  // radius 0.05 sits at the middle of that segment, 0.2 off every other robot's lane.
+  std::vector<Row> rows = paper_run();
+  const double x10 = rows[10].x[0], y10 = rows[10].y[0];
+  rows[11].x[0] = x10 + 1.0;
+  rows[11].y[0] = y10 + 0.4;
+  CheckConfig cfg = paper_config(nullptr);
+  cfg.physical.goal_epsilon.reset();
+  cfg.physical.obstacles = {{"box", {x10 + 0.5, y10 + 0.2}, 0.05}};
+  const PropertyResult c = prop(run_check(rows, cfg), "no_obstacle_collision");
+  ASSERT_EQ(c.verdict, Verdict::Violated);
+  EXPECT_EQ(c.witness->step, 11u);
+  EXPECT_NE(c.witness->details.at(1).find("between step 10 and step 11"), std::string::npos);
+  // The segment passes through the centre: the margin is −(r1 + ρ) = −0.1 (hand-derived).
+  ASSERT_TRUE(c.margin.has_value());
+  EXPECT_NEAR(*c.margin, -0.1, 1e-9);
+  // Without the jump every robot stays 0.2 − 0.05 − 0.05 = 0.1 clear of it, at best.
+  rows = paper_run();
+  const PropertyResult ok = prop(run_check(rows, cfg), "no_obstacle_collision");
+  EXPECT_EQ(ok.verdict, Verdict::Satisfied);
+  ASSERT_TRUE(ok.margin.has_value());
+  EXPECT_NEAR(*ok.margin, 0.1, 1e-9);
+}
+
+TEST(PaperRun, RectangleWorkspaceExit) {
+  std::vector<Row> rows = paper_run();
+  CheckConfig cfg = paper_config(nullptr);
+  cfg.physical.goal_epsilon.reset();
+  cfg.physical.workspace.reset();
+  cfg.physical.rectangle = RectWorkspace{{-1.2, -0.5}, {1.2, 0.5}};
+  EXPECT_EQ(prop(run_check(rows, cfg), "workspace").verdict, Verdict::Satisfied);
+  rows[40].y[2] = -0.46;  // r3's disk (radius 0.05) crosses y0 = -0.5
+  const PropertyResult w = prop(run_check(rows, cfg), "workspace");
+  ASSERT_EQ(w.verdict, Verdict::Violated);
+  EXPECT_EQ(w.witness->step, 40u);
+  EXPECT_NEAR(*w.margin, -0.01, 1e-9);
+}
+
 TEST(PaperRun, PhiIncreaseWorkspaceExitAndConvergence) {
   std::vector<Row> rows = paper_run();
   rows[90].phi = rows[89].phi * 1.001;

@@ -46,7 +46,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 2
+#define LTLC_RUNTIME_VERSION 3
 
 #include <array>
 #include <cmath>
@@ -551,8 +551,14 @@ class Fader {
 //   Normalised: (Π_R g_R(β̂)/G_far)·Π_i w_i with saturated β̂_ij = σ(β_ij/β_s) and
 //               w_i = β_0i/(R_W − r_i)².
 //   Pairwise:   Π over pairs closer than d_s of ĝ_1(β̂_ij)/ĝ_1(1), times Π_i w_i.
-// Outside the open free space (contact, leaving the disk workspace, or a non-finite
-// coordinate) φ = 1, ∇φ = 0 and feasible = false.
+// Static obstacles (docs/navigation.md, "Obstacles") multiply Ĝ by one factor per
+// (robot, obstacle) pair like the workspace term: β_io = ‖x_i − c_o‖² − (r_i + ρ_o)² for
+// Printed, its saturation σ(β_io/β_s,io) otherwise (exactly 1 once the gap reaches d_s).
+// A rectangular workspace (docs/navigation.md, "Rectangular workspace") replaces β_0i by
+// the product of the four distances to the sides shrunk by r_i (w_i: divided by its value
+// at the centre).
+// Outside the open free space (contact, touching an obstacle, leaving the workspace, or a
+// non-finite coordinate) φ = 1, ∇φ = 0 and feasible = false.
 
 enum class NavKind : std::uint8_t { Printed, Normalised, Pairwise };
 
@@ -591,6 +597,18 @@ struct NavModel {
   const std::uint8_t* relation_low;
   const std::uint32_t* level_size;
   std::size_t num_relations;
+  /// Static obstacles: one entry per (robot i, obstacle j) with (r_i + ρ_j)² and
+  /// β_s = (r_i + ρ_j + d_s)² − (r_i + ρ_j)², in lexicographic order (every pair, or the
+  /// candidates of a neighbour search: pairs whose gap is d_s or more contribute exactly 0
+  /// to the saturated kinds and are skipped).
+  const Pair* obstacle_pairs;
+  std::size_t num_obstacle_pairs;
+  const double* obstacle_centre;  ///< (x, y) per obstacle
+  /// Rectangular workspace [x0, x1] × [y0, y1] (otherwise the disk of centre/wall); `radius`
+  /// holds r_i, and ln_wall the logarithm of the product at the centre.
+  bool rectangle;
+  double x0, y0, x1, y1;
+  const double* radius;
 };
 
 /// Work arrays of one evaluation, provided by the caller.  Sizes: m for qx, qy, beta0;
@@ -624,7 +642,7 @@ struct NavValue {
   T ln_gamma_hat;             ///< ln(γ_d/γ_ref); −∞ at the goal
   T ln_G;                     ///< Σ_R ln g_R, or Σ_{close p} ln(ĝ_1(β̂_p)/ĝ_1(1)) (Pairwise)
   T ln_G_far;
-  T ln_workspace;  ///< Σ_i ln β_0i (Printed) or Σ_i ln w_i
+  T ln_workspace;  ///< Σ_i ln β_0i (Printed) or Σ_i ln w_i, plus the obstacle terms
 };
 
 /// γ_d(x) = Σ_i ‖x_i − g_i‖².
@@ -745,6 +763,39 @@ double relation_far_value(const NavModel<Pair>& m, const NavWork<double>& w) noe
   return relation_obstacle<double>(m, w, false, nullptr);
 }
 
+/// The factor of one (robot, obstacle) pair in Ĝ: adds its logarithm to `ln` and, with
+/// `want_gradient`, its gradient with respect to the robot's centre to (gx, gy).  Returns
+/// false (nothing added) when the saturated factor is exactly 1 (gap ≥ d_s).  The caller
+/// has checked that the pair is not in contact.
+template <class T, class Pair>
+bool obstacle_term(const NavModel<Pair>& m, const Pair& pr, const T* x, T& ln, T& gx, T& gy,
+                   bool want_gradient) noexcept {
+  using std::log;
+  const std::size_t i = static_cast<std::size_t>(pr.i), o = static_cast<std::size_t>(pr.j);
+  const T dx = x[2 * i] - T(m.obstacle_centre[2 * o]);
+  const T dy = x[2 * i + 1] - T(m.obstacle_centre[2 * o + 1]);
+  const T beta = dx * dx + dy * dy - T(pr.contact);
+  T f, slope;  // the factor and ∂f/∂β
+  if (m.kind == NavKind::Printed) {
+    f = beta;
+    slope = T(1);
+  } else {
+    const T z = beta / T(pr.beta_s);
+    if (!(z < T(1))) return false;
+    f = saturate(z);
+    slope = saturate_slope(z) / T(pr.beta_s);
+  }
+  ln += log(f);
+  if (want_gradient) {
+    const T c = T(2) * slope / f;
+    gx = c * dx;
+    gy = c * dy;
+  } else {
+    gx = gy = T(0);
+  }
+  return true;
+}
+
 /// φ (and ∇φ into `grad` unless null) at x (2m coordinates) for the run's γ_ref
 /// (reference_gamma).  `relation_g` (may be null) receives g_R per relation.
 template <class T, class Pair>
@@ -761,12 +812,31 @@ NavValue<T> navigation(const NavModel<Pair>& m, const T* x, double gamma_ref, co
   for (std::size_t c = 0; c < n; ++c) {
     if (!is_finite(x[c])) return out;
   }
-  // Workspace: β_0i = (R_W − r_i)² − ‖x_i − c‖².
+  // Workspace: β_0i = (R_W − r_i)² − ‖x_i − c‖², or for a rectangle the four side
+  // distances of the disk's centre shrunk by r_i (qx, qy: the lower ones, beta0: the product).
   for (std::size_t i = 0; i < robots; ++i) {
+    if (m.rectangle) {
+      const T r = T(m.radius[i]);
+      const T l1 = x[2 * i] - T(m.x0) - r, l2 = T(m.x1) - r - x[2 * i];
+      const T l3 = x[2 * i + 1] - T(m.y0) - r, l4 = T(m.y1) - r - x[2 * i + 1];
+      if (!(l1 > T(0)) || !(l2 > T(0)) || !(l3 > T(0)) || !(l4 > T(0))) return out;
+      w.qx[i] = l1;
+      w.qy[i] = l3;
+      w.beta0[i] = l1 * l2 * (l3 * l4);
+      continue;
+    }
     w.qx[i] = x[2 * i] - T(m.centre_x);
     w.qy[i] = x[2 * i + 1] - T(m.centre_y);
     w.beta0[i] = T(m.wall[i]) - (w.qx[i] * w.qx[i] + w.qy[i] * w.qy[i]);
     if (!(w.beta0[i] > T(0))) return out;
+  }
+  // Obstacles: contact is infeasible; the term itself is added with the workspace's.
+  for (std::size_t q = 0; q < m.num_obstacle_pairs; ++q) {
+    const auto& pr = m.obstacle_pairs[q];
+    const std::size_t i = static_cast<std::size_t>(pr.i), o = static_cast<std::size_t>(pr.j);
+    const T dx = x[2 * i] - T(m.obstacle_centre[2 * o]);
+    const T dy = x[2 * i + 1] - T(m.obstacle_centre[2 * o + 1]);
+    if (!(dx * dx + dy * dy - T(pr.contact) > T(0))) return out;
   }
   // Pairs: β_ij = ‖x_i − x_j‖² − (r_i + r_j)², saturated β̂ = σ(β/β_s) except Printed.
   // Pairwise keeps only the pairs closer than d_s (contact implies closeness), compacted
@@ -811,11 +881,16 @@ NavValue<T> navigation(const NavModel<Pair>& m, const T* x, double gamma_ref, co
   } else if (m.num_pairs > 0) {
     ln_G = relation_obstacle<T, Pair>(m, w, grad != nullptr, relation_g);
   }
-  // Workspace term: ln β_0i (Printed) or ln w_i = ln β_0i − ln (R_W − r_i)².
+  // Workspace term: ln β_0i (Printed) or ln w_i = ln β_0i − ln (R_W − r_i)² (for a
+  // rectangle, minus ln of β_0i at the centre), then the obstacle terms.
   T ln_ws = T(0);
   for (std::size_t i = 0; i < robots; ++i) {
     ln_ws += log(w.beta0[i]);
     if (m.kind != NavKind::Printed) ln_ws -= T(m.ln_wall[i]);
+  }
+  for (std::size_t q = 0; q < m.num_obstacle_pairs; ++q) {
+    T gx, gy;
+    obstacle_term(m, m.obstacle_pairs[q], x, ln_ws, gx, gy, false);
   }
   // γ̂ = γ_d/γ_ref and ∇γ̂ = 2(x − g)/γ_ref.
   const double gref = m.kind == NavKind::Printed ? 1.0 : gamma_ref;
@@ -860,9 +935,26 @@ NavValue<T> navigation(const NavModel<Pair>& m, const T* x, double gamma_ref, co
     w.dlnG[2 * j + 1] -= gy;
   }
   for (std::size_t i = 0; i < robots; ++i) {
+    if (m.rectangle) {
+      // ∇ln(l1 l2 l3 l4) = (1/l1 − 1/l2, 1/l3 − 1/l4); l2 = x1 − x0 − 2r − l1.
+      const T r2 = T(2 * m.radius[i]);
+      const T l1 = w.qx[i], l3 = w.qy[i];
+      const T l2 = T(m.x1 - m.x0) - r2 - l1, l4 = T(m.y1 - m.y0) - r2 - l3;
+      w.dlnG[2 * i] += T(1) / l1 - T(1) / l2;
+      w.dlnG[2 * i + 1] += T(1) / l3 - T(1) / l4;
+      continue;
+    }
     const T c = T(-2) / w.beta0[i];
     w.dlnG[2 * i] += c * w.qx[i];
     w.dlnG[2 * i + 1] += c * w.qy[i];
+  }
+  for (std::size_t q = 0; q < m.num_obstacle_pairs; ++q) {
+    const auto& pr = m.obstacle_pairs[q];
+    T unused = T(0), gx, gy;
+    if (obstacle_term(m, pr, x, unused, gx, gy, true)) {
+      w.dlnG[2 * static_cast<std::size_t>(pr.i)] += gx;
+      w.dlnG[2 * static_cast<std::size_t>(pr.i) + 1] += gy;
+    }
   }
   const T factor = exp(-ln_G_hat / k - (T(1) + T(1) / k) * sp);
   for (std::size_t c = 0; c < n; ++c) {
@@ -1120,7 +1212,7 @@ Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* 
 
 #endif  // LTLC_RUNTIME_H
 
-#if LTLC_RUNTIME_VERSION != 2
+#if LTLC_RUNTIME_VERSION != 3
 #error "ltlc: generated headers of different ltlc versions in one translation unit"
 #endif
 
@@ -1223,6 +1315,13 @@ inline constexpr ltlc::runtime::NavKind kNavKind = ltlc::runtime::NavKind::Norma
 inline constexpr double kWorkspaceCenterX = 0.0;  // workspace W: a disk
 inline constexpr double kWorkspaceCenterY = 0.0;
 inline constexpr double kWorkspaceRadius = 1.5;  // R_W
+inline constexpr bool kWorkspaceRectangle = false;  // W = [x0, x1] × [y0, y1] instead of the disk (docs/navigation.md)
+inline constexpr double kWorkspaceX0 = 0.0;
+inline constexpr double kWorkspaceY0 = 0.0;
+inline constexpr double kWorkspaceX1 = 0.0;
+inline constexpr double kWorkspaceY1 = 0.0;
+inline constexpr std::size_t kNumObstacles = 0;  // static disk obstacles
+inline constexpr std::size_t kNumObstaclePairs = 0;  // (robot, obstacle) pairs
 inline constexpr double kNavK = 4.0;  // NF exponent k (docs/errata.md E9: k_nf)
 inline constexpr double kNavLambda = 1.0;  // RVF λ
 inline constexpr double kNavInvH = 2.0;  // 1/h of the RVF (h = 0.5)
@@ -1432,6 +1531,14 @@ inline constexpr std::array<std::uint32_t, 7> kLevelSize{{
   15u,  // level 4
   6u,  // level 5
   1u,  // level 6
+}};
+// Obstacle centres (x, y)
+inline constexpr std::array<double, 1> kObstacleCentre{{
+  0,  // padding: the table is empty
+}};
+// The (robot, obstacle) pairs in lexicographic order: robot, obstacle, (r_i + ρ_o)², (r_i + ρ_o + d_s)² − (r_i + ρ_o)²
+inline constexpr std::array<Pair, 1> kObstaclePairs{{
+  {0, 0, 0, 0},  // padding: the table is empty
 }};
 // Per controller bit: [first, first + count) of kLinearTerms and kLinearOffsets
 inline constexpr std::array<ltlc::runtime::LinearRange, 3> kLinearRanges{{
@@ -1656,7 +1763,9 @@ inline constexpr ltlc::runtime::NavModel<Pair> kNav{
     kGoal.data(),       kWall.data(),       kLnWall.data(),        kNavK,
     kNavLambda,         kNavInvH,           kSaturationDistanceSq, kLnGFar,
     kPairwiseFar,       kPairs.data(),      kNumPairs,             kRelationLevel.data(),
-    kRelationLow.data(), kLevelSize.data(), kNumRelations};
+    kRelationLow.data(), kLevelSize.data(), kNumRelations,         kObstaclePairs.data(),
+    kNumObstaclePairs,  kObstacleCentre.data(), kWorkspaceRectangle, kWorkspaceX0,
+    kWorkspaceY0,       kWorkspaceX1,       kWorkspaceY1,          kRobotRadius.data()};
 
 template <class T>
 struct NavResult {
