@@ -4,6 +4,7 @@
 #include "cli/common.h"
 #include "frontend/spec_json.h"
 #include "frontend/spec_parse.h"
+#include "pipeline/formation_checks.h"
 #include "pipeline/spec_report.h"
 
 namespace ltlc::cli {
@@ -28,6 +29,9 @@ int run(const SpecOptions& o) {
   auto file = read_source(from_json ? o.from_json : o.file, diags);
   std::optional<spec::Spec> s;
   if (file) s = from_json ? spec::spec_from_json(file, diags) : spec::parse_spec(file, diags);
+  // The zero sets of the laws (inconsistent, under-determined, overlapping formations), as
+  // `ltlc compile` checks them, so that a spec `ltlc spec` accepts also compiles.
+  if (s && !diags.has_errors()) pipeline::check_formations(*s, diags);
   bool failed = !s || diags.has_errors() || (o.werror && !diags.empty());
   if (!failed) {
     if (o.json)

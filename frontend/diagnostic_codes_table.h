@@ -95,6 +95,8 @@ LTLC_DIAGNOSTIC(duplicate_equation, "duplicate-equation", Error, "docs/cli.md#sp
                 Golden, "two equations drive the same coordinate")
 LTLC_DIAGNOSTIC(negative_diagonal, "negative-diagonal", Warning, "docs/cli.md#spec-semantics",
                 Golden, "a law pushes its driven coordinate away from the zero set")
+LTLC_DIAGNOSTIC(zero_diagonal, "zero-diagonal", Warning, "docs/cli.md#spec-semantics", Golden,
+                "a law's driven coordinate does not enter its own row")
 LTLC_DIAGNOSTIC(undeclared_robot, "undeclared-robot", Error, "docs/cli.md#spec-semantics", Golden,
                 "a reference to an unknown robot")
 LTLC_DIAGNOSTIC(degenerate_distance, "degenerate-distance", Error, "docs/cli.md#spec-semantics",
@@ -201,6 +203,9 @@ LTLC_DIAGNOSTIC(formation_inconsistent, "formation-inconsistent", Error,
 LTLC_DIAGNOSTIC(formation_underdetermined, "formation-underdetermined", Warning,
                 "docs/cli.md#compile-and-simulate", Golden,
                 "a controller's zero set has more freedom than a translation")
+LTLC_DIAGNOSTIC(formation_overlap, "formation-overlap", Warning,
+                "docs/cli.md#compile-and-simulate", Golden,
+                "a controller's zero set puts two robots closer than the sum of their radii")
 LTLC_DIAGNOSTIC(synthesis_limit, "synthesis-limit", Error, "docs/cli.md#compile-and-simulate",
                 Golden, "a state reads more observations than the Δ table can enumerate")
 LTLC_DIAGNOSTIC(bdd_error, "bdd-error", Error, "docs/cli.md#compile-and-simulate", Unreachable,

@@ -492,11 +492,29 @@ class Checker {
     const std::size_t n = spec_.dimension();
     for (std::size_t r = 0; r < c.row_coordinates.size(); ++r) {
       double d = c.rows_a[r * n + c.row_coordinates[r]];
+      std::size_t coord = c.row_coordinates[r];
+      SourceRange at = c.form == LawForm::Equations && r < c.equations.size()
+                           ? c.equations[r].range
+                           : pick(c.a_range, c.range);
+      bool other = false;
+      for (std::size_t k = 0; k < n; ++k) other = other || c.rows_a[r * n + k] != 0;
+      if (d == 0 && other) {
+        // u_i = −k(Σ_{j≠i} a_j x_j + b): the driven coordinate does not enter its own row, so
+        // nothing pulls it towards the zero set; it drifts with the others (a zero diagonal
+        // is allowed by Sec. IV but almost always a typo, e.g. u_R3 = −k·x_R1).  A row that
+        // is zero throughout only holds the coordinate still and is not reported.
+        diags_
+            .warning(diag::zero_diagonal, located(at),
+                     "the row of controller '" + c.predicate + "' that drives " +
+                         (coord % 2 ? "y(" : "x(") + spec_.robots[coord / 2].name +
+                         ") does not depend on " + (coord % 2 ? "y(" : "x(") +
+                         spec_.robots[coord / 2].name +
+                         "): its diagonal element is 0, so nothing pulls that coordinate to "
+                         "the zero set")
+            .notes.push_back(
+                {{}, "the coordinate moves at a speed set by the other coordinates alone"});
+      }
       if (d < 0) {
-        std::size_t coord = c.row_coordinates[r];
-        SourceRange at = c.form == LawForm::Equations && r < c.equations.size()
-                             ? c.equations[r].range
-                             : pick(c.a_range, c.range);
         diags_
             .warning(diag::negative_diagonal, located(at),
                      "the row of controller '" + c.predicate + "' that drives " +

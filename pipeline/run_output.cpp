@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "pipeline/explain.h"
+
 namespace ltlc::pipeline {
 
 namespace {
@@ -146,6 +148,34 @@ std::string summary_json(const Task& task, const ClosedLoopRun& run) {
   const double duration = tr.samples.empty() ? 0.0 : tr.samples.back().t;
   const std::size_t changes = switches.empty() ? 0 : switches.size() - 1;
   j["switches_per_second"] = duration > 0 ? static_cast<double>(changes) / duration : 0.0;
+  // Only for a run that ended without convergence (docs/control.md, "Explanations").
+  if (const std::vector<Explanation> why = explain_run(task, run); !why.empty()) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const Explanation& e : why) {
+      nlohmann::ordered_json x;
+      x["kind"] = e.kind;
+      x["message"] = e.message;
+      x["since"] = e.since;
+      if (!e.state.empty()) x["state"] = e.state;
+      if (!e.observation.empty()) {
+        x["observation"] = e.observation;
+        if (std::isfinite(e.closest)) {
+          x["closest"] = e.closest;
+          x["closest_at"] = e.at;
+        }
+      }
+      if (!e.robots.empty()) x["robots"] = e.robots;
+      if (!e.controllers.empty()) x["controllers"] = e.controllers;
+      if (!e.factor.empty()) x["factor"] = e.factor;
+      if (e.kind != "waiting-for-observation" && e.kind != "stalled" && e.kind != "horizon") {
+        x["phi"] = e.phi;
+        x["k1_grad_norm"] = e.grad_norm;
+        x["beta"] = e.beta;
+      }
+      list.push_back(std::move(x));
+    }
+    j["explanations"] = std::move(list);
+  }
   j["rhs_evaluations"] = tr.rhs_evaluations;
   j["rejected_steps"] = tr.rejected_steps;
   j["forced_steps"] = tr.forced_steps;
@@ -170,6 +200,9 @@ std::string summary_text(const Task& task, const ClosedLoopRun& run) {
   s += "\n";
   if (!tr.message.empty()) s += "  " + tr.message + "\n";
   if (!run.supervisor_error.empty()) s += "  supervisor: " + run.supervisor_error + "\n";
+  for (const Explanation& e : explain_run(task, run)) {
+    s += "  not converged: " + e.message + " [" + e.kind + "]\n";
+  }
   return s;
 }
 
