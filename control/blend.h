@@ -35,6 +35,14 @@ BlendWeights blend_weights(const Eigen::VectorXd& grad_phi, const Eigen::VectorX
 Eigen::VectorXd global_control(const Eigen::VectorXd& grad_phi, const Eigen::VectorXd& u2,
                                const BlendParams& params, BlendWeights* weights = nullptr);
 
+/// u = −k1·σ·∇φ + β·u2 with the far-field gain σ = runtime::far_field_gain of
+/// docs/navigation.md, "The flat far field", at φ and ‖x − g‖ = goal_distance (σ = 1, the
+/// function above, where the gradient term is faster than far_field_rate·‖x − g‖ or the
+/// gain does not act).  β is that of k1.
+Eigen::VectorXd global_control(double phi, double goal_distance, const Eigen::VectorXd& grad_phi,
+                               const Eigen::VectorXd& u2, const BlendParams& params,
+                               BlendWeights* weights = nullptr, double* sigma = nullptr);
+
 /// Corrected eq. (6): u2*(τ) = (1 − τ/ε3)·u⁻ + (τ/ε3)·u2 for 0 ≤ τ ≤ ε3, u2 afterwards
 /// (weights s_{ε3}(ε3 − τ, 0) and s_{ε3}(τ, 0)).
 Eigen::VectorXd fade(double tau, double eps3, const Eigen::VectorXd& u_minus,

@@ -50,6 +50,11 @@ struct BlendParams {
   double eps1 = 0.01;  ///< c1 cut-off: secondary control off where k1‖∇φ‖² ≤ ε1
   double eps2 = 1e-3;  ///< width of the c2± ramps
   double eps3 = 0.5;   ///< fading time (s)
+  /// The far-field gain (runtime far_field_gain, docs/navigation.md "The flat far field"):
+  /// the gradient term moves at least at rate·‖x − g‖ where u2 = 0 or φ > far_field_phi
+  /// (0: off).
+  double far_field_rate = 0.0;
+  double far_field_phi = 0.99;
 };
 
 /// A secondary controller u = −gain·(A x + B) (paper Sec. IV). A and B act on the

@@ -81,6 +81,7 @@ struct ClosedLoop {
   bool infeasible_seen = false;
   std::uint64_t* evaluations;
   const Eigen::VectorXd* disturbance = nullptr;  ///< added to the robots' velocities
+  const Eigen::VectorXd* goal = nullptr;         ///< g, for the far-field gain
 
   /// u and the diagnostics at one state.
   Eigen::VectorXd control(const Eigen::VectorXd& x, double t, NavEval* nav_out,
@@ -88,7 +89,8 @@ struct ClosedLoop {
     const auto n = static_cast<Eigen::Index>(nf->dimension());
     NavEval nav = nf->evaluate(x.head(n));
     Eigen::VectorXd u2 = fader->apply(t, bank->signal(x, active));
-    Eigen::VectorXd u = global_control(nav.grad, u2, *blend, w);
+    const double d = blend->far_field_rate > 0 ? (x.head(n) - *goal).norm() : 0.0;
+    Eigen::VectorXd u = global_control(nav.phi, d, nav.grad, u2, *blend, w);
     if (nav_out != nullptr) *nav_out = std::move(nav);
     return u;
   }
@@ -163,8 +165,9 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   Trace trace;
   Fader fader(blend.eps3);
   std::uint64_t evaluations = 0;
+  const Eigen::VectorXd goal = nf.goal();
   ClosedLoop loop{&nf, &blend, &bank, &fader, 0, false, &evaluations,
-                  params.disturbance > 0.0 ? &disturbance : nullptr};
+                  params.disturbance > 0.0 ? &disturbance : nullptr, &goal};
   Eigen::VectorXd x = x0;
   {
     const Clearance c = clearance(nf, x);
@@ -176,7 +179,6 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       return trace;
     }
   }
-  const Eigen::VectorXd goal = nf.goal();
   odeint::runge_kutta_dopri5<State> rk;
   auto stepper = odeint::make_controlled(params.abs_tol, params.rel_tol, rk);
   const auto samples =

@@ -45,6 +45,11 @@ const char* to_string(NavigationKind k) {
   return "normalized";
 }
 
+NavigationKind default_navigation_kind(std::size_t robots) {
+  return robots <= kExactNavigationMaxRobots ? NavigationKind::Normalized
+                                             : NavigationKind::Pairwise;
+}
+
 std::optional<NavigationKind> navigation_kind_from_string(std::string_view s) {
   if (s == "normalized") return NavigationKind::Normalized;
   if (s == "printed") return NavigationKind::Printed;

@@ -94,11 +94,22 @@ enum class NavigationKind : std::uint8_t {
 const char* to_string(NavigationKind k);
 std::optional<NavigationKind> navigation_kind_from_string(std::string_view s);
 
+/// The largest team for which the exact normalised form is the default: its 2^{m(m−1)/2}−1
+/// relations make one evaluation cost 0.8 µs for m = 4 but 56 µs for m = 5, and a pair
+/// inside d_s makes φ = 1 to double precision from m = 5 on (docs/navigation.md §5.3,
+/// "The default form by team size").
+inline constexpr std::size_t kExactNavigationMaxRobots = 4;
+/// The form a spec gets when its global block does not name one.
+NavigationKind default_navigation_kind(std::size_t robots);
+
 /// The global controller u = -k1 ∇φ + β u2* (paper eq. 5/7).  Defaults are
 /// those of docs/navigation.md §9 (the paper gives none, docs/errata.md E20).
 struct GlobalController {
   std::string predicate;  ///< the global predicate's name (e.g. "g")
   NavigationKind kind = NavigationKind::Normalized;
+  /// `navigation` was written (spec, JSON, `--set`); otherwise the checker sets `kind` to
+  /// default_navigation_kind(number of robots).
+  bool kind_given = false;
   double k = 4;                       ///< NF exponent k (docs/errata.md E9: `k_nf`)
   double lambda = 1;                  ///< RVF λ (docs/navigation.md §3, 3.5)
   double h = 0.5;                     ///< RVF h (docs/navigation.md §3, 3.5)
@@ -107,6 +118,9 @@ struct GlobalController {
   double eps1 = 0.01;                 ///< ε1 of c1
   double eps2 = 1e-3;                 ///< ε2 of c2±
   double eps3 = 0.5;                  ///< ε3, fading time of eq. 6 (seconds)
+  /// The gradient term moves at least at this rate times the distance to the goal (1/s)
+  /// where it acts alone or φ > 0.99 (docs/navigation.md, "The flat far field"); 0 = off.
+  double far_field_rate = 0.2;
   SourceRange range;                  ///< the global predicate's name in its declaration
   ParameterRanges value_ranges;       ///< by parameter name ("k", "gain", "navigation", ...)
 };

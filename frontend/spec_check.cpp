@@ -271,6 +271,7 @@ class Checker {
   void check_global() {
     GlobalController& g = spec_.global;
     if (g.predicate.empty()) return;  // missing-global reported
+    if (!g.kind_given) g.kind = default_navigation_kind(spec_.robots.size());
     const auto& pr = g.value_ranges;
     check_parameters(ParamBlock::Global, g, g.range, "the global controller");
     for (const ParameterConflict& c : parameter_conflicts(spec_)) {

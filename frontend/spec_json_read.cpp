@@ -322,6 +322,7 @@ class JsonReader {
           if (!string_field(obj, ptr, key.c_str(), kind, false)) continue;
           if (auto k = navigation_kind_from_string(kind)) {
             o.*p->kind = *k;
+            o.kind_given = true;
           } else {
             std::string expected;
             const std::vector<std::string> choices = parameter_choices(*p);

@@ -65,6 +65,10 @@ const std::vector<ParamInfo>& table() {
       global("eps2", "eps2", D::Positive, "eps2", "ε2 of the blending functions c2±", &G::eps2),
       global("eps3", "eps3", D::Positive, "fading time",
              "ε3: the fading time of a newly chosen controller (seconds)", &G::eps3),
+      global("far_field_rate", "far_field_rate", D::NonNegative, "far-field rate",
+             "the gradient term moves at least at this rate times ‖x − g‖ (1/s) where it acts "
+             "alone or φ > 0.99 (docs/navigation.md, \"The flat far field\"); 0: off",
+             &G::far_field_rate),
       controller("gain", D::Positive, "controller gain", "k of u = -k(A x + s_B B)", &C::gain),
       controller("offset_scale", D::Finite, "offset scale",
                  "s_B: the offset B is multiplied by it (docs/errata.md E14)", &C::offset_scale),
@@ -291,6 +295,7 @@ bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
                  ", got '" + text + "'");
     }
     spec.global.*p->kind = *kind;
+    spec.global.kind_given = true;
     return true;
   }
   auto v = parse_finite(text);
@@ -337,7 +342,7 @@ bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
 std::vector<ParameterConflict> parameter_conflicts(const Spec& spec) {
   std::vector<ParameterConflict> out;
   const GlobalController& g = spec.global;
-  if (g.kind == NavigationKind::Normalized && std::isfinite(g.saturation_distance) &&
+  if (g.kind != NavigationKind::Printed && std::isfinite(g.saturation_distance) &&
       g.saturation_distance > 0) {
     // β_s,ij = d_s² − (r_i + r_j)² must be positive (docs/navigation.md §5.2).
     bool found = false;

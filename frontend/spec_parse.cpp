@@ -564,6 +564,7 @@ class SpecParser {
           throw LineError{};
         }
         owner.*p.kind = *nk;
+        owner.kind_given = true;
         owner.value_ranges.set(p.name, v.range);
         return;
       }

@@ -98,7 +98,8 @@ Parts parts(const Task& task, const ClosedLoopRun& run, const ControlModel& mode
     const control::NavEval nav = model.nf.evaluate(s.x.head(n));
     const Eigen::VectorXd u2 = bank.signal(s.x, s.controllers);
     control::BlendWeights w;
-    const Eigen::VectorXd u = control::global_control(nav.grad, u2, model.blend, &w);
+    const double d = (s.x.head(n) - model.nf.goal()).norm();
+    const Eigen::VectorXd u = control::global_control(nav.phi, d, nav.grad, u2, model.blend, &w);
     const double g = model.blend.k1 * nav.grad.norm();
     const double b = w.beta * u2.norm();
     p.phi += nav.phi;

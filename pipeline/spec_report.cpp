@@ -63,7 +63,13 @@ std::string spec_summary(const spec::Spec& s) {
     out << "    " << pad(p.name, pw + 1) << pad(spec::to_string(p.role), 12);
     if (p.role == spec::Role::Global) {
       const spec::GlobalController& g = s.global;
-      out << "navigation " << spec::to_string(g.kind) << ", k " << format_number(g.k) << ", lambda "
+      out << "navigation " << spec::to_string(g.kind);
+      if (!g.kind_given) {
+        // docs/navigation.md, "The default form by team size".
+        out << " (default for " << s.robots.size() << (s.robots.size() == 1 ? " robot" : " robots")
+            << ": normalized up to " << spec::kExactNavigationMaxRobots << ", pairwise beyond)";
+      }
+      out << ", k " << format_number(g.k) << ", lambda "
           << format_number(g.lambda) << ", h " << format_number(g.h) << ", saturation distance "
           << format_number(g.saturation_distance) << ", gain k1 " << format_number(g.gain)
           << ", eps1 " << format_number(g.eps1) << ", eps2 " << format_number(g.eps2) << ", eps3 "

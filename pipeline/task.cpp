@@ -95,6 +95,8 @@ void set_continuous(Task& t, const spec::Spec& spec) {
   t.blend.eps1 = g.eps1;
   t.blend.eps2 = g.eps2;
   t.blend.eps3 = g.eps3;
+  // Per robot in workspace radii per second -> the stacked vector's speed.
+  t.blend.far_field_rate = g.far_field_rate;
   t.simulation.sample_period = spec.sim.sampling_period;
   t.simulation.horizon = spec.sim.horizon;
   t.simulation.abs_tol = spec.sim.atol;

@@ -27,7 +27,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 2
+#define LTLC_RUNTIME_VERSION 3
 
 #include <array>
 #include <cmath>
@@ -454,6 +454,31 @@ constexpr void global_control(const T* grad_phi, const T* u2, std::size_t n, dou
     u[c] = -T(k1) * grad_phi[c];
     if (beta != T(0)) u[c] += beta * u2[c];
   }
+}
+
+/// The far-field gain σ ≥ 1 on the gradient term (docs/navigation.md, "The flat far field"):
+/// u = −k1·σ·∇φ + β·u2*, with β still computed from k1 alone.  Far from the goals ∇φ can be
+/// tiny (φ near 1, or γ_ref large for a large team); σ raises the gradient term's speed to
+/// at least rate·‖x − g‖ (stacked), i.e. at least an exponential approach at `rate` per
+/// second, where the global controller acts alone (`global_only`: u2 = 0) or where φ >
+/// φ_on (weight w(φ) = clamp((φ − φ_on)/(1 − φ_on), 0, 1)):
+///   floor = rate·‖x − g‖·max(w(φ), global_only ? 1 : 0),
+///   σ = max(1, floor/(k1‖∇φ‖ + 10⁻⁹·floor)).
+/// σ = 1 exactly where floor = 0 or the gradient term is faster, so runs that never get
+/// there are unchanged.  Any σ ≥ 1 keeps the decrease of φ that eq. (5)'s blend guarantees
+/// (φ̇ gains −k1(σ−1)‖∇φ‖²); the gradient term's speed stays below max(k1‖∇φ‖, floor), and
+/// σ ≤ 10⁹ keeps it finite where ∇φ = 0.
+template <class T>
+constexpr T far_field_gain(const T& phi, const T& grad_norm, const T& goal_distance,
+                           bool global_only, double k1, double rate, double phi_on) noexcept {
+  if (!(rate > 0.0)) return T(1);
+  const T w = global_only ? T(1)
+              : phi > T(phi_on) ? switch_ramp(phi, T(phi_on), T(1.0 - phi_on))
+                                : T(0);
+  const T floor = T(rate) * goal_distance * w;
+  if (!(floor > T(0))) return T(1);
+  const T target = floor / (T(k1) * grad_norm + floor * T(1e-9));
+  return target > T(1) ? target : T(1);
 }
 
 // ============================================================================================

@@ -205,6 +205,37 @@ constexpr std::array<T, kDimension> global_control(const std::array<T, kDimensio
   return u;
 }
 
+/// u = −k1·σ·∇φ + β·u2 with the far-field gain σ ≥ 1 (docs/navigation.md, "The flat far
+/// field"; σ = 1 unless u2 = 0 or φ > kFarFieldPhi, and k1‖∇φ‖ < kFarFieldRate·‖x − g‖) at
+/// the robots' positions x with φ = phi: the law the closed loop of ltlc simulate applies.
+/// β is that of k1.
+template <class T = Scalar>
+constexpr std::array<T, kDimension> global_control(const std::array<T, kDimension>& x, T phi,
+                                                 const std::array<T, kDimension>& grad_phi,
+                                                 const std::array<T, kDimension>& u2,
+                                                 BlendWeights<T>* weights = nullptr) noexcept {
+  using std::sqrt;
+  const BlendWeights<T> bw = blend_weights<T>(grad_phi, u2);
+  if (weights != nullptr) *weights = bw;
+  T g2 = T(0), d2 = T(0);
+  bool global_only = true;
+  for (std::size_t c = 0; c < kDimension; ++c) {
+    g2 += grad_phi[c] * grad_phi[c];
+    d2 += (x[c] - T(kGoal[c])) * (x[c] - T(kGoal[c]));
+    global_only = global_only && u2[c] == T(0);
+  }
+  const T sigma = ltlc::runtime::far_field_gain<T>(phi, sqrt(g2), sqrt(d2), global_only, kGain,
+                                                   kFarFieldRate, kFarFieldPhi);
+  // k1·σ: a scalar gain, so the blend's bound on φ̇ still holds (σ ≥ 1).
+  const T gain = T(kGain) * sigma;
+  std::array<T, kDimension> u{};
+  for (std::size_t c = 0; c < kDimension; ++c) {
+    u[c] = -gain * grad_phi[c];
+    if (bw.beta != T(0)) u[c] += bw.beta * u2[c];
+  }
+  return u;
+}
+
 /// Corrected eq. (6) (docs/errata.md E12): u2*(τ) = (1 − τ/ε3)·u⁻ + (τ/ε3)·u2 on [0, ε3],
 /// u2 after.
 template <class T = Scalar>

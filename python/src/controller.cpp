@@ -169,12 +169,14 @@ void bind_controller(py::module_& m) {
             const Eigen::VectorXd xr = positions_of(x, c.robots(), "x", &pairs);
             const control::NavEval nav = c.model.nf.evaluate(xr);
             const Eigen::VectorXd u2 = c.u2_star(xr, t.value_or(c.t));
-            const Eigen::VectorXd u = control::global_control(nav.grad, u2, c.model.blend);
+            const Eigen::VectorXd u = control::global_control(
+                nav.phi, (xr - c.model.nf.goal()).norm(), nav.grad, u2, c.model.blend);
             return array_of(u, c.robots(), pairs);
           },
           py::arg("x"), py::arg("t") = py::none(),
-          "u = −k1∇φ(x) + β·u2*(t) for the active controllers (eq. 7 with the faded secondary "
-          "signal), in the shape of x; t defaults to the time of the last step.")
+          "u = −k1·σ·∇φ(x) + β·u2*(t) for the active controllers (eq. 7 with the faded "
+          "secondary signal and the far-field gain σ of docs/navigation.md), in the shape of x; "
+          "t defaults to the time of the last step.")
       .def(
           "navigation",
           [](PyController& c, const py::object& x) {

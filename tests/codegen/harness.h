@@ -197,6 +197,18 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
     const std::vector<double> gu = A::global_control(grad, u2);
     for (std::size_t c = 0; c < n; ++c)
       ASSERT_TRUE(close(gu[c], lu[static_cast<Eigen::Index>(c)], 1e-12));
+    // With the far-field gain, at the point's φ and at a φ where it may act (with the
+    // gradient scaled down so that k1‖∇φ‖ falls below the speed floor).
+    const double dist = (to_eigen(x) - model.nf.goal()).norm();
+    for (const double phi : {lib.phi, 0.995, 0.9999}) {
+      const Eigen::VectorXd flat = lib.grad * (phi == lib.phi ? 1.0 : 1e-6);
+      std::vector<double> fg(flat.data(), flat.data() + n);
+      const Eigen::VectorXd lf =
+          control::global_control(phi, dist, flat, to_eigen(u2), model.blend);
+      const std::vector<double> gf = A::global_control(x, phi, fg, u2);
+      for (std::size_t c = 0; c < n; ++c)
+        ASSERT_TRUE(close(gf[c], lf[static_cast<Eigen::Index>(c)], 1e-12));
+    }
     // Fading (corrected eq. 6).
     std::vector<double> um(n);
     for (double& v : um) v = u(rng);
@@ -302,7 +314,8 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     Eigen::VectorXd d = Eigen::VectorXd::Zero(x.size());
     const control::NavEval e = model.nf.evaluate(x.head(static_cast<Eigen::Index>(n)));
     d.head(static_cast<Eigen::Index>(n)) =
-        control::global_control(e.grad, lib_u2star(x, t), model.blend);
+        control::global_control(e.phi, (x.head(static_cast<Eigen::Index>(n)) - model.nf.goal()).norm(),
+                                e.grad, lib_u2star(x, t), model.blend);
     if (nt) d.tail(static_cast<Eigen::Index>(nt)) = model.bank.timer_rates(vl);
     return d;
   };
@@ -310,7 +323,7 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     std::vector<double> robots(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
     const typename A::Nav e = A::navigation(robots, model.nf.params().gamma_ref);
     const std::vector<double> u2s = A::fader_apply(fg, t, A::secondary(bits, robots));
-    std::vector<double> d = A::global_control(e.grad, u2s);
+    std::vector<double> d = A::global_control(robots, e.phi, e.grad, u2s);
     const std::vector<double> rates = A::timer_rates(bits);
     for (std::size_t k = 0; k < nt; ++k) d.push_back(rates[k]);
     return d;

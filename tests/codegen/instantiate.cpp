@@ -31,6 +31,8 @@ int exercise() {
   u2 = f.apply(T(0.2), u2);
   gen::BlendWeights<T> w{};
   const std::array<T, gen::kDimension> u = gen::global_control<T>(nav.grad, u2, &w);
+  const std::array<T, gen::kDimension> uf = gen::global_control<T>(x, nav.phi, nav.grad, u2, &w);
+  (void)uf;
   const std::array<T, gen::kNumTimers> rates = gen::timer_rates<T>(r.controllers);
   (void)rates;
   (void)goal;

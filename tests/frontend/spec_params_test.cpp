@@ -325,11 +325,13 @@ TEST(SpecParams, BadOverridesAreErrorsAndChangeNothing) {
       {"k1", "--set expects key=value, got 'k1'"},
       {"nosuch=1",
        "unknown parameter 'nosuch' (known: navigation, k, lambda, h, ds, k1, eps1, eps2, eps3, "
-       "T_s, horizon, rtol, atol, goal_tolerance, min_dwell, observation_noise, disturbance, "
+       "far_field_rate, T_s, horizon, rtol, atol, goal_tolerance, min_dwell, observation_noise, "
+       "disturbance, "
        "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>)"},
       {"moves.c=1",
        "unknown parameter 'moves.c' (known: navigation, k, lambda, h, ds, k1, eps1, "
-       "eps2, eps3, T_s, horizon, rtol, atol, goal_tolerance, min_dwell, observation_noise, disturbance, "
+       "eps2, eps3, far_field_rate, T_s, horizon, rtol, atol, goal_tolerance, min_dwell, "
+       "observation_noise, disturbance, "
        "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>)"},
       {"disturbance=-0.1", "disturbance must not be negative, got -0.1"},
       {"seed=1.5", "seed must be an integer in [0, 2^53], got 1.5"},
@@ -417,11 +419,15 @@ TEST(SpecParams, ConflictsBetweenParameters) {
   EXPECT_EQ(d2.begin()->message,
             "with these overrides, ds 0.1 must exceed the sum of the radii of robots 'R1' and "
             "'R2' (0.1)");
-  // The pairwise form has no saturated proximities to divide by.
+  // The pairwise form divides by d_s² − (r_i + r_j)² too (control/navigation_function.cpp
+  // rejects it); only the printed form has no saturated proximities.
   s = *base;
   Diagnostics d3;
-  EXPECT_TRUE(apply_overrides(s, std::vector<std::string>{"ds=0.1", "navigation=pairwise"}, d3))
-      << render_text(d3);
+  EXPECT_FALSE(apply_overrides(s, std::vector<std::string>{"ds=0.1", "navigation=pairwise"}, d3));
+  s = *base;
+  Diagnostics d3b;
+  EXPECT_TRUE(apply_overrides(s, std::vector<std::string>{"ds=0.1", "navigation=printed"}, d3b))
+      << render_text(d3b);
 
   // The checker reports the same conflicts, located in the spec.
   Diagnostics d4;

@@ -94,12 +94,14 @@ TEST(Explain, ObservationNeverFired) {
 
 TEST(Explain, HeadOnSwapRestsAtASaddle) {
   // On the x axis the flow keeps y = 0 exactly (the gradient's y components vanish by
-  // symmetry), so the two robots meet and stop at a saddle of φ.
+  // symmetry), so the two robots meet and stop at a saddle of φ (the pure gradient flow:
+  // the far-field gain is off).
   Case c = run_spec(
       "task saddle\nworkspace disk center (0, 0) radius 1.5\n"
       "robot R1 radius 0.1 start (-1, 0) goal (1, 0)\n"
       "robot R2 radius 0.1 start (1, 0) goal (-1, 0)\n"
-      "global g\n  saturation_distance 0.3\nsimulation\n  horizon 15\nformula G g\n");
+      "global g\n  saturation_distance 0.3\n  far_field_rate 0\nsimulation\n  horizon 15\n"
+      "formula G g\n");
   ASSERT_LT(c.run.trace.converged_at, 0);
   for (const control::TraceSample& s : c.run.trace.samples) ASSERT_EQ(s.x[1], 0.0);
   const Explanation* st = find(c, "stalled");
@@ -152,12 +154,13 @@ TEST(Explain, SideStepOrthogonalToTheGradient) {
 
 TEST(Explain, FlatFarField) {
   // Two small robots in a workspace of radius 40, centres 0.2 apart (> d_s): every
-  // proximity term is saturated and k1‖∇φ‖ ≈ 0.03 against a distance of 40.
+  // proximity term is saturated and k1‖∇φ‖ ≈ 0.03 against a distance of 40 (the
+  // far-field gain, which would move them, is off).
   Case c = run_spec(
       "task far\nworkspace disk center (0, 0) radius 40\n"
       "robot R1 radius 0.05 start (-20, 0.1) goal (20, 0.1)\n"
       "robot R2 radius 0.05 start (-20, -0.1) goal (20, -0.1)\n"
-      "global g\nsimulation\n  horizon 10\nformula G g\n");
+      "global g\n  far_field_rate 0\nsimulation\n  horizon 10\nformula G g\n");
   ASSERT_LT(c.run.trace.converged_at, 0);
   const Explanation* e = find(c, "flat-far-field");
   ASSERT_NE(e, nullptr) << kinds(c);
