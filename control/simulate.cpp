@@ -98,6 +98,7 @@ struct ClosedLoop {
   /// `evaluations`: odeint takes the system by value, so a flag in the object would be
   /// set in its copy.
   bool* last_feasible = nullptr;
+  const Eigen::VectorXd* goal = nullptr;  ///< g, for the far-field gain
 
   /// u and the diagnostics at one state.
   Eigen::VectorXd control(const Eigen::VectorXd& x, double t, NavEval* nav_out,
@@ -105,7 +106,8 @@ struct ClosedLoop {
     const auto n = static_cast<Eigen::Index>(nf->dimension());
     NavEval nav = nf->evaluate(x.head(n));
     Eigen::VectorXd u2 = fader->apply(t, bank->signal(x, active));
-    Eigen::VectorXd u = global_control(nav.grad, u2, *blend, w);
+    const double d = blend->far_field_rate > 0 ? (x.head(n) - *goal).norm() : 0.0;
+    Eigen::VectorXd u = global_control(nav.phi, d, nav.grad, u2, *blend, w);
     if (nav_out != nullptr) *nav_out = std::move(nav);
     return u;
   }
@@ -190,8 +192,9 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   Fader fader(blend.eps3);
   std::uint64_t evaluations = 0;
   bool end_feasible = true;
+  const Eigen::VectorXd goal = nf.goal();
   ClosedLoop loop{&nf, &blend, &bank, &fader, 0, false, &evaluations,
-                  params.disturbance > 0.0 ? &disturbance : nullptr, &end_feasible};
+                  params.disturbance > 0.0 ? &disturbance : nullptr, &end_feasible, &goal};
   Eigen::VectorXd x = x0;
   {
     const Clearance c = clearance(nf, x);
@@ -204,7 +207,6 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       return trace;
     }
   }
-  const Eigen::VectorXd goal = nf.goal();
   odeint::runge_kutta_dopri5<State> rk;
   auto stepper = odeint::make_controlled(params.abs_tol, params.rel_tol, rk);
   const auto samples =
