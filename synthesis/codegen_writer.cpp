@@ -46,9 +46,11 @@ void Writer::table(const Table& t) {
   open("inline constexpr std::array<" + t.element + ", " + std::to_string(n) + "> " + t.name +
        "{{");
   if (t.rows.empty()) {
+    // std::array cannot have 0 elements here (the tables are indexed by constants), so an
+    // empty table holds one value-initialised row: `{}` also suits rows with enum members.
     std::string pad;
     for (std::size_t i = 0; i < t.padding_fields; ++i) pad += i ? ", 0" : "0";
-    line((t.scalar_rows ? pad : "{" + pad + "}") + ",  // padding: the table is empty");
+    line((t.scalar_rows ? pad : std::string("{}")) + ",  // padding: the table is empty");
   }
   for (const TableRow& r : t.rows) {
     std::string s;
