@@ -193,6 +193,10 @@ enum class TableauError { None, TooManyStates, TooManyAccSets };
 // Subsets the Small and Auto modes may spend on a deterministic automaton
 // that is only a preference (Deterministic mode uses max_states).
 constexpr std::size_t kSmallBudget = 4096;
+// Subsets per state of the nondeterministic automaton that a determinisation which is
+// kept only when no larger may explore (the powerset before Moore minimisation is rarely
+// more than a few times the minimal automaton).
+constexpr std::size_t kSubsetsPerState = 4;
 
 // Note [symbolic expansion]:
 // For a formula in negation normal form, tr(f) is a BDD over proposition
@@ -533,7 +537,13 @@ std::optional<Automaton> part_in_context(const Formula& part, const Automaton& c
   if (t.build_in_context(part, part, context) != TableauError::None) return std::nullopt;
   Automaton a = simplify(t.product(), backward_pruning);
   if (a.num_acc_sets() == 0) {
-    auto det = determinize_safety(a, std::min<std::size_t>(max_states, kSmallBudget));
+    // The deterministic automaton is kept only when it is no larger, so the subset
+    // construction may stop once it has explored a few times as many subsets as `a` has
+    // states (a budget of kSmallBudget made a phase chain of n phases, n states, build
+    // all 2^n - 1 subsets here before giving up; docs/automata.md, "Phase chains").
+    const std::size_t budget =
+        std::min({max_states, kSmallBudget, kSubsetsPerState * a.num_states() + 16});
+    auto det = determinize_safety(a, budget);
     if (det && det->num_states() <= a.num_states()) {
       Automaton d = std::move(*det);
       d.name = a.name;
@@ -632,23 +642,38 @@ class ContainmentOracle {
     const Automaton* a = automaton(f);
     const Automaton* ng = a ? automaton(ltl::to_nnf(Formula::Not(g))) : nullptr;
     if (!a || !ng || a->num_acc_sets() + ng->num_acc_sets() > kMaxAccSets) return false;
+    // The product is built whole: its size is paid from the same budget.
+    const std::size_t size = a->num_states() * ng->num_states();
+    if (size > kTotalBudget - std::min(spent_, kTotalBudget)) return false;
+    spent_ += size;
     return is_empty(product(*a, *ng));
   }
 
  private:
   static constexpr std::size_t kBudget = 256;
+  // Tableau states the oracle may build in one translation, over all its checks.  The
+  // checks are a refinement of the rewriting, and each one that ends over kBudget costs
+  // kBudget tableau states for nothing: on a phase chain (docs/automata.md, "Phase
+  // chains") every suffix's negation is exponential, and 400 such checks took 5 s
+  // before the translation proper began.  Beyond this total the oracle answers
+  // "unknown" (false), as for a tableau over its budget.
+  static constexpr std::size_t kTotalBudget = 2048;
   const Automaton* automaton(const Formula& f) {
     auto it = cache_.find(f);
     if (it != cache_.end()) return it->second ? &*it->second : nullptr;
-    Tableau t(dict_, kBudget, false);
     std::optional<Automaton> a;
-    if (t.build(f, &f) == TableauError::None) a = prune(t.automaton());
+    if (spent_ >= kTotalBudget) return nullptr;  // not cached: the answer is the budget's
+    Tableau t(dict_, std::min(kBudget, kTotalBudget - spent_), false);
+    const bool built = t.build(f, &f) == TableauError::None;
+    spent_ += std::max<std::size_t>(1, t.automaton().num_states());
+    if (built) a = prune(t.automaton());
     auto [pos, fresh] = cache_.emplace(f, std::move(a));
     (void)fresh;
     return pos->second ? &*pos->second : nullptr;
   }
   std::shared_ptr<PropDict> dict_;
   std::unordered_map<Formula, std::optional<Automaton>> cache_;
+  std::size_t spent_ = 0;
 };
 
 }  // namespace
@@ -809,12 +834,33 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     res.method = use_composed ? "tableau of each conjunct, product" : "tableau";
     Automaton out = tgba;
     const ltl::FormulaClass cls = f.syntactic_class();
+    // Note [bounded determinization]: with bound_determinization (Auto), a deterministic
+    // automaton larger than `limit` is not wanted, and its subset construction may stop
+    // early: the powerset before minimisation is rarely more than a few times the minimal
+    // automaton.  A phase chain of n phases has n TGBA states and 2^n - 1 deterministic
+    // ones (docs/automata.md, "Phase chains").
+    const bool bounded = opt.bound_determinization && opt.determinism == Determinism::Auto &&
+                         !tgba.is_deterministic();
+    const std::size_t limit = bounded ? opt.bound_determinization->factor * tgba.num_states() +
+                                            opt.bound_determinization->slack
+                                      : opt.max_states;
+    const std::size_t bounded_budget = std::min(opt.max_states, kSubsetsPerState * limit + 16);
+    auto skip = [&](const std::string& what) {
+      res.determinization_skipped = true;
+      res.method = what + ": nondeterministic (the deterministic automaton has more than " +
+                   std::to_string(limit) + " states)";
+    };
     if (opt.determinism != Determinism::Nondeterministic) {
       const bool small = opt.determinism == Determinism::Small;
       if (tgba.num_acc_sets() == 0) {
-        auto det = determinize_safety(
-            tgba, small ? std::min<std::size_t>(opt.max_states, kSmallBudget) : opt.max_states);
-        if (small && (!det || det->num_states() > tgba.num_states())) {
+        auto det =
+            determinize_safety(tgba, small     ? std::min<std::size_t>(opt.max_states, kSmallBudget)
+                                     : bounded ? bounded_budget
+                                               : opt.max_states);
+        if (bounded && (!det || det->num_states() > limit)) {
+          skip("safety");
+          det.reset();  // `out` stays the TGBA
+        } else if (small && (!det || det->num_states() > tgba.num_states())) {
           res.method = det ? "safety: nondeterministic (smaller than the minimal deterministic "
                              "automaton, " +
                                  std::to_string(det->num_states()) + " states)"
@@ -847,11 +893,13 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
         if (try_wdba) {
           // Auto and Small bound the powerset (kSmallBudget subsets):
           // beyond it the TGBA is kept.  Deterministic mode uses max_states.
-          std::size_t budget = opt.determinism == Determinism::Deterministic
-                                   ? opt.max_states
-                                   : std::min<std::size_t>(opt.max_states, kSmallBudget);
+          std::size_t budget = opt.determinism == Determinism::Deterministic ? opt.max_states
+                               : bounded ? std::min(bounded_budget, kSmallBudget)
+                                         : std::min<std::size_t>(opt.max_states, kSmallBudget);
           auto w = minimize_wdba(tgba, budget);
-          if (!w) {
+          if (bounded && (!w || w->num_states() > limit)) {
+            skip(syntactic_obligation ? "obligation" : "tableau");
+          } else if (!w) {
             wdba_too_big = true;
           } else {
             Tableau neg(dict, opt.max_states, opt.rewrite);
@@ -875,7 +923,7 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
             }
           }
         }
-        if (try_wdba && !wdba_ok &&
+        if (try_wdba && !wdba_ok && !res.determinization_skipped &&
             (syntactic_obligation || opt.determinism == Determinism::Deterministic))
           res.method = wdba_too_big ? "tableau (WDBA construction over budget)"
                                     : "tableau (the WDBA is not equivalent: not an obligation)";

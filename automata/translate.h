@@ -68,6 +68,17 @@ struct TranslateOptions {
   /// Upper bound on the states of any intermediate automaton (tableau,
   /// powerset); exceeding it gives status TooManyStates.
   std::size_t max_states = 100000;
+  /// Auto only, when set: the deterministic automaton is kept only while it has at most
+  /// `factor` × (states of the simplified TGBA) + `slack` states (the subset construction
+  /// stops at a few times that); beyond it the result is the TGBA, with
+  /// TranslateResult::determinization_skipped.  Synthesis uses this: its game lets Δ
+  /// choose the edge of a nondeterministic automaton (docs/synthesis.md, "Chosen-edge
+  /// synthesis"), so a determinisation that multiplies the states buys nothing.
+  struct DeterminizationBound {
+    std::size_t factor = 2;
+    std::size_t slack = 2;
+  };
+  std::optional<DeterminizationBound> bound_determinization = std::nullopt;
 };
 
 enum class TranslateStatus : std::uint8_t {
@@ -89,6 +100,9 @@ struct TranslateResult {
   /// True if the automaton is deterministic and minimal for its class
   /// (safety: minimal DBA; obligation: minimal WDBA).
   bool minimal_deterministic = false;
+  /// The deterministic automaton was not built (or not kept) because it exceeded
+  /// TranslateOptions::bound_determinization: `automaton` is the TGBA.
+  bool determinization_skipped = false;
   /// Human-readable summary of how the automaton was obtained, e.g.
   /// "safety: minimal deterministic (subset construction + Moore)".
   std::string method;

@@ -37,7 +37,7 @@ void add_compile_command(CLI::App& app, int& exit_code) {
   add_stage_options(sub, opt->stage, false);
   sub->add_flag("--json", opt->json, "Print the summary as JSON (diagnostics as JSON on stderr)");
   sub->footer(
-      "Writes automaton.hoa, nonblocking.hoa, automaton.dot, delta.json (schema ltlc-delta/1)\n"
+      "Writes automaton.hoa, nonblocking.hoa, automaton.dot, delta.json (schema ltlc-delta/2)\n"
       "and delta.md into the output directory, all or none.\n"
       "Exit status: 0 realizable, 1 the specification must be refined, 2 bad input or usage.");
   sub->callback([opt, &exit_code] { exit_code = run(*opt); });

@@ -31,6 +31,13 @@ void add_stage_options(CLI::App* sub, StageOptions& o, bool lookahead, const std
   sub->add_option("--set", o.sets,
                   prefix + "override a parameter, e.g. --set k1=3 --set gain.pf1=4 (repeatable)")
       ->type_name("KEY=VALUE");
+  sub->add_option("--max-deterministic-states", o.max_deterministic_states,
+                  prefix +
+                      "when the game in which Δ chooses the edges of a nondeterministic "
+                      "automaton is lost, decide on the deterministic automaton if it has at "
+                      "most N states (default 4096); docs/synthesis.md")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
   if (lookahead) {
     sub->add_flag("--no-lookahead", o.no_lookahead,
                   prefix +
@@ -40,7 +47,9 @@ void add_stage_options(CLI::App* sub, StageOptions& o, bool lookahead, const std
 }
 
 pipeline::CompileOptions compile_options(const StageOptions& o, bool formation_checks) {
-  return compile_options(o.mode, o.policy, formation_checks);
+  pipeline::CompileOptions c = compile_options(o.mode, o.policy, formation_checks);
+  c.max_deterministic_states = o.max_deterministic_states;
+  return c;
 }
 
 std::optional<spec::Spec> load_stage_spec(const std::string& path,

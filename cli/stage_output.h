@@ -25,6 +25,7 @@ struct StageOptions {
   std::string policy = "auto";
   std::vector<std::string> sets;
   bool no_lookahead = false;
+  std::size_t max_deterministic_states = 4096;
 };
 
 /// Registers them on `sub`; `lookahead` adds --no-lookahead; `prefix` starts each help

@@ -44,14 +44,14 @@ LTLC_DIAGNOSTIC(unknown_keyword, "unknown-keyword", Error, "docs/cli.md#spec-syn
                 "unknown declaration, property, navigation kind or observer quantity")
 LTLC_DIAGNOSTIC(bad_character, "bad-character", Error, "docs/cli.md#spec-syntax", Golden,
                 "a character that cannot start a token")
-LTLC_DIAGNOSTIC(unexpected_indentation, "unexpected-indentation", Error,
-                "docs/cli.md#spec-syntax", Golden, "the first declaration is indented")
+LTLC_DIAGNOSTIC(unexpected_indentation, "unexpected-indentation", Error, "docs/cli.md#spec-syntax",
+                Golden, "the first declaration is indented")
 LTLC_DIAGNOSTIC(non_finite_number, "non-finite-number", Error, "docs/cli.md#spec-syntax", Golden,
                 "nan, inf, or a literal that overflows a double")
 LTLC_DIAGNOSTIC(duplicate_declaration, "duplicate-declaration", Error, "docs/cli.md#spec-syntax",
                 Golden, "a second task, workspace, simulation or formula declaration")
-LTLC_DIAGNOSTIC(duplicate_property, "duplicate-property", Error, "docs/cli.md#spec-syntax",
-                Golden, "a property given twice in one declaration")
+LTLC_DIAGNOSTIC(duplicate_property, "duplicate-property", Error, "docs/cli.md#spec-syntax", Golden,
+                "a property given twice in one declaration")
 LTLC_DIAGNOSTIC(missing_property, "missing-property", Error, "docs/cli.md#spec-syntax", Golden,
                 "a required property of a declaration is missing")
 LTLC_DIAGNOSTIC(missing_section, "missing-section", Error, "docs/cli.md#spec-syntax", Golden,
@@ -75,11 +75,10 @@ LTLC_DIAGNOSTIC(duplicate_predicate, "duplicate-predicate", Error, "docs/cli.md#
                 Golden, "a predicate declared twice")
 LTLC_DIAGNOSTIC(bad_predicate_name, "bad-predicate-name", Error, "docs/cli.md#spec-semantics",
                 Golden, "a predicate name that reads as an LTL operator")
-LTLC_DIAGNOSTIC(undeclared_predicate, "undeclared-predicate", Error,
-                "docs/cli.md#spec-semantics", Golden,
-                "a proposition of the formula, or a timer, with no declaration")
-LTLC_DIAGNOSTIC(unused_predicate, "unused-predicate", Warning, "docs/cli.md#spec-semantics",
-                Golden, "a controller or observation predicate the formula does not use")
+LTLC_DIAGNOSTIC(undeclared_predicate, "undeclared-predicate", Error, "docs/cli.md#spec-semantics",
+                Golden, "a proposition of the formula, or a timer, with no declaration")
+LTLC_DIAGNOSTIC(unused_predicate, "unused-predicate", Warning, "docs/cli.md#spec-semantics", Golden,
+                "a controller or observation predicate the formula does not use")
 LTLC_DIAGNOSTIC(missing_global, "missing-global", Error, "docs/cli.md#spec-semantics", Golden,
                 "no global predicate")
 LTLC_DIAGNOSTIC(multiple_globals, "multiple-globals", Error, "docs/cli.md#spec-semantics", Golden,
@@ -89,8 +88,7 @@ LTLC_DIAGNOSTIC(negated_global, "negated-global", Error, "docs/cli.md#spec-seman
 LTLC_DIAGNOSTIC(missing_law, "missing-law", Error, "docs/cli.md#spec-semantics", Golden,
                 "a controller without a complete control law")
 LTLC_DIAGNOSTIC(law_moves_unlisted_robot, "law-moves-unlisted-robot", Error,
-                "docs/cli.md#spec-semantics", Golden,
-                "a law drives a robot that is not in 'moves'")
+                "docs/cli.md#spec-semantics", Golden, "a law drives a robot that is not in 'moves'")
 LTLC_DIAGNOSTIC(duplicate_equation, "duplicate-equation", Error, "docs/cli.md#spec-semantics",
                 Golden, "two equations drive the same coordinate")
 LTLC_DIAGNOSTIC(negative_diagonal, "negative-diagonal", Warning, "docs/cli.md#spec-semantics",
@@ -99,23 +97,22 @@ LTLC_DIAGNOSTIC(undeclared_robot, "undeclared-robot", Error, "docs/cli.md#spec-s
                 "a reference to an unknown robot")
 LTLC_DIAGNOSTIC(degenerate_distance, "degenerate-distance", Error, "docs/cli.md#spec-semantics",
                 Golden, "dist(R, R)")
-LTLC_DIAGNOSTIC(timer_not_controller, "timer-not-controller", Error,
-                "docs/cli.md#spec-semantics", Golden,
-                "timer(p) where p is not a controller predicate")
+LTLC_DIAGNOSTIC(timer_not_controller, "timer-not-controller", Error, "docs/cli.md#spec-semantics",
+                Golden, "timer(p) where p is not a controller predicate")
 LTLC_DIAGNOSTIC(missing_observer, "missing-observer", Error, "docs/cli.md#spec-semantics", Golden,
                 "an observation predicate without an observer")
 LTLC_DIAGNOSTIC(invalid_observer, "invalid-observer", Error, "docs/cli.md#spec-semantics", Golden,
                 "an and/or with fewer than two operands")
-LTLC_DIAGNOSTIC(outside_workspace, "outside-workspace", Error, "docs/cli.md#spec-semantics",
-                Golden, "a robot's start or goal disk leaves the workspace")
+LTLC_DIAGNOSTIC(outside_workspace, "outside-workspace", Error, "docs/cli.md#spec-semantics", Golden,
+                "a robot's start or goal disk leaves the workspace")
 LTLC_DIAGNOSTIC(robots_overlap, "robots-overlap", Error, "docs/cli.md#spec-semantics", Golden,
                 "two robots overlap at their starts or at their goals")
 LTLC_DIAGNOSTIC(invalid_radius, "invalid-radius", Error, "docs/cli.md#spec-semantics", Golden,
                 "a robot or workspace radius that is not positive")
 LTLC_DIAGNOSTIC(assume_global, "assume-global", Error, "docs/cli.md#spec-semantics", Golden,
                 "an assumption about the global predicate, which always holds")
-LTLC_DIAGNOSTIC(invalid_parameter, "invalid-parameter", Error, "docs/cli.md#spec-semantics",
-                Golden, "a parameter outside its range")
+LTLC_DIAGNOSTIC(invalid_parameter, "invalid-parameter", Error, "docs/cli.md#spec-semantics", Golden,
+                "a parameter outside its range")
 
 // ---- docs/cli.md, "Input and command line"
 LTLC_DIAGNOSTIC(json_syntax, "json-syntax", Error, "docs/cli.md#input-and-command-line", Golden,
@@ -136,8 +133,8 @@ LTLC_DIAGNOSTIC(interrupted, "interrupted", Error, "docs/cli.md#input-and-comman
 // ---- docs/cli.md, "Automata and words"
 LTLC_DIAGNOSTIC(hoa_syntax, "hoa-syntax", Error, "docs/cli.md#automata-and-words", Golden,
                 "malformed HOA")
-LTLC_DIAGNOSTIC(hoa_bad_version, "hoa-bad-version", Error, "docs/cli.md#automata-and-words",
-                Golden, "a HOA version other than v1")
+LTLC_DIAGNOSTIC(hoa_bad_version, "hoa-bad-version", Error, "docs/cli.md#automata-and-words", Golden,
+                "a HOA version other than v1")
 LTLC_DIAGNOSTIC(hoa_duplicate_header, "hoa-duplicate-header", Error,
                 "docs/cli.md#automata-and-words", Golden, "a HOA header item given twice")
 LTLC_DIAGNOSTIC(hoa_unknown_header, "hoa-unknown-header", Error, "docs/cli.md#automata-and-words",
@@ -148,15 +145,14 @@ LTLC_DIAGNOSTIC(hoa_bad_alias, "hoa-bad-alias", Error, "docs/cli.md#automata-and
                 "a reference to an undefined alias")
 LTLC_DIAGNOSTIC(hoa_bad_state, "hoa-bad-state", Error, "docs/cli.md#automata-and-words", Golden,
                 "a state number outside the declared states")
-LTLC_DIAGNOSTIC(hoa_duplicate_state, "hoa-duplicate-state", Error,
-                "docs/cli.md#automata-and-words", Golden, "a state defined twice")
-LTLC_DIAGNOSTIC(hoa_bad_acc_set, "hoa-bad-acc-set", Error, "docs/cli.md#automata-and-words",
-                Golden, "an acceptance set outside the declared ones")
+LTLC_DIAGNOSTIC(hoa_duplicate_state, "hoa-duplicate-state", Error, "docs/cli.md#automata-and-words",
+                Golden, "a state defined twice")
+LTLC_DIAGNOSTIC(hoa_bad_acc_set, "hoa-bad-acc-set", Error, "docs/cli.md#automata-and-words", Golden,
+                "an acceptance set outside the declared ones")
 LTLC_DIAGNOSTIC(hoa_missing_acceptance, "hoa-missing-acceptance", Error,
                 "docs/cli.md#automata-and-words", Golden, "a HOA automaton without Acceptance")
-LTLC_DIAGNOSTIC(hoa_implicit_labels, "hoa-implicit-labels", Error,
-                "docs/cli.md#automata-and-words", Golden,
-                "implicit labels with the wrong number of edges")
+LTLC_DIAGNOSTIC(hoa_implicit_labels, "hoa-implicit-labels", Error, "docs/cli.md#automata-and-words",
+                Golden, "implicit labels with the wrong number of edges")
 LTLC_DIAGNOSTIC(hoa_mixed_labels, "hoa-mixed-labels", Error, "docs/cli.md#automata-and-words",
                 Golden, "labels on both a state and its edges")
 LTLC_DIAGNOSTIC(hoa_acc_name_mismatch, "hoa-acc-name-mismatch", Warning,
@@ -183,15 +179,15 @@ LTLC_DIAGNOSTIC(word_empty_letter, "word-empty-letter", Error, "docs/cli.md#auto
 LTLC_DIAGNOSTIC(word_temporal_letter, "word-temporal-letter", Error,
                 "docs/cli.md#automata-and-words", Golden,
                 "a letter of a lasso word that is not a Boolean formula")
-LTLC_DIAGNOSTIC(too_many_states, "too-many-states", Error, "docs/cli.md#automata-and-words",
-                Golden, "a translation beyond --max-states")
+LTLC_DIAGNOSTIC(too_many_states, "too-many-states", Error, "docs/cli.md#automata-and-words", Golden,
+                "a translation beyond --max-states")
 LTLC_DIAGNOSTIC(too_many_acceptance_sets, "too-many-acceptance-sets", Error,
                 "docs/cli.md#automata-and-words", Unreachable, "more than 32 eventualities")
 LTLC_DIAGNOSTIC(no_deterministic_automaton, "no-deterministic-automaton", Warning,
                 "docs/cli.md#automata-and-words", Golden,
                 "translate --deterministic found no deterministic automaton")
-LTLC_DIAGNOSTIC(translation_failed, "translation-failed", Error,
-                "docs/cli.md#automata-and-words", Unreachable,
+LTLC_DIAGNOSTIC(translation_failed, "translation-failed", Error, "docs/cli.md#automata-and-words",
+                Unreachable,
                 "the task formula could not be translated, for a reason without its own code")
 
 // ---- docs/cli.md, "Compile and simulate"
@@ -203,6 +199,12 @@ LTLC_DIAGNOSTIC(formation_underdetermined, "formation-underdetermined", Warning,
                 "a controller's zero set has more freedom than a translation")
 LTLC_DIAGNOSTIC(synthesis_limit, "synthesis-limit", Error, "docs/cli.md#compile-and-simulate",
                 Golden, "a state reads more observations than the Δ table can enumerate")
+LTLC_DIAGNOSTIC(deterministic_budget_exceeded, "deterministic-budget-exceeded", Error,
+                "docs/cli.md#compile-and-simulate", Golden,
+                "the chosen-edge game is lost and the deterministic automaton is over budget")
+LTLC_DIAGNOSTIC(chosen_edge_incomplete, "chosen-edge-incomplete", Warning,
+                "docs/cli.md#compile-and-simulate", UnitTest,
+                "the chosen-edge game is lost and no deterministic automaton can decide it")
 LTLC_DIAGNOSTIC(bdd_error, "bdd-error", Error, "docs/cli.md#compile-and-simulate", Unreachable,
                 "the BDD package failed (out of memory)")
 LTLC_DIAGNOSTIC(simulation_failed, "simulation-failed", Error, "docs/cli.md#compile-and-simulate",
@@ -211,9 +213,8 @@ LTLC_DIAGNOSTIC(controller_never_activated, "controller-never-activated", Warnin
                 "docs/cli.md#compile-and-simulate", Golden, "Δ never turns a controller on")
 LTLC_DIAGNOSTIC(observation_never_read, "observation-never-read", Warning,
                 "docs/cli.md#compile-and-simulate", Golden, "no kept state reads an observation")
-LTLC_DIAGNOSTIC(state_unreachable, "state-unreachable", Warning,
-                "docs/cli.md#compile-and-simulate", UnitTest,
-                "a state of the automaton is unreachable from its initial states")
+LTLC_DIAGNOSTIC(state_unreachable, "state-unreachable", Warning, "docs/cli.md#compile-and-simulate",
+                UnitTest, "a state of the automaton is unreachable from its initial states")
 LTLC_DIAGNOSTIC(state_unreachable_under_delta, "state-unreachable-under-delta", Warning,
                 "docs/cli.md#compile-and-simulate", Golden,
                 "a kept state is never entered when Δ drives")

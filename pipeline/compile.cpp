@@ -31,7 +31,12 @@ void compile_checked(const spec::Spec& spec, const CompileOptions& options, Diag
     if (diags.has_errors()) return;
   }
   synthesis::PipelineResult pr =
-      synthesis::compile_task(spec, {.mode = options.mode, .policy = options.policy}, diags);
+      synthesis::compile_task(spec,
+                              {.mode = options.mode,
+                               .policy = options.policy,
+                               .chosen_edge = options.chosen_edge,
+                               .max_deterministic_states = options.max_deterministic_states},
+                              diags);
   out.status = pr.status;
   out.explanation = std::move(pr.explanation);
   if (pr.status == synthesis::PipelineStatus::Error || !pr.task) {
@@ -94,7 +99,8 @@ CompileReport compile_report(const spec::Spec& spec, const Compiled& compiled) {
   j["automaton"] = {{"states", aut.num_states()},
                     {"edges", aut.num_edges()},
                     {"acceptance_sets", aut.num_acc_sets()},
-                    {"deterministic", aut.is_deterministic()}};
+                    {"deterministic", aut.is_deterministic()},
+                    {"edge_choice", t.chosen_edge ? "chosen" : "deterministic"}};
   j["kept_states"] = nb.automaton.num_states();
   j["initial_observations"] = synthesis::observation_to_string(sig, o0);
   if (table.initial)
@@ -108,7 +114,9 @@ CompileReport compile_report(const spec::Spec& spec, const Compiled& compiled) {
   std::string& s = rep.text;
   s = "spec " + spec.name + ": automaton " + std::to_string(aut.num_states()) + " states, " +
       std::to_string(aut.num_edges()) + " edges, " + std::to_string(aut.num_acc_sets()) +
-      " acceptance sets" + (aut.is_deterministic() ? ", deterministic" : "") + "\n";
+      " acceptance sets" +
+      (aut.is_deterministic() ? ", deterministic" : ", nondeterministic (Δ chooses the edges)") +
+      "\n";
   s += std::string(synthesis::to_string(nb.mode)) +
        " mode: " + std::to_string(nb.automaton.num_states()) + " of " +
        std::to_string(aut.num_states()) + " states kept\n";

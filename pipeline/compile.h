@@ -24,6 +24,10 @@ struct CompileOptions {
   /// Analyse each linear controller's zero set first (pipeline/formation_checks.h);
   /// an inconsistent formation is an error.
   bool formation_checks = false;
+  /// synthesis::PipelineOptions: chosen-edge synthesis, and the deterministic automaton's
+  /// budget when its game is lost (docs/synthesis.md, "Chosen-edge synthesis").
+  bool chosen_edge = true;
+  std::size_t max_deterministic_states = 4096;
 };
 
 /// One compilation.  It holds the automata, whose guards are BDDs of BuDDy's

@@ -47,7 +47,10 @@ PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& optio
   PipelineResult out;
   auto dict = std::make_shared<automata::PropDict>();
   for (const spec::Predicate& p : spec.predicates) dict->intern(p.name, ap_role(p.role));
-  automata::TranslateResult tr = automata::translate(spec.task, dict);
+  automata::TranslateOptions topt;
+  if (options.chosen_edge)
+    topt.bound_determinization = automata::TranslateOptions::DeterminizationBound{};
+  automata::TranslateResult tr = automata::translate(spec.task, dict, topt);
   for (const Diagnostic& d : tr.diagnostics.items()) diags.add(d);
   if (!tr.ok() || !tr.automaton) {
     if (!diags.has_errors())
@@ -75,18 +78,64 @@ PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& optio
   }
   PruneOptions prune_options{.mode = options.mode};
   for (const automata::Automaton& m : monitors) prune_options.assumptions.push_back(&m);
-  NonBlocking nb = prune(*tr.automaton, prune_options);
+  automata::Automaton input = std::move(*tr.automaton);
+  std::string method = tr.method;
+  NonBlocking nb = prune(input, prune_options);
+  const bool nondeterministic = !input.is_deterministic();
+  // Note [chosen-edge fallback]: on a nondeterministic automaton the game lets Δ choose
+  // the edge, which is sound (every play is an accepting run on the word produced) but
+  // may lose where the task is realizable (docs/synthesis.md, "When choosing the edge is
+  // complete").  So a lost chosen-edge game is decided again on the deterministic
+  // automaton, within a budget.
+  if (nondeterministic && nb.status != Realizability::Realizable) {
+    automata::TranslateOptions dopt;
+    dopt.determinism = automata::Determinism::Deterministic;
+    dopt.max_states = options.max_deterministic_states;
+    automata::TranslateResult dr = automata::translate(spec.task, dict, dopt);
+    if (dr.ok() && dr.automaton) {
+      method = dr.method + " (the chosen-edge game on the " + std::to_string(input.num_states()) +
+               "-state nondeterministic automaton was lost)";
+      meanings = name_states(*dr.automaton);
+      input = std::move(*dr.automaton);
+      nb = prune(input, prune_options);
+    } else if (dr.status == automata::TranslateStatus::TooManyStates) {
+      diags.error(diag::deterministic_budget_exceeded, spec.formula_range,
+                  "the environment wins the game in which Δ chooses the edges of the "
+                  "nondeterministic automaton (" +
+                      std::to_string(input.num_states()) +
+                      " states), and deciding realizability needs the deterministic "
+                      "automaton, which has more than " +
+                      std::to_string(options.max_deterministic_states) +
+                      " states (raise --max-deterministic-states)");
+      return out;
+    } else {
+      diags.warning(diag::chosen_edge_incomplete, spec.formula_range,
+                    "the environment wins the game in which Δ chooses the edges of the "
+                    "nondeterministic automaton (" +
+                        std::to_string(input.num_states()) +
+                        " states), and the task has no deterministic automaton ltlc can "
+                        "build: the specification may still be realizable with another "
+                        "resolution of the nondeterminism");
+    }
+  }
+  const bool chosen = !input.is_deterministic();
   if (nb.status != Realizability::Realizable) {
     out.status = PipelineStatus::Unrealizable;
-    out.explanation = explain(*tr.automaton, nb);
-    out.task.emplace(CompiledTask{
-        std::move(*tr.automaton), std::move(nb), {}, std::move(meanings), std::move(monitors)});
+    out.explanation = explain(input, nb);
+    out.task.emplace(CompiledTask{std::move(input),
+                                  std::move(nb),
+                                  {},
+                                  std::move(meanings),
+                                  std::move(monitors),
+                                  std::move(method),
+                                  chosen});
     return out;
   }
   DeltaTable table = build_delta(nb, {.policy = options.policy.value_or(default_policy(nb))});
   out.status = PipelineStatus::Ok;
-  out.task.emplace(CompiledTask{std::move(*tr.automaton), std::move(nb), std::move(table),
-                                std::move(meanings), std::move(monitors)});
+  out.task.emplace(CompiledTask{std::move(input), std::move(nb), std::move(table),
+                                std::move(meanings), std::move(monitors), std::move(method),
+                                chosen});
   return out;
 }
 

@@ -27,6 +27,15 @@ struct PipelineOptions {
   std::optional<Policy> policy;
   /// Environment assumptions (game mode).
   std::vector<Assumption> assumptions = {};
+  /// Chosen-edge synthesis (docs/synthesis.md, "Chosen-edge synthesis"): when the
+  /// minimal deterministic automaton would have more than twice the states of the
+  /// nondeterministic one (plus 2), Δ chooses the edges of the nondeterministic
+  /// automaton instead.  Off: always the deterministic automaton (as far as one exists),
+  /// for comparisons.
+  bool chosen_edge = true;
+  /// States the deterministic automaton may have when the chosen-edge game is lost and
+  /// realizability must be decided on it; beyond: error `deterministic-budget-exceeded`.
+  std::size_t max_deterministic_states = 4096;
 };
 
 /// Everything later stages need: the input automaton, its pruned
@@ -43,6 +52,11 @@ struct CompiledTask {
   /// The deterministic monitors of the assumptions (game mode; `nb` points
   /// into none of them after prune, they are kept for reports).
   std::vector<automata::Automaton> monitors = {};
+  /// How `input` was obtained (automata::TranslateResult::method, plus the fallback).
+  std::string method = {};
+  /// `input` is nondeterministic and Δ chooses its edges (then `table`'s successors are
+  /// choices, not functions of the letter).
+  bool chosen_edge = false;
 };
 
 enum class PipelineStatus : std::uint8_t {

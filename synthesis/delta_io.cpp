@@ -90,6 +90,9 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diag
   j["schema"] = kDeltaSchema;
   j["mode"] = to_string(nb.mode);
   j["policy"] = to_string(t.policy);
+  // Schema 2: on a nondeterministic kept automaton the successor is Δ's choice, not a
+  // function of the letter (docs/synthesis.md, "Chosen-edge synthesis").
+  j["edge_choice"] = nb.automaton.is_deterministic() ? "deterministic" : "chosen";
   j["status"] = nb.status == Realizability::Realizable ? "realizable" : "must-refine";
   Json props = Json::array();
   for (std::size_t ap : aut.aps()) {
@@ -295,10 +298,11 @@ std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t,
     }
   }
   if (!nb.monitor_names.empty()) {
-    out += "\n`—`: an observation the assumptions rule out (the environment broke one). A state "
-           "name is the task automaton's state, then the state of each assumption monitor with "
-           "more than one state, then `#j`, the acceptance set pursued next (with two or more). "
-           "Assumptions, in order:\n\n";
+    out +=
+        "\n`—`: an observation the assumptions rule out (the environment broke one). A state "
+        "name is the task automaton's state, then the state of each assumption monitor with "
+        "more than one state, then `#j`, the acceptance set pursued next (with two or more). "
+        "Assumptions, in order:\n\n";
     for (std::size_t k = 0; k < nb.monitor_names.size(); ++k)
       out += std::to_string(k + 1) + ". `" + md_escape(nb.monitor_names[k]) + "`\n";
   }

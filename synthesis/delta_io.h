@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Deterministic text forms of Δ: `delta.json` (schema "ltlc-delta/1",
+/// Deterministic text forms of Δ: `delta.json` (schema "ltlc-delta/2",
 /// documented in docs/synthesis.md) and `delta.md` (a table like the paper's).
 
 #include <string>
@@ -11,7 +11,7 @@
 
 namespace ltlc::synthesis {
 
-inline constexpr const char* kDeltaSchema = "ltlc-delta/1";
+inline constexpr const char* kDeltaSchema = "ltlc-delta/2";
 
 /// The delta.json document (2-space indented, trailing newline).  With
 /// `input` (the automaton given to prune), the removed states and the

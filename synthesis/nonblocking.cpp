@@ -303,6 +303,35 @@ NonBlocking prune_paper(const Automaton& aut, Signature sig) {
 
 NonBlocking prune(const Automaton& aut, const PruneOptions& options) {
   if (options.mode == Mode::Game) {
+    // Note [explicit safety game]: without acceptance sets and assumptions the game is a
+    // safety game, whose winning region is the greatest set with ∀O ∃C an edge into it:
+    // the paper's pruning, computed state by state on the explicit automaton.  The
+    // symbolic arena places the state bits below the propositions, so its transition
+    // relation can be exponential where the explicit automaton is small (a phase chain
+    // of n phases: each state reads its own c_i and o_i; docs/synthesis.md, "Chosen-edge
+    // synthesis").  When nothing is removed the two results are the same (every edge a
+    // strategy edge of progress 0, memory 0, rank 0; tested: Gr1.ExplicitSafetyGameEqualsSymbolic);
+    // otherwise the symbolic game runs for its counter-strategy and its removal reasons.
+    if (aut.num_acc_sets() == 0 && options.assumptions.empty() && !aut.initial_states().empty()) {
+      NonBlocking nb = prune_paper(aut, signature_of(aut, options.unspecified_as));
+      // The symbolic game also drops the edges that the global predicate disables.
+      bool live_edges = true;
+      for (const automata::Edge& e : nb.automaton.edges())
+        live_edges =
+            live_edges && (nb.signature.globals.empty()
+                               ? e.cond != bddfalse
+                               : bdd_restrict(e.cond, nb.signature.global_cube) != bddfalse);
+      if (nb.status == Realizability::Realizable && nb.removed.empty() && live_edges) {
+        // What solve_gr1 records for a safety game: one trivial justice (every edge), so
+        // every winning state is in the first layer (rank 1) and every edge is progress.
+        nb.mode = Mode::Game;
+        nb.monitor_state.assign(nb.automaton.num_states(), {});
+        nb.state_rank.assign(nb.automaton.num_states(), 1);
+        nb.progress.assign(nb.automaton.num_edges(), 0);
+        nb.rounds = 1;
+        return nb;
+      }
+    }
     Gr1Options g;
     g.unspecified_as = options.unspecified_as;
     return solve_gr1(aut, options.assumptions, g);

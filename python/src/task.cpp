@@ -194,7 +194,7 @@ void bind_task(py::module_& m) {
               if (name == "delta.json") return text;
             return std::string();
           },
-          "delta.json (schema ltlc-delta/1), byte for byte what `ltlc compile` writes.")
+          "delta.json (schema ltlc-delta/2), byte for byte what `ltlc compile` writes.")
       .def_property_readonly(
           "delta",
           [](const PyTask& t) {

@@ -65,7 +65,7 @@ TEST_F(CompileCli, PaperSpecIsRealizableAndDeterministic) {
   EXPECT_TRUE(std::regex_search(md, std::regex(R"(\| \S+ \| \{1,1,0\} → \S+ \| ∅ → \S+ \|)")))
       << md;
   std::string json = slurp(dir_ / "a/delta.json");
-  EXPECT_NE(json.find("\"schema\": \"ltlc-delta/1\""), std::string::npos);
+  EXPECT_NE(json.find("\"schema\": \"ltlc-delta/2\""), std::string::npos);
   EXPECT_EQ(json.find(dir_.string()), std::string::npos) << "no output path in artifacts";
   EXPECT_NE(slurp(dir_ / "stdout.txt").find("Δ = {1,1,0}"), std::string::npos);
 }

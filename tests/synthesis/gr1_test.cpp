@@ -430,8 +430,7 @@ TEST(Gr1, DwellKeepsTheVectorOnlyWithoutLosingGround) {
           if (d.status != StepStatus::Ok) continue;
           const std::uint32_t l = letter(o, d.controllers, b.nobs);
           ASSERT_TRUE(b.legal(tuple, l));
-          ASSERT_TRUE(b.enabled(nb.original_edge[d.edge], l))
-              << "iteration " << iter;
+          ASSERT_TRUE(b.enabled(nb.original_edge[d.edge], l)) << "iteration " << iter;
           ASSERT_EQ(nb.automaton.edge(d.edge).src, s);
           const bool no_worse = nb.strategy_edge[d.edge] || nb.progress[d.edge] <= nb.state_rank[s];
           ASSERT_TRUE(no_worse) << "a dwell step loses ground";
@@ -598,6 +597,49 @@ TEST(Gr1, NoWinningByBreakingAnAssumption) {
   EXPECT_EQ(prune(t2, {.mode = Mode::Game}).status, Realizability::Realizable);
   EXPECT_EQ(prune(t2, {.mode = Mode::Game, .assumptions = {&m1, &m2}}).status,
             Realizability::MustRefine);
+}
+
+}  // namespace
+}  // namespace ltlc::synthesis
+
+namespace ltlc::synthesis {
+namespace {
+
+// prune's explicit path for safety games (Note [explicit safety game] in
+// synthesis/nonblocking.cpp) against the symbolic solver, field by field, on random
+// safety automata: wherever the explicit path answers, it answers what solve_gr1 does.
+TEST(Gr1, ExplicitSafetyGameEqualsSymbolic) {
+  std::mt19937 rng(1717);
+  int compared = 0;
+  for (int iter = 0; iter < 400; ++iter) {
+    testing::RandomAut r = testing::random_automaton(rng, 6, 0);
+    const NonBlocking e = prune(r.aut, {.mode = Mode::Game});
+    const NonBlocking g = solve_gr1(r.aut, {});
+    ASSERT_EQ(e.mode, g.mode);
+    ASSERT_EQ(e.status, g.status) << "iteration " << iter;
+    ASSERT_EQ(e.kept, g.kept) << "iteration " << iter;
+    ASSERT_EQ(e.original_state, g.original_state) << "iteration " << iter;
+    ASSERT_EQ(e.level, g.level) << "iteration " << iter;
+    ASSERT_EQ(e.monitor_state, g.monitor_state) << "iteration " << iter;
+    ASSERT_EQ(e.state_rank, g.state_rank) << "iteration " << iter;
+    ASSERT_EQ(e.original_edge, g.original_edge) << "iteration " << iter;
+    ASSERT_EQ(e.strategy_edge, g.strategy_edge) << "iteration " << iter;
+    ASSERT_EQ(e.progress, g.progress) << "iteration " << iter;
+    ASSERT_EQ(e.removed.size(), g.removed.size()) << "iteration " << iter;
+    ASSERT_EQ(e.automaton.num_states(), g.automaton.num_states());
+    ASSERT_EQ(e.automaton.num_edges(), g.automaton.num_edges());
+    ASSERT_EQ(e.automaton.initial_states(), g.automaton.initial_states());
+    for (automata::EdgeId k = 0; k < e.automaton.num_edges(); ++k) {
+      ASSERT_EQ(e.automaton.edge(k).src, g.automaton.edge(k).src);
+      ASSERT_EQ(e.automaton.edge(k).dst, g.automaton.edge(k).dst);
+      ASSERT_TRUE(e.automaton.edge(k).cond == g.automaton.edge(k).cond);
+    }
+    ASSERT_EQ(e.automaton.state_names, g.automaton.state_names);
+    const DeltaTable te = build_delta(e), tg = build_delta(g);
+    ASSERT_EQ(te.num_states(), tg.num_states());
+    if (e.status == Realizability::Realizable) ++compared;
+  }
+  EXPECT_GT(compared, 50);
 }
 
 }  // namespace

@@ -116,7 +116,7 @@ TEST(PaperFormula, JsonAndMarkdownAreDeterministic) {
   }
   EXPECT_EQ(j1, j2);
   EXPECT_EQ(m1, m2);
-  EXPECT_NE(j1.find("\"schema\": \"ltlc-delta/1\""), std::string::npos);
+  EXPECT_NE(j1.find("\"schema\": \"ltlc-delta/2\""), std::string::npos);
 }
 
 }  // namespace
