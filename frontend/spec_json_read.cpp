@@ -336,7 +336,9 @@ class JsonReader {
         }
       }
       number_field(obj, ptr, key.c_str(), number_of(*p, o), false);
-      o.value_ranges.set(p->name, at(ptr + "/" + key));
+      // Only a value that is present is "written" (ParamDomain::PositiveOrOff
+      // tells a written 0 from a left-out one).
+      if (obj.is_object() && obj.contains(key)) o.value_ranges.set(p->name, at(ptr + "/" + key));
     }
   }
 
@@ -670,7 +672,8 @@ class JsonReader {
     po.max_depth = opt_.max_formula_depth;
     ltl::ParsedFormula pf = ltl::parse_formula(src, b, e, diags_, po);
     if (!pf.ok()) return;
-    s.assumptions.push_back({pf.formula, text, SourceRange{src, b, e}, std::move(pf.aps)});
+    s.assumptions.push_back(
+        {pf.formula, text, SourceRange{src, b, e}, std::move(pf.aps), std::move(pf.spans)});
   }
 
   std::shared_ptr<const SourceFile> file_;
