@@ -25,7 +25,8 @@ std::string spec_text(const std::vector<std::string>& obs, const std::vector<std
       "robot R1 radius 0.05 start (-1.0, 0) goal (1.0, 0)\n"
       "robot E1 radius 0.05 start (-1.0, 0.25) goal (1.0, 0.25)\nglobal g\n";
   for (std::size_t i = 0; i < ctl.size(); ++i)
-    s += "controller " + ctl[i] + "\n  moves E1\n  gain 8\n  x(E1) - x(R1) = 0\n  y(E1) - y(R1) = " +
+    s += "controller " + ctl[i] +
+         "\n  moves E1\n  gain 8\n  x(E1) - x(R1) = 0\n  y(E1) - y(R1) = " +
          (i % 2 ? "0.3" : "0.2") + "\n";
   for (std::size_t i = 0; i < obs.size(); ++i)
     s += "observation " + obs[i] + ": x(R1) >= " + std::to_string(-0.5 + 0.3 * i) + "\n";
