@@ -131,7 +131,9 @@ TEST(ChosenEdge, RandomTasksAgreeWithDeterministicAndEveryPlayIsAModel) {
     ASSERT_TRUE(sp) << ltl::to_string(f);
     Diagnostics d1, d2;
     PipelineResult chosen = compile_task(*sp, {}, d1);
-    PipelineResult det = compile_task(*sp, {.chosen_edge = false}, d2);
+    PipelineOptions deterministic;
+    deterministic.chosen_edge = false;
+    PipelineResult det = compile_task(*sp, deterministic, d2);
     if (d1.has_errors() || d2.has_errors()) continue;
     ASSERT_EQ(chosen.status, det.status) << ltl::to_string(sp->task);
     if (!chosen.task || !chosen.task->chosen_edge) continue;
