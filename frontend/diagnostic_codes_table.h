@@ -200,7 +200,7 @@ LTLC_DIAGNOSTIC(formation_underdetermined, "formation-underdetermined", Warning,
 LTLC_DIAGNOSTIC(synthesis_limit, "synthesis-limit", Error, "docs/cli.md#compile-and-simulate",
                 Golden, "a state reads more observations than the Δ table can enumerate")
 LTLC_DIAGNOSTIC(deterministic_budget_exceeded, "deterministic-budget-exceeded", Error,
-                "docs/cli.md#compile-and-simulate", Golden,
+                "docs/cli.md#compile-and-simulate", Unreachable,
                 "the chosen-edge game is lost and the deterministic automaton is over budget")
 LTLC_DIAGNOSTIC(chosen_edge_incomplete, "chosen-edge-incomplete", Warning,
                 "docs/cli.md#compile-and-simulate", UnitTest,

@@ -56,9 +56,11 @@ TEST(ChosenEdge, ChainIsLinearAndDeltaIsEager) {
     PipelineResult r = compile_task(*sp, {}, d);
     ASSERT_EQ(r.status, PipelineStatus::Ok) << n;
     const CompiledTask& t = *r.task;
-    EXPECT_EQ(t.input.num_states(), n);
-    EXPECT_EQ(t.input.num_edges(), 2 * n - 1);
     EXPECT_EQ(t.chosen_edge, n > 2) << "n = 2: the deterministic automaton has 3 states";
+    EXPECT_EQ(t.input.num_states(), t.chosen_edge ? n : 3u);
+    if (t.chosen_edge) {
+      EXPECT_EQ(t.input.num_edges(), 2 * n - 1);
+    }
     // The paper's eager automaton: in phase i, o_i moves on with no controller
     // required, otherwise c_i alone keeps the phase.
     const Signature& sig = t.nb.signature;
@@ -76,6 +78,38 @@ TEST(ChosenEdge, ChainIsLinearAndDeltaIsEager) {
       EXPECT_EQ(sig.controller_names[std::countr_zero(stay.controllers)], "c" + std::to_string(s));
     }
   }
+}
+
+// A lost chosen-edge game is decided on the deterministic automaton, within its budget.
+TEST(ChosenEdge, LostGamesFallBackOrSayWhy) {
+  std::string u = "G c5";
+  for (int i = 4; i >= 0; --i)
+    u = "c" + std::to_string(i) + " U (o" + std::to_string(i) + " & X(" + u + "))";
+  std::vector<std::string> ctl, obs;
+  for (int i = 0; i < 6; ++i) ctl.push_back("c" + std::to_string(i));
+  for (int i = 0; i < 5; ++i) obs.push_back("o" + std::to_string(i));
+  auto sp = parse(spec_text(obs, ctl, u));
+  ASSERT_TRUE(sp);
+  // The U chain without assumptions is lost (the environment never gives o_i); its weak
+  // deterministic automaton is over the budget, which the deterministic translation
+  // reports as "no deterministic automaton" (status NoDeterministic), so this is the
+  // warning, not deterministic-budget-exceeded (which only the subset construction of a
+  // safety task raises).
+  PipelineOptions small;
+  small.max_deterministic_states = 8;
+  Diagnostics d;
+  PipelineResult r = compile_task(*sp, small, d);
+  EXPECT_EQ(r.status, PipelineStatus::Unrealizable);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d.items()[0].code, "chosen-edge-incomplete");
+  // F G o0: the nondeterministic automaton loses, and there is no deterministic one.
+  auto fg = parse(spec_text({"o0"}, {"c0"}, "F G o0"));
+  ASSERT_TRUE(fg);
+  Diagnostics d3;
+  PipelineResult p = compile_task(*fg, {}, d3);
+  EXPECT_EQ(p.status, PipelineStatus::Unrealizable);
+  ASSERT_EQ(d3.size(), 1u);
+  EXPECT_EQ(d3.items()[0].code, "chosen-edge-incomplete");
 }
 
 // The closed loop of Δ under the observation lasso u·v^ω: stepped until a configuration
