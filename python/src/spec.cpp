@@ -5,6 +5,7 @@
 #include "frontend/number_format.h"
 #include "frontend/spec_json.h"
 #include "frontend/spec_params.h"
+#include "pipeline/formation_checks.h"
 #include "pipeline/source.h"
 #include "python/src/automaton.h"
 
@@ -191,6 +192,9 @@ void bind_spec(py::module_& m) {
               is_text ? pipeline::load_spec_text(name.value_or("<spec>"), text, diags)
                       : pipeline::load_spec(path, diags);
           if (!sp) return nullptr;
+          // The zero sets of the laws, as `ltlc spec` checks them.
+          pipeline::check_formations(*sp, diags);
+          if (diags.has_errors()) return nullptr;
           return make_symbolic<PySpec>(std::move(*sp));
         });
         if (!out) raise_diagnostics(exceptions().spec_error, diags);

@@ -17,7 +17,7 @@ namespace ltlc::pipeline {
 namespace {
 
 std::string line_of(std::size_t m, const std::string& global) {
-  std::string s = "task line\nworkspace disk center (0, 0) radius " + std::to_string(m) + "\n";
+  std::string s = "task line\nworkspace disk center (0, 0) radius " + std::to_string(m + 1) + "\n";
   for (std::size_t i = 0; i < m; ++i) {
     const double y = -0.5 * static_cast<double>(m - 1) / 2.0 + 0.5 * static_cast<double>(i);
     s += "robot R" + std::to_string(i + 1) + " radius 0.1 start (-1, " + std::to_string(y) +

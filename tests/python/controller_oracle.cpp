@@ -35,7 +35,7 @@ int drive() {
   auto u2_star = [&](const X& x, double t) { return fader.apply(t, G::secondary(active, x)); };
   auto velocity = [&](const X& x, double t) {
     const auto nav = G::navigation(x, gamma_ref);
-    return G::global_control(nav.grad, u2_star(x, t));
+    return G::global_control(x, nav.phi, nav.grad, u2_star(x, t));
   };
   auto print = [](const X& v) {
     for (double e : v) std::printf(" %.17g", e);
@@ -65,35 +65,35 @@ int drive() {
 }
 
 // Adapters: the generated namespaces as types, so that one template drives both.
-#define LTLC_ORACLE_ADAPTER(NS)                               \
-  struct NS##_api {                                           \
-    static constexpr std::size_t kDimension = NS::kDimension; \
-    static constexpr std::size_t kNumTimers = NS::kNumTimers; \
-    using Bits = NS::Bits;                                    \
-    using Controller = NS::Controller;                        \
-    using StepResult = NS::StepResult;                        \
-    template <class T>                                        \
-    using Fader = NS::Fader<T>;                               \
-    template <class A>                                        \
-    static double reference_gamma(const A& x) {               \
-      return NS::reference_gamma(x);                          \
-    }                                                         \
-    template <class A>                                        \
-    static auto navigation(const A& x, double g) {            \
-      return NS::navigation(x, g);                            \
-    }                                                         \
-    template <class A>                                        \
-    static auto secondary(Bits b, const A& x) {               \
-      return NS::secondary(b, x);                             \
-    }                                                         \
-    template <class A, class B>                               \
-    static auto global_control(const A& g, const B& u) {      \
-      return NS::global_control(g, u);                        \
-    }                                                         \
-    template <class A, class B>                               \
-    static Bits observe(const A& x, const B& timers) {        \
-      return NS::observe(x, timers);                          \
-    }                                                         \
+#define LTLC_ORACLE_ADAPTER(NS)                                                  \
+  struct NS##_api {                                                              \
+    static constexpr std::size_t kDimension = NS::kDimension;                    \
+    static constexpr std::size_t kNumTimers = NS::kNumTimers;                    \
+    using Bits = NS::Bits;                                                       \
+    using Controller = NS::Controller;                                           \
+    using StepResult = NS::StepResult;                                           \
+    template <class T>                                                           \
+    using Fader = NS::Fader<T>;                                                  \
+    template <class A>                                                           \
+    static double reference_gamma(const A& x) {                                  \
+      return NS::reference_gamma(x);                                             \
+    }                                                                            \
+    template <class A>                                                           \
+    static auto navigation(const A& x, double g) {                               \
+      return NS::navigation(x, g);                                               \
+    }                                                                            \
+    template <class A>                                                           \
+    static auto secondary(Bits b, const A& x) {                                  \
+      return NS::secondary(b, x);                                                \
+    }                                                                            \
+    template <class A, class B>                                                  \
+    static auto global_control(const A& x, double phi, const A& g, const B& u) { \
+      return NS::global_control(x, phi, g, u);                                   \
+    }                                                                            \
+    template <class A, class B>                                                  \
+    static Bits observe(const A& x, const B& timers) {                           \
+      return NS::observe(x, timers);                                             \
+    }                                                                            \
   };
 
 LTLC_ORACLE_ADAPTER(loizou2004)

@@ -28,7 +28,7 @@ def test_simulate_releases_the_gil(endless):
     done = threading.Event()
 
     def work():
-        ltlc.simulate(endless, horizon=20)  # about 2000 samples
+        ltlc.simulate(endless, horizon=200)  # about 20000 samples, a fraction of a second
         done.set()
 
     worker = threading.Thread(target=work)
@@ -101,7 +101,7 @@ def test_ctrl_c_interrupts_simulate(endless, how):
     assert elapsed < 5
 
 
-def test_progress_callback_errors_propagate(paper_task):
+def test_progress_callback_errors_propagate(endless):
     class Stop(Exception):
         pass
 
@@ -109,8 +109,10 @@ def test_progress_callback_errors_propagate(paper_task):
         if t > 0:
             raise Stop()
 
+    # The callback runs at most every 50 ms, so the run must last longer than that: the
+    # paper's whole run now takes about as long.
     with pytest.raises(Stop):
-        ltlc.simulate(paper_task, progress=progress)
+        ltlc.simulate(endless, progress=progress)
 
 
 # A translation that runs for minutes (30 independent eventualities: the

@@ -46,7 +46,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 3
+#define LTLC_RUNTIME_VERSION 4
 
 #include <array>
 #include <cmath>
@@ -473,6 +473,31 @@ constexpr void global_control(const T* grad_phi, const T* u2, std::size_t n, dou
     u[c] = -T(k1) * grad_phi[c];
     if (beta != T(0)) u[c] += beta * u2[c];
   }
+}
+
+/// The far-field gain σ ≥ 1 on the gradient term (docs/navigation.md, "The flat far field"):
+/// u = −k1·σ·∇φ + β·u2*, with β still computed from k1 alone.  Far from the goals ∇φ can be
+/// tiny (φ near 1, or γ_ref large for a large team); σ raises the gradient term's speed to
+/// at least rate·‖x − g‖ (stacked), i.e. at least an exponential approach at `rate` per
+/// second, where the global controller acts alone (`global_only`: u2 = 0) or where φ >
+/// φ_on (weight w(φ) = clamp((φ − φ_on)/(1 − φ_on), 0, 1)):
+///   floor = rate·‖x − g‖·max(w(φ), global_only ? 1 : 0),
+///   σ = max(1, floor/(k1‖∇φ‖ + 10⁻⁹·floor)).
+/// σ = 1 exactly where floor = 0 or the gradient term is faster, so runs that never get
+/// there are unchanged.  Any σ ≥ 1 keeps the decrease of φ that eq. (5)'s blend guarantees
+/// (φ̇ gains −k1(σ−1)‖∇φ‖²); the gradient term's speed stays below max(k1‖∇φ‖, floor), and
+/// σ ≤ 10⁹ keeps it finite where ∇φ = 0.
+template <class T>
+constexpr T far_field_gain(const T& phi, const T& grad_norm, const T& goal_distance,
+                           bool global_only, double k1, double rate, double phi_on) noexcept {
+  if (!(rate > 0.0)) return T(1);
+  const T w = global_only ? T(1)
+              : phi > T(phi_on) ? switch_ramp(phi, T(phi_on), T(1.0 - phi_on))
+                                : T(0);
+  const T floor = T(rate) * goal_distance * w;
+  if (!(floor > T(0))) return T(1);
+  const T target = floor / (T(k1) * grad_norm + floor * T(1e-9));
+  return target > T(1) ? target : T(1);
 }
 
 // ============================================================================================
@@ -1212,7 +1237,7 @@ Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* 
 
 #endif  // LTLC_RUNTIME_H
 
-#if LTLC_RUNTIME_VERSION != 3
+#if LTLC_RUNTIME_VERSION != 4
 #error "ltlc: generated headers of different ltlc versions in one translation unit"
 #endif
 
@@ -1285,18 +1310,18 @@ inline constexpr std::array<Choice, 5> kChoices{{
 // kCubes: every enabled allowed edge of a cell as a controller cube (V & mask) == value;
 // the sticky policy keeps the current vector if it matches one of them.
 inline constexpr std::array<Cube, 1> kCubes{{
-  {0, 0, 0, 0},  // padding: the table is empty
+  {},  // padding: the table is empty
 }};
 using DwellSpan = ltlc::runtime::DwellSpan<std::uint8_t>;
 using DwellCube = ltlc::runtime::DeltaCube<std::uint8_t, std::uint8_t>;
 // kDwellCells (indexed like kCells): the cell's dwell cubes, the edges that keep a vector
 // during its minimum dwell besides Δ's own (docs/synthesis.md, "Minimum dwell").
 inline constexpr std::array<DwellSpan, 1> kDwellCells{{
-  {0, 0},  // padding: the table is empty
+  {},  // padding: the table is empty
 }};
 // kDwellCubes: enabled edges into a state of no worse rank, as controller cubes.
 inline constexpr std::array<DwellCube, 1> kDwellCubes{{
-  {0, 0, 0, 0},  // padding: the table is empty
+  {},  // padding: the table is empty
 }};
 // The initial states in order (paper S_{0,f}: the first one with an activatable label is s0).
 inline constexpr std::array<State, 1> kInitialStates{{
@@ -1331,6 +1356,8 @@ inline constexpr double kGain = 2.0;  // k1 of eq. (5)
 inline constexpr double kEps1 = 0.01;  // ε1 of c1
 inline constexpr double kEps2 = 0.001;  // ε2 of c2±
 inline constexpr double kEps3 = 0.5;  // ε3: fading time of eq. (6), corrected (docs/errata.md E12)
+inline constexpr double kFarFieldRate = 0.2;  // far-field gain: k1·σ·‖∇φ‖ ≥ this · ‖x − g‖ where u2 = 0 or φ > kFarFieldPhi (0: off)
+inline constexpr double kFarFieldPhi = 0.99;  // φ above which the far-field gain acts with u2 ≠ 0
 inline constexpr double kSamplePeriod = 0.01;  // T_s: Δ steps at t_k = k·T_s (s)
 inline constexpr double kHorizon = 30.0;  // the spec's simulated time (s)
 inline constexpr double kGoalTolerance = 0.01;  // converged: every ‖x_i − g_i‖ ≤ this
@@ -1538,7 +1565,7 @@ inline constexpr std::array<double, 1> kObstacleCentre{{
 }};
 // The (robot, obstacle) pairs in lexicographic order: robot, obstacle, (r_i + ρ_o)², (r_i + ρ_o + d_s)² − (r_i + ρ_o)²
 inline constexpr std::array<Pair, 1> kObstaclePairs{{
-  {0, 0, 0, 0},  // padding: the table is empty
+  {},  // padding: the table is empty
 }};
 // Per controller bit: [first, first + count) of kLinearTerms and kLinearOffsets
 inline constexpr std::array<ltlc::runtime::LinearRange, 3> kLinearRanges{{
@@ -1833,6 +1860,37 @@ constexpr std::array<T, kDimension> global_control(const std::array<T, kDimensio
   std::array<T, kDimension> u{};
   ltlc::runtime::global_control<T>(grad_phi.data(), u2.data(), kDimension, kGain, bw.beta,
                                    u.data());
+  return u;
+}
+
+/// u = −k1·σ·∇φ + β·u2 with the far-field gain σ ≥ 1 (docs/navigation.md, "The flat far
+/// field"; σ = 1 unless u2 = 0 or φ > kFarFieldPhi, and k1‖∇φ‖ < kFarFieldRate·‖x − g‖) at
+/// the robots' positions x with φ = phi: the law the closed loop of ltlc simulate applies.
+/// β is that of k1.
+template <class T = Scalar>
+constexpr std::array<T, kDimension> global_control(const std::array<T, kDimension>& x, T phi,
+                                                 const std::array<T, kDimension>& grad_phi,
+                                                 const std::array<T, kDimension>& u2,
+                                                 BlendWeights<T>* weights = nullptr) noexcept {
+  using std::sqrt;
+  const BlendWeights<T> bw = blend_weights<T>(grad_phi, u2);
+  if (weights != nullptr) *weights = bw;
+  T g2 = T(0), d2 = T(0);
+  bool global_only = true;
+  for (std::size_t c = 0; c < kDimension; ++c) {
+    g2 += grad_phi[c] * grad_phi[c];
+    d2 += (x[c] - T(kGoal[c])) * (x[c] - T(kGoal[c]));
+    global_only = global_only && u2[c] == T(0);
+  }
+  const T sigma = ltlc::runtime::far_field_gain<T>(phi, sqrt(g2), sqrt(d2), global_only, kGain,
+                                                   kFarFieldRate, kFarFieldPhi);
+  // k1·σ: a scalar gain, so the blend's bound on φ̇ still holds (σ ≥ 1).
+  const T gain = T(kGain) * sigma;
+  std::array<T, kDimension> u{};
+  for (std::size_t c = 0; c < kDimension; ++c) {
+    u[c] = -gain * grad_phi[c];
+    if (bw.beta != T(0)) u[c] += bw.beta * u2[c];
+  }
   return u;
 }
 
