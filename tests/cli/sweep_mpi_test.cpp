@@ -20,7 +20,8 @@ struct Result {
   std::string out;
 };
 
-Result sh(const std::string& cmd) {
+// [[maybe_unused]]: under the sanitizers every test that uses them is compiled out.
+[[maybe_unused]] Result sh(const std::string& cmd) {
   static int calls = 0;
   const fs::path log = fs::temp_directory_path() / ("ltlc-mpi-test-" + std::to_string(::getpid()) +
                                                     "-" + std::to_string(calls++) + ".log");
@@ -32,7 +33,7 @@ Result sh(const std::string& cmd) {
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
 }
 
-fs::path fresh_dir(const std::string& name) {
+[[maybe_unused]] fs::path fresh_dir(const std::string& name) {
   fs::path d =
       fs::temp_directory_path() / ("ltlc-mpi-test-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(d);
