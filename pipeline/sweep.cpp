@@ -587,7 +587,7 @@ void run_in_processes(const Sweep& sweep, const std::vector<std::uint64_t>& indi
       }
       if (fds.empty()) continue;  // every worker died while idle: respawned above
       if (options.cancelled) {
-        if (options.cancelled()) throw SweepCancelled{};
+        if (options.cancelled()) throw Cancelled{};
         wait_ms = wait_ms < 0 ? 100 : std::min(wait_ms, 100);
       }
       const int pr = ::poll(fds.data(), fds.size(), wait_ms);
@@ -722,7 +722,7 @@ std::vector<SampleResult> run_samples(const Sweep& sweep, const std::vector<std:
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     for (std::thread& t : pool) t.join();
-    if (stop) throw SweepCancelled{};
+    if (stop) throw Cancelled{};
   }
   std::vector<SampleResult> out;
   out.reserve(n);

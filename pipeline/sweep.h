@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "frontend/cancel.h"
 #include "frontend/diagnostic.h"
 #include "frontend/spec.h"
 #include "pipeline/task.h"
@@ -160,7 +161,7 @@ struct SweepRunOptions {
   double sample_timeout = 0;
   SampleRunner runner;  ///< empty: run_sample
   /// Polled on the calling thread between samples (and every 100 ms while it waits for
-  /// worker processes): true stops the campaign with SweepCancelled, the samples in
+  /// worker processes): true stops the campaign with ltlc::Cancelled, the samples in
   /// flight abandoned (threads finish theirs; processes are killed).
   std::function<bool()> cancelled;
   /// Samples already done (e.g. read back from runs.jsonl): kept, not run again.
@@ -173,9 +174,6 @@ struct SweepRunOptions {
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
   std::uint64_t batch = 256;
 };
-
-/// Thrown by run_sweep / run_samples when `cancelled` said so.
-struct SweepCancelled {};
 
 /// Runs every sample not in `options.done`; the results in index order.
 std::vector<SampleResult> run_sweep(const Sweep& sweep, const SweepRunOptions& options);

@@ -57,6 +57,19 @@ const std::atomic<bool>& SigintWatch::flag() const {
   return active_ ? g_interrupted : never;
 }
 
+bool SignalPoll::due() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_) return false;
+  next_ = now + std::chrono::milliseconds(50);
+  return true;
+}
+
+bool SignalPoll::operator()() {
+  if (!due()) return false;
+  py::gil_scoped_acquire gil;
+  return PyErr_CheckSignals() != 0;
+}
+
 void SigintWatch::raise_interrupt() {
   // Python's handler has recorded the signal: let it raise KeyboardInterrupt (or
   // whatever Python-level handler the program installed for SIGINT).

@@ -10,6 +10,7 @@
 /// once the call returns, as for any C function.
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 
 #include "frontend/cancel.h"
@@ -29,6 +30,23 @@ class SigintWatch {
 
  private:
   bool active_ = false;
+};
+
+/// For the long calls that do not hold the symbolic lock and so may take the GIL
+/// (simulate, sweep): Python's signal handler only records a signal, and
+/// PyErr_CheckSignals (with the GIL) runs the Python-level handler, which raises
+/// KeyboardInterrupt; this also sees `_thread.interrupt_main()`.  Asked at most every
+/// 50 ms, so that the call does not fight other Python threads for the GIL.
+class SignalPoll {
+ public:
+  /// Whether 50 ms have passed since the last time this said so.
+  bool due();
+  /// Without the GIL: true once a handler has raised (the Python error is then set, to be
+  /// rethrown as py::error_already_set once the call has unwound).
+  bool operator()();
+
+ private:
+  std::chrono::steady_clock::time_point next_ = std::chrono::steady_clock::now();
 };
 
 /// Runs `f` (which may release the GIL) with Ctrl-C watched and polled by the library.

@@ -2,19 +2,15 @@
 // the compiled task, without the GIL and without the symbolic lock (a Task holds no BDD
 // and no formula), interruptible with Ctrl-C through the run's progress callback; the
 // trace as NumPy arrays and the artifacts of `ltlc simulate` as text.
-#include <chrono>
 
 #include "pipeline/run_output.h"
 #include "pipeline/simulate.h"
+#include "python/src/interrupt.h"
 #include "python/src/task.h"
 
 namespace ltlc::python {
 
 namespace {
-
-/// Thrown from the progress callback to stop a run: not a std::exception, so that
-/// simulate_task (which turns those into a `simulation-failed` diagnostic) lets it through.
-struct Interrupted {};
 
 struct PyRun {
   std::shared_ptr<PyTask> task;
@@ -75,24 +71,19 @@ std::shared_ptr<PyRun> run_task(const std::shared_ptr<PyTask>& task, bool lookah
   ropt.horizon = horizon;
   if (!start.is_none()) ropt.start = start_of(start, task->task->robots.size());
   if (horizon && !(*horizon > 0)) throw py::value_error("horizon must be positive");
-  // Ctrl-C: the signal handler of Python only sets a flag; PyErr_CheckSignals runs the
-  // handler (KeyboardInterrupt) in the main thread.  Checked at most every 50 ms so that
-  // the run does not fight other Python threads for the GIL at every sample.
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point next_check = Clock::now();
+  // Ctrl-C and the progress callback, at most every 50 ms (SignalPoll).
+  SignalPoll poll;
   const bool has_progress = !progress.is_none();
   ropt.progress = [&](double t, double h) {
-    const Clock::time_point now = Clock::now();
-    if (now < next_check) return;
-    next_check = now + std::chrono::milliseconds(50);
+    if (!poll.due()) return;
     py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw Interrupted{};
+    if (PyErr_CheckSignals() != 0) throw Cancelled{};
     if (has_progress) {
       try {
         progress(t, h);
       } catch (py::error_already_set& e) {
         e.restore();
-        throw Interrupted{};
+        throw Cancelled{};
       }
     }
   };
@@ -100,7 +91,7 @@ std::shared_ptr<PyRun> run_task(const std::shared_ptr<PyTask>& task, bool lookah
   try {
     py::gil_scoped_release release;
     out->result = pipeline::simulate_task(t, ropt, out->diagnostics);
-  } catch (const Interrupted&) {
+  } catch (const Cancelled&) {
     throw py::error_already_set();
   }
   if (out->result.status == pipeline::SimulationStatus::Error)

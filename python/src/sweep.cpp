@@ -2,7 +2,6 @@
 // compiled task, without the GIL (a Task holds no BDD and no formula), on threads of this
 // process, interruptible with Ctrl-C between samples; the summary as a dict and the runs
 // as NumPy columns, the same numbers as `ltlc sweep`'s runs.jsonl and summary.json.
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -11,6 +10,7 @@
 #include "frontend/number_format.h"
 #include "pipeline/sweep.h"
 #include "pipeline/sweep_output.h"
+#include "python/src/interrupt.h"
 #include "python/src/task.h"
 
 namespace ltlc::python {
@@ -213,21 +213,12 @@ void bind_sweep(py::module_& m) {
         pipeline::SweepRunOptions ro;
         ro.jobs = jobs ? jobs : std::max(1u, std::thread::hardware_concurrency());
         ro.isolation = pipeline::SweepIsolation::Threads;
-        // Ctrl-C: Python's handler only sets a flag; PyErr_CheckSignals (on this thread,
-        // with the GIL) raises KeyboardInterrupt.  Asked at most every 50 ms.
-        using Clock = std::chrono::steady_clock;
-        Clock::time_point next_check = Clock::now();
-        ro.cancelled = [&next_check] {
-          const Clock::time_point now = Clock::now();
-          if (now < next_check) return false;
-          next_check = now + std::chrono::milliseconds(50);
-          py::gil_scoped_acquire gil;
-          return PyErr_CheckSignals() != 0;
-        };
+        SignalPoll poll;  // Ctrl-C, asked on this thread
+        ro.cancelled = [&poll] { return poll(); };
         try {
           py::gil_scoped_release release;
           out->results = pipeline::run_sweep(*out->sweep, ro);
-        } catch (const pipeline::SweepCancelled&) {
+        } catch (const Cancelled&) {
           throw py::error_already_set();
         }
         return out;
