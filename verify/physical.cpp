@@ -95,49 +95,99 @@ class CoordinateChecker : public PropertyChecker {
   }
   std::string where(const Point2& p) const { return "(" + fmt(p.x) + ", " + fmt(p.y) + ")"; }
 
+  // The distance |d1| of a relative position now and, when the checker sweeps, its
+  // minimum over the segment from the previous sample's d0 (linear interpolation).
+  struct Approach {
+    double dist;
+    double s;      ///< where on the segment, in [0, 1] (1: at this sample)
+    bool between;  ///< strictly before this sample
+  };
+  Approach approach(Point2 d0, Point2 d1) const {
+    const double dist = std::hypot(d1.x, d1.y);
+    if (have_prev_ && cfg_.swept) {
+      auto [dm, sm] = segment_min_distance(d0, d1);
+      if (dm < dist) return {dm, sm, sm < 1};
+    }
+    return {dist, 1, false};
+  }
+  static std::string between_detail(const Sample& s, const Approach& a) {
+    return "closest approach between step " + std::to_string(s.step - 1) + " and step " +
+           std::to_string(s.step) + " at fraction s = " + fmt(a.s) +
+           " of the segment (linear interpolation)";
+  }
+
   PhysicalConfig cfg_;
   std::vector<std::size_t> xi_, yi_;
   std::vector<Point2> pos_, prev_;
   bool have_prev_ = false;
 };
 
-class CollisionChecker final : public CoordinateChecker {
+// A property kept as a margin over the whole trace (collisions, obstacles, the
+// workspace): the minimum margin, the first violation's witness, and the verdict.
+class MarginChecker : public CoordinateChecker {
  public:
   using CoordinateChecker::CoordinateChecker;
+  bool decided() const override { return false; }  // keep the margin exact over the whole trace
+  bool violated() const override { return violated_; }
+
+ protected:
+  // Takes one margin into the minimum; true for the first violating one, whose witness
+  // and summary the caller then sets.
+  bool first_violation(double margin, bool violates) {
+    if (margin < min_margin_) min_margin_ = margin;
+    if (violated_ || !violates) return false;
+    violated_ = true;
+    return true;
+  }
+  // `has_margin`: whether the trace had anything to measure; `satisfied` is the summary
+  // of a trace without violation.
+  PropertyResult finish_margin(std::string meaning, bool has_margin, std::string satisfied) {
+    PropertyResult r;
+    r.property = name();
+    r.margin_meaning = std::move(meaning);
+    if (samples_ > 0 && has_margin) r.margin = min_margin_;
+    if (violated_) {
+      set_violated(r, witness_, summary_);
+    } else if (samples_ == 0) {
+      r.verdict = Verdict::Inconclusive;
+      r.summary = "no samples";
+      r.pending.push_back("no samples were read");
+    } else {
+      r.verdict = Verdict::Satisfied;
+      r.summary = std::move(satisfied);
+    }
+    return r;
+  }
+
+  Witness witness_;
+  std::string summary_;
+  double min_margin_ = std::numeric_limits<double>::infinity();
+  std::uint64_t samples_ = 0;
+
+ private:
+  bool violated_ = false;
+};
+
+class CollisionChecker final : public MarginChecker {
+ public:
+  using MarginChecker::MarginChecker;
   std::string name() const override { return "no_collision"; }
   void observe(const Sample& s) override {
     read(s);
     const std::size_t m = pos_.size();
     for (std::size_t i = 0; i < m; ++i) {
       for (std::size_t j = i + 1; j < m; ++j) {
-        double need = cfg_.robots[i].radius + cfg_.robots[j].radius;
-        Point2 d1{pos_[i].x - pos_[j].x, pos_[i].y - pos_[j].y};
-        double dist = std::hypot(d1.x, d1.y);
-        double s_at = 1;
-        bool between = false;
-        if (have_prev_ && cfg_.swept) {
-          Point2 d0{prev_[i].x - prev_[j].x, prev_[i].y - prev_[j].y};
-          auto [dm, sm] = segment_min_distance(d0, d1);
-          if (dm < dist) {
-            dist = dm;
-            s_at = sm;
-            between = sm < 1;
-          }
-        }
-        double margin = dist - need;
-        if (margin < min_margin_) min_margin_ = margin;
-        if (!violated_ && margin < -cfg_.collision_tolerance) {
-          violated_ = true;
+        const double need = cfg_.robots[i].radius + cfg_.robots[j].radius;
+        const Approach ap = approach({prev_[i].x - prev_[j].x, prev_[i].y - prev_[j].y},
+                                     {pos_[i].x - pos_[j].x, pos_[i].y - pos_[j].y});
+        const double dist = ap.dist, margin = dist - need;
+        if (first_violation(margin, margin < -cfg_.collision_tolerance)) {
           Witness w = at(s);
           const std::string& a = cfg_.robots[i].name;
           const std::string& b = cfg_.robots[j].name;
           w.details.push_back("robots " + a + " and " + b + " are " + fmt(dist) +
                               " apart (centres), need r_" + a + " + r_" + b + " = " + fmt(need));
-          if (between) {
-            w.details.push_back("closest approach between step " + std::to_string(s.step - 1) +
-                                " and step " + std::to_string(s.step) + " at fraction s = " +
-                                fmt(s_at) + " of the segment (linear interpolation)");
-          }
+          if (ap.between) w.details.push_back(between_detail(s, ap));
           w.details.push_back(a + " at " + where(pos_[i]) + ", " + b + " at " + where(pos_[j]));
           witness_ = std::move(w);
           summary_ = "robots " + a + " and " + b + " collide at step " + std::to_string(s.step) +
@@ -148,73 +198,34 @@ class CollisionChecker final : public CoordinateChecker {
     have_prev_ = true;
     ++samples_;
   }
-  bool decided() const override { return false; }  // keep the margin exact over the whole trace
-  bool violated() const override { return violated_; }
   PropertyResult finish() override {
-    PropertyResult r;
-    r.property = name();
-    r.margin_meaning = "min over pairs and time of distance - (r_i + r_j)";
-    if (samples_ > 0 && pos_.size() >= 2) r.margin = min_margin_;
-    if (violated_) {
-      set_violated(r, witness_, summary_);
-    } else if (samples_ == 0) {
-      r.verdict = Verdict::Inconclusive;
-      r.summary = "no samples";
-      r.pending.push_back("no samples were read");
-    } else {
-      r.verdict = Verdict::Satisfied;
-      r.summary =
-          pos_.size() < 2 ? "fewer than two robots" : "minimum clearance " + fmt(min_margin_);
-    }
-    return r;
+    return finish_margin(
+        "min over pairs and time of distance - (r_i + r_j)", pos_.size() >= 2,
+        pos_.size() < 2 ? "fewer than two robots" : "minimum clearance " + fmt(min_margin_));
   }
-
- private:
-  bool violated_ = false;
-  Witness witness_;
-  std::string summary_;
-  double min_margin_ = std::numeric_limits<double>::infinity();
-  std::uint64_t samples_ = 0;
 };
 
 // Robots against static obstacles: the distance from an obstacle's centre to the robot's
 // path between samples (linear interpolation) is segment_min_distance of the two relative
 // positions, as for a pair of robots with one of them standing still.
-class ObstacleChecker final : public CoordinateChecker {
+class ObstacleChecker final : public MarginChecker {
  public:
-  using CoordinateChecker::CoordinateChecker;
+  using MarginChecker::MarginChecker;
   std::string name() const override { return "no_obstacle_collision"; }
   void observe(const Sample& s) override {
     read(s);
     for (std::size_t i = 0; i < pos_.size(); ++i) {
       for (const DiskObstacle& o : cfg_.obstacles) {
         const double need = cfg_.robots[i].radius + o.radius;
-        const Point2 d1{pos_[i].x - o.center.x, pos_[i].y - o.center.y};
-        double dist = std::hypot(d1.x, d1.y);
-        double s_at = 1;
-        bool between = false;
-        if (have_prev_ && cfg_.swept) {
-          const Point2 d0{prev_[i].x - o.center.x, prev_[i].y - o.center.y};
-          auto [dm, sm] = segment_min_distance(d0, d1);
-          if (dm < dist) {
-            dist = dm;
-            s_at = sm;
-            between = sm < 1;
-          }
-        }
-        const double margin = dist - need;
-        min_margin_ = std::min(min_margin_, margin);
-        if (!violated_ && margin < -cfg_.collision_tolerance) {
-          violated_ = true;
+        const Approach ap = approach({prev_[i].x - o.center.x, prev_[i].y - o.center.y},
+                                     {pos_[i].x - o.center.x, pos_[i].y - o.center.y});
+        const double dist = ap.dist, margin = dist - need;
+        if (first_violation(margin, margin < -cfg_.collision_tolerance)) {
           Witness w = at(s);
           const std::string& a = cfg_.robots[i].name;
           w.details.push_back("robot " + a + " is " + fmt(dist) + " from the centre of obstacle " +
                               o.name + ", need r_" + a + " + rho_" + o.name + " = " + fmt(need));
-          if (between) {
-            w.details.push_back("closest approach between step " + std::to_string(s.step - 1) +
-                                " and step " + std::to_string(s.step) + " at fraction s = " +
-                                fmt(s_at) + " of the segment (linear interpolation)");
-          }
+          if (ap.between) w.details.push_back(between_detail(s, ap));
           w.details.push_back(a + " at " + where(pos_[i]) + ", " + o.name + " at " +
                               where(o.center));
           witness_ = std::move(w);
@@ -227,37 +238,15 @@ class ObstacleChecker final : public CoordinateChecker {
     have_prev_ = true;
     ++samples_;
   }
-  bool decided() const override { return false; }
-  bool violated() const override { return violated_; }
   PropertyResult finish() override {
-    PropertyResult r;
-    r.property = name();
-    r.margin_meaning = "min over robots, obstacles and time of distance - (r_i + rho_o)";
-    if (samples_ > 0 && !pos_.empty()) r.margin = min_margin_;
-    if (violated_) {
-      set_violated(r, witness_, summary_);
-    } else if (samples_ == 0) {
-      r.verdict = Verdict::Inconclusive;
-      r.summary = "no samples";
-      r.pending.push_back("no samples were read");
-    } else {
-      r.verdict = Verdict::Satisfied;
-      r.summary = "minimum obstacle clearance " + fmt(min_margin_);
-    }
-    return r;
+    return finish_margin("min over robots, obstacles and time of distance - (r_i + rho_o)",
+                         !pos_.empty(), "minimum obstacle clearance " + fmt(min_margin_));
   }
-
- private:
-  bool violated_ = false;
-  Witness witness_;
-  std::string summary_;
-  double min_margin_ = std::numeric_limits<double>::infinity();
-  std::uint64_t samples_ = 0;
 };
 
-class WorkspaceChecker final : public CoordinateChecker {
+class WorkspaceChecker final : public MarginChecker {
  public:
-  using CoordinateChecker::CoordinateChecker;
+  using MarginChecker::MarginChecker;
   std::string name() const override { return "workspace"; }
   void observe(const Sample& s) override {
     read(s);
@@ -269,9 +258,7 @@ class WorkspaceChecker final : public CoordinateChecker {
     for (std::size_t i = 0; i < pos_.size(); ++i) {
       double d = std::hypot(pos_[i].x - w.center.x, pos_[i].y - w.center.y);
       double margin = w.radius - (d + cfg_.robots[i].radius);
-      min_margin_ = std::min(min_margin_, margin);
-      if (!violated_ && margin < 0) {
-        violated_ = true;
+      if (first_violation(margin, margin < 0)) {
         Witness wit = at(s);
         wit.details.push_back("robot " + cfg_.robots[i].name + " at " + where(pos_[i]) +
                               ": its disk reaches " + fmt(d + cfg_.robots[i].radius) +
@@ -283,25 +270,11 @@ class WorkspaceChecker final : public CoordinateChecker {
     }
     ++samples_;
   }
-  bool decided() const override { return false; }
-  bool violated() const override { return violated_; }
   PropertyResult finish() override {
-    PropertyResult r;
-    r.property = name();
-    r.margin_meaning = cfg_.rectangle ? "min over robots, sides and time of the side distance - r_i"
-                                      : "min over robots and time of R_W - (|x_i - c| + r_i)";
-    if (samples_ > 0 && !pos_.empty()) r.margin = min_margin_;
-    if (violated_) {
-      set_violated(r, witness_, summary_);
-    } else if (samples_ == 0) {
-      r.verdict = Verdict::Inconclusive;
-      r.summary = "no samples";
-      r.pending.push_back("no samples were read");
-    } else {
-      r.verdict = Verdict::Satisfied;
-      r.summary = "minimum wall clearance " + fmt(min_margin_);
-    }
-    return r;
+    return finish_margin(cfg_.rectangle
+                             ? "min over robots, sides and time of the side distance - r_i"
+                             : "min over robots and time of R_W - (|x_i - c| + r_i)",
+                         !pos_.empty(), "minimum wall clearance " + fmt(min_margin_));
   }
 
  private:
@@ -312,9 +285,7 @@ class WorkspaceChecker final : public CoordinateChecker {
       const double side = std::min(std::min(p.x - w.lower.x, w.upper.x - p.x),
                                    std::min(p.y - w.lower.y, w.upper.y - p.y));
       const double margin = side - cfg_.robots[i].radius;
-      min_margin_ = std::min(min_margin_, margin);
-      if (!violated_ && margin < 0) {
-        violated_ = true;
+      if (first_violation(margin, margin < 0)) {
         Witness wit = at(s);
         wit.details.push_back("robot " + cfg_.robots[i].name + " at " + where(p) +
                               ": its disk of radius " + fmt(cfg_.robots[i].radius) + " is " +
@@ -326,12 +297,6 @@ class WorkspaceChecker final : public CoordinateChecker {
     }
     ++samples_;
   }
-
-  bool violated_ = false;
-  Witness witness_;
-  std::string summary_;
-  double min_margin_ = std::numeric_limits<double>::infinity();
-  std::uint64_t samples_ = 0;
 };
 
 class PhiChecker final : public PropertyChecker {
