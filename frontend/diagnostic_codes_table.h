@@ -216,9 +216,11 @@ LTLC_DIAGNOSTIC(formation_overlap, "formation-overlap", Warning,
                 "docs/cli.md#compile-and-simulate", Golden,
                 "a controller's zero set puts two robots closer than the sum of their radii")
 LTLC_DIAGNOSTIC(synthesis_limit, "synthesis-limit", Error, "docs/cli.md#compile-and-simulate",
-                Golden, "a state reads more observations than the Δ table can enumerate")
+                Golden,
+                "more than 64 observations or controllers, or a state reads more observations than "
+                "the Δ table can enumerate")
 LTLC_DIAGNOSTIC(deterministic_budget_exceeded, "deterministic-budget-exceeded", Error,
-                "docs/cli.md#compile-and-simulate", Unreachable,
+                "docs/cli.md#compile-and-simulate", Golden,
                 "the chosen-edge game is lost and the deterministic automaton is over budget")
 LTLC_DIAGNOSTIC(chosen_edge_incomplete, "chosen-edge-incomplete", Warning,
                 "docs/cli.md#compile-and-simulate", UnitTest,

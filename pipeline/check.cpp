@@ -222,6 +222,12 @@ CheckReport check(const CheckOptions& o, const spec::Spec* spec, const Task* tas
     ph.phi_tolerance = o.phi_tolerance.value_or(1e-6);
     ph.goal_epsilon = o.goal_epsilon.value_or(spec->sim.goal_tolerance);
   }
+  // The formulas' propositions get their BDD variables now, before the compilation below
+  // translates anything (verify::CheckConfig::dict), and every trace's Checker shares them.
+  cfg.dict = std::make_shared<automata::PropDict>();
+  for (const verify::TemporalSpec& t : cfg.temporal)
+    if (t.formula)
+      for (const std::string& ap : t.formula->atomic_propositions()) cfg.dict->intern(ap);
   // ---- Δ and observer conformance, through the task ----
   std::optional<Task> compiled_task;
   if (spec && task == nullptr && o.delta) {

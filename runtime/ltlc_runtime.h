@@ -27,7 +27,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 4
+#define LTLC_RUNTIME_VERSION 5
 
 #include <array>
 #include <cmath>
@@ -39,8 +39,10 @@
 namespace ltlc {
 namespace runtime {
 
-/// Bit i = observation (or controller) i of a task.
-using Bits = std::uint32_t;
+/// Bit i = observation (or controller) i of a task: at most 64 of each kind.
+using Bits = std::uint64_t;
+/// The number of observations (and of controllers) a Bits vector holds.
+inline constexpr unsigned kMaxBits = 64u;
 
 // ============================================================================================
 // 1. Bits
@@ -1207,7 +1209,7 @@ bool observer_holds(const ObserverProgram& p, std::size_t i, const T* x, const T
 template <class T>
 Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* stack) noexcept {
   Bits o = 0u;
-  for (std::size_t i = 0; i < p.num_observers && i < 32; ++i) {
+  for (std::size_t i = 0; i < p.num_observers && i < kMaxBits; ++i) {
     if (observer_holds(p, i, x, timers, stack)) o |= Bits{1} << i;
   }
   return o;

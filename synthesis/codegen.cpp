@@ -569,7 +569,7 @@ void render_provenance(Writer& w, const spec::Spec& spec, const CompiledTask& ta
 void render_discrete(Writer& w, const DiscreteModel& d) {
   const std::size_t nobs = d.observation_names.size(), nctl = d.controller_names.size();
   w.comment("---- Discrete part: the automaton and Δ (paper Sec. III) ----");
-  w.line("using Bits = std::uint32_t;");
+  w.line("using Bits = ltlc::runtime::Bits;");
   constants(w, {size("kNumStates", d.num_states, ""),
                 size("kNumObservations", nobs, ""),
                 size("kNumControllers", nctl, ""),
@@ -579,16 +579,16 @@ void render_discrete(Writer& w, const DiscreteModel& d) {
   w.comment("Observation bits (bit i = observation i) with their observers.");
   for (std::size_t i = 0; i < nobs; ++i)
     w.line("inline constexpr Bits kObs_" + cpp_identifier(d.observation_names[i]) + " = " +
-           bits_literal(std::uint32_t{1} << i, static_cast<unsigned>(nobs)) + ";  // " +
+           bits_literal(std::uint64_t{1} << i, static_cast<unsigned>(nobs)) + ";  // " +
            codegen::comment_text(d.observation_docs[i]));
   w.comment(
       "Controller bits (bit i = controller predicate i); controllers a label leaves free "
       "are off.");
   for (std::size_t i = 0; i < nctl; ++i)
     w.line("inline constexpr Bits kCtl_" + cpp_identifier(d.controller_names[i]) + " = " +
-           bits_literal(std::uint32_t{1} << i, static_cast<unsigned>(nctl)) + ";");
+           bits_literal(std::uint64_t{1} << i, static_cast<unsigned>(nctl)) + ";");
   w.line("inline constexpr Bits kAllControllers = " +
-         bits_literal(nctl >= 32 ? ~0u : (std::uint32_t{1} << nctl) - 1,
+         bits_literal(nctl >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << nctl) - 1,
                       std::max(1u, static_cast<unsigned>(nctl))) +
          ";");
   for (const auto& [name, v] : {std::pair{"kObservationNames", &d.observation_names},
@@ -757,9 +757,12 @@ std::string generate_selftest(const spec::Spec& spec, const CompiledTask& task,
   w.line();
   w.line("namespace g = " + ns + ";");
   w.line("struct Case {");
-  w.line(
-      "  std::uint32_t state, observations, current, next, controllers, free, edge, status, "
-      "applied;");
+  w.line("  std::uint32_t state;");
+  w.line("  g::Bits observations, current;");
+  w.line("  std::uint32_t next;");
+  w.line("  g::Bits controllers, free;");
+  w.line("  std::uint32_t edge, status;");
+  w.line("  g::Bits applied;");
   w.line("};");
   Table t{"", "Case", "kCases", {}, 9};
   for (const StepCase& c : cases)
@@ -771,7 +774,8 @@ std::string generate_selftest(const spec::Spec& spec, const CompiledTask& task,
          ""});
   w.table(t);
   w.line("struct Init {");
-  w.line("  std::uint32_t observations, found, state;");
+  w.line("  g::Bits observations;");
+  w.line("  std::uint32_t found, state;");
   w.line("};");
   Table init{"", "Init", "kInit", {}, 3};
   const std::size_t ninit = nobs <= 12 ? (std::size_t{1} << nobs) : 1;

@@ -84,7 +84,7 @@ std::string number(double v) {
 
 std::string unsigned_literal(std::uint64_t v) { return std::to_string(v) + "u"; }
 
-std::string bits_literal(std::uint32_t v, unsigned width) {
+std::string bits_literal(std::uint64_t v, unsigned width) {
   if (width == 0) width = 1;
   std::string s = "0b";
   for (unsigned i = width; i-- > 0;) s += (v >> i & 1u) ? '1' : '0';

@@ -55,7 +55,7 @@ std::string number(double v);
 /// Integer literal with a 'u' suffix.
 std::string unsigned_literal(std::uint64_t v);
 /// Binary literal of `width` bits: 0b0110u (width ≥ 1).
-std::string bits_literal(std::uint32_t v, unsigned width);
+std::string bits_literal(std::uint64_t v, unsigned width);
 /// A string literal with escapes.
 std::string string_literal(std::string_view s);
 /// `s` on one line, safe inside a `//` comment (no newlines or control characters).

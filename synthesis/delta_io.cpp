@@ -15,7 +15,7 @@ Json vector_json(const Signature& sig, ControllerBits v) {
   return a;
 }
 
-Json names_json(const std::vector<std::string>& names, std::uint32_t bits) {
+Json names_json(const std::vector<std::string>& names, std::uint64_t bits) {
   Json a = Json::array();
   for (std::size_t i = 0; i < names.size(); ++i)
     if (bits >> i & 1u) a.push_back(names[i]);

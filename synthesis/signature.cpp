@@ -8,7 +8,8 @@ using automata::ApRole;
 
 Signature signature_of(const automata::Automaton& aut, ApRole unspecified_as) {
   if (unspecified_as != ApRole::Observation && unspecified_as != ApRole::Controller)
-    throw InvalidArgument("signature_of: unspecified propositions must become observations or controllers");
+    throw InvalidArgument(
+        "signature_of: unspecified propositions must become observations or controllers");
   const automata::PropDict& dict = aut.props();
   Signature sig;
   for (std::size_t ap : aut.aps()) {
@@ -26,14 +27,21 @@ Signature signature_of(const automata::Automaton& aut, ApRole unspecified_as) {
         sig.controllers.push_back(ap);
         sig.controller_names.push_back(dict.name(ap));
         break;
-      case ApRole::Global: sig.globals.push_back(ap); break;
-      case ApRole::Unspecified: break;
+      case ApRole::Global:
+        sig.globals.push_back(ap);
+        break;
+      case ApRole::Unspecified:
+        break;
     }
   }
   if (sig.observations.size() > kMaxObservations)
-    throw InvalidArgument("synthesis supports at most 32 observation propositions");
+    throw InvalidArgument("synthesis supports at most " + std::to_string(kMaxObservations) +
+                          " observation propositions, this task has " +
+                          std::to_string(sig.observations.size()));
   if (sig.controllers.size() > kMaxControllers)
-    throw InvalidArgument("synthesis supports at most 32 controller propositions");
+    throw InvalidArgument("synthesis supports at most " + std::to_string(kMaxControllers) +
+                          " controller propositions, this task has " +
+                          std::to_string(sig.controllers.size()));
   sig.observation_vars = dict.varset(sig.observations);
   sig.controller_vars = dict.varset(sig.controllers);
   sig.global_cube = bddtrue;

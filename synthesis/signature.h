@@ -17,21 +17,22 @@ namespace ltlc::synthesis {
 using automata::EdgeId;
 using automata::StateId;
 
-/// Bit i = the i-th observation of a Signature (at most 32).
-using ObservationBits = std::uint32_t;
-/// Bit i = the i-th controller of a Signature (at most 32).
-using ControllerBits = std::uint32_t;
-inline constexpr unsigned kMaxObservations = 32;
-inline constexpr unsigned kMaxControllers = 32;
+/// Bit i = the i-th observation of a Signature (at most 64: runtime::Bits).
+using ObservationBits = std::uint64_t;
+/// Bit i = the i-th controller of a Signature (at most 64: runtime::Bits).
+using ControllerBits = std::uint64_t;
+inline constexpr unsigned kMaxObservations = 64;
+inline constexpr unsigned kMaxControllers = 64;
 
 /// The propositions of an automaton split by role, each list in the
 /// automaton's `aps()` order (which is also the bit order of
 /// ObservationBits / ControllerBits).
 struct Signature {
-  std::vector<std::size_t> observations;  ///< dict indices; includes `unspecified` when those are observations
-  std::vector<std::size_t> controllers;   ///< dict indices
-  std::vector<std::size_t> globals;       ///< dict indices; always true
-  std::vector<std::size_t> unspecified;   ///< dict indices of ApRole::Unspecified propositions
+  std::vector<std::size_t>
+      observations;  ///< dict indices; includes `unspecified` when those are observations
+  std::vector<std::size_t> controllers;  ///< dict indices
+  std::vector<std::size_t> globals;      ///< dict indices; always true
+  std::vector<std::size_t> unspecified;  ///< dict indices of ApRole::Unspecified propositions
 
   std::vector<std::string> observation_names;
   std::vector<std::string> controller_names;
@@ -41,12 +42,13 @@ struct Signature {
   bdd global_cube = bddtrue;       ///< conjunction of the global literals (for bdd_restrict)
 
   ControllerBits all_controllers() const {
-    return controllers.size() >= 32 ? ~ControllerBits{0}
-                                    : ((ControllerBits{1} << controllers.size()) - 1);
+    return controllers.size() >= kMaxControllers ? ~ControllerBits{0}
+                                                 : ((ControllerBits{1} << controllers.size()) - 1);
   }
   ObservationBits all_observations() const {
-    return observations.size() >= 32 ? ~ObservationBits{0}
-                                     : ((ObservationBits{1} << observations.size()) - 1);
+    return observations.size() >= kMaxObservations
+               ? ~ObservationBits{0}
+               : ((ObservationBits{1} << observations.size()) - 1);
   }
 };
 
@@ -54,7 +56,7 @@ struct Signature {
 /// treated as observations (the environment's) unless `unspecified_as` says
 /// Controller; the conservative default makes a result never depend on a
 /// proposition nobody declared controllable.  Throws InvalidArgument with more
-/// than 32 observations or controllers, or for `unspecified_as` = Global/Unspecified.
+/// than 64 observations or controllers, or for `unspecified_as` = Global/Unspecified.
 Signature signature_of(const automata::Automaton& aut,
                        automata::ApRole unspecified_as = automata::ApRole::Observation);
 

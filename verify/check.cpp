@@ -47,6 +47,11 @@ const char* to_string(Semantics s) {
   return "rvltl";
 }
 
+// The budget of A_¬φ (Checker::Checker): at least this many states, or this many per state
+// of A_φ.
+constexpr std::size_t kNegationMinStates = 256;
+constexpr std::size_t kNegationStatesPerState = 4;
+
 struct Checker::Prepared {
   TemporalSpec spec;
   /// Letter bits of the controllers and of the observations (with roles).
@@ -547,26 +552,45 @@ Checker::Checker(CheckConfig config, Diagnostics& diags) : config_(std::move(con
     auto p = std::make_unique<Prepared>();
     p->spec = ts;
     if (ts.formula) {
-      p->dict = std::make_shared<automata::PropDict>();
+      p->dict = config_.dict ? config_.dict : std::make_shared<automata::PropDict>();
       automata::TranslateOptions opt;
       opt.max_states = config_.max_states;
       p->aps = ts.formula->atomic_propositions();
       if (p->aps.size() > kMaxLetterAps) {
-        p->error = "more than 64 propositions";
+        p->error = "more than 128 propositions";
       } else {
+        // The monitor simulates subsets of the automata on the fly (monitor.h), so it needs
+        // no deterministic automaton: a determinisation that multiplies the states (2^n − 1
+        // for a chain of n phases, docs/check.md "Cost") is skipped, as synthesis skips it.
+        opt.bound_determinization = automata::TranslateOptions::DeterminizationBound{};
         automata::TranslateResult pos = automata::translate(*ts.formula, p->dict, opt);
-        automata::TranslateResult neg =
-            automata::translate(ltl::Formula::Not(*ts.formula), p->dict, opt);
-        if (!pos.ok() || !neg.ok()) {
-          const automata::TranslateResult& bad = pos.ok() ? neg : pos;
+        std::optional<automata::TranslateResult> neg;
+        if (pos.ok()) {
+          // A_¬φ only serves the verdict ⊤.  Its tableau can be exponential where A_φ is
+          // linear (the negation of a phase chain must guess which phase fails), so it gets
+          // a budget relative to A_φ; beyond it the monitor runs without A_¬φ and reports
+          // that ⊤ cannot be detected (never a wrong verdict: only ⊤ becomes ?).
+          automata::TranslateOptions nopt = opt;
+          nopt.max_states = std::min(
+              opt.max_states,
+              std::max(kNegationMinStates, kNegationStatesPerState * pos.automaton->num_states()));
+          neg = automata::translate(ltl::Formula::Not(*ts.formula), p->dict, nopt);
+          if (!neg->ok() && neg->status == automata::TranslateStatus::TooManyStates &&
+              nopt.max_states < opt.max_states)
+            neg.reset();
+        }
+        if (!pos.ok() || (neg && !neg->ok())) {
+          const automata::TranslateResult& bad = pos.ok() ? *neg : pos;
           p->error = bad.diagnostics.empty()
                          ? std::string("translation failed: ") + automata::to_string(bad.status)
                          : bad.diagnostics.items().front().message;
         } else {
           p->pos_storage = std::move(*pos.automaton);
-          p->neg_storage = std::move(*neg.automaton);
           p->pos = &*p->pos_storage;
-          p->neg = &*p->neg_storage;
+          if (neg) {
+            p->neg_storage = std::move(*neg->automaton);
+            p->neg = &*p->neg_storage;
+          }
         }
       }
       if (p->error.empty()) {
@@ -577,7 +601,7 @@ Checker::Checker(CheckConfig config, Diagnostics& diags) : config_(std::move(con
       p->pos = ts.automaton.get();
       for (std::size_t ap : p->pos->aps()) p->aps.push_back(p->pos->props().name(ap));
       if (p->aps.size() > kMaxLetterAps)
-        p->error = "more than 64 propositions";
+        p->error = "more than 128 propositions";
       else
         p->monitor = std::make_unique<Ltl3Monitor>(*p->pos, nullptr, p->aps);
       if (config_.semantics == Semantics::Ltlf && p->error.empty()) {

@@ -57,12 +57,18 @@ struct CheckConfig {
   bool stop_on_violation = false;
   /// Upper bound on automaton states for the translation.
   std::size_t max_states = 100000;
+  /// The propositions the formulas are translated over; null: each Checker makes its own.
+  /// Sharing one (created early, see pipeline/check.cpp) matters for speed: BDD variables
+  /// are allocated process-wide in order, and a dictionary created after the translator's
+  /// scratch variables exist gets variables below them, an order in which the subset
+  /// construction of a large automaton is several times slower.
+  std::shared_ptr<automata::PropDict> dict;
 };
 
 class Checker {
  public:
   /// Translates the formulas.  Problems (a translation that exceeds
-  /// max_states, an automaton over more than 64 propositions) are appended
+  /// max_states, an automaton over more than 128 propositions) are appended
   /// to `diags`; the property is then reported as Error on every trace.
   Checker(CheckConfig config, Diagnostics& diags);
   ~Checker();

@@ -13,7 +13,7 @@ using ltl::Op;
 
 Progressor::Progressor(const Formula& f, std::vector<std::string> aps) : aps_(std::move(aps)) {
   if (aps_.size() > kMaxLetterAps) {
-    throw InvalidArgument("Progressor: more than 64 propositions");
+    throw InvalidArgument("Progressor: more than 128 propositions");
   }
   for (unsigned i = 0; i < aps_.size(); ++i) bit_of_[aps_[i]] = i;
   for (const std::string& p : f.atomic_propositions()) {

@@ -3,7 +3,7 @@
 /// Formula progression and finite-trace (LTLf) evaluation.
 ///
 /// Letters are bit masks over a fixed list of propositions (bit i = aps[i]),
-/// so at most 64 propositions.  Progression (Bacchus & Kabanza, "Using
+/// so at most 128 propositions.  Progression (Bacchus & Kabanza, "Using
 /// temporal logics to express search control knowledge for planning", AIJ
 /// 2000) rewrites the obligation ψ on the suffix at position k into the
 /// obligation on the suffix at k+1 after reading letter a_k:
@@ -27,13 +27,21 @@
 
 namespace ltlc::verify {
 
-using Letter = std::uint64_t;
-inline constexpr std::size_t kMaxLetterAps = 64;
+// 128 bits: a task of n controllers and n observations (and its global predicate) has
+// 2n + 1 propositions, and Δ's vectors hold 64 of each kind (runtime::Bits).
+__extension__ typedef unsigned __int128 Letter;
+inline constexpr std::size_t kMaxLetterAps = 128;
+
+/// A hash of a letter that mixes both halves (letters of long traces differ in high bits).
+constexpr std::size_t letter_hash(Letter a) noexcept {
+  return static_cast<std::size_t>(static_cast<std::uint64_t>(a) * 0xc2b2ae3d27d4eb4fULL ^
+                                  static_cast<std::uint64_t>(a >> 64) * 0x9e3779b97f4a7c15ULL);
+}
 
 class Progressor {
  public:
   /// `aps` must contain every proposition of `f` (else InvalidArgument);
-  /// more than 64 propositions throws InvalidArgument.
+  /// more than 128 propositions throws InvalidArgument.
   Progressor(const ltl::Formula& f, std::vector<std::string> aps);
 
   const std::vector<std::string>& aps() const { return aps_; }
@@ -62,7 +70,7 @@ class Progressor {
   };
   struct KeyHash {
     std::size_t operator()(const Key& k) const noexcept {
-      return k.id * 0x9e3779b97f4a7c15ULL ^ (k.letter + (k.id << 7));
+      return k.id * 0x9e3779b97f4a7c15ULL ^ (letter_hash(k.letter) + (k.id << 7));
     }
   };
   // Values keep their formulas alive; keys refer to formulas kept alive by
@@ -120,7 +128,7 @@ class ProgressionTracker {
   };
   struct KeyHash {
     std::size_t operator()(const Key& k) const noexcept {
-      return k.id * 0x9e3779b97f4a7c15ULL ^ (k.letter * 0xc2b2ae3d27d4eb4fULL);
+      return k.id * 0x9e3779b97f4a7c15ULL ^ letter_hash(k.letter);
     }
   };
   std::unordered_map<Key, Id, KeyHash> sparse_next_;

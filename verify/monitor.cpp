@@ -66,7 +66,7 @@ std::vector<bool> live_states(const Automaton& aut) {
 
 Ltl3Monitor::Ltl3Monitor(const Automaton& pos, const Automaton* neg, std::vector<std::string> aps)
     : pos_(&pos), neg_(neg), aps_(std::move(aps)) {
-  if (aps_.size() > kMaxLetterAps) throw InvalidArgument("Ltl3Monitor: more than 64 propositions");
+  if (aps_.size() > kMaxLetterAps) throw InvalidArgument("Ltl3Monitor: more than 128 propositions");
   if (neg_ && neg_->dict() != pos_->dict()) {
     throw InvalidArgument("Ltl3Monitor: the automata of φ and ¬φ must share a PropDict");
   }

@@ -101,7 +101,7 @@ class Ltl3Monitor {
   };
   struct PairHash {
     std::size_t operator()(const std::pair<std::uint64_t, Letter>& k) const noexcept {
-      return k.first * 0x9e3779b97f4a7c15ULL ^ (k.second * 0xc2b2ae3d27d4eb4fULL);
+      return k.first * 0x9e3779b97f4a7c15ULL ^ letter_hash(k.second);
     }
   };
 

@@ -69,10 +69,19 @@ runtime::Bits bits_of(const py::handle& v, const std::vector<std::string>& names
   if (py::isinstance<py::bool_>(v))
     throw py::type_error(std::string(what) + "s: expected an int, a mapping or names, not a bool");
   if (py::isinstance<py::int_>(v)) {
-    const auto b = v.cast<long long>();
-    if (b < 0 || (names.size() < 32 && b >= (1LL << names.size())))
-      throw py::value_error(std::string(what) + " bits " + std::to_string(b) +
-                            " out of range: " + std::to_string(names.size()) + " " + what + "s");
+    // Vectors have up to 64 bits: read them unsigned (a long long would reject bit 63).
+    const auto out_of_range = [&] {
+      return py::value_error(std::string(what) + " bits " + py::str(v).cast<std::string>() +
+                             " out of range: " + std::to_string(names.size()) + " " + what + "s");
+    };
+    if (v < py::int_(0)) throw out_of_range();
+    unsigned long long b = 0;
+    try {
+      b = v.cast<unsigned long long>();
+    } catch (const py::cast_error&) {
+      throw out_of_range();
+    }
+    if (names.size() < 64 && (b >> names.size()) != 0) throw out_of_range();
     return static_cast<runtime::Bits>(b);
   }
   runtime::Bits bits = 0;

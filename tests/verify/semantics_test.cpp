@@ -195,8 +195,8 @@ TEST(Ltlf, DynamicProgramOnKnownCases) {
 std::string csv_of(const std::vector<Letter>& trace) {
   std::string s = "t,p0,p1\n";
   for (std::size_t i = 0; i < trace.size(); ++i) {
-    s += std::to_string(i) + "," + std::to_string(trace[i] & 1) + "," +
-         std::to_string((trace[i] >> 1) & 1) + "\n";
+    s += std::to_string(i) + "," + std::to_string(static_cast<unsigned>(trace[i] & 1)) + "," +
+         std::to_string(static_cast<unsigned>((trace[i] >> 1) & 1)) + "\n";
   }
   return s;
 }
