@@ -189,6 +189,9 @@ int run(const SweepCliOptions& o) {
       diags.error(diag::sweep_falsify_metric, {},
                   "--falsify needs a space to search: sampled starts (--starts free or box) "
                   "or --vary");
+    } else if (*metric == pipeline::FalsifyMetric::MinObstacleClearance && sp->obstacles.empty()) {
+      diags.error(diag::sweep_falsify_metric, {},
+                  "--falsify min_obstacle_clearance: the spec has no obstacles");
     } else if (o.mpi) {
       diags.error(diag::sweep_bad_option, {},
                   "--falsify runs its search in one process: drop --mpi");
@@ -407,10 +410,11 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--mpi", opt->mpi,
                 "Spread the samples over the ranks of `mpirun -np K ltlc sweep --mpi ...` "
                 "(rank 0 writes the outputs; -j is per rank)");
-  sub->add_option("--falsify", opt->falsify,
-                  "Also search for the worst case of METRIC (min_clearance, "
-                  "min_wall_clearance, time_to_converge) with NLopt, with --samples "
-                  "simulations, and compare it with the random samples' worst")
+  sub->add_option(
+         "--falsify", opt->falsify,
+         "Also search for the worst case of METRIC (min_clearance, "
+         "min_wall_clearance, min_obstacle_clearance, time_to_converge) with NLopt, with --samples "
+         "simulations, and compare it with the random samples' worst")
       ->type_name("METRIC");
   sub->add_flag("--keep-specs", opt->keep_specs,
                 "Also write every sample's spec to DIR/samples/ (failures are always written)");

@@ -18,6 +18,8 @@ const char* to_string(FalsifyMetric m) {
       return "min_clearance";
     case FalsifyMetric::MinWallClearance:
       return "min_wall_clearance";
+    case FalsifyMetric::MinObstacleClearance:
+      return "min_obstacle_clearance";
     case FalsifyMetric::TimeToConverge:
       return "time_to_converge";
   }
@@ -26,13 +28,15 @@ const char* to_string(FalsifyMetric m) {
 
 std::optional<FalsifyMetric> falsify_metric_from_string(std::string_view s) {
   for (FalsifyMetric m : {FalsifyMetric::MinClearance, FalsifyMetric::MinWallClearance,
-                          FalsifyMetric::TimeToConverge}) {
+                          FalsifyMetric::MinObstacleClearance, FalsifyMetric::TimeToConverge}) {
     if (s == to_string(m)) return m;
   }
   return std::nullopt;
 }
 
-std::string falsify_metric_names() { return "min_clearance, min_wall_clearance, time_to_converge"; }
+std::string falsify_metric_names() {
+  return "min_clearance, min_wall_clearance, min_obstacle_clearance, time_to_converge";
+}
 
 std::optional<double> metric_value(FalsifyMetric m, const SampleResult& r) {
   if (!has_metrics(r.outcome)) return std::nullopt;
@@ -41,6 +45,8 @@ std::optional<double> metric_value(FalsifyMetric m, const SampleResult& r) {
       return r.min_clearance;
     case FalsifyMetric::MinWallClearance:
       return r.min_wall_clearance;
+    case FalsifyMetric::MinObstacleClearance:
+      return r.min_obstacle_clearance;
     case FalsifyMetric::TimeToConverge:
       return r.outcome == SampleOutcome::Converged ? r.time_to_converge
                                                    : std::numeric_limits<double>::infinity();

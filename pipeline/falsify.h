@@ -21,13 +21,15 @@ namespace ltlc::pipeline {
 
 /// What is minimised (a clearance) or maximised (a time).
 enum class FalsifyMetric : std::uint8_t {
-  MinClearance,      ///< min robot-pair clearance over the run (check's no-collision margin)
-  MinWallClearance,  ///< min clearance to the workspace wall (check's in-workspace margin)
-  TimeToConverge,    ///< time until every robot is at its goal (not converging is worst)
+  MinClearance,          ///< min robot-pair clearance over the run (check's no-collision margin)
+  MinWallClearance,      ///< min clearance to the workspace wall (check's in-workspace margin)
+  MinObstacleClearance,  ///< min robot–obstacle clearance (check's no-obstacle-collision margin)
+  TimeToConverge,        ///< time until every robot is at its goal (not converging is worst)
 };
 const char* to_string(FalsifyMetric m);
 std::optional<FalsifyMetric> falsify_metric_from_string(std::string_view s);
-/// The names, for diagnostics: "min_clearance, min_wall_clearance, time_to_converge".
+/// The names, for diagnostics: "min_clearance, min_wall_clearance, min_obstacle_clearance,
+/// time_to_converge".
 std::string falsify_metric_names();
 
 /// The value of the metric for one result, in its own units; nullopt when the sample

@@ -358,6 +358,7 @@ SampleResult run_sample(const Task& task, const SampleInputs& in, bool lookahead
     r.end_time = tr.samples.empty() ? 0.0 : tr.samples.back().t;
     r.min_clearance = tr.min_pair_clearance;
     r.min_wall_clearance = tr.min_wall_clearance;
+    r.min_obstacle_clearance = tr.min_obstacle_clearance;
     r.controller_switches = tr.controller_switches;
     r.transitions = static_cast<std::uint32_t>(run.transitions.size());
     r.rhs_evaluations = tr.rhs_evaluations;
@@ -403,7 +404,8 @@ SampleResult unfinished(const SampleInputs& in, SampleOutcome outcome, std::stri
   SampleResult r;
   r.inputs = in;
   r.outcome = outcome;
-  r.min_clearance = r.min_wall_clearance = std::numeric_limits<double>::infinity();
+  r.min_clearance = r.min_wall_clearance = r.min_obstacle_clearance =
+      std::numeric_limits<double>::infinity();
   r.reason = std::move(reason);
   return r;
 }

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -105,6 +106,8 @@ struct SampleResult {
   double end_time = 0;           ///< time of the last sample
   double min_clearance = 0;      ///< robot pairs (∞ for one robot)
   double min_wall_clearance = 0;
+  /// Robot–obstacle pairs: min over samples of ‖x_i − c_o‖ − r_i − ρ_o (∞ without obstacles).
+  double min_obstacle_clearance = std::numeric_limits<double>::infinity();
   std::uint32_t controller_switches = 0;
   std::uint32_t transitions = 0;
   std::uint64_t rhs_evaluations = 0;

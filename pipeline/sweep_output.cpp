@@ -252,6 +252,7 @@ std::string sample_json_line(const spec::Spec& spec, const SampleResult& r) {
   s += ",\"end_time\":" + num(r.end_time);
   s += ",\"min_clearance\":" + num(r.min_clearance);
   s += ",\"min_wall_clearance\":" + num(r.min_wall_clearance);
+  s += ",\"min_obstacle_clearance\":" + num(r.min_obstacle_clearance);
   s += ",\"controller_switches\":" + std::to_string(r.controller_switches);
   s += ",\"transitions\":" + std::to_string(r.transitions);
   s += ",\"rhs_evaluations\":" + std::to_string(r.rhs_evaluations);
@@ -283,6 +284,7 @@ std::optional<SampleResult> parse_sample_json_line(const std::string& line, std:
     r.end_time = number("end_time", 0);
     r.min_clearance = number("min_clearance", inf);
     r.min_wall_clearance = number("min_wall_clearance", inf);
+    r.min_obstacle_clearance = number("min_obstacle_clearance", inf);
     r.controller_switches = j.at("controller_switches").get<std::uint32_t>();
     r.transitions = j.at("transitions").get<std::uint32_t>();
     r.rhs_evaluations = j.at("rhs_evaluations").get<std::uint64_t>();
@@ -325,6 +327,10 @@ std::string sweep_summary_json(const Sweep& sw, const std::vector<SampleResult>&
   j["success"] = success;
   j["min_clearance"] = quantiles(sorted_finite(rs, &SampleResult::min_clearance, false));
   j["min_wall_clearance"] = quantiles(sorted_finite(rs, &SampleResult::min_wall_clearance, false));
+  j["min_obstacle_clearance"] =
+      sw.spec->obstacles.empty()
+          ? Json(nullptr)
+          : quantiles(sorted_finite(rs, &SampleResult::min_obstacle_clearance, false));
   j["time_to_converge"] = quantiles(sorted_finite(rs, &SampleResult::time_to_converge, true));
   j["start_rejections"] = sw.start_rejections;
   Json w = Json::object();
@@ -333,6 +339,10 @@ std::string sweep_summary_json(const Sweep& sw, const std::vector<SampleResult>&
   }
   if (const SampleResult* r = worst(rs, &SampleResult::min_wall_clearance)) {
     w["min_wall_clearance"] = {{"sample", r->inputs.index}, {"value", r->min_wall_clearance}};
+  }
+  if (const SampleResult* r = worst(rs, &SampleResult::min_obstacle_clearance)) {
+    w["min_obstacle_clearance"] = {{"sample", r->inputs.index},
+                                   {"value", r->min_obstacle_clearance}};
   }
   j["worst"] = w;
   Json failures = Json::array();
@@ -369,6 +379,12 @@ std::string sweep_summary_text(const Sweep& sw, const std::vector<SampleResult>&
   if (!mc.empty()) {
     std::snprintf(buf, sizeof buf, "  min clearance  min %.4g  median %.4g  max %.4g\n", mc.front(),
                   quantile(mc, 0.5), mc.back());
+    s += buf;
+  }
+  const auto mo = sorted_finite(rs, &SampleResult::min_obstacle_clearance, false);
+  if (!mo.empty()) {
+    std::snprintf(buf, sizeof buf, "  min obstacle clearance  min %.4g  median %.4g  max %.4g\n",
+                  mo.front(), quantile(mo, 0.5), mo.back());
     s += buf;
   }
   const auto tc = sorted_finite(rs, &SampleResult::time_to_converge, true);

@@ -86,6 +86,8 @@ py::dict runs_of(const PySweep& s) {
   d["min_clearance"] = column<double>(s, [](const R& r) { return or_nan(r.min_clearance); });
   d["min_wall_clearance"] =
       column<double>(s, [](const R& r) { return or_nan(r.min_wall_clearance); });
+  d["min_obstacle_clearance"] =
+      column<double>(s, [](const R& r) { return or_nan(r.min_obstacle_clearance); });
   d["controller_switches"] =
       column<std::uint32_t>(s, [](const R& r) { return r.controller_switches; });
   d["transitions"] = column<std::uint32_t>(s, [](const R& r) { return r.transitions; });
@@ -118,7 +120,8 @@ void bind_sweep(py::module_& m) {
           "runs", [](const PySweep& s) { return runs_of(s); },
           "The runs as NumPy columns: sample, outcome (str), start (N, m, 2), one column per "
           "varied parameter, start_rejections, time_to_converge (NaN: did not converge), "
-          "end_time, min_clearance (NaN: none), min_wall_clearance, controller_switches, "
+          "end_time, min_clearance (NaN: none), min_wall_clearance, min_obstacle_clearance "
+          "(NaN: no obstacles), controller_switches, "
           "transitions, rhs_evaluations.")
       .def_property_readonly(
           "failures",

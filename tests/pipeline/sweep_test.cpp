@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "control/random.h"
@@ -233,6 +234,55 @@ TEST(Sweep, ResultsEqualSeparateRunsOfTheWrittenSampleSpecs) {
   EXPECT_NE(rq[0].rhs_evaluations, rs[0].rhs_evaluations);
 }
 
+// Obstacle clearance: each sample's min robot–obstacle clearance is the one a separate
+// run of its spec file records, it reads back from runs.jsonl, and summary.json has it
+// only for a spec with obstacles.
+TEST(Sweep, ObstacleClearanceIsRecordedPerSample) {
+  Diagnostics d;
+  auto sp = load_spec(std::string(LTLC_SOURCE_DIR) + "/specs/warehouse.ltlc", d);
+  const std::vector<std::string> sets{"horizon=2"};
+  ASSERT_TRUE(sp && spec::apply_overrides(*sp, sets, d)) << render_text(d);
+  ASSERT_FALSE(sp->obstacles.empty());
+  Compiled c = compile(*sp, {}, d);
+  ASSERT_TRUE(c.task) << render_text(d);
+  SweepOptions o = options(2, sets);
+  auto sw = prepare_sweep(*sp, *c.task, o, d);
+  ASSERT_TRUE(sw) << render_text(d);
+  SweepRunOptions ro;
+  ro.jobs = 1;
+  const std::vector<SampleResult> rs = run_sweep(*sw, ro);
+  ASSERT_EQ(rs.size(), 2u);
+  for (const SampleResult& r : rs) {
+    SCOPED_TRACE("sample " + std::to_string(r.inputs.index));
+    ASSERT_TRUE(std::isfinite(r.min_obstacle_clearance));
+    std::string name;
+    const std::string text = sample_spec_file(*sw, r.inputs, name);
+    Diagnostics pd;
+    auto s = spec::parse_spec(std::make_shared<SourceFile>(name, text), pd);
+    ASSERT_TRUE(s) << render_text(pd);
+    const SimulationResult sim = simulate_spec(*s, {}, {}, pd);
+    ASSERT_TRUE(sim.run);
+    EXPECT_EQ(sim.run->trace.min_obstacle_clearance, r.min_obstacle_clearance);
+    std::string err;
+    auto back = parse_sample_json_line(sample_json_line(*sp, r), err);
+    ASSERT_TRUE(back) << err;
+    EXPECT_EQ(back->min_obstacle_clearance, r.min_obstacle_clearance);
+  }
+  const auto summary = nlohmann::json::parse(sweep_summary_json(*sw, rs));
+  EXPECT_EQ(summary["min_obstacle_clearance"]["count"], 2);
+  EXPECT_EQ(summary["min_obstacle_clearance"]["min"].get<double>(),
+            std::min(rs[0].min_obstacle_clearance, rs[1].min_obstacle_clearance));
+  // Without obstacles: null in summary.json and in each runs.jsonl line.
+  const Paper p = paper({"horizon=0.5"});
+  auto swp = prepare_sweep(p.spec, p.task, options(1, {"horizon=0.5"}), d);
+  ASSERT_TRUE(swp);
+  const std::vector<SampleResult> rp = run_sweep(*swp, ro);
+  EXPECT_TRUE(
+      nlohmann::json::parse(sweep_summary_json(*swp, rp))["min_obstacle_clearance"].is_null());
+  EXPECT_TRUE(
+      nlohmann::json::parse(sample_json_line(p.spec, rp[0]))["min_obstacle_clearance"].is_null());
+}
+
 TEST(Sweep, OutputsDoNotDependOnTheNumberOfThreadsAndLinesReadBack) {
   const std::vector<std::string> sets{"horizon=1.5"};
   const Paper p = paper(sets);
@@ -383,6 +433,12 @@ TEST(SweepFalsify, TheWorstCaseIsReproducedByItsSpecFile) {
   EXPECT_EQ(run.trace.min_pair_clearance, f.worst_value);
   // Unknown metric names are refused; the time metric orders the other way.
   EXPECT_FALSE(falsify_metric_from_string("max_speed"));
+  EXPECT_EQ(falsify_metric_from_string("min_obstacle_clearance"),
+            FalsifyMetric::MinObstacleClearance);
+  SampleResult near;
+  near.outcome = SampleOutcome::Converged;
+  near.min_obstacle_clearance = 0.125;
+  EXPECT_EQ(metric_value(FalsifyMetric::MinObstacleClearance, near), 0.125);
   EXPECT_TRUE(worse(FalsifyMetric::TimeToConverge, 5, 3));
   EXPECT_TRUE(worse(FalsifyMetric::MinClearance, 0.01, 0.02));
 }
