@@ -42,7 +42,7 @@ ltlc_cpu=$(printf '%s\n' "${times[@]}" | median)
 /usr/bin/time -f "%U %S" -o "$tmp/time" "$python" "$here/tests/reference/closed_loop.py" \
   "$tmp/spec.json" "$tmp/c/delta.json" --tol "$tol" > "$tmp/ref.txt"
 ref_cpu=$(cpu)
-echo "ltlc simulate: $(grep -o 'converged at t = [0-9.]* s' "$tmp/s/summary.json" 2>/dev/null || true)"
+echo "ltlc simulate: time_to_converge $("$python" -c 'import json, sys; print(json.load(open(sys.argv[1]))["time_to_converge"])' "$tmp/s/summary.json") s"
 echo "reference:     $(cat "$tmp/ref.txt")"
 awk -v a="$ltlc_cpu" -v b="$ref_cpu" -v r="$repeats" -v t="$tol" 'BEGIN {
   printf "ltlc simulate (median of %d) %.3f s CPU, reference (tol %s) %.1f s CPU, ratio %.0fx\n", r, a, t, b, b / a }'
