@@ -56,6 +56,30 @@ Child spawn(const std::vector<std::string>& args, const fs::path& log) {
   return c;
 }
 
+// Whether process `pid` catches signal `sig` (Linux: the SigCgt mask of /proc/PID/status).
+// A signal sent before ltlc installs its handlers would kill it with the default action,
+// which a loaded machine makes likely within a fixed delay.
+bool catches(pid_t pid, int sig) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("SigCgt:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask >> (sig - 1)) & 1u;
+    }
+  }
+  return false;
+}
+
+// Waits (up to 60 s) until `pid` catches `sig`.
+bool wait_until_catching(pid_t pid, int sig) {
+  for (int k = 0; k < 6000; ++k) {
+    if (catches(pid, sig)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
 // Exit status, or 128 + signal for a killed child (as shells report it).
 int wait_for(const Child& c) {
   int st = 0;
@@ -119,7 +143,8 @@ TEST(Interrupt, SigintStopsCleanly) {
                    (d / "x.hoa").string()},
                   d.parent_path() / (d.filename().string() + ".log"));
   ASSERT_GT(c.pid, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_TRUE(wait_until_catching(c.pid, SIGINT));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // into the translation
   ::kill(c.pid, SIGINT);
   int rc = wait_for(c);
   std::string log = slurp(c.log);
