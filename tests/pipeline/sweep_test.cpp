@@ -342,7 +342,9 @@ TEST(SweepIsolation, ProcessesGiveTheSameFilesAsThreads) {
 // recorded as crashed / timeout, its worker replaced, and every other sample's result
 // is the one it has without the bad samples.
 TEST(SweepIsolation, ACrashOrAHangIsRecordedAndTheCampaignGoesOn) {
-  const std::vector<std::string> sets{"horizon=0.5"};
+  // Short samples and a generous limit: on a loaded machine under the sanitizers a
+  // regular sample must still finish far inside the time limit.
+  const std::vector<std::string> sets{"horizon=0.1"};
   const Paper p = paper(sets);
   Diagnostics d;
   auto sw = prepare_sweep(p.spec, p.task, options(8, sets), d);
@@ -353,7 +355,7 @@ TEST(SweepIsolation, ACrashOrAHangIsRecordedAndTheCampaignGoesOn) {
   ro.jobs = 2;
   ro.batch = 5;  // the crashes and the hang fall into both batches
   ro.isolation = SweepIsolation::Processes;
-  ro.sample_timeout = 1.0;
+  ro.sample_timeout = 3.0;
   ro.runner = [&](const Task& task, const SampleInputs& in) {
     if (in.index == 1) {
       // The default action, not a sanitizer's handler (which would exit with a status).
@@ -376,7 +378,7 @@ TEST(SweepIsolation, ACrashOrAHangIsRecordedAndTheCampaignGoesOn) {
       EXPECT_FALSE(has_metrics(r.outcome));
     } else if (i == 6) {
       EXPECT_EQ(r.outcome, SampleOutcome::Timeout);
-      EXPECT_NE(r.reason.find("time limit of 1 s"), std::string::npos) << r.reason;
+      EXPECT_NE(r.reason.find("time limit of 3 s"), std::string::npos) << r.reason;
     } else {
       EXPECT_EQ(sample_json_line(p.spec, r), sample_json_line(p.spec, reference[i])) << i;
     }
