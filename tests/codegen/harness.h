@@ -351,7 +351,7 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     for (std::size_t q = 0; q < nt; ++q) timers[q] = xg[n + q];
     const std::uint32_t og = A::observe(robots, timers);
     ASSERT_EQ(og, ol) << "sample " << k;
-    const std::uint32_t old_bits = A::controller_bits(gen);
+    const auto old_bits = A::controller_bits(gen);
     const std::vector<double> gbefore = A::fader_apply(fg, t, A::secondary(old_bits, robots));
     const typename A::Step gr = A::controller_step(gen, og);
     ASSERT_EQ(gr.controllers, vl) << "sample " << k;

@@ -46,7 +46,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 4
+#define LTLC_RUNTIME_VERSION 5
 
 #include <array>
 #include <cmath>
@@ -58,8 +58,10 @@
 namespace ltlc {
 namespace runtime {
 
-/// Bit i = observation (or controller) i of a task.
-using Bits = std::uint32_t;
+/// Bit i = observation (or controller) i of a task: at most 64 of each kind.
+using Bits = std::uint64_t;
+/// The number of observations (and of controllers) a Bits vector holds.
+inline constexpr unsigned kMaxBits = 64u;
 
 // ============================================================================================
 // 1. Bits
@@ -1226,7 +1228,7 @@ bool observer_holds(const ObserverProgram& p, std::size_t i, const T* x, const T
 template <class T>
 Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* stack) noexcept {
   Bits o = 0u;
-  for (std::size_t i = 0; i < p.num_observers && i < 32; ++i) {
+  for (std::size_t i = 0; i < p.num_observers && i < kMaxBits; ++i) {
     if (observer_holds(p, i, x, timers, stack)) o |= Bits{1} << i;
   }
   return o;
@@ -1237,7 +1239,7 @@ Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* 
 
 #endif  // LTLC_RUNTIME_H
 
-#if LTLC_RUNTIME_VERSION != 4
+#if LTLC_RUNTIME_VERSION != 5
 #error "ltlc: generated headers of different ltlc versions in one translation unit"
 #endif
 
@@ -1252,7 +1254,7 @@ inline constexpr bool kLookahead = true;  // docs/errata.md E6
 using Scalar = double;  // default scalar of the continuous part
 
 // ---- Discrete part: the automaton and Δ (paper Sec. III) ----
-using Bits = std::uint32_t;
+using Bits = ltlc::runtime::Bits;
 inline constexpr std::size_t kNumStates = 3;
 inline constexpr std::size_t kNumObservations = 1;
 inline constexpr std::size_t kNumControllers = 3;

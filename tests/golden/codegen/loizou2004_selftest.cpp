@@ -11,7 +11,12 @@ namespace {
 
 namespace g = loizou2004;
 struct Case {
-  std::uint32_t state, observations, current, next, controllers, free, edge, status, applied;
+  std::uint32_t state;
+  g::Bits observations, current;
+  std::uint32_t next;
+  g::Bits controllers, free;
+  std::uint32_t edge, status;
+  g::Bits applied;
 };
 inline constexpr std::array<Case, 49> kCases{{
   {0u, 0u, 0u, 0u, 3u, 4u, 1u, 0u, 3u},
@@ -65,7 +70,8 @@ inline constexpr std::array<Case, 49> kCases{{
   {3u, 0u, 0u, 3u, 0u, 0u, 0u, 2u, 0u},
 }};
 struct Init {
-  std::uint32_t observations, found, state;
+  g::Bits observations;
+  std::uint32_t found, state;
 };
 inline constexpr std::array<Init, 2> kInit{{
   {0u, 1u, 0u},
@@ -81,19 +87,19 @@ int run_selftest() {
   unsigned failures = 0;
   for (const Case& c : kCases) {
     const g::StepResult r = g::step(static_cast<g::State>(c.state), c.observations, c.current);
-    const std::uint32_t applied =
+    const g::Bits applied =
         g::kLookahead ? g::apply_lookahead(r, c.observations) : r.controllers;
     const bool same = static_cast<std::uint32_t>(r.next) == c.next &&
                       r.controllers == c.controllers && r.free == c.free && r.edge == c.edge &&
                       static_cast<std::uint32_t>(r.status) == c.status && applied == c.applied;
     if (!same && ++failures <= 20) {
       std::printf(
-          "mismatch: state %u obs %u current %u: got next %u ctl %u status %u, want next %u ctl "
-          "%u status %u\n",
-          static_cast<unsigned>(c.state), static_cast<unsigned>(c.observations),
-          static_cast<unsigned>(c.current), static_cast<unsigned>(r.next),
-          static_cast<unsigned>(r.controllers), static_cast<unsigned>(r.status),
-          static_cast<unsigned>(c.next), static_cast<unsigned>(c.controllers),
+          "mismatch: state %u obs %llu current %llu: got next %u ctl %llu status %u, want next %u "
+          "ctl %llu status %u\n",
+          static_cast<unsigned>(c.state), static_cast<unsigned long long>(c.observations),
+          static_cast<unsigned long long>(c.current), static_cast<unsigned>(r.next),
+          static_cast<unsigned long long>(r.controllers), static_cast<unsigned>(r.status),
+          static_cast<unsigned>(c.next), static_cast<unsigned long long>(c.controllers),
           static_cast<unsigned>(c.status));
     }
   }
@@ -102,8 +108,8 @@ int run_selftest() {
     if ((s.found ? 1u : 0u) != i.found ||
         (s.found && static_cast<std::uint32_t>(s.state) != i.state)) {
       if (++failures <= 20) {
-        std::printf("initial-state mismatch for observations %u\n",
-                    static_cast<unsigned>(i.observations));
+        std::printf("initial-state mismatch for observations %llu\n",
+                    static_cast<unsigned long long>(i.observations));
       }
     }
   }
