@@ -57,16 +57,36 @@ void ensure_bdd_initialized() {
 }
 
 // Variables are taken from a process-wide counter so that several
-// dictionaries never share a BDD variable.
+// dictionaries never share a BDD variable.  The counter starts after the
+// reserved block of state variables: the block must be above every
+// proposition, and a proposition may be created before any game is solved
+// (ltlc compile parses the spec first), so the block cannot be allocated on
+// demand.  BuDDy could move variables up later (bdd_setvarorder), but that
+// rewrites every live node whenever the state pool grows and makes variable
+// numbers differ from levels, which nothing else in the library has to
+// consider; the fixed block costs 256 nodes (BuDDy's two literals per
+// variable) once.  The table grows by doubling, so that a process with many
+// propositions extends it a logarithmic number of times.
 namespace {
-int next_bdd_var = 0;
+int next_bdd_var = kStateVarBlock;
+
+void ensure_vars(int v) {
+  ensure_bdd_initialized();
+  if (v >= bdd_varnum()) bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum()));
+}
 
 int allocate_var() {
   int v = next_bdd_var++;
-  if (v >= bdd_varnum()) bdd_extvarnum(std::max(8, bdd_varnum()));
+  ensure_vars(v);
   return v;
 }
 }  // namespace
+
+int state_block_var(int i) {
+  if (i < 0 || i >= kStateVarBlock) throw std::out_of_range("state_block_var: outside the block");
+  ensure_vars(kStateVarBlock - 1);
+  return i;
+}
 
 PropDict::PropDict() { ensure_bdd_initialized(); }
 

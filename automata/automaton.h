@@ -46,6 +46,17 @@ const char* to_string(ApRole r);
 /// into exceptions of type BddError.  Called by PropDict's constructor.
 void ensure_bdd_initialized();
 
+/// BuDDy variables 0 .. kStateVarBlock-1, the top of the variable order, are
+/// reserved for the state bits of symbolic games (synthesis/gr1.cpp, Note
+/// [state variables]); every proposition's variable comes after them.
+/// BuDDy never reorders here, so a variable's number is its level, and a
+/// relation over state bits and propositions branches on the state first
+/// whichever was created first (docs/synthesis.md, "Game mode").
+inline constexpr int kStateVarBlock = 128;
+
+/// Variable `i` (0 <= i < kStateVarBlock) of the reserved block.
+int state_block_var(int i);
+
 class BddError : public std::exception {
  public:
   explicit BddError(std::string what) : what_(std::move(what)) {}

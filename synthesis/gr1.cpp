@@ -27,14 +27,29 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 // component (the guarantee, then each monitor) in its own bits, with one
 // variable for the current and one for the next value of every bit, next
 // right below current in the order (the usual interleaving for transition
-// relations).  The variables come from one process-wide pool and are
-// reused by every solve, so that thousands of games (the tests) do not grow
-// BuDDy's variable count without bound; a solve owns them while it runs.
+// relations).  The variables are reused by every solve, so that thousands
+// of games (the tests) do not grow BuDDy's variable count without bound; a
+// solve owns them while it runs.  They are the reserved block at the top of
+// BuDDy's order (automata::state_block_var), above every proposition: the
+// relation then branches on the source and target state first, and below
+// them only the guards of the edges between two states remain, at most a
+// few nodes per edge.  With the propositions on top instead it branches on
+// every letter first and repeats the state structure under each, which made
+// the relation of a 10^3-state arena 4.8 M nodes instead of 17 k and its
+// solve four orders of magnitude slower (docs/benchmarks.md, "The GR(1)
+// solver").  That was the order whenever the propositions existed before
+// the variables, as in every `ltlc compile`.  A game of more than
+// kStateVarBlock / 2 state bits takes the rest from a pool of ordinary
+// variables below the propositions: correct, only slower.
 struct VarPool {
-  std::shared_ptr<automata::PropDict> dict = std::make_shared<automata::PropDict>();
+  std::shared_ptr<automata::PropDict> dict;
   int var(std::size_t i) {
-    while (dict->size() <= i) dict->intern("ltlc.state." + std::to_string(dict->size()));
-    return dict->var(i);
+    if (i < static_cast<std::size_t>(automata::kStateVarBlock))
+      return automata::state_block_var(static_cast<int>(i));
+    if (!dict) dict = std::make_shared<automata::PropDict>();
+    const std::size_t k = i - automata::kStateVarBlock;
+    while (dict->size() <= k) dict->intern("ltlc.state." + std::to_string(dict->size()));
+    return dict->var(k);
   }
 };
 

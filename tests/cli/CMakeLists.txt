@@ -7,11 +7,12 @@ add_dependencies(cli_tests ltlc)
 # valgrind memcheck on the end-to-end run of the paper's example (the whole
 # pipeline: compile, simulate, check), in builds without sanitizers.
 # --errors-for-leak-kinds: definite and indirect leaks fail, as does any
-# invalid read/write or use of uninitialised memory.
+# invalid read/write or use of uninitialised memory, except the one read of
+# BuDDy's operation cache described in buddy.supp.
 find_program(LTLC_VALGRIND valgrind)
 if(LTLC_VALGRIND AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_test(NAME valgrind/run_paper
-           COMMAND sh -c "rm -rf \"$1\" && exec \"$2\" --quiet --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --track-origins=yes \"$3\" run -q \"$4\" -o \"$1\""
+           COMMAND sh -c "rm -rf \"$1\" && exec \"$2\" --quiet --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --track-origins=yes --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/buddy.supp \"$3\" run -q \"$4\" -o \"$1\""
                    sh ${CMAKE_CURRENT_BINARY_DIR}/valgrind-run ${LTLC_VALGRIND} $<TARGET_FILE:ltlc>
                    ${PROJECT_SOURCE_DIR}/specs/loizou2004.ltlc)
   set_tests_properties(valgrind/run_paper PROPERTIES LABELS "e2e;valgrind" TIMEOUT 900)

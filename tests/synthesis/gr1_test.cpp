@@ -644,3 +644,108 @@ TEST(Gr1, ExplicitSafetyGameEqualsSymbolic) {
 
 }  // namespace
 }  // namespace ltlc::synthesis
+
+namespace ltlc::synthesis {
+namespace {
+
+// A random arena as synthesis_bench generates them: n states, 8 observations,
+// 8 controllers and the global predicate, three edges per state (two split
+// on an observation, one free of observations), random successors, one
+// acceptance set on a quarter of the edges.  The propositions are interned in
+// a fresh PropDict, so they are created (in BuDDy) when this is called.
+automata::Automaton random_arena(std::size_t n, std::uint32_t seed) {
+  auto d = std::make_shared<automata::PropDict>();
+  automata::Automaton a(d);
+  static int counter = 0;
+  const std::string tag = "arena" + std::to_string(counter++) + "_";
+  a.add_ap(d->intern(tag + "g", automata::ApRole::Global));
+  std::vector<bdd> obs, ctl;
+  for (int i = 0; i < 8; ++i) {
+    a.add_ap(d->intern(tag + "o" + std::to_string(i), automata::ApRole::Observation));
+    a.add_ap(d->intern(tag + "c" + std::to_string(i), automata::ApRole::Controller));
+    obs.push_back(d->literal(tag + "o" + std::to_string(i)));
+    ctl.push_back(d->literal(tag + "c" + std::to_string(i)));
+  }
+  std::mt19937 rng(seed);
+  auto r = [&](unsigned m) { return static_cast<unsigned>(rng() % m); };
+  std::vector<bdd> cubes;
+  for (int k = 0; k < 64; ++k) {
+    bdd c = d->literal(tag + "g") & ctl[r(8)];
+    if (r(2)) c &= !ctl[r(8)];
+    cubes.push_back(c);
+  }
+  a.new_states(n);
+  a.set_initial(0);
+  a.set_num_acc_sets(1);
+  const auto un = static_cast<unsigned>(n);
+  for (unsigned s = 0; s < un; ++s) {
+    bdd o = obs[r(8)];
+    a.new_edge(s, r(un), o & cubes[r(64)], r(4) == 0 ? 1u : 0u);
+    a.new_edge(s, r(un), (!o) & cubes[r(64)], r(4) == 0 ? 1u : 0u);
+    a.new_edge(s, (s + 1) % un, cubes[r(64)], r(4) == 0 ? 1u : 0u);
+  }
+  return a;
+}
+
+// A bound on the BDD of the arena's transition relation when the state bits
+// (current and next interleaved, B of each) branch before every proposition:
+// at the levels of bit k there are at most as many distinct subfunctions as
+// edges (each is fixed by the k-bit prefixes of an edge's source and
+// target), so the state levels hold at most 2·B·E nodes; below them, with
+// source and target fixed, the rest is the disjunction of the guards of the
+// edges between the two, with the global predicate true.  With the
+// propositions above the state bits instead, the relation branches on every
+// letter first and has millions of nodes at 10^3 states (docs/benchmarks.md,
+// "The GR(1) solver").
+std::size_t relation_bound(const automata::Automaton& a, unsigned bits) {
+  const bdd global = a.props().varset(automata::ApRole::Global);
+  std::map<std::pair<StateId, StateId>, bdd> between;
+  for (const automata::Edge& e : a.edges()) {
+    auto [it, fresh] = between.try_emplace({e.src, e.dst}, bddfalse);
+    (void)fresh;
+    it->second |= bdd_restrict(e.cond, global);
+  }
+  std::size_t guards = 0;
+  for (const auto& [key, g] : between) guards += static_cast<std::size_t>(bdd_nodecount(g));
+  return 2 * std::size_t{bits} * a.num_edges() + guards;
+}
+
+// The BDD variable order of the state bits does not depend on whether the
+// arena's propositions were created before or after the first solve of the
+// process (Note [state variables] in synthesis/gr1.cpp): the first arena's
+// propositions exist before its solve, the second's are created after two
+// solves, and both relations have the same size, within the hand bound.
+TEST(Gr1, TransitionRelationSizeDoesNotDependOnCreationOrder) {
+  constexpr std::size_t kStates = 128;
+  automata::Automaton first = random_arena(kStates, 12);
+  Gr1Stats s1;
+  const NonBlocking nb1 = solve_gr1(first, {}, {.extract = false}, &s1);
+  automata::Automaton second = random_arena(kStates, 12);
+  Gr1Stats s2;
+  const NonBlocking nb2 = solve_gr1(second, {}, {.extract = false}, &s2);
+  EXPECT_EQ(s1.state_bits, 7u);
+  EXPECT_EQ(s1.transition_nodes, s2.transition_nodes);
+  EXPECT_EQ(s1.winning_nodes, s2.winning_nodes);
+  EXPECT_EQ(s1.cpre_calls, s2.cpre_calls);
+  EXPECT_EQ(nb1.status, nb2.status);
+  EXPECT_LE(s1.transition_nodes, relation_bound(first, s1.state_bits));
+  EXPECT_LE(s2.transition_nodes, relation_bound(second, s2.state_bits));
+  // With a liveness assumption monitor (G F o0: one state, no state bits).
+  automata::Automaton third = random_arena(kStates, 12);
+  automata::Automaton gf(third.dict());
+  const std::size_t o0 = third.aps()[1];  // g, o0, c0, ...
+  gf.add_ap(o0);
+  gf.new_states(1);
+  gf.set_initial(0);
+  gf.set_num_acc_sets(1);
+  gf.new_edge(0, 0, third.props().literal(o0), 1u);
+  gf.new_edge(0, 0, !third.props().literal(o0), 0u);
+  const automata::Automaton* mons[] = {&gf};
+  Gr1Stats s3;
+  solve_gr1(third, mons, {.extract = false}, &s3);
+  EXPECT_EQ(s3.transition_nodes, s1.transition_nodes);
+  EXPECT_EQ(s3.assumption_justice, 1u);
+}
+
+}  // namespace
+}  // namespace ltlc::synthesis
