@@ -385,7 +385,16 @@ class Product {
   }
 
   // The edges of `tuple` whose monitor targets are alive (legal letters).
-  std::vector<ProductEdge> edges(const std::vector<StateId>& tuple) const {
+  // Note [merged monitor edges]: only the environment justice conditions in
+  // `justice_mask` are told apart; monitor edges with the same target and
+  // the same marks within the mask are taken as one edge (their guards
+  // joined).  Told apart in full, k one-state monitors `G F o_i` split every
+  // edge into 2^k (one per combination of o_i / !o_i), and a phase chain of
+  // n phases had 2^(n-1) product edges per state; the strategy of a state
+  // reads one justice condition (its rank's i), so it asks for that one only
+  // and gets at most twice the guarantee's edges per state from such monitors.
+  std::vector<ProductEdge> edges(const std::vector<StateId>& tuple,
+                                 std::uint64_t justice_mask = ~std::uint64_t{0}) const {
     std::vector<ProductEdge> out;
     const Component& g = game_.component(0);
     for (EdgeId e : g.aut->out(tuple[0])) {
@@ -397,7 +406,7 @@ class Product {
       pe.raw = g.aut->edge(e).cond;
       pe.gmarks = g.aut->edge(e).acc;
       pe.guarantee_edge = e;
-      extend(tuple, 1, pe, out);
+      extend(tuple, 1, pe, justice_mask, out);
     }
     return out;
   }
@@ -410,7 +419,7 @@ class Product {
     pe.guard = bddtrue;
     pe.raw = bddtrue;
     std::vector<ProductEdge> out;
-    extend(tuple, 1, pe, out);
+    extend(tuple, 1, pe, 0, out);
     bdd r = bddfalse;
     for (const ProductEdge& x : out) r |= x.guard;
     return bdd_exist(r, sig.controller_vars);
@@ -418,23 +427,46 @@ class Product {
 
  private:
   void extend(const std::vector<StateId>& tuple, std::size_t k, ProductEdge& pe,
-              std::vector<ProductEdge>& out) const {
+              std::uint64_t justice_mask, std::vector<ProductEdge>& out) const {
     if (k == tuple.size()) {
       if (game_.assumptions_alive(pe.dst)) out.push_back(pe);
       return;
     }
     const Component& c = game_.component(k);
+    // Note [merged monitor edges]: groups by (target, marks in the mask), in
+    // the order of their first edge.
+    struct Group {
+      StateId dst;
+      std::uint64_t marks;
+      bdd guard, raw;
+    };
+    std::vector<Group> groups;
     for (EdgeId e : c.aut->out(tuple[k])) {
-      bdd g = pe.guard & c.guard[e];
+      if (c.guard[e] == bddfalse) continue;
+      const Edge& ed = c.aut->edge(e);
+      std::uint64_t marks = 0;
+      for (unsigned l = 0; l < c.aut->num_acc_sets(); ++l)
+        if ((ed.acc >> l) & 1u) marks |= std::uint64_t{1} << (first_justice_[k - 1] + l);
+      marks &= justice_mask;
+      auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& gr) {
+        return gr.dst == ed.dst && gr.marks == marks;
+      });
+      if (it == groups.end()) {
+        groups.push_back({ed.dst, marks, c.guard[e], ed.cond});
+      } else {
+        it->guard |= c.guard[e];
+        it->raw |= ed.cond;
+      }
+    }
+    for (const Group& gr : groups) {
+      bdd g = pe.guard & gr.guard;
       if (g == bddfalse) continue;
       ProductEdge next = pe;
       next.guard = g;
-      next.raw = pe.raw & c.aut->edge(e).cond;
-      next.dst[k] = c.aut->edge(e).dst;
-      const AccMarks acc = c.aut->edge(e).acc;
-      for (unsigned l = 0; l < c.aut->num_acc_sets(); ++l)
-        if ((acc >> l) & 1u) next.emarks |= std::uint64_t{1} << (first_justice_[k - 1] + l);
-      extend(tuple, k + 1, next, out);
+      next.raw = pe.raw & gr.raw;
+      next.dst[k] = gr.dst;
+      next.emarks |= gr.marks;
+      extend(tuple, k + 1, next, justice_mask, out);
     }
   }
 
@@ -705,7 +737,9 @@ NonBlocking solve_gr1(const Automaton& guarantee, std::span<const Automaton* con
     if (srank.size() <= s) srank.resize(s + 1, kNone);
     srank[s] = r;
     const std::size_t ri = r % m;
-    for (const ProductEdge& e : prod.edges(tuple)) {
+    const std::uint64_t reads_justice =
+        game.num_assumption_justice() == 0 || r == kNone ? 0 : std::uint64_t{1} << ri;
+    for (const ProductEdge& e : prod.edges(tuple, reads_justice)) {
       if (!game.winning(e.dst)) continue;
       auto [j2, accepting] = advance(j, e.gmarks, ng);
       StateId d = visit(e.dst, j2);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <functional>
 #include <map>
 #include <random>
@@ -745,6 +746,66 @@ TEST(Gr1, TransitionRelationSizeDoesNotDependOnCreationOrder) {
   solve_gr1(third, mons, {.extract = false}, &s3);
   EXPECT_EQ(s3.transition_nodes, s1.transition_nodes);
   EXPECT_EQ(s3.assumption_justice, 1u);
+}
+
+}  // namespace
+}  // namespace ltlc::synthesis
+
+namespace ltlc::synthesis {
+namespace {
+
+// The U phase chain (bench/chain_spec.py N --op U): state i keeps c_i or moves
+// on under o_i, with one monitor `G F o_i` per phase.  Note [merged monitor
+// edges] in synthesis/gr1.cpp: the kept automaton has at most twice the
+// task's edges (it had 2^(n-1) per task edge when every combination of the
+// monitors' o_i / !o_i edges was a product edge of its own), and Δ reads at
+// most the two observations of a state's own edges.
+TEST(Gr1, MonitorEdgesAreJoinedPerJusticeCondition) {
+  constexpr unsigned n = 14;
+  auto d = std::make_shared<automata::PropDict>();
+  automata::Automaton task(d);
+  task.add_ap(d->intern("uchain_g", automata::ApRole::Global));
+  std::vector<bdd> o, c;
+  for (unsigned i = 0; i < n; ++i) {
+    const std::string ci = "uchain_c" + std::to_string(i), oi = "uchain_o" + std::to_string(i);
+    task.add_ap(d->intern(ci, automata::ApRole::Controller));
+    c.push_back(d->literal(ci));
+    if (i + 1 < n) {
+      task.add_ap(d->intern(oi, automata::ApRole::Observation));
+      o.push_back(d->literal(oi));
+    }
+  }
+  const bdd g = d->literal("uchain_g");
+  task.new_states(n);
+  task.set_initial(0);
+  task.set_num_acc_sets(1);
+  for (unsigned i = 0; i + 1 < n; ++i) {
+    task.new_edge(i, i, g & c[i], 0u);
+    task.new_edge(i, i + 1, g & o[i], 1u);
+  }
+  task.new_edge(n - 1, n - 1, g & c[n - 1], 1u);
+  std::vector<automata::Automaton> mons;
+  for (unsigned i = 0; i + 1 < n; ++i) {
+    automata::Automaton m(d);
+    m.add_ap(*d->find("uchain_o" + std::to_string(i)));
+    m.new_states(1);
+    m.set_initial(0);
+    m.set_num_acc_sets(1);
+    m.new_edge(0, 0, o[i], 1u);
+    m.new_edge(0, 0, !o[i], 0u);
+    mons.push_back(std::move(m));
+  }
+  std::vector<const automata::Automaton*> ptrs;
+  for (const automata::Automaton& m : mons) ptrs.push_back(&m);
+  const NonBlocking nb = solve_gr1(task, ptrs);
+  ASSERT_EQ(nb.status, Realizability::Realizable);
+  EXPECT_EQ(nb.automaton.num_states(), n);
+  EXPECT_LE(nb.automaton.num_edges(), 2 * task.num_edges());
+  // Without the assumptions the environment never moves on: must refine.
+  EXPECT_EQ(solve_gr1(task, {}).status, Realizability::MustRefine);
+  const DeltaTable t = build_delta(nb);
+  for (StateId s = 0; s < t.num_states(); ++s)
+    EXPECT_LE(std::popcount(t.rows[s].reads), 2) << "state " << s;
 }
 
 }  // namespace
