@@ -110,7 +110,7 @@ LTLC_DIAGNOSTIC(outside_workspace, "outside-workspace", Error, "docs/cli.md#spec
 LTLC_DIAGNOSTIC(robots_overlap, "robots-overlap", Error, "docs/cli.md#spec-semantics", Golden,
                 "two robots overlap at their starts or at their goals")
 LTLC_DIAGNOSTIC(invalid_radius, "invalid-radius", Error, "docs/cli.md#spec-semantics", Golden,
-                "a robot, obstacle or workspace radius that is not positive")
+                "a robot, obstacle, region or workspace radius that is not positive")
 LTLC_DIAGNOSTIC(assume_global, "assume-global", Error, "docs/cli.md#spec-semantics", Golden,
                 "an assumption about the global predicate, which always holds")
 LTLC_DIAGNOSTIC(invalid_parameter, "invalid-parameter", Error, "docs/cli.md#spec-semantics",
@@ -118,7 +118,7 @@ LTLC_DIAGNOSTIC(invalid_parameter, "invalid-parameter", Error, "docs/cli.md#spec
 LTLC_DIAGNOSTIC(invalid_workspace, "invalid-workspace", Error, "docs/cli.md#spec-semantics",
                 Golden, "a rectangle workspace with x1 <= x0 or y1 <= y0")
 LTLC_DIAGNOSTIC(duplicate_name, "duplicate-name", Error, "docs/cli.md#spec-semantics", Golden,
-                "two obstacles or regions with one name")
+                "two obstacles or regions with one name, or a region named like a robot")
 LTLC_DIAGNOSTIC(obstacle_outside_workspace, "obstacle-outside-workspace", Error,
                 "docs/cli.md#spec-semantics", Golden,
                 "an obstacle that is not strictly inside the workspace")
@@ -128,6 +128,18 @@ LTLC_DIAGNOSTIC(robot_in_obstacle, "robot-in-obstacle", Error, "docs/cli.md#spec
                 Golden, "a robot's start or goal overlaps an obstacle")
 LTLC_DIAGNOSTIC(narrow_passage, "narrow-passage", Warning, "docs/cli.md#spec-semantics", Golden,
                 "a gap between obstacles, or an obstacle and the boundary, narrower than a robot")
+LTLC_DIAGNOSTIC(unknown_region, "unknown-region", Error, "docs/cli.md#spec-semantics", Golden,
+                "in(R, NAME), dist(R, NAME) or centre_x(NAME) naming no region")
+LTLC_DIAGNOSTIC(region_too_few_vertices, "region-too-few-vertices", Error,
+                "docs/cli.md#spec-semantics", Golden, "a polygon region with fewer than 3 vertices")
+LTLC_DIAGNOSTIC(region_zero_area, "region-zero-area", Error, "docs/cli.md#spec-semantics", Golden,
+                "a polygon region whose vertices are collinear")
+LTLC_DIAGNOSTIC(region_self_intersecting, "region-self-intersecting", Error,
+                "docs/cli.md#spec-semantics", Golden,
+                "a polygon region whose edges cross or touch, or with a repeated vertex")
+LTLC_DIAGNOSTIC(region_outside_workspace, "region-outside-workspace", Error,
+                "docs/cli.md#spec-semantics", Golden,
+                "a region not contained in the workspace")
 
 // ---- docs/cli.md, "Input and command line"
 LTLC_DIAGNOSTIC(json_syntax, "json-syntax", Error, "docs/cli.md#input-and-command-line", Golden,

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace ltlc::spec {
 
@@ -80,6 +82,70 @@ double Workspace::clearance(Point p) const {
 Point Workspace::middle() const {
   if (shape == WorkspaceShape::Disk) return center;
   return {0.5 * (lower.x + upper.x), 0.5 * (lower.y + upper.y)};
+}
+
+const Region* Spec::find_region(std::string_view n) const {
+  for (const Region& r : regions) {
+    if (r.name == n) return &r;
+  }
+  return nullptr;
+}
+
+// The polygon's signed distance: the distance to the nearest edge, negated inside; inside
+// by the even-odd rule with a horizontal ray (for a simple polygon the same as a non-zero
+// winding number).  runtime/ltlc_runtime.h (region_signed_distance) computes the same for
+// the generated code and the closed loop.
+double Region::signed_distance(Point p) const {
+  if (shape == RegionShape::Disk) return std::hypot(p.x - center.x, p.y - center.y) - radius;
+  const std::size_t n = vertices.size();
+  if (n == 0) return std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity();
+  bool inside = false;
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Point a = vertices[j], b = vertices[i];
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double len2 = ex * ex + ey * ey;
+    double t = len2 > 0 ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    best = std::min(best, std::hypot(p.x - (a.x + t * ex), p.y - (a.y + t * ey)));
+    if ((a.y > p.y) != (b.y > p.y)) {
+      const double cross = a.x + (p.y - a.y) * ex / ey;
+      if (p.x < cross) inside = !inside;
+    }
+  }
+  return inside ? -best : best;
+}
+
+double Region::area() const {
+  if (shape == RegionShape::Disk) return std::numbers::pi * radius * radius;
+  double a = 0;
+  for (std::size_t i = 0, n = vertices.size(); i < n; ++i) {
+    const Point p = vertices[i], q = vertices[(i + 1) % n];
+    a += p.x * q.y - q.x * p.y;
+  }
+  return a / 2;
+}
+
+Point Region::centre() const {
+  if (shape == RegionShape::Disk || vertices.empty()) return center;
+  // Centroid of the area, relative to the first vertex (fewer cancellations far from
+  // the origin); a degenerate polygon (zero area) falls back to the vertex mean.
+  const Point o = vertices[0];
+  double a = 0, cx = 0, cy = 0;
+  for (std::size_t i = 0, n = vertices.size(); i < n; ++i) {
+    const double px = vertices[i].x - o.x, py = vertices[i].y - o.y;
+    const double qx = vertices[(i + 1) % n].x - o.x, qy = vertices[(i + 1) % n].y - o.y;
+    const double w = px * qy - qx * py;
+    a += w;
+    cx += (px + qx) * w;
+    cy += (py + qy) * w;
+  }
+  if (a == 0) {
+    double mx = 0, my = 0;
+    for (const Point& v : vertices) mx += v.x, my += v.y;
+    return {mx / static_cast<double>(vertices.size()), my / static_cast<double>(vertices.size())};
+  }
+  return {o.x + cx / (3 * a), o.y + cy / (3 * a)};
 }
 
 const Robot* Spec::find_robot(std::string_view n) const {
@@ -244,6 +310,11 @@ double evaluate(const Variable& v, std::span<const double> x, std::span<const do
       std::size_t i = 2 * v.coordinate.robot.index;
       return std::hypot(coord(x, i) - v.point.x, coord(x, i + 1) - v.point.y);
     }
+    case Variable::Kind::RegionDistance: {
+      if (!v.region) throw InvalidArgument("evaluate: dist to an unresolved region '" + v.other.name + "'");
+      std::size_t i = 2 * v.coordinate.robot.index;
+      return v.region->signed_distance({coord(x, i), coord(x, i + 1)});
+    }
     case Variable::Kind::Timer:
       if (v.controller_index >= timers.size()) {
         throw InvalidArgument("evaluate: no timer value for controller '" + v.controller + "'");
@@ -335,6 +406,7 @@ std::string to_string(const Variable& v) {
     case Variable::Kind::Coordinate:
       return coordinate_string(v.coordinate);
     case Variable::Kind::RobotDistance:
+    case Variable::Kind::RegionDistance:
       return "dist(" + v.coordinate.robot.name + ", " + v.other.name + ")";
     case Variable::Kind::PointDistance:
       return "dist(" + v.coordinate.robot.name + ", (" + format_number(v.point.x) + ", " +
@@ -346,6 +418,10 @@ std::string to_string(const Variable& v) {
 }
 
 std::string to_string(const Constraint& c) {
+  if (c.membership && c.terms.size() == 1) {
+    const Variable& v = c.terms[0].variable;
+    return "in(" + v.coordinate.robot.name + ", " + v.other.name + ")";
+  }
   // Print as "terms OP -constant" to read like the source (x(R1) - x(R4) >= 0.3).
   std::string lhs =
       linear_string(c.terms, 0.0, [](const Constraint::Term& t) { return to_string(t.variable); });
@@ -380,7 +456,21 @@ std::string to_string(const ObserverExpr& e) {
 std::string to_string(const Equation& e) {
   std::string lhs = linear_string(
       e.terms, 0.0, [](const Equation::Term& t) { return coordinate_string(t.coordinate); });
-  return lhs + " = " + format_number(e.constant == 0 ? 0.0 : -e.constant);
+  // The region centres go to the right-hand side, with the constant: x(R1) = centre_x(a).
+  std::string rhs;
+  for (const Equation::Centre& c : e.centres) {
+    const double k = -c.coefficient;
+    if (rhs.empty()) {
+      if (k < 0) rhs += "-";
+    } else {
+      rhs += k < 0 ? " - " : " + ";
+    }
+    if (std::fabs(k) != 1) rhs += format_number(std::fabs(k)) + " ";
+    rhs += std::string(c.axis == Axis::X ? "centre_x(" : "centre_y(") + c.region + ")";
+  }
+  if (rhs.empty()) return lhs + " = " + format_number(e.constant == 0 ? 0.0 : -e.constant);
+  if (e.constant != 0) rhs += (e.constant > 0 ? " - " : " + ") + format_number(std::fabs(e.constant));
+  return lhs + " = " + rhs;
 }
 
 }  // namespace ltlc::spec

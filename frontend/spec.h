@@ -83,6 +83,39 @@ struct Obstacle {
   SourceRange radius_range;  ///< the radius value
 };
 
+/// The shape of a region (docs/spec-language.md, "Regions").
+enum class RegionShape : std::uint8_t {
+  Disk,     ///< centre and radius
+  Polygon,  ///< a simple polygon: its vertices in order (either orientation)
+};
+
+/// A named region of the plane that observers test robots against (`in(R, NAME)`,
+/// `dist(R, NAME)`) and control laws may target (`centre_x(NAME)`, `centre_y(NAME)`).
+/// Regions are closed sets: their boundary belongs to them.  Unlike obstacles they do
+/// not enter the navigation function; robots drive through them freely.
+struct Region {
+  std::string name;
+  RegionShape shape = RegionShape::Disk;
+  Point center;                 ///< Disk
+  double radius = 0;            ///< Disk
+  std::vector<Point> vertices;  ///< Polygon, at least 3, no edge crossing another
+  SourceRange range;            ///< the name
+  SourceRange center_range;     ///< Disk: the centre point
+  SourceRange radius_range;     ///< Disk: the radius value
+  SourceRange shape_range;      ///< the shape keyword ('disk' or 'polygon')
+  std::vector<SourceRange> vertex_ranges;  ///< Polygon: each vertex as written (may be empty)
+
+  /// Signed Euclidean distance from p to the region's boundary: negative inside,
+  /// zero on the boundary, positive outside (docs/spec-language.md, "Regions").
+  double signed_distance(Point p) const;
+  /// p is in the closed region: signed_distance(p) <= 0.
+  bool contains(Point p) const { return signed_distance(p) <= 0; }
+  /// The disk's centre or the polygon's centroid (the centre of its area).
+  Point centre() const;
+  /// The polygon's signed area (positive counter-clockwise); π r² for a disk.
+  double area() const;
+};
+
 /// A disk-shaped robot R_i = {q : |q - x_i| <= r_i} (paper Sec. IV).
 struct Robot {
   std::string name;
@@ -179,7 +212,16 @@ struct Equation {
     CoordinateRef coordinate;
   };
   std::vector<Term> terms;  ///< in source order, may repeat a coordinate
-  double constant = 0;
+  double constant = 0;      ///< the numbers as written (without region centres)
+  /// `c·centre_x(NAME)` / `c·centre_y(NAME)` terms: constants taken from a region's centre
+  /// (Region::centre()), added to `constant` by check_spec() in ControllerLaw::rows_b.
+  struct Centre {
+    double coefficient = 0;
+    std::string region;
+    Axis axis = Axis::X;
+    SourceRange range;
+  };
+  std::vector<Centre> centres;
   std::size_t driven = 0;  ///< index into `terms` of the driven coordinate (the first one)
   SourceRange range;
 };
@@ -237,10 +279,19 @@ struct Variable {
     RobotDistance,  ///< dist(R, S) = |x_R - x_S| (centres)
     PointDistance,  ///< dist(R, (px, py)) = |x_R - p|
     Timer,          ///< timer(c): total time controller c has been active (ẋ_virt = 1 while on)
+    /// dist(R, NAME) for a region NAME: the signed distance from x_R to the region's
+    /// boundary, negative inside (Region::signed_distance).
+    RegionDistance,
   };
   Kind kind = Kind::Coordinate;
   CoordinateRef coordinate;  ///< Coordinate; its robot is also the first robot of a distance
-  RobotRef other;            ///< RobotDistance: the second robot
+  /// RobotDistance: the second robot.  RegionDistance: the region (`index` into
+  /// Spec::regions).  The parsers read `dist(R, NAME)` as a robot distance; check_spec()
+  /// turns it into a region distance when NAME is a region.
+  RobotRef other;
+  /// RegionDistance: the region's geometry, copied by check_spec() so that evaluate()
+  /// needs no Spec.
+  std::shared_ptr<const Region> region;
   Point point;               ///< PointDistance
   std::string controller;    ///< Timer: the controller predicate
   std::size_t controller_index = 0;  ///< Timer: index into Spec::controllers (check_spec)
@@ -260,6 +311,9 @@ struct Constraint {
   std::vector<Term> terms;
   double constant = 0;
   Comparison op = Comparison::GreaterEqual;
+  /// Written `in(R, NAME)`: the one term is dist(R, NAME), op <= and constant 0 (the
+  /// region is closed).  Printed back in that form.
+  bool membership = false;
   SourceRange range;
 };
 
@@ -315,6 +369,7 @@ struct Spec {
   std::string name;
   Workspace workspace;
   std::vector<Obstacle> obstacles;    ///< in declaration order
+  std::vector<Region> regions;        ///< in declaration order
   std::vector<Robot> robots;          ///< in declaration order = stacked-state order
   std::vector<Predicate> predicates;  ///< in declaration order
   GlobalController global;
@@ -333,6 +388,7 @@ struct Spec {
   /// Dimension of the stacked state, 2m.
   std::size_t dimension() const { return 2 * robots.size(); }
   const Robot* find_robot(std::string_view name) const;
+  const Region* find_region(std::string_view name) const;
   std::optional<std::size_t> robot_index(std::string_view name) const;
   const Predicate* find_predicate(std::string_view name) const;
   std::optional<Role> role_of(std::string_view name) const;

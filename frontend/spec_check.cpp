@@ -1,7 +1,10 @@
 #include "frontend/spec_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <optional>
 #include <set>
 
 #include "frontend/diagnostic_codes.h"
@@ -27,6 +30,8 @@ class Checker {
   Checker(Spec& spec, Diagnostics& diags, const SpecParseOptions& opt)
       : spec_(spec), diags_(diags), opt_(opt) {
     for (std::size_t i = 0; i < spec_.robots.size(); ++i) robots_.emplace(spec_.robots[i].name, i);
+    for (std::size_t i = 0; i < spec_.regions.size(); ++i)
+      regions_.emplace(spec_.regions[i].name, i);
     for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
       predicates_.emplace(spec_.predicates[i].name, i);
     }
@@ -40,6 +45,7 @@ class Checker {
     check_workspace();
     check_robots();
     check_obstacles();
+    check_regions();
     check_predicates();
     check_global();
     check_controllers();
@@ -92,6 +98,19 @@ class Checker {
       finite(o.center.y, c, "the centre of obstacle '" + o.name + "'");
       finite(o.radius, pick(o.radius_range, o.range), "the radius of obstacle '" + o.name + "'");
     }
+    for (const Region& g : spec_.regions) {
+      if (g.shape == RegionShape::Disk) {
+        const SourceRange c = pick(g.center_range, g.range);
+        finite(g.center.x, c, "the centre of region '" + g.name + "'");
+        finite(g.center.y, c, "the centre of region '" + g.name + "'");
+        finite(g.radius, pick(g.radius_range, g.range), "the radius of region '" + g.name + "'");
+      }
+      for (std::size_t k = 0; k < g.vertices.size(); ++k) {
+        const SourceRange at = k < g.vertex_ranges.size() ? g.vertex_ranges[k] : g.range;
+        finite(g.vertices[k].x, at, "vertex " + std::to_string(k + 1) + " of region '" + g.name + "'");
+        finite(g.vertices[k].y, at, "vertex " + std::to_string(k + 1) + " of region '" + g.name + "'");
+      }
+    }
     for (const Robot& r : spec_.robots) {
       finite(r.radius, pick(r.radius_range, r.range), "the radius of robot '" + r.name + "'");
       finite(r.start.x, pick(r.start_range, r.range), "the start of robot '" + r.name + "'");
@@ -108,6 +127,9 @@ class Checker {
         finite(e.constant, pick(e.range, c.range), "a constant of an equation");
         for (const Equation::Term& t : e.terms) {
           finite(t.coefficient, pick(e.range, c.range), "a coefficient of an equation");
+        }
+        for (const Equation::Centre& t : e.centres) {
+          finite(t.coefficient, pick(t.range, c.range), "a coefficient of an equation");
         }
       }
     }
@@ -246,6 +268,190 @@ class Checker {
         return;
       }
     }
+  }
+
+
+  // ---- regions (docs/spec-language.md, "Regions") ----
+  static bool finite_point(Point p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+  SourceRange vertex_range(const Region& g, std::size_t k) const {
+    return k < g.vertex_ranges.size() ? pick(g.vertex_ranges[k], g.range) : g.range;
+  }
+
+  // Orientation of (a, b, c): > 0 counter-clockwise, < 0 clockwise, 0 collinear.
+  static double orient(Point a, Point b, Point c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  }
+  // c on the segment [a, b], given that the three are collinear.
+  static bool within(Point a, Point b, Point c) {
+    return std::min(a.x, b.x) <= c.x && c.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= c.y &&
+           c.y <= std::max(a.y, b.y);
+  }
+  // The closed segments [a, b] and [c, d] share a point.
+  static bool segments_meet(Point a, Point b, Point c, Point d) {
+    const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a),
+                 o4 = orient(c, d, b);
+    if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+      return true;
+    return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) ||
+           (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
+  }
+
+  // The first pair of edges (i, j), i < j, of a polygon that makes it non-simple: a
+  // repeated vertex (a zero-length edge), adjacent edges folding back on each other, or
+  // non-adjacent edges that meet.  Edges are swept in order of their left end so that
+  // only pairs whose x extents overlap are compared; the sweep stops at the first hit.
+  static std::optional<std::pair<std::size_t, std::size_t>> self_intersection(
+      const std::vector<Point>& v) {
+    const std::size_t n = v.size();
+    auto a = [&](std::size_t e) { return v[e]; };
+    auto b = [&](std::size_t e) { return v[(e + 1) % n]; };
+    for (std::size_t e = 0; e < n; ++e) {
+      if (a(e) == b(e)) return std::pair{e, (e + 1) % n};
+      // Edge e ends where edge e+1 starts: they overlap beyond it iff collinear and the
+      // second turns back (its far end lies on the first's side of the shared vertex).
+      const std::size_t f = (e + 1) % n;
+      const Point p = a(e), q = b(e), r = b(f);
+      if (orient(p, q, r) == 0 && (p.x - q.x) * (r.x - q.x) + (p.y - q.y) * (r.y - q.y) > 0)
+        return std::pair{std::min(e, f), std::max(e, f)};
+    }
+    std::vector<std::size_t> order(n);
+    for (std::size_t e = 0; e < n; ++e) order[e] = e;
+    auto lo = [&](std::size_t e) { return std::min(a(e).x, b(e).x); };
+    auto hi = [&](std::size_t e) { return std::max(a(e).x, b(e).x); };
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return lo(x) < lo(y) || (lo(x) == lo(y) && x < y);
+    });
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t e = order[i];
+      for (std::size_t k = i + 1; k < n && lo(order[k]) <= hi(e); ++k) {
+        const std::size_t f = order[k];
+        const bool adjacent = (e + 1) % n == f || (f + 1) % n == e;
+        if (adjacent) continue;  // share a vertex; folding back is handled above
+        if (segments_meet(a(e), b(e), a(f), b(f))) return std::pair{std::min(e, f), std::max(e, f)};
+      }
+    }
+    return std::nullopt;
+  }
+
+  void check_regions() {
+    std::map<std::string, std::size_t> names;
+    const bool ws_ok = workspace_usable();
+    const Workspace& w = spec_.workspace;
+    // Touching the boundary is allowed; rounding in the clearance is not a violation.
+    const double size = w.shape == WorkspaceShape::Rectangle
+                            ? std::max(w.upper.x - w.lower.x, w.upper.y - w.lower.y)
+                            : w.radius;
+    const double slack = 1e-9 * (std::isfinite(size) ? std::fabs(size) : 0.0);
+    for (std::size_t i = 0; i < spec_.regions.size(); ++i) {
+      const Region& g = spec_.regions[i];
+      if (auto [it, fresh] = names.emplace(g.name, i); !fresh) {
+        error(diag::duplicate_name, g.range, "region '" + g.name + "' is declared twice")
+            .notes.push_back({spec_.regions[it->second].range, "first declared here"});
+      } else if (auto r = robots_.find(g.name); r != robots_.end()) {
+        error(diag::duplicate_name, g.range,
+              "region '" + g.name + "' has the name of a robot: dist(R, " + g.name +
+                  ") would be ambiguous")
+            .notes.push_back({spec_.robots[r->second].range, "the robot is declared here"});
+      }
+      if (g.shape == RegionShape::Disk) {
+        if (std::isfinite(g.radius) && !(g.radius > 0)) {
+          error(diag::invalid_radius, pick(g.radius_range, g.range),
+                "region '" + g.name + "' has radius " + num(g.radius) +
+                    "; expected a positive number");
+          continue;
+        }
+        if (!ws_ok || !finite_point(g.center) || !std::isfinite(g.radius)) continue;
+        const double c = w.clearance(g.center);
+        if (c - g.radius < -slack) {
+          error(diag::region_outside_workspace, pick(g.center_range, g.range),
+                "region '" + g.name + "' is not inside the workspace: the distance from its " +
+                    "centre to the boundary is " + derived(c, g.radius) +
+                    ", less than its radius " + num(g.radius))
+              .notes.push_back({workspace_size_range(), "the workspace is declared here"});
+        }
+        continue;
+      }
+      const std::vector<Point>& v = g.vertices;
+      if (v.size() < 3) {
+        error(diag::region_too_few_vertices, pick(g.shape_range, g.range),
+              "polygon region '" + g.name + "' has " + std::to_string(v.size()) + " vertex" +
+                  (v.size() == 1 ? "" : "es") + "; a polygon needs at least 3")
+            .notes.push_back({{}, "write them in order around the polygon: region " + g.name +
+                                      " polygon (0, 0) (1, 0) (0, 1)"});
+        continue;
+      }
+      bool finite_vertices = true;
+      for (const Point& p : v) finite_vertices = finite_vertices && finite_point(p);
+      if (!finite_vertices) continue;
+      double ext = 0;
+      for (const Point& p : v) {
+        ext = std::max({ext, std::fabs(p.x - v[0].x), std::fabs(p.y - v[0].y)});
+      }
+      const double area = g.area();
+      if (!(std::fabs(area) > 1e-12 * ext * ext)) {
+        error(diag::region_zero_area, pick(g.shape_range, g.range),
+              "polygon region '" + g.name + "' has zero area: its " + std::to_string(v.size()) +
+                  " vertices are on one line");
+        continue;
+      }
+      if (auto hit = self_intersection(v)) {
+        const auto [e, f] = *hit;
+        const std::size_t n = v.size();
+        auto edge = [&](std::size_t k) {
+          return "edge " + std::to_string(k + 1) + "-" + std::to_string((k + 1) % n + 1);
+        };
+        Diagnostic& d =
+            (v[e] == v[(e + 1) % n])
+                ? error(diag::region_self_intersecting, vertex_range(g, (e + 1) % n),
+                        "polygon region '" + g.name + "' repeats a vertex: vertices " +
+                            std::to_string(e + 1) + " and " + std::to_string((e + 1) % n + 1) +
+                            " are both (" + num(v[e].x) + ", " + num(v[e].y) + ")")
+                : error(diag::region_self_intersecting, vertex_range(g, e),
+                        "polygon region '" + g.name + "' is not simple: its " + edge(e) +
+                            " meets its " + edge(f) +
+                            " (vertices numbered in the order written)");
+        d.notes.push_back({vertex_range(g, f), "the other edge starts here"});
+        d.notes.push_back(
+            {{}, "a region polygon must be simple: its edges meet only at shared vertices"});
+        continue;
+      }
+      if (!ws_ok) continue;
+      // The workspace is convex (a disk or a rectangle): the polygon is inside iff its
+      // vertices are.
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        if (w.clearance(v[k]) >= -slack) continue;
+        error(diag::region_outside_workspace, vertex_range(g, k),
+              "region '" + g.name + "' is not inside the workspace: vertex " +
+                  std::to_string(k + 1) + " (" + num(v[k].x) + ", " + num(v[k].y) +
+                  ") is outside it")
+            .notes.push_back({workspace_size_range(), "the workspace is declared here"});
+        break;
+      }
+    }
+  }
+
+  // A region named in an observer or an equation; nullptr (reported) if there is none.
+  const Region* resolve_region(const std::string& name, const SourceRange& at,
+                               const std::string& what) {
+    if (auto it = regions_.find(name); it != regions_.end()) return &spec_.regions[it->second];
+    Diagnostic& d = error(diag::unknown_region, at, what + ": no region '" + name + "'");
+    std::vector<std::string> names;
+    for (const auto& [n, i] : regions_) names.push_back(n);
+    if (auto m = suggest(name, names)) {
+      d.notes.push_back({spec_.regions[regions_.at(*m)].range, "did you mean '" + *m + "'?"});
+    } else if (robots_.count(name)) {
+      d.notes.push_back({spec_.robots[robots_.at(name)].range, "'" + name + "' is a robot"});
+    } else if (names.empty()) {
+      d.notes.push_back({{}, "declare it: region " + name + " disk center (0, 0) radius 0.3"});
+    }
+    return nullptr;
+  }
+
+  void region_variable(Variable& v, const Region& g) {
+    v.kind = Variable::Kind::RegionDistance;
+    v.other.index = static_cast<std::size_t>(&g - spec_.regions.data());
+    v.region = std::make_shared<const Region>(g);
   }
 
   bool usable_number(double v) const { return std::isfinite(v); }
@@ -599,6 +805,9 @@ class Checker {
       for (Equation::Term& t : e.terms) {
         if (!resolve_robot(t.coordinate.robot, ("an equation of " + ctx).c_str())) eq_ok = false;
       }
+      for (const Equation::Centre& t : e.centres) {
+        if (!resolve_region(t.region, pick(t.range, e.range), "an equation of " + ctx)) eq_ok = false;
+      }
       if (!eq_ok || e.terms.empty()) {
         ok = false;
         continue;
@@ -639,7 +848,12 @@ class Checker {
       for (const Equation::Term& t : e.terms) {
         c.rows_a[base + t.coordinate.stacked_index()] += t.coefficient;
       }
-      c.rows_b.push_back(e.constant);
+      double b = e.constant;
+      for (const Equation::Centre& t : e.centres) {
+        const Point p = spec_.regions[regions_.at(t.region)].centre();
+        b += t.coefficient * (t.axis == Axis::X ? p.x : p.y);
+      }
+      c.rows_b.push_back(b);
     }
     diagonal_warnings(c);
   }
@@ -689,7 +903,37 @@ class Checker {
       case Variable::Kind::PointDistance:
         if (!resolve_robot(v.coordinate.robot, ctx.c_str())) ok = false;
         break;
+      case Variable::Kind::RegionDistance: {
+        if (!resolve_robot(v.coordinate.robot, ctx.c_str())) ok = false;
+        const Region* g = resolve_region(
+            v.other.name, v.other.range,
+            std::string(v.kind == Variable::Kind::RegionDistance ? "a region of " : "") + ctx);
+        if (g) {
+          region_variable(v, *g);
+        } else {
+          ok = false;
+        }
+        break;
+      }
       case Variable::Kind::RobotDistance: {
+        // dist(R, NAME): a region's if NAME is one (the parsers cannot tell).
+        if (!robots_.count(v.other.name) && regions_.count(v.other.name)) {
+          if (!resolve_robot(v.coordinate.robot, ctx.c_str())) ok = false;
+          region_variable(v, spec_.regions[regions_.at(v.other.name)]);
+          break;
+        }
+        if (!robots_.count(v.other.name) && !regions_.empty()) {
+          if (!resolve_robot(v.coordinate.robot, ctx.c_str())) ok = false;
+          Diagnostic& d = error(diag::unknown_region, v.other.range,
+                                "dist(" + v.coordinate.robot.name + ", " + v.other.name +
+                                    ") in " + ctx + ": no robot or region '" + v.other.name + "'");
+          std::vector<std::string> names;
+          for (const auto& [n, i] : regions_) names.push_back(n);
+          for (const auto& [n, i] : robots_) names.push_back(n);
+          if (auto m = suggest(v.other.name, names)) d.notes.push_back({{}, "did you mean '" + *m + "'?"});
+          ok = false;
+          break;
+        }
         bool a = resolve_robot(v.coordinate.robot, ctx.c_str());
         bool b = resolve_robot(v.other, ctx.c_str());
         if (a && b && v.coordinate.robot.index == v.other.index) {
@@ -927,7 +1171,7 @@ class Checker {
   Spec& spec_;
   Diagnostics& diags_;
   const SpecParseOptions& opt_;
-  std::map<std::string, std::size_t> robots_, predicates_, controllers_;
+  std::map<std::string, std::size_t> robots_, predicates_, controllers_, regions_;
   std::size_t suggestions_ = 0;
 };
 

@@ -212,6 +212,44 @@ class JsonReader {
         s.obstacles.push_back(std::move(o));
       }
     }
+    if (const Json* gs = array_field(root, "", "regions", false)) {
+      for (std::size_t i = 0; i < gs->size(); ++i) {
+        const std::string p = "/regions/" + std::to_string(i);
+        const Json& gj = (*gs)[i];
+        if (!gj.is_object()) {
+          schema(p, "expected a region object");
+          continue;
+        }
+        Region g;
+        string_field(gj, p, "name", g.name, true);
+        g.range = at(p + "/name");
+        std::string shape;
+        string_field(gj, p, "shape", shape, true);
+        g.shape_range = at(p + "/shape");
+        if (shape == "disk") {
+          point_field(gj, p, "center", g.center, true);
+          g.center_range = at(p + "/center");
+          number_field(gj, p, "radius", g.radius, true);
+          g.radius_range = at(p + "/radius");
+        } else if (shape == "polygon") {
+          g.shape = RegionShape::Polygon;
+          if (const Json* vs = array_field(gj, p, "vertices", true)) {
+            for (std::size_t k = 0; k < vs->size(); ++k) {
+              const std::string vp = p + "/vertices/" + std::to_string(k);
+              Point q;
+              if (point_value((*vs)[k], vp, q)) {
+                g.vertices.push_back(q);
+                g.vertex_ranges.push_back(at(vp));
+              }
+            }
+          }
+        } else if (!shape.empty()) {
+          schema(p + "/shape", "the region shape is \"disk\" or \"polygon\"");
+          continue;
+        }
+        s.regions.push_back(std::move(g));
+      }
+    }
     if (const Json* rs = array_field(root, "", "robots", true)) {
       if (rs->empty()) schema("/robots", "expected at least one robot");
       for (std::size_t i = 0; i < rs->size(); ++i) {
@@ -543,6 +581,22 @@ class JsonReader {
               }
             }
           }
+          if (const Json* cs = array_field(ej, ep, "centres", false)) {
+            for (std::size_t k = 0; k < cs->size(); ++k) {
+              const std::string tp = ep + "/centres/" + std::to_string(k);
+              Equation::Centre t;
+              std::string axis;
+              t.range = at(tp);
+              number_field((*cs)[k], tp, "coefficient", t.coefficient, true);
+              if (!string_field((*cs)[k], tp, "region", t.region, true)) continue;
+              if (string_field((*cs)[k], tp, "axis", axis, true) && axis != "x" && axis != "y") {
+                schema(tp + "/axis", "the axis of a region centre is \"x\" or \"y\"");
+                continue;
+              }
+              t.axis = axis == "y" ? Axis::Y : Axis::X;
+              e.centres.push_back(std::move(t));
+            }
+          }
           if (e.terms.empty()) {
             schema(ep, "an equation needs at least one term");
             continue;
@@ -594,6 +648,27 @@ class JsonReader {
     e.kind = ObserverExpr::Kind::Constraint;
     Constraint& c = e.constraint;
     c.range = e.range;
+    if (j.contains("in")) {
+      // {"in": {"robot": R, "region": NAME}}: in(R, NAME), i.e. dist(R, NAME) <= 0.
+      const std::string ip = p + "/in";
+      const Json* ij = object_field(j, p, "in", true);
+      Constraint::Term t;
+      t.coefficient = 1;
+      Variable& v = t.variable;
+      v.kind = Variable::Kind::RegionDistance;
+      v.range = at(ip);
+      if (!ij || !string_field(*ij, ip, "robot", v.coordinate.robot.name, true) ||
+          !string_field(*ij, ip, "region", v.other.name, true)) {
+        ok = false;
+        return e;
+      }
+      v.coordinate.robot.range = at(ip + "/robot");
+      v.other.range = at(ip + "/region");
+      c.terms.push_back(std::move(t));
+      c.op = Comparison::LessEqual;
+      c.membership = true;
+      return e;
+    }
     std::string op;
     if (string_field(j, p, "op", op, true)) {
       if (op == "<")
@@ -648,6 +723,12 @@ class JsonReader {
       if (vj.contains("point")) {
         v.kind = Variable::Kind::PointDistance;
         return point_value(vj["point"], p + "/point", v.point);
+      }
+      if (vj.contains("region")) {
+        v.kind = Variable::Kind::RegionDistance;
+        if (!string_field(vj, p, "region", v.other.name, true)) return false;
+        v.other.range = at(p + "/region");
+        return true;
       }
       v.kind = Variable::Kind::RobotDistance;
       if (!string_field(vj, p, "other", v.other.name, true)) return false;

@@ -38,6 +38,11 @@ Json variable_json(const Variable& v) {
       j["robot"] = v.coordinate.robot.name;
       j["point"] = point_json(v.point);
       break;
+    case Variable::Kind::RegionDistance:
+      j["kind"] = "dist";
+      j["robot"] = v.coordinate.robot.name;
+      j["region"] = v.other.name;
+      break;
     case Variable::Kind::Timer:
       j["kind"] = "timer";
       j["controller"] = v.controller;
@@ -52,6 +57,11 @@ Json expr_json(const ObserverExpr& e) {
   Json j;
   switch (e.kind) {
     case ObserverExpr::Kind::Constraint: {
+      if (e.constraint.membership && e.constraint.terms.size() == 1) {
+        const Variable& v = e.constraint.terms[0].variable;
+        j["in"] = Json{{"robot", v.coordinate.robot.name}, {"region", v.other.name}};
+        break;
+      }
       j["op"] = to_string(e.constraint.op);
       Json terms = Json::array();
       for (const Constraint::Term& t : e.constraint.terms) {
@@ -166,6 +176,22 @@ std::string spec_to_json(const Spec& s) {
     }
     j["obstacles"] = obstacles;
   }
+  if (!s.regions.empty()) {
+    Json regions = Json::array();
+    for (const Region& g : s.regions) {
+      if (g.shape == RegionShape::Disk) {
+        regions.push_back(Json{{"name", g.name},
+                               {"shape", "disk"},
+                               {"center", point_json(g.center)},
+                               {"radius", g.radius}});
+      } else {
+        Json vs = Json::array();
+        for (const Point& p : g.vertices) vs.push_back(point_json(p));
+        regions.push_back(Json{{"name", g.name}, {"shape", "polygon"}, {"vertices", vs}});
+      }
+    }
+    j["regions"] = regions;
+  }
   Json robots = Json::array();
   for (const Robot& r : s.robots) {
     robots.push_back(Json{{"name", r.name},
@@ -212,7 +238,17 @@ std::string spec_to_json(const Spec& s) {
           terms.push_back(
               Json{{"coefficient", t.coefficient}, {"coordinate", coordinate_name(t.coordinate)}});
         }
-        eqs.push_back(Json{{"text", to_string(e)}, {"terms", terms}, {"constant", e.constant}});
+        Json ej{{"text", to_string(e)}, {"terms", terms}, {"constant", e.constant}};
+        if (!e.centres.empty()) {
+          Json cs = Json::array();
+          for (const Equation::Centre& t : e.centres) {
+            cs.push_back(Json{{"coefficient", t.coefficient},
+                              {"region", t.region},
+                              {"axis", t.axis == Axis::X ? "x" : "y"}});
+          }
+          ej["centres"] = cs;
+        }
+        eqs.push_back(ej);
       }
       cj["equations"] = eqs;
     } else {

@@ -289,6 +289,7 @@ class SpecParser {
         {"task", &SpecParser::task_decl},
         {"workspace", &SpecParser::workspace_decl},
         {"obstacle", &SpecParser::obstacle_decl},
+        {"region", &SpecParser::region_decl},
         {"robot", &SpecParser::robot_decl},
         {"global", &SpecParser::global_decl},
         {"controller", &SpecParser::controller_decl},
@@ -368,32 +369,48 @@ class SpecParser {
     if (is_word("disk")) advance();
     Workspace ws;
     ws.range = range(kw);
-    SourceRange center_at, radius_at;
+    const DiskAttributes d = disk_attributes("workspace", "the workspace centre", "the workspace radius");
+    end_of_declaration("the workspace");
+    if (!d.radius_at.valid()) {
+      missing_attribute(kw, "workspace", "radius", "radius 1.5");
+    }
+    // default: centred at the origin
+    ws.center = d.center_at.valid() ? d.center : Point{0, 0};
+    ws.radius = d.radius;
+    if (d.center_at.valid()) ws.value_ranges.set("center", d.center_range);
+    if (d.radius_at.valid()) ws.value_ranges.set("radius", d.radius_range);
+    if (first) spec_.workspace = ws;
+  }
+
+  // The attributes of a disk, `center (x, y) radius r` in either order, each once (the
+  // workspace, obstacles and regions); `decl` names the declaration in messages.
+  struct DiskAttributes {
+    Point center;
+    double radius = 0;
+    SourceRange center_at, radius_at;        ///< the attribute words (invalid: not given)
+    SourceRange center_range, radius_range;  ///< their values
+  };
+  DiskAttributes disk_attributes(const char* decl, const std::string& center_what,
+                                 const std::string& radius_what) {
+    DiskAttributes d;
     static const std::vector<std::string> attrs = {"center", "radius"};
     for (skip_line_breaks(); cur_.kind == Tok::Ident; skip_line_breaks()) {
       Token a = cur_;
       if (a.text == "center" || a.text == "centre") {
-        duplicate_attribute(center_at, a);
+        duplicate_attribute(d.center_at, a);
         advance();
-        SourceRange pr;
-        ws.center = point("the workspace centre", pr);
-        ws.value_ranges.set("center", pr);
+        d.center = point(center_what, d.center_range);
       } else if (a.text == "radius") {
-        duplicate_attribute(radius_at, a);
+        duplicate_attribute(d.radius_at, a);
         advance();
-        Num n = number("the workspace radius");
-        ws.radius = n.value;
-        ws.value_ranges.set("radius", n.range);
+        Num n = number(radius_what);
+        d.radius = n.value;
+        d.radius_range = n.range;
       } else {
-        unknown_attribute(a, "workspace", attrs);
+        unknown_attribute(a, decl, attrs);
       }
     }
-    end_of_declaration("the workspace");
-    if (!radius_at.valid()) {
-      missing_attribute(kw, "workspace", "radius", "radius 1.5");
-    }
-    if (!center_at.valid()) ws.center = {0, 0};  // default: centred at the origin
-    if (first) spec_.workspace = ws;
+    return d;
   }
 
   // `workspace rectangle (x0, y0) (x1, y1)`: the lower-left and the upper-right corner
@@ -423,30 +440,61 @@ class SpecParser {
     skip_line_breaks();
     if (!is_word("disk")) expected("the obstacle's shape 'disk'");
     advance();
-    SourceRange center_at, radius_at;
-    static const std::vector<std::string> attrs = {"center", "radius"};
-    for (skip_line_breaks(); cur_.kind == Tok::Ident; skip_line_breaks()) {
-      Token a = cur_;
-      if (a.text == "center" || a.text == "centre") {
-        duplicate_attribute(center_at, a);
-        advance();
-        o.center = point("the centre of obstacle " + quote(o.name), o.center_range);
-      } else if (a.text == "radius") {
-        duplicate_attribute(radius_at, a);
-        advance();
-        Num v = number("the radius of obstacle " + quote(o.name));
-        o.radius = v.value;
-        o.radius_range = v.range;
-      } else {
-        unknown_attribute(a, "obstacle", attrs);
-      }
-    }
+    const DiskAttributes d = disk_attributes("obstacle", "the centre of obstacle " + quote(o.name),
+                                             "the radius of obstacle " + quote(o.name));
+    o.center = d.center;
+    o.center_range = d.center_range;
+    o.radius = d.radius;
+    o.radius_range = d.radius_range;
     end_of_declaration("the obstacle");
     bool ok = true;
-    if (!center_at.valid())
+    if (!d.center_at.valid())
       ok = false, missing_attribute(kw, "obstacle", "center", "center (0, 0)");
-    if (!radius_at.valid()) ok = false, missing_attribute(kw, "obstacle", "radius", "radius 0.2");
+    if (!d.radius_at.valid())
+      ok = false, missing_attribute(kw, "obstacle", "radius", "radius 0.2");
     if (ok) spec_.obstacles.push_back(std::move(o));
+  }
+
+  // `region NAME disk center (x, y) radius r` or `region NAME polygon (x1, y1) (x2, y2) ...`
+  // (docs/spec-language.md, "Regions"); the shape's validity is checked in spec_check.cpp.
+  void region_decl() {
+    Token kw = cur_;
+    advance();
+    Name n = name("a region name");
+    Region g;
+    g.name = n.text;
+    g.range = n.range;
+    skip_line_breaks();
+    if (is_word("disk")) {
+      g.shape_range = here();
+      advance();
+      const DiskAttributes d = disk_attributes("region", "the centre of region " + quote(g.name),
+                                               "the radius of region " + quote(g.name));
+      g.center = d.center;
+      g.center_range = d.center_range;
+      g.radius = d.radius;
+      g.radius_range = d.radius_range;
+      end_of_declaration("the region");
+      bool ok = true;
+      if (!d.center_at.valid())
+        ok = false, missing_attribute(kw, "region", "center", "center (0, 0)");
+      if (!d.radius_at.valid())
+        ok = false, missing_attribute(kw, "region", "radius", "radius 0.3");
+      if (ok) spec_.regions.push_back(std::move(g));
+      return;
+    }
+    if (!is_word("polygon")) expected("the region's shape 'disk' or 'polygon'");
+    g.shape = RegionShape::Polygon;
+    g.shape_range = here();
+    advance();
+    for (skip_line_breaks(); cur_.kind == Tok::LParen; skip_line_breaks()) {
+      SourceRange r;
+      g.vertices.push_back(
+          point("vertex " + std::to_string(g.vertices.size() + 1) + " of region " + quote(g.name), r));
+      g.vertex_ranges.push_back(r);
+    }
+    end_of_declaration("the region's vertices");
+    spec_.regions.push_back(std::move(g));
   }
 
   void duplicate_attribute(SourceRange& first, const Token& a) {
@@ -847,6 +895,10 @@ class SpecParser {
     return c;
   }
 
+  // What a term reader of linear() found: nothing it knows, a term for `terms`, or a term
+  // it stored elsewhere itself (a region centre of an equation).
+  enum class Read : std::uint8_t { None, Term, Stored };
+
   // A linear expression over coordinates: ±[number[*]] coord | ±number ...
   template <class Term, class VarFn>
   void linear(std::vector<Term>& terms, double& constant, double sign, VarFn var,
@@ -878,8 +930,9 @@ class SpecParser {
       if (cur_.kind == Tok::Ident) {
         Term t;
         t.coefficient = s * coeff;
-        if (!var(t)) expected(what);
-        terms.push_back(std::move(t));
+        const Read got = var(t);
+        if (got == Read::None) expected(what);
+        if (got == Read::Term) terms.push_back(std::move(t));
       } else if (have_number) {
         constant += s * coeff;
       } else {
@@ -898,11 +951,30 @@ class SpecParser {
     Equation e;
     std::size_t b = cur_.begin;
     auto var = [&](Equation::Term& t) {
-      if (!(is_word("x") || is_word("y"))) return false;
+      if ((is_word("centre_x") || is_word("centre_y") || is_word("center_x") ||
+           is_word("center_y")) &&
+          peek_is_lparen()) {
+        Equation::Centre c;
+        c.coefficient = t.coefficient;
+        c.axis = cur_.text.back() == 'x' ? Axis::X : Axis::Y;
+        std::size_t cb = cur_.begin;
+        advance();
+        advance();  // '('
+        c.region = name("a region name").text;
+        skip_line_breaks();
+        if (cur_.kind != Tok::RParen) expected("')' to close the region centre");
+        c.range = range(cb, cur_.end);
+        advance();
+        e.centres.push_back(std::move(c));
+        return Read::Stored;
+      }
+      if (!(is_word("x") || is_word("y"))) return Read::None;
       t.coordinate = coordinate();
-      return true;
+      return Read::Term;
     };
-    const std::string what = "a coordinate 'x(R)' or 'y(R)' or a number";
+    const std::string what =
+        "a coordinate 'x(R)' or 'y(R)', a region centre 'centre_x(NAME)' or 'centre_y(NAME)' or a "
+        "number";
     linear(e.terms, e.constant, 1.0, var, what);
     if (e.terms.empty()) {
       fail(range(b, cur_.begin), diag::equation_without_coordinate,
@@ -1017,9 +1089,35 @@ class SpecParser {
     }
     ObserverExpr e;
     e.kind = ObserverExpr::Kind::Constraint;
-    e.constraint = constraint();
+    e.constraint = is_word("in") && peek_is_lparen() ? membership() : constraint();
     e.range = e.constraint.range;
     return e;
+  }
+
+  // `in(R, NAME)`: robot R's centre is in region NAME, i.e. dist(R, NAME) <= 0 (regions
+  // are closed; docs/spec-language.md, "Regions").
+  Constraint membership() {
+    Constraint c;
+    std::size_t b = cur_.begin;
+    advance();
+    advance();  // '('
+    Name r = name("a robot name");
+    expect(Tok::Comma, "',' between the robot and the region of in(R, NAME)");
+    Name g = name("a region name");
+    skip_line_breaks();
+    if (cur_.kind != Tok::RParen) expected("')' to close in(...)");
+    Constraint::Term t;
+    t.coefficient = 1;
+    t.variable.kind = Variable::Kind::RegionDistance;
+    t.variable.coordinate.robot = {r.text, 0, r.range};
+    t.variable.other = {g.text, 0, g.range};
+    t.variable.range = range(b, cur_.end);
+    advance();
+    c.terms.push_back(std::move(t));
+    c.op = Comparison::LessEqual;
+    c.membership = true;
+    c.range = range(b, prev_end_);
+    return c;
   }
 
   Constraint constraint() {
@@ -1027,7 +1125,7 @@ class SpecParser {
     std::size_t b = cur_.begin;
     const std::string what =
         "an observer quantity (x(R), y(R), dist(R, S), dist(R, (x, y)), timer(c)) or a number";
-    auto var = [&](Constraint::Term& t) { return variable(t.variable); };
+    auto var = [&](Constraint::Term& t) { return variable(t.variable) ? Read::Term : Read::None; };
     linear(c.terms, c.constant, 1.0, var, what);
     skip_line_breaks();
     switch (cur_.kind) {
@@ -1107,8 +1205,8 @@ class SpecParser {
     static const std::vector<std::string> fns = {"x", "y", "dist", "timer"};
     Diagnostic& d = diags_.error(diag::unknown_keyword, here(),
                                  "unknown observer quantity " + quote(cur_.text) +
-                                     "; expected x(R), y(R), dist(R, S), dist(R, (x, y)) or "
-                                     "timer(c)");
+                                     "; expected x(R), y(R), dist(R, S), dist(R, (x, y)), "
+                                     "dist(R, region), timer(c) or in(R, region)");
     if (auto m = closest_match(cur_.text, fns))
       d.notes.push_back({{}, "did you mean " + quote(*m) + "?"});
     throw LineError{};

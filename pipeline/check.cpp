@@ -95,7 +95,8 @@ class TaskObservers final : public verify::ObserverOracle {
         scale += std::abs(t.coefficient);
       }
       const double v =
-          runtime::constraint_value(c, law_.observer_terms.data(), xy.data(), timers.data());
+          runtime::constraint_value(c, law_.observer_terms.data(), xy.data(), timers.data(),
+                                    law_.observer_regions.data(), law_.observer_vertices.data());
       if (!std::isfinite(v) || std::abs(v) <= 1e-7 * scale) return runtime::Truth::Unknown;
       return runtime::compare(v, c.op) ? runtime::Truth::True : runtime::Truth::False;
     };

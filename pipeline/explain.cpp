@@ -41,7 +41,7 @@ double observer_margin(const runtime::ObserverProgram& p, std::size_t i, const d
     switch (nd.op) {
       case runtime::ObserverOp::Constraint: {
         const runtime::ObserverConstraint& c = p.constraints[nd.arg];
-        const double v = runtime::constraint_value(c, p.terms, x, timers);
+        const double v = runtime::constraint_value(c, p.terms, x, timers, p.regions, p.vertices);
         const bool upper =
             c.op == runtime::Comparison::Less || c.op == runtime::Comparison::LessEqual;
         stack.push_back(upper ? -v : v);

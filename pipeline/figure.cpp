@@ -108,16 +108,14 @@ std::string map_svg(const Scene& scene, double scale, FX X, FY Y) {
         "\" fill=\"#f2e394\" fill-opacity=\"0.35\" stroke=\"#b59a00\" stroke-dasharray=\"4,2\"/>\n";
     double lx = X(g.x), ly = Y(g.y);
     if (g.polygon) {
+      // The name goes at (x, y), the centroid: the vertex mean of a non-convex room can
+      // lie outside it.
       std::string pts;
-      double sx = 0, sy = 0;
       const std::size_t n = g.vertices.size() / 2;
       for (std::size_t i = 0; i < n; ++i) {
         pts +=
             (i ? " " : "") + num(X(g.vertices[2 * i]), 2) + "," + num(Y(g.vertices[2 * i + 1]), 2);
-        sx += g.vertices[2 * i];
-        sy += g.vertices[2 * i + 1];
       }
-      if (n > 0) lx = X(sx / static_cast<double>(n)), ly = Y(sy / static_cast<double>(n));
       s += "<polygon class=\"region\" data-region=\"" + xml_escape(g.name) + "\" points=\"" + pts +
            style;
     } else {
@@ -344,6 +342,10 @@ const span=Math.max(WS.r*0.004,0.002);
       h += "el(\"circle\",{cx:" + num(g.x, 6) + ",cy:" + num(-g.y, 6) + ",r:" + num(g.radius, 6) +
            style + ");\n";
     }
+    // Its name at the centre (the polygon's centroid), as in figure.svg.
+    h += "el(\"text\",{x:" + num(g.x, 6) + ",y:" + num(-g.y, 6) +
+         ",\"font-size\":12*span,\"text-anchor\":\"middle\",fill:\"#7a6700\"}).textContent=" +
+         json_string(g.name) + ";\n";
   }
   for (const SceneObstacle& o : scene.obstacles) {
     h += "el(\"circle\",{cx:" + num(o.x, 6) + ",cy:" + num(-o.y, 6) + ",r:" + num(o.radius, 6) +

@@ -22,7 +22,8 @@ struct SceneObstacle {
 };
 
 /// A named region of the spec, drawn as a light outline with its name: a disk
-/// (x, y, radius) or a polygon (vertices x1 y1 x2 y2 ...).
+/// (x, y, radius) or a polygon (vertices x1 y1 x2 y2 ...; x, y is its centroid, where
+/// the name is written).
 struct SceneRegion {
   std::string name;
   bool polygon = false;

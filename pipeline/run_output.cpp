@@ -229,6 +229,22 @@ Scene scene_of(const Task& task) {
     scene.obstacles.push_back({o < task.obstacle_names.size() ? task.obstacle_names[o] : "",
                                ob.centre.x(), ob.centre.y(), ob.radius});
   }
+  // The regions as the observers read them (synthesis/law_data.h).
+  const synthesis::LawData& law = task.law;
+  for (std::size_t g = 0; g < law.observer_regions.size(); ++g) {
+    const runtime::ObserverRegion& r = law.observer_regions[g];
+    SceneRegion sr;
+    sr.name = g < law.region_names.size() ? law.region_names[g] : "";
+    sr.polygon = r.num_vertices != 0;
+    sr.x = r.cx;
+    sr.y = r.cy;
+    sr.radius = r.radius;
+    for (std::uint32_t k = 0; k < r.num_vertices; ++k) {
+      sr.vertices.push_back(law.observer_vertices[r.first_vertex + k].x);
+      sr.vertices.push_back(law.observer_vertices[r.first_vertex + k].y);
+    }
+    scene.regions.push_back(std::move(sr));
+  }
   for (const TaskRobot& r : task.robots)
     scene.robots.push_back({r.name, r.radius, r.goal_x, r.goal_y});
   return scene;

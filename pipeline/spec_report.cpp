@@ -1,5 +1,7 @@
 #include "pipeline/spec_report.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "frontend/formula_print.h"
@@ -58,6 +60,21 @@ std::string spec_summary(const spec::Spec& s) {
     for (const spec::Obstacle& o : s.obstacles) {
       out << "    " << pad(o.name, ow + 1) << "disk, centre " << point(o.center) << ", radius "
           << format_number(o.radius) << "\n";
+    }
+  }
+  if (!s.regions.empty()) {
+    out << "  regions     " << s.regions.size() << "\n";
+    std::size_t gw = 0;
+    for (const spec::Region& g : s.regions) gw = std::max(gw, g.name.size());
+    for (const spec::Region& g : s.regions) {
+      out << "    " << pad(g.name, gw + 1);
+      if (g.shape == spec::RegionShape::Disk) {
+        out << "disk, centre " << point(g.center) << ", radius " << format_number(g.radius);
+      } else {
+        out << "polygon, " << g.vertices.size() << " vertices, area "
+            << format_number(std::fabs(g.area())) << ", centroid " << point(g.centre());
+      }
+      out << "\n";
     }
   }
   out << "  robots      " << s.robots.size() << " (stacked state dimension " << s.dimension()

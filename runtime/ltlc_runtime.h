@@ -16,8 +16,8 @@
 //   5. fading       the corrected eq. (6) (docs/errata.md E12) and the Fader state machine
 //   6. navigation   φ and ∇φ: printed, normalised (saturated) and pairwise forms, log space
 //   7. secondary    u2 = Σ −k(Ax + s_B·B) over active controllers, virtual timer rates
-//   8. observers    linear constraints over coordinates, distances and timers, & | ! in
-//                   three-valued (Kleene) logic
+//   8. observers    linear constraints over coordinates, distances, timers and region
+//                   distances (disks, simple polygons), & | ! in three-valued (Kleene) logic
 //
 // All functions take plain pointers and sizes (or std::array via .data()); the caller owns
 // every buffer.  Numbers are templates on the scalar T (float, double, or a dual number
@@ -27,7 +27,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 4
+#define LTLC_RUNTIME_VERSION 5
 
 #include <array>
 #include <cmath>
@@ -1060,6 +1060,9 @@ enum class VariableKind : std::uint8_t {
   RobotDistance,  ///< ‖x_a − x_b‖ for the robots whose x coordinates are at a and b
   PointDistance,  ///< ‖x_a − (px, py)‖
   Timer,          ///< timers[a]
+  /// Signed distance from x_a to the boundary of region b (ObserverRegion), negative
+  /// inside: region_signed_distance.  `in(R, NAME)` is this term compared `<= 0`.
+  RegionDistance,
 };
 enum class Comparison : std::uint8_t { Less, LessEqual, Greater, GreaterEqual };
 
@@ -1090,12 +1093,60 @@ struct ObserverRange {
   std::uint32_t num_nodes;
 };
 
+/// A named region the observers read (ltlc's docs/spec-language.md, "Regions"): a disk
+/// (num_vertices 0: centre (cx, cy), radius) or a simple polygon, the vertices
+/// [first_vertex, first_vertex + num_vertices) of the vertex table in order (either
+/// orientation; cx, cy is then its centroid, for the record).
+struct ObserverRegion {
+  double cx;
+  double cy;
+  double radius;
+  std::uint32_t first_vertex;
+  std::uint32_t num_vertices;
+};
+struct ObserverVertex {
+  double x;
+  double y;
+};
+
+/// Signed Euclidean distance from (px, py) to the boundary of region r: negative inside,
+/// 0 on the boundary, positive outside.  A polygon's is the distance to its nearest edge,
+/// negated when the point is inside by the even-odd rule (a horizontal ray's crossings;
+/// for a simple polygon the same as a non-zero winding number).
+template <class T>
+T region_signed_distance(const ObserverRegion& r, const ObserverVertex* vertices, const T& px,
+                         const T& py) noexcept {
+  using std::hypot;
+  if (r.num_vertices == 0u) return hypot(px - T(r.cx), py - T(r.cy)) - T(r.radius);
+  const ObserverVertex* v = vertices + r.first_vertex;
+  const std::size_t n = r.num_vertices;
+  T best = T(0);
+  bool inside = false;
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const double ax = v[j].x, ay = v[j].y, ex = v[i].x - ax, ey = v[i].y - ay;
+    const double len2 = ex * ex + ey * ey;
+    // The nearest point of the edge a + t·e, t clamped to [0, 1].
+    T t = len2 > 0.0 ? ((px - T(ax)) * T(ex) + (py - T(ay)) * T(ey)) / T(len2) : T(0);
+    if (t < T(0)) t = T(0);
+    if (t > T(1)) t = T(1);
+    const T d = hypot(px - (T(ax) + t * T(ex)), py - (T(ay) + t * T(ey)));
+    if (i == 0 || d < best) best = d;
+    if ((T(ay) > py) != (T(v[i].y) > py)) {
+      const T cross = T(ax) + (py - T(ay)) * T(ex) / T(ey);
+      if (px < cross) inside = !inside;
+    }
+  }
+  return inside ? -best : best;
+}
+
 /// Kleene's three truth values.
 enum class Truth : std::uint8_t { False, True, Unknown };
 
-/// The value of one variable.
+/// The value of one variable; `regions` and `vertices` are the region tables
+/// (ObserverProgram).
 template <class T>
-T variable_value(const ObserverTerm& t, const T* x, const T* timers) noexcept {
+T variable_value(const ObserverTerm& t, const T* x, const T* timers, const ObserverRegion* regions,
+                 const ObserverVertex* vertices) noexcept {
   using std::hypot;
   switch (t.kind) {
     case VariableKind::Coordinate:
@@ -1106,6 +1157,8 @@ T variable_value(const ObserverTerm& t, const T* x, const T* timers) noexcept {
       return hypot(x[t.a] - T(t.px), x[t.a + 1] - T(t.py));
     case VariableKind::Timer:
       return timers[t.a];
+    case VariableKind::RegionDistance:
+      return region_signed_distance(regions[t.b], vertices, x[t.a], x[t.a + 1]);
   }
   return T(0);
 }
@@ -1113,11 +1166,12 @@ T variable_value(const ObserverTerm& t, const T* x, const T* timers) noexcept {
 /// Σ coeff·var + constant of a constraint.
 template <class T>
 T constraint_value(const ObserverConstraint& c, const ObserverTerm* terms, const T* x,
-                   const T* timers) noexcept {
+                   const T* timers, const ObserverRegion* regions,
+                   const ObserverVertex* vertices) noexcept {
   T s = T(c.constant);
   for (std::size_t k = 0; k < c.num_terms; ++k) {
     const ObserverTerm& t = terms[static_cast<std::size_t>(c.first_term) + k];
-    s += T(t.coefficient) * variable_value(t, x, timers);
+    s += T(t.coefficient) * variable_value(t, x, timers, regions, vertices);
   }
   return s;
 }
@@ -1187,7 +1241,9 @@ struct ObserverProgram {
   const ObserverNode* nodes;
   const ObserverRange* observers;
   std::size_t num_observers;
-  std::size_t stack_size;  ///< the largest stack one observer needs
+  std::size_t stack_size;          ///< the largest stack one observer needs
+  const ObserverRegion* regions;   ///< the regions RegionDistance terms read (term.b)
+  const ObserverVertex* vertices;  ///< the polygon regions' vertices
 };
 
 /// Observer `i` at state x with timer values `timers` (two-valued).
@@ -1197,7 +1253,9 @@ bool observer_holds(const ObserverProgram& p, std::size_t i, const T* x, const T
   const ObserverRange& r = p.observers[i];
   auto leaf = [&](std::size_t k) {
     const ObserverConstraint& c = p.constraints[k];
-    return compare(constraint_value(c, p.terms, x, timers), c.op) ? Truth::True : Truth::False;
+    return compare(constraint_value(c, p.terms, x, timers, p.regions, p.vertices), c.op)
+               ? Truth::True
+               : Truth::False;
   };
   return evaluate_observer(p.nodes + r.first_node, r.num_nodes, leaf, stack, p.stack_size) ==
          Truth::True;

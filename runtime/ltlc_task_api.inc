@@ -50,6 +50,15 @@ constexpr bool tables_consistent() noexcept {
   for (const ObserverRange& r : kObservers) {
     if (r.first_node + r.num_nodes > kObserverNodes.size()) return false;
   }
+  for (const ltlc::runtime::ObserverRegion& r : kObserverRegions) {
+    if (r.num_vertices != 0u && (r.num_vertices < 3u ||
+                                 r.first_vertex + r.num_vertices > kObserverVertices.size()))
+      return false;
+  }
+  for (const ObserverTerm& t : kObserverTerms) {
+    if (t.kind == ltlc::runtime::VariableKind::RegionDistance && t.b >= kObserverRegions.size())
+      return false;
+  }
   return true;
 }
 static_assert(tables_consistent(), "ltlc: inconsistent generated tables");
@@ -296,7 +305,8 @@ constexpr void advance_timers(std::array<T, kNumTimers>& timers, Bits active, T 
 
 inline constexpr ltlc::runtime::ObserverProgram kObserverProgram{
     kObserverTerms.data(), kObserverConstraints.data(), kObserverNodes.data(), kObservers.data(),
-    kNumObservations,      kObserverStackSize};
+    kNumObservations,      kObserverStackSize,          kObserverRegions.data(),
+    kObserverVertices.data()};
 
 /// The observation bits at a sampling instant: bit i = observation i holds in state x with
 /// the virtual timers `timers` (kTimerNames; they start at 0 and advance_timers() drives

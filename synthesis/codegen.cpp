@@ -489,7 +489,7 @@ std::vector<Table> law_tables(const LawData& d, std::size_t nctl) {
   if (d.timer_names.empty()) timer_names.rows.push_back({{"\"\""}, "padding: none"});
   Table oterms{
       "Observer terms: coefficient, variable (x[a]; ‖x_a − x_b‖; ‖x_a − (px, py)‖; "
-      "timers[a]), a, b, px, py",
+      "timers[a]; signed distance from x_a to region b), a, b, px, py",
       "ltlc::runtime::ObserverTerm",
       "kObserverTerms",
       {},
@@ -513,7 +513,32 @@ std::vector<Table> law_tables(const LawData& d, std::size_t nctl) {
       "kObservers",
       {},
       2};
-  static const char* kVar[] = {"Coordinate", "RobotDistance", "PointDistance", "Timer"};
+  Table oregions{
+      "Regions of the observers (RegionDistance terms: b is the index): centre (the "
+      "polygon's centroid), radius, [first, first + count) of kObserverVertices (count 0: "
+      "a disk)",
+      "ltlc::runtime::ObserverRegion",
+      "kObserverRegions",
+      {},
+      5};
+  Table overtices{"Vertices of the polygon regions, in order around each polygon",
+                  "ltlc::runtime::ObserverVertex",
+                  "kObserverVertices",
+                  {},
+                  2};
+  for (std::size_t k = 0; k < d.observer_regions.size(); ++k) {
+    const runtime::ObserverRegion& r = d.observer_regions[k];
+    oregions.rows.push_back({{number(r.cx), number(r.cy), number(r.radius),
+                              unsigned_literal(r.first_vertex), unsigned_literal(r.num_vertices)},
+                             k < d.region_names.size() ? d.region_names[k] : ""});
+    for (std::uint32_t q = 0; q < r.num_vertices; ++q) {
+      const runtime::ObserverVertex& v = d.observer_vertices[r.first_vertex + q];
+      overtices.rows.push_back(
+          {{number(v.x), number(v.y)}, q == 0 && k < d.region_names.size() ? d.region_names[k] : ""});
+    }
+  }
+  static const char* kVar[] = {"Coordinate", "RobotDistance", "PointDistance", "Timer",
+                               "RegionDistance"};
   static const char* kCmp[] = {"Less", "LessEqual", "Greater", "GreaterEqual"};
   static const char* kOp[] = {"Constraint", "Not", "And", "Or"};
   for (const runtime::ObserverTerm& t : d.observer_terms) {
@@ -544,7 +569,8 @@ std::vector<Table> law_tables(const LawData& d, std::size_t nctl) {
                             (o >= 0 ? d.observer_text[static_cast<std::size_t>(o)]
                                     : std::string("no observer in the spec"))});
   }
-  return {ranges, terms, offsets, gains, timer_names, timer_bits, oterms, ocons, onodes, obs};
+  return {ranges, terms,  offsets, gains,    timer_names, timer_bits,
+          oterms, ocons, onodes,  obs,      oregions,    overtices};
 }
 
 void render_provenance(Writer& w, const spec::Spec& spec, const CompiledTask& task,

@@ -52,6 +52,15 @@ struct Lowering {
         out.px = v.point.x;
         out.py = v.point.y;
         break;
+      case spec::Variable::Kind::RegionDistance:
+        out.kind = runtime::VariableKind::RegionDistance;
+        if (v.other.index >= spec.regions.size()) {
+          throw InvalidArgument("observer reads dist(" + v.coordinate.robot.name + ", " +
+                                v.other.name + "), which is not a region");
+        }
+        out.a = static_cast<std::uint32_t>(2 * v.coordinate.robot.index);
+        out.b = static_cast<std::uint32_t>(v.other.index);
+        break;
       case spec::Variable::Kind::Timer:
         out.kind = runtime::VariableKind::Timer;
         if (v.controller_index >= timer_of.size() || !timer_of[v.controller_index]) {
@@ -142,6 +151,18 @@ LawData law_data(const spec::Spec& spec, const std::vector<std::string>& observa
       d.timer_controller_bits.push_back(bit ? runtime::Bits{1} << *bit : 0u);
     }
   }
+  // Regions, in spec order (a RegionDistance term's b is the spec's region index).
+  for (const spec::Region& g : spec.regions) {
+    const spec::Point c = g.centre();
+    runtime::ObserverRegion r{c.x, c.y, g.shape == spec::RegionShape::Disk ? g.radius : 0.0,
+                              static_cast<std::uint32_t>(d.observer_vertices.size()), 0};
+    if (g.shape == spec::RegionShape::Polygon) {
+      for (const spec::Point& p : g.vertices) d.observer_vertices.push_back({p.x, p.y});
+      r.num_vertices = static_cast<std::uint32_t>(g.vertices.size());
+    }
+    d.observer_regions.push_back(r);
+    d.region_names.push_back(g.name);
+  }
   // Observers.
   for (const spec::Observer& o : spec.observers) {
     const auto first = static_cast<std::uint32_t>(d.observer_nodes.size());
@@ -160,13 +181,15 @@ LawData law_data(const spec::Spec& spec, const std::vector<std::string>& observa
 
 runtime::ObserverProgram LawData::observation_program() const {
   return {observer_terms.data(),     observer_constraints.data(), observer_nodes.data(),
-          observation_ranges.data(), observation_ranges.size(),   observer_stack_size};
+          observation_ranges.data(), observation_ranges.size(),   observer_stack_size,
+          observer_regions.data(),   observer_vertices.data()};
 }
 
 runtime::ObserverProgram LawData::spec_observer_program() const {
-  return {observer_terms.data(), observer_constraints.data(),
-          observer_nodes.data(), observers.data(),
-          observers.size(),      observer_stack_size};
+  return {observer_terms.data(),   observer_constraints.data(),
+          observer_nodes.data(),   observers.data(),
+          observers.size(),        observer_stack_size,
+          observer_regions.data(), observer_vertices.data()};
 }
 
 runtime::SecondaryLaws LawData::secondary_laws() const {

@@ -38,6 +38,11 @@ struct LawData {
   std::vector<std::string> constraint_text;  ///< each constraint as the spec prints it
   std::vector<runtime::ObserverNode> observer_nodes;
   std::vector<runtime::ObserverRange> observers;  ///< spec order
+  /// The spec's regions in spec order (RegionDistance terms index them) and the polygons'
+  /// vertices.
+  std::vector<std::string> region_names;
+  std::vector<runtime::ObserverRegion> observer_regions;
+  std::vector<runtime::ObserverVertex> observer_vertices;
   std::size_t observer_stack_size = 1;            ///< enough for every observer
   /// Per observation bit: its observer's nodes ({0, 0}, always false, if the spec has none).
   std::vector<std::string> observation_names;

@@ -130,15 +130,15 @@ TEST(RuntimeObservers, VariablesAndComparisons) {
   const rt::ObserverTerm point{1.0, rt::VariableKind::PointDistance, 2, 0, 0.0, 1.0};
   const rt::ObserverTerm coord{1.0, rt::VariableKind::Coordinate, 3, 0, 0, 0};
   const rt::ObserverTerm timer{1.0, rt::VariableKind::Timer, 0, 0, 0, 0};
-  EXPECT_EQ(rt::variable_value(dist, x, timers), 5.0);
-  EXPECT_EQ(rt::variable_value(point, x, timers), std::hypot(3.0, 3.0));
-  EXPECT_EQ(rt::variable_value(coord, x, timers), 4.0);
-  EXPECT_EQ(rt::variable_value(timer, x, timers), 2.5);
+  EXPECT_EQ(rt::variable_value(dist, x, timers, nullptr, nullptr), 5.0);
+  EXPECT_EQ(rt::variable_value(point, x, timers, nullptr, nullptr), std::hypot(3.0, 3.0));
+  EXPECT_EQ(rt::variable_value(coord, x, timers, nullptr, nullptr), 4.0);
+  EXPECT_EQ(rt::variable_value(timer, x, timers, nullptr, nullptr), 2.5);
   // 2·dist − timer − 7.5 = 0: every comparison at the threshold.
   const rt::ObserverTerm terms[2] = {{2.0, rt::VariableKind::RobotDistance, 0, 2, 0, 0},
                                      {-1.0, rt::VariableKind::Timer, 0, 0, 0, 0}};
   const rt::ObserverConstraint c{-7.5, 0, 2, rt::Comparison::GreaterEqual};
-  EXPECT_EQ(rt::constraint_value(c, terms, x, timers), 0.0);
+  EXPECT_EQ(rt::constraint_value(c, terms, x, timers, nullptr, nullptr), 0.0);
   EXPECT_TRUE(rt::compare(0.0, rt::Comparison::GreaterEqual));
   EXPECT_TRUE(rt::compare(0.0, rt::Comparison::LessEqual));
   EXPECT_FALSE(rt::compare(0.0, rt::Comparison::Less));

@@ -103,18 +103,25 @@ T exercise(rt::NavKind kind, bool rectangle) {
   const std::array<rt::Bits, 1> timer_bits{{1u}};
   std::array<T, 1> rates{};
   rt::timer_rates<T, rt::Bits>(timer_bits.data(), 1, 1u, rates.data());
-  const std::array<rt::ObserverTerm, 2> oterms{
+  const std::array<rt::ObserverTerm, 3> oterms{
       {{1.0, rt::VariableKind::RobotDistance, 0u, 2u, 0.0, 0.0},
-       {-1.0, rt::VariableKind::Timer, 0u, 0u, 0.0, 0.0}}};
-  const std::array<rt::ObserverConstraint, 2> cons{
-      {{-0.3, 0u, 1u, rt::Comparison::Greater}, {2.0, 1u, 1u, rt::Comparison::LessEqual}}};
-  const std::array<rt::ObserverNode, 4> nodes{{{rt::ObserverOp::Constraint, 0u},
+       {-1.0, rt::VariableKind::Timer, 0u, 0u, 0.0, 0.0},
+       {1.0, rt::VariableKind::RegionDistance, 2u, 1u, 0.0, 0.0}}};
+  const std::array<rt::ObserverRegion, 2> regions{
+      {{0.0, 0.0, 0.5, 0u, 0u}, {0.5, 0.5, 0.0, 0u, 3u}}};
+  const std::array<rt::ObserverVertex, 3> vertices{{{0.0, 0.0}, {1.5, 0.0}, {0.0, 1.5}}};
+  const std::array<rt::ObserverConstraint, 3> cons{{{-0.3, 0u, 1u, rt::Comparison::Greater},
+                                                    {2.0, 1u, 1u, rt::Comparison::LessEqual},
+                                                    {0.0, 2u, 1u, rt::Comparison::LessEqual}}};
+  const std::array<rt::ObserverNode, 5> nodes{{{rt::ObserverOp::Constraint, 0u},
                                                {rt::ObserverOp::Not, 0u},
                                                {rt::ObserverOp::Constraint, 1u},
-                                               {rt::ObserverOp::Or, 2u}}};
-  const std::array<rt::ObserverRange, 1> observers{{{0u, 4u}}};
+                                               {rt::ObserverOp::Constraint, 2u},
+                                               {rt::ObserverOp::Or, 3u}}};
+  const std::array<rt::ObserverRange, 1> observers{{{0u, 5u}}};
   const rt::ObserverProgram program{oterms.data(),    cons.data(), nodes.data(),
-                                    observers.data(), 1,           2};
+                                    observers.data(), 1,           3,
+                                    regions.data(),   vertices.data()};
   std::array<rt::Truth, 2> stack{};
   const rt::Bits o = rt::observe_bits<T>(program, x.data(), rates.data(), stack.data());
   return v.phi + u[0] + u2[0] + rates[0] + T(static_cast<float>(o)) +
