@@ -118,10 +118,13 @@ double Region::signed_distance(Point p) const {
 
 double Region::area() const {
   if (shape == RegionShape::Disk) return std::numbers::pi * radius * radius;
+  // The shoelace formula relative to the first vertex (fewer cancellations).
   double a = 0;
+  if (vertices.empty()) return 0;
+  const Point o = vertices[0];
   for (std::size_t i = 0, n = vertices.size(); i < n; ++i) {
     const Point p = vertices[i], q = vertices[(i + 1) % n];
-    a += p.x * q.y - q.x * p.y;
+    a += (p.x - o.x) * (q.y - o.y) - (q.x - o.x) * (p.y - o.y);
   }
   return a / 2;
 }
@@ -435,7 +438,9 @@ std::string to_string(const ObserverExpr& e) {
     case ObserverExpr::Kind::Not: {
       const ObserverExpr& c = e.children.at(0);
       std::string inner = to_string(c);
-      return c.kind == ObserverExpr::Kind::Not ? "!" + inner : "!(" + inner + ")";
+      const bool atom = c.kind == ObserverExpr::Kind::Not ||
+                        (c.kind == ObserverExpr::Kind::Constraint && c.constraint.membership);
+      return atom ? "!" + inner : "!(" + inner + ")";
     }
     case ObserverExpr::Kind::And:
     case ObserverExpr::Kind::Or: {

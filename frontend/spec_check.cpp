@@ -375,8 +375,8 @@ class Checker {
       const std::vector<Point>& v = g.vertices;
       if (v.size() < 3) {
         error(diag::region_too_few_vertices, pick(g.shape_range, g.range),
-              "polygon region '" + g.name + "' has " + std::to_string(v.size()) + " vertex" +
-                  (v.size() == 1 ? "" : "es") + "; a polygon needs at least 3")
+              "polygon region '" + g.name + "' has " + std::to_string(v.size()) +
+                  (v.size() == 1 ? " vertex" : " vertices") + "; a polygon needs at least 3")
             .notes.push_back({{}, "write them in order around the polygon: region " + g.name +
                                       " polygon (0, 0) (1, 0) (0, 1)"});
         continue;
@@ -384,12 +384,18 @@ class Checker {
       bool finite_vertices = true;
       for (const Point& p : v) finite_vertices = finite_vertices && finite_point(p);
       if (!finite_vertices) continue;
+      // Zero area: every vertex on the line through v0 and the vertex farthest from it
+      // (up to rounding).  A self-intersecting polygon can have zero signed area without
+      // being flat (a symmetric bow tie); that is reported as not simple below.
+      std::size_t far = 0;
       double ext = 0;
-      for (const Point& p : v) {
-        ext = std::max({ext, std::fabs(p.x - v[0].x), std::fabs(p.y - v[0].y)});
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        const double dk = std::hypot(v[k].x - v[0].x, v[k].y - v[0].y);
+        if (dk > ext) ext = dk, far = k;
       }
-      const double area = g.area();
-      if (!(std::fabs(area) > 1e-12 * ext * ext)) {
+      double off = 0;
+      for (const Point& p : v) off = std::max(off, std::fabs(orient(v[0], v[far], p)) / ext);
+      if (!(ext > 0) || !(off > 1e-12 * ext)) {
         error(diag::region_zero_area, pick(g.shape_range, g.range),
               "polygon region '" + g.name + "' has zero area: its " + std::to_string(v.size()) +
                   " vertices are on one line");
@@ -411,7 +417,8 @@ class Checker {
                         "polygon region '" + g.name + "' is not simple: its " + edge(e) +
                             " meets its " + edge(f) +
                             " (vertices numbered in the order written)");
-        d.notes.push_back({vertex_range(g, f), "the other edge starts here"});
+        if (!(v[e] == v[(e + 1) % n]))
+          d.notes.push_back({vertex_range(g, f), "the other edge starts here"});
         d.notes.push_back(
             {{}, "a region polygon must be simple: its edges meet only at shared vertices"});
         continue;

@@ -242,6 +242,20 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
     for (std::size_t o = 0; o < model.observers.size(); ++o)
       if (model.observers[o].holds(full)) lo |= 1u << o;
     ASSERT_EQ(A::observe(x, timers), lo);
+    // And the spec's interpreter (spec::evaluate over the observer trees and the regions'
+    // own geometry), independent of the runtime's postfix programs and region tables.
+    const synthesis::LawData& law = l.run_task.law;
+    std::vector<double> by_controller(s.controllers.size(), 0.0);
+    for (std::size_t k2 = 0; k2 < law.timer_names.size(); ++k2) {
+      for (std::size_t c = 0; c < s.controllers.size(); ++c)
+        if (s.controllers[c].predicate == law.timer_names[k2]) by_controller[c] = timers[k2];
+    }
+    std::uint32_t li = 0;
+    for (std::size_t o = 0; o < law.observation_names.size(); ++o) {
+      const spec::Observer* ob = s.find_observer(law.observation_names[o]);
+      if (ob && spec::evaluate(ob->expr, x, by_controller)) li |= 1u << o;
+    }
+    ASSERT_EQ(A::observe(x, timers), li);
   }
   EXPECT_GT(feasible, samples / 2);
   ::testing::Test::RecordProperty("blended", static_cast<int>(blended));

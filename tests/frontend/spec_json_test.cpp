@@ -51,7 +51,7 @@ TEST_P(SpecJsonRoundTrip, SpecToJsonToSpecGivesIdenticalJson) {
 
 INSTANTIATE_TEST_SUITE_P(Specs, SpecJsonRoundTrip,
                          ::testing::Values("loizou2004", "swap2", "cell_transport", "timer3",
-                                           "refine_needed"));
+                                           "refine_needed", "patrol_regions"));
 
 TEST(SpecJson, SyntaxErrorHasALocation) {
   Diagnostics d;
