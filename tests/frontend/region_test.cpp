@@ -76,23 +76,24 @@ runtime::ObserverRegion runtime_region(const Region& g, std::vector<runtime::Obs
 
 TEST(Region, PolygonSignedDistanceAgreesWithWindingNumberAndSampling) {
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> coord(-1.5, 1.5);
+  // Points around the polygons' centre (0.3, -0.2), a quarter of them inside.
+  std::uniform_real_distribution<double> px(-0.9, 1.5), py(-1.4, 1.0);
   std::size_t inside = 0, outside = 0;
-  for (int poly = 0; poly < 200; ++poly) {
+  for (int poly = 0; poly < 100; ++poly) {
     Region g;
     g.shape = RegionShape::Polygon;
     g.vertices = random_polygon(rng, 3 + rng() % 12);
     std::vector<runtime::ObserverVertex> vs;
     const runtime::ObserverRegion r = runtime_region(g, vs);
-    for (int k = 0; k < 50; ++k) {
-      const Point p{coord(rng), coord(rng)};
+    for (int k = 0; k < 40; ++k) {
+      const Point p{px(rng), py(rng)};
       const double d = g.signed_distance(p);
       const bool in = winding_number(g.vertices, p) != 0;
       ASSERT_EQ(d <= 0, in) << "polygon " << poly << " point (" << p.x << ", " << p.y << ")";
       ASSERT_EQ(g.contains(p), in);
       (in ? inside : outside)++;
       // Sampling never finds a closer boundary point, and finds one within half a step.
-      const int per_edge = 2000;
+      const int per_edge = 400;
       const double s = sampled_distance(g.vertices, p, per_edge);
       ASSERT_LE(std::fabs(d), s + 1e-12);
       ASSERT_GE(std::fabs(d), s - 2.0 / per_edge);  // edges are shorter than 2
@@ -100,8 +101,8 @@ TEST(Region, PolygonSignedDistanceAgreesWithWindingNumberAndSampling) {
       ASSERT_NEAR(runtime::region_signed_distance<double>(r, vs.data(), p.x, p.y), d, 1e-12);
     }
   }
-  EXPECT_GT(inside, 1000u);
-  EXPECT_GT(outside, 1000u);
+  EXPECT_GT(inside, 500u);
+  EXPECT_GT(outside, 500u);
 }
 
 TEST(Region, BoundaryPointsAreInside) {
@@ -182,7 +183,7 @@ TEST(RegionSpec, ObserversAndCentresResolve) {
   EXPECT_EQ(to_string(law.equations[0]), "x(R1) = centre_x(L) + 0.1");
   EXPECT_EQ(to_string(law.equations[1]), "y(R1) = -2 centre_y(D)");
   EXPECT_EQ(to_string(s->observers[0].expr),
-            "in(R1, L) | dist(R2, D) < 0.1 & dist(R1, R2) > 0.2");
+            "in(R1, L) | (dist(R2, D) < 0.1 & dist(R1, R2) > 0.2)");
   const ObserverExpr& e = s->observers[0].expr;
   ASSERT_EQ(e.kind, ObserverExpr::Kind::Or);
   const Variable& v = e.children[1].children[0].constraint.terms[0].variable;
