@@ -35,8 +35,8 @@
 //   5. fading       the corrected eq. (6) (docs/errata.md E12) and the Fader state machine
 //   6. navigation   φ and ∇φ: printed, normalised (saturated) and pairwise forms, log space
 //   7. secondary    u2 = Σ −k(Ax + s_B·B) over active controllers, virtual timer rates
-//   8. observers    linear constraints over coordinates, distances and timers, & | ! in
-//                   three-valued (Kleene) logic
+//   8. observers    linear constraints over coordinates, distances, timers and region
+//                   distances (disks, simple polygons), & | ! in three-valued (Kleene) logic
 //
 // All functions take plain pointers and sizes (or std::array via .data()); the caller owns
 // every buffer.  Numbers are templates on the scalar T (float, double, or a dual number
@@ -46,7 +46,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 4
+#define LTLC_RUNTIME_VERSION 5
 
 #include <array>
 #include <cmath>
@@ -1079,6 +1079,9 @@ enum class VariableKind : std::uint8_t {
   RobotDistance,  ///< ‖x_a − x_b‖ for the robots whose x coordinates are at a and b
   PointDistance,  ///< ‖x_a − (px, py)‖
   Timer,          ///< timers[a]
+  /// Signed distance from x_a to the boundary of region b (ObserverRegion), negative
+  /// inside: region_signed_distance.  `in(R, NAME)` is this term compared `<= 0`.
+  RegionDistance,
 };
 enum class Comparison : std::uint8_t { Less, LessEqual, Greater, GreaterEqual };
 
@@ -1109,12 +1112,60 @@ struct ObserverRange {
   std::uint32_t num_nodes;
 };
 
+/// A named region the observers read (ltlc's docs/spec-language.md, "Regions"): a disk
+/// (num_vertices 0: centre (cx, cy), radius) or a simple polygon, the vertices
+/// [first_vertex, first_vertex + num_vertices) of the vertex table in order (either
+/// orientation; cx, cy is then its centroid, for the record).
+struct ObserverRegion {
+  double cx;
+  double cy;
+  double radius;
+  std::uint32_t first_vertex;
+  std::uint32_t num_vertices;
+};
+struct ObserverVertex {
+  double x;
+  double y;
+};
+
+/// Signed Euclidean distance from (px, py) to the boundary of region r: negative inside,
+/// 0 on the boundary, positive outside.  A polygon's is the distance to its nearest edge,
+/// negated when the point is inside by the even-odd rule (a horizontal ray's crossings;
+/// for a simple polygon the same as a non-zero winding number).
+template <class T>
+T region_signed_distance(const ObserverRegion& r, const ObserverVertex* vertices, const T& px,
+                         const T& py) noexcept {
+  using std::hypot;
+  if (r.num_vertices == 0u) return hypot(px - T(r.cx), py - T(r.cy)) - T(r.radius);
+  const ObserverVertex* v = vertices + r.first_vertex;
+  const std::size_t n = r.num_vertices;
+  T best = T(0);
+  bool inside = false;
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const double ax = v[j].x, ay = v[j].y, ex = v[i].x - ax, ey = v[i].y - ay;
+    const double len2 = ex * ex + ey * ey;
+    // The nearest point of the edge a + t·e, t clamped to [0, 1].
+    T t = len2 > 0.0 ? ((px - T(ax)) * T(ex) + (py - T(ay)) * T(ey)) / T(len2) : T(0);
+    if (t < T(0)) t = T(0);
+    if (t > T(1)) t = T(1);
+    const T d = hypot(px - (T(ax) + t * T(ex)), py - (T(ay) + t * T(ey)));
+    if (i == 0 || d < best) best = d;
+    if ((T(ay) > py) != (T(v[i].y) > py)) {
+      const T cross = T(ax) + (py - T(ay)) * T(ex) / T(ey);
+      if (px < cross) inside = !inside;
+    }
+  }
+  return inside ? -best : best;
+}
+
 /// Kleene's three truth values.
 enum class Truth : std::uint8_t { False, True, Unknown };
 
-/// The value of one variable.
+/// The value of one variable; `regions` and `vertices` are the region tables
+/// (ObserverProgram).
 template <class T>
-T variable_value(const ObserverTerm& t, const T* x, const T* timers) noexcept {
+T variable_value(const ObserverTerm& t, const T* x, const T* timers, const ObserverRegion* regions,
+                 const ObserverVertex* vertices) noexcept {
   using std::hypot;
   switch (t.kind) {
     case VariableKind::Coordinate:
@@ -1125,6 +1176,8 @@ T variable_value(const ObserverTerm& t, const T* x, const T* timers) noexcept {
       return hypot(x[t.a] - T(t.px), x[t.a + 1] - T(t.py));
     case VariableKind::Timer:
       return timers[t.a];
+    case VariableKind::RegionDistance:
+      return region_signed_distance(regions[t.b], vertices, x[t.a], x[t.a + 1]);
   }
   return T(0);
 }
@@ -1132,11 +1185,12 @@ T variable_value(const ObserverTerm& t, const T* x, const T* timers) noexcept {
 /// Σ coeff·var + constant of a constraint.
 template <class T>
 T constraint_value(const ObserverConstraint& c, const ObserverTerm* terms, const T* x,
-                   const T* timers) noexcept {
+                   const T* timers, const ObserverRegion* regions,
+                   const ObserverVertex* vertices) noexcept {
   T s = T(c.constant);
   for (std::size_t k = 0; k < c.num_terms; ++k) {
     const ObserverTerm& t = terms[static_cast<std::size_t>(c.first_term) + k];
-    s += T(t.coefficient) * variable_value(t, x, timers);
+    s += T(t.coefficient) * variable_value(t, x, timers, regions, vertices);
   }
   return s;
 }
@@ -1206,7 +1260,9 @@ struct ObserverProgram {
   const ObserverNode* nodes;
   const ObserverRange* observers;
   std::size_t num_observers;
-  std::size_t stack_size;  ///< the largest stack one observer needs
+  std::size_t stack_size;          ///< the largest stack one observer needs
+  const ObserverRegion* regions;   ///< the regions RegionDistance terms read (term.b)
+  const ObserverVertex* vertices;  ///< the polygon regions' vertices
 };
 
 /// Observer `i` at state x with timer values `timers` (two-valued).
@@ -1216,7 +1272,9 @@ bool observer_holds(const ObserverProgram& p, std::size_t i, const T* x, const T
   const ObserverRange& r = p.observers[i];
   auto leaf = [&](std::size_t k) {
     const ObserverConstraint& c = p.constraints[k];
-    return compare(constraint_value(c, p.terms, x, timers), c.op) ? Truth::True : Truth::False;
+    return compare(constraint_value(c, p.terms, x, timers, p.regions, p.vertices), c.op)
+               ? Truth::True
+               : Truth::False;
   };
   return evaluate_observer(p.nodes + r.first_node, r.num_nodes, leaf, stack, p.stack_size) ==
          Truth::True;
@@ -1237,7 +1295,7 @@ Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* 
 
 #endif  // LTLC_RUNTIME_H
 
-#if LTLC_RUNTIME_VERSION != 4
+#if LTLC_RUNTIME_VERSION != 5
 #error "ltlc: generated headers of different ltlc versions in one translation unit"
 #endif
 
@@ -1635,7 +1693,7 @@ inline constexpr std::array<const char*, 1> kTimerNames{{
 inline constexpr std::array<Bits, 1> kTimerControllerBit{{
   0,  // padding: the table is empty
 }};
-// Observer terms: coefficient, variable (x[a]; ‖x_a − x_b‖; ‖x_a − (px, py)‖; timers[a]), a, b, px, py
+// Observer terms: coefficient, variable (x[a]; ‖x_a − x_b‖; ‖x_a − (px, py)‖; timers[a]; signed distance from x_a to region b), a, b, px, py
 inline constexpr std::array<ltlc::runtime::ObserverTerm, 2> kObserverTerms{{
   {1.0, ltlc::runtime::VariableKind::Coordinate, 0u, 0u, 0.0, 0.0},
   {-1.0, ltlc::runtime::VariableKind::Coordinate, 6u, 0u, 0.0, 0.0},
@@ -1651,6 +1709,14 @@ inline constexpr std::array<ltlc::runtime::ObserverNode, 1> kObserverNodes{{
 // Per observation bit: [first, first + count) of kObserverNodes (0 nodes: no observer, always false)
 inline constexpr std::array<ltlc::runtime::ObserverRange, 1> kObservers{{
   {0u, 1u},  // pd14: x(R1) - x(R4) >= 0.3
+}};
+// Regions of the observers (RegionDistance terms: b is the index): centre (the polygon's centroid), radius, [first, first + count) of kObserverVertices (count 0: a disk)
+inline constexpr std::array<ltlc::runtime::ObserverRegion, 1> kObserverRegions{{
+  {},  // padding: the table is empty
+}};
+// Vertices of the polygon regions, in order around each polygon
+inline constexpr std::array<ltlc::runtime::ObserverVertex, 1> kObserverVertices{{
+  {},  // padding: the table is empty
 }};
 inline constexpr std::size_t kObserverStackSize = 1;
 
@@ -1705,6 +1771,15 @@ constexpr bool tables_consistent() noexcept {
   }
   for (const ObserverRange& r : kObservers) {
     if (r.first_node + r.num_nodes > kObserverNodes.size()) return false;
+  }
+  for (const ltlc::runtime::ObserverRegion& r : kObserverRegions) {
+    if (r.num_vertices != 0u && (r.num_vertices < 3u ||
+                                 r.first_vertex + r.num_vertices > kObserverVertices.size()))
+      return false;
+  }
+  for (const ObserverTerm& t : kObserverTerms) {
+    if (t.kind == ltlc::runtime::VariableKind::RegionDistance && t.b >= kObserverRegions.size())
+      return false;
   }
   return true;
 }
@@ -1952,7 +2027,8 @@ constexpr void advance_timers(std::array<T, kNumTimers>& timers, Bits active, T 
 
 inline constexpr ltlc::runtime::ObserverProgram kObserverProgram{
     kObserverTerms.data(), kObserverConstraints.data(), kObserverNodes.data(), kObservers.data(),
-    kNumObservations,      kObserverStackSize};
+    kNumObservations,      kObserverStackSize,          kObserverRegions.data(),
+    kObserverVertices.data()};
 
 /// The observation bits at a sampling instant: bit i = observation i holds in state x with
 /// the virtual timers `timers` (kTimerNames; they start at 0 and advance_timers() drives
