@@ -138,8 +138,7 @@ LTLC_DIAGNOSTIC(region_self_intersecting, "region-self-intersecting", Error,
                 "docs/cli.md#spec-semantics", Golden,
                 "a polygon region whose edges cross or touch, or with a repeated vertex")
 LTLC_DIAGNOSTIC(region_outside_workspace, "region-outside-workspace", Error,
-                "docs/cli.md#spec-semantics", Golden,
-                "a region not contained in the workspace")
+                "docs/cli.md#spec-semantics", Golden, "a region not contained in the workspace")
 
 // ---- docs/cli.md, "Input and command line"
 LTLC_DIAGNOSTIC(json_syntax, "json-syntax", Error, "docs/cli.md#input-and-command-line", Golden,

@@ -314,7 +314,8 @@ double evaluate(const Variable& v, std::span<const double> x, std::span<const do
       return std::hypot(coord(x, i) - v.point.x, coord(x, i + 1) - v.point.y);
     }
     case Variable::Kind::RegionDistance: {
-      if (!v.region) throw InvalidArgument("evaluate: dist to an unresolved region '" + v.other.name + "'");
+      if (!v.region)
+        throw InvalidArgument("evaluate: dist to an unresolved region '" + v.other.name + "'");
       std::size_t i = 2 * v.coordinate.robot.index;
       return v.region->signed_distance({coord(x, i), coord(x, i + 1)});
     }
@@ -474,7 +475,8 @@ std::string to_string(const Equation& e) {
     rhs += std::string(c.axis == Axis::X ? "centre_x(" : "centre_y(") + c.region + ")";
   }
   if (rhs.empty()) return lhs + " = " + format_number(e.constant == 0 ? 0.0 : -e.constant);
-  if (e.constant != 0) rhs += (e.constant > 0 ? " - " : " + ") + format_number(std::fabs(e.constant));
+  if (e.constant != 0)
+    rhs += (e.constant > 0 ? " - " : " + ") + format_number(std::fabs(e.constant));
   return lhs + " = " + rhs;
 }
 

@@ -96,13 +96,13 @@ enum class RegionShape : std::uint8_t {
 struct Region {
   std::string name;
   RegionShape shape = RegionShape::Disk;
-  Point center;                 ///< Disk
-  double radius = 0;            ///< Disk
-  std::vector<Point> vertices;  ///< Polygon, at least 3, no edge crossing another
-  SourceRange range;            ///< the name
-  SourceRange center_range;     ///< Disk: the centre point
-  SourceRange radius_range;     ///< Disk: the radius value
-  SourceRange shape_range;      ///< the shape keyword ('disk' or 'polygon')
+  Point center;                            ///< Disk
+  double radius = 0;                       ///< Disk
+  std::vector<Point> vertices;             ///< Polygon, at least 3, no edge crossing another
+  SourceRange range;                       ///< the name
+  SourceRange center_range;                ///< Disk: the centre point
+  SourceRange radius_range;                ///< Disk: the radius value
+  SourceRange shape_range;                 ///< the shape keyword ('disk' or 'polygon')
   std::vector<SourceRange> vertex_ranges;  ///< Polygon: each vertex as written (may be empty)
 
   /// Signed Euclidean distance from p to the region's boundary: negative inside,

@@ -107,8 +107,10 @@ class Checker {
       }
       for (std::size_t k = 0; k < g.vertices.size(); ++k) {
         const SourceRange at = k < g.vertex_ranges.size() ? g.vertex_ranges[k] : g.range;
-        finite(g.vertices[k].x, at, "vertex " + std::to_string(k + 1) + " of region '" + g.name + "'");
-        finite(g.vertices[k].y, at, "vertex " + std::to_string(k + 1) + " of region '" + g.name + "'");
+        finite(g.vertices[k].x, at,
+               "vertex " + std::to_string(k + 1) + " of region '" + g.name + "'");
+        finite(g.vertices[k].y, at,
+               "vertex " + std::to_string(k + 1) + " of region '" + g.name + "'");
       }
     }
     for (const Robot& r : spec_.robots) {
@@ -270,7 +272,6 @@ class Checker {
     }
   }
 
-
   // ---- regions (docs/spec-language.md, "Regions") ----
   static bool finite_point(Point p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
@@ -377,8 +378,9 @@ class Checker {
         error(diag::region_too_few_vertices, pick(g.shape_range, g.range),
               "polygon region '" + g.name + "' has " + std::to_string(v.size()) +
                   (v.size() == 1 ? " vertex" : " vertices") + "; a polygon needs at least 3")
-            .notes.push_back({{}, "write them in order around the polygon: region " + g.name +
-                                      " polygon (0, 0) (1, 0) (0, 1)"});
+            .notes.push_back({{},
+                              "write them in order around the polygon: region " + g.name +
+                                  " polygon (0, 0) (1, 0) (0, 1)"});
         continue;
       }
       bool finite_vertices = true;
@@ -415,8 +417,7 @@ class Checker {
                             " are both (" + num(v[e].x) + ", " + num(v[e].y) + ")")
                 : error(diag::region_self_intersecting, vertex_range(g, e),
                         "polygon region '" + g.name + "' is not simple: its " + edge(e) +
-                            " meets its " + edge(f) +
-                            " (vertices numbered in the order written)");
+                            " meets its " + edge(f) + " (vertices numbered in the order written)");
         if (!(v[e] == v[(e + 1) % n]))
           d.notes.push_back({vertex_range(g, f), "the other edge starts here"});
         d.notes.push_back(
@@ -813,7 +814,8 @@ class Checker {
         if (!resolve_robot(t.coordinate.robot, ("an equation of " + ctx).c_str())) eq_ok = false;
       }
       for (const Equation::Centre& t : e.centres) {
-        if (!resolve_region(t.region, pick(t.range, e.range), "an equation of " + ctx)) eq_ok = false;
+        if (!resolve_region(t.region, pick(t.range, e.range), "an equation of " + ctx))
+          eq_ok = false;
       }
       if (!eq_ok || e.terms.empty()) {
         ok = false;
@@ -932,12 +934,13 @@ class Checker {
         if (!robots_.count(v.other.name) && !regions_.empty()) {
           if (!resolve_robot(v.coordinate.robot, ctx.c_str())) ok = false;
           Diagnostic& d = error(diag::unknown_region, v.other.range,
-                                "dist(" + v.coordinate.robot.name + ", " + v.other.name +
-                                    ") in " + ctx + ": no robot or region '" + v.other.name + "'");
+                                "dist(" + v.coordinate.robot.name + ", " + v.other.name + ") in " +
+                                    ctx + ": no robot or region '" + v.other.name + "'");
           std::vector<std::string> names;
           for (const auto& [n, i] : regions_) names.push_back(n);
           for (const auto& [n, i] : robots_) names.push_back(n);
-          if (auto m = suggest(v.other.name, names)) d.notes.push_back({{}, "did you mean '" + *m + "'?"});
+          if (auto m = suggest(v.other.name, names))
+            d.notes.push_back({{}, "did you mean '" + *m + "'?"});
           ok = false;
           break;
         }

@@ -369,7 +369,8 @@ class SpecParser {
     if (is_word("disk")) advance();
     Workspace ws;
     ws.range = range(kw);
-    const DiskAttributes d = disk_attributes("workspace", "the workspace centre", "the workspace radius");
+    const DiskAttributes d =
+        disk_attributes("workspace", "the workspace centre", "the workspace radius");
     end_of_declaration("the workspace");
     if (!d.radius_at.valid()) {
       missing_attribute(kw, "workspace", "radius", "radius 1.5");
@@ -450,8 +451,7 @@ class SpecParser {
     bool ok = true;
     if (!d.center_at.valid())
       ok = false, missing_attribute(kw, "obstacle", "center", "center (0, 0)");
-    if (!d.radius_at.valid())
-      ok = false, missing_attribute(kw, "obstacle", "radius", "radius 0.2");
+    if (!d.radius_at.valid()) ok = false, missing_attribute(kw, "obstacle", "radius", "radius 0.2");
     if (ok) spec_.obstacles.push_back(std::move(o));
   }
 
@@ -478,8 +478,7 @@ class SpecParser {
       bool ok = true;
       if (!d.center_at.valid())
         ok = false, missing_attribute(kw, "region", "center", "center (0, 0)");
-      if (!d.radius_at.valid())
-        ok = false, missing_attribute(kw, "region", "radius", "radius 0.3");
+      if (!d.radius_at.valid()) ok = false, missing_attribute(kw, "region", "radius", "radius 0.3");
       if (ok) spec_.regions.push_back(std::move(g));
       return;
     }
@@ -489,8 +488,8 @@ class SpecParser {
     advance();
     for (skip_line_breaks(); cur_.kind == Tok::LParen; skip_line_breaks()) {
       SourceRange r;
-      g.vertices.push_back(
-          point("vertex " + std::to_string(g.vertices.size() + 1) + " of region " + quote(g.name), r));
+      g.vertices.push_back(point(
+          "vertex " + std::to_string(g.vertices.size() + 1) + " of region " + quote(g.name), r));
       g.vertex_ranges.push_back(r);
     }
     end_of_declaration("the region's vertices");

@@ -533,8 +533,8 @@ std::vector<Table> law_tables(const LawData& d, std::size_t nctl) {
                              k < d.region_names.size() ? d.region_names[k] : ""});
     for (std::uint32_t q = 0; q < r.num_vertices; ++q) {
       const runtime::ObserverVertex& v = d.observer_vertices[r.first_vertex + q];
-      overtices.rows.push_back(
-          {{number(v.x), number(v.y)}, q == 0 && k < d.region_names.size() ? d.region_names[k] : ""});
+      overtices.rows.push_back({{number(v.x), number(v.y)},
+                                q == 0 && k < d.region_names.size() ? d.region_names[k] : ""});
     }
   }
   static const char* kVar[] = {"Coordinate", "RobotDistance", "PointDistance", "Timer",
@@ -569,8 +569,8 @@ std::vector<Table> law_tables(const LawData& d, std::size_t nctl) {
                             (o >= 0 ? d.observer_text[static_cast<std::size_t>(o)]
                                     : std::string("no observer in the spec"))});
   }
-  return {ranges, terms,  offsets, gains,    timer_names, timer_bits,
-          oterms, ocons, onodes,  obs,      oregions,    overtices};
+  return {ranges, terms, offsets, gains, timer_names, timer_bits,
+          oterms, ocons, onodes,  obs,   oregions,    overtices};
 }
 
 void render_provenance(Writer& w, const spec::Spec& spec, const CompiledTask& task,

@@ -41,7 +41,8 @@ double sampled_distance(const std::vector<Point>& v, Point p, int per_edge) {
     const Point a = v[i], b = v[(i + 1) % n];
     for (int k = 0; k <= per_edge; ++k) {
       const double t = static_cast<double>(k) / per_edge;
-      best = std::min(best, std::hypot(p.x - (a.x + t * (b.x - a.x)), p.y - (a.y + t * (b.y - a.y))));
+      best =
+          std::min(best, std::hypot(p.x - (a.x + t * (b.x - a.x)), p.y - (a.y + t * (b.y - a.y))));
     }
   }
   return best;

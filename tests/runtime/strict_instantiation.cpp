@@ -119,9 +119,9 @@ T exercise(rt::NavKind kind, bool rectangle) {
                                                {rt::ObserverOp::Constraint, 2u},
                                                {rt::ObserverOp::Or, 3u}}};
   const std::array<rt::ObserverRange, 1> observers{{{0u, 5u}}};
-  const rt::ObserverProgram program{oterms.data(),    cons.data(), nodes.data(),
-                                    observers.data(), 1,           3,
-                                    regions.data(),   vertices.data()};
+  const rt::ObserverProgram program{
+      oterms.data(),  cons.data(),    nodes.data(), observers.data(), 1, 3,
+      regions.data(), vertices.data()};
   std::array<rt::Truth, 2> stack{};
   const rt::Bits o = rt::observe_bits<T>(program, x.data(), rates.data(), stack.data());
   return v.phi + u[0] + u2[0] + rates[0] + T(static_cast<float>(o)) +
