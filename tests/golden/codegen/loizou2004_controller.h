@@ -1773,8 +1773,8 @@ constexpr bool tables_consistent() noexcept {
     if (r.first_node + r.num_nodes > kObserverNodes.size()) return false;
   }
   for (const ltlc::runtime::ObserverRegion& r : kObserverRegions) {
-    if (r.num_vertices != 0u && (r.num_vertices < 3u ||
-                                 r.first_vertex + r.num_vertices > kObserverVertices.size()))
+    if (r.num_vertices != 0u &&
+        (r.num_vertices < 3u || r.first_vertex + r.num_vertices > kObserverVertices.size()))
       return false;
   }
   for (const ObserverTerm& t : kObserverTerms) {
@@ -2026,9 +2026,10 @@ constexpr void advance_timers(std::array<T, kNumTimers>& timers, Bits active, T 
 }
 
 inline constexpr ltlc::runtime::ObserverProgram kObserverProgram{
-    kObserverTerms.data(), kObserverConstraints.data(), kObserverNodes.data(), kObservers.data(),
-    kNumObservations,      kObserverStackSize,          kObserverRegions.data(),
-    kObserverVertices.data()};
+    kObserverTerms.data(),   kObserverConstraints.data(),
+    kObserverNodes.data(),   kObservers.data(),
+    kNumObservations,        kObserverStackSize,
+    kObserverRegions.data(), kObserverVertices.data()};
 
 /// The observation bits at a sampling instant: bit i = observation i holds in state x with
 /// the virtual timers `timers` (kTimerNames; they start at 0 and advance_timers() drives
