@@ -4,18 +4,20 @@
 #include <string>
 
 #ifdef LTLC_HAVE_MPI
+#include <dlfcn.h>
 #include <fcntl.h>
-#include <mpi.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "cli/mpi_transport.h"
 #include "pipeline/sweep_output.h"
 #endif
 
@@ -47,7 +49,35 @@ constexpr int kTagRequest = 1;  // worker → 0: runs.jsonl lines of its last ch
 constexpr int kTagWork = 2;     // 0 → worker: two uint64 (first position, count); count 0: stop
 
 void check(int rc, const char* what) {
-  if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+  if (rc != 0) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+// The module next to the executable (the build tree) or where `cmake --install` puts
+// it relative to the executable (LTLC_MPI_MODULE_RELPATH, from bin/ to lib/ltlc/).
+const LtlcMpiTransport* load_transport() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::string tried;
+  for (const std::filesystem::path& p :
+       {exe.parent_path() / "ltlc_mpi.so", exe.parent_path() / LTLC_MPI_MODULE_RELPATH}) {
+    if (ec || !std::filesystem::exists(p)) {
+      tried += (tried.empty() ? "" : ", ") + p.string();
+      continue;
+    }
+    // RTLD_GLOBAL: Open MPI loads its own components, which resolve libmpi's symbols
+    // in the global scope.
+    void* h = ::dlopen(p.c_str(), RTLD_NOW | RTLD_GLOBAL);
+    if (!h)
+      throw std::runtime_error(std::string("MPI: cannot load ") + p.string() + ": " + ::dlerror());
+    using Entry = const LtlcMpiTransport* (*)();
+    auto entry = reinterpret_cast<Entry>(::dlsym(h, "ltlc_mpi_transport"));
+    const LtlcMpiTransport* t = entry ? entry() : nullptr;
+    if (!t || t->version != LTLC_MPI_TRANSPORT_VERSION) {
+      throw std::runtime_error("MPI: " + p.string() + " is not this ltlc's MPI module");
+    }
+    return t;
+  }
+  throw std::runtime_error("MPI: the module ltlc_mpi.so was not found (looked for " + tried + ")");
 }
 
 std::string serialize(const pipeline::Sweep& sweep,
@@ -78,13 +108,10 @@ std::vector<pipeline::SampleResult> deserialize(const std::string& text) {
 bool mpi_available() { return true; }
 
 MpiSession::MpiSession() {
-  int provided = 0;
-  check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided), "MPI_Init_thread");
-  if (provided < MPI_THREAD_SERIALIZED) {
-    throw std::runtime_error("MPI: the library does not provide MPI_THREAD_SERIALIZED");
-  }
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  mpi_ = load_transport();
+  const int rc = mpi_->init(&rank_, &size_);
+  if (rc == 2) throw std::runtime_error("MPI: the library does not provide MPI_THREAD_SERIALIZED");
+  check(rc, "MPI_Init_thread");
   if (rank_ != 0) {
     const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
     if (null >= 0) {
@@ -99,19 +126,20 @@ MpiSession::~MpiSession() {
   // A rank that leaves before agreeing (an early error return) still takes part in
   // the one collective the others wait in.
   if (!agreed_) all_ready(false);
-  MPI_Finalize();
+  mpi_->finalize();
 }
 
 bool MpiSession::all_ready(bool ready) {
   agreed_ = true;
   int mine = ready ? 1 : 0, all = 0;
-  check(MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
+  check(mpi_->allreduce_min(mine, &all), "MPI_Allreduce");
   return all == 1;
 }
 
 std::vector<pipeline::SampleResult> run_sweep_mpi(const pipeline::Sweep& sweep,
                                                   const pipeline::SweepRunOptions& options,
                                                   MpiSession& session) {
+  const LtlcMpiTransport& mpi = session.transport();
   const std::uint64_t n = sweep.inputs.size();
   pipeline::SweepRunOptions local = options;
   local.done.clear();
@@ -122,20 +150,17 @@ std::vector<pipeline::SampleResult> run_sweep_mpi(const pipeline::Sweep& sweep,
     // A worker rank: ask for work (sending the previous chunk's results), run it, repeat.
     std::string results;
     for (;;) {
-      check(MPI_Send(results.data(), static_cast<int>(results.size()), MPI_CHAR, 0, kTagRequest,
-                     MPI_COMM_WORLD),
-            "MPI_Send");
+      check(
+          mpi.send(results.data(), static_cast<int>(results.size()), kLtlcMpiChar, 0, kTagRequest),
+          "MPI_Send");
       std::uint64_t work[2] = {0, 0};
-      check(MPI_Recv(work, 2, MPI_UINT64_T, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-            "MPI_Recv");
+      check(mpi.recv(work, 2, kLtlcMpiUint64, 0, kTagWork), "MPI_Recv");
       if (work[1] == 0) return {};
       std::vector<std::uint64_t> indices;
       std::uint64_t count = 0;
-      check(MPI_Recv(&count, 1, MPI_UINT64_T, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-            "MPI_Recv");
+      check(mpi.recv(&count, 1, kLtlcMpiUint64, 0, kTagWork), "MPI_Recv");
       indices.resize(count);
-      check(MPI_Recv(indices.data(), static_cast<int>(count), MPI_UINT64_T, 0, kTagWork,
-                     MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+      check(mpi.recv(indices.data(), static_cast<int>(count), kLtlcMpiUint64, 0, kTagWork),
             "MPI_Recv");
       results = serialize(sweep, pipeline::run_samples(sweep, indices, local));
     }
@@ -184,35 +209,28 @@ std::vector<pipeline::SampleResult> run_sweep_mpi(const pipeline::Sweep& sweep,
     try {
       std::uint64_t stopped = 0;
       while (stopped + 1 < ranks) {
-        int flag = 0;
-        MPI_Status st;
-        check(MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+        int flag = 0, source = 0, len = 0;
+        check(mpi.iprobe_any(kTagRequest, kLtlcMpiChar, &flag, &source, &len), "MPI_Iprobe");
         if (!flag) {
           // Polling with a short sleep instead of a blocking receive, which would spin
           // a core that this rank's own samples need.
           std::this_thread::sleep_for(std::chrono::milliseconds(1));
           continue;
         }
-        int len = 0;
-        MPI_Get_count(&st, MPI_CHAR, &len);
         std::string text(static_cast<std::size_t>(len), '\0');
-        check(MPI_Recv(text.data(), len, MPI_CHAR, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD,
-                       MPI_STATUS_IGNORE),
-              "MPI_Recv");
+        check(mpi.recv(text.data(), len, kLtlcMpiChar, source, kTagRequest), "MPI_Recv");
         store(deserialize(text));
         std::vector<std::uint64_t> indices;
         take(indices);
         std::uint64_t work[2] = {0, indices.empty() ? 0u : 1u};
-        check(MPI_Send(work, 2, MPI_UINT64_T, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD), "MPI_Send");
+        check(mpi.send(work, 2, kLtlcMpiUint64, source, kTagWork), "MPI_Send");
         if (indices.empty()) {
           ++stopped;
           continue;
         }
         std::uint64_t count = indices.size();
-        check(MPI_Send(&count, 1, MPI_UINT64_T, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD),
-              "MPI_Send");
-        check(MPI_Send(indices.data(), static_cast<int>(count), MPI_UINT64_T, st.MPI_SOURCE,
-                       kTagWork, MPI_COMM_WORLD),
+        check(mpi.send(&count, 1, kLtlcMpiUint64, source, kTagWork), "MPI_Send");
+        check(mpi.send(indices.data(), static_cast<int>(count), kLtlcMpiUint64, source, kTagWork),
               "MPI_Send");
       }
     } catch (...) {

@@ -14,6 +14,8 @@
 
 #include "pipeline/sweep.h"
 
+struct LtlcMpiTransport;
+
 namespace ltlc::cli {
 
 /// Whether this executable was built with MPI.
@@ -24,8 +26,10 @@ bool mpi_available();
 bool launched_as_mpi_ranks();
 
 /// MPI for the lifetime of the object (MPI_Init_thread with MPI_THREAD_SERIALIZED, and
-/// MPI_Finalize).  On ranks other than 0, standard output and standard error are
-/// redirected to /dev/null: rank 0 reports for the campaign.
+/// MPI_Finalize), through the module ltlc_mpi (cli/mpi_transport.h), which the
+/// constructor loads; it throws std::runtime_error when the module or MPI fails.  On ranks other
+/// than 0, standard output and standard error are redirected to /dev/null: rank 0 reports for the
+/// campaign.
 class MpiSession {
  public:
   MpiSession();
@@ -37,8 +41,10 @@ class MpiSession {
   /// Every rank calls this exactly once with whether it is ready to run the campaign;
   /// true when all are (a rank that found bad input makes all stop).
   bool all_ready(bool ready);
+  const LtlcMpiTransport& transport() const { return *mpi_; }
 
  private:
+  const LtlcMpiTransport* mpi_ = nullptr;
   int rank_ = 0, size_ = 1;
   bool agreed_ = false;
 };
