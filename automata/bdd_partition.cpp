@@ -28,7 +28,17 @@ Pool& pool() {
   return p;
 }
 
+thread_local std::size_t current_edge_budget = static_cast<std::size_t>(-1);
+
 }  // namespace
+
+std::size_t edge_budget() { return current_edge_budget; }
+
+EdgeBudgetScope::EdgeBudgetScope(std::size_t max_edges) : previous_(current_edge_budget) {
+  current_edge_budget = max_edges;
+}
+
+EdgeBudgetScope::~EdgeBudgetScope() { current_edge_budget = previous_; }
 
 int scratch_var(std::size_t k) {
   Pool& p = pool();
@@ -72,8 +82,14 @@ const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
   auto add = [&res](const bdd& g, const bdd& c) {
     if (g == bddfalse) return;
     auto same = std::find_if(res.begin(), res.end(), [&](const auto& p) { return p.second == c; });
-    if (same == res.end()) res.emplace_back(g, c);
-    else same->first |= g;
+    if (same == res.end()) {
+      res.emplace_back(g, c);
+      // One class is one edge of the state (Note [edge budget] in translate.cpp):
+      // 200 eventualities give 2^200 classes.
+      check_edge_budget(res.size());
+    } else {
+      same->first |= g;
+    }
   };
   if (e == bddtrue || e == bddfalse) {
     res.emplace_back(bddtrue, e);

@@ -5,11 +5,38 @@
 
 #include <bdd.h>
 
+#include <cstddef>
+#include <exception>
 #include <map>
 #include <utility>
 #include <vector>
 
 namespace ltlc::automata::detail {
+
+/// Note [edge budget] (translate.cpp): the most edges any automaton built by the
+/// translation in progress may have, and the most letter classes of one state.  Set by
+/// translate() for its duration (EdgeBudgetScope); unlimited outside it.
+std::size_t edge_budget();
+/// Thrown when a construction would exceed edge_budget().
+class TooManyEdges : public std::exception {
+ public:
+  const char* what() const noexcept override { return "too many edges"; }
+};
+/// Throws TooManyEdges if `edges` exceeds the budget.
+inline void check_edge_budget(std::size_t edges) {
+  if (edges > edge_budget()) throw TooManyEdges();
+}
+/// Sets edge_budget() for its lifetime (and restores the previous one).
+class EdgeBudgetScope {
+ public:
+  explicit EdgeBudgetScope(std::size_t max_edges);
+  ~EdgeBudgetScope();
+  EdgeBudgetScope(const EdgeBudgetScope&) = delete;
+  EdgeBudgetScope& operator=(const EdgeBudgetScope&) = delete;
+
+ private:
+  std::size_t previous_;
+};
 
 /// BDD variable number k of a process-wide pool of auxiliary variables that
 /// no automaton uses (see Note [scratch variables] in bdd_partition.cpp).

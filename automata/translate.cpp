@@ -245,6 +245,7 @@ class Tableau {
       const std::vector<Move>* out = moves(s);
       if (out == nullptr) return error_;
       for (const Move& m : *out) edges.emplace_back(s, m.dst, m.promised, m.guard);
+      detail::check_edge_budget(edges.size());
     }
     aut_.set_num_acc_sets(num_eventualities_);
     const AccMarks all = aut_.all_acc();
@@ -313,6 +314,7 @@ class Tableau {
           auto dst = get(m.dst, e.dst);
           if (!dst) return error_;
           edges.push_back({src, *dst, g, m.promised, e.acc});
+          detail::check_edge_budget(edges.size());
         }
       }
     }
@@ -760,6 +762,25 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
   if (!dict) throw InvalidArgument("translate: null PropDict");
   TranslateResult res;
   const std::string text = ltl::to_string(f);
+  // Note [edge budget]: max_states alone does not bound the work: `F p1 & ... & F p200`
+  // has one initial state but 2^200 letter classes to expand, and `F p1 & ... & F p13`
+  // has 2^13 states but 3^13 edges (minutes of simulation).  Every construction counts
+  // its edges (and the tableau the letter classes of each state) against max_edges and
+  // gives up with TooManyStates beyond it.
+  detail::EdgeBudgetScope edge_budget_scope(opt.max_edges);
+  // And the BDDs themselves: `G p1 | ... | G p200` has a symbolic expansion of 2^200
+  // nodes (the propositions come before the next-state variables in the order), so the
+  // node table is capped for the translation (bdd_setmaxnodenum; BuDDy's error becomes
+  // a BddError, reported below).  The cap is lifted afterwards: other users of BuDDy
+  // (the GR(1) solver) size their own work.
+  struct BddNodeCap {
+    int previous;
+    explicit BddNodeCap(std::size_t cap)
+        : previous(bdd_setmaxnodenum(
+              std::max(static_cast<int>(std::min<std::size_t>(cap, 1u << 30)),
+                       bdd_getallocnum() + 1))) {}
+    ~BddNodeCap() { bdd_setmaxnodenum(previous < 0 ? 0 : previous); }
+  } node_cap(opt.max_bdd_nodes);
   try {
     // Propositions are registered in the formula's order before anything
     // else interns them (the rewriting does, for its BDDs): guards print in
@@ -964,10 +985,16 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
       res.method += " + degeneralization";
     }
     res.automaton = canonical(out);
+  } catch (const detail::TooManyEdges&) {
+    res = TranslateResult{};
+    fail(res, TranslateStatus::TooManyStates,
+         "the automaton of '" + text + "' has more than " + std::to_string(opt.max_edges) +
+             " edges (raise --max-edges)");
   } catch (const BddError& e) {
     res = TranslateResult{};
     fail(res, TranslateStatus::TooManyStates,
-         std::string("translation of '") + text + "' ran out of BDD resources: " + e.what());
+         std::string("translation of '") + text + "' ran out of BDD resources (more than " +
+             std::to_string(opt.max_bdd_nodes) + " BDD nodes, or memory): " + e.what());
   }
   return res;
 }

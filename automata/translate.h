@@ -68,6 +68,13 @@ struct TranslateOptions {
   /// Upper bound on the states of any intermediate automaton (tableau,
   /// powerset); exceeding it gives status TooManyStates.
   std::size_t max_states = 100000;
+  /// Upper bound on the edges of any intermediate automaton and on the letter classes of
+  /// one tableau state (Note [edge budget] in translate.cpp); exceeding it gives status
+  /// TooManyStates.
+  std::size_t max_edges = 100000;
+  /// Upper bound on BuDDy's node table while translating (2^21 nodes: ~40 MiB, and as
+  /// much again for the operation caches); exceeding it gives status TooManyStates.
+  std::size_t max_bdd_nodes = std::size_t{1} << 21;
   /// Auto only, when set: the deterministic automaton is kept only while it has at most
   /// `factor` × (states of the simplified TGBA) + `slack` states (the subset construction
   /// stops at a few times that); beyond it the result is the TGBA, with

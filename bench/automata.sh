@@ -7,7 +7,11 @@
 # bench/results/automata.csv.
 #
 #   bench/automata.sh [--ltlc PATH] [--repeat N] [--timeout SECONDS]
-#                     [--tools ltlc,ltlc_ba,spot,ltl2ba,spin,lbt] [--startup-runs N] [--ltlcross]
+#                     [--tools ltlc,ltlc_ba,spot,ltl2ba,spin,lbt] [--startup-runs N] [--startup-only]
+#                     [--ltlcross]
+#
+# --startup-only measures only the start-up, compile and batch tables and
+# rewrites them alone in docs/benchmarks.md.
 #
 # --ltlcross (with Spot on PATH) also runs ltlcross with ltl2tgba and ltlc as
 # its two translators on every formula and records its verdict.

@@ -17,8 +17,10 @@ each of these tools that is on PATH (--tools selects some):
               transitions counted from its output)
 
 Then the start-up: each tool on `p`, `GFa` and the paper's formula
-(FORMULA_DIR/paper.ltl, first line), --startup-runs processes each, median
-wall time and peak resident memory.
+(FORMULA_DIR/paper.ltl, first line), --startup-runs processes each (the tools
+taking turns), median wall time and peak resident memory; `ltlc compile` of
+specs/loizou2004.ltlc; and the batch ratio, `translate -F FILE` against one
+process per formula.  --startup-only measures and rewrites only these.
 
 Every tool is timed the same way: wall-clock time of the whole process
 (start-up included), best of --repeat runs; ltlc's own translation time is
@@ -39,10 +41,13 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 import time
 
 BEGIN = "<!-- automata-bench:begin -->"
 END = "<!-- automata-bench:end -->"
+STARTUP_BEGIN = "<!-- automata-startup:begin -->"
+STARTUP_END = "<!-- automata-startup:end -->"
 
 
 def run(cmd, stdin=None, timeout=60):
@@ -133,23 +138,117 @@ def ltl2ba_stats(formula_spin, timeout):
     return {"states": s, "edges": e, "wall_ms": dt}
 
 
-def startup(cmd, runs):
-    """Median wall time (ms) of `runs` processes and their peak resident set
-    (MiB), the latter from GNU time (a child forked from Python reports
-    Python's own resident set as its peak)."""
-    walls = []
+def peak_rss_mib(cmd):
+    """Peak resident set (MiB) of one process, from GNU time (a child forked from
+    Python reports Python's own resident set as its peak)."""
+    if not os.path.exists("/usr/bin/time"):
+        return None
+    p = subprocess.run(["/usr/bin/time", "-f", "%M"] + cmd, stdout=subprocess.DEVNULL,
+                       stderr=subprocess.PIPE, text=True)
+    return int(p.stderr.strip().splitlines()[-1]) / 1024.0
+
+
+def startup_interleaved(cmds, runs):
+    """Median wall time (ms) of `runs` processes of each command and its peak
+    resident set (MiB).  The commands take turns (one process of each, then the
+    next round), so that the load of a shared machine falls on all alike.  A
+    command that fails gets None."""
+    walls = {k: [] for k in cmds}
+    failed = set()
     for _ in range(runs):
+        for k, cmd in cmds.items():
+            if k in failed:
+                continue
+            t0 = time.perf_counter()
+            p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            walls[k].append((time.perf_counter() - t0) * 1000.0)
+            if p.returncode != 0:
+                failed.add(k)
+    return {k: None if k in failed else (statistics.median(walls[k]), peak_rss_mib(cmd))
+            for k, cmd in cmds.items()}
+
+
+def batch_ratio(ltlc, path, rounds):
+    """Per-formula wall time (ms) of `ltlc translate` over the formulas of `path`,
+    one process per formula against one `translate -F path` process; the best of
+    `rounds` rounds of each, the two modes taking turns."""
+    with open(path) as fh:
+        formulas = [l.strip() for l in fh if l.strip() and not l.lstrip().startswith("#")]
+    single, batch = [], []
+    for _ in range(rounds):
         t0 = time.perf_counter()
-        p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        walls.append((time.perf_counter() - t0) * 1000.0)
-        if p.returncode != 0:
-            return None
-    rss = None
-    if os.path.exists("/usr/bin/time"):
-        p = subprocess.run(["/usr/bin/time", "-f", "%M"] + cmd, stdout=subprocess.DEVNULL,
-                           stderr=subprocess.PIPE, text=True)
-        rss = int(p.stderr.strip().splitlines()[-1]) / 1024.0
-    return statistics.median(walls), rss
+        for f in formulas:
+            subprocess.run([ltlc, "translate", "-f", f], stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL)
+        single.append((time.perf_counter() - t0) * 1000.0)
+        t0 = time.perf_counter()
+        subprocess.run([ltlc, "translate", "-F", path], stdout=subprocess.DEVNULL,
+                       stderr=subprocess.DEVNULL)
+        batch.append((time.perf_counter() - t0) * 1000.0)
+    n = len(formulas)
+    return n, min(single) / n, min(batch) / n
+
+
+def startup_section(args, tools):
+    """The start-up and batch tables (between their own markers, which
+    --startup-only replaces alone)."""
+    label = {"ltlc": "ltlc", "spot": "Spot ltl2tgba", "ltl2ba": "LTL2BA", "spin": "spin"}
+    out = [STARTUP_BEGIN, ""]
+    paper = ""
+    paper_file = os.path.join(args.formulas, "paper.ltl")
+    if os.path.exists(paper_file):
+        with open(paper_file) as fh:
+            paper = next((l.strip() for l in fh if l.strip() and not l.startswith("#")), "")
+    small = [("p", "p"), ("GFa", "G F a")] + ([("paper", paper)] if paper else [])
+    cmds = {"ltlc": lambda f: [args.ltlc, "translate", "-f", f],
+            "spot": lambda f: ["ltl2tgba", "-f", f],
+            "ltl2ba": lambda f: ["ltl2ba", "-f", ltlc_print(args.ltlc, f, "spin")],
+            "spin": lambda f: ["spin", "-f", ltlc_print(args.ltlc, f, "spin")]}
+    st_tools = [t for t in ("ltlc", "spot", "ltl2ba", "spin") if t in tools]
+    out.append("Start-up (measured by `%s`: %d processes per formula and tool, the tools "
+               "taking turns in one run; median wall time, peak resident set):"
+               % (args.command, args.startup_runs))
+    out.append("")
+    out.append("| formula | " + " | ".join("%s ms | MiB" % label[t] for t in st_tools) + " |")
+    out.append("|---|" + "---|---|" * len(st_tools))
+    for name, f in small:
+        m = startup_interleaved({t: cmds[t](f) for t in st_tools}, args.startup_runs)
+        cells = ["n/a | n/a" if m[t] is None else "%.1f | %s" % (
+            m[t][0], "n/a" if m[t][1] is None else "%.1f" % m[t][1]) for t in st_tools]
+        out.append("| %s | %s |" % (name if name != "paper" else "the paper's (`%s`)" % f,
+                                    " | ".join(cells)))
+    out.append("")
+    spec = os.path.join(os.path.dirname(os.path.abspath(args.formulas)), "..", "specs",
+                        "loizou2004.ltlc")
+    if os.path.exists(spec):
+        with tempfile.TemporaryDirectory() as tmp:
+            m = startup_interleaved({"compile": [args.ltlc, "compile", spec, "-o", tmp]},
+                                    args.startup_runs)["compile"]
+        if m is not None:
+            out.append("`ltlc compile specs/loizou2004.ltlc -o DIR` (the paper's spec: "
+                       "translation, pruning, Δ, five files written): median %.1f ms, "
+                       "peak %.1f MiB over %d processes." % (m[0], m[1] or 0.0, args.startup_runs))
+            out.append("")
+    sets = [("random formulas", "random.ltl"), ("Dwyer et al. patterns", "dac.ltl"),
+            ("Somenzi-Bloem", "sb.ltl")]
+    rows = []
+    for name, file in sets:
+        path = os.path.join(args.formulas, file)
+        if os.path.exists(path):
+            n, single, batch = batch_ratio(args.ltlc, path, 3)
+            rows.append("| %s | %d | %.2f | %.2f | %.1f |" % (name, n, single, batch,
+                                                             single / batch))
+    if rows:
+        out.append("Batch: `ltlc translate -F FILE` against one `ltlc translate -f FORMULA` "
+                   "process per formula (wall time per formula, the best of 3 rounds, the two "
+                   "modes taking turns):")
+        out.append("")
+        out.append("| formulas | n | one process per formula, ms | `-F FILE`, ms | ratio |")
+        out.append("|---|---|---|---|---|")
+        out += rows
+        out.append("")
+    out.append(STARTUP_END)
+    return out
 
 
 def spin_stats(formula_spin, timeout):
@@ -216,6 +315,8 @@ def main():
     ap.add_argument("--tools", default="ltlc,ltlc_ba,spot,ltl2ba,spin,lbt",
                     help="comma-separated subset of ltlc,ltlc_ba,spot,ltl2ba,spin,lbt")
     ap.add_argument("--startup-runs", type=int, default=20)
+    ap.add_argument("--startup-only", action="store_true",
+                    help="measure only the start-up and batch tables and replace them alone")
     ap.add_argument("--ltlcross", action="store_true",
                     help="also run Spot's ltlcross on every formula with ltl2tgba and ltlc")
     args = ap.parse_args()
@@ -223,6 +324,19 @@ def main():
     tools = [t for t in args.tools.split(",")
              if t in ("ltlc", "ltlc_ba") or (t in executable and shutil.which(executable[t]))]
     base = "spot" if "spot" in tools else ("spin" if "spin" in tools else None)
+    if args.startup_only:
+        with open(args.doc) as fh:
+            text = fh.read()
+        if STARTUP_BEGIN not in text or STARTUP_END not in text:
+            sys.exit("automata_bench: %s has no start-up markers: run without --startup-only"
+                     % args.doc)
+        section = "\n".join(startup_section(args, tools))
+        text = (text[:text.index(STARTUP_BEGIN)] + section
+                + text[text.index(STARTUP_END) + len(STARTUP_END):])
+        with open(args.doc, "w") as fh:
+            fh.write(text)
+        print(section)
+        return
 
     rows = []
     for path in sorted(glob.glob(os.path.join(args.formulas, "*.ltl"))):
@@ -380,32 +494,9 @@ def main():
         out.append("ltlc failed or timed out on: " + ", ".join(
             "%s #%d" % (r["family"], r["index"]) for r in failed) + ".")
         out.append("")
-    # Start-up: small formulas, whole processes.
-    paper = ""
-    paper_file = os.path.join(args.formulas, "paper.ltl")
-    if os.path.exists(paper_file):
-        with open(paper_file) as fh:
-            paper = next((l.strip() for l in fh if l.strip() and not l.startswith("#")), "")
-    small = [("p", "p"), ("GFa", "G F a")] + ([("paper", paper)] if paper else [])
-    cmds = {"ltlc": lambda f: [args.ltlc, "translate", "-f", f],
-            "spot": lambda f: ["ltl2tgba", "-f", f],
-            "ltl2ba": lambda f: ["ltl2ba", "-f", ltlc_print(args.ltlc, f, "spin")],
-            "spin": lambda f: ["spin", "-f", ltlc_print(args.ltlc, f, "spin")]}
-    st_tools = [t for t in ("ltlc", "spot", "ltl2ba", "spin") if t in tools]
+    # Start-up: small formulas, whole processes; then the batch ratio.
     if args.startup_runs > 0:
-        out.append("Start-up (%d processes per formula and tool, one tool after the other in one run; "
-                   "median wall time, largest peak resident set):" % args.startup_runs)
-        out.append("")
-        out.append("| formula | " + " | ".join("%s ms | MiB" % label[t] for t in st_tools) + " |")
-        out.append("|---|" + "---|---|" * len(st_tools))
-        for name, f in small:
-            cells = []
-            for t in st_tools:
-                m = startup(cmds[t](f), args.startup_runs)
-                cells.append("n/a | n/a" if m is None else "%.1f | %s" % (
-                    m[0], "n/a" if m[1] is None else "%.1f" % m[1]))
-            out.append("| %s | %s |" % (name if name != "paper" else "the paper's (`%s`)" % f,
-                                        " | ".join(cells)))
+        out += startup_section(args, tools)
         out.append("")
     if args.ltlcross and shutil.which("ltlcross") and shutil.which("ltl2tgba"):
         files = sorted(glob.glob(os.path.join(args.formulas, "*.ltl")))

@@ -15,6 +15,7 @@ struct TranslateCommandOptions {
   bool prefer_deterministic = false;
   bool nondeterministic = false;
   std::size_t max_states = 100000;
+  std::size_t max_edges = 100000;
   std::vector<std::string> ins, outs;  // roles: observation / controller
   AutomatonOutputOptions out;
 };
@@ -30,6 +31,7 @@ int run(const TranslateCommandOptions& o) {
   topt.outs = o.outs;
   topt.translate.buchi = o.ba;
   topt.translate.max_states = o.max_states;
+  topt.translate.max_edges = o.max_edges;
   topt.translate.determinism = automata::Determinism::Small;
   if (o.deterministic) topt.translate.determinism = automata::Determinism::Deterministic;
   if (o.prefer_deterministic) topt.translate.determinism = automata::Determinism::Auto;
@@ -76,6 +78,12 @@ void add_translate_command(CLI::App& app, int& exit_code) {
   proc->add_option("--max-states", opt->max_states,
                    "Give up (error too-many-states) when an intermediate automaton exceeds N "
                    "states")
+      ->type_name("N")
+      ->default_val(100000)
+      ->check(CLI::PositiveNumber);
+  proc->add_option("--max-edges", opt->max_edges,
+                   "Give up (error too-many-states) when an intermediate automaton exceeds N "
+                   "edges, or one state N letter classes")
       ->type_name("N")
       ->default_val(100000)
       ->check(CLI::PositiveNumber);
