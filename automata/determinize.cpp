@@ -72,8 +72,25 @@ std::vector<EdgeId> shortest_path(const Automaton& aut, StateId from, StateId to
 
 }  // namespace
 
+namespace {
+std::optional<Automaton> powerset_within_budget(const Automaton& aut, std::size_t max_states,
+                                                std::vector<std::vector<StateId>>* subsets);
+}  // namespace
+
 std::optional<Automaton> powerset(const Automaton& aut, std::size_t max_states,
                                   std::vector<std::vector<StateId>>* subsets) {
+  // A subset with more letter classes than the edge budget (Note [edge budget] in
+  // translate.cpp) is a construction beyond the budget, as a subset beyond max_states.
+  try {
+    return powerset_within_budget(aut, max_states, subsets);
+  } catch (const detail::TooManyEdges&) {
+    return std::nullopt;
+  }
+}
+
+namespace {
+std::optional<Automaton> powerset_within_budget(const Automaton& aut, std::size_t max_states,
+                                                std::vector<std::vector<StateId>>* subsets) {
   Automaton res = same_frame(aut);
   std::map<std::vector<StateId>, StateId> index;
   std::vector<std::vector<StateId>> sets;
@@ -152,6 +169,7 @@ std::optional<Automaton> powerset(const Automaton& aut, std::size_t max_states,
   if (subsets) *subsets = std::move(sets);
   return res;
 }
+}  // namespace
 
 // Note [Moore minimisation]:
 // Partition refinement (Moore 1956) with BDD-labelled edges: the signature of

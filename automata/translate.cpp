@@ -708,8 +708,13 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
                          bool backward_pruning) {
   TgbaCandidate out;
   std::optional<Automaton> composed;
-  if (opt.simplify && prepared.is(Op::And))
-    composed = translate_conjunction(prepared, f, dict, opt.max_states, backward_pruning);
+  if (opt.simplify && prepared.is(Op::And)) {
+    try {
+      composed = translate_conjunction(prepared, f, dict, opt.max_states, backward_pruning);
+    } catch (const detail::TooManyEdges&) {
+      composed.reset();  // the tableau of the whole formula may still fit
+    }
+  }
   // (The tableau of the whole formula is rarely smaller once it has
   // explored four times as many states: simplification merges, and the
   // product already removed what cannot reach acceptance.)
@@ -717,7 +722,15 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
       composed ? std::min(opt.max_states, 64 + 4 * composed->num_states()) : opt.max_states;
   Tableau t(dict, tableau_budget, opt.rewrite);
   std::optional<Automaton> whole;
-  TableauError err = t.build(f, &prepared);
+  TableauError err = TableauError::None;
+  try {
+    err = t.build(f, &prepared);
+  } catch (const detail::TooManyEdges&) {
+    // Beyond the edge budget, as beyond the state budget: the part-by-part
+    // automaton, if any, is the answer.
+    if (!composed) throw;
+    err = TableauError::TooManyStates;
+  }
   if (err == TableauError::None)
     whole = opt.simplify ? simplify(t.automaton(), backward_pruning) : canonical(t.automaton());
   else if (!composed) {
@@ -776,9 +789,8 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
   struct BddNodeCap {
     int previous;
     explicit BddNodeCap(std::size_t cap)
-        : previous(bdd_setmaxnodenum(
-              std::max(static_cast<int>(std::min<std::size_t>(cap, 1u << 30)),
-                       bdd_getallocnum() + 1))) {}
+        : previous(bdd_setmaxnodenum(std::max(
+              static_cast<int>(std::min<std::size_t>(cap, 1u << 30)), bdd_getallocnum() + 1))) {}
     ~BddNodeCap() { bdd_setmaxnodenum(previous < 0 ? 0 : previous); }
   } node_cap(opt.max_bdd_nodes);
   try {
