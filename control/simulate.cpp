@@ -6,28 +6,35 @@
 #include <cstdio>
 #include <limits>
 
+#include "control/random.h"
 #include "frontend/diagnostic.h"
 #include "frontend/number_format.h"
-#include "control/random.h"
+#include "runtime/ltlc_runtime.h"
 
 namespace ltlc::control {
 
 // Note [hybrid time model]: the supervisor runs only at t_k = k·T_s (docs/navigation.md §8.12), so
 // the right-hand side is smooth in t between samples except at the corners of the ramps
 // (c1, c2±, c3, fading). Dormand–Prince error control handles those by shrinking the
-// step; below `min_step` a step is forced without error control (docs/navigation.md §8.10) so that a
-// corner cannot stall the run. A trial step whose stages or end point leave the open free
-// space is rejected and halved (docs/navigation.md §8.6); if that reaches the floor the run stops
-// with a Collision / Infeasible error rather than stepping through an obstacle.
+// step; below `min_step` a step is forced without error control (docs/navigation.md §8.10) so that
+// a corner cannot stall the run. A trial step whose stages or end point leave the open free space
+// is rejected and halved (docs/navigation.md §8.6); if that reaches the floor the run stops with a
+// Collision / Infeasible error rather than stepping through an obstacle.
 
 const char* to_string(StopReason reason) {
   switch (reason) {
-    case StopReason::Converged: return "converged";
-    case StopReason::Horizon: return "horizon";
-    case StopReason::Collision: return "collision";
-    case StopReason::Infeasible: return "infeasible";
-    case StopReason::NotFinite: return "not-finite";
-    case StopReason::ToleranceUnmet: return "tolerance-unmet";
+    case StopReason::Converged:
+      return "converged";
+    case StopReason::Horizon:
+      return "horizon";
+    case StopReason::Collision:
+      return "collision";
+    case StopReason::Infeasible:
+      return "infeasible";
+    case StopReason::NotFinite:
+      return "not-finite";
+    case StopReason::ToleranceUnmet:
+      return "tolerance-unmet";
   }
   return "?";
 }
@@ -44,10 +51,11 @@ struct Clearance {
   bool finite = true;
 };
 
-Clearance clearance(const NavigationFunction& nf, const Eigen::VectorXd& x) {
+// `radii` are the bodies' (a unicycle's r, not the r + ℓ the navigation function sees).
+Clearance clearance(const NavigationFunction& nf, const std::vector<double>& radii,
+                    const Eigen::VectorXd& x) {
   Clearance c;
-  const auto& team = nf.team();
-  const std::size_t m = team.size();
+  const std::size_t m = radii.size();
   for (Eigen::Index a = 0; a < static_cast<Eigen::Index>(2 * m); ++a) {
     if (!std::isfinite(x(a))) c.finite = false;
   }
@@ -55,15 +63,14 @@ Clearance clearance(const NavigationFunction& nf, const Eigen::VectorXd& x) {
     const Eigen::Vector2d xi = x.segment<2>(static_cast<Eigen::Index>(2 * i));
     // The disk's expression in this order keeps the recorded clearances bit-identical.
     const Workspace& ws = nf.workspace();
-    const double w = ws.rectangle ? ws.clearance(xi) - team.radii[i]
-                                  : ws.radius - team.radii[i] - (xi - ws.centre).norm();
+    const double w =
+        ws.rectangle ? ws.clearance(xi) - radii[i] : ws.radius - radii[i] - (xi - ws.centre).norm();
     if (w < c.wall) {
       c.wall = w;
       c.wi = static_cast<std::uint32_t>(i);
     }
     for (std::size_t o = 0; o < ws.obstacles.size(); ++o) {
-      const double d =
-          (xi - ws.obstacles[o].centre).norm() - team.radii[i] - ws.obstacles[o].radius;
+      const double d = (xi - ws.obstacles[o].centre).norm() - radii[i] - ws.obstacles[o].radius;
       if (d < c.obstacle) {
         c.obstacle = d;
         c.oi = static_cast<std::uint32_t>(i);
@@ -72,8 +79,8 @@ Clearance clearance(const NavigationFunction& nf, const Eigen::VectorXd& x) {
     }
     // O(m²): clearance is diagnostics at samples only.
     for (std::size_t j = i + 1; j < m; ++j) {
-      const double d = (xi - x.segment<2>(static_cast<Eigen::Index>(2 * j))).norm() -
-                       team.radii[i] - team.radii[j];
+      const double d =
+          (xi - x.segment<2>(static_cast<Eigen::Index>(2 * j))).norm() - radii[i] - radii[j];
       if (d < c.pair) {
         c.pair = d;
         c.pi = static_cast<std::uint32_t>(i);
@@ -98,11 +105,16 @@ struct ClosedLoop {
   /// `evaluations`: odeint takes the system by value, so a flag in the object would be
   /// set in its copy.
   bool* last_feasible = nullptr;
-  const Eigen::VectorXd* goal = nullptr;  ///< g, for the far-field gain
+  const Eigen::VectorXd* goal = nullptr;                  ///< g, for the far-field gain
+  const std::vector<UnicycleRobot>* unicycles = nullptr;  ///< never null
 
-  /// u and the diagnostics at one state.
-  Eigen::VectorXd control(const Eigen::VectorXd& x, double t, NavEval* nav_out,
+  /// u and the diagnostics at one state.  With unicycles the law reads their off-axis
+  /// points, and u is those points' velocity.
+  Eigen::VectorXd control(const Eigen::VectorXd& state, double t, NavEval* nav_out,
                           BlendWeights* w) const {
+    Eigen::VectorXd moved;
+    if (!unicycles->empty()) moved = control_state(state, *unicycles);
+    const Eigen::VectorXd& x = unicycles->empty() ? state : moved;
     const auto n = static_cast<Eigen::Index>(nf->dimension());
     NavEval nav = nf->evaluate(x.head(n));
     Eigen::VectorXd u2 = fader->apply(t, bank->signal(x, active));
@@ -121,16 +133,39 @@ struct ClosedLoop {
     if (!nav.feasible) infeasible_seen = true;
     if (last_feasible != nullptr) *last_feasible = nav.feasible;
     dxdt.resize(xs.size());
-    derivative(u, dxdt);
+    derivative(xs.data(), u, dxdt);
   }
 
-  /// ẋ from u: the robots' velocities (plus the disturbance), then the timer rates.
-  void derivative(const Eigen::VectorXd& u, State& dxdt) const {
+  /// ẋ at state `x` from u: the robots' velocities (plus the disturbance), then the timer
+  /// rates, then the unicycles' turn rates.
+  void derivative(const double* x, const Eigen::VectorXd& u, State& dxdt) const {
     const auto n = static_cast<Eigen::Index>(nf->dimension());
+    const auto timers = static_cast<Eigen::Index>(bank->timers());
     Eigen::Map<Eigen::VectorXd> dx(dxdt.data(), static_cast<Eigen::Index>(dxdt.size()));
     dx.head(n) = u;
     if (disturbance != nullptr) dx.head(n) += *disturbance;
-    if (dx.size() > n) dx.tail(dx.size() - n) = bank->timer_rates(active);
+    if (timers > 0) dx.segment(n, timers) = bank->timer_rates(active);
+    if (!unicycles->empty()) steer(x, dx);
+  }
+
+  /// The point velocities in dx.head(n) become the unicycles' (v, ω) (runtime section 9),
+  /// all scaled by one factor σ ≤ 1 for the limits (holonomic robots too, so that the
+  /// stacked velocity keeps its direction: docs/control.md, "Unicycle robots").
+  void steer(const double* x, Eigen::Map<Eigen::VectorXd>& dx) const {
+    const auto n = static_cast<Eigen::Index>(nf->dimension());
+    const auto first_heading = n + static_cast<Eigen::Index>(bank->timers());
+    std::vector<runtime::UnicycleCommand<double>> cmds;
+    const double sigma = unicycle_commands(x + first_heading, dx.head(n), *unicycles, cmds);
+    if (sigma < 1.0) dx.head(n) *= sigma;
+    for (std::size_t j = 0; j < unicycles->size(); ++j) {
+      const auto a = static_cast<Eigen::Index>(2 * (*unicycles)[j].robot);
+      const auto h = first_heading + static_cast<Eigen::Index>(j);
+      double rates[3];
+      runtime::unicycle_rates<double>(cmds[j], x[h], rates);
+      dx(a) = rates[0];
+      dx(a + 1) = rates[1];
+      dx(h) = rates[2];
+    }
   }
 };
 
@@ -157,6 +192,40 @@ std::string describe(const Clearance& c, double t) {
 
 }  // namespace
 
+double unicycle_commands(const double* headings, const Eigen::Ref<const Eigen::VectorXd>& u,
+                         const std::vector<UnicycleRobot>& unicycles,
+                         std::vector<runtime::UnicycleCommand<double>>& commands) {
+  const std::size_t k = unicycles.size();
+  commands.resize(k);
+  std::vector<double> vmax(k), wmax(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    const UnicycleRobot& r = unicycles[j];
+    const auto a = static_cast<Eigen::Index>(2 * r.robot);
+    commands[j] = runtime::unicycle_command(u(a), u(a + 1), headings[j], r.offset);
+    vmax[j] = r.max_speed;
+    wmax[j] = r.max_turn_rate;
+  }
+  const double sigma = runtime::unicycle_scale(commands.data(), vmax.data(), wmax.data(), k);
+  for (runtime::UnicycleCommand<double>& c : commands) {
+    c.v *= sigma;
+    c.omega *= sigma;
+  }
+  return sigma;
+}
+
+Eigen::VectorXd control_state(const Eigen::VectorXd& x,
+                              const std::vector<UnicycleRobot>& unicycles) {
+  Eigen::VectorXd p = x;
+  if (unicycles.empty()) return p;
+  const Eigen::Index first_heading = x.size() - static_cast<Eigen::Index>(unicycles.size());
+  for (std::size_t j = 0; j < unicycles.size(); ++j) {
+    const auto a = static_cast<Eigen::Index>(2 * unicycles[j].robot);
+    runtime::off_axis_point(x(a), x(a + 1), x(first_heading + static_cast<Eigen::Index>(j)),
+                            unicycles[j].offset, p.data() + a);
+  }
+  return p;
+}
+
 Trace simulate(const NavigationFunction& nf, const BlendParams& blend, SecondaryBank bank,
                const std::vector<Observer>& observers, const Supervisor& supervisor,
                const Eigen::VectorXd& x0, const SimulationParams& params) {
@@ -165,8 +234,20 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   if (bank.robots() != nf.robots()) {
     throw InvalidArgument("simulate: the controller bank and the navigation function differ in m");
   }
-  if (x0.size() != n + static_cast<Eigen::Index>(bank.timers())) {
-    throw InvalidArgument("simulate: the initial state must have 2m + timers entries");
+  const std::vector<UnicycleRobot>& unicycles = params.unicycles;
+  if (x0.size() != n + static_cast<Eigen::Index>(bank.timers() + unicycles.size())) {
+    throw InvalidArgument("simulate: the initial state must have 2m + timers + unicycles entries");
+  }
+  std::vector<double> body = nf.team().radii;
+  for (std::size_t j = 0; j < unicycles.size(); ++j) {
+    const UnicycleRobot& r = unicycles[j];
+    if (r.robot >= nf.robots() || (j > 0 && r.robot <= unicycles[j - 1].robot) ||
+        !(r.offset > 0.0) || !(r.body_radius > 0.0) || !(r.max_speed > 0.0) ||
+        !(r.max_turn_rate > 0.0)) {
+      throw InvalidArgument(
+          "simulate: unicycles need increasing robot indices, offsets, radii and limits > 0");
+    }
+    body[r.robot] = r.body_radius;
   }
   if (!(params.sample_period > 0.0) || !(params.horizon >= 0.0) || !(params.min_step > 0.0)) {
     throw InvalidArgument("simulate: sample period and step floor must be > 0");
@@ -181,9 +262,9 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   auto sample_time = [&](std::int64_t k) {
     const double t = decimal_multiple(k, params.sample_period);
     if (params.sampling_jitter == 0.0 || k == 0) return t;
-    return t + params.sampling_jitter *
-                   uniform01(random_bits(params.seed, RandomStream::SamplingJitter,
-                                         static_cast<std::uint64_t>(k)));
+    return t +
+           params.sampling_jitter * uniform01(random_bits(params.seed, RandomStream::SamplingJitter,
+                                                          static_cast<std::uint64_t>(k)));
   };
   Eigen::VectorXd disturbance = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd observed;
@@ -193,17 +274,38 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   std::uint64_t evaluations = 0;
   bool end_feasible = true;
   const Eigen::VectorXd goal = nf.goal();
-  ClosedLoop loop{&nf, &blend, &bank, &fader, 0, false, &evaluations,
-                  params.disturbance > 0.0 ? &disturbance : nullptr, &end_feasible, &goal};
+  ClosedLoop loop{&nf,
+                  &blend,
+                  &bank,
+                  &fader,
+                  0,
+                  false,
+                  &evaluations,
+                  params.disturbance > 0.0 ? &disturbance : nullptr,
+                  &end_feasible,
+                  &goal,
+                  &unicycles};
   Eigen::VectorXd x = x0;
+  // The state the law reads (off-axis points for unicycles; x itself otherwise).
+  auto law_state = [&](const Eigen::VectorXd& s) {
+    return unicycles.empty() ? s : control_state(s, unicycles);
+  };
   {
-    const Clearance c = clearance(nf, x);
+    const Clearance c = clearance(nf, body, x);
     trace.min_pair_clearance = c.pair;
     trace.min_wall_clearance = c.wall;
     trace.min_obstacle_clearance = c.obstacle;
     if (!c.finite || c.pair <= 0.0 || c.wall <= 0.0 || c.obstacle <= 0.0) {
       trace.reason = classify(c);
       trace.message = "initial state outside the free space: " + describe(c, 0.0);
+      return trace;
+    }
+    if (!unicycles.empty() && !nf.evaluate(law_state(x).head(n)).feasible) {
+      // The bodies are free but a disk of radius r + ℓ around an off-axis point is not.
+      trace.reason = StopReason::Infeasible;
+      trace.message =
+          "initial state outside the free space of the off-axis points (radius r + offset): "
+          "reduce the offset or turn the unicycle";
       return trace;
     }
   }
@@ -221,9 +323,9 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     if (params.observation_noise > 0.0) {
       observed = x;
       for (Eigen::Index j = 0; j < n; ++j) {
-        observed(j) += params.observation_noise *
-                       standard_normal(params.seed, RandomStream::ObservationNoise, k,
-                                       static_cast<std::uint64_t>(j));
+        observed(j) +=
+            params.observation_noise * standard_normal(params.seed, RandomStream::ObservationNoise,
+                                                       k, static_cast<std::uint64_t>(j));
       }
       seen = &observed;
     }
@@ -233,9 +335,9 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     }
     if (params.disturbance > 0.0) {
       for (Eigen::Index j = 0; j < n; ++j) {
-        disturbance(j) = params.disturbance *
-                         standard_normal(params.seed, RandomStream::Disturbance, k,
-                                         static_cast<std::uint64_t>(j));
+        disturbance(j) =
+            params.disturbance * standard_normal(params.seed, RandomStream::Disturbance, k,
+                                                 static_cast<std::uint64_t>(j));
       }
     }
     SupervisorOutput sup = supervisor ? supervisor(k, x, obs) : SupervisorOutput{};
@@ -244,12 +346,13 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
                             std::to_string(bank.size()) + " controllers of the bank");
     }
     if (k == 0) {
-      bank.on_switch(0, sup.controllers, x);
+      bank.on_switch(0, sup.controllers, law_state(x));
       fader.set_active(sup.controllers, tk, Eigen::VectorXd::Zero(n));
     } else if (sup.controllers != loop.active) {
       // u⁻ = the u2* applied just before the switch (errata E12).
-      const Eigen::VectorXd before = fader.apply(tk, bank.signal(x, loop.active));
-      bank.on_switch(loop.active, sup.controllers, x);
+      const Eigen::VectorXd xl = law_state(x);
+      const Eigen::VectorXd before = fader.apply(tk, bank.signal(xl, loop.active));
+      bank.on_switch(loop.active, sup.controllers, xl);
       fader.set_active(sup.controllers, tk, before);
       ++trace.controller_switches;
     }
@@ -273,14 +376,16 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       row.u_norm = u_k.norm();
     }
     trace.samples.push_back(std::move(row));
-    const Clearance c = clearance(nf, x);
+    const Clearance c = clearance(nf, body, x);
     trace.min_pair_clearance = std::min(trace.min_pair_clearance, c.pair);
     trace.min_wall_clearance = std::min(trace.min_wall_clearance, c.wall);
     trace.min_obstacle_clearance = std::min(trace.min_obstacle_clearance, c.obstacle);
+    // Convergence is the law's: a unicycle's off-axis point reaches the goal.
+    const Eigen::VectorXd xg = law_state(x);
     double worst = 0.0;
     for (std::size_t i = 0; i < nf.robots(); ++i) {
       const auto s = static_cast<Eigen::Index>(2 * i);
-      worst = std::max(worst, (x.segment<2>(s) - goal.segment<2>(s)).norm());
+      worst = std::max(worst, (xg.segment<2>(s) - goal.segment<2>(s)).norm());
     }
     if (worst <= params.goal_tolerance) {
       if (trace.converged_at < 0.0) trace.converged_at = tk;
@@ -300,7 +405,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     // of the previous interval is stale, so start from a fresh one and pass it explicitly.
     State dxs(xs.size()), trial(xs.size()), dtrial(xs.size());
     double t = tk;
-    loop.derivative(u_k, dxs);
+    loop.derivative(x.data(), u_k, dxs);
     while (t < t_next) {
       const double h = std::min(dt, t_next - t);
       const bool last = h == t_next - t;
@@ -326,11 +431,11 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
         ++trace.forced_steps;
       } else {
         double h_io = h;
-        accepted = stepper.try_step(loop, xs, dxs, t_trial, trial, dtrial, h_io) ==
-                   odeint::success;
+        accepted = stepper.try_step(loop, xs, dxs, t_trial, trial, dtrial, h_io) == odeint::success;
         dt = accepted ? std::max(h_io, params.min_step) : h_io;
       }
-      const Eigen::Map<const Eigen::VectorXd> xt(trial.data(), static_cast<Eigen::Index>(trial.size()));
+      const Eigen::Map<const Eigen::VectorXd> xt(trial.data(),
+                                                 static_cast<Eigen::Index>(trial.size()));
       // Dormand–Prince's last evaluation (the FSAL derivative) is the right-hand side at
       // the trial point itself, so its feasibility is the end point's, without another
       // evaluation of the navigation function.
@@ -344,7 +449,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       ++trace.rejected_steps;
       if (!free) {
         if (h <= params.min_step) {
-          const Clearance cc = clearance(nf, xt);
+          const Clearance cc = clearance(nf, body, xt);
           trace.reason = cc.finite && cc.pair > 0.0 && cc.wall > 0.0 && cc.obstacle > 0.0
                              ? StopReason::Collision
                              : classify(cc);

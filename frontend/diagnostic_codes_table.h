@@ -113,21 +113,29 @@ LTLC_DIAGNOSTIC(invalid_radius, "invalid-radius", Error, "docs/cli.md#spec-seman
                 "a robot, obstacle or workspace radius that is not positive")
 LTLC_DIAGNOSTIC(assume_global, "assume-global", Error, "docs/cli.md#spec-semantics", Golden,
                 "an assumption about the global predicate, which always holds")
-LTLC_DIAGNOSTIC(invalid_parameter, "invalid-parameter", Error, "docs/cli.md#spec-semantics",
-                Golden, "a parameter outside its range")
-LTLC_DIAGNOSTIC(invalid_workspace, "invalid-workspace", Error, "docs/cli.md#spec-semantics",
-                Golden, "a rectangle workspace with x1 <= x0 or y1 <= y0")
+LTLC_DIAGNOSTIC(invalid_parameter, "invalid-parameter", Error, "docs/cli.md#spec-semantics", Golden,
+                "a parameter outside its range")
+LTLC_DIAGNOSTIC(invalid_workspace, "invalid-workspace", Error, "docs/cli.md#spec-semantics", Golden,
+                "a rectangle workspace with x1 <= x0 or y1 <= y0")
 LTLC_DIAGNOSTIC(duplicate_name, "duplicate-name", Error, "docs/cli.md#spec-semantics", Golden,
                 "two obstacles or regions with one name")
 LTLC_DIAGNOSTIC(obstacle_outside_workspace, "obstacle-outside-workspace", Error,
                 "docs/cli.md#spec-semantics", Golden,
                 "an obstacle that is not strictly inside the workspace")
-LTLC_DIAGNOSTIC(obstacles_overlap, "obstacles-overlap", Error, "docs/cli.md#spec-semantics",
-                Golden, "two obstacles that overlap or touch")
-LTLC_DIAGNOSTIC(robot_in_obstacle, "robot-in-obstacle", Error, "docs/cli.md#spec-semantics",
-                Golden, "a robot's start or goal overlaps an obstacle")
+LTLC_DIAGNOSTIC(obstacles_overlap, "obstacles-overlap", Error, "docs/cli.md#spec-semantics", Golden,
+                "two obstacles that overlap or touch")
+LTLC_DIAGNOSTIC(robot_in_obstacle, "robot-in-obstacle", Error, "docs/cli.md#spec-semantics", Golden,
+                "a robot's start or goal overlaps an obstacle")
 LTLC_DIAGNOSTIC(narrow_passage, "narrow-passage", Warning, "docs/cli.md#spec-semantics", Golden,
                 "a gap between obstacles, or an obstacle and the boundary, narrower than a robot")
+LTLC_DIAGNOSTIC(unicycle_attribute, "unicycle-attribute", Error, "docs/cli.md#spec-semantics",
+                Golden, "heading, offset or a limit on a robot without 'dynamics unicycle'")
+LTLC_DIAGNOSTIC(invalid_offset, "invalid-offset", Error, "docs/cli.md#spec-semantics", Golden,
+                "a unicycle's off-axis offset that is not positive")
+LTLC_DIAGNOSTIC(invalid_limit, "invalid-limit", Error, "docs/cli.md#spec-semantics", Golden,
+                "a unicycle's max_speed or max_turn_rate that is not positive")
+LTLC_DIAGNOSTIC(offset_too_large, "offset-too-large", Error, "docs/cli.md#spec-semantics", Golden,
+                "the disk of radius r + offset around a unicycle's off-axis point is not free")
 
 // ---- docs/cli.md, "Input and command line"
 LTLC_DIAGNOSTIC(json_syntax, "json-syntax", Error, "docs/cli.md#input-and-command-line", Golden,
@@ -212,8 +220,8 @@ LTLC_DIAGNOSTIC(formation_inconsistent, "formation-inconsistent", Error,
 LTLC_DIAGNOSTIC(formation_underdetermined, "formation-underdetermined", Warning,
                 "docs/cli.md#compile-and-simulate", Golden,
                 "a controller's zero set has more freedom than a translation")
-LTLC_DIAGNOSTIC(formation_overlap, "formation-overlap", Warning,
-                "docs/cli.md#compile-and-simulate", Golden,
+LTLC_DIAGNOSTIC(formation_overlap, "formation-overlap", Warning, "docs/cli.md#compile-and-simulate",
+                Golden,
                 "a controller's zero set puts two robots closer than the sum of their radii")
 LTLC_DIAGNOSTIC(synthesis_limit, "synthesis-limit", Error, "docs/cli.md#compile-and-simulate",
                 Golden, "a state reads more observations than the Δ table can enumerate")
@@ -312,8 +320,7 @@ LTLC_DIAGNOSTIC(sweep_resume_mismatch, "sweep-resume-mismatch", Error,
 LTLC_DIAGNOSTIC(sweep_mpi_unavailable, "sweep-mpi-unavailable", Error,
                 "docs/cli.md#sweep-campaigns", UnitTest,
                 "sweep --mpi (or under mpirun) with an ltlc built without MPI")
-LTLC_DIAGNOSTIC(sweep_falsify_metric, "sweep-falsify-metric", Error,
-                "docs/cli.md#sweep-campaigns", Golden,
-                "--falsify with an unknown metric or nothing to search")
+LTLC_DIAGNOSTIC(sweep_falsify_metric, "sweep-falsify-metric", Error, "docs/cli.md#sweep-campaigns",
+                Golden, "--falsify with an unknown metric or nothing to search")
 LTLC_DIAGNOSTIC(sweep_mpi_error, "sweep-mpi-error", Error, "docs/cli.md#sweep-campaigns",
                 Unreachable, "the MPI library failed (initialisation or a message)")

@@ -34,6 +34,16 @@ const char* to_string(Role r) {
   return "observation";
 }
 
+const char* to_string(Dynamics d) { return d == Dynamics::Unicycle ? "unicycle" : "holonomic"; }
+
+Point Robot::control_start() const {
+  if (!is_unicycle()) return start;
+  return {start.x + unicycle.offset * std::cos(unicycle.heading),
+          start.y + unicycle.offset * std::sin(unicycle.heading)};
+}
+
+double Robot::control_radius() const { return is_unicycle() ? radius + unicycle.offset : radius; }
+
 const char* to_string(NavigationKind k) {
   switch (k) {
     case NavigationKind::Normalized:

@@ -83,7 +83,27 @@ struct Obstacle {
   SourceRange radius_range;  ///< the radius value
 };
 
-/// A disk-shaped robot R_i = {q : |q - x_i| <= r_i} (paper Sec. IV).
+/// How a robot moves (docs/spec-language.md, "Robots"; docs/control.md, "Unicycle robots").
+enum class Dynamics : std::uint8_t {
+  Holonomic,  ///< ẋ = u, the paper's single integrator (the default)
+  Unicycle,   ///< ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω, driven through its off-axis point
+};
+const char* to_string(Dynamics d);
+
+/// The unicycle part of a robot: the heading at the start, the off-axis distance ℓ of the
+/// point the holonomic law drives, and the optional actuator limits.
+struct UnicycleParams {
+  double heading = 0;  ///< θ0, radians, counter-clockwise from +x
+  /// ℓ > 0; 0 when not written (the parser and the JSON reader then set r/2).
+  double offset = 0;
+  std::optional<double> max_speed;      ///< |v| ≤ this (none: unlimited)
+  std::optional<double> max_turn_rate;  ///< |ω| ≤ this, rad/s (none: unlimited)
+  SourceRange heading_range, offset_range, max_speed_range, max_turn_rate_range;
+};
+
+/// A disk-shaped robot R_i = {q : |q - x_i| <= r_i} (paper Sec. IV).  For a unicycle,
+/// x_i is the centre of the body; start and goal follow docs/control.md, "Unicycle robots"
+/// (the start is the centre's, the goal is the off-axis point's).
 struct Robot {
   std::string name;
   double radius = 0;
@@ -93,6 +113,16 @@ struct Robot {
   SourceRange radius_range;  ///< the radius value
   SourceRange start_range;   ///< the start point
   SourceRange goal_range;    ///< the goal point
+  Dynamics dynamics = Dynamics::Holonomic;
+  SourceRange dynamics_range;  ///< the dynamics word
+  UnicycleParams unicycle;     ///< meaningful for Dynamics::Unicycle only
+  bool is_unicycle() const { return dynamics == Dynamics::Unicycle; }
+  /// The off-axis point at the start: start + ℓ(cos θ0, sin θ0) (the start itself for a
+  /// holonomic robot).
+  Point control_start() const;
+  /// The radius the navigation function sees: r + ℓ for a unicycle (the body disk around
+  /// the centre lies inside the disk of radius r + ℓ around the off-axis point), r otherwise.
+  double control_radius() const;
 };
 
 /// Predicate roles: P = O ∪ C ∪ {G} (paper Sec. II, docs/design.md decision 2).
@@ -147,8 +177,8 @@ struct GlobalController {
   /// The gradient term moves at least at this rate times the distance to the goal (1/s)
   /// where it acts alone or φ > 0.99 (docs/navigation.md, "The flat far field"); 0 = off.
   double far_field_rate = 0.2;
-  SourceRange range;                  ///< the global predicate's name in its declaration
-  ParameterRanges value_ranges;       ///< by parameter name ("k", "gain", "navigation", ...)
+  SourceRange range;             ///< the global predicate's name in its declaration
+  ParameterRanges value_ranges;  ///< by parameter name ("k", "gain", "navigation", ...)
 };
 
 /// One coordinate of the stacked state: x(R) or y(R).
@@ -304,9 +334,9 @@ struct SimulationSettings {
 /// over observation and controller predicates (docs/spec-language.md).
 struct AssumptionDecl {
   ltl::Formula formula;
-  std::string text;                    ///< the formula's source text
-  SourceRange range;                   ///< the formula
-  std::vector<ltl::ApOccurrence> aps;  ///< its propositions' occurrences, for located checks
+  std::string text;                     ///< the formula's source text
+  SourceRange range;                    ///< the formula
+  std::vector<ltl::ApOccurrence> aps;   ///< its propositions' occurrences, for located checks
   std::vector<ltl::FormulaSpan> spans;  ///< its subformulas' ranges (conjuncts, for located errors)
 };
 

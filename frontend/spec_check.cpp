@@ -40,6 +40,7 @@ class Checker {
     check_workspace();
     check_robots();
     check_obstacles();
+    check_unicycles();
     check_predicates();
     check_global();
     check_controllers();
@@ -322,6 +323,97 @@ class Checker {
     }
   }
 
+  // A unicycle is driven through its off-axis point p = centre + ℓ(cos θ, sin θ), and the
+  // navigation function keeps the disk of radius r + ℓ around p free (docs/control.md,
+  // "Unicycle robots").  That disk must be free where the run starts (the point at the
+  // start heading) and where it ends (the goal is the point's); the body checks above
+  // passed, so a failure here is the offset's.
+  void check_unicycles() {
+    const bool ws_ok = workspace_usable();
+    const auto& rs = spec_.robots;
+    for (std::size_t i = 0; i < rs.size(); ++i) {
+      const Robot& r = rs[i];
+      if (!r.is_unicycle()) continue;
+      const UnicycleParams& u = r.unicycle;
+      const SourceRange at = pick(u.offset_range, pick(r.dynamics_range, r.range));
+      finite(u.heading, pick(u.heading_range, r.range), "the heading of robot '" + r.name + "'");
+      bool ok = std::isfinite(u.offset);
+      if (ok && !(u.offset > 0)) {
+        error(diag::invalid_offset, at,
+              "robot '" + r.name + "' has offset " + num(u.offset) +
+                  "; expected a positive distance (the off-axis point must be off the axle)")
+            .notes.push_back(
+                {{}, "the linearisation divides the turn rate by the offset (docs/control.md)"});
+        ok = false;
+      }
+      auto limit = [&](const std::optional<double>& v, const SourceRange& vr, const char* what) {
+        if (!v) return;
+        if (!std::isfinite(*v)) {
+          finite(*v, pick(vr, r.range), std::string(what) + " of robot '" + r.name + "'");
+        } else if (!(*v > 0)) {
+          error(diag::invalid_limit, pick(vr, r.range),
+                std::string(what) + " of robot '" + r.name + "' is " + num(*v) +
+                    "; expected a positive number (leave it out for no limit)");
+        }
+      };
+      limit(u.max_speed, u.max_speed_range, "the speed limit 'max_speed'");
+      limit(u.max_turn_rate, u.max_turn_rate_range, "the turn-rate limit 'max_turn_rate'");
+      if (!ok || !ws_ok || !std::isfinite(r.radius) || !(r.radius > 0)) continue;
+      const double rc = r.control_radius();
+      const auto too_large = [&](const std::string& why) {
+        error(diag::offset_too_large, at,
+              "the offset " + num(u.offset) + " of robot '" + r.name + "' is too large: " + why)
+            .notes.push_back(
+                {{},
+                 "the navigation function keeps a disk of radius r + offset = " + num(rc) +
+                     " around the off-axis point free (docs/control.md, "
+                     "\"Unicycle robots\"); reduce the offset"});
+      };
+      for (int end = 0; end < 2; ++end) {
+        const Point p = end == 0 ? r.control_start() : r.goal;
+        const char* where = end == 0 ? "at the start" : "at the goal";
+        const double wall =
+            spec_.workspace.shape == WorkspaceShape::Rectangle
+                ? spec_.workspace.clearance(p)
+                : spec_.workspace.radius -
+                      std::hypot(p.x - spec_.workspace.center.x, p.y - spec_.workspace.center.y);
+        if (std::isfinite(wall) && wall <= rc) {
+          too_large(std::string(where) + " its off-axis point (" + num(p.x) + ", " + num(p.y) +
+                    ") is " + derived(wall, rc) + " from the boundary, not more than " + num(rc));
+          break;
+        }
+        bool hit = false;
+        for (const Obstacle& o : spec_.obstacles) {
+          if (!usable(o)) continue;
+          const double d = std::hypot(p.x - o.center.x, p.y - o.center.y);
+          if (d <= rc + o.radius) {
+            too_large(std::string(where) + " its off-axis point is " + derived(d, rc + o.radius) +
+                      " from the centre of obstacle '" + o.name + "', not more than " + num(rc) +
+                      " + " + num(o.radius));
+            hit = true;
+            break;
+          }
+        }
+        if (hit) break;
+        for (std::size_t j = 0; j < rs.size() && !hit; ++j) {
+          const Robot& a = rs[j];
+          if (j == i || !std::isfinite(a.radius) || !(a.radius > 0)) continue;
+          if (a.is_unicycle() && !(a.unicycle.offset > 0)) continue;
+          const Point q = end == 0 ? a.control_start() : a.goal;
+          const double d = std::hypot(p.x - q.x, p.y - q.y);
+          const double need = rc + a.control_radius();
+          if (std::isfinite(d) && d < need) {
+            too_large(std::string(where) + " its off-axis point is " + derived(d, need) + " from " +
+                      (a.is_unicycle() ? "the off-axis point of " : "") + "robot '" + a.name +
+                      "', less than " + num(rc) + " + " + num(a.control_radius()));
+            hit = true;
+          }
+        }
+        if (hit) break;
+      }
+    }
+  }
+
   void check_predicates() {
     std::vector<const Predicate*> globals;
     for (std::size_t i = 0; i < spec_.predicates.size(); ++i) {
@@ -394,12 +486,12 @@ class Checker {
           error(diag::non_finite_number, at, head + "; expected a finite number");
           break;
         case DomainProblem::NotPositive:
-          error(diag::invalid_parameter, at,
-                head + "; expected a positive number" +
-                    (p->domain == ParamDomain::PositiveOrOff
-                         ? std::string(" (leave the line out for no ") + std::string(p->meaning) +
-                               ")"
-                         : std::string()));
+          error(
+              diag::invalid_parameter, at,
+              head + "; expected a positive number" +
+                  (p->domain == ParamDomain::PositiveOrOff
+                       ? std::string(" (leave the line out for no ") + std::string(p->meaning) + ")"
+                       : std::string()));
           break;
         case DomainProblem::BelowOne:
           error(diag::invalid_parameter, at,

@@ -234,6 +234,7 @@ class JsonReader {
         r.start_range = at(p + "/start");
         point_field(rj, p, "goal", r.goal, true);
         r.goal_range = at(p + "/goal");
+        robot_dynamics(rj, p, r);
         s.robots.push_back(std::move(r));
       }
     }
@@ -381,6 +382,45 @@ class JsonReader {
       if (auto sp = spans_.find(p)) return {file_, sp->first, std::min(sp->second, sp->first + 1)};
     }
     return {file_, 0, 0};
+  }
+
+  // "dynamics", "heading", "offset", "max_speed", "max_turn_rate" of a robot, as the text
+  // form (docs/spec-language.md, "Robots"): unicycle fields need "dynamics": "unicycle".
+  void robot_dynamics(const Json& rj, const std::string& p, Robot& r) {
+    std::string dyn = "holonomic";
+    if (string_field(rj, p, "dynamics", dyn, false)) {
+      r.dynamics_range = at(p + "/dynamics");
+      if (dyn == "unicycle") {
+        r.dynamics = Dynamics::Unicycle;
+      } else if (dyn != "holonomic") {
+        schema(p + "/dynamics", "expected \"holonomic\" or \"unicycle\"");
+        return;
+      }
+    }
+    UnicycleParams& u = r.unicycle;
+    const bool any = rj.contains("heading") || rj.contains("offset") || rj.contains("max_speed") ||
+                     rj.contains("max_turn_rate");
+    if (!r.is_unicycle()) {
+      if (any)
+        schema(p, "heading, offset, max_speed and max_turn_rate need \"dynamics\": \"unicycle\"");
+      return;
+    }
+    number_field(rj, p, "heading", u.heading, false);
+    u.heading_range = at(p + "/heading");
+    if (number_field(rj, p, "offset", u.offset, false)) {
+      u.offset_range = at(p + "/offset");
+    } else {
+      u.offset = 0.5 * r.radius;
+    }
+    double v = 0;
+    if (number_field(rj, p, "max_speed", v, false)) {
+      u.max_speed = v;
+      u.max_speed_range = at(p + "/max_speed");
+    }
+    if (number_field(rj, p, "max_turn_rate", v, false)) {
+      u.max_turn_rate = v;
+      u.max_turn_rate_range = at(p + "/max_turn_rate");
+    }
   }
 
   void schema(const std::string& ptr, const std::string& msg) {

@@ -168,10 +168,19 @@ std::string spec_to_json(const Spec& s) {
   }
   Json robots = Json::array();
   for (const Robot& r : s.robots) {
-    robots.push_back(Json{{"name", r.name},
-                          {"radius", r.radius},
-                          {"start", point_json(r.start)},
-                          {"goal", point_json(r.goal)}});
+    Json rj{{"name", r.name},
+            {"radius", r.radius},
+            {"start", point_json(r.start)},
+            {"goal", point_json(r.goal)}};
+    // Holonomic robots keep the form they had before unicycles existed.
+    if (r.is_unicycle()) {
+      rj["dynamics"] = "unicycle";
+      rj["heading"] = r.unicycle.heading;
+      rj["offset"] = r.unicycle.offset;
+      if (r.unicycle.max_speed) rj["max_speed"] = *r.unicycle.max_speed;
+      if (r.unicycle.max_turn_rate) rj["max_turn_rate"] = *r.unicycle.max_turn_rate;
+    }
+    robots.push_back(std::move(rj));
   }
   j["robots"] = robots;
   Json preds = Json::array();

@@ -348,7 +348,8 @@ std::vector<ParameterConflict> parameter_conflicts(const Spec& spec) {
     bool found = false;
     for (std::size_t i = 0; i < spec.robots.size() && !found; ++i) {
       for (std::size_t j = i + 1; j < spec.robots.size() && !found; ++j) {
-        const double rr = spec.robots[i].radius + spec.robots[j].radius;
+        // The navigation function sees a unicycle as its off-axis point with r + ℓ.
+        const double rr = spec.robots[i].control_radius() + spec.robots[j].control_radius();
         if (std::isfinite(rr) && g.saturation_distance <= rr) {
           out.push_back({ParameterConflict::Kind::SaturationWithinContact, i, j, rr});
           found = true;

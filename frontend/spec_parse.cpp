@@ -491,15 +491,65 @@ class SpecParser {
     }
   }
 
+  // `heading θ0` (radians), `offset ℓ`, `max_speed v`, `max_turn_rate ω` of a unicycle
+  // (docs/spec-language.md, "Robots"); the checker judges the values.
+  void robot_unicycle_attribute(Robot& r, const Token& a) {
+    UnicycleParams& u = r.unicycle;
+    const std::string what = " of robot " + quote(r.name);
+    if (a.text == "heading") {
+      duplicate_attribute(u.heading_range, a);
+      advance();
+      Num v = number("the heading (radians)" + what);
+      u.heading = v.value;
+      u.heading_range = v.range;
+    } else if (a.text == "offset") {
+      duplicate_attribute(u.offset_range, a);
+      advance();
+      Num v = number("the off-axis offset" + what);
+      u.offset = v.value;
+      u.offset_range = v.range;
+    } else if (a.text == "max_speed") {
+      duplicate_attribute(u.max_speed_range, a);
+      advance();
+      Num v = number("the speed limit" + what);
+      u.max_speed = v.value;
+      u.max_speed_range = v.range;
+    } else {
+      duplicate_attribute(u.max_turn_rate_range, a);
+      advance();
+      Num v = number("the turn-rate limit" + what);
+      u.max_turn_rate = v.value;
+      u.max_turn_rate_range = v.range;
+    }
+  }
+
   void robot_body(const Token& kw, const Name& n) {
     Robot r;
     r.name = n.text;
     r.range = n.range;
     SourceRange radius_at, start_at, goal_at;
-    static const std::vector<std::string> attrs = {"radius", "start", "goal"};
+    static const std::vector<std::string> attrs = {
+        "radius", "start", "goal", "dynamics", "heading", "offset", "max_speed", "max_turn_rate"};
+    SourceRange dynamics_at;
+    std::vector<Token> unicycle_only;  // unicycle attributes, to reject on a holonomic robot
     for (skip_line_breaks(); cur_.kind == Tok::Ident; skip_line_breaks()) {
       Token a = cur_;
-      if (a.text == "radius") {
+      if (a.text == "dynamics") {
+        duplicate_attribute(dynamics_at, a);
+        advance();
+        skip_line_breaks();
+        if (is_word("unicycle")) {
+          r.dynamics = Dynamics::Unicycle;
+        } else if (!is_word("holonomic")) {
+          expected("the dynamics of robot " + quote(r.name) + " ('holonomic' or 'unicycle')");
+        }
+        r.dynamics_range = range(cur_);
+        advance();
+      } else if (a.text == "heading" || a.text == "offset" || a.text == "max_speed" ||
+                 a.text == "max_turn_rate") {
+        robot_unicycle_attribute(r, a);
+        unicycle_only.push_back(a);
+      } else if (a.text == "radius") {
         duplicate_attribute(radius_at, a);
         advance();
         Num v = number("the radius of robot " + quote(r.name));
@@ -519,6 +569,16 @@ class SpecParser {
     }
     end_of_declaration("the robot");
     bool ok = true;
+    if (!r.is_unicycle() && !unicycle_only.empty()) {
+      ok = false;
+      diags_
+          .error(diag::unicycle_attribute, range(unicycle_only.front()),
+                 quote(unicycle_only.front().text) + " is a property of a unicycle robot; robot " +
+                     quote(r.name) + " is holonomic")
+          .notes.push_back({{}, "add 'dynamics unicycle'"});
+    }
+    // ℓ = r/2 unless written (docs/spec-language.md, "Robots").
+    if (r.is_unicycle() && !r.unicycle.offset_range.valid()) r.unicycle.offset = 0.5 * r.radius;
     if (!radius_at.valid()) ok = false, missing_attribute(kw, "robot", "radius", "radius 0.05");
     if (!start_at.valid()) ok = false, missing_attribute(kw, "robot", "start", "start (-1.1, 0.1)");
     if (!goal_at.valid()) ok = false, missing_attribute(kw, "robot", "goal", "goal (0.9, 0.1)");

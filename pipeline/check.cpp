@@ -206,7 +206,9 @@ CheckReport check(const CheckOptions& o, const spec::Spec* spec, const Task* tas
   verify::PhysicalConfig& ph = cfg.physical;
   if (spec && o.physical) {
     for (const spec::Robot& r : spec->robots) {
-      ph.robots.push_back({r.name, r.radius, verify::Point2{r.goal.x, r.goal.y}});
+      // Bodies at the centres; a unicycle's goal is its off-axis point's.
+      ph.robots.push_back({r.name, r.radius, verify::Point2{r.goal.x, r.goal.y},
+                           r.is_unicycle() ? r.unicycle.offset : 0.0});
     }
     ph.collision = true;
     if (spec->workspace.shape == spec::WorkspaceShape::Rectangle) {

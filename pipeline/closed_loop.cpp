@@ -36,16 +36,27 @@ ControlModel build_control_model(const Task& task, const RunOptions& options) {
                           " coordinates; the task has " + std::to_string(dim));
   }
   control::Team team;
-  for (const TaskRobot& r : task.robots) {
-    team.radii.push_back(r.radius);
+  std::vector<control::UnicycleRobot> unicycles;
+  for (std::size_t i = 0; i < task.robots.size(); ++i) {
+    const TaskRobot& r = task.robots[i];
+    // A unicycle's off-axis point carries a disk of radius r + ℓ (docs/control.md,
+    // "Unicycle robots").
+    team.radii.push_back(r.unicycle ? r.radius + r.offset : r.radius);
     team.goals.emplace_back(r.goal_x, r.goal_y);
+    if (r.unicycle) unicycles.push_back({i, r.offset, r.radius, r.max_speed, r.max_turn_rate});
   }
   const Eigen::VectorXd x_robots =
       Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(dim));
+  Eigen::VectorXd x_law = x_robots;  // the off-axis points at the start
+  for (const control::UnicycleRobot& u : unicycles) {
+    const auto a = static_cast<Eigen::Index>(2 * u.robot);
+    runtime::off_axis_point(x_robots(a), x_robots(a + 1), task.robots[u.robot].heading, u.offset,
+                            x_law.data() + a);
+  }
   control::NavParams nav = task.navigation;
   // γ_ref = γ_d(x_0) of this run, so that γ̂(x_0) = 1 (docs/navigation.md).
   nav.gamma_ref = runtime::reference_gamma(static_cast<runtime::NavKind>(nav.kind),
-                                           control::goal_distance_squared(team, x_robots));
+                                           control::goal_distance_squared(team, x_law));
   const synthesis::LawData& law = task.law;
   ControlModel model{control::NavigationFunction(team, task.workspace, nav),
                      task.blend,
@@ -75,8 +86,14 @@ ControlModel build_control_model(const Task& task, const RunOptions& options) {
                                           stack.data());
          }});
   }
-  model.x0 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dim + model.bank.timers()));
+  model.x0 = Eigen::VectorXd::Zero(
+      static_cast<Eigen::Index>(dim + model.bank.timers() + unicycles.size()));
   model.x0.head(static_cast<Eigen::Index>(dim)) = x_robots;
+  for (std::size_t j = 0; j < unicycles.size(); ++j) {
+    model.x0(model.x0.size() - static_cast<Eigen::Index>(unicycles.size() - j)) =
+        task.robots[unicycles[j].robot].heading;
+  }
+  model.sim.unicycles = std::move(unicycles);
   if (options.horizon) model.sim.horizon = *options.horizon;
   return model;
 }

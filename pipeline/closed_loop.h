@@ -37,7 +37,7 @@ struct ControlModel {
   control::BlendParams blend;
   control::SecondaryBank bank;
   std::vector<control::Observer> observers;
-  Eigen::VectorXd x0;  ///< robot coordinates, then the virtual timers (0)
+  Eigen::VectorXd x0;  ///< robot coordinates, then the virtual timers (0), then the headings
   control::SimulationParams sim;
 };
 

@@ -234,6 +234,13 @@ std::string render_figure_svg(const Scene& scene, const std::vector<Frame>& fram
       s += "<text class=\"robot-label\" x=\"" + num(cx) + "\" y=\"" + num(cy + 3) +
            "\" font-size=\"9\" text-anchor=\"middle\" fill=\"white\">" + xml_escape(r.name) +
            "</text>\n";
+      if (r.unicycle && i < f.heading.size()) {
+        // From the centre to 1.6 r ahead: it shows beyond the disk in every panel.
+        const double len = 1.6 * r.radius * scale, th = f.heading[i];
+        s += "<line class=\"heading\" data-robot=\"" + xml_escape(r.name) + "\" x1=\"" + num(cx) +
+             "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx + len * std::cos(th)) + "\" y2=\"" +
+             num(cy - len * std::sin(th)) + "\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
+      }
     }
     s += "</g>\n</g>\n</g>\n";
   }
@@ -258,6 +265,9 @@ std::string render_animation_html(const Scene& scene, const std::vector<Frame>& 
     data += "[" + num(f.t, 3) + "," + std::to_string(index_of(states, f.state)) + "," +
             std::to_string(index_of(actives, f.active));
     for (double v : f.xy) data += "," + num(v, 4);
+    // Then the unicycles' headings, in robot order (ROBOTS[i].h is the index).
+    for (std::size_t i = 0; i < scene.robots.size(); ++i)
+      if (scene.robots[i].unicycle) data += "," + num(i < f.heading.size() ? f.heading[i] : 0.0, 4);
     data += "]";
   }
   data += "]";
@@ -281,12 +291,16 @@ std::string render_animation_html(const Scene& scene, const std::vector<Frame>& 
     return out + "]";
   };
   std::string robots = "[";
+  std::size_t unicycles = 0;
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const SceneRobot& r = scene.robots[i];
     if (i) robots += ",";
     robots += "{\"name\":" + json_string(r.name) + ",\"r\":" + num(r.radius, 6) +
               ",\"gx\":" + num(r.goal_x, 6) + ",\"gy\":" + num(r.goal_y, 6) + ",\"color\":\"" +
-              color(i) + "\"}";
+              color(i) + "\"";
+    // The heading's place in a frame, after the 3 + 2m leading entries.
+    if (r.unicycle) robots += ",\"h\":" + std::to_string(3 + 2 * scene.robots.size() + unicycles++);
+    robots += "}";
   }
   robots += "]";
 
@@ -356,6 +370,12 @@ ROBOTS.forEach((r,i)=>{
   disks.push(el("circle",{r:r.r,fill:r.color}));
   const t=el("text",{"font-size":r.r*1.1,"text-anchor":"middle",fill:"white"});t.textContent=r.name;labels.push(t);
 });
+)JS";
+  // Headings only for a team with unicycles, so that other pages stay as they were.
+  if (unicycles > 0)
+    h += "const headings=ROBOTS.map(r=>r.h===undefined?null:el(\"line\",{stroke:\"black\","
+         "\"stroke-width\":2*span}));\n";
+  h += R"JS(
 let k=0,playing=true;
 const slider=document.getElementById("slider"),status=document.getElementById("status"),play=document.getElementById("play");
 function draw(){
@@ -368,6 +388,12 @@ function draw(){
     let pts="";const stride=Math.max(1,Math.floor(k/300));
     for(let j=0;j<=k;j+=stride)pts+=FRAMES[j][3+2*i]+","+(-FRAMES[j][4+2*i])+" ";
     trails[i].setAttribute("points",pts+x+","+(-y));
+)JS";
+  if (unicycles > 0)
+    h += "    if(headings[i]){const th=f[r.h],l=1.6*r.r;headings[i].setAttribute(\"x1\",x);"
+         "headings[i].setAttribute(\"y1\",-y);headings[i].setAttribute(\"x2\",x+l*Math.cos(th));"
+         "headings[i].setAttribute(\"y2\",-y-l*Math.sin(th));}\n";
+  h += R"JS(
   });
   slider.value=k;
   status.textContent="t = "+f[0].toFixed(2)+" s   state "+STATES[f[1]]+"   active: "+(ACTIVE[f[2]]||"none");

@@ -13,6 +13,7 @@ struct SceneRobot {
   std::string name;
   double radius = 0.05;
   double goal_x = 0, goal_y = 0;
+  bool unicycle = false;  ///< draw its heading (Frame::heading)
 };
 
 /// A static disk obstacle, drawn filled grey.
@@ -44,15 +45,17 @@ struct Scene {
 /// One sampling instant of the run.
 struct Frame {
   double t = 0;
-  std::vector<double> xy;  ///< x1 y1 x2 y2 ... (robot centres)
-  std::string state;       ///< automaton state name
-  std::string active;      ///< active controllers, e.g. "pf1 pst4"
+  std::vector<double> xy;       ///< x1 y1 x2 y2 ... (robot centres)
+  std::vector<double> heading;  ///< θ per robot (read for unicycles only; may be empty)
+  std::string state;            ///< automaton state name
+  std::string active;           ///< active controllers, e.g. "pf1 pst4"
 };
 
 /// Picks `panels` frames (the first, the last, every automaton state change,
 /// then evenly spaced times) and draws each as a panel with the workspace
 /// boundary, the robots as labelled disks, the targets T_i dashed and the
-/// trails so far; each panel title gives the time and the automaton state.
+/// trails so far; each panel title gives the time and the automaton state.  A unicycle
+/// carries its heading: a line from its centre through the front of its disk.
 std::string render_figure_svg(const Scene& scene, const std::vector<Frame>& frames, int panels = 12,
                               int columns = 4);
 

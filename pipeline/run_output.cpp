@@ -68,6 +68,9 @@ std::string trace_csv(const Task& task, const ClosedLoopRun& run) {
   const synthesis::LawData& law = task.law;
   std::string out = "t";
   for (const TaskRobot& r : task.robots) out += ",x_" + r.name + ",y_" + r.name;
+  // Headings of the unicycles only, so that holonomic traces keep their columns.
+  for (const TaskRobot& r : task.robots)
+    if (r.unicycle) out += ",theta_" + r.name;
   for (const std::string& c : law.timer_names) out += ",timer_" + c;
   out += ",state";
   for (const TraceColumn& c : task.columns) out += "," + c.name;
@@ -79,6 +82,9 @@ std::string trace_csv(const Task& task, const ClosedLoopRun& run) {
   for (const control::TraceSample& s : run.trace.samples) {
     out += fmt(s.t);
     for (std::size_t i = 0; i < dim; ++i) out += "," + fmt(s.x[static_cast<Eigen::Index>(i)]);
+    // The headings follow the timers in the state (control/simulate.h).
+    for (std::size_t h = dim + timers; h < static_cast<std::size_t>(s.x.size()); ++h)
+      out += "," + fmt(s.x[static_cast<Eigen::Index>(h)]);
     for (std::size_t t = 0; t < timers; ++t) {
       const std::size_t k = dim + t;
       out += "," + fmt(k < static_cast<std::size_t>(s.x.size()) ? s.x[static_cast<Eigen::Index>(k)]
@@ -108,9 +114,15 @@ std::string summary_json(const Task& task, const ClosedLoopRun& run) {
   nlohmann::ordered_json errors = nlohmann::ordered_json::object();
   if (!tr.samples.empty()) {
     const Eigen::VectorXd& x = tr.samples.back().x;
+    // A unicycle's error is its off-axis point's, the point the goal is for.
+    Eigen::Index heading = x.size();
+    for (const TaskRobot& r : task.robots) heading -= r.unicycle ? 1 : 0;
     for (std::size_t i = 0; i < task.robots.size(); ++i) {
-      const double dx = x[static_cast<Eigen::Index>(2 * i)] - task.robots[i].goal_x;
-      const double dy = x[static_cast<Eigen::Index>(2 * i + 1)] - task.robots[i].goal_y;
+      double p[2] = {x[static_cast<Eigen::Index>(2 * i)], x[static_cast<Eigen::Index>(2 * i + 1)]};
+      if (task.robots[i].unicycle)
+        runtime::off_axis_point(p[0], p[1], x[heading++], task.robots[i].offset, p);
+      const double dx = p[0] - task.robots[i].goal_x;
+      const double dy = p[1] - task.robots[i].goal_y;
       errors[task.robots[i].name] = std::hypot(dx, dy);
     }
   }
@@ -230,7 +242,7 @@ Scene scene_of(const Task& task) {
                                ob.centre.x(), ob.centre.y(), ob.radius});
   }
   for (const TaskRobot& r : task.robots)
-    scene.robots.push_back({r.name, r.radius, r.goal_x, r.goal_y});
+    scene.robots.push_back({r.name, r.radius, r.goal_x, r.goal_y, r.unicycle});
   return scene;
 }
 
@@ -242,6 +254,11 @@ std::vector<Frame> frames_of(const Task& task, const ClosedLoopRun& run) {
     Frame f;
     f.t = s.t;
     f.xy.assign(s.x.data(), s.x.data() + dim);
+    // The unicycles' headings are the last entries of the state (control/simulate.h).
+    std::size_t h = static_cast<std::size_t>(s.x.size());
+    for (const TaskRobot& r : task.robots) h -= r.unicycle ? 1 : 0;
+    for (const TaskRobot& r : task.robots)
+      f.heading.push_back(r.unicycle ? s.x[static_cast<Eigen::Index>(h++)] : 0.0);
     f.state = state_name(task, s.state);
     for (std::size_t c = 0; c < ctl.size(); ++c) {
       if ((s.controllers >> c) & 1u) f.active += (f.active.empty() ? "" : " ") + ctl[c];

@@ -66,7 +66,17 @@ std::string spec_summary(const spec::Spec& s) {
   for (const spec::Robot& r : s.robots) w = std::max(w, r.name.size());
   for (const spec::Robot& r : s.robots) {
     out << "    " << pad(r.name, w + 1) << "radius " << format_number(r.radius) << "  start "
-        << point(r.start) << "  goal " << point(r.goal) << "\n";
+        << point(r.start) << "  goal " << point(r.goal);
+    if (r.is_unicycle()) {
+      // docs/control.md, "Unicycle robots": what the navigation function sees.
+      const spec::UnicycleParams& u = r.unicycle;
+      out << "  unicycle heading " << format_number(u.heading) << " rad, offset "
+          << format_number(u.offset) << " (navigation radius " << format_number(r.control_radius())
+          << ")";
+      if (u.max_speed) out << ", max speed " << format_number(*u.max_speed);
+      if (u.max_turn_rate) out << ", max turn rate " << format_number(*u.max_turn_rate);
+    }
+    out << "\n";
   }
   std::size_t nobs = s.observation_predicates().size(), nctl = s.controller_predicates().size();
   out << "  predicates  " << s.predicates.size() << ": 1 global, " << nctl << " controller, "
@@ -83,11 +93,10 @@ std::string spec_summary(const spec::Spec& s) {
         out << " (default for " << s.robots.size() << (s.robots.size() == 1 ? " robot" : " robots")
             << ": normalized up to " << spec::kExactNavigationMaxRobots << ", pairwise beyond)";
       }
-      out << ", k " << format_number(g.k) << ", lambda "
-          << format_number(g.lambda) << ", h " << format_number(g.h) << ", saturation distance "
-          << format_number(g.saturation_distance) << ", gain k1 " << format_number(g.gain)
-          << ", eps1 " << format_number(g.eps1) << ", eps2 " << format_number(g.eps2) << ", eps3 "
-          << format_number(g.eps3) << "\n";
+      out << ", k " << format_number(g.k) << ", lambda " << format_number(g.lambda) << ", h "
+          << format_number(g.h) << ", saturation distance " << format_number(g.saturation_distance)
+          << ", gain k1 " << format_number(g.gain) << ", eps1 " << format_number(g.eps1)
+          << ", eps2 " << format_number(g.eps2) << ", eps3 " << format_number(g.eps3) << "\n";
     } else if (p.role == spec::Role::Controller) {
       const spec::ControllerLaw* c = s.find_controller(p.name);
       if (!c) {

@@ -81,8 +81,18 @@ namespace {
 void set_continuous(Task& t, const spec::Spec& spec) {
   t.name = spec.name;
   t.robots.clear();
-  for (const spec::Robot& r : spec.robots)
-    t.robots.push_back({r.name, r.radius, r.start.x, r.start.y, r.goal.x, r.goal.y});
+  for (const spec::Robot& r : spec.robots) {
+    TaskRobot tr{r.name, r.radius, r.start.x, r.start.y, r.goal.x, r.goal.y};
+    if (r.is_unicycle()) {
+      const spec::UnicycleParams& u = r.unicycle;
+      tr.unicycle = true;
+      tr.heading = u.heading;
+      tr.offset = u.offset;
+      if (u.max_speed) tr.max_speed = *u.max_speed;
+      if (u.max_turn_rate) tr.max_turn_rate = *u.max_turn_rate;
+    }
+    t.robots.push_back(std::move(tr));
+  }
   t.workspace.centre = Eigen::Vector2d(spec.workspace.center.x, spec.workspace.center.y);
   t.workspace.radius = spec.workspace.radius;
   t.workspace.rectangle = spec.workspace.shape == spec::WorkspaceShape::Rectangle;

@@ -8,6 +8,7 @@
 /// threads that simulate it (pipeline/closed_loop.h).
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -58,9 +59,15 @@ DeltaData delta_data(const synthesis::NonBlocking& nb, const synthesis::DeltaTab
 
 struct TaskRobot {
   std::string name;
-  double radius = 0;
-  double start_x = 0, start_y = 0;
-  double goal_x = 0, goal_y = 0;
+  double radius = 0;                ///< the body's
+  double start_x = 0, start_y = 0;  ///< the centre's
+  double goal_x = 0, goal_y = 0;    ///< a unicycle's off-axis point's
+  /// A unicycle (docs/control.md, "Unicycle robots"): heading θ0 (radians), offset ℓ and
+  /// limits (+∞: none).
+  bool unicycle = false;
+  double heading = 0, offset = 0;
+  double max_speed = std::numeric_limits<double>::infinity();
+  double max_turn_rate = std::numeric_limits<double>::infinity();
 };
 
 /// One column of trace.csv per spec predicate, in declaration order.

@@ -645,6 +645,108 @@ Diagnostics check_codegen(const spec::Spec& spec, const CompiledTask& task,
   return d;
 }
 
+namespace {
+
+// The (v, ω) output of a task with unicycles (docs/codegen.md, "Unicycle robots"), after
+// the task API; nothing for a holonomic team.
+void render_unicycles(Writer& w, const spec::Spec& spec) {
+  std::vector<std::size_t> robots;
+  for (std::size_t i = 0; i < spec.robots.size(); ++i)
+    if (spec.robots[i].is_unicycle()) robots.push_back(i);
+  if (robots.empty()) return;
+  w.comment(
+      "---- Unicycles (runtime section 9): the law above runs on the off-axis points "
+      "p = c + l(cos th, sin th); unicycle_commands turns its u into (v, omega) ----");
+  constants(w, {size("kNumUnicycles", robots.size(), "robots with dynamics unicycle")});
+  auto limit = [](const std::optional<double>& v) {
+    return v ? number(*v) : std::string("std::numeric_limits<double>::infinity()");
+  };
+  Table index{"Robot index of each unicycle", "std::size_t", "kUnicycleRobot", {}, 1, true};
+  Table offset{"Off-axis distance l per unicycle", "double", "kUnicycleOffset", {}, 1, true};
+  Table vmax{"|v| limit per unicycle (infinity: none)", "double", "kUnicycleMaxSpeed", {}, 1, true};
+  Table wmax{"|omega| limit per unicycle, rad/s (infinity: none)",
+             "double",
+             "kUnicycleMaxTurnRate",
+             {},
+             1,
+             true};
+  Table heading{
+      "The spec's start heading per unicycle, radians", "double", "kStartHeading", {}, 1, true};
+  Table centre{
+      "The spec's start of the robots' centres, stacked like x (kStart holds the "
+      "off-axis points)",
+      "double",
+      "kStartCentre",
+      {},
+      1,
+      true};
+  for (const std::size_t i : robots) {
+    const spec::Robot& r = spec.robots[i];
+    index.rows.push_back({{std::to_string(i) + "u"}, r.name});
+    offset.rows.push_back({{number(r.unicycle.offset)}, r.name});
+    vmax.rows.push_back({{limit(r.unicycle.max_speed)}, r.name});
+    wmax.rows.push_back({{limit(r.unicycle.max_turn_rate)}, r.name});
+    heading.rows.push_back({{number(r.unicycle.heading)}, r.name});
+  }
+  for (const spec::Robot& r : spec.robots) {
+    centre.rows.push_back({{number(r.start.x)}, "x(" + r.name + ")"});
+    centre.rows.push_back({{number(r.start.y)}, "y(" + r.name + ")"});
+  }
+  for (const Table& t : {index, offset, vmax, wmax, heading, centre}) w.table(t);
+  w.line();
+  w.verbatim(R"CPP(/// The state the law reads: the robots' centres with each unicycle's replaced by
+                   /// its
+                   /// off-axis point p = c + l(cos th, sin th) (headings in kUnicycleRobot order).
+                   /// Pass the result to navigation(), secondary(), global_control();
+                   /// reference_gamma(kStart) is γ_ref.
+                   template <class T = Scalar>
+                   std::array<T, kDimension> off_axis_points(
+                       const std::array<T, kDimension>& centres,
+                       const std::array<T, kNumUnicycles>& headings) noexcept {
+                     std::array<T, kDimension> p = centres;
+                     for (std::size_t j = 0; j < kNumUnicycles; ++j) {
+                       const std::size_t a = 2u * kUnicycleRobot[j];
+                       ltlc::runtime::off_axis_point<T>(centres[a], centres[a + 1u], headings[j],
+                                                        kUnicycleOffset[j], p.data() + a);
+                     }
+                     return p;
+                   }
+
+                   /// (v, omega) per unicycle and the common factor `scale` <= 1 of the limits.
+                   template <class T = Scalar>
+                   struct UnicycleCommands {
+                     std::array<ltlc::runtime::UnicycleCommand<T>, kNumUnicycles> command;
+                     T scale;  ///< multiply a holonomic robot's u by this too (docs/codegen.md)
+                   };
+
+                   /// The commands that give the off-axis points the velocity u (u =
+                   /// global_control(...) at off_axis_points(...)), scaled together so that every
+                   /// limit holds: the same numbers as the closed loop of ltlc simulate.
+                   template <class T = Scalar>
+                   UnicycleCommands<T> unicycle_commands(
+                       const std::array<T, kDimension>& u,
+                       const std::array<T, kNumUnicycles>& headings) noexcept {
+                     UnicycleCommands<T> out{};
+                     for (std::size_t j = 0; j < kNumUnicycles; ++j) {
+                       const std::size_t a = 2u * kUnicycleRobot[j];
+                       out.command[j] = ltlc::runtime::unicycle_command<T>(
+                           u[a], u[a + 1u], headings[j], kUnicycleOffset[j]);
+                     }
+                     out.scale = ltlc::runtime::unicycle_scale<T>(
+                         out.command.data(), kUnicycleMaxSpeed.data(), kUnicycleMaxTurnRate.data(),
+                         kNumUnicycles);
+                     for (std::size_t j = 0; j < kNumUnicycles; ++j) {
+                       out.command[j].v = out.command[j].v * out.scale;
+                       out.command[j].omega = out.command[j].omega * out.scale;
+                     }
+                     return out;
+                   }
+  )CPP");
+  w.line();
+}
+
+}  // namespace
+
 std::string generate_controller_header(const spec::Spec& spec, const CompiledTask& task,
                                        const CodegenOptions& options) {
   Diagnostics problems = check_codegen(spec, task, options);
@@ -654,7 +756,14 @@ std::string generate_controller_header(const spec::Spec& spec, const CompiledTas
   const DiscreteModel dm = discrete_model(spec, task);
   const Signature& sig = task.table.signature;
   const LawData law = law_data(spec, sig.observation_names, sig.controller_names);
-  const ContinuousModel cm = continuous_model(spec, law.timer_names.size());
+  // The law sees a unicycle as its off-axis point with radius r + ℓ (docs/codegen.md,
+  // "Unicycle robots"): φ's tables, kRobotRadius and kStart are that view's.
+  spec::Spec law_view = spec;
+  for (spec::Robot& r : law_view.robots) {
+    r.start = r.control_start();
+    r.radius = r.control_radius();
+  }
+  const ContinuousModel cm = continuous_model(law_view, law.timer_names.size());
   Writer w;
   render_provenance(w, spec, task, options, ns);
   w.line("#pragma once");
@@ -691,6 +800,7 @@ std::string generate_controller_header(const spec::Spec& spec, const CompiledTas
   w.line();
   w.verbatim(codegen::task_api_text());
   w.line();
+  render_unicycles(w, spec);
   w.line("}  // namespace " + ns);
   return w.str();
 }

@@ -380,13 +380,31 @@ class ConvergenceChecker final : public CoordinateChecker {
  public:
   using CoordinateChecker::CoordinateChecker;
   std::string name() const override { return "convergence"; }
+  void request(std::vector<Field>& fields) override {
+    CoordinateChecker::request(fields);
+    theta_.assign(cfg_.robots.size(), kNoHeading);
+    for (std::size_t i = 0; i < cfg_.robots.size(); ++i) {
+      if (cfg_.robots[i].goal_offset > 0)
+        theta_[i] = add_field(fields, "theta_" + cfg_.robots[i].name, FieldKind::Number, true);
+    }
+  }
+  void bound(const std::vector<Field>& fields, const TraceReader& reader) override {
+    CoordinateChecker::bound(fields, reader);
+    for (auto& i : theta_)
+      if (i != kNoHeading) i = slot(fields, i);
+  }
   void observe(const Sample& s) override {
     read(s);
     double worst = 0;
     std::size_t who = 0;
     for (std::size_t i = 0; i < pos_.size(); ++i) {
       const Point2& g = *cfg_.robots[i].goal;
-      double d = std::hypot(pos_[i].x - g.x, pos_[i].y - g.y);
+      Point2 p = pos_[i];
+      if (theta_[i] != kNoHeading) {
+        const double th = s.numbers[theta_[i]], l = cfg_.robots[i].goal_offset;
+        p = {p.x + l * std::cos(th), p.y + l * std::sin(th)};
+      }
+      double d = std::hypot(p.x - g.x, p.y - g.y);
       if (d > worst) {
         worst = d;
         who = i;
@@ -452,6 +470,8 @@ class ConvergenceChecker final : public CoordinateChecker {
   }
 
  private:
+  static constexpr std::size_t kNoHeading = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> theta_;  ///< heading field per robot (kNoHeading: holonomic)
   bool reached_ = false, violated_ = false;
   std::uint64_t reached_step_ = 0;
   double reached_time_ = 0, last_worst_ = 0, last_time_ = 0;

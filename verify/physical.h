@@ -29,6 +29,10 @@ struct RobotGeometry {
   std::string name;
   double radius = 0;
   std::optional<Point2> goal;
+  /// A unicycle's off-axis distance ℓ > 0: its goal is for the point ℓ ahead of the centre
+  /// along the heading column theta_<name> (docs/control.md, "Unicycle robots"); 0: the
+  /// centre's.
+  double goal_offset = 0;
 };
 
 /// A disk workspace (frontend/spec.h: spec::Workspace).

@@ -139,6 +139,16 @@ inline Eigen::VectorXd to_eigen(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+/// The start the law reads: a unicycle's off-axis point (docs/control.md, "Unicycle robots").
+inline std::vector<double> law_start_state(const spec::Spec& s) {
+  std::vector<double> x;
+  for (const spec::Robot& r : s.robots) {
+    const spec::Point p = r.control_start();
+    x.insert(x.end(), {p.x, p.y});
+  }
+  return x;
+}
+
 /// Random free configurations near the start, the goal and the segment between.
 inline std::vector<double> random_state(const spec::Spec& s, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0, 1), n(-0.15, 0.15);
@@ -171,9 +181,9 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
           << c << ": " << gen.grad[c] << " vs " << lib.grad[static_cast<Eigen::Index>(c)];
   };
   // γ_ref belongs to the run: the generated reference_gamma of the start is the library's.
-  ASSERT_EQ(A::reference_gamma(s.start_state()), model.nf.params().gamma_ref);
+  ASSERT_EQ(A::reference_gamma(law_start_state(s)), model.nf.params().gamma_ref);
   check_nav(s.goal_state());
-  check_nav(s.start_state());
+  check_nav(law_start_state(s));
   for (unsigned k = 0; k < samples; ++k) {
     const std::vector<double> x = random_state(s, rng);
     check_nav(x);
@@ -247,6 +257,55 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
   ::testing::Test::RecordProperty("blended", static_cast<int>(blended));
 }
 
+/// The generated (v, ω) and off-axis points equal the library's (control/simulate.h) at
+/// random centres, headings and point velocities, with and without active limits.
+template <class A>
+void check_unicycle_commands(const Loaded& l, unsigned samples, std::uint32_t seed) {
+  if constexpr (A::kUnicycles > 0) {
+    const spec::Spec& s = l.spec;
+    pipeline::ControlModel model = pipeline::build_control_model(l.run_task);
+    const std::vector<control::UnicycleRobot>& uni = model.sim.unicycles;
+    ASSERT_EQ(uni.size(), A::kUnicycles);
+    const std::size_t n = s.dimension();
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> ang(-7, 7), vel(-2, 2);
+    unsigned limited = 0;
+    for (unsigned k = 0; k < samples; ++k) {
+      const std::vector<double> c = random_state(s, rng);
+      std::vector<double> th(uni.size()), u(n);
+      for (double& v : th) v = ang(rng);
+      for (double& v : u) v = vel(rng);
+      Eigen::VectorXd full(static_cast<Eigen::Index>(n + uni.size()));
+      full.head(static_cast<Eigen::Index>(n)) = to_eigen(c);
+      for (std::size_t j = 0; j < uni.size(); ++j) full(static_cast<Eigen::Index>(n + j)) = th[j];
+      const Eigen::VectorXd lp = control::control_state(full, uni);
+      const std::vector<double> gp = A::points(c, th);
+      for (std::size_t i = 0; i < n; ++i)
+        ASSERT_TRUE(close(gp[i], lp(static_cast<Eigen::Index>(i)), 1e-15));
+      std::vector<runtime::UnicycleCommand<double>> cmd;
+      const double sigma = control::unicycle_commands(th.data(), to_eigen(u), uni, cmd);
+      const typename A::Commands gc = A::commands(u, th);
+      ASSERT_EQ(gc.scale, sigma);
+      if (sigma < 1) ++limited;
+      for (std::size_t j = 0; j < uni.size(); ++j) {
+        ASSERT_EQ(gc.v[j], cmd[j].v) << "unicycle " << j;
+        ASSERT_EQ(gc.omega[j], cmd[j].omega) << "unicycle " << j;
+        // Hand-derived: (v, ω) reproduce u at the off-axis point (unsaturated), ṗ = σ·u.
+        const std::size_t a = 2 * uni[j].robot;
+        const double px =
+            cmd[j].v * std::cos(th[j]) - uni[j].offset * cmd[j].omega * std::sin(th[j]);
+        const double py =
+            cmd[j].v * std::sin(th[j]) + uni[j].offset * cmd[j].omega * std::cos(th[j]);
+        ASSERT_NEAR(px, sigma * u[a], 1e-12);
+        ASSERT_NEAR(py, sigma * u[a + 1], 1e-12);
+      }
+    }
+    ::testing::Test::RecordProperty("limited", static_cast<int>(limited));
+  } else {
+    GTEST_SKIP() << "no unicycles";
+  }
+}
+
 /// Replays `ltlc simulate`'s closed loop (pipeline::simulate) through the
 /// generated observers and Controller: at every sample they must give the
 /// trace's observations, automaton state and controller vector.
@@ -310,22 +369,62 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
   auto lib_u2star = [&](const Eigen::VectorXd& x, double t) {
     return fl.apply(t, model.bank.signal(x, vl));
   };
+  // Unicycles (the headings follow the timers): the law reads the off-axis points and the
+  // point velocities become (v, ω) — the library's control::unicycle_commands on one side,
+  // the generated off_axis_points / unicycle_commands on the other.
+  const std::vector<control::UnicycleRobot>& uni = model.sim.unicycles;
+  const std::size_t nu = uni.size();
   auto lib_rhs = [&](const Eigen::VectorXd& x, double t) {
     Eigen::VectorXd d = Eigen::VectorXd::Zero(x.size());
-    const control::NavEval e = model.nf.evaluate(x.head(static_cast<Eigen::Index>(n)));
-    d.head(static_cast<Eigen::Index>(n)) =
-        control::global_control(e.phi, (x.head(static_cast<Eigen::Index>(n)) - model.nf.goal()).norm(),
-                                e.grad, lib_u2star(x, t), model.blend);
-    if (nt) d.tail(static_cast<Eigen::Index>(nt)) = model.bank.timer_rates(vl);
+    const Eigen::VectorXd xp = control::control_state(x, uni);
+    const control::NavEval e = model.nf.evaluate(xp.head(static_cast<Eigen::Index>(n)));
+    d.head(static_cast<Eigen::Index>(n)) = control::global_control(
+        e.phi, (xp.head(static_cast<Eigen::Index>(n)) - model.nf.goal()).norm(), e.grad,
+        lib_u2star(xp, t), model.blend);
+    if (nt)
+      d.segment(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(nt)) =
+          model.bank.timer_rates(vl);
+    if (nu) {
+      std::vector<runtime::UnicycleCommand<double>> cmd;
+      const double sigma = control::unicycle_commands(
+          x.data() + n + nt, d.head(static_cast<Eigen::Index>(n)), uni, cmd);
+      d.head(static_cast<Eigen::Index>(n)) *= sigma;
+      for (std::size_t j = 0; j < nu; ++j) {
+        const auto a = static_cast<Eigen::Index>(2 * uni[j].robot);
+        const auto h = static_cast<Eigen::Index>(n + nt + j);
+        d(a) = cmd[j].v * std::cos(x(h));
+        d(a + 1) = cmd[j].v * std::sin(x(h));
+        d(h) = cmd[j].omega;
+      }
+    }
     return d;
   };
-  auto gen_rhs = [&](const std::vector<double>& x, double t, std::uint32_t bits) {
+  auto gen_points = [&](const std::vector<double>& x) {
     std::vector<double> robots(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+    if constexpr (A::kUnicycles > 0) {
+      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
+      robots = A::points(robots, th);
+    }
+    return robots;
+  };
+  auto gen_rhs = [&](const std::vector<double>& x, double t, std::uint32_t bits) {
+    const std::vector<double> robots = gen_points(x);
     const typename A::Nav e = A::navigation(robots, model.nf.params().gamma_ref);
     const std::vector<double> u2s = A::fader_apply(fg, t, A::secondary(bits, robots));
     std::vector<double> d = A::global_control(robots, e.phi, e.grad, u2s);
     const std::vector<double> rates = A::timer_rates(bits);
     for (std::size_t k = 0; k < nt; ++k) d.push_back(rates[k]);
+    if constexpr (A::kUnicycles > 0) {
+      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
+      const typename A::Commands c = A::commands(d, th);
+      for (std::size_t i = 0; i < n; ++i) d[i] *= c.scale;
+      for (std::size_t j = 0; j < nu; ++j) {
+        const std::size_t a = 2 * uni[j].robot;
+        d[a] = c.v[j] * std::cos(th[j]);
+        d[a + 1] = c.v[j] * std::sin(th[j]);
+        d.push_back(c.omega[j]);
+      }
+    }
     return d;
   };
   const std::size_t samples = static_cast<std::size_t>(std::llround(horizon / Ts));
@@ -341,7 +440,7 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     ASSERT_TRUE(cur.has_value());
     const synthesis::StepResult r = ref.step(*cur, ol, vl);
     ASSERT_EQ(r.status, synthesis::StepStatus::Ok);
-    const Eigen::VectorXd before = lib_u2star(xl, t);
+    const Eigen::VectorXd before = lib_u2star(control::control_state(xl, uni), t);
     vl = r.controllers;
     cur = r.next;
     fl.set_active(vl, t, before);
@@ -352,7 +451,8 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     const std::uint32_t og = A::observe(robots, timers);
     ASSERT_EQ(og, ol) << "sample " << k;
     const std::uint32_t old_bits = A::controller_bits(gen);
-    const std::vector<double> gbefore = A::fader_apply(fg, t, A::secondary(old_bits, robots));
+    const std::vector<double> gbefore =
+        A::fader_apply(fg, t, A::secondary(old_bits, gen_points(xg)));
     const typename A::Step gr = A::controller_step(gen, og);
     ASSERT_EQ(gr.controllers, vl) << "sample " << k;
     A::fader_set(fg, gr.controllers, t, gbefore);

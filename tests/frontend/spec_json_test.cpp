@@ -51,7 +51,43 @@ TEST_P(SpecJsonRoundTrip, SpecToJsonToSpecGivesIdenticalJson) {
 
 INSTANTIATE_TEST_SUITE_P(Specs, SpecJsonRoundTrip,
                          ::testing::Values("loizou2004", "swap2", "cell_transport", "timer3",
-                                           "refine_needed"));
+                                           "refine_needed", "loizou2004_unicycle"));
+
+TEST(SpecJson, UnicycleFieldsRoundTripAndDefaultTheOffset) {
+  const std::string text =
+      "task t\nworkspace center (0, 0) radius 1.5\n"
+      "robot R1 radius 0.06 start (-1, 0) goal (1, 0) dynamics unicycle heading 1.5 "
+      "max_speed 0.4 max_turn_rate 3\n"
+      "robot R2 radius 0.05 start (-1, 0.5) goal (1, 0.5)\nglobal g\nformula G g\n";
+  Diagnostics d;
+  auto s = parse_spec(source(text, "t.ltlc"), d);
+  ASSERT_TRUE(s.has_value()) << render_text(d);
+  const Robot& r = s->robots[0];
+  ASSERT_TRUE(r.is_unicycle());
+  EXPECT_EQ(r.unicycle.heading, 1.5);
+  EXPECT_EQ(r.unicycle.offset, 0.03);  // r/2 when not written
+  EXPECT_EQ(r.unicycle.max_speed, 0.4);
+  EXPECT_EQ(r.unicycle.max_turn_rate, 3.0);
+  EXPECT_EQ(r.control_radius(), 0.06 + 0.03);
+  EXPECT_FALSE(s->robots[1].is_unicycle());
+  const std::string j = spec_to_json(*s);
+  EXPECT_NE(j.find("\"dynamics\": \"unicycle\""), std::string::npos) << j;
+  auto back = spec_from_json(source(j), d);
+  ASSERT_TRUE(back.has_value()) << render_text(d);
+  EXPECT_EQ(spec_to_json(*back), j);
+  EXPECT_EQ(back->robots[0].unicycle.offset, 0.03);
+  EXPECT_EQ(back->robots[0].unicycle.max_turn_rate, 3.0);
+  EXPECT_FALSE(back->robots[1].is_unicycle());
+  // Unicycle fields on a holonomic robot are a schema error in JSON too.
+  std::string bad = j;
+  const std::string uni = "\"dynamics\": \"unicycle\"";
+  ASSERT_NE(bad.find(uni), std::string::npos);
+  bad.replace(bad.find(uni), uni.size(), "\"dynamics\": \"holonomic\"");
+  Diagnostics d2;
+  EXPECT_FALSE(spec_from_json(source(bad), d2).has_value());
+  EXPECT_NE(render_text(d2).find("need \"dynamics\": \"unicycle\""), std::string::npos)
+      << render_text(d2);
+}
 
 TEST(SpecJson, SyntaxErrorHasALocation) {
   Diagnostics d;
