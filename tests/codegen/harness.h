@@ -253,7 +253,8 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
       if (model.observers[o].holds(full)) lo |= 1u << o;
     ASSERT_EQ(A::observe(x, timers), lo);
   }
-  EXPECT_GT(feasible, samples / 2);
+  // The disks of radius r + ℓ around a unicycle's point fill more of the random states.
+  EXPECT_GT(feasible, A::kUnicycles > 0 ? samples / 3 : samples / 2);
   ::testing::Test::RecordProperty("blended", static_cast<int>(blended));
 }
 
@@ -428,6 +429,10 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     return d;
   };
   const std::size_t samples = static_cast<std::size_t>(std::llround(horizon / Ts));
+  // ω = u·(−sin θ, cos θ)/ℓ amplifies the last-bit differences of the two φ evaluations
+  // by 1/ℓ (50 for ℓ = 0.02), and the heading feeds them back into every later step.
+  double tolerance = 1e-9;
+  for (const control::UnicycleRobot& r : uni) tolerance = std::max(tolerance, 1e-9 / r.offset);
   double max_diff = 0;
   std::size_t switches = 0;
   for (std::size_t k = 0; k < samples; ++k) {
@@ -479,7 +484,12 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     }
     for (std::size_t i = 0; i < xg.size(); ++i)
       max_diff = std::max(max_diff, std::abs(xg[i] - xl[static_cast<Eigen::Index>(i)]));
-    ASSERT_LT(max_diff, 1e-9) << "sample " << k;
+    ASSERT_LT(max_diff, tolerance) << "sample " << k;
+    // A unicycle whose point is pushed backwards turns around: the heading's equilibrium is
+    // unstable at rate ~‖u_i‖/ℓ, so two correct implementations drift apart exponentially.
+    // Compare one sampling interval at a time from the library's state instead.
+    if (nu > 0)
+      for (std::size_t i = 0; i < xg.size(); ++i) xg[i] = xl[static_cast<Eigen::Index>(i)];
   }
   ::testing::Test::RecordProperty("max_state_difference_e15", static_cast<int>(max_diff * 1e15));
   ::testing::Test::RecordProperty("switches", static_cast<int>(switches));
