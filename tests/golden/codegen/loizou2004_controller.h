@@ -37,6 +37,8 @@
 //   7. secondary    u2 = Σ −k(Ax + s_B·B) over active controllers, virtual timer rates
 //   8. observers    linear constraints over coordinates, distances, timers and region
 //                   distances (disks, simple polygons), & | ! in three-valued (Kleene) logic
+//   9. unicycles    the off-axis point, (v, ω) from its velocity, the common saturation
+//                   factor (placed before section 8)
 //
 // All functions take plain pointers and sizes (or std::array via .data()); the caller owns
 // every buffer.  Numbers are templates on the scalar T (float, double, or a dual number
@@ -493,7 +495,7 @@ template <class T>
 constexpr T far_field_gain(const T& phi, const T& grad_norm, const T& goal_distance,
                            bool global_only, double k1, double rate, double phi_on) noexcept {
   if (!(rate > 0.0)) return T(1);
-  const T w = global_only ? T(1)
+  const T w = global_only       ? T(1)
               : phi > T(phi_on) ? switch_ramp(phi, T(phi_on), T(1.0 - phi_on))
                                 : T(0);
   const T floor = T(rate) * goal_distance * w;
@@ -1071,6 +1073,72 @@ constexpr void timer_rates(const BitsT* controller_bits, std::size_t timers, Bit
   for (std::size_t k = 0; k < timers; ++k) {
     rates[k] = (active & controller_bits[k]) != 0u ? T(1) : T(0);
   }
+}
+
+// ============================================================================================
+// 9. Unicycles: near-identity (off-axis point) feedback linearisation
+//
+// A unicycle at centre c = (x, y) with heading θ moves by ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω.
+// Its off-axis point p = c + ℓ(cos θ, sin θ) (ℓ > 0) moves by
+//   ṗ = [cos θ  −ℓ sin θ; sin θ  ℓ cos θ] (v, ω),
+// a matrix of determinant ℓ, so any velocity u wanted for p is produced exactly by
+//   v = u · (cos θ, sin θ),  ω = u · (−sin θ, cos θ) / ℓ
+// (Lawton, Young and Beard, "A decentralized approach to formation maneuvers", IEEE Trans.
+// Robotics and Automation 19(6), 2003).  The holonomic law runs on the points; ltlc's
+// docs/control.md, "Unicycle robots", gives the radius inflation that keeps the bodies apart
+// and the effect of the limits.  (Section 9 precedes section 8 in this file.)
+
+/// The commanded forward speed v and turn rate ω of one unicycle.
+template <class T>
+struct UnicycleCommand {
+  T v;
+  T omega;
+};
+
+/// p = c + ℓ(cos θ, sin θ): the point the holonomic law drives.
+template <class T>
+void off_axis_point(T x, T y, T theta, double offset, T* p) noexcept {
+  using std::cos;
+  using std::sin;
+  p[0] = x + offset * cos(theta);
+  p[1] = y + offset * sin(theta);
+}
+
+/// (v, ω) that give the off-axis point the velocity (ux, uy) at heading θ.
+template <class T>
+UnicycleCommand<T> unicycle_command(T ux, T uy, T theta, double offset) noexcept {
+  using std::cos;
+  using std::sin;
+  const T c = cos(theta);
+  const T s = sin(theta);
+  return {ux * c + uy * s, (uy * c - ux * s) / offset};
+}
+
+/// The common factor σ ∈ (0, 1] by which a team scales every command so that each
+/// |v_i| ≤ max_speed[i] and |ω_i| ≤ max_turn_rate[i] (+∞: no limit).  One factor for the
+/// whole team keeps the direction of the stacked point velocity, so the saturated flow is a
+/// time rescaling of the unsaturated one (docs/control.md, "Unicycle robots").
+template <class T>
+T unicycle_scale(const UnicycleCommand<T>* cmds, const double* max_speed,
+                 const double* max_turn_rate, std::size_t n) noexcept {
+  T sigma = T(1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const T av = cmds[i].v < T(0.0) ? -cmds[i].v : cmds[i].v;
+    const T aw = cmds[i].omega < T(0.0) ? -cmds[i].omega : cmds[i].omega;
+    if (av * sigma > T(max_speed[i])) sigma = T(max_speed[i]) / av;
+    if (aw * sigma > T(max_turn_rate[i])) sigma = T(max_turn_rate[i]) / aw;
+  }
+  return sigma;
+}
+
+/// (ẋ, ẏ, θ̇) of the centre and heading under the command (v, ω).
+template <class T>
+void unicycle_rates(const UnicycleCommand<T>& cmd, T theta, T* rates) noexcept {
+  using std::cos;
+  using std::sin;
+  rates[0] = cmd.v * cos(theta);
+  rates[1] = cmd.v * sin(theta);
+  rates[2] = cmd.omega;
 }
 
 // ============================================================================================
