@@ -3,7 +3,13 @@
 # under a CPU-time and address-space limit (ulimit -t 20, -v 200 MiB) and must end with
 # a located diagnostic and exit 2, never a crash, a hang or an automaton.  Prints
 # the first line of each diagnostic (cut: the formulas are long) and the exit status.
+# A sanitizer build reserves terabytes of address space for its shadow memory, so there
+# the address-space limit cannot apply and the time limit is that of a slower binary.
 set -u
+limits=(-t 20 -v 204800)
+if ldd "$(command -v ltlc)" 2>/dev/null | grep -q 'libasan'; then
+  limits=(-t 120)
+fi
 run() {
   local name="$1" formula="$2"
   shift 2
@@ -11,7 +17,7 @@ run() {
   local err rc
   err=$(mktemp)
   (
-    ulimit -t 20 -v 204800
+    ulimit "${limits[@]}"
     exec ltlc translate -F - "$@" <<<"$formula" >/dev/null 2>"$err"
   )
   rc=$?
