@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include "automata/bdd_partition.h"
@@ -310,6 +311,8 @@ Automaton merge_transient_states(const Automaton& aut) {
 
 // Budget of reduce_direct_simulation, in guard operations (about 1-2 s).
 constexpr double kSimulationWork = 2e8;
+// Live BDD nodes the signatures of one simulation may hold (Note [signature budget]).
+constexpr int kSignatureNodes = 1 << 19;
 }  // namespace
 
 // Note [simulation by signatures]: the greatest (forward or backward)
@@ -329,7 +332,49 @@ constexpr double kSimulationWork = 2e8;
 // more variable to their signature (an initial state is only simulated by
 // initial states).  One round costs about (edges + classes²) BDD
 // operations, instead of (edges)² per pair of states.
-std::vector<std::vector<char>> greatest_simulation(const Automaton& aut, bool backward) {
+//
+// Note [signature budget]: the signatures are BDDs over the letters, the
+// acceptance variables and one variable per class, and with the letters
+// above the class variables in the order a signature can need a node per
+// (letter path, set of classes reached): fam_gh-q n = 7 and fam_ccj-alpha
+// n = 8 grew them to the node table's cap of the translation (2^21 nodes)
+// and failed the whole translation.  Beyond kSignatureNodes live nodes more
+// than at the start, the computation is abandoned (nullopt) and the
+// automaton is left as it is: a relation from an unfinished fixpoint could
+// be larger than the greatest simulation, so nothing else would be sound.
+namespace {
+std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(const Automaton& aut,
+                                                                             bool backward);
+}  // namespace
+
+std::optional<std::vector<std::vector<char>>> greatest_simulation(const Automaton& aut,
+                                                                  bool backward) {
+  // One operation on two signatures can exceed any budget by itself, so the budget is a
+  // cap on BuDDy's node table for the duration (bdd_setmaxnodenum: the table may not
+  // grow beyond it; a tighter cap already set, e.g. translate()'s, stays), restored on
+  // every exit; BuDDy's error at the cap is a BddError.
+  struct NodeCap {
+    int previous;
+    NodeCap() {
+      const int cap = std::max(bdd_getallocnum(), bdd_getnodenum() + kSignatureNodes);
+      previous = bdd_setmaxnodenum(cap);
+      if (previous > 0 && previous < cap) bdd_setmaxnodenum(previous);
+    }
+    ~NodeCap() { bdd_setmaxnodenum(previous < 0 ? 0 : previous); }
+    NodeCap(const NodeCap&) = delete;
+    NodeCap& operator=(const NodeCap&) = delete;
+  };
+  try {
+    NodeCap cap;
+    return greatest_simulation_within_cap(aut, backward);
+  } catch (const BddError&) {
+    return std::nullopt;
+  }
+}
+
+namespace {
+std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(const Automaton& aut,
+                                                                             bool backward) {
   const std::size_t n = aut.num_states();
   const unsigned nacc = aut.num_acc_sets();
   std::vector<std::vector<std::tuple<bdd, StateId, AccMarks>>> moves(n);
@@ -400,6 +445,8 @@ std::vector<std::vector<char>> greatest_simulation(const Automaton& aut, bool ba
   return sim;
 }
 
+}  // namespace
+
 // Note [direct simulation]:
 // The greatest direct simulation is computed as a greatest fixpoint on
 // pairs of states, starting from the pairs (s, t) where t enables every
@@ -416,7 +463,9 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
   const double edges = static_cast<double>(aut.num_edges());
   if (edges * edges > kSimulationWork) return aut;
   // sim[s][t]: t simulates s (Note [simulation by signatures]).
-  const std::vector<std::vector<char>> sim = greatest_simulation(aut, false);
+  const auto sim_opt = greatest_simulation(aut, false);
+  if (!sim_opt) return aut;  // Note [signature budget]
+  const std::vector<std::vector<char>>& sim = *sim_opt;
   // Classes: mutually simulating states, numbered by first state.
   std::vector<std::size_t> cls(n, ~std::size_t{0});
   std::size_t k = 0;
@@ -495,7 +544,9 @@ Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_state
   const double edges = static_cast<double>(aut.num_edges());
   if (edges * edges > kSimulationWork) return aut;
   // sim[s][t]: s <= t (Note [simulation by signatures], backward).
-  const std::vector<std::vector<char>> sim = greatest_simulation(aut, true);
+  const auto sim_opt = greatest_simulation(aut, true);
+  if (!sim_opt) return aut;  // Note [signature budget]
+  const std::vector<std::vector<char>>& sim = *sim_opt;
   std::vector<std::size_t> cls(n, ~std::size_t{0});
   std::size_t k = 0;
   for (StateId s = 0; s < n; ++s) {

@@ -198,6 +198,8 @@ constexpr std::size_t kSmallBudget = 4096;
 // kept only when no larger may explore (the powerset before Moore minimisation is rarely
 // more than a few times the minimal automaton).
 constexpr std::size_t kSubsetsPerState = 4;
+// Subsets every such budget allows whatever the size of the automaton.
+constexpr std::size_t kSmallSlack = 16;
 
 // Note [symbolic expansion]:
 // For a formula in negation normal form, tr(f) is a BDD over proposition
@@ -547,7 +549,7 @@ std::optional<Automaton> part_in_context(const Formula& part, const Automaton& c
     // states (a budget of kSmallBudget made a phase chain of n phases, n states, build
     // all 2^n - 1 subsets here before giving up; docs/automata.md, "Phase chains").
     const std::size_t budget =
-        std::min({max_states, kSmallBudget, kSubsetsPerState * a.num_states() + 16});
+        std::min({max_states, kSmallBudget, kSubsetsPerState * a.num_states() + kSmallSlack});
     auto det = determinize_safety(a, budget);
     if (det && det->num_states() <= a.num_states()) {
       Automaton d = std::move(*det);
@@ -881,6 +883,15 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
                                             opt.bound_determinization->slack
                                       : opt.max_states;
     const std::size_t bounded_budget = std::min(opt.max_states, kSubsetsPerState * limit + 16);
+    // Note [small determinization budget]: in Small mode a deterministic automaton is kept
+    // only when it has no more states than the TGBA, so its subset construction may stop
+    // once it has explored kSubsetsPerState times as many subsets (plus slack): the
+    // powerset before minimisation is rarely larger than that when the minimal automaton
+    // is no larger than the TGBA.  A budget of kSmallBudget made fam_tv-uu n = 8 (a
+    // 40-state TGBA) and the phase chain with F-goals (n = 6: an 11-state TGBA, a
+    // 324-state WDBA) build thousands of subsets to discard them.
+    const std::size_t small_budget = std::min(
+        {opt.max_states, kSmallBudget, kSubsetsPerState * tgba.num_states() + kSmallSlack});
     auto skip = [&](const std::string& what) {
       res.determinization_skipped = true;
       res.method = what + ": nondeterministic (the deterministic automaton has more than " +
@@ -889,10 +900,9 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     if (opt.determinism != Determinism::Nondeterministic) {
       const bool small = opt.determinism == Determinism::Small;
       if (tgba.num_acc_sets() == 0) {
-        auto det =
-            determinize_safety(tgba, small     ? std::min<std::size_t>(opt.max_states, kSmallBudget)
-                                     : bounded ? bounded_budget
-                                               : opt.max_states);
+        auto det = determinize_safety(tgba, small     ? small_budget
+                                            : bounded ? bounded_budget
+                                                      : opt.max_states);
         if (bounded && (!det || det->num_states() > limit)) {
           skip("safety");
           det.reset();  // `out` stays the TGBA
@@ -900,9 +910,8 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
           res.method = det ? "safety: nondeterministic (smaller than the minimal deterministic "
                              "automaton, " +
                                  std::to_string(det->num_states()) + " states)"
-                           : "safety: nondeterministic (the deterministic automaton has more "
-                             "than " +
-                                 std::to_string(kSmallBudget) + " states)";
+                           : "safety: nondeterministic (the subset construction exceeded " +
+                                 std::to_string(small_budget) + " subsets)";
           det.reset();  // `out` stays the TGBA
         } else if (!det) {
           fail(res, TranslateStatus::TooManyStates,
@@ -931,6 +940,7 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
           // beyond it the TGBA is kept.  Deterministic mode uses max_states.
           std::size_t budget = opt.determinism == Determinism::Deterministic ? opt.max_states
                                : bounded ? std::min(bounded_budget, kSmallBudget)
+                               : small   ? small_budget
                                          : std::min<std::size_t>(opt.max_states, kSmallBudget);
           auto w = minimize_wdba(tgba, budget);
           if (bounded && (!w || w->num_states() > limit)) {

@@ -31,11 +31,11 @@ Size size_of(const std::string& text, Determinism d = Determinism::Auto) {
 }
 
 #define EXPECT_SIZE(F, D, S, E, A) \
-  do {                              \
-    Size z_ = size_of(F, D);        \
-    EXPECT_EQ(z_.states, S) << F;   \
-    EXPECT_EQ(z_.edges, E) << F;    \
-    EXPECT_EQ(z_.acc, A) << F;      \
+  do {                             \
+    Size z_ = size_of(F, D);       \
+    EXPECT_EQ(z_.states, S) << F;  \
+    EXPECT_EQ(z_.edges, E) << F;   \
+    EXPECT_EQ(z_.acc, A) << F;     \
   } while (0)
 
 constexpr auto kNd = Determinism::Nondeterministic;
@@ -88,6 +88,35 @@ TEST(Translate, SmallKeepsTheSmallerAutomaton) {
   EXPECT_SIZE("FGp1 | FGp2 | FGp3", kNd, 4u, 7u, 1u);
   // ((p1 R p2) R p3) R p4: n states, as spin.
   EXPECT_EQ(size_of("((p1 R p2) R p3) R p4", kSmall).states, 4u);
+}
+
+TEST(Translate, SmallDoesNotBuildALargerDeterministicAutomaton) {
+  // A phase chain with an F-goal per phase (bench/chain_spec.py --goals): the TGBA has
+  // 2n - 1 states, the minimal weak deterministic automaton grows exponentially (n = 4:
+  // 36 states, n = 6: 324).  Small keeps the TGBA, and its subset construction stops at
+  // a few subsets per TGBA state (Note [small determinization budget]), so n = 10 is
+  // answered with the linear automaton instead of thousands of subsets.
+  auto chain = [](int n) {
+    std::string f = "G c" + std::to_string(n - 1);
+    for (int i = n - 2; i >= 0; --i) {
+      const std::string k = std::to_string(i);
+      f = "F o" + k + " & (c" + k + " W (o" + k + " & X(" + f + ")))";
+    }
+    return "G g & (" + f + ")";
+  };
+  for (int n : {3, 6, 10}) {
+    auto dict = std::make_shared<PropDict>();
+    TranslateOptions opt;
+    opt.determinism = Determinism::Small;
+    auto r = translate(ltl::parse_formula_or_throw(chain(n)), dict, opt);
+    ASSERT_TRUE(r.ok()) << n;
+    EXPECT_EQ(r.automaton->num_states(), static_cast<std::size_t>(2 * n - 1)) << n;
+    EXPECT_FALSE(r.minimal_deterministic) << n;
+  }
+  // With determinism asked for, the same formula gets its minimal WDBA (n = 4).
+  const Size wdba = size_of(chain(4), kAuto);
+  EXPECT_EQ(wdba.states, 36u);
+  EXPECT_TRUE(wdba.det);
 }
 
 TEST(Translate, BuchiSizes) {
