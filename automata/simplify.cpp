@@ -336,12 +336,13 @@ constexpr int kSignatureNodes = 1 << 19;
 // Note [signature budget]: the signatures are BDDs over the letters, the
 // acceptance variables and one variable per class, and with the letters
 // above the class variables in the order a signature can need a node per
-// (letter path, set of classes reached): fam_gh-q n = 7 and fam_ccj-alpha
-// n = 8 grew them to the node table's cap of the translation (2^21 nodes)
-// and failed the whole translation.  Beyond kSignatureNodes live nodes more
-// than at the start, the computation is abandoned (nullopt) and the
-// automaton is left as it is: a relation from an unfinished fixpoint could
-// be larger than the greatest simulation, so nothing else would be sound.
+// (letter path, set of classes reached): on fam_gh-q n = 7 one operation on
+// them reached the node table's cap of the translation (2^21 nodes) and
+// failed the whole translation.  When the table would grow past
+// kSignatureNodes nodes more than are live at the start, the computation is
+// abandoned (nullopt) and the automaton is left as it is: a relation from an
+// unfinished fixpoint could be larger than the greatest simulation, so
+// nothing else would be sound.
 namespace {
 std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(const Automaton& aut,
                                                                              bool backward);
