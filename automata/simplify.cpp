@@ -313,6 +313,10 @@ Automaton merge_transient_states(const Automaton& aut) {
 constexpr double kSimulationWork = 2e8;
 // Live BDD nodes the signatures of one simulation may hold (Note [signature budget]).
 constexpr int kSignatureNodes = 1 << 19;
+// The same for the backward simulation, whose signatures carry the class of every
+// predecessor: on fam_ccj-alpha n = 8 they grow close to 2^19 nodes and reduce nothing,
+// taking most of the translation's time.
+constexpr int kBackwardSignatureNodes = 1 << 17;
 }  // namespace
 
 // Note [simulation by signatures]: the greatest (forward or backward)
@@ -356,8 +360,10 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation(const Automato
   // every exit; BuDDy's error at the cap is a BddError.
   struct NodeCap {
     int previous;
-    NodeCap() {
-      const int cap = std::max(bdd_getallocnum(), bdd_getnodenum() + kSignatureNodes);
+    explicit NodeCap(bool backward) {
+      const int cap =
+          std::max(bdd_getallocnum(),
+                   bdd_getnodenum() + (backward ? kBackwardSignatureNodes : kSignatureNodes));
       previous = bdd_setmaxnodenum(cap);
       if (previous > 0 && previous < cap) bdd_setmaxnodenum(previous);
     }
@@ -366,7 +372,7 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation(const Automato
     NodeCap& operator=(const NodeCap&) = delete;
   };
   try {
-    NodeCap cap;
+    NodeCap cap(backward);
     return greatest_simulation_within_cap(aut, backward);
   } catch (const BddError&) {
     return std::nullopt;

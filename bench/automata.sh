@@ -8,7 +8,7 @@
 #
 #   bench/automata.sh [--ltlc PATH] [--repeat N] [--timeout SECONDS]
 #                     [--tools ltlc,ltlc_ba,spot,ltl2ba,spin,lbt] [--startup-runs N] [--startup-only]
-#                     [--ltlcross]
+#                     [--ltlcross] [--cpu]
 #
 # --startup-only measures only the start-up, compile and batch tables and
 # rewrites them alone in docs/benchmarks.md.

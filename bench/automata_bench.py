@@ -39,6 +39,7 @@ import glob
 import json
 import os
 import re
+import resource
 import subprocess
 import sys
 import tempfile
@@ -50,13 +51,26 @@ STARTUP_BEGIN = "<!-- automata-startup:begin -->"
 STARTUP_END = "<!-- automata-startup:end -->"
 
 
+# --cpu: per-formula times are the CPU time (user + system) of the process instead of
+# its wall time, which on a loaded machine mostly measures the other jobs.
+CPU_TIME = False
+
+
+def child_cpu_s():
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
+
+
 def run(cmd, stdin=None, timeout=60):
     t0 = time.perf_counter()
+    c0 = child_cpu_s()
     try:
         p = subprocess.run(cmd, input=stdin, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return None, None, "timeout"
     dt = (time.perf_counter() - t0) * 1000.0
+    if CPU_TIME:
+        dt = (child_cpu_s() - c0) * 1000.0
     return p, dt, None
 
 
@@ -319,7 +333,11 @@ def main():
                     help="measure only the start-up and batch tables and replace them alone")
     ap.add_argument("--ltlcross", action="store_true",
                     help="also run Spot's ltlcross on every formula with ltl2tgba and ltlc")
+    ap.add_argument("--cpu", action="store_true",
+                    help="per-formula times are CPU time (user + system), not wall time")
     args = ap.parse_args()
+    global CPU_TIME
+    CPU_TIME = args.cpu
     executable = {"spot": "ltl2tgba", "ltl2ba": "ltl2ba", "spin": "spin", "lbt": "lbt"}
     tools = [t for t in args.tools.split(",")
              if t in ("ltlc", "ltlc_ba") or (t in executable and shutil.which(executable[t]))]
@@ -396,14 +414,15 @@ def main():
              "ltl2ba": "LTL2BA", "spin": "spin", "lbt": "lbt"}
     out = [BEGIN, "", "## Automata: ltlc and other translators", "",
            "Tools: " + ", ".join(label[t] for t in tools) + ".  "
-           "Measured by `%s` (one run, all tools side by side; wall-clock time of each process "
+           + ("Measured by `%s` (one run, all tools side by side; "
+              + ("CPU time (user + system)" if CPU_TIME else "wall-clock time") + " of each process "
            "including start-up, best of %d (runs over 1 s are not repeated); timeout %gs per run).  `ltlc` is the default "
            "transition-based generalized Büchi output, `ltlc --ba` the state-based Büchi "
            "automaton (the same kind as spin's and LTL2BA's never claims); Spot's `ltl2tgba` "
            "default is a transition-based generalized Büchi automaton; lbt outputs generalized Büchi "
            "automata with state acceptance.  Sums per family over the formulas a tool "
            "handled; `(k/n)` marks families where a tool failed on some formulas (Debian's spin "
-           "has no `X`; timeouts).  Per-formula numbers: `bench/results/automata.csv`."
+           "has no `X`; timeouts).  Per-formula numbers: `bench/results/automata.csv`.")
            % (args.command, args.repeat, args.timeout), "",
            "| family | n | " + " | ".join("%s states | edges | ms" % label[t] for t in tools) + " |",
            "|---|---|" + "---|---|---|" * len(tools)]
