@@ -13,6 +13,7 @@
 #include "synthesis/delta_table.h"
 #include "synthesis/gr1.h"
 #include "synthesis/nonblocking.h"
+#include "tests/support/random_arena.h"
 
 namespace {
 
@@ -20,46 +21,12 @@ using ltlc::automata::ApRole;
 using ltlc::automata::Automaton;
 using ltlc::automata::PropDict;
 
-// A random automaton with `n` states and 3 edges per state.  Guards come from
-// a pool of 256 random cubes (as translations share guards); each reads 1
-// observation and 1-2 controllers.  About 2% of the states block under some
-// observation, so pruning has work to do; with acc = true one acceptance set
-// is put on a quarter of the edges.
+// The random arenas of tests/support/random_arena.h: three edges per state, guards from a
+// pool of 256 cubes, one state in 50 blocking under one observation, and with acc = true
+// one acceptance set on a quarter of the edges.
 Automaton generate(std::size_t n, bool acc) {
-  auto d = std::make_shared<PropDict>();
-  Automaton a(d);
-  a.add_ap(d->intern("g", ApRole::Global));
-  std::vector<bdd> obs, ctl;
-  for (int i = 0; i < 8; ++i) {
-    a.add_ap(d->intern("o" + std::to_string(i), ApRole::Observation));
-    a.add_ap(d->intern("c" + std::to_string(i), ApRole::Controller));
-    obs.push_back(d->literal("o" + std::to_string(i)));
-    ctl.push_back(d->literal("c" + std::to_string(i)));
-  }
-  std::mt19937 rng(1);
-  auto r = [&](unsigned m) { return static_cast<unsigned>(rng() % m); };
-  std::vector<bdd> pool;
-  for (int k = 0; k < 256; ++k) {
-    bdd c = d->literal("g") & ctl[r(8)];
-    if (r(2)) c &= !ctl[r(8)];
-    pool.push_back(c);
-  }
-  a.new_states(n);
-  a.set_initial(0);
-  if (acc) a.set_num_acc_sets(1);
-  for (std::size_t s = 0; s < n; ++s) {
-    bdd o = obs[r(8)];
-    bool blocking = r(50) == 0;
-    // Two edges split on one observation, a third one free of observations
-    // (unless the state is to block under that observation).
-    a.new_edge(static_cast<unsigned>(s), r(static_cast<unsigned>(n)), o & pool[r(256)],
-               acc && r(4) == 0 ? 1u : 0u);
-    a.new_edge(static_cast<unsigned>(s), r(static_cast<unsigned>(n)), (!o) & pool[r(256)],
-               acc && r(4) == 0 ? 1u : 0u);
-    a.new_edge(static_cast<unsigned>(s), static_cast<unsigned>((s + 1) % n),
-               blocking ? (o & pool[r(256)]) : pool[r(256)], acc && r(4) == 0 ? 1u : 0u);
-  }
-  return a;
+  return ltlc::test::random_arena(
+      n, {.seed = 1, .guard_pool = 256, .blocking_one_in = 50, .acceptance = acc, .tag = ""});
 }
 
 void BM_PrunePaper(benchmark::State& st) {

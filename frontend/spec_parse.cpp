@@ -414,6 +414,22 @@ class SpecParser {
     return d;
   }
 
+  // Copies a disk's attributes into an obstacle or a region; false (with an error for each
+  // missing attribute) when the centre or the radius was not given, since neither has a
+  // meaningful default for them.
+  template <typename Disk>
+  bool take_disk(const Token& kw, const char* decl, const DiskAttributes& d,
+                 const char* radius_example, Disk& out) {
+    out.center = d.center;
+    out.center_range = d.center_range;
+    out.radius = d.radius;
+    out.radius_range = d.radius_range;
+    bool ok = true;
+    if (!d.center_at.valid()) ok = false, missing_attribute(kw, decl, "center", "center (0, 0)");
+    if (!d.radius_at.valid()) ok = false, missing_attribute(kw, decl, "radius", radius_example);
+    return ok;
+  }
+
   // `workspace rectangle (x0, y0) (x1, y1)`: the lower-left and the upper-right corner
   // (docs/spec-language.md, "Workspace"); their order is checked in spec_check.cpp.
   void workspace_rectangle(const Token& kw, bool first) {
@@ -443,16 +459,8 @@ class SpecParser {
     advance();
     const DiskAttributes d = disk_attributes("obstacle", "the centre of obstacle " + quote(o.name),
                                              "the radius of obstacle " + quote(o.name));
-    o.center = d.center;
-    o.center_range = d.center_range;
-    o.radius = d.radius;
-    o.radius_range = d.radius_range;
     end_of_declaration("the obstacle");
-    bool ok = true;
-    if (!d.center_at.valid())
-      ok = false, missing_attribute(kw, "obstacle", "center", "center (0, 0)");
-    if (!d.radius_at.valid()) ok = false, missing_attribute(kw, "obstacle", "radius", "radius 0.2");
-    if (ok) spec_.obstacles.push_back(std::move(o));
+    if (take_disk(kw, "obstacle", d, "radius 0.2", o)) spec_.obstacles.push_back(std::move(o));
   }
 
   // `region NAME disk center (x, y) radius r` or `region NAME polygon (x1, y1) (x2, y2) ...`
@@ -470,16 +478,8 @@ class SpecParser {
       advance();
       const DiskAttributes d = disk_attributes("region", "the centre of region " + quote(g.name),
                                                "the radius of region " + quote(g.name));
-      g.center = d.center;
-      g.center_range = d.center_range;
-      g.radius = d.radius;
-      g.radius_range = d.radius_range;
       end_of_declaration("the region");
-      bool ok = true;
-      if (!d.center_at.valid())
-        ok = false, missing_attribute(kw, "region", "center", "center (0, 0)");
-      if (!d.radius_at.valid()) ok = false, missing_attribute(kw, "region", "radius", "radius 0.3");
-      if (ok) spec_.regions.push_back(std::move(g));
+      if (take_disk(kw, "region", d, "radius 0.3", g)) spec_.regions.push_back(std::move(g));
       return;
     }
     if (!is_word("polygon")) expected("the region's shape 'disk' or 'polygon'");

@@ -62,6 +62,22 @@ void set_violated(PropertyResult& r, const Witness& w, const std::string& summar
   r.decided_at = w.step;
 }
 
+// The verdict of a property that is violated at its first witness, inconclusive on an
+// empty trace, and satisfied otherwise, with `satisfied` as that case's summary.
+void set_verdict(PropertyResult& r, bool violated, const Witness& w, const std::string& summary,
+                 std::uint64_t samples, std::string satisfied) {
+  if (violated) {
+    set_violated(r, w, summary);
+  } else if (samples == 0) {
+    r.verdict = Verdict::Inconclusive;
+    r.summary = "no samples";
+    r.pending.push_back("no samples were read");
+  } else {
+    r.verdict = Verdict::Satisfied;
+    r.summary = std::move(satisfied);
+  }
+}
+
 // Shared plumbing: coordinates of every robot, read as required numbers.
 class CoordinateChecker : public PropertyChecker {
  public:
@@ -146,16 +162,7 @@ class MarginChecker : public CoordinateChecker {
     r.property = name();
     r.margin_meaning = std::move(meaning);
     if (samples_ > 0 && has_margin) r.margin = min_margin_;
-    if (violated_) {
-      set_violated(r, witness_, summary_);
-    } else if (samples_ == 0) {
-      r.verdict = Verdict::Inconclusive;
-      r.summary = "no samples";
-      r.pending.push_back("no samples were read");
-    } else {
-      r.verdict = Verdict::Satisfied;
-      r.summary = std::move(satisfied);
-    }
+    set_verdict(r, violated_, witness_, summary_, samples_, std::move(satisfied));
     return r;
   }
 
@@ -558,17 +565,9 @@ class DeltaChecker final : public PropertyChecker {
   PropertyResult finish() override {
     PropertyResult r;
     r.property = name();
-    if (violated_) {
-      set_violated(r, witness_, summary_);
-    } else if (samples_ == 0) {
-      r.verdict = Verdict::Inconclusive;
-      r.summary = "no samples";
-      r.pending.push_back("no samples were read");
-    } else {
-      r.verdict = Verdict::Satisfied;
-      r.summary = "the controller vector equals Delta(state, observations) at all " +
-                  std::to_string(samples_) + " samples";
-    }
+    set_verdict(r, violated_, witness_, summary_, samples_,
+                "the controller vector equals Delta(state, observations) at all " +
+                    std::to_string(samples_) + " samples");
     return r;
   }
 

@@ -17,6 +17,7 @@
 #include "synthesis/delta_table.h"
 #include "synthesis/gr1.h"
 #include "synthesis/nonblocking.h"
+#include "tests/support/random_arena.h"
 #include "tests/synthesis/test_util.h"
 
 namespace ltlc::synthesis {
@@ -649,43 +650,15 @@ TEST(Gr1, ExplicitSafetyGameEqualsSymbolic) {
 namespace ltlc::synthesis {
 namespace {
 
-// A random arena as synthesis_bench generates them: n states, 8 observations,
-// 8 controllers and the global predicate, three edges per state (two split
-// on an observation, one free of observations), random successors, one
-// acceptance set on a quarter of the edges.  The propositions are interned in
-// a fresh PropDict, so they are created (in BuDDy) when this is called.
+// A random arena (tests/support/random_arena.h) with a pool of 64 guards and no blocking
+// states, its propositions tagged per call so that each arena gets fresh BuDDy variables.
 automata::Automaton random_arena(std::size_t n, std::uint32_t seed) {
-  auto d = std::make_shared<automata::PropDict>();
-  automata::Automaton a(d);
   static int counter = 0;
-  const std::string tag = "arena" + std::to_string(counter++) + "_";
-  a.add_ap(d->intern(tag + "g", automata::ApRole::Global));
-  std::vector<bdd> obs, ctl;
-  for (int i = 0; i < 8; ++i) {
-    a.add_ap(d->intern(tag + "o" + std::to_string(i), automata::ApRole::Observation));
-    a.add_ap(d->intern(tag + "c" + std::to_string(i), automata::ApRole::Controller));
-    obs.push_back(d->literal(tag + "o" + std::to_string(i)));
-    ctl.push_back(d->literal(tag + "c" + std::to_string(i)));
-  }
-  std::mt19937 rng(seed);
-  auto r = [&](unsigned m) { return static_cast<unsigned>(rng() % m); };
-  std::vector<bdd> cubes;
-  for (int k = 0; k < 64; ++k) {
-    bdd c = d->literal(tag + "g") & ctl[r(8)];
-    if (r(2)) c &= !ctl[r(8)];
-    cubes.push_back(c);
-  }
-  a.new_states(n);
-  a.set_initial(0);
-  a.set_num_acc_sets(1);
-  const auto un = static_cast<unsigned>(n);
-  for (unsigned s = 0; s < un; ++s) {
-    bdd o = obs[r(8)];
-    a.new_edge(s, r(un), o & cubes[r(64)], r(4) == 0 ? 1u : 0u);
-    a.new_edge(s, r(un), (!o) & cubes[r(64)], r(4) == 0 ? 1u : 0u);
-    a.new_edge(s, (s + 1) % un, cubes[r(64)], r(4) == 0 ? 1u : 0u);
-  }
-  return a;
+  return test::random_arena(n, {.seed = seed,
+                                .guard_pool = 64,
+                                .blocking_one_in = 0,
+                                .acceptance = true,
+                                .tag = "arena" + std::to_string(counter++) + "_"});
 }
 
 // A bound on the BDD of the arena's transition relation when the state bits
