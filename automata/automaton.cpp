@@ -1,5 +1,7 @@
 #include "automata/automaton.h"
 
+#include "automata/bdd_partition.h"
+
 #include <algorithm>
 #include <deque>
 #include <map>
@@ -67,8 +69,21 @@ void ensure_bdd_initialized() {
 // consider; the fixed block costs 256 nodes (BuDDy's two literals per
 // variable) once.  The table grows by doubling, so that a process with many
 // propositions extends it a logarithmic number of times.
+//
+// The scratch variables (bdd_partition.h) have their own region below the
+// propositions, for the same reason: the subset construction and the letter
+// partition branch on the letter first and keep one cofactor over scratch
+// variables per letter class; with scratch variables above some proposition
+// the BDDs of a state's edges grow with the number of destination subsets
+// instead (a relation sum_d m_d & x_d over disjoint guards m_d has 2k nodes
+// with the k scratch variables x_d below, 2^k above).  Taken from one
+// counter, scratch variables created before a proposition (ltlc run: the
+// compile's translation, then the checker's letters) sat above it, and the
+// checker's subset construction was several times slower than in a process
+// that had created its propositions first.
 namespace {
 int next_bdd_var = kStateVarBlock;
+int next_low_var = detail::kScratchVarBase;
 
 void ensure_vars(int v) {
   ensure_bdd_initialized();
@@ -76,11 +91,17 @@ void ensure_vars(int v) {
 }
 
 int allocate_var() {
-  int v = next_bdd_var++;
+  int v = next_bdd_var < detail::kScratchVarBase ? next_bdd_var++ : next_low_var++;
   ensure_vars(v);
   return v;
 }
 }  // namespace
+
+int detail::allocate_low_var() {
+  int v = next_low_var++;
+  ensure_vars(v);
+  return v;
+}
 
 int state_block_var(int i) {
   if (i < 0 || i >= kStateVarBlock) throw std::out_of_range("state_block_var: outside the block");

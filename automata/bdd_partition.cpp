@@ -12,15 +12,20 @@ namespace {
 
 // Note [scratch variables]:
 // The symbolic expansion needs BDD variables for "next" obligations and
-// "promises", and the subset construction one per destination state.  They
-// come from one process-wide pool (a private PropDict whose variables are
-// never used by any automaton), reused by every call: the library is
-// single-threaded and no BDD mentioning them outlives the call (edge guards
+// "promises", the simulation one per acceptance set and class, and the subset
+// construction one per destination state.  They come from one process-wide
+// pool of variables that no automaton uses, reused by every call: the library
+// is single-threaded and no BDD mentioning them outlives the call (edge guards
 // only keep proposition literals).  Reusing the pool keeps the number of
-// BuDDy variables bounded however many formulas are translated.
+// BuDDy variables bounded however many formulas are translated.  The pool's
+// variables come from their own region of the order, below every proposition
+// (automata::kScratchVarBase), so that each BDD over letters and scratch
+// variables has the same shape whether the scratch variables or the
+// propositions were created first.
 struct Pool {
-  PropDict dict;
-  std::unordered_set<int> vars;
+  std::vector<int> vars;
+  std::unordered_set<int> overflow;  // pool variables past a proposition (automaton.h)
+  int last = kScratchVarBase - 1;    // the pool is contiguous from kScratchVarBase up to here
 };
 
 Pool& pool() {
@@ -42,14 +47,22 @@ EdgeBudgetScope::~EdgeBudgetScope() { current_edge_budget = previous_; }
 
 int scratch_var(std::size_t k) {
   Pool& p = pool();
-  while (p.dict.size() <= k) {
-    std::size_t i = p.dict.intern("#" + std::to_string(p.dict.size()));
-    p.vars.insert(p.dict.var(i));
+  while (p.vars.size() <= k) {
+    const int v = allocate_low_var();
+    if (v == p.last + 1 && p.overflow.empty())
+      p.last = v;
+    else
+      p.overflow.insert(v);
+    p.vars.push_back(v);
   }
-  return p.dict.var(k);
+  return p.vars[k];
 }
 
-bool is_scratch_var(int v) { return pool().vars.count(v) != 0; }
+bool is_scratch_var(int v) {
+  const Pool& p = pool();
+  if (v < kScratchVarBase) return false;
+  return v <= p.last || p.overflow.count(v) != 0;
+}
 
 std::vector<int> support_vars(const bdd& f) {
   std::vector<int> vars;

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "automata/automaton.h"
+
 namespace ltlc::automata::detail {
 
 /// Note [edge budget] (translate.cpp): the most edges any automaton built by the
@@ -37,6 +39,18 @@ class EdgeBudgetScope {
  private:
   std::size_t previous_;
 };
+
+/// Propositions take the BuDDy variables automata::kStateVarBlock .. kScratchVarBase-1 in
+/// the order they are created; the scratch variables (the pool below) start at
+/// kScratchVarBase, below every one of them, whichever was created first (Note [scratch
+/// variables] in bdd_partition.cpp, and automaton.cpp).  A process with more than
+/// kPropositionBlock propositions places the later ones after the scratch variables
+/// created so far: correct, only slower (the order then interleaves).
+inline constexpr int kPropositionBlock = 1024;
+inline constexpr int kScratchVarBase = kStateVarBlock + kPropositionBlock;
+/// The next variable of the region from kScratchVarBase on (the pool's only source, and
+/// the overflow propositions'; defined in automaton.cpp with the proposition counter).
+int allocate_low_var();
 
 /// BDD variable number k of a process-wide pool of auxiliary variables that
 /// no automaton uses (see Note [scratch variables] in bdd_partition.cpp).
