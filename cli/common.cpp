@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>  // renameat2
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -16,13 +17,26 @@
 
 namespace ltlc::cli {
 
-std::string write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+namespace {
+
+// Writes `content` to a new hidden temporary next to `path`, registered with
+// `guard` so that a caught signal removes it.  Returns an error message or
+// empty; on error nothing is left behind.
+//
+// No fsync: the temporary-and-rename protects against a stopped process and
+// concurrent readers (an output is always the old or the new file), which is
+// what the outputs need; they are derived files that a rerun regenerates.
+// Syncing to the disk is durability against an operating-system crash, and
+// it cost `compile` one journal commit per file (5 to 8 ms each on ext4, 30
+// of its 35 ms); compilers and linkers do not sync their outputs either
+// (docs/reliability.md, "Failure behaviour").
+std::string write_temporary(const std::filesystem::path& path, std::string_view content,
+                            TempFileGuard& guard, std::string& tmp) {
   std::filesystem::path dir = path.parent_path();
   if (dir.empty()) dir = ".";
   std::string tmpl = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
   std::vector<char> buf(tmpl.begin(), tmpl.end());
   buf.push_back('\0');
-  TempFileGuard guard;
   int fd;
   {
     SignalBlock block;  // the temporary exists only while registered
@@ -30,7 +44,7 @@ std::string write_file_atomic(const std::filesystem::path& path, std::string_vie
     if (fd >= 0) guard.set(buf.data());
   }
   if (fd < 0) return "cannot create a file in '" + dir.string() + "': " + std::strerror(errno);
-  std::string tmp(buf.data());
+  tmp.assign(buf.data());
   std::size_t off = 0;
   while (off < content.size()) {
     ssize_t n = ::write(fd, content.data() + off, content.size() - off);
@@ -39,22 +53,52 @@ std::string write_file_atomic(const std::filesystem::path& path, std::string_vie
       std::string err = std::strerror(errno);
       ::close(fd);
       ::unlink(tmp.c_str());
+      guard.release();
       return "cannot write '" + path.string() + "': " + err;
     }
     off += static_cast<std::size_t>(n);
   }
   ::fchmod(fd, 0644);
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if (::close(fd) != 0) {
     std::string err = std::strerror(errno);
     ::unlink(tmp.c_str());
+    guard.release();
     return "cannot write '" + path.string() + "': " + err;
   }
   // Fault injection for the interruption tests (tests/cli/interrupt_test.cpp):
   // hold the complete temporary before publishing it.
   if (const char* pause = std::getenv("LTLC_FAULT_PAUSE_BEFORE_RENAME_MS"))
     ::usleep(static_cast<useconds_t>(std::strtoul(pause, nullptr, 10) * 1000));
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::string err = std::strerror(errno);
+  return {};
+}
+
+// Moves the complete temporary `tmp` onto `target`.  A regular file already
+// there is swapped with the temporary (renameat2 RENAME_EXCHANGE) and the
+// old version, now under the temporary's name, removed: a plain rename onto
+// an existing file makes ext4 write the new file's data out first (its
+// auto_da_alloc heuristic), 3 to 4 ms per file, while the exchange is as
+// atomic (the target is the old or the new file at every instant) and takes
+// microseconds.  File systems without the exchange get the plain rename.
+// Returns 0 or an errno value.
+int publish(const std::string& tmp, const std::filesystem::path& target) {
+  struct stat st;
+  if (::lstat(target.c_str(), &st) == 0 && S_ISREG(st.st_mode)) {
+    if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+      ::unlink(tmp.c_str());
+      return 0;
+    }
+  }
+  return ::rename(tmp.c_str(), target.c_str()) == 0 ? 0 : errno;
+}
+
+}  // namespace
+
+std::string write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+  TempFileGuard guard;
+  std::string tmp;
+  if (std::string err = write_temporary(path, content, guard, tmp); !err.empty()) return err;
+  if (int e = publish(tmp, path); e != 0) {
+    std::string err = std::strerror(e);
     ::unlink(tmp.c_str());
     return "cannot rename into '" + path.string() + "': " + err;
   }
@@ -78,28 +122,28 @@ std::string write_file_set(const std::filesystem::path& dir,
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return "cannot create " + dir.string() + ": " + ec.message();
-  std::vector<std::filesystem::path> temps;
+  std::vector<std::string> temps;
   std::vector<std::unique_ptr<TempFileGuard>> guards;  // removed if interrupted
   auto cleanup = [&] {
-    for (const auto& t : temps) std::filesystem::remove(t, ec);
+    for (const auto& t : temps) ::unlink(t.c_str());
   };
   for (const auto& [name, content] : files) {
-    std::filesystem::path tmp = dir / (".ltlc-compile." + name + ".tmp");
-    guards.push_back(std::make_unique<TempFileGuard>(tmp.string()));
-    std::string err = write_file_atomic(tmp, content);
-    if (!err.empty()) {
+    guards.push_back(std::make_unique<TempFileGuard>());
+    std::string tmp;
+    if (std::string err = write_temporary(dir / name, content, *guards.back(), tmp); !err.empty()) {
       cleanup();
       return err;
     }
-    temps.push_back(tmp);
+    temps.push_back(std::move(tmp));
   }
   // No signal between the renames: the set is published all-or-none.
   SignalBlock block;
   for (std::size_t i = 0; i < files.size(); ++i) {
-    std::filesystem::rename(temps[i], dir / files[i].first, ec);
-    if (ec) {
-      cleanup();
-      return "cannot write " + (dir / files[i].first).string() + ": " + ec.message();
+    std::filesystem::path target = dir / files[i].first;
+    if (int e = publish(temps[i], target); e != 0) {
+      std::string err = std::strerror(e);
+      for (std::size_t j = i; j < temps.size(); ++j) ::unlink(temps[j].c_str());
+      return "cannot write " + target.string() + ": " + err;
     }
   }
   return {};

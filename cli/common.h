@@ -29,7 +29,8 @@ using pipeline::collect_formula_sources;
 using pipeline::FormulaSource;
 
 /// Writes `content` to `path` atomically: a temporary file in the same
-/// directory, fsync, then rename.  Returns an error message or empty.
+/// directory, then rename (not synced to disk: cli/common.cpp says why).
+/// Returns an error message or empty.
 std::string write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
 /// Creates `dir` and writes every file into it atomically, each on its own
