@@ -243,4 +243,38 @@ TEST(Interrupt, RunKilledMidwayLeavesOldOrNewFilesOnly) {
   EXPECT_EQ(slurp(spec), spec_before);
 }
 
+// Publishing an output (cli/common.cpp): an existing regular file is
+// replaced (exchanged with the temporary, whose old content is removed), a
+// new one created, a symbolic link replaced by the file (as rename does, the
+// link's target untouched), and a directory in the output's place is an
+// error that leaves the directory as it was.  No temporaries remain.
+TEST(Publish, ReplacesFilesAndLinksNeverADirectory) {
+  fs::path d = fresh_dir("publish");
+  auto translate = [&](const std::string& f, const fs::path& out) {
+    Child c = spawn({"translate", "-f", f, "-o", out.string()}, d.string() + ".log");
+    return wait_for(c);
+  };
+  ASSERT_EQ(translate("G a", d / "x.hoa"), 0) << slurp(d.string() + ".log");
+  std::string first = slurp(d / "x.hoa");
+  EXPECT_NE(first.find("\"G a\""), std::string::npos) << first;
+  ASSERT_EQ(translate("F b", d / "x.hoa"), 0) << slurp(d.string() + ".log");
+  std::string second = slurp(d / "x.hoa");
+  EXPECT_NE(second.find("\"F b\""), std::string::npos) << second;
+  EXPECT_EQ(second.find("\"G a\""), std::string::npos) << second;
+
+  std::ofstream(d / "target.txt") << "KEEP\n";
+  fs::create_symlink(d / "target.txt", d / "link.hoa");
+  ASSERT_EQ(translate("G a", d / "link.hoa"), 0) << slurp(d.string() + ".log");
+  EXPECT_FALSE(fs::is_symlink(d / "link.hoa"));
+  EXPECT_EQ(slurp(d / "link.hoa"), first);
+  EXPECT_EQ(slurp(d / "target.txt"), "KEEP\n");
+
+  fs::create_directories(d / "dir.hoa");
+  std::ofstream(d / "dir.hoa" / "inside") << "IN\n";
+  EXPECT_EQ(translate("G a", d / "dir.hoa"), 2) << slurp(d.string() + ".log");
+  EXPECT_TRUE(fs::is_directory(d / "dir.hoa"));
+  EXPECT_EQ(slurp(d / "dir.hoa" / "inside"), "IN\n");
+  EXPECT_EQ(hidden_files(d), std::vector<std::string>{}) << "temporaries left behind";
+}
+
 }  // namespace
