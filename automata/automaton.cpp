@@ -1,6 +1,7 @@
 #include "automata/automaton.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <deque>
 #include <map>
 #include <stdexcept>
@@ -38,13 +39,25 @@ void ensure_bdd_initialized() {
       // every cache entry, so a table sized for the largest job costs a
       // small formula more than its whole translation (2^18 nodes and six
       // 2^18-entry caches were 40 MiB of page faults and ~60 ms per
-      // process).  BuDDy doubles the node table whenever a garbage
-      // collection frees less than minfreenodes percent, and with a cache
-      // ratio the operation caches grow with it (one cache entry per four
-      // nodes: the subset construction and the tableau are cache-bound).
-      // The sizes are primes, which BuDDy otherwise searches for (its
-      // Miller-Rabin test was a tenth of the start-up).
-      bdd_init(8191, 2039);
+      // process; 8191 nodes and six caches of 2047 entries were still 100
+      // of the 290 page faults of `ltlc translate -f p`).  BuDDy doubles
+      // the node table whenever a garbage collection frees less than
+      // minfreenodes percent, and with a cache ratio the operation caches
+      // grow with it (one cache entry per four nodes: the subset
+      // construction and the tableau are cache-bound).  The caches are
+      // created at a token size because bdd_setcacheratio sizes them
+      // anew at once.  The sizes are primes, which BuDDy otherwise
+      // searches for (its Miller-Rabin test was a tenth of the start-up).
+      // Results do not depend on the sizes, only the time does; the test
+      // `automata/small_bdd_table` translates the benchmark formulas from
+      // a 131-node table (collections and resizes inside nearly every
+      // operation) and compares with the default.
+      int nodes = kInitialBddNodes;
+      if (const char* env = std::getenv("LTLC_BDD_INITIAL_NODES")) {
+        long n = std::strtol(env, nullptr, 10);
+        if (n >= 3 && n <= (1L << 24)) nodes = static_cast<int>(n);
+      }
+      bdd_init(nodes, 3);
       bdd_setcacheratio(4);
       bdd_setmaxincrease(1 << 22);
       bdd_setvarnum(8);

@@ -43,8 +43,12 @@ enum class ApRole : std::uint8_t {
 const char* to_string(ApRole r);
 
 /// Initialises BuDDy once per process (idempotent).  BuDDy errors are turned
-/// into exceptions of type BddError.  Called by PropDict's constructor.
+/// into exceptions of type BddError.  Called by PropDict's constructor.  The
+/// node table starts at kInitialBddNodes nodes (or at the number in the
+/// environment variable LTLC_BDD_INITIAL_NODES, 3 to 2^24, for tests) and
+/// grows with the work.
 void ensure_bdd_initialized();
+inline constexpr int kInitialBddNodes = 2039;
 
 /// BuDDy variables 0 .. kStateVarBlock-1, the top of the variable order, are
 /// reserved for the state bits of symbolic games (synthesis/gr1.cpp, Note

@@ -15,3 +15,16 @@ if(LTLC_PEER_TESTS)
     message(STATUS "LTLC_PEER_TESTS: spin not found, peer tests not registered")
   endif()
 endif()
+
+# Translations from a tiny BuDDy node table equal those from the default one
+# (tests/automata/small_bdd_table.sh), and the table really starts at the
+# size asked for (BddTable.StartsAtTheSizeAskedFor, which runs only with the
+# variable set).
+add_test(NAME automata/small_bdd_table
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/small_bdd_table.sh $<TARGET_FILE:ltlc>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/small_bdd_table)
+set_tests_properties(automata/small_bdd_table PROPERTIES LABELS e2e TIMEOUT 600)
+add_test(NAME automata/bdd_initial_table
+         COMMAND automata_tests --gtest_filter=BddTable.StartsAtTheSizeAskedFor)
+set_tests_properties(automata/bdd_initial_table PROPERTIES LABELS unit
+                     ENVIRONMENT LTLC_BDD_INITIAL_NODES=131)
