@@ -150,9 +150,26 @@ def peak_rss_mib(cmd):
 
 def startup_interleaved(cmds, runs):
     """Median wall time (ms) of `runs` processes of each command and its peak
-    resident set (MiB).  The commands take turns (one process of each, then the
-    next round), so that the load of a shared machine falls on all alike.  A
-    command that fails gets None."""
+    resident set (MiB).  With hyperfine on PATH, hyperfine runs them (no shell,
+    10 warm-up runs each, all commands in one hyperfine run); otherwise the
+    commands take turns from Python (one process of each, then the next round),
+    so that the load of a shared machine falls on all alike, and Python's fork
+    adds a few milliseconds to every tool.  A command that fails gets None."""
+    if shutil.which("hyperfine"):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = {}
+            keys = list(cmds)
+            js = os.path.join(tmp, "h.json")
+            p = subprocess.run(["hyperfine", "-N", "-i", "-w", "10", "-r", str(runs),
+                                "--export-json", js] + [shlex.join(cmds[k]) for k in keys],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            if p.returncode == 0:
+                with open(js) as fh:
+                    results = json.load(fh)["results"]
+                for k, r in zip(keys, results):
+                    ok = all(c == 0 for c in r.get("exit_codes", [0]))
+                    out[k] = (r["median"] * 1000.0, peak_rss_mib(cmds[k])) if ok else None
+                return out
     walls = {k: [] for k in cmds}
     failed = set()
     for _ in range(runs):
@@ -205,16 +222,23 @@ def startup_section(args, tools):
             "ltl2ba": lambda f: ["ltl2ba", "-f", ltlc_print(args.ltlc, f, "spin")],
             "spin": lambda f: ["spin", "-f", ltlc_print(args.ltlc, f, "spin")]}
     st_tools = [t for t in ("ltlc", "spot", "ltl2ba", "spin") if t in tools]
-    out.append("Start-up (measured by `%s`: %d processes per formula and tool, the tools "
-               "taking turns in one run; median wall time, peak resident set):"
-               % (args.command, args.startup_runs))
+    out.append("Start-up (measured by `%s`: %d processes per formula and tool, %s; "
+               "median wall time, peak resident set):"
+               % (args.command, args.startup_runs,
+                  "timed by `hyperfine -N` in one run" if shutil.which("hyperfine")
+                  else "the tools taking turns in one run, started from Python"))
     out.append("")
-    out.append("| formula | " + " | ".join("%s ms | MiB" % label[t] for t in st_tools) + " |")
-    out.append("|---|" + "---|---|" * len(st_tools))
+    base = "ltl2ba" if "ltl2ba" in st_tools and "ltlc" in st_tools else None
+    out.append("| formula | " + " | ".join("%s ms | MiB" % label[t] for t in st_tools) +
+               (" | ltlc / LTL2BA |" if base else " |"))
+    out.append("|---|" + "---|---|" * len(st_tools) + ("---|" if base else ""))
     for name, f in small:
         m = startup_interleaved({t: cmds[t](f) for t in st_tools}, args.startup_runs)
         cells = ["n/a | n/a" if m[t] is None else "%.1f | %s" % (
             m[t][0], "n/a" if m[t][1] is None else "%.1f" % m[t][1]) for t in st_tools]
+        if base:
+            cells.append("n/a" if m["ltlc"] is None or m[base] is None
+                         else "%.2f" % (m["ltlc"][0] / m[base][0]))
         out.append("| %s | %s |" % (name if name != "paper" else "the paper's (`%s`)" % f,
                                     " | ".join(cells)))
     out.append("")
