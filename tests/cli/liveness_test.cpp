@@ -17,40 +17,23 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/command.h"
+#include "tests/support/files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status;
-  std::string out;
-};
+using Result = ltlc::test::CommandResult;
 
 Result ltlc(const std::string& args) {
-  static int calls = 0;
-  fs::path log = fs::temp_directory_path() / ("ltlc-liveness-test-" + std::to_string(::getpid()) +
-                                              "-" + std::to_string(calls++) + ".log");
-  std::string cmd = std::string(LTLC_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+  return ltlc::test::run_command(LTLC_BINARY, args, "ltlc-liveness-test");
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return ltlc::test::read_file(p); }
 
 fs::path fresh_dir(const std::string& name) {
-  fs::path d =
-      fs::temp_directory_path() / ("ltlc-liveness-test-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(d);
-  return d;
+  return ltlc::test::fresh_dir("ltlc-liveness-test", name);
 }
 
 std::string spec(const std::string& stem) {

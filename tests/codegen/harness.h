@@ -276,49 +276,44 @@ void check_continuous(const Loaded& l, unsigned samples, std::uint32_t seed) {
 /// random centres, headings and point velocities, with and without active limits.
 template <class A>
 void check_unicycle_commands(const Loaded& l, unsigned samples, std::uint32_t seed) {
-  if constexpr (A::kUnicycles > 0) {
-    const spec::Spec& s = l.spec;
-    pipeline::ControlModel model = pipeline::build_control_model(l.run_task);
-    const std::vector<control::UnicycleRobot>& uni = model.sim.unicycles;
-    ASSERT_EQ(uni.size(), A::kUnicycles);
-    const std::size_t n = s.dimension();
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> ang(-7, 7), vel(-2, 2);
-    unsigned limited = 0;
-    for (unsigned k = 0; k < samples; ++k) {
-      const std::vector<double> c = random_state(s, rng);
-      std::vector<double> th(uni.size()), u(n);
-      for (double& v : th) v = ang(rng);
-      for (double& v : u) v = vel(rng);
-      Eigen::VectorXd full(static_cast<Eigen::Index>(n + uni.size()));
-      full.head(static_cast<Eigen::Index>(n)) = to_eigen(c);
-      for (std::size_t j = 0; j < uni.size(); ++j) full(static_cast<Eigen::Index>(n + j)) = th[j];
-      const Eigen::VectorXd lp = control::control_state(full, uni);
-      const std::vector<double> gp = A::points(c, th);
-      for (std::size_t i = 0; i < n; ++i)
-        ASSERT_TRUE(close(gp[i], lp(static_cast<Eigen::Index>(i)), 1e-15));
-      std::vector<runtime::UnicycleCommand<double>> cmd;
-      const double sigma = control::unicycle_commands(th.data(), to_eigen(u), uni, cmd);
-      const typename A::Commands gc = A::commands(u, th);
-      ASSERT_EQ(gc.scale, sigma);
-      if (sigma < 1) ++limited;
-      for (std::size_t j = 0; j < uni.size(); ++j) {
-        ASSERT_EQ(gc.v[j], cmd[j].v) << "unicycle " << j;
-        ASSERT_EQ(gc.omega[j], cmd[j].omega) << "unicycle " << j;
-        // Hand-derived: (v, ω) reproduce u at the off-axis point (unsaturated), ṗ = σ·u.
-        const std::size_t a = 2 * uni[j].robot;
-        const double px =
-            cmd[j].v * std::cos(th[j]) - uni[j].offset * cmd[j].omega * std::sin(th[j]);
-        const double py =
-            cmd[j].v * std::sin(th[j]) + uni[j].offset * cmd[j].omega * std::cos(th[j]);
-        ASSERT_NEAR(px, sigma * u[a], 1e-12);
-        ASSERT_NEAR(py, sigma * u[a + 1], 1e-12);
-      }
+  static_assert(A::kUnicycles > 0, "instantiated only for specs with unicycles");
+  const spec::Spec& s = l.spec;
+  pipeline::ControlModel model = pipeline::build_control_model(l.run_task);
+  const std::vector<control::UnicycleRobot>& uni = model.sim.unicycles;
+  ASSERT_EQ(uni.size(), A::kUnicycles);
+  const std::size_t n = s.dimension();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ang(-7, 7), vel(-2, 2);
+  unsigned limited = 0;
+  for (unsigned k = 0; k < samples; ++k) {
+    const std::vector<double> c = random_state(s, rng);
+    std::vector<double> th(uni.size()), u(n);
+    for (double& v : th) v = ang(rng);
+    for (double& v : u) v = vel(rng);
+    Eigen::VectorXd full(static_cast<Eigen::Index>(n + uni.size()));
+    full.head(static_cast<Eigen::Index>(n)) = to_eigen(c);
+    for (std::size_t j = 0; j < uni.size(); ++j) full(static_cast<Eigen::Index>(n + j)) = th[j];
+    const Eigen::VectorXd lp = control::control_state(full, uni);
+    const std::vector<double> gp = A::points(c, th);
+    for (std::size_t i = 0; i < n; ++i)
+      ASSERT_TRUE(close(gp[i], lp(static_cast<Eigen::Index>(i)), 1e-15));
+    std::vector<runtime::UnicycleCommand<double>> cmd;
+    const double sigma = control::unicycle_commands(th.data(), to_eigen(u), uni, cmd);
+    const typename A::Commands gc = A::commands(u, th);
+    ASSERT_EQ(gc.scale, sigma);
+    if (sigma < 1) ++limited;
+    for (std::size_t j = 0; j < uni.size(); ++j) {
+      ASSERT_EQ(gc.v[j], cmd[j].v) << "unicycle " << j;
+      ASSERT_EQ(gc.omega[j], cmd[j].omega) << "unicycle " << j;
+      // Hand-derived: (v, ω) reproduce u at the off-axis point (unsaturated), ṗ = σ·u.
+      const std::size_t a = 2 * uni[j].robot;
+      const double px = cmd[j].v * std::cos(th[j]) - uni[j].offset * cmd[j].omega * std::sin(th[j]);
+      const double py = cmd[j].v * std::sin(th[j]) + uni[j].offset * cmd[j].omega * std::cos(th[j]);
+      ASSERT_NEAR(px, sigma * u[a], 1e-12);
+      ASSERT_NEAR(py, sigma * u[a + 1], 1e-12);
     }
-    ::testing::Test::RecordProperty("limited", static_cast<int>(limited));
-  } else {
-    GTEST_SKIP() << "no unicycles";
   }
+  ::testing::Test::RecordProperty("limited", static_cast<int>(limited));
 }
 
 /// Replays `ltlc simulate`'s closed loop (pipeline::simulate) through the
