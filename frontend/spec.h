@@ -209,7 +209,7 @@ struct GlobalController {
   double eps3 = 0.5;                  ///< ε3, fading time of eq. 6 (seconds)
   /// The gradient term moves at least at this rate times the distance to the goal (1/s)
   /// where it acts alone or φ > 0.99 (docs/navigation.md, "The flat far field"); 0 = off.
-  double far_field_rate = 0.2;
+  double far_field_rate = 0.3;
   SourceRange range;             ///< the global predicate's name in its declaration
   ParameterRanges value_ranges;  ///< by parameter name ("k", "gain", "navigation", ...)
 };

@@ -2,7 +2,9 @@
 // size, the far-field gain and the 16-robot swap with default parameters.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "control/blend.h"
@@ -111,6 +113,70 @@ TeamRun run_file(const std::string& path) {
   TeamRun r{std::move(*c.task), {}};
   r.run = simulate(r.task);
   return r;
+}
+
+/// The team of bench/teams.sh: a block of ⌈√m⌉ columns, spacing 0.5, radius 0.1,
+/// translated by max(2, twice its width), in a disk workspace whose radius is the block's
+/// farthest corner from the centre plus 1; `formula G g`, every parameter a default but
+/// d_s = 0.3 (which must exceed r_i + r_j = 0.2).  The same arithmetic as the script.
+std::string generated_team(std::size_t m) {
+  const auto cols = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(m))));
+  const std::size_t rows = (m + cols - 1) / cols;
+  const double width = 0.5 * static_cast<double>(cols - 1);
+  const double height = 0.5 * static_cast<double>(rows - 1);
+  const double shift = std::max(2.0, 2 * width);
+  const double radius = std::hypot(shift / 2 + width / 2, height / 2) + 1.0;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "task team%zu\nworkspace disk center (0, 0) radius %.3f\n", m,
+                radius);
+  std::string s = buf;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double x = -shift / 2 - width / 2 + 0.5 * static_cast<double>(i % cols);
+    const double y = -height / 2 + 0.5 * static_cast<double>(i / cols);
+    std::snprintf(buf, sizeof buf, "robot R%zu radius 0.1 start (%.3f, %.3f) goal (%.3f, %.3f)\n",
+                  i + 1, x, y, x + shift, y);
+    s += buf;
+  }
+  return s + "global g\n  saturation_distance 0.3\nformula G g\n";
+}
+
+TEST(Teams, GeneratedTeamsConvergeWithinTheDefaultHorizon) {
+  // docs/navigation.md, "The flat far field": at the default rate the block's travel
+  // (2 for m = 8, 3 for m = 16) takes about ln(travel/goal_tolerance)/rate, well inside the
+  // default 30 s horizon; at the former rate of 0.2 s⁻¹ the 16-robot block needed 30.7 s.
+  for (const std::size_t m : {8u, 16u}) {
+    SCOPED_TRACE(m);
+    const spec::Spec sp = parse(generated_team(m));
+    Diagnostics d;
+    Compiled c = compile(sp, {}, d);
+    ASSERT_TRUE(c.task) << render_text(d);
+    ASSERT_EQ(c.task->navigation.kind, control::NavKind::Pairwise);
+    const ClosedLoopRun run = simulate(*c.task);
+    const control::Trace& tr = run.trace;
+    ASSERT_EQ(tr.reason, control::StopReason::Converged) << tr.message;
+    EXPECT_LE(tr.converged_at, 30.0);
+    EXPECT_TRUE(explain_run(*c.task, run).empty());
+    // Second opinion on safety and on convergence, from the recorded samples: no pair
+    // closer than contact, every robot inside the wall, and every robot within the goal
+    // tolerance of its goal at the last sample.
+    double pair = std::numeric_limits<double>::infinity(), wall = pair;
+    for (const control::TraceSample& smp : tr.samples) {
+      for (std::size_t i = 0; i < m; ++i) {
+        const Eigen::Vector2d xi = smp.x.segment<2>(static_cast<Eigen::Index>(2 * i));
+        wall = std::min(wall, c.task->workspace.radius - 0.1 - xi.norm());
+        for (std::size_t j = i + 1; j < m; ++j)
+          pair = std::min(pair,
+                          (xi - smp.x.segment<2>(static_cast<Eigen::Index>(2 * j))).norm() - 0.2);
+      }
+    }
+    EXPECT_GT(pair, 0.0);
+    EXPECT_GT(wall, 0.0);
+    const Eigen::VectorXd& last = tr.samples.back().x;
+    for (std::size_t i = 0; i < m; ++i) {
+      const Eigen::Vector2d gi(sp.robots[i].goal.x, sp.robots[i].goal.y);
+      EXPECT_LE((last.segment<2>(static_cast<Eigen::Index>(2 * i)) - gi).norm(), 0.01 + 1e-12) << i;
+    }
+  }
 }
 
 TEST(Teams, SixteenRobotSwapConvergesWithDefaults) {
