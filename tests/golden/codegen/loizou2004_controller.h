@@ -1484,7 +1484,7 @@ inline constexpr double kGain = 2.0;  // k1 of eq. (5)
 inline constexpr double kEps1 = 0.01;  // ε1 of c1
 inline constexpr double kEps2 = 0.001;  // ε2 of c2±
 inline constexpr double kEps3 = 0.5;  // ε3: fading time of eq. (6), corrected (docs/errata.md E12)
-inline constexpr double kFarFieldRate = 0.2;  // far-field gain: k1·σ·‖∇φ‖ ≥ this · ‖x − g‖ where u2 = 0 or φ > kFarFieldPhi (0: off)
+inline constexpr double kFarFieldRate = 0.3;  // far-field gain: k1·σ·‖∇φ‖ ≥ this · ‖x − g‖ where u2 = 0 or φ > kFarFieldPhi (0: off)
 inline constexpr double kFarFieldPhi = 0.99;  // φ above which the far-field gain acts with u2 ≠ 0
 inline constexpr double kSamplePeriod = 0.01;  // T_s: Δ steps at t_k = k·T_s (s)
 inline constexpr double kHorizon = 30.0;  // the spec's simulated time (s)
