@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -555,6 +556,242 @@ TEST(NavigationFunction, Validation) {
   const NavigationFunction nf(paper_team(), paper_workspace(), paper_params());
   EXPECT_THROW(nf.evaluate(Eigen::VectorXd::Zero(6)), InvalidArgument);
   EXPECT_EQ(nf.relation_count(), 63U);
+}
+
+// ---------------------------------------------------------------------------------------
+// The rational evaluation of the relation term (docs/navigation.md, "The rational
+// evaluation") against the straightforward per-relation formula.
+
+using RtPair = runtime::NavPair<std::uint32_t>;
+
+/// The relation tables of |P| = np pairs, built here from their definitions (level |R|,
+/// lowest pair of R, C(np, l) per level).
+struct RelationTables {
+  std::vector<std::uint8_t> level, low;
+  std::vector<std::uint32_t> size;
+  explicit RelationTables(std::size_t np) : level(std::size_t{1} << np), low(level.size()) {
+    size.assign(np + 1, 0U);
+    for (std::size_t R = 1; R < level.size(); ++R) {
+      level[R] = static_cast<std::uint8_t>(std::popcount(R));
+      low[R] = static_cast<std::uint8_t>(std::countr_zero(R));
+      ++size[level[R]];
+    }
+  }
+};
+
+/// The brute-force ln G in long double, one relation at a time from its definition:
+/// b_R = Σ_{p∈R} β̂_p, C_R = (Π_{R'≠R, |R'|=|R|} b_{R'})^{1/h} (1 on a single-relation
+/// level), g_R = b_R + λ b_R/(b_R + C_R).
+long double brute_ln_G(const std::vector<double>& bh, double lambda, double h) {
+  const std::size_t np = bh.size(), N = (std::size_t{1} << np) - 1;
+  std::vector<long double> b(N + 1, 0.0L), lnb(N + 1, 0.0L), S(np + 1, 0.0L);
+  std::vector<std::size_t> count(np + 1, 0);
+  for (std::size_t R = 1; R <= N; ++R) {
+    for (std::size_t p = 0; p < np; ++p) {
+      if ((R >> p) & 1U) b[R] += bh[p];
+    }
+    lnb[R] = std::log(b[R]);
+    S[std::popcount(R)] += lnb[R];
+    ++count[std::popcount(R)];
+  }
+  long double ln_G = 0.0L;
+  for (std::size_t R = 1; R <= N; ++R) {
+    const int l = std::popcount(R);
+    // ρ = b/(b + C) = 1/(1 + e^{ln C − ln b}), the complement's logarithm summed directly.
+    const long double ln_C = count[l] == 1 ? 0.0L : (S[l] - lnb[R]) / h;
+    const long double rho = 1.0L / (1.0L + std::exp(ln_C - lnb[R]));
+    ln_G += std::log(b[R] + lambda * rho);
+  }
+  return ln_G;
+}
+
+/// Random proximities: saturated (exactly 1), near contact (10^−12 … 10^−3) or anywhere in
+/// (0, 1), in proportions that depend on `mix`.
+std::vector<double> random_proximities(std::size_t np, std::mt19937_64& rng, int mix) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> bh(np);
+  for (double& v : bh) {
+    const double r = u(rng);
+    if (mix == 0 || (mix == 1 && r < 0.5) || (mix == 2 && r < 0.2)) {
+      v = 1.0;
+    } else if (r < 0.75 && mix != 3) {
+      v = u(rng) * 0.999 + 1e-3;
+    } else {
+      v = std::pow(10.0, -3.0 - 9.0 * u(rng));
+    }
+  }
+  return bh;
+}
+
+TEST(NavigationFunction, RationalRelationTermAgainstPerRelationFormula) {
+  std::mt19937_64 rng(14);
+  struct Setting {
+    double lambda, h;
+  };
+  // h = 0.5 is the default (n = 2); h = 1 and 0.25 are n = 1 and n = 4; h = 2 (1/h = 0.5) is
+  // outside the rational form and checks the fallback.
+  const Setting settings[] = {{1.0, 0.5}, {3.0, 1.0}, {0.1, 0.25}, {1.0, 2.0}};
+  int grouped_used = 0, rational_used = 0, rational_used_big = 0;
+  for (const std::size_t np : {std::size_t{1}, std::size_t{3}, std::size_t{6}, std::size_t{10},
+                               std::size_t{15}}) {  // m = 2 … 6 robots
+    const RelationTables t(np);
+    const std::size_t nrel = (std::size_t{1} << np) - 1;
+    const int samples = np >= 10 ? 3 : 25;
+    for (const Setting& st : settings) {
+      runtime::NavModel<RtPair> m{};
+      m.kind = runtime::NavKind::Normalised;
+      m.lambda = st.lambda;
+      m.inv_h = 1.0 / st.h;
+      m.num_pairs = np;
+      m.relation_level = t.level.data();
+      m.relation_low = t.low.data();
+      m.level_size = t.size.data();
+      m.num_relations = nrel;
+      for (int s = 0; s < samples; ++s) {
+        for (int mix = 0; mix < 4; ++mix) {
+          SCOPED_TRACE(::testing::Message() << "np=" << np << " h=" << st.h << " mix=" << mix);
+          const std::vector<double> bh = random_proximities(np, rng, mix);
+          // Weights are wanted (dbh ≠ 0) for every pair except saturated ones marked with
+          // ∇β̂ = 0: all of them for even s, only the first for odd s (the others, β̂ = 1 with
+          // a slope, as just below the knee).  The rational forms set those weights to 0.
+          std::vector<double> b1(np + 1), dbh(np + 1, 1.0);
+          std::copy(bh.begin(), bh.end(), b1.begin());
+          std::vector<bool> skipped(np, false);
+          for (std::size_t p = 0; p < np; ++p) {
+            if (bh[p] == 1.0 &&
+                (s % 2 == 0 || std::find(skipped.begin(), skipped.end(), true) == skipped.end())) {
+              skipped[p] = true;
+              dbh[p] = 0.0;
+            }
+          }
+          struct Result {
+            bool ok = false;
+            double ln_G = 0.0;
+            std::vector<double> weight, g;
+          };
+          // form 0: grouped, 1: rational per relation, 2: the dispatcher.
+          Result r[3];
+          for (int form = 0; form < 3; ++form) {
+            std::vector<double> weight(np + 1), level_sum(np + 1), kappa(np + 1), rb(nrel + 1),
+                part(nrel + 1), g_out(nrel + 1);
+            const runtime::NavWork<double> w{
+                nullptr,      nullptr,   nullptr,       b1.data(), dbh.data(),
+                nullptr,      nullptr,   weight.data(), nullptr,   level_sum.data(),
+                kappa.data(), rb.data(), part.data(),   nullptr,   nullptr};
+            if (form == 0) {
+              r[0].ok = runtime::relation_obstacle_grouped(m, w, true, r[0].ln_G);
+            } else if (form == 1) {
+              r[1].ok = runtime::relation_obstacle_rational(m, w, true, g_out.data(), r[1].ln_G);
+            } else {
+              r[2].ok = true;
+              r[2].ln_G = runtime::relation_obstacle<double>(m, w, true, nullptr);
+            }
+            r[form].weight = weight;
+            r[form].g = g_out;
+          }
+          const long double brute = brute_ln_G(bh, st.lambda, st.h);
+          if (st.h == 2.0) {
+            EXPECT_FALSE(r[0].ok);
+            EXPECT_FALSE(r[1].ok);
+          }
+          if (r[0].ok) ++grouped_used;
+          if (r[1].ok) ++rational_used;
+          if (r[1].ok && np >= 10) ++rational_used_big;
+          // The weights W_p = ∂ln G/∂β̂_p by Dual numbers through the logarithmic form.
+          std::vector<double> dual_w(np);
+          for (std::size_t p = 0; p < np; ++p) {
+            std::vector<D> bd(np + 1), wd(np + 1), ld(np + 1), kd(np + 1), rbd(nrel + 1),
+                pd(nrel + 1), dd(np + 1, D(1.0));
+            for (std::size_t q = 0; q < np; ++q) bd[q] = D(bh[q], q == p ? 1.0 : 0.0);
+            const runtime::NavWork<D> wdv{nullptr,   nullptr,    nullptr,   bd.data(), dd.data(),
+                                          nullptr,   nullptr,    wd.data(), nullptr,   ld.data(),
+                                          kd.data(), rbd.data(), pd.data(), nullptr,   nullptr};
+            dual_w[p] = runtime::relation_obstacle_logs<D>(m, wdv, false, nullptr).d;
+          }
+          for (int form = 0; form < 3; ++form) {
+            if (!r[form].ok) continue;
+            SCOPED_TRACE(::testing::Message() << "form " << form);
+            EXPECT_NEAR(r[form].ln_G, static_cast<double>(brute),
+                        1e-12 * std::max(1.0L, std::fabs(brute)));
+            for (std::size_t p = 0; p < np; ++p) {
+              if (skipped[p] && form < 2) {
+                EXPECT_EQ(r[form].weight[p], 0.0);
+              } else if (!skipped[p]) {
+                EXPECT_NEAR(r[form].weight[p], dual_w[p],
+                            1e-9 * std::max(1.0, std::fabs(dual_w[p])))
+                    << "pair " << p;
+              }
+            }
+          }
+          // Each g_R of the rational form within the RVF's bounds b_R ≤ g_R ≤ b_R + λ.
+          if (r[1].ok) {
+            for (std::size_t R = 1; R <= nrel; ++R) {
+              double b = 0;
+              for (std::size_t p = 0; p < np; ++p) {
+                if ((R >> p) & 1U) b += bh[p];
+              }
+              ASSERT_LE(b, r[1].g[R] * (1 + 1e-14));
+              ASSERT_LE(r[1].g[R], (b + st.lambda) * (1 + 1e-14));
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GE(grouped_used, 200);
+  EXPECT_GE(rational_used, 200);
+  EXPECT_GE(rational_used_big, 5);
+}
+
+/// φ and ∇φ of the double evaluation (rational relation term, saturation shortcut) against
+/// the Dual-number evaluation (logarithmic form): random teams of 2 … 6 robots, some
+/// clustered so that pairs are near contact or inside d_s, others spread out (saturated).
+TEST(NavigationFunction, DoubleEvaluationAgainstDualOnRandomTeams) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t m = 2; m <= 6; ++m) {
+    NavParams p = paper_params(NavKind::Normalised);
+    p.gamma_ref = 2.0;
+    const NavigationFunction nf(row_team(m), Workspace{{0, 0}, 1.2}, p);
+    const int samples = m == 6 ? 4 : 30;
+    int near = 0, saturated = 0;
+    for (int s = 0; s < samples; ++s) {
+      SCOPED_TRACE(::testing::Message() << "m=" << m << " sample " << s);
+      Eigen::VectorXd x = random_free(nf, rng, 1e-3);
+      if (s % 3 != 0) {
+        // Pull robot 0 within a clearance of 10^−9 … 0.05 of robot 1 (and, every third
+        // time, robot 2 next to robot 1 as well).
+        const double clear = std::pow(10.0, -9.0 + 7.7 * (0.5 + 0.5 * u(rng)));
+        const double a = 3.14159 * u(rng);
+        const Eigen::Vector2d c = x.segment<2>(2);
+        x.segment<2>(0) = c + (0.1 + clear) * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (m >= 3 && s % 3 == 2) {
+          x.segment<2>(4) = c - (0.1 + 0.01) * Eigen::Vector2d(std::cos(a), std::sin(a));
+        }
+      }
+      const auto e = nf.evaluate(x);
+      if (!e.feasible) continue;
+      const auto bh = pair_betas(nf, x);
+      if (std::ranges::all_of(bh, [](double b) { return b == 1.0; })) ++saturated;
+      if (std::ranges::any_of(bh, [](double b) { return b < 0.1; })) ++near;
+      const auto xd = seed(x, Eigen::VectorXd::Zero(x.size()));
+      const D phi = nf.evaluate_generic<D>(std::span<const D>(xd), false).phi;
+      // ln G is a sum of up to 32767 terms (about 10^4 for six robots): its rounding.
+      const double ln_G_scale = 1.0 + std::fabs(nf.log_terms(x).ln_G);
+      EXPECT_NEAR(e.phi, phi.v, 1e-14 * ln_G_scale);
+      // ∇ln Ĝ is what the relation term changes; compare it through the log form of ∇φ
+      // (the Dual derivative of φ itself cancels where φ is close to 1).
+      const Eigen::VectorXd gd = log_gradient(nf, x, true);
+      EXPECT_LE(rel_err(e.grad, gd), 1e-9) << e.grad.transpose() << "\n" << gd.transpose();
+      const auto lt = nf.log_terms(x);
+      const auto ltd = nf.log_terms_generic<D>(std::span<const D>(xd));
+      EXPECT_NEAR(lt.ln_G, ltd.ln_G.v, 1e-12 * std::max(1.0, std::fabs(lt.ln_G)));
+    }
+    EXPECT_GE(near, m == 6 ? 1 : 5);  // pairs inside d_s, some near contact
+    if (m <= 3) {
+      EXPECT_GE(saturated, 1);
+    }
+  }
 }
 
 }  // namespace
