@@ -48,7 +48,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 5
+#define LTLC_RUNTIME_VERSION 6
 
 #include <array>
 #include <cmath>
@@ -694,20 +694,21 @@ constexpr double reference_gamma(NavKind kind, double gamma_at_start) noexcept {
   return gamma_at_start > 0.0 ? gamma_at_start : 1.0;
 }
 
-/// The obstacle term of the relation forms: ln G = Σ_R ln g_R from the pair proximities bh
-/// (β̂, or β for Printed), and with `want_gradient` the pair weights W_p = ∂ln G/∂β̂_p.
+/// The obstacle term of the relation forms in logarithms, for any scalar and any h:
+/// ln G = Σ_R ln g_R from the pair proximities bh (β̂, or β for Printed), and with
+/// `want_gradient` the pair weights W_p = ∂ln G/∂β̂_p.
 /// RPF b_R = Σ_{p∈R} β̂_p by the lowest-pair recurrence, S_l = Σ_{R∈L_l} ln b_R, RVF
 /// g_R = b + λρ, ρ = b/(b + C), C = B_{R^c}^{1/h} = exp((S_l − ln b)/h).  C may over- or
 /// underflow, so it is never formed: with d = ln C − ln b and e = exp(−|d|) ≤ 1,
 /// ρ = 1/(1 + e) and 1 − ρ = e/(1 + e) when C ≤ b (the roles swap when C > b), and
-/// 1/(b + C) = ρ/b.  This is the cost of the whole closed loop (2^{|P|} − 1 relations per
-/// evaluation), so each relation takes two transcendental calls, ln b_R and one exp; for
+/// 1/(b + C) = ρ/b.  Each relation takes two transcendental calls, ln b_R and one exp; for
 /// double, ln G is also the logarithm of a product of the g_R kept in range with frexp,
 /// which replaces a logarithm per relation by one per evaluation.  `g_out` (may be null)
-/// receives g_R per relation (index 0 unused).
+/// receives g_R per relation (index 0 unused).  relation_obstacle uses the rational form
+/// below instead where it applies.
 template <class T, class Pair>
-T relation_obstacle(const NavModel<Pair>& m, const NavWork<T>& w, bool want_gradient,
-                    T* g_out) noexcept {
+T relation_obstacle_logs(const NavModel<Pair>& m, const NavWork<T>& w, bool want_gradient,
+                         T* g_out) noexcept {
   using std::exp;
   using std::log;
   const std::size_t np = m.num_pairs;
@@ -783,6 +784,286 @@ T relation_obstacle(const NavModel<Pair>& m, const NavWork<T>& w, bool want_grad
     }
   }
   return ln_G;
+}
+
+/// The same obstacle term with no transcendental call per relation, for double when 1/h is
+/// a whole number n (the default h = 0.5 gives n = 2; docs/navigation.md, "The rational
+/// evaluation").  With Π_l = Π_{R'∈L_l} b_{R'}, the complement of R is B_R = Π_l/b_R, so
+/// C_R = (Π_l/b_R)^n and
+///   ρ = b/(b + C) = y/(y + K_l),  1 − ρ = K_l/(y + K_l),  y = b^{n+1},  K_l = Π_l^n
+/// (on a level with one relation C = 1: y = b, K = 1).  That is exact algebra on the same
+/// function: only the rounding differs from relation_obstacle_logs.  The cost is one product
+/// per level, one division per relation for the value (three with the gradient) and one
+/// logarithm per evaluation (of the product of the g_R, kept in range with frexp).  With
+/// q_R = λρ(1 − ρ)/g_R the pair-weight form of docs/navigation.md §6.5 reads
+///   ω_R = 1/g_R + ((1 + n_l) q_R + κ_l)/b_R,  κ_l = −n_l Σ_{R∈L_l} q_R
+/// (n_l = n, or 0 on a single-relation level), and W_p = Σ_{R∋p} ω_R is summed only for the
+/// pairs with dbh ≠ 0: a saturated pair's weight multiplies ∇β̂_p = 0, and is set to 0.
+/// Returns false, with nothing written that the logarithmic form does not overwrite, where
+/// the ranges this relies on are not guaranteed: 1/h not a whole number in 1..8, λ > 10^20,
+/// a proximity outside [10^−30, 10^6], or some K_l outside [10^−280, 10^280].
+template <class Pair>
+bool relation_obstacle_rational(const NavModel<Pair>& m, const NavWork<double>& w,
+                                bool want_gradient, double* g_out, double& ln_G) noexcept {
+  const std::size_t np = m.num_pairs;
+  const std::size_t nrel = m.num_relations;
+  const double lambda = m.lambda;
+  const double nh = m.inv_h;
+  if (!(nh >= 1.0 && nh <= 8.0 && nh == std::floor(nh)) || !(lambda <= 1e20)) return false;
+  const int n = static_cast<int>(nh);
+  for (std::size_t p = 0; p < np; ++p) {
+    if (!(w.bh[p] >= 1e-30 && w.bh[p] <= 1e6)) return false;
+  }
+  // b ∈ [10^−30, 1.5·10^7] ⊂ [2^−100, 2^24] and g ∈ [b, b + λ] ⊂ [2^−100, 2^67]: one more
+  // factor keeps a product in [2^−500, 2^500] a normal number, so a product is rescaled
+  // (frexp) only when it leaves that range.
+  constexpr double kLow = 0x1p-500, kHigh = 0x1p500;
+  // Pass 1: b_R by the lowest-pair recurrence, Π_l as level_sum[l]·2^kappa[l].
+  for (std::size_t l = 0; l <= np; ++l) {
+    w.level_sum[l] = 1.0;
+    w.kappa[l] = 0.0;
+  }
+  w.b[0] = 0.0;
+  for (std::size_t R = 1; R <= nrel; ++R) {
+    const double b = w.b[R & (R - 1)] + w.bh[m.relation_low[R]];
+    w.b[R] = b;
+    const std::size_t l = m.relation_level[R];
+    double prod = w.level_sum[l] * b;
+    if (!(prod >= kLow && prod <= kHigh)) {
+      int e = 0;
+      prod = std::frexp(prod, &e);
+      w.kappa[l] += static_cast<double>(e);
+    }
+    w.level_sum[l] = prod;
+  }
+  // K_l = Π_l^n into level_sum; kappa becomes κ_l.
+  for (std::size_t l = 1; l <= np; ++l) {
+    if (m.level_size[l] == 1u) {
+      w.level_sum[l] = 1.0;
+    } else {
+      const double e = static_cast<double>(n) * w.kappa[l];
+      if (!(e > -2000.0 && e < 2000.0)) return false;
+      double mn = 1.0;
+      for (int c = 0; c < n; ++c) mn *= w.level_sum[l];
+      const double K = std::ldexp(mn, static_cast<int>(e));
+      if (!(K >= 1e-280 && K <= 1e280)) return false;
+      w.level_sum[l] = K;
+    }
+    w.kappa[l] = 0.0;
+  }
+  // Pass 2: ρ, g and the product of the g_R; with the gradient, q_R, κ_l, and
+  // part[R] = 1/g + (1 + n_l)q/b, b[R] = 1/b (b_R is no longer needed).
+  double product = 1.0;
+  int exponent = 0;
+  for (std::size_t R = 1; R <= nrel; ++R) {
+    const std::size_t l = m.relation_level[R];
+    const bool single = m.level_size[l] == 1u;
+    const double b = w.b[R];
+    const double K = w.level_sum[l];
+    double y = b;
+    if (!single) {
+      for (int c = 0; c < n; ++c) y *= b;
+    }
+    const double inv_d = 1.0 / (y + K);
+    const double rho = y * inv_d;
+    const double g = b + lambda * rho;
+    product *= g;
+    if (!(product >= kLow && product <= kHigh)) {
+      int e = 0;
+      product = std::frexp(product, &e);
+      exponent += e;
+    }
+    if (g_out != nullptr) g_out[R] = g;
+    if (want_gradient) {
+      const double inv_g = 1.0 / g;
+      const double q = lambda * rho * (K * inv_d) * inv_g;
+      const double inv_b = 1.0 / b;
+      const double nl = single ? 0.0 : nh;
+      w.kappa[l] -= nl * q;
+      w.part[R] = inv_g + (1.0 + nl) * q * inv_b;
+      w.b[R] = inv_b;
+    }
+  }
+  ln_G = std::log(product) + static_cast<double>(exponent) * 0.6931471805599453;
+  if (!want_gradient) return true;
+  // Pass 3: ω_R into part, then W_p = Σ_{R∋p} ω_R over the 2^{|P|−1} relations holding p
+  // (R = t with a 1 inserted at bit p), for the pairs whose β̂ moves.
+  bool any = false;
+  for (std::size_t p = 0; p < np; ++p) {
+    w.weight[p] = 0.0;
+    any = any || w.dbh[p] != 0.0;
+  }
+  if (!any) return true;
+  for (std::size_t R = 1; R <= nrel; ++R) w.part[R] += w.kappa[m.relation_level[R]] * w.b[R];
+  const std::size_t half = (nrel + 1) / 2;
+  for (std::size_t p = 0; p < np; ++p) {
+    if (w.dbh[p] == 0.0) continue;
+    const std::size_t bit = std::size_t{1} << p, below = bit - 1;
+    double s = 0.0;
+    for (std::size_t t = 0; t < half; ++t) s += w.part[((t & ~below) << 1) | bit | (t & below)];
+    w.weight[p] = s;
+  }
+  return true;
+}
+
+/// x^e for a whole e ≥ 0 by repeated squaring (the multiplicities of the grouped form).
+inline double power_whole(double x, std::uint32_t e) noexcept {
+  double r = 1.0;
+  while (e != 0u) {
+    if ((e & 1u) != 0u) r *= x;
+    e >>= 1;
+    if (e != 0u) x *= x;
+  }
+  return r;
+}
+
+/// The rational form with the relations grouped by their unsaturated pairs, for up to six
+/// pairs (four robots, the normalised form's range; docs/navigation.md, "The rational
+/// evaluation").  A pair whose β̂ is exactly 1 with ∇β̂ = 0 (saturated) adds 1 to b_R
+/// whatever else R holds, so with U the other pairs, R is determined up to equal terms by
+/// S = R ∩ U and j = |R ∖ U|: b_R = j + Σ_{p∈S} β̂_p, level |S| + j, and C(|P| − |U|, j)
+/// relations share those values.  Each class is evaluated once and weighted by its
+/// multiplicity: Π_l and the product of the g_R take whole powers, κ_l and W_p sums with
+/// that factor.  2^{|U|}(|P| − |U| + 1) classes instead of 2^{|P|} − 1 relations (12
+/// instead of 63 for one unsaturated pair of four robots).  Same function, same formulas
+/// per class as relation_obstacle_rational; returns false (the caller falls back) outside
+/// its ranges: more than six pairs, a proximity below 10^−12, λ > 10^6, or some K_l
+/// outside [10^−280, 10^280].
+template <class Pair>
+bool relation_obstacle_grouped(const NavModel<Pair>& m, const NavWork<double>& w,
+                               bool want_gradient, double& ln_G) noexcept {
+  const std::size_t np = m.num_pairs;
+  const double lambda = m.lambda;
+  const double nh = m.inv_h;
+  if (np > 6u || !(nh >= 1.0 && nh <= 8.0 && nh == std::floor(nh)) || !(lambda <= 1e6)) {
+    return false;
+  }
+  const int n = static_cast<int>(nh);
+  std::size_t unsat[6];
+  std::size_t u = 0;
+  for (std::size_t p = 0; p < np; ++p) {
+    if (!(w.bh[p] >= 1e-12 && w.bh[p] <= 1.0)) return false;
+    if (!(w.bh[p] == 1.0 && w.dbh[p] == 0.0)) unsat[u++] = p;
+  }
+  const std::size_t f = np - u, stride = f + 1, subsets = std::size_t{1} << u;
+  std::uint32_t mult[7];  // C(f, j)
+  mult[0] = 1u;
+  for (std::size_t j = 0; j < f; ++j) {
+    mult[j + 1] = mult[j] * static_cast<std::uint32_t>(f - j) / static_cast<std::uint32_t>(j + 1);
+  }
+  // b of class (S, j) at b[S·stride + j]; Π_l (plain: ≤ 20 factors in [10^−12, 6]) in
+  // level_sum, then K_l = Π_l^n.
+  for (std::size_t l = 0; l <= np; ++l) {
+    w.level_sum[l] = 1.0;
+    w.kappa[l] = 0.0;
+  }
+  // |S| and the lowest element of S, per subset S of U (at most 64).
+  std::uint8_t size_of[64], low_of[64];
+  size_of[0] = low_of[0] = 0;
+  for (std::size_t S = 1; S < subsets; ++S) {
+    size_of[S] = static_cast<std::uint8_t>(size_of[S & (S - 1)] + 1);
+    std::uint8_t k = 0;
+    while (((S >> k) & 1u) == 0u) ++k;
+    low_of[S] = k;
+  }
+  for (std::size_t S = 0; S < subsets; ++S) {
+    const double s = S == 0 ? 0.0 : w.b[(S & (S - 1)) * stride] + w.bh[unsat[low_of[S]]];
+    const std::size_t size = size_of[S];
+    for (std::size_t j = 0; j < stride; ++j) {
+      const double b = s + static_cast<double>(j);
+      w.b[S * stride + j] = b;
+      if (S == 0 && j == 0) continue;
+      w.level_sum[size + j] *= power_whole(b, mult[j]);
+    }
+  }
+  for (std::size_t l = 1; l <= np; ++l) {
+    if (m.level_size[l] == 1u) {
+      w.level_sum[l] = 1.0;
+      continue;
+    }
+    const double K = power_whole(w.level_sum[l], static_cast<std::uint32_t>(n));
+    if (!(K >= 1e-280 && K <= 1e280)) return false;
+    w.level_sum[l] = K;
+  }
+  // Per class: ρ, g, the product of g^c (kept in [2^−200, 2^200]: g^c ∈ [2^−800, 2^400]),
+  // and with the gradient q, κ_l and part = 1/g + (1 + n_l)q/b.
+  constexpr double kLow = 0x1p-200, kHigh = 0x1p200;
+  double product = 1.0;
+  int exponent = 0;
+  for (std::size_t S = 0; S < subsets; ++S) {
+    const std::size_t size = size_of[S];
+    for (std::size_t j = S == 0 ? 1 : 0; j < stride; ++j) {
+      const std::size_t l = size + j, c = S * stride + j;
+      const bool single = m.level_size[l] == 1u;
+      const double b = w.b[c];
+      const double K = w.level_sum[l];
+      double y = b;
+      if (!single) {
+        for (int e = 0; e < n; ++e) y *= b;
+      }
+      const double inv_d = 1.0 / (y + K);
+      const double rho = y * inv_d;
+      const double g = b + lambda * rho;
+      product *= power_whole(g, mult[j]);
+      if (!(product >= kLow && product <= kHigh)) {
+        int e2 = 0;
+        product = std::frexp(product, &e2);
+        exponent += e2;
+      }
+      if (want_gradient) {
+        const double inv_g = 1.0 / g;
+        const double q = lambda * rho * (K * inv_d) * inv_g;
+        const double nl = single ? 0.0 : nh;
+        w.kappa[l] -= nl * q * static_cast<double>(mult[j]);
+        w.part[c] = inv_g + (1.0 + nl) * q / b;
+      }
+    }
+  }
+  ln_G = std::log(product) + static_cast<double>(exponent) * 0.6931471805599453;
+  if (!want_gradient) return true;
+  // Ω_S = Σ_j C(f, j)·ω(S, j) into part[S·stride], then W_p = Σ_{S∋p} Ω_S for p ∈ U.
+  for (std::size_t p = 0; p < np; ++p) w.weight[p] = 0.0;
+  for (std::size_t S = 1; S < subsets; ++S) {
+    const std::size_t size = size_of[S];
+    double omega = 0.0;
+    for (std::size_t j = 0; j < stride; ++j) {
+      const std::size_t c = S * stride + j;
+      omega += static_cast<double>(mult[j]) * (w.part[c] + w.kappa[size + j] / w.b[c]);
+    }
+    for (std::size_t bits = S; bits != 0; bits &= bits - 1) {
+      w.weight[unsat[low_of[bits]]] += omega;
+    }
+  }
+  return true;
+}
+
+/// The obstacle term of the relation forms (ln G and, with `want_gradient`, the pair
+/// weights): the grouped rational form where it applies (it has no g_R per relation for
+/// `g_out`), else the rational form, otherwise the logarithmic one.  Where
+/// every proximity of the normalised form is saturated (β̂ ≡ 1 and ∇β̂ ≡ 0: just below the
+/// knee β̂ rounds to 1 while its slope does not vanish) it is ln G_far itself,
+/// which was computed by this function at β̂ ≡ 1 (m.ln_g_far > 0 once set: every g_R ≥ 1
+/// there), and every weight multiplies ∇β̂ = 0: the stored value is returned, bit for bit
+/// what the evaluation would give.
+template <class T, class Pair>
+T relation_obstacle(const NavModel<Pair>& m, const NavWork<T>& w, bool want_gradient,
+                    T* g_out) noexcept {
+  if constexpr (std::is_same<T, double>::value) {
+    if (m.kind == NavKind::Normalised && m.ln_g_far > 0.0 && g_out == nullptr) {
+      bool saturated = true;
+      for (std::size_t p = 0; p < m.num_pairs; ++p) {
+        saturated = saturated && w.bh[p] == 1.0 && w.dbh[p] == 0.0;
+      }
+      if (saturated) {
+        for (std::size_t p = 0; p < m.num_pairs; ++p) w.weight[p] = 0.0;
+        return m.ln_g_far;
+      }
+    }
+    double ln_G = 0.0;
+    if (g_out == nullptr && relation_obstacle_grouped(m, w, want_gradient, ln_G)) return ln_G;
+    if (relation_obstacle_rational(m, w, want_gradient, g_out, ln_G)) return ln_G;
+  }
+  return relation_obstacle_logs<T, Pair>(m, w, want_gradient, g_out);
 }
 
 /// ln G_far = ln Π_R g_R at β̂ ≡ 1, the normalising constant of the normalised form.
@@ -1365,7 +1646,7 @@ Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* 
 
 #endif  // LTLC_RUNTIME_H
 
-#if LTLC_RUNTIME_VERSION != 5
+#if LTLC_RUNTIME_VERSION != 6
 #error "ltlc: generated headers of different ltlc versions in one translation unit"
 #endif
 
