@@ -543,30 +543,21 @@ class SpecParser {
   void robot_unicycle_attribute(Robot& r, const Token& a) {
     UnicycleParams& u = r.unicycle;
     const std::string what = " of robot " + quote(r.name);
+    auto take = [&](auto& value, SourceRange& at, const char* desc) {
+      duplicate_attribute(at, a);
+      advance();
+      Num v = number(desc + what);
+      value = v.value;
+      at = v.range;
+    };
     if (a.text == "heading") {
-      duplicate_attribute(u.heading_range, a);
-      advance();
-      Num v = number("the heading (radians)" + what);
-      u.heading = v.value;
-      u.heading_range = v.range;
+      take(u.heading, u.heading_range, "the heading (radians)");
     } else if (a.text == "offset") {
-      duplicate_attribute(u.offset_range, a);
-      advance();
-      Num v = number("the off-axis offset" + what);
-      u.offset = v.value;
-      u.offset_range = v.range;
+      take(u.offset, u.offset_range, "the off-axis offset");
     } else if (a.text == "max_speed") {
-      duplicate_attribute(u.max_speed_range, a);
-      advance();
-      Num v = number("the speed limit" + what);
-      u.max_speed = v.value;
-      u.max_speed_range = v.range;
+      take(u.max_speed, u.max_speed_range, "the speed limit");
     } else {
-      duplicate_attribute(u.max_turn_rate_range, a);
-      advance();
-      Num v = number("the turn-rate limit" + what);
-      u.max_turn_rate = v.value;
-      u.max_turn_rate_range = v.range;
+      take(u.max_turn_rate, u.max_turn_rate_range, "the turn-rate limit");
     }
   }
 
