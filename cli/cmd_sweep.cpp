@@ -3,8 +3,11 @@
 // failures/sample_<i>.ltlc.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -41,6 +44,8 @@ struct SweepCliOptions {
   std::string start_box;
   double min_separation = 0;
   std::uint32_t start_tries = 1000;
+  std::string headings = "free";
+  std::string heading_range;
   std::vector<std::string> vary;
   std::optional<double> observation_noise, disturbance, jitter;
   std::string isolation = "processes";
@@ -73,6 +78,18 @@ bool parse_box(const std::string& text, pipeline::StartSampling& s) {
   return true;
 }
 
+// "LO,HI": two finite numbers (radians).
+bool parse_heading_range(const std::string& text, pipeline::HeadingSampling& h) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) return false;
+  const std::string a = text.substr(0, comma), b = text.substr(comma + 1);
+  char* end = nullptr;
+  h.lo = std::strtod(a.c_str(), &end);
+  if (a.empty() || *end != '\0' || !std::isfinite(h.lo)) return false;
+  h.hi = std::strtod(b.c_str(), &end);
+  return !b.empty() && *end == '\0' && std::isfinite(h.hi);
+}
+
 // Progress on a terminal: samples done, rate, ETA.
 struct Progress {
   bool enabled = false;
@@ -101,8 +118,9 @@ std::string read_text(const fs::path& p) {
 }
 
 bool same_inputs(const pipeline::SampleInputs& a, const pipeline::SampleInputs& b) {
-  return a.index == b.index && a.start == b.start && a.parameters == b.parameters &&
-         a.noise_seed == b.noise_seed && a.start_rejections == b.start_rejections;
+  return a.index == b.index && a.start == b.start && a.headings == b.headings &&
+         a.parameters == b.parameters && a.noise_seed == b.noise_seed &&
+         a.start_rejections == b.start_rejections;
 }
 
 int run(const SweepCliOptions& o) {
@@ -158,6 +176,19 @@ int run(const SweepCliOptions& o) {
   } else if (so.starts.mode == pipeline::StartSampling::Mode::Box) {
     return fail(diag::sweep_bad_option, "--starts box needs --start-box X0,X1,Y0,Y1");
   }
+  so.headings.mode = o.headings == "spec"    ? pipeline::HeadingSampling::Mode::Spec
+                     : o.headings == "range" ? pipeline::HeadingSampling::Mode::Range
+                                             : pipeline::HeadingSampling::Mode::Free;
+  if (!o.heading_range.empty()) {
+    so.headings.mode = pipeline::HeadingSampling::Mode::Range;
+    if (!parse_heading_range(o.heading_range, so.headings)) {
+      return fail(diag::sweep_bad_option,
+                  "--heading-range expects LO,HI (two finite numbers of radians), got '" +
+                      o.heading_range + "'");
+    }
+  } else if (so.headings.mode == pipeline::HeadingSampling::Mode::Range) {
+    return fail(diag::sweep_bad_option, "--headings range needs --heading-range LO,HI");
+  }
   so.starts.min_separation = o.min_separation;
   so.starts.max_tries = o.start_tries;
   for (const std::string& v : o.vary) {
@@ -185,10 +216,13 @@ int run(const SweepCliOptions& o) {
       diags.error(diag::sweep_falsify_metric, {},
                   "--falsify: unknown metric '" + o.falsify +
                       "' (known: " + pipeline::falsify_metric_names() + ")");
-    } else if (so.starts.mode == pipeline::StartSampling::Mode::Spec && so.vary.empty()) {
+    } else if (so.starts.mode == pipeline::StartSampling::Mode::Spec && so.vary.empty() &&
+               (so.headings.mode == pipeline::HeadingSampling::Mode::Spec ||
+                std::none_of(sp->robots.begin(), sp->robots.end(),
+                             [](const spec::Robot& r) { return r.is_unicycle(); }))) {
       diags.error(diag::sweep_falsify_metric, {},
-                  "--falsify needs a space to search: sampled starts (--starts free or box) "
-                  "or --vary");
+                  "--falsify needs a space to search: sampled starts (--starts free or box), "
+                  "sampled headings (robots with 'dynamics unicycle') or --vary");
     } else if (*metric == pipeline::FalsifyMetric::MinObstacleClearance && sp->obstacles.empty()) {
       diags.error(diag::sweep_falsify_metric, {},
                   "--falsify min_obstacle_clearance: the spec has no obstacles");
@@ -378,6 +412,14 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       ->default_str("free");
   sub->add_option("--start-box", opt->start_box, "Start box X0,X1,Y0,Y1 (implies --starts box)")
       ->type_name("X0,X1,Y0,Y1");
+  sub->add_option("--headings", opt->headings,
+                  "Start headings of unicycle robots: free: uniform on [-pi, pi); range: "
+                  "uniform in --heading-range; spec: the spec's headings")
+      ->check(CLI::IsMember({"free", "range", "spec"}))
+      ->default_str("free");
+  sub->add_option("--heading-range", opt->heading_range,
+                  "Heading range LO,HI in radians, at most 2 pi wide (implies --headings range)")
+      ->type_name("LO,HI");
   sub->add_option("--min-separation", opt->min_separation,
                   "Sampled start centres at least this far apart (and never touching)")
       ->default_str("0");

@@ -24,6 +24,7 @@ enum class RandomStream : std::uint64_t {
   SweepStart = 16,      ///< sampled start positions
   SweepParameter = 17,  ///< sampled --vary values
   SweepSeed = 18,       ///< the noise seed of a sweep's sample
+  SweepHeading = 19,    ///< sampled start headings of unicycles
 };
 
 constexpr std::uint64_t mix64(std::uint64_t z) {

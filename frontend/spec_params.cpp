@@ -139,6 +139,7 @@ std::string known_override_names() {
     add(std::string(p->set_name) + ".<controller>");
   }
   add("start.<robot>");
+  add("heading.<robot>");
   return out;
 }
 
@@ -274,6 +275,37 @@ bool apply_override(Spec& spec, std::string_view item, Diagnostics& diags) {
     }
     if (!x || !y) return bad("value of '" + key + "' is not a point x,y: '" + text + "'");
     robot->start = {*x, *y};
+    return true;
+  }
+  // A unicycle's start heading: heading.R1=θ in radians (docs/cli.md, `ltlc simulate`),
+  // the `heading` attribute of the spec, which accepts any finite angle.
+  if (key.rfind("heading.", 0) == 0) {
+    const std::string name = key.substr(8);
+    Robot* robot = nullptr;
+    for (Robot& r : spec.robots) {
+      if (r.name == name) robot = &r;
+    }
+    if (!robot) return bad("no robot '" + name + "' in the spec (in '" + key + "')");
+    if (!robot->is_unicycle()) {
+      return bad("robot '" + name + "' has no heading: it is holonomic (only a robot with " +
+                 "'dynamics unicycle' has one; in '" + key + "')");
+    }
+    double v = 0;
+    const char* b = text.data();
+    const char* e = text.data() + text.size();
+    auto [end, ec] = std::from_chars(b, e, v);
+    if (ec == std::errc::result_out_of_range && end == e) {
+      return bad("value of '" + key + "' is out of range: '" + text +
+                 "' is not a finite number of radians");
+    }
+    if (ec != std::errc() || end != e || text.empty()) {
+      return bad("value of '" + key + "' is not a number (an angle in radians): '" + text + "'");
+    }
+    if (!std::isfinite(v)) {
+      return bad("value of '" + key + "' is out of range: the heading must be a finite " +
+                 "number of radians, got '" + text + "'");
+    }
+    robot->unicycle.heading = v;
     return true;
   }
   // Which parameter, and of which block (and controller).
@@ -418,6 +450,52 @@ bool apply_overrides(Spec& spec, std::span<const std::string> items, Diagnostics
                         "' overlap at their starts: centre distance " +
                         format_compared(dd, r.radius + a.radius) + " < " +
                         format_number(r.radius + a.radius));
+        ok = false;
+        break;
+      }
+    }
+    // A unicycle's off-axis point carries the disk of radius r + offset that the
+    // navigation function keeps free (docs/control.md, "Unicycle robots"); a start or a
+    // heading moves it, so it must be free at the start too.
+    if (!r.is_unicycle() || !(r.unicycle.offset > 0)) continue;
+    const Point p = r.control_start();
+    const double rc = r.control_radius();
+    const std::string point = "with these overrides, the off-axis point of robot '" + r.name +
+                              "' (" + format_number(p.x) + ", " + format_number(p.y) +
+                              ", disk radius " + format_number(rc) + ") ";
+    const double wall = w.shape == WorkspaceShape::Rectangle
+                            ? w.clearance(p)
+                            : w.radius - std::hypot(p.x - w.center.x, p.y - w.center.y);
+    if (!(wall > rc)) {
+      diags.error(diag::bad_override, {},
+                  point + "is " + format_compared(wall, rc) +
+                      " from the workspace boundary at the start, not more than " +
+                      format_number(rc));
+      ok = false;
+      continue;
+    }
+    for (const Obstacle& o : spec.obstacles) {
+      const double d = std::hypot(p.x - o.center.x, p.y - o.center.y);
+      if (!(d > rc + o.radius)) {
+        diags.error(diag::bad_override, {},
+                    point + "touches obstacle '" + o.name + "' at the start: centre distance " +
+                        format_compared(d, rc + o.radius) + " <= " + format_number(rc + o.radius));
+        ok = false;
+        break;
+      }
+    }
+    for (std::size_t j = 0; j < spec.robots.size(); ++j) {
+      const Robot& a = spec.robots[j];
+      if (j == i || (a.is_unicycle() && !(a.unicycle.offset > 0))) continue;
+      const Point q = a.control_start();
+      const double need = rc + a.control_radius();
+      const double d = std::hypot(p.x - q.x, p.y - q.y);
+      // Each pair once: a holonomic partner, or the later of two unicycles.
+      if (a.is_unicycle() && j > i) continue;
+      if (d < need) {
+        diags.error(diag::bad_override, {},
+                    point + "overlaps the disk of robot '" + a.name + "' at the start: distance " +
+                        format_compared(d, need) + " < " + format_number(need));
         ok = false;
         break;
       }

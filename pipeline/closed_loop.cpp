@@ -45,13 +45,24 @@ ControlModel build_control_model(const Task& task, const RunOptions& options) {
     team.goals.emplace_back(r.goal_x, r.goal_y);
     if (r.unicycle) unicycles.push_back({i, r.offset, r.radius, r.max_speed, r.max_turn_rate});
   }
+  std::vector<double> headings;
+  for (const control::UnicycleRobot& u : unicycles)
+    headings.push_back(task.robots[u.robot].heading);
+  if (options.headings) {
+    if (options.headings->size() != unicycles.size()) {
+      throw InvalidArgument("the run has " + std::to_string(options.headings->size()) +
+                            " start headings; the task has " + std::to_string(unicycles.size()) +
+                            " unicycles");
+    }
+    headings = *options.headings;
+  }
   const Eigen::VectorXd x_robots =
       Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(dim));
   Eigen::VectorXd x_law = x_robots;  // the off-axis points at the start
-  for (const control::UnicycleRobot& u : unicycles) {
+  for (std::size_t j = 0; j < unicycles.size(); ++j) {
+    const control::UnicycleRobot& u = unicycles[j];
     const auto a = static_cast<Eigen::Index>(2 * u.robot);
-    runtime::off_axis_point(x_robots(a), x_robots(a + 1), task.robots[u.robot].heading, u.offset,
-                            x_law.data() + a);
+    runtime::off_axis_point(x_robots(a), x_robots(a + 1), headings[j], u.offset, x_law.data() + a);
   }
   control::NavParams nav = task.navigation;
   // γ_ref = γ_d(x_0) of this run, so that γ̂(x_0) = 1 (docs/navigation.md).
@@ -90,8 +101,7 @@ ControlModel build_control_model(const Task& task, const RunOptions& options) {
       static_cast<Eigen::Index>(dim + model.bank.timers() + unicycles.size()));
   model.x0.head(static_cast<Eigen::Index>(dim)) = x_robots;
   for (std::size_t j = 0; j < unicycles.size(); ++j) {
-    model.x0(model.x0.size() - static_cast<Eigen::Index>(unicycles.size() - j)) =
-        task.robots[unicycles[j].robot].heading;
+    model.x0(model.x0.size() - static_cast<Eigen::Index>(unicycles.size() - j)) = headings[j];
   }
   model.sim.unicycles = std::move(unicycles);
   if (options.horizon) model.sim.horizon = *options.horizon;

@@ -25,6 +25,9 @@ struct RunOptions {
   std::optional<double> horizon;
   /// Another start (2m robot coordinates, stacked) instead of the task's.
   std::optional<std::vector<double>> start;
+  /// Other start headings (radians), one per unicycle robot in robot order, instead of
+  /// the task's.
+  std::optional<std::vector<double>> headings;
   /// Called at every sampling instant with its time (for progress output).
   std::function<void(double t, double horizon)> progress;
 };

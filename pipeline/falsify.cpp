@@ -62,13 +62,24 @@ namespace {
 
 // The search space, scaled to [0, 1]^d: per robot (u, v) mapped as the sweep's sampler
 // maps its draws (polar in the disk of admissible centres, or the box), then one
+// coordinate per unicycle's heading when the sweep samples headings, then one
 // coordinate per varied parameter.
 struct Space {
   const Sweep& sweep;
   std::size_t robots = 0;
   bool starts = false;
 
-  std::size_t dim() const { return (starts ? 2 * robots : 0) + sweep.options.vary.size(); }
+  std::size_t unicycles() const {
+    std::size_t n = 0;
+    for (const spec::Robot& r : sweep.spec->robots) n += r.is_unicycle() ? 1 : 0;
+    return n;
+  }
+  bool headings() const {
+    return sweep.options.headings.mode != HeadingSampling::Mode::Spec && unicycles() > 0;
+  }
+  std::size_t dim() const {
+    return (starts ? 2 * robots : 0) + (headings() ? unicycles() : 0) + sweep.options.vary.size();
+  }
 
   // The inputs of point x; the separation violation (0: a start of the sampled space).
   SampleInputs inputs(const std::vector<double>& x, std::uint64_t index, double& violation) const {
@@ -98,14 +109,44 @@ struct Space {
     } else {
       in.start = spec.start_state();
     }
+    const HeadingSampling& hs = sweep.options.headings;
+    const bool draw_headings = headings();
+    for (const spec::Robot& r : spec.robots) {
+      if (!r.is_unicycle()) continue;
+      if (!draw_headings) {
+        in.headings.push_back(r.unicycle.heading);
+        continue;
+      }
+      const double lo = hs.mode == HeadingSampling::Mode::Range ? hs.lo : -3.141592653589793;
+      const double hi = hs.mode == HeadingSampling::Mode::Range ? hs.hi : 3.141592653589793;
+      in.headings.push_back(lo + (hi - lo) * std::min(x[k++], 1 - 1e-16));
+    }
+    // The disks the navigation function keeps free: a unicycle's around its off-axis
+    // point, of radius r + ℓ (docs/control.md, "Unicycle robots").
+    std::vector<double> px(robots), py(robots), rc(robots);
+    for (std::size_t a = 0, u = 0; a < robots; ++a) {
+      const spec::Robot& r = spec.robots[a];
+      const double ell = r.is_unicycle() ? r.unicycle.offset : 0.0;
+      const double th = r.is_unicycle() ? in.headings[u++] : 0.0;
+      px[a] = in.start[2 * a] + ell * std::cos(th);
+      py[a] = in.start[2 * a + 1] + ell * std::sin(th);
+      rc[a] = r.radius + ell;
+    }
     violation = 0;
     for (std::size_t a = 0; a < robots; ++a) {
+      if (draw_headings || starts) {
+        const double wall = spec.workspace.clearance({px[a], py[a]});
+        if (spec.robots[a].is_unicycle() && wall <= rc[a]) violation += rc[a] - wall;
+      }
       for (std::size_t b = 0; b < a; ++b) {
         const double d = std::hypot(in.start[2 * a] - in.start[2 * b],
                                     in.start[2 * a + 1] - in.start[2 * b + 1]);
         const double need =
             std::max(s.min_separation, spec.robots[a].radius + spec.robots[b].radius) * (1 + 1e-12);
         if (starts && d <= need) violation += need - d;
+        const double dc = std::hypot(px[a] - px[b], py[a] - py[b]);
+        const double needc = (rc[a] + rc[b]) * (1 + 1e-12);
+        if ((starts || draw_headings) && dc <= needc) violation += needc - dc;
       }
     }
     for (const VariedParameter& p : sweep.options.vary) {
@@ -232,7 +273,8 @@ FalsifyResult falsify(const Sweep& sweep, const FalsifyOptions& options) {
   const std::size_t d = s.space.dim();
   if (d == 0) {
     throw InvalidArgument(
-        "--falsify needs a space to search: sampled starts (--starts free or box) or --vary");
+        "--falsify needs a space to search: sampled starts (--starts free or box), sampled "
+        "headings or --vary");
   }
   if (noisy(*sweep.spec)) {
     s.noise_seed =
@@ -306,6 +348,7 @@ std::string falsify_json(const Sweep& sweep, const FalsifyOptions& o, const Fals
     worst["value"] = value_json(fv);
     worst["outcome"] = to_string(w.outcome);
     worst["start"] = w.inputs.start;
+    if (!w.inputs.headings.empty()) worst["heading"] = w.inputs.headings;
     Json params = Json::object();
     for (const auto& [k, v] : w.inputs.parameters) params[k] = v;
     worst["parameters"] = params;

@@ -42,8 +42,9 @@ std::optional<double> parse_number(std::string_view s) {
 
 // The numeric parameter a --vary key names, by trying it as an override on a copy.
 bool is_numeric_override(const spec::Spec& spec, const std::string& name, std::string& error) {
-  if (name.rfind("start.", 0) == 0 || name == "seed") {
-    error = "'" + name + "' cannot be varied (starts and seeds are sampled by the sweep itself)";
+  if (name.rfind("start.", 0) == 0 || name.rfind("heading.", 0) == 0 || name == "seed") {
+    error = "'" + name +
+            "' cannot be varied (starts, headings and seeds are sampled by the sweep itself)";
     return false;
   }
   spec::Spec copy = spec;
@@ -63,33 +64,70 @@ bool is_numeric_override(const spec::Spec& spec, const std::string& name, std::s
 struct StartSampler {
   const spec::Spec& spec;
   const StartSampling& s;
+  const HeadingSampling& h;
   std::uint64_t seed;
 
-  double draw(std::uint64_t i, std::uint64_t robot, std::uint64_t attempt, int c) const {
+  double draw(std::uint64_t i, std::uint64_t robot, std::uint64_t attempt, int c,
+              RandomStream stream = RandomStream::SweepStart) const {
     const std::uint64_t b = (attempt << 24) | (robot << 1) | static_cast<std::uint64_t>(c);
-    return control::uniform01(control::random_bits(seed, RandomStream::SweepStart, i, b));
+    return control::uniform01(control::random_bits(seed, stream, i, b));
   }
 
-  // Robot by robot: draw until the disk is free of the wall and of the robots placed
-  // before it.  Returns false when a robot needed more than max_tries draws.
+  bool samples_headings() const {
+    if (h.mode == HeadingSampling::Mode::Spec) return false;
+    return std::any_of(spec.robots.begin(), spec.robots.end(),
+                       [](const spec::Robot& r) { return r.is_unicycle(); });
+  }
+
+  // Robot by robot: draw until the robot is free of the wall, the obstacles and the robots
+  // placed before it.  A unicycle is judged by the disk of radius r + ℓ around its
+  // off-axis point, which contains its body and is what the navigation function keeps
+  // free (docs/control.md, "Unicycle robots"); its heading is drawn with its position
+  // (another stream, so the positions of holonomic robots do not depend on it).  Returns
+  // false when a robot needed more than max_tries draws.
   bool place(std::uint64_t i, SampleInputs& in, std::size_t& failed_robot) const {
     const std::size_t m = spec.robots.size();
-    in.start.assign(2 * m, 0.0);
+    const bool positions = s.mode != StartSampling::Mode::Spec;
+    const bool headings = samples_headings();
+    in.start = spec.start_state();
+    in.headings.clear();
+    // Control points and radii: of the robots placed so far and of those not drawn.
+    std::vector<double> px(m), py(m), rc(m);
+    std::vector<bool> fixed(m);
+    for (std::size_t r = 0; r < m; ++r) {
+      const spec::Robot& robot = spec.robots[r];
+      fixed[r] = !positions && !(robot.is_unicycle() && headings);
+      const spec::Point p = robot.control_start();
+      px[r] = p.x;
+      py[r] = p.y;
+      rc[r] = robot.control_radius();
+    }
     const double cx = spec.workspace.center.x, cy = spec.workspace.center.y;
     const double R = spec.workspace.radius;
+    const double lo = h.mode == HeadingSampling::Mode::Range ? h.lo : -3.141592653589793;
+    const double hi = h.mode == HeadingSampling::Mode::Range ? h.hi : 3.141592653589793;
     for (std::size_t r = 0; r < m; ++r) {
-      const double rad = spec.robots[r].radius;
+      const spec::Robot& robot = spec.robots[r];
+      const double rad = robot.radius;
+      const bool uni = robot.is_unicycle();
+      const double ell = uni ? robot.unicycle.offset : 0.0;
+      if (fixed[r]) {
+        // Nothing of this robot is drawn: the spec's start, which the checker accepted.
+        if (uni) in.headings.push_back(robot.unicycle.heading);
+        continue;
+      }
       bool placed = false;
       for (std::uint32_t t = 0; t < s.max_tries && !placed; ++t) {
-        double x = 0, y = 0;
+        double x = robot.start.x, y = robot.start.y;
         if (s.mode == StartSampling::Mode::Box) {
           x = s.x0 + (s.x1 - s.x0) * draw(i, r, t, 0);
           y = s.y0 + (s.y1 - s.y0) * draw(i, r, t, 1);
+        } else if (!positions) {
         } else if (spec.workspace.shape == spec::WorkspaceShape::Rectangle) {
           // Uniform in the rectangle of centres that keep the robot inside.
-          const spec::Point lo = spec.workspace.lower, hi = spec.workspace.upper;
-          x = lo.x + rad + (hi.x - lo.x - 2 * rad) * draw(i, r, t, 0);
-          y = lo.y + rad + (hi.y - lo.y - 2 * rad) * draw(i, r, t, 1);
+          const spec::Point wl = spec.workspace.lower, wh = spec.workspace.upper;
+          x = wl.x + rad + (wh.x - wl.x - 2 * rad) * draw(i, r, t, 0);
+          y = wl.y + rad + (wh.y - wl.y - 2 * rad) * draw(i, r, t, 1);
         } else {
           // Uniform in the disk of centres that keep the robot inside: radius R − r_i.
           const double rho = (R - rad) * std::sqrt(draw(i, r, t, 0));
@@ -97,19 +135,30 @@ struct StartSampler {
           x = cx + rho * std::cos(th);
           y = cy + rho * std::sin(th);
         }
+        double theta = uni ? robot.unicycle.heading : 0.0;
+        if (uni && headings) theta = lo + (hi - lo) * draw(i, r, t, 0, RandomStream::SweepHeading);
+        const double qx = x + ell * std::cos(theta), qy = y + ell * std::sin(theta);
         // Rejection keeps the draw uniform in the free workspace: inside, off the
         // obstacles, off the robots placed before.
-        bool ok = spec.workspace.clearance({x, y}) > rad;
+        bool ok = spec.workspace.clearance({qx, qy}) > rc[r];
         for (const spec::Obstacle& o : spec.obstacles) {
-          if (!(std::hypot(x - o.center.x, y - o.center.y) > rad + o.radius)) ok = false;
+          if (!(std::hypot(qx - o.center.x, qy - o.center.y) > rc[r] + o.radius)) ok = false;
         }
-        for (std::size_t q = 0; q < r && ok; ++q) {
-          const double d = std::hypot(x - in.start[2 * q], y - in.start[2 * q + 1]);
-          if (!(d >= s.min_separation && d > rad + spec.robots[q].radius)) ok = false;
+        for (std::size_t q = 0; q < m && ok; ++q) {
+          if (q >= r && !(q > r && fixed[q])) continue;
+          const double d = std::hypot(qx - px[q], qy - py[q]);
+          if (!(d > rc[r] + rc[q])) ok = false;
+          if (positions && q < r &&
+              !(std::hypot(x - in.start[2 * q], y - in.start[2 * q + 1]) >= s.min_separation)) {
+            ok = false;
+          }
         }
         if (ok) {
           in.start[2 * r] = x;
           in.start[2 * r + 1] = y;
+          px[r] = qx;
+          py[r] = qy;
+          if (uni) in.headings.push_back(theta);
           placed = true;
         } else {
           ++in.start_rejections;
@@ -187,6 +236,11 @@ std::vector<std::string> SampleInputs::overrides(const spec::Spec& spec) const {
   for (std::size_t r = 0; r < spec.robots.size() && 2 * r + 1 < start.size(); ++r) {
     out.push_back("start." + spec.robots[r].name + "=" + format_number(start[2 * r]) + "," +
                   format_number(start[2 * r + 1]));
+  }
+  std::size_t k = 0;
+  for (const spec::Robot& r : spec.robots) {
+    if (!r.is_unicycle() || k >= headings.size()) continue;
+    out.push_back("heading." + r.name + "=" + format_number(headings[k++]));
   }
   for (const auto& [name, value] : parameters) out.push_back(name + "=" + format_number(value));
   if (noise_seed) out.push_back("seed=" + std::to_string(*noise_seed));
@@ -288,6 +342,25 @@ std::optional<Sweep> prepare_sweep(const spec::Spec& spec, const Task& base,
       }
     }
   }
+  const HeadingSampling& hs = options.headings;
+  if (hs.mode == HeadingSampling::Mode::Range) {
+    const bool any_unicycle = std::any_of(spec.robots.begin(), spec.robots.end(),
+                                          [](const spec::Robot& r) { return r.is_unicycle(); });
+    const std::string range = "[" + format_number(hs.lo) + ", " + format_number(hs.hi) + ")";
+    if (!any_unicycle) {
+      bad(diag::sweep_bad_option,
+          "--heading-range: no robot of the spec has a heading (only robots with 'dynamics "
+          "unicycle' have one)");
+    } else if (!std::isfinite(hs.lo) || !std::isfinite(hs.hi)) {
+      bad(diag::sweep_bad_option, "--heading-range " + range + " is not finite");
+    } else if (hs.lo > hs.hi) {
+      bad(diag::sweep_bad_option, "--heading-range " + range + " has min > max");
+    } else if (hs.hi - hs.lo > 6.283185307179586) {
+      bad(diag::sweep_bad_option,
+          "--heading-range " + range + " is wider than 2 pi (" + format_number(hs.hi - hs.lo) +
+              " rad): it would cover some headings twice; use at most one turn");
+    }
+  }
   if (!ok) return std::nullopt;
 
   Sweep sw;
@@ -295,20 +368,25 @@ std::optional<Sweep> prepare_sweep(const spec::Spec& spec, const Task& base,
   sw.base = &base;
   sw.options = options;
   sw.inputs.resize(options.samples);
-  const StartSampler sampler{spec, st, options.seed};
+  const StartSampler sampler{spec, st, hs, options.seed};
   const bool noise = spec_has_noise(spec);
   for (std::uint64_t i = 0; i < options.samples; ++i) {
     SampleInputs& in = sw.inputs[i];
     in.index = i;
-    if (st.mode == StartSampling::Mode::Spec) {
+    if (st.mode == StartSampling::Mode::Spec && !sampler.samples_headings()) {
       in.start = spec.start_state();
+      for (const spec::Robot& r : spec.robots) {
+        if (r.is_unicycle()) in.headings.push_back(r.unicycle.heading);
+      }
     } else {
       std::size_t failed = 0;
       if (!sampler.place(i, in, failed)) {
         diags.error(diag::sweep_start_rejected, {},
-                    "sample " + std::to_string(i) + ": no collision-free start for robot '" +
-                        spec.robots[failed].name + "' after " + std::to_string(st.max_tries) +
-                        " draws (" + std::to_string(in.start_rejections) +
+                    "sample " + std::to_string(i) + ": no collision-free start " +
+                        std::string(sampler.samples_headings() ? "and heading " : "") +
+                        "for robot '" + spec.robots[failed].name + "' after " +
+                        std::to_string(st.max_tries) + " draws (" +
+                        std::to_string(in.start_rejections) +
                         " draws rejected in this sample); lower --min-separation, enlarge "
                         "the start box or raise --start-tries");
         return std::nullopt;
@@ -352,6 +430,7 @@ SampleResult run_sample(const Task& task, const SampleInputs& in, bool lookahead
     RunOptions ro;
     ro.lookahead = lookahead;
     ro.start = in.start;
+    if (!in.headings.empty()) ro.headings = in.headings;
     const ClosedLoopRun run = simulate(task, ro);
     const control::Trace& tr = run.trace;
     r.time_to_converge = tr.converged_at;

@@ -54,10 +54,22 @@ struct StartSampling {
   std::uint32_t max_tries = 1000;
 };
 
+/// Where the start headings of the unicycle robots come from (docs/sweep.md, "Starts").
+struct HeadingSampling {
+  enum class Mode : std::uint8_t {
+    Spec,   ///< the spec's headings (after the base overrides)
+    Free,   ///< uniform on [−π, π)
+    Range,  ///< uniform on [lo, hi) (every unicycle), hi − lo ≤ 2π
+  };
+  Mode mode = Mode::Free;
+  double lo = 0, hi = 0;  ///< Range
+};
+
 struct SweepOptions {
   std::uint64_t samples = 0;
   std::uint64_t seed = 0;
   StartSampling starts;
+  HeadingSampling headings;
   std::vector<VariedParameter> vary;
   /// Overrides of the base spec applied to every sample before its own (they are
   /// already in the spec handed to prepare_sweep; kept to write sample specs).
@@ -68,11 +80,13 @@ struct SweepOptions {
 /// The inputs of one sample, as overrides of the base spec.
 struct SampleInputs {
   std::uint64_t index = 0;
-  std::vector<double> start;                               ///< stacked robot coordinates
+  std::vector<double> start;  ///< stacked robot coordinates
+  /// Start headings (radians), one per unicycle robot in robot order (empty without any).
+  std::vector<double> headings;
   std::vector<std::pair<std::string, double>> parameters;  ///< in --vary order
   std::optional<std::uint64_t> noise_seed;                 ///< when the spec has noise
   std::uint32_t start_rejections = 0;  ///< draws rejected before this start was found
-  /// `start.R=x,y`, `NAME=v`, `seed=n` (without the base overrides).
+  /// `start.R=x,y`, `heading.R=θ`, `NAME=v`, `seed=n` (without the base overrides).
   std::vector<std::string> overrides(const spec::Spec& spec) const;
 };
 
@@ -125,7 +139,8 @@ struct Sweep {
 
 /// Validates the options against the spec and draws every sample's inputs.  Bad options
 /// (no samples, min > max, σ < 0, an unknown or non-numeric parameter, a box outside the
-/// workspace, a start that cannot be placed after max_tries draws) are diagnostics;
+/// workspace, a heading range with min > max or wider than 2π or on a spec without
+/// unicycles, a start that cannot be placed after max_tries draws) are diagnostics;
 /// nullopt then.  `spec` (with the base overrides applied) and `base` (its task) must
 /// outlive the result.
 std::optional<Sweep> prepare_sweep(const spec::Spec& spec, const Task& base,

@@ -240,7 +240,16 @@ std::string sample_json_line(const spec::Spec& spec, const SampleResult& r) {
   for (std::size_t k = 0; k < r.inputs.start.size(); ++k) {
     s += (k ? "," : "") + num(r.inputs.start[k]);
   }
-  s += "],\"parameters\":{";
+  s += "]";
+  // Only where robots have headings, so that the lines of holonomic teams keep their form.
+  if (!r.inputs.headings.empty()) {
+    s += ",\"heading\":[";
+    for (std::size_t k = 0; k < r.inputs.headings.size(); ++k) {
+      s += (k ? "," : "") + num(r.inputs.headings[k]);
+    }
+    s += "]";
+  }
+  s += ",\"parameters\":{";
   for (std::size_t k = 0; k < r.inputs.parameters.size(); ++k) {
     s += (k ? "," : "") + quoted(r.inputs.parameters[k].first) + ":" +
          num(r.inputs.parameters[k].second);
@@ -266,6 +275,9 @@ std::optional<SampleResult> parse_sample_json_line(const std::string& line, std:
     SampleResult r;
     r.inputs.index = j.at("sample").get<std::uint64_t>();
     for (const auto& v : j.at("start")) r.inputs.start.push_back(v.get<double>());
+    if (j.contains("heading")) {
+      for (const auto& v : j.at("heading")) r.inputs.headings.push_back(v.get<double>());
+    }
     // Parameters in the line's order (nlohmann's object sorts keys): re-read in order.
     const nlohmann::ordered_json oj = nlohmann::ordered_json::parse(line);
     for (const auto& [k, v] : oj.at("parameters").items()) {
@@ -492,6 +504,19 @@ std::string sample_spec_file(const Sweep& sw, const SampleInputs& in, std::strin
         if (r.name == key.substr(6) && in_file(r.start_range)) {
           edits.push_back(
               {r.start_range.begin, r.start_range.end - r.start_range.begin, point_text(value)});
+        }
+      }
+      continue;
+    }
+    if (key.rfind("heading.", 0) == 0) {
+      for (const spec::Robot& r : sp.robots) {
+        if (r.name != key.substr(8)) continue;
+        if (in_file(r.unicycle.heading_range)) {
+          edits.push_back({r.unicycle.heading_range.begin,
+                           r.unicycle.heading_range.end - r.unicycle.heading_range.begin, value});
+        } else if (in_file(r.dynamics_range)) {
+          // `dynamics unicycle` without a heading (0): the attribute after the word.
+          edits.push_back({r.dynamics_range.end, 0, " heading " + value});
         }
       }
       continue;

@@ -1,7 +1,8 @@
 # The `ltlc` binary as a user runs it (exit codes, files, signals); the library
 # behind it is tested in tests/pipeline.
 file(GLOB LTLC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-ltlc_add_test(cli_tests SOURCES ${LTLC_CLI_TESTS} DEPS ltlc::frontend LABELS e2e)
+ltlc_add_test(cli_tests SOURCES ${LTLC_CLI_TESTS} DEPS ltlc::frontend nlohmann_json::nlohmann_json
+              LABELS e2e)
 add_dependencies(cli_tests ltlc)
 
 # valgrind memcheck on the end-to-end run of the paper's example (the whole

@@ -4,6 +4,8 @@
 // compiled and simulated on its own, gives exactly the sweep's result.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -14,6 +16,7 @@
 #include <thread>
 
 #include "control/random.h"
+#include "frontend/number_format.h"
 #include "frontend/spec_params.h"
 #include "frontend/spec_parse.h"
 #include "pipeline/closed_loop.h"
@@ -443,6 +446,182 @@ TEST(SweepFalsify, TheWorstCaseIsReproducedByItsSpecFile) {
   EXPECT_EQ(metric_value(FalsifyMetric::MinObstacleClearance, near), 0.125);
   EXPECT_TRUE(worse(FalsifyMetric::TimeToConverge, 5, 3));
   EXPECT_TRUE(worse(FalsifyMetric::MinClearance, 0.01, 0.02));
+}
+
+}  // namespace
+}  // namespace ltlc::pipeline
+
+namespace ltlc::pipeline {
+namespace {
+
+// ---- start headings of unicycle robots (docs/sweep.md, "Samples") ----
+
+constexpr double kPi = 3.141592653589793;
+
+Paper unicycles(const std::vector<std::string>& sets) {
+  Diagnostics d;
+  auto sp = load_spec(std::string(LTLC_SOURCE_DIR) + "/specs/loizou2004_unicycle.ltlc", d);
+  if (!sp || !spec::apply_overrides(*sp, sets, d)) throw std::runtime_error(render_text(d));
+  Compiled c = compile(*sp, {}, d);
+  if (!c.task) throw std::runtime_error(render_text(d));
+  return {std::move(*sp), std::move(*c.task)};
+}
+
+// The oracle of a sampled unicycle start, restated from docs/control.md: the disk of
+// radius r + ℓ around p = c + ℓ(cos θ, sin θ) inside the workspace and apart from every
+// other robot's such disk.
+void expect_free_points(const spec::Spec& s, const SampleInputs& in) {
+  ASSERT_EQ(in.headings.size(), s.robots.size());
+  for (std::size_t r = 0; r < s.robots.size(); ++r) {
+    const double ell = s.robots[r].unicycle.offset, rc = s.robots[r].radius + ell;
+    const double px = in.start[2 * r] + ell * std::cos(in.headings[r]);
+    const double py = in.start[2 * r + 1] + ell * std::sin(in.headings[r]);
+    EXPECT_LT(std::hypot(px, py) + rc, s.workspace.radius);
+    for (std::size_t q = 0; q < r; ++q) {
+      const double lq = s.robots[q].unicycle.offset;
+      const double qx = in.start[2 * q] + lq * std::cos(in.headings[q]);
+      const double qy = in.start[2 * q + 1] + lq * std::sin(in.headings[q]);
+      EXPECT_GT(std::hypot(px - qx, py - qy), rc + s.robots[q].radius + lq);
+    }
+  }
+}
+
+TEST(SweepHeadings, SampledUniformlyPerSeedAndIndexWithFreeOffAxisDisks) {
+  const std::vector<std::string> sets{"horizon=1"};
+  const Paper p = unicycles(sets);
+  SweepOptions a = options(200, sets), b = options(7, sets);
+  Diagnostics d;
+  auto sa = prepare_sweep(p.spec, p.task, a, d);
+  auto sb = prepare_sweep(p.spec, p.task, b, d);
+  ASSERT_TRUE(sa && sb) << render_text(d);
+  for (std::size_t i = 0; i < 7; ++i) {
+    EXPECT_EQ(sa->inputs[i].start, sb->inputs[i].start);
+    EXPECT_EQ(sa->inputs[i].headings, sb->inputs[i].headings);
+  }
+  // Uniform on [−π, π): in range, and the four quarters each get about a quarter of the
+  // 800 draws (binomial σ ≈ 12; ±60 is 5σ).
+  std::array<int, 4> quarter{};
+  for (const SampleInputs& in : sa->inputs) {
+    expect_free_points(p.spec, in);
+    for (double th : in.headings) {
+      EXPECT_GE(th, -kPi);
+      EXPECT_LT(th, kPi);
+      ++quarter[std::min(3, static_cast<int>((th + kPi) / (kPi / 2)))];
+    }
+  }
+  for (int c : quarter) EXPECT_NEAR(c, 200, 60);
+  // The overrides name every heading; the sample's spec has them.
+  const std::vector<std::string> ov = sa->inputs[3].overrides(p.spec);
+  EXPECT_NE(
+      std::find(ov.begin(), ov.end(), "heading.R2=" + format_number(sa->inputs[3].headings[1])),
+      ov.end());
+  std::string err;
+  auto s3 = sample_spec(*sa, sa->inputs[3], err);
+  ASSERT_TRUE(s3) << err;
+  for (std::size_t r = 0; r < 4; ++r)
+    EXPECT_EQ(s3->robots[r].unicycle.heading, sa->inputs[3].headings[r]);
+
+  // A range bounds them; `spec` keeps the spec's (0) while the positions still vary.
+  SweepOptions o = options(50, sets);
+  o.headings.mode = HeadingSampling::Mode::Range;
+  o.headings.lo = 0.25;
+  o.headings.hi = 0.5;
+  auto sr = prepare_sweep(p.spec, p.task, o, d);
+  ASSERT_TRUE(sr) << render_text(d);
+  for (const SampleInputs& in : sr->inputs) {
+    expect_free_points(p.spec, in);
+    for (double th : in.headings) {
+      EXPECT_GE(th, 0.25);
+      EXPECT_LT(th, 0.5);
+    }
+  }
+  o.headings.mode = HeadingSampling::Mode::Spec;
+  auto ss = prepare_sweep(p.spec, p.task, o, d);
+  ASSERT_TRUE(ss) << render_text(d);
+  EXPECT_EQ(ss->inputs[2].headings, std::vector<double>(4, 0.0));
+  EXPECT_NE(ss->inputs[2].start, p.spec.start_state());
+  // Spec starts, sampled headings: the positions stay, the headings vary.
+  o.headings.mode = HeadingSampling::Mode::Free;
+  o.starts.mode = StartSampling::Mode::Spec;
+  auto sh = prepare_sweep(p.spec, p.task, o, d);
+  ASSERT_TRUE(sh) << render_text(d);
+  EXPECT_EQ(sh->inputs[2].start, p.spec.start_state());
+  EXPECT_NE(sh->inputs[2].headings, std::vector<double>(4, 0.0));
+  for (const SampleInputs& in : sh->inputs) expect_free_points(p.spec, in);
+}
+
+TEST(SweepHeadings, BadRangesAreDiagnostics) {
+  const Paper p = unicycles({"horizon=1"});
+  auto message = [&](const spec::Spec& s, const Task& t, double lo, double hi) {
+    SweepOptions o = options(3, {});
+    o.headings.mode = HeadingSampling::Mode::Range;
+    o.headings.lo = lo;
+    o.headings.hi = hi;
+    Diagnostics d;
+    EXPECT_FALSE(prepare_sweep(s, t, o, d));
+    EXPECT_EQ(d.size(), 1u);
+    return d.size() ? d.begin()->code + ": " + d.begin()->message : std::string();
+  };
+  EXPECT_NE(
+      message(p.spec, p.task, 1, 0).find("sweep-bad-option: --heading-range [1, 0) has min > max"),
+      std::string::npos);
+  EXPECT_NE(message(p.spec, p.task, -4, 4).find("wider than 2 pi"), std::string::npos);
+  const Paper h = paper({"horizon=1"});
+  EXPECT_NE(message(h.spec, h.task, 0, 1).find("no robot of the spec has a heading"),
+            std::string::npos);
+}
+
+// The second opinion: each sample's written spec file, parsed, compiled and simulated on
+// its own, gives the sweep's result exactly, headings included; the sampled heading is the
+// trace's first heading.
+TEST(SweepHeadings, ResultsEqualSeparateRunsOfTheWrittenSampleSpecs) {
+  const std::vector<std::string> sets{"horizon=2"};
+  const Paper p = unicycles(sets);
+  SweepOptions o = options(3, sets);
+  std::string err;
+  o.vary.push_back(*parse_varied_parameter("k1=1.5..3", err));
+  Diagnostics d;
+  auto sw = prepare_sweep(p.spec, p.task, o, d);
+  ASSERT_TRUE(sw) << render_text(d);
+  SweepRunOptions ro;
+  ro.jobs = 2;
+  const std::vector<SampleResult> rs = run_sweep(*sw, ro);
+  ASSERT_EQ(rs.size(), 3u);
+  for (const SampleResult& r : rs) {
+    SCOPED_TRACE("sample " + std::to_string(r.inputs.index));
+    ASSERT_TRUE(has_metrics(r.outcome)) << r.reason;
+    std::string name;
+    const std::string text = sample_spec_file(*sw, r.inputs, name);
+    Diagnostics pd;
+    auto sp = spec::parse_spec(std::make_shared<SourceFile>(name, text), pd);
+    ASSERT_TRUE(sp) << render_text(pd) << text;
+    for (std::size_t q = 0; q < 4; ++q)
+      EXPECT_EQ(sp->robots[q].unicycle.heading, r.inputs.headings[q]) << text;
+    const SimulationResult sim = simulate_spec(*sp, {}, {}, pd);
+    ASSERT_TRUE(sim.run);
+    const control::Trace& tr = sim.run->trace;
+    EXPECT_EQ(tr.converged_at, r.time_to_converge);
+    EXPECT_EQ(tr.min_pair_clearance, r.min_clearance);
+    EXPECT_EQ(tr.min_wall_clearance, r.min_wall_clearance);
+    EXPECT_EQ(tr.rhs_evaluations, r.rhs_evaluations);
+    EXPECT_EQ(tr.controller_switches, r.controller_switches);
+    const Eigen::VectorXd& x0 = tr.samples.front().x;
+    for (std::size_t q = 0; q < 4; ++q)
+      EXPECT_EQ(x0[x0.size() - 4 + static_cast<Eigen::Index>(q)], r.inputs.headings[q]);
+    // runs.jsonl carries the headings and reads back to the same inputs.
+    std::string perr;
+    auto back = parse_sample_json_line(sample_json_line(p.spec, r), perr);
+    ASSERT_TRUE(back) << perr;
+    EXPECT_EQ(back->inputs.headings, r.inputs.headings);
+  }
+  // The headings matter: the same positions facing the spec's way give other numbers.
+  SweepOptions os = o;
+  os.headings.mode = HeadingSampling::Mode::Spec;
+  auto sws = prepare_sweep(p.spec, p.task, os, d);
+  ASSERT_TRUE(sws) << render_text(d);
+  const std::vector<SampleResult> rq = run_sweep(*sws, ro);
+  EXPECT_EQ(rq[0].inputs.start, rs[0].inputs.start);
+  EXPECT_NE(rq[0].rhs_evaluations, rs[0].rhs_evaluations);
 }
 
 }  // namespace
