@@ -83,7 +83,7 @@ TEST(UnicycleSpec, PaperExampleWithUnicyclesSimulatesConvergesAndPassesCheck) {
   const std::vector<std::string> robots = {"R1", "R2", "R3", "R4"};
   for (const std::string& r : robots) ASSERT_TRUE(csv.column.count("theta_" + r)) << r;
   const double radius = 0.05, offset = 0.02;
-  double min_pair = std::numeric_limits<double>::infinity(), lateral = 0, speed = 0;
+  double min_pair = std::numeric_limits<double>::infinity(), lateral = 0, speed = 0, turn = 0;
   for (std::size_t k = 0; k < csv.rows.size(); ++k) {
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const double xi = csv.num(k, "x_" + robots[i]), yi = csv.num(k, "y_" + robots[i]);
@@ -100,10 +100,20 @@ TEST(UnicycleSpec, PaperExampleWithUnicyclesSimulatesConvergesAndPassesCheck) {
           0.5 * (csv.num(k, "theta_" + robots[i]) + csv.num(k - 1, "theta_" + robots[i]));
       lateral = std::max(lateral, std::abs(vx * std::sin(th) - vy * std::cos(th)));
       speed = std::max(speed, std::hypot(vx, vy));
+      turn = std::max(
+          turn,
+          std::abs(csv.num(k, "theta_" + robots[i]) - csv.num(k - 1, "theta_" + robots[i])) / h);
     }
   }
   EXPECT_GT(min_pair, 0.0) << "bodies touch";
   EXPECT_GT(speed, 0.1);
+  // The spec's limits, max_speed 0.5 and max_turn_rate 6.28: a mean over one sampling
+  // interval cannot exceed the bound (up to the integrator's tolerance, rtol 1e-6, and the
+  // printed digits), and the run reaches them (unlimited it asks for 5.2 and 31).
+  EXPECT_LE(speed, 0.5 * (1 + 1e-5));
+  EXPECT_GT(speed, 0.5 * (1 - 1e-3));
+  EXPECT_LE(turn, 6.28 * (1 + 1e-5));
+  EXPECT_GT(turn, 6.28 * (1 - 1e-3));
   // Midpoint-heading finite differences of a 0.01 s sampling: the lateral part is a
   // discretisation error, far below the speed (a holonomic robot would slide freely).
   EXPECT_LT(lateral, 0.05 * speed) << "lateral " << lateral << ", speed " << speed;
