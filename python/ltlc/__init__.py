@@ -132,9 +132,14 @@ def _run_columns(self: Run) -> dict:
     """The run as trace.csv's columns, name → NumPy array (state as names)."""
     cols: dict = {"t": self.t}
     pos = self.positions
+    headings = self.headings
     for i, name in enumerate(self.robots):
         cols["x_" + name] = pos[:, i, 0]
         cols["y_" + name] = pos[:, i, 1]
+    # A unicycle's heading column follows the positions, as in trace.csv.
+    for i, name in enumerate(self.robots):
+        if not np.isnan(headings[:, i]).all():
+            cols["theta_" + name] = headings[:, i]
     timers = self.timers
     for k, name in enumerate(self.timer_names):
         cols["timer_" + name] = timers[:, k]

@@ -248,6 +248,8 @@ class Run:
     @property
     def positions(self) -> npt.NDArray[np.float64]: ...
     @property
+    def headings(self) -> npt.NDArray[np.float64]: ...
+    @property
     def timers(self) -> npt.NDArray[np.float64]: ...
     @property
     def timer_names(self) -> list[str]: ...
@@ -280,6 +282,7 @@ def simulate(spec: Union[Spec, Task], *, mode: str = "game", policy: str = "auto
              start: Optional[Positions] = None,
              overrides: Optional[Mapping[str, Union[float, int, str]]] = None,
              progress: Optional[Callable[[float, float], None]] = None,
+             headings: Optional[Mapping[str, float]] = None,
              **params: Union[float, int, str]) -> Run: ...
 
 class SweepResult:
@@ -299,7 +302,8 @@ class SweepResult:
 def sweep(spec: Spec, *, samples: int, seed: int = 0,
           vary: Optional[Union[Sequence[str], Mapping[str, Union[str, tuple[float, float]]]]] = None,
           starts: str = "free", start_box: Optional[Sequence[float]] = None,
-          min_separation: float = 0.0, start_tries: int = 1000, jobs: int = 0,
+          min_separation: float = 0.0, start_tries: int = 1000,
+          headings: str = "free", heading_range: Optional[Sequence[float]] = None, jobs: int = 0,
           mode: str = "game", policy: str = "auto", lookahead: bool = True,
           overrides: Optional[Mapping[str, Union[float, int, str]]] = None,
           **params: Union[float, int, str]) -> SweepResult: ...

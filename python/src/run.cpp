@@ -3,6 +3,9 @@
 // and no formula), interruptible with Ctrl-C through the run's progress callback; the
 // trace as NumPy arrays and the artifacts of `ltlc simulate` as text.
 
+#include <cmath>
+#include <limits>
+
 #include "pipeline/run_output.h"
 #include "pipeline/simulate.h"
 #include "python/src/interrupt.h"
@@ -55,9 +58,39 @@ std::vector<double> start_of(const py::object& start, std::size_t robots) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
+// {robot: θ} → one heading per unicycle in robot order, the others the task's.
+std::vector<double> headings_of(const py::dict& given, const pipeline::Task& task) {
+  std::vector<double> out;
+  std::size_t used = 0;
+  for (const pipeline::TaskRobot& r : task.robots) {
+    const py::str name(r.name);
+    if (!given.contains(name)) {
+      if (r.unicycle) out.push_back(r.heading);
+      continue;
+    }
+    if (!r.unicycle)
+      throw py::value_error("robot '" + r.name + "' has no heading: it is holonomic");
+    const double v = given[name].cast<double>();
+    if (!std::isfinite(v))
+      throw py::value_error("the heading of robot '" + r.name + "' must be finite");
+    out.push_back(v);
+    ++used;
+  }
+  if (used != given.size()) {
+    for (const auto& [k, v] : given) {
+      const std::string n = py::str(k);
+      bool found = false;
+      for (const pipeline::TaskRobot& r : task.robots) found = found || r.name == n;
+      if (!found) throw py::value_error("no robot '" + n + "' in the task (in headings)");
+    }
+  }
+  return out;
+}
+
 std::shared_ptr<PyRun> run_task(const std::shared_ptr<PyTask>& task, bool lookahead,
                                 std::optional<double> horizon, const py::object& start,
-                                const py::object& progress) {
+                                const py::object& progress,
+                                const std::optional<py::dict>& headings = std::nullopt) {
   auto out = std::make_shared<PyRun>();
   out->task = task;
   if (!task->task) {
@@ -70,6 +103,7 @@ std::shared_ptr<PyRun> run_task(const std::shared_ptr<PyTask>& task, bool lookah
   ropt.lookahead = lookahead;
   ropt.horizon = horizon;
   if (!start.is_none()) ropt.start = start_of(start, task->task->robots.size());
+  if (headings) ropt.headings = headings_of(*headings, *task->task);
   if (horizon && !(*horizon > 0)) throw py::value_error("horizon must be positive");
   // Ctrl-C and the progress callback, at most every 50 ms (SignalPoll).
   SignalPoll poll;
@@ -144,6 +178,28 @@ void bind_run(py::module_& m) {
             return a;
           },
           "Robot centres, shape (n, m, 2), robots in spec order.")
+      .def_property_readonly(
+          "headings",
+          [](const PyRun& r) {
+            // The headings follow the robot coordinates and the timers in the state, one
+            // per unicycle (control/simulate.h); a holonomic robot has none: NaN.
+            const control::Trace& tr = trace_of(r);
+            const std::size_t robots = r.task->task ? r.task->task->robots.size() : 0;
+            std::size_t unicycles = 0;
+            for (std::size_t i = 0; i < robots; ++i) unicycles += r.task->task->robots[i].unicycle;
+            py::array_t<double> a(
+                {static_cast<py::ssize_t>(tr.samples.size()), static_cast<py::ssize_t>(robots)});
+            double* p = a.mutable_data();
+            for (const control::TraceSample& s : tr.samples) {
+              auto h = static_cast<Eigen::Index>(s.x.size()) - static_cast<Eigen::Index>(unicycles);
+              for (std::size_t i = 0; i < robots; ++i)
+                *p++ = r.task->task->robots[i].unicycle ? s.x[h++]
+                                                        : std::numeric_limits<double>::quiet_NaN();
+            }
+            return a;
+          },
+          "Robot headings θ in radians, shape (n, m), robots in spec order; NaN for a "
+          "holonomic robot (it has none). With positions, the whole state of a unicycle.")
       .def_property_readonly(
           "timers",
           [](const PyRun& r) {
@@ -272,7 +328,7 @@ void bind_run(py::module_& m) {
       [](const py::object& what, const std::string& mode, const std::string& policy, bool lookahead,
          std::optional<double> horizon, const py::object& start,
          const std::optional<py::dict>& overrides, const py::object& progress,
-         const py::kwargs& kw) {
+         const std::optional<py::dict>& headings, const py::kwargs& kw) {
         std::shared_ptr<PyTask> task;
         std::vector<std::string> items;
         if (overrides) items = override_items(*overrides);
@@ -290,15 +346,18 @@ void bind_run(py::module_& m) {
         } else {
           throw py::type_error("simulate expects an ltlc.Spec or an ltlc.Task");
         }
-        return run_task(task, lookahead, horizon, start, progress);
+        return run_task(task, lookahead, horizon, start, progress, headings);
       },
       py::arg("spec"), py::kw_only(), py::arg("mode") = "game", py::arg("policy") = "auto",
       py::arg("lookahead") = true, py::arg("horizon") = py::none(), py::arg("start") = py::none(),
       py::arg("overrides") = py::none(), py::arg("progress") = py::none(),
+      py::arg("headings") = py::none(),
       "Simulates the closed loop of a spec (compiled first, as `ltlc simulate`) or of a "
       "compiled task. Keyword arguments not listed are parameter overrides as `--set` "
       "(k1=3); names with a dot go in `overrides` ({'gain.pf1': 4}). horizon and start "
-      "(shape (m, 2) or (2m,)) change this run only. progress(t, horizon) is called at most "
+      "(shape (m, 2) or (2m,)) change this run only, and so does headings ({'R1': 0.5}: "
+      "start headings of unicycle robots, radians; the others keep the spec's). progress(t, "
+      "horizon) is called at most "
       "every 50 ms. Releases the GIL; Ctrl-C raises KeyboardInterrupt. A task that must be "
       "refined gives a Run with status 'must-refine'.");
 }

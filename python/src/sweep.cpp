@@ -71,6 +71,19 @@ py::dict runs_of(const PySweep& s) {
     for (std::size_t k = 0; k < 2 * m; ++k)
       *p++ = k < r.inputs.start.size() ? r.inputs.start[k] : 0;
   d["start"] = start;
+  // One column per robot, NaN for a holonomic robot (it has no heading).
+  py::array_t<double> heading(
+      {static_cast<py::ssize_t>(s.results.size()), static_cast<py::ssize_t>(m)});
+  p = heading.mutable_data();
+  for (const R& r : s.results) {
+    std::size_t u = 0;
+    for (const spec::Robot& rb : s.sweep->spec->robots) {
+      *p++ = rb.is_unicycle() && u < r.inputs.headings.size()
+                 ? r.inputs.headings[u++]
+                 : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  d["heading"] = heading;
   for (std::size_t q = 0; q < s.sweep->options.vary.size(); ++q) {
     d[py::str(s.sweep->options.vary[q].name)] = column<double>(s, [q](const R& r) {
       return q < r.inputs.parameters.size() ? r.inputs.parameters[q].second
@@ -118,7 +131,8 @@ void bind_sweep(py::module_& m) {
           "Wilson 95 % interval, quantiles, worst samples, failures.")
       .def_property_readonly(
           "runs", [](const PySweep& s) { return runs_of(s); },
-          "The runs as NumPy columns: sample, outcome (str), start (N, m, 2), one column per "
+          "The runs as NumPy columns: sample, outcome (str), start (N, m, 2), heading (N, m; "
+          "radians, NaN for a holonomic robot), one column per "
           "varied parameter, start_rejections, time_to_converge (NaN: did not converge), "
           "end_time, min_clearance (NaN: none), min_wall_clearance, min_obstacle_clearance "
           "(NaN: no obstacles), controller_switches, "
@@ -166,7 +180,8 @@ void bind_sweep(py::module_& m) {
       "sweep",
       [](const std::shared_ptr<PySpec>& spec, std::uint64_t samples, std::uint64_t seed,
          const py::object& vary, const std::string& starts, const py::object& start_box,
-         double min_separation, std::uint32_t start_tries, unsigned jobs, const std::string& mode,
+         double min_separation, std::uint32_t start_tries, const std::string& headings,
+         const py::object& heading_range, unsigned jobs, const std::string& mode,
          const std::string& policy, bool lookahead, const std::optional<py::dict>& overrides,
          const py::kwargs& kw) {
         std::vector<std::string> items;
@@ -190,6 +205,25 @@ void bind_sweep(py::module_& m) {
           so.starts.y1 = b[3];
         } else if (so.starts.mode == pipeline::StartSampling::Mode::Box) {
           throw py::value_error("starts='box' needs start_box=(x0, x1, y0, y1)");
+        }
+        if (headings == "free") {
+          so.headings.mode = pipeline::HeadingSampling::Mode::Free;
+        } else if (headings == "spec") {
+          so.headings.mode = pipeline::HeadingSampling::Mode::Spec;
+        } else if (headings == "range") {
+          so.headings.mode = pipeline::HeadingSampling::Mode::Range;
+        } else {
+          throw py::value_error("headings must be 'free', 'range' or 'spec', not '" + headings +
+                                "'");
+        }
+        if (!heading_range.is_none()) {
+          const auto b = heading_range.cast<std::vector<double>>();
+          if (b.size() != 2) throw py::value_error("heading_range must be (lo, hi)");
+          so.headings.mode = pipeline::HeadingSampling::Mode::Range;
+          so.headings.lo = b[0];
+          so.headings.hi = b[1];
+        } else if (so.headings.mode == pipeline::HeadingSampling::Mode::Range) {
+          throw py::value_error("headings='range' needs heading_range=(lo, hi)");
         }
         so.starts.min_separation = min_separation;
         so.starts.max_tries = start_tries;
@@ -228,11 +262,12 @@ void bind_sweep(py::module_& m) {
       },
       py::arg("spec"), py::kw_only(), py::arg("samples"), py::arg("seed") = 0,
       py::arg("vary") = py::none(), py::arg("starts") = "free", py::arg("start_box") = py::none(),
-      py::arg("min_separation") = 0.0, py::arg("start_tries") = 1000, py::arg("jobs") = 0,
-      py::arg("mode") = "game", py::arg("policy") = "auto", py::arg("lookahead") = true,
-      py::arg("overrides") = py::none(),
+      py::arg("min_separation") = 0.0, py::arg("start_tries") = 1000, py::arg("headings") = "free",
+      py::arg("heading_range") = py::none(), py::arg("jobs") = 0, py::arg("mode") = "game",
+      py::arg("policy") = "auto", py::arg("lookahead") = true, py::arg("overrides") = py::none(),
       "A Monte Carlo campaign as `ltlc sweep` (docs/sweep.md): compiles the spec once and "
-      "simulates `samples` sampled starts/parameters/noise seeds on `jobs` threads (0: all "
+      "simulates `samples` sampled starts/headings/parameters/noise seeds on `jobs` threads (0: "
+      "all "
       "cores); sample i depends only on (seed, i). vary: ['k1=1.5..3', 'eps3=N(0.5,0.1)'] or "
       "{'k1': (1.5, 3), 'eps3': 'N(0.5,0.1)'}. Keyword arguments not listed are parameter "
       "overrides as `--set` (horizon=10, observation_noise=0.01); names with a dot go in "
