@@ -7,6 +7,7 @@
 
 #include "automata/bdd_partition.h"
 #include "automata/emptiness.h"
+#include "automata/paths.h"
 #include "automata/scc.h"
 #include "automata/simplify.h"
 #include "frontend/cancel.h"
@@ -37,37 +38,6 @@ std::vector<std::pair<StateId, bdd>> merged_out(const Automaton& aut, StateId s)
       it->second |= ed.cond;
   }
   return out;
-}
-
-// Shortest path from `from` along edges satisfying `allowed`, ending with an
-// edge into `to` (a non-empty path; a cycle when from == to).
-template <typename Allowed>
-std::vector<EdgeId> shortest_path(const Automaton& aut, StateId from, StateId to, Allowed allowed) {
-  constexpr EdgeId kNone = ~EdgeId{0};
-  std::vector<EdgeId> via(aut.num_states(), kNone);
-  std::vector<bool> seen(aut.num_states(), false);
-  std::deque<StateId> queue{from};
-  seen[from] = true;
-  while (!queue.empty()) {
-    StateId s = queue.front();
-    queue.pop_front();
-    for (EdgeId e : aut.out(s)) {
-      const Edge& ed = aut.edge(e);
-      if (ed.cond == bddfalse || !allowed(ed)) continue;
-      if (ed.dst == to) {
-        std::vector<EdgeId> path{e};
-        for (StateId t = s; t != from; t = aut.edge(via[t]).src) path.push_back(via[t]);
-        std::reverse(path.begin(), path.end());
-        return path;
-      }
-      if (!seen[ed.dst]) {
-        seen[ed.dst] = true;
-        via[ed.dst] = e;
-        queue.push_back(ed.dst);
-      }
-    }
-  }
-  return {};
 }
 
 }  // namespace
@@ -323,9 +293,15 @@ std::optional<Automaton> minimize_wdba(const Automaton& aut, std::size_t max_sta
     StateId q = scc.states(c).front();
     std::vector<EdgeId> prefix;
     if (q != p.initial())
-      prefix = shortest_path(p, p.initial(), q, [](const Edge&) { return true; });
+      prefix = bfs_path(
+                   p, p.initial(), [](const Edge&) { return true; },
+                   [&](const Edge& e) { return e.dst == q; })
+                   .value_or(std::vector<EdgeId>{});
     std::vector<EdgeId> cycle =
-        shortest_path(p, q, q, [&](const Edge& e) { return comp[e.src] == c && comp[e.dst] == c; });
+        bfs_path(
+            p, q, [&](const Edge& e) { return comp[e.src] == c && comp[e.dst] == c; },
+            [&](const Edge& e) { return e.dst == q; })
+            .value_or(std::vector<EdgeId>{});
     if (cycle.empty() || (q != p.initial() && prefix.empty()))
       throw InvalidArgument("minimize_wdba: internal error (lasso)");
     Automaton word = same_frame(aut);

@@ -4,6 +4,7 @@
 #include <deque>
 #include <map>
 
+#include "automata/paths.h"
 #include "automata/scc.h"
 #include "frontend/diagnostic.h"
 
@@ -74,47 +75,6 @@ Automaton product(const Automaton& a, const Automaton& b) {
 
 // ---------------------------------------------------------------------------
 // Emptiness
-
-namespace {
-
-// Shortest path (BFS, edges in out() order) from `from` to a state satisfying
-// `target_edge(e)` on its last edge, restricted to edges with allowed(e).
-// Returns the edges of the path (the last edge satisfies target_edge), or
-// nullopt.
-template <typename Allowed, typename Target>
-std::optional<std::vector<EdgeId>> bfs_path(const Automaton& aut, StateId from, Allowed allowed,
-                                            Target target_edge) {
-  constexpr EdgeId kNone = ~EdgeId{0};
-  std::vector<EdgeId> via(aut.num_states(), kNone);
-  std::vector<bool> seen(aut.num_states(), false);
-  std::deque<StateId> queue{from};
-  seen[from] = true;
-  while (!queue.empty()) {
-    StateId s = queue.front();
-    queue.pop_front();
-    for (EdgeId e : aut.out(s)) {
-      const Edge& ed = aut.edge(e);
-      if (ed.cond == bddfalse || !allowed(ed)) continue;
-      if (target_edge(ed)) {
-        std::vector<EdgeId> path{e};
-        for (StateId t = s; t != from;) {
-          path.push_back(via[t]);
-          t = aut.edge(via[t]).src;
-        }
-        std::reverse(path.begin(), path.end());
-        return path;
-      }
-      if (!seen[ed.dst]) {
-        seen[ed.dst] = true;
-        via[ed.dst] = e;
-        queue.push_back(ed.dst);
-      }
-    }
-  }
-  return std::nullopt;
-}
-
-}  // namespace
 
 std::optional<AcceptingRun> find_accepting_run(const Automaton& aut) {
   std::vector<StateId> order = reachable_states(aut);
