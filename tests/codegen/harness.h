@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -496,12 +498,246 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     ASSERT_LT(max_diff, tolerance) << "sample " << k;
     // A unicycle whose point is pushed backwards turns around: the heading's equilibrium is
     // unstable at rate ~‖u_i‖/ℓ, so two correct implementations drift apart exponentially.
-    // Compare one sampling interval at a time from the library's state instead.
+    // Measured on specs/loizou2004_unicycle.ltlc without this restart (the two sides differ
+    // only in round-off): 3e-9 at 0.75 s, 1e-5 at 1.75 s, 0.015 at 2.75 s, 0.44 at 14.75 s,
+    // and the observations differ at 15.15 s.  Compare one sampling interval at a time from
+    // the library's state here; check_generated_closed_loop runs the whole loop alone.
     if (nu > 0)
       for (std::size_t i = 0; i < xg.size(); ++i) xg[i] = xl[static_cast<Eigen::Index>(i)];
   }
   ::testing::Test::RecordProperty("max_state_difference_e15", static_cast<int>(max_diff * 1e15));
   ::testing::Test::RecordProperty("switches", static_cast<int>(switches));
+}
+
+/// One closed-loop run of the generated controller alone: at each sample t_k = k·T_s its
+/// observers read its own state, its Controller steps, its fader is set, and its law and
+/// (v, ω) are integrated with fixed-step RK4 (`substeps` steps per interval) to t_{k+1}.
+/// The states, observations and controller vectors at the samples.
+struct GeneratedRun {
+  std::vector<std::vector<double>> x;
+  std::vector<std::uint32_t> observations, controllers;
+};
+
+template <class A>
+GeneratedRun run_generated(const Loaded& l, std::size_t samples, unsigned substeps) {
+  const spec::Spec& s = l.spec;
+  pipeline::ControlModel model = pipeline::build_control_model(l.run_task);
+  const std::size_t n = s.dimension(), nt = model.bank.timers();
+  const std::size_t nu = model.sim.unicycles.size();
+  const double Ts = s.sim.sampling_period, dt = Ts / substeps;
+  std::vector<double> xg(model.x0.data(), model.x0.data() + model.x0.size());
+  typename A::Controller gen{};
+  typename A::Fader fg{};
+  auto points = [&](const std::vector<double>& x) {
+    std::vector<double> robots(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+    if constexpr (A::kUnicycles > 0) {
+      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
+      robots = A::points(robots, th);
+    }
+    return robots;
+  };
+  auto rhs = [&](const std::vector<double>& x, double t, std::uint32_t bits) {
+    const std::vector<double> robots = points(x);
+    const typename A::Nav e = A::navigation(robots, model.nf.params().gamma_ref);
+    const std::vector<double> u2s = A::fader_apply(fg, t, A::secondary(bits, robots));
+    std::vector<double> d = A::global_control(robots, e.phi, e.grad, u2s);
+    const std::vector<double> rates = A::timer_rates(bits);
+    for (std::size_t k = 0; k < nt; ++k) d.push_back(rates[k]);
+    if constexpr (A::kUnicycles > 0) {
+      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
+      const typename A::Commands c = A::commands(d, th);
+      for (std::size_t i = 0; i < n; ++i) d[i] *= c.scale;
+      for (std::size_t j = 0; j < nu; ++j) {
+        const std::size_t a = 2 * model.sim.unicycles[j].robot;
+        d[a] = c.v[j] * std::cos(th[j]);
+        d[a + 1] = c.v[j] * std::sin(th[j]);
+        d.push_back(c.omega[j]);
+      }
+    }
+    return d;
+  };
+  auto axpy = [](const std::vector<double>& a, double h, const std::vector<double>& b) {
+    std::vector<double> c(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) c[i] = a[i] + h * b[i];
+    return c;
+  };
+  GeneratedRun out;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * Ts;
+    std::vector<double> robots(xg.begin(), xg.begin() + static_cast<std::ptrdiff_t>(n));
+    std::vector<double> timers(xg.begin() + static_cast<std::ptrdiff_t>(n),
+                               xg.begin() + static_cast<std::ptrdiff_t>(n + nt));
+    const std::uint32_t o = A::observe(robots, timers);
+    const auto old_bits = A::controller_bits(gen);
+    const std::vector<double> before = A::fader_apply(fg, t, A::secondary(old_bits, points(xg)));
+    const typename A::Step r = A::controller_step(gen, o);
+    A::fader_set(fg, r.controllers, t, before);
+    out.x.push_back(xg);
+    out.observations.push_back(o);
+    out.controllers.push_back(r.controllers);
+    for (unsigned sub = 0; sub < substeps; ++sub) {
+      const double t0 = t + sub * dt;
+      const std::vector<double> g1 = rhs(xg, t0, r.controllers);
+      const std::vector<double> g2 = rhs(axpy(xg, 0.5 * dt, g1), t0 + 0.5 * dt, r.controllers);
+      const std::vector<double> g3 = rhs(axpy(xg, 0.5 * dt, g2), t0 + 0.5 * dt, r.controllers);
+      const std::vector<double> g4 = rhs(axpy(xg, dt, g3), t0 + dt, r.controllers);
+      for (std::size_t i = 0; i < xg.size(); ++i)
+        xg[i] += dt / 6 * (g1[i] + 2 * g2[i] + 2 * g3[i] + g4[i]);
+    }
+  }
+  return out;
+}
+
+/// The generated controller in closed loop on its own over the whole run of `ltlc
+/// simulate` (to the interpreter's convergence), never re-synchronised, against the
+/// interpreter's run (pipeline::simulate, Dormand–Prince with the spec's rtol/atol).
+///
+/// The states must agree at every sample within a tolerance derived from the two
+/// integrators' step sizes.  Each side's global error is estimated by running it again
+/// with finer steps: RK4 at dt = T_s/substeps and at dt/2 (Richardson: the error of the
+/// dt run is 16/15 of their difference, RK4 being of order 4), the interpreter at its
+/// tolerances and at 1/100 of them (its error ≈ the difference).  The tolerance at sample
+/// k is 4 × (the larger of the two estimates up to k) + 1e-12: a factor for the estimates'
+/// own error, and a floor for round-off.  The estimate is only meaningful when both RK4
+/// runs take the same discrete path, which is asserted: with coarser steps the loop's
+/// sensitivity (the heading's unstable equilibrium, check_rk4_trajectories) moves an
+/// observation across a sample and the runs part.  Measured on
+/// specs/loizou2004_unicycle.ltlc: with T_s/2 the RK4 error estimate is already 1.8e-3
+/// after 0.5 s, with T_s/10 p_d14 fires 1.68 s late and with T_s/20 the dt and dt/2
+/// runs differ by 0.47; with T_s/40 the estimates over the whole 24.6 s are 1.9e-4
+/// (RK4) and 1.4e-4 (interpreter) and the largest difference is a quarter of the
+/// tolerance.  Besides: the same automaton states in the same order, each transition
+/// within `slack` seconds of the interpreter's, the same controller vectors at every
+/// sample farther than `slack` from a transition, and, over the generated run to the
+/// spec's horizon, the bodies never touching and inside the workspace and every
+/// off-axis point within goal_tolerance of its goal at the horizon.
+template <class A>
+void check_generated_closed_loop(const Loaded& l, unsigned substeps, double slack) {
+  const spec::Spec& s = l.spec;
+  pipeline::RunOptions opt;
+  opt.lookahead = A::kLookahead;
+  const pipeline::ClosedLoopRun ref = pipeline::simulate(l.run_task, opt);
+  ASSERT_TRUE(ref.trace.ok()) << ref.trace.message;
+  ASSERT_GE(ref.trace.converged_at, 0) << "the interpreter's run must converge";
+  pipeline::Task fine_task = l.run_task;
+  fine_task.simulation.rel_tol /= 100;
+  fine_task.simulation.abs_tol /= 100;
+  const pipeline::ClosedLoopRun fine = pipeline::simulate(fine_task, opt);
+  ASSERT_TRUE(fine.trace.ok()) << fine.trace.message;
+  const std::size_t samples = ref.trace.samples.size();
+  ASSERT_GT(samples, 10u);
+  const double Ts = s.sim.sampling_period;
+  // The generated loop runs to the spec's horizon: it must converge by then on its own.
+  const auto horizon_samples = static_cast<std::size_t>(std::llround(s.sim.horizon / Ts)) + 1;
+  ASSERT_GE(horizon_samples, samples);
+  const GeneratedRun g = run_generated<A>(l, horizon_samples, substeps);
+  // The finer interpreter run may converge a sample earlier or later.
+  const std::size_t agree_samples = std::min(samples, fine.trace.samples.size());
+  const GeneratedRun g2 = run_generated<A>(l, agree_samples, 2 * substeps);
+  const std::size_t dim = g.x.front().size();
+  ASSERT_EQ(static_cast<std::size_t>(ref.trace.samples.front().x.size()), dim);
+  // 1. State by state, over the whole run.
+  double est_gen = 0, est_int = 0, max_ratio = 0;
+  for (std::size_t k = 0; k < agree_samples; ++k) {
+    const control::TraceSample& ts = ref.trace.samples[k];
+    ASSERT_EQ(g.controllers[k], g2.controllers[k])
+        << "sample " << k << ": RK4 at dt and dt/2 part (dt too coarse for the estimate)";
+    double e = 0, diff = 0;
+    for (std::size_t i = 0; i < dim; ++i) {
+      e = std::max(e, std::abs(g.x[k][i] - g2.x[k][i]));
+      diff = std::max(diff, std::abs(g.x[k][i] - ts.x[static_cast<Eigen::Index>(i)]));
+    }
+    est_gen = std::max(est_gen, 16.0 / 15.0 * e);
+    est_int = std::max(est_int, (ts.x - fine.trace.samples[k].x).lpNorm<Eigen::Infinity>());
+    const double tolerance = 4 * std::max(est_gen, est_int) + 1e-12;
+    max_ratio = std::max(max_ratio, diff / tolerance);
+    ASSERT_LE(diff, tolerance) << "sample " << k << ": RK4 error estimate " << est_gen
+                               << ", interpreter error estimate " << est_int;
+  }
+  // 2. The whole run: the automaton's path and the discrete vectors.
+  auto transitions = [](const std::vector<std::uint32_t>& states) {
+    std::vector<std::pair<std::size_t, std::uint32_t>> out;
+    for (std::size_t k = 1; k < states.size(); ++k)
+      if (states[k] != states[k - 1]) out.emplace_back(k, states[k]);
+    return out;
+  };
+  std::vector<std::uint32_t> ref_states, gen_states;
+  for (const control::TraceSample& ts : ref.trace.samples)
+    ref_states.push_back(static_cast<std::uint32_t>(ts.state));
+  typename A::Controller replay{};
+  for (std::size_t k = 0; k < samples; ++k) {
+    (void)A::controller_step(replay, g.observations[k]);
+    gen_states.push_back(A::controller_state(replay));
+  }
+  // The trace records the state in which sample k's letter is read: shift by one.
+  std::vector<std::uint32_t> gen_read(samples);
+  for (std::size_t k = 1; k < samples; ++k) gen_read[k] = gen_states[k - 1];
+  gen_read[0] = ref_states[0];
+  const auto rt = transitions(ref_states), gt = transitions(gen_read);
+  ASSERT_EQ(rt.size(), gt.size());
+  double worst_shift = 0;
+  for (std::size_t q = 0; q < rt.size(); ++q) {
+    EXPECT_EQ(rt[q].second, gt[q].second) << "transition " << q;
+    const double shift =
+        std::abs(static_cast<double>(rt[q].first) - static_cast<double>(gt[q].first)) * Ts;
+    worst_shift = std::max(worst_shift, shift);
+    EXPECT_LE(shift, slack) << "transition " << q;
+  }
+  std::vector<double> event_times;
+  for (const auto& [k, st] : rt) event_times.push_back(static_cast<double>(k) * Ts);
+  for (const auto& [k, st] : gt) event_times.push_back(static_cast<double>(k) * Ts);
+  for (std::size_t k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * Ts;
+    bool near_event = false;
+    for (double e : event_times) near_event = near_event || std::abs(t - e) <= slack + Ts;
+    // An observation may flip back later without a transition (p_d14 does), and its
+    // flips shift like the transitions: the controller vectors are what must agree.
+    if (near_event) continue;
+    EXPECT_EQ(g.controllers[k], ref.trace.samples[k].controllers) << "sample " << k;
+  }
+  // 3. What the task promises, on the generated run alone (bodies at the centres).
+  const std::size_t m = s.robots.size();
+  double min_clear = std::numeric_limits<double>::infinity(), min_wall = min_clear;
+  for (const std::vector<double>& x : g.x) {
+    for (std::size_t i = 0; i < m; ++i) {
+      const spec::Point c{x[2 * i], x[2 * i + 1]};
+      min_wall = std::min(min_wall, s.workspace.clearance(c) - s.robots[i].radius);
+      for (std::size_t j = 0; j < i; ++j) {
+        min_clear = std::min(min_clear, std::hypot(c.x - x[2 * j], c.y - x[2 * j + 1]) -
+                                            s.robots[i].radius - s.robots[j].radius);
+      }
+    }
+  }
+  EXPECT_GT(min_clear, 0);
+  EXPECT_GT(min_wall, 0);
+  std::vector<double> last = g.x.back();
+  if constexpr (A::kUnicycles > 0) {
+    const std::size_t nt = last.size() - 2 * m - A::kUnicycles;
+    std::vector<double> c(last.begin(), last.begin() + static_cast<std::ptrdiff_t>(2 * m));
+    std::vector<double> th(last.begin() + static_cast<std::ptrdiff_t>(2 * m + nt), last.end());
+    last = A::points(c, th);
+  }
+  double final_error = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double e =
+        std::hypot(last[2 * i] - s.robots[i].goal.x, last[2 * i + 1] - s.robots[i].goal.y);
+    final_error = std::max(final_error, e);
+    EXPECT_LE(e, s.sim.goal_tolerance) << s.robots[i].name;
+  }
+  ::testing::Test::RecordProperty("samples", static_cast<int>(samples));
+  ::testing::Test::RecordProperty("rk4_error_estimate_e12", static_cast<int>(est_gen * 1e12));
+  ::testing::Test::RecordProperty("interpreter_error_estimate_e12",
+                                  static_cast<int>(est_int * 1e12));
+  ::testing::Test::RecordProperty("agree_max_difference_over_tolerance_e3",
+                                  static_cast<int>(max_ratio * 1e3));
+  ::testing::Test::RecordProperty("worst_transition_shift_ms",
+                                  static_cast<int>(std::llround(worst_shift * 1e3)));
+  ::testing::Test::RecordProperty("min_clearance_e6", static_cast<int>(min_clear * 1e6));
+  std::fprintf(stderr,
+               "generated closed loop: %zu samples, RK4 error estimate %.3g, interpreter %.3g, "
+               "max diff/tolerance %.3g, worst transition shift %g s, min clearance %.6g, min "
+               "wall clearance %.6g, final goal error %.3g\n",
+               samples, est_gen, est_int, max_ratio, worst_shift, min_clear, min_wall, final_error);
 }
 
 }  // namespace ltlc::codegen_test
