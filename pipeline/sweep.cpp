@@ -123,6 +123,7 @@ struct StartSampler {
           x = s.x0 + (s.x1 - s.x0) * draw(i, r, t, 0);
           y = s.y0 + (s.y1 - s.y0) * draw(i, r, t, 1);
         } else if (!positions) {
+          // --starts spec: the spec's position; only the heading is drawn.
         } else if (spec.workspace.shape == spec::WorkspaceShape::Rectangle) {
           // Uniform in the rectangle of centres that keep the robot inside.
           const spec::Point wl = spec.workspace.lower, wh = spec.workspace.upper;

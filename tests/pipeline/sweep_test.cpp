@@ -624,5 +624,39 @@ TEST(SweepHeadings, ResultsEqualSeparateRunsOfTheWrittenSampleSpecs) {
   EXPECT_NE(rq[0].rhs_evaluations, rs[0].rhs_evaluations);
 }
 
+// Falsification searches the headings too: with the spec's positions the only space is
+// the four headings; every evaluated point keeps the off-axis disks free, and the worst
+// case's spec file, simulated alone, has its clearance.
+TEST(SweepHeadings, FalsifySearchesTheHeadings) {
+  const std::vector<std::string> sets{"horizon=2"};
+  const Paper p = unicycles(sets);
+  SweepOptions o = options(4, sets);
+  o.starts.mode = StartSampling::Mode::Spec;
+  Diagnostics d;
+  auto sw = prepare_sweep(p.spec, p.task, o, d);
+  ASSERT_TRUE(sw) << render_text(d);
+  FalsifyOptions fo;
+  fo.metric = FalsifyMetric::MinClearance;
+  fo.budget = 8;
+  fo.seed = 1;
+  const FalsifyResult f = falsify(*sw, fo);
+  ASSERT_FALSE(f.evaluations.empty());
+  for (const SampleResult& r : f.evaluations) {
+    EXPECT_EQ(r.inputs.start, p.spec.start_state());
+    expect_free_points(p.spec, r.inputs);
+  }
+  EXPECT_NE(f.evaluations[f.worst].inputs.headings, std::vector<double>(4, 0.0));
+  std::string name;
+  const std::string text = falsify_spec_file(*sw, fo, f, name);
+  Diagnostics d2;
+  auto back = load_spec_text("worst.ltlc", text, d2);
+  ASSERT_TRUE(back) << render_text(d2) << text;
+  for (std::size_t q = 0; q < 4; ++q)
+    EXPECT_EQ(back->robots[q].unicycle.heading, f.evaluations[f.worst].inputs.headings[q]);
+  Compiled c = compile(*back, {}, d2);
+  ASSERT_TRUE(c.task) << render_text(d2);
+  EXPECT_EQ(simulate(*c.task).trace.min_pair_clearance, f.worst_value);
+}
+
 }  // namespace
 }  // namespace ltlc::pipeline
