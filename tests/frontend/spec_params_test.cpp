@@ -327,12 +327,14 @@ TEST(SpecParams, BadOverridesAreErrorsAndChangeNothing) {
        "unknown parameter 'nosuch' (known: navigation, k, lambda, h, ds, k1, eps1, eps2, eps3, "
        "far_field_rate, T_s, horizon, rtol, atol, goal_tolerance, min_dwell, observation_noise, "
        "disturbance, "
-       "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>)"},
+       "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>, "
+       "heading.<robot>)"},
       {"moves.c=1",
        "unknown parameter 'moves.c' (known: navigation, k, lambda, h, ds, k1, eps1, "
        "eps2, eps3, far_field_rate, T_s, horizon, rtol, atol, goal_tolerance, min_dwell, "
        "observation_noise, disturbance, "
-       "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>)"},
+       "sampling_jitter, seed, gain.<controller>, offset_scale.<controller>, start.<robot>, "
+       "heading.<robot>)"},
       {"disturbance=-0.1", "disturbance must not be negative, got -0.1"},
       {"seed=1.5", "seed must be an integer in [0, 2^53], got 1.5"},
       {"seed=1e17", "seed must be an integer in [0, 2^53], got 1e17"},
