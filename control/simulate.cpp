@@ -1,5 +1,6 @@
 #include "control/simulate.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
@@ -107,11 +108,12 @@ struct ClosedLoop {
   bool* last_feasible = nullptr;
   const Eigen::VectorXd* goal = nullptr;                  ///< g, for the far-field gain
   const std::vector<UnicycleRobot>* unicycles = nullptr;  ///< never null
+  std::uint32_t* last_piece = nullptr;                    ///< piece() of the latest evaluation
 
   /// u and the diagnostics at one state.  With unicycles the law reads their off-axis
   /// points, and u is those points' velocity.
-  Eigen::VectorXd control(const Eigen::VectorXd& state, double t, NavEval* nav_out,
-                          BlendWeights* w) const {
+  Eigen::VectorXd control(const Eigen::VectorXd& state, double t, NavEval* nav_out, BlendWeights* w,
+                          double* far_gain = nullptr) const {
     Eigen::VectorXd moved;
     if (!unicycles->empty()) moved = control_state(state, *unicycles);
     const Eigen::VectorXd& x = unicycles->empty() ? state : moved;
@@ -119,29 +121,52 @@ struct ClosedLoop {
     NavEval nav = nf->evaluate(x.head(n));
     Eigen::VectorXd u2 = fader->apply(t, bank->signal(x, active));
     const double d = blend->far_field_rate > 0 ? (x.head(n) - *goal).norm() : 0.0;
-    Eigen::VectorXd u = global_control(nav.phi, d, nav.grad, u2, *blend, w);
+    Eigen::VectorXd u = global_control(nav.phi, d, nav.grad, u2, *blend, w, far_gain);
     if (nav_out != nullptr) *nav_out = std::move(nav);
     return u;
   }
 
   void operator()(const State& xs, State& dxdt, double t) {
+    dxdt.resize(xs.size());
+    eval(xs.data(), xs.size(), dxdt.data(), t);
+  }
+
+  /// ẋ = f(t, x) for a state of `size` entries.
+  void eval(const double* xs, std::size_t size, double* dxdt, double t) {
     ++*evaluations;
-    const Eigen::Map<const Eigen::VectorXd> x(xs.data(), static_cast<Eigen::Index>(xs.size()));
+    const Eigen::Map<const Eigen::VectorXd> x(xs, static_cast<Eigen::Index>(size));
     NavEval nav;
     BlendWeights w;
-    const Eigen::VectorXd u = control(x, t, &nav, &w);
+    double far_gain = 1.0;
+    const Eigen::VectorXd u = control(x, t, &nav, &w, &far_gain);
     if (!nav.feasible) infeasible_seen = true;
     if (last_feasible != nullptr) *last_feasible = nav.feasible;
-    dxdt.resize(xs.size());
-    derivative(xs.data(), u, dxdt);
+    if (last_piece != nullptr) *last_piece = piece(w, far_gain, t);
+    derivative(xs, u, dxdt, size);
+  }
+
+  /// Which smooth piece of f a point lies in: for each kink of the blend (the ramps of c1,
+  /// c2−, c2+ and c3, the far-field gain's max(1, ·), the end of a fade), the side of it.
+  /// Inside one piece f is as smooth as φ and the secondary laws (Note [stiff intervals]).
+  std::uint32_t piece(const BlendWeights& w, double far_gain, double t) const {
+    const auto side = [](double v) -> std::uint32_t { return v <= 0.0 ? 0 : v >= 1.0 ? 1 : 2; };
+    std::uint32_t r = side(w.c1) | side(w.c2_minus) << 2 | side(w.c2_plus) << 4;
+    if (w.c2_plus > 0.0) r |= side(w.c2_plus_c3 / w.c2_plus) << 6;
+    if (far_gain > 1.0) r |= 1u << 8;
+    if (fader->fading(t)) r |= 1u << 9;
+    return r;
+  }
+
+  void derivative(const double* x, const Eigen::VectorXd& u, State& dxdt) const {
+    derivative(x, u, dxdt.data(), dxdt.size());
   }
 
   /// ẋ at state `x` from u: the robots' velocities (plus the disturbance), then the timer
   /// rates, then the unicycles' turn rates.
-  void derivative(const double* x, const Eigen::VectorXd& u, State& dxdt) const {
+  void derivative(const double* x, const Eigen::VectorXd& u, double* dxdt, std::size_t size) const {
     const auto n = static_cast<Eigen::Index>(nf->dimension());
     const auto timers = static_cast<Eigen::Index>(bank->timers());
-    Eigen::Map<Eigen::VectorXd> dx(dxdt.data(), static_cast<Eigen::Index>(dxdt.size()));
+    Eigen::Map<Eigen::VectorXd> dx(dxdt, static_cast<Eigen::Index>(size));
     dx.head(n) = u;
     if (disturbance != nullptr) dx.head(n) += *disturbance;
     if (timers > 0) dx.segment(n, timers) = bank->timer_rates(active);
@@ -167,6 +192,193 @@ struct ClosedLoop {
       dx(h) = rates[2];
     }
   }
+};
+
+// Note [stiff intervals]: where the blend weight β of eq. (5) sits inside one of its ramps,
+// β is a linear function of p = u2·∇φ with slope 1/ε2 (c2±) or of the budget over p (c3),
+// and the closed loop is a high-gain feedback on p: the trajectory slides along the thin
+// layer 0 < −p < ε2, and the Jacobian of the right-hand side has an eigenvalue of about
+// −(∇p·u2)/ε2, 10⁴ s⁻¹ for the paper's ε2 = 10⁻³ (docs/control.md, "Stiff sliding in the
+// blend").  The motion along the layer is slow and smooth, but an explicit method's step is
+// bounded by its stability region (Dormand–Prince: |hλ| ≲ 3.3), not by the tolerance: it
+// sat at h ≈ 3.5·10⁻⁴ s with every fourth step rejected, 200 evaluations per sampling
+// interval where 6 do elsewhere.  Such intervals are integrated with an L-stable
+// Rosenbrock method (odeint's rosenbrock4, order 4 with an order-3 error estimate, the same
+// tolerances), whose Jacobian is taken by forward differences.  An interval that cost
+// Dormand–Prince more than kStiffEntry evaluations starts the Rosenbrock mode; it ends once
+// ‖J‖∞·T_s < kExplicitStable (an explicit step over a whole interval is stable again), and a
+// stretch of Rosenbrock that ended after one interval (the expense was accuracy, not
+// stability) keeps Dormand–Prince for kStiffCooldown intervals.
+constexpr std::uint64_t kStiffEntry = 48;
+constexpr double kStiffEntryRadius = 2.0;
+constexpr double kStiffExitRadius = 6.0;
+constexpr int kStiffCooldown = 16;
+
+/// The closed loop as the Rosenbrock stepper sees it: f with the latest evaluation kept,
+/// since a step starts where the previous step's end point was already evaluated for its
+/// feasibility.
+struct StiffLoop {
+  StiffLoop(ClosedLoop* l, const Fader* fd) : loop(l), fader(fd) {}
+  ClosedLoop* loop;
+  const Fader* fader;
+  Eigen::VectorXd x_last, f_last;
+  double t_last = 0.0;
+  bool have_last = false;
+  bool feasible_last = true;
+  std::uint32_t piece_last = 0;
+  std::uint32_t piece_start = 0;  ///< ClosedLoop::piece at the start of the step
+  bool left_piece = false;        ///< an evaluation of this step lay in another piece
+  double radius = 0.0;            ///< the spectral radius of the latest Jacobian, estimated
+  Eigen::VectorXd x_jacobian, dfdt_last;
+  Eigen::MatrixXd J_last;
+  double t_jacobian = 0.0;
+  bool have_jacobian = false;
+
+  void remember(const Eigen::VectorXd& x, double t, const Eigen::VectorXd& f, bool feasible,
+                std::uint32_t piece) {
+    x_last = x;
+    f_last = f;
+    t_last = t;
+    feasible_last = feasible;
+    piece_last = piece;
+    have_last = true;
+  }
+  /// Starts a step at the remembered point.
+  void start_step() {
+    piece_start = piece_last;
+    left_piece = false;
+  }
+  /// f(t, x) of a point of the trajectory (a stage or an end point).
+  void f(const Eigen::VectorXd& x, double t, Eigen::VectorXd& dxdt) {
+    if (have_last && t == t_last && x == x_last) {
+      dxdt = f_last;
+      if (!feasible_last) loop->infeasible_seen = true;
+      *loop->last_feasible = feasible_last;
+      if (piece_last != piece_start) left_piece = true;
+      return;
+    }
+    dxdt.resize(x.size());
+    loop->eval(x.data(), static_cast<std::size_t>(x.size()), dxdt.data(), t);
+    if (*loop->last_piece != piece_start) left_piece = true;
+    remember(x, t, dxdt, *loop->last_feasible, *loop->last_piece);
+  }
+  /// J = ∂f/∂x and ∂f/∂t by forward differences (steps √ε·max(1, |x_j|)) from f0 = f(t, x);
+  /// ∂f/∂t is 0 outside a fade, the only time dependence of f.  The probes are not points
+  /// of the trajectory, so they leave the feasibility flags alone.
+  void jacobian(const Eigen::VectorXd& x, double t, const Eigen::VectorXd& f0, Eigen::MatrixXd& J,
+                Eigen::VectorXd& dfdt) {
+    if (have_jacobian && t == t_jacobian && x == x_jacobian) {
+      J = J_last;
+      dfdt = dfdt_last;
+      return;
+    }
+    const bool seen = loop->infeasible_seen;
+    const bool last_feasible = *loop->last_feasible;
+    const Eigen::Index n = x.size();
+    const auto size = static_cast<std::size_t>(n);
+    constexpr double kRootEps = 1.4901161193847656e-8;
+    J.resize(n, n);
+    Eigen::VectorXd xp = x;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double saved = xp(j);
+      xp(j) = saved + kRootEps * std::max(1.0, std::abs(saved));
+      const double d = xp(j) - saved;
+      loop->eval(xp.data(), size, J.col(j).data(), t);
+      if (*loop->last_piece != piece_start) left_piece = true;
+      J.col(j) = (J.col(j) - f0) / d;
+      xp(j) = saved;
+    }
+    dfdt.setZero(n);
+    if (fader->fading(t)) {
+      const double d = kRootEps * std::max(1.0, std::abs(t));
+      loop->eval(x.data(), size, dfdt.data(), t + d);
+      if (*loop->last_piece != piece_start) left_piece = true;
+      dfdt = (dfdt - f0) / d;
+    }
+    // |λ|max by a few power iterations: the stiff eigenvalue of a sliding layer is
+    // far from the others, so they converge fast; a complex pair only makes the
+    // estimate oscillate within a small factor.
+    Eigen::VectorXd v = Eigen::VectorXd::Constant(n, 1.0 / std::sqrt(static_cast<double>(n)));
+    radius = 0.0;
+    for (int it = 0; it < 12; ++it) {
+      Eigen::VectorXd w = J * v;
+      const double r = w.norm();
+      if (!(r > 0.0) || !std::isfinite(r)) break;
+      radius = r;
+      v = w / r;
+    }
+    x_jacobian = x;
+    t_jacobian = t;
+    J_last = J;
+    dfdt_last = dfdt;
+    have_jacobian = true;
+    loop->infeasible_seen = seen;
+    *loop->last_feasible = last_feasible;
+  }
+};
+
+/// One step of RODAS (Hairer & Wanner, "Solving Ordinary Differential Equations II",
+/// Sec. VI.4): a stiffly accurate, L-stable Rosenbrock method of order 4 with an embedded
+/// order-3 solution, in the form without Jacobian-vector products: with M = I/(γh) − J,
+///   M g_i = f(t + c_i h, x + Σ_{j<i} a_ij g_j) + d_i h ∂f/∂t + Σ_{j<i} c_ij g_j / h,
+/// x₁ = x + Σ a_6j g_j + g_6, and g_6 is the error estimate.
+class Rodas {
+ public:
+  /// Steps from (t, x), f0 = f(t, x), by h into `out`; returns the error in the RMS norm
+  /// weighted by atol + rtol·max(|x_i|, |out_i|) (≤ 1: acceptable).
+  double step(StiffLoop& s, const Eigen::VectorXd& x, const Eigen::VectorXd& f0, double t, double h,
+              double atol, double rtol, Eigen::VectorXd& out) {
+    const Eigen::Index n = x.size();
+    s.jacobian(x, t, f0, J_, dfdt_);
+    M_ = -J_;
+    M_.diagonal().array() += 1.0 / (kGamma * h);
+    lu_.compute(M_);
+    g1_ = lu_.solve(f0 + h * kD1 * dfdt_);
+    y_ = x + kA21 * g1_;
+    s.f(y_, t + kC2 * h, fy_);
+    g2_ = lu_.solve(fy_ + h * kD2 * dfdt_ + (kC21 / h) * g1_);
+    y_ = x + kA31 * g1_ + kA32 * g2_;
+    s.f(y_, t + kC3 * h, fy_);
+    g3_ = lu_.solve(fy_ + h * kD3 * dfdt_ + (kC31 * g1_ + kC32 * g2_) / h);
+    y_ = x + kA41 * g1_ + kA42 * g2_ + kA43 * g3_;
+    s.f(y_, t + kC4 * h, fy_);
+    g4_ = lu_.solve(fy_ + h * kD4 * dfdt_ + (kC41 * g1_ + kC42 * g2_ + kC43 * g3_) / h);
+    y_ = x + kA51 * g1_ + kA52 * g2_ + kA53 * g3_ + kA54 * g4_;
+    s.f(y_, t + h, fy_);
+    g5_ = lu_.solve(fy_ + (kC51 * g1_ + kC52 * g2_ + kC53 * g3_ + kC54 * g4_) / h);
+    y_ += g5_;
+    s.f(y_, t + h, fy_);
+    err_ = lu_.solve(fy_ + (kC61 * g1_ + kC62 * g2_ + kC63 * g3_ + kC64 * g4_ + kC65 * g5_) / h);
+    out = y_ + err_;
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double sc = atol + rtol * std::max(std::abs(x(i)), std::abs(out(i)));
+      sum += (err_(i) / sc) * (err_(i) / sc);
+    }
+    return std::sqrt(sum / static_cast<double>(n));
+  }
+
+ private:
+  static constexpr double kGamma = 0.25;
+  static constexpr double kD1 = 0.25, kD2 = -0.1043, kD3 = 0.1035, kD4 = 0.3620000000000023e-01;
+  static constexpr double kC2 = 0.386, kC3 = 0.21, kC4 = 0.63;
+  static constexpr double kC21 = -0.5668800000000000e+01, kA21 = 0.1544000000000000e+01;
+  static constexpr double kC31 = -0.2430093356833875e+01, kC32 = -0.2063599157091915e+00;
+  static constexpr double kA31 = 0.9466785280815826e+00, kA32 = 0.2557011698983284e+00;
+  static constexpr double kC41 = -0.1073529058151375e+00, kC42 = -0.9594562251023355e+01,
+                          kC43 = -0.2047028614809616e+02;
+  static constexpr double kA41 = 0.3314825187068521e+01, kA42 = 0.2896124015972201e+01,
+                          kA43 = 0.9986419139977817e+00;
+  static constexpr double kC51 = 0.7496443313967647e+01, kC52 = -0.1024680431464352e+02,
+                          kC53 = -0.3399990352819905e+02, kC54 = 0.1170890893206160e+02;
+  static constexpr double kA51 = 0.1221224509226641e+01, kA52 = 0.6019134481288629e+01,
+                          kA53 = 0.1253708332932087e+02, kA54 = -0.6878860361058950e+00;
+  static constexpr double kC61 = 0.8083246795921522e+01, kC62 = -0.7981132988064893e+01,
+                          kC63 = -0.3152159432874371e+02, kC64 = 0.1631930543123136e+02,
+                          kC65 = -0.6058818238834054e+01;
+  Eigen::MatrixXd J_, M_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::VectorXd dfdt_, g1_, g2_, g3_, g4_, g5_, y_, fy_, err_;
 };
 
 StopReason classify(const Clearance& c) {
@@ -274,6 +486,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   std::uint64_t evaluations = 0;
   bool end_feasible = true;
   const Eigen::VectorXd goal = nf.goal();
+  std::uint32_t last_piece = 0;
   ClosedLoop loop{&nf,
                   &blend,
                   &bank,
@@ -284,7 +497,8 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
                   params.disturbance > 0.0 ? &disturbance : nullptr,
                   &end_feasible,
                   &goal,
-                  &unicycles};
+                  &unicycles,
+                  &last_piece};
   Eigen::VectorXd x = x0;
   // The state the law reads (off-axis points for unicycles; x itself otherwise).
   auto law_state = [&](const Eigen::VectorXd& s) {
@@ -314,6 +528,36 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   const auto samples =
       static_cast<std::uint32_t>(std::floor(params.horizon / params.sample_period + 1e-9)) + 1;
   double dt = params.sample_period / 4.0;
+  // Note [stiff intervals].
+  Rodas rodas;
+  StiffLoop stiff_loop(&loop, &fader);
+  bool stiff_rejected = false;
+  bool stiff = false;
+  int cooldown = 0;
+  bool check_stiff = false;
+  std::uint64_t explicit_cost = 0;
+  double dt_stiff = params.sample_period;
+  auto tolerance_unmet = [&](double t) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "the integrator cannot meet rtol = %g, atol = %g: %llu steps were "
+                  "forced at the %g s floor by t = %.6g; loosen the tolerances",
+                  params.rel_tol, params.abs_tol,
+                  static_cast<unsigned long long>(trace.forced_steps), params.min_step, t);
+    trace.reason = StopReason::ToleranceUnmet;
+    trace.message = buf;
+    trace.rhs_evaluations = evaluations;
+    return trace;
+  };
+  auto cannot_stay_free = [&](const Eigen::Ref<const Eigen::VectorXd>& xt, double t_trial) {
+    const Clearance cc = clearance(nf, body, xt);
+    trace.reason = cc.finite && cc.pair > 0.0 && cc.wall > 0.0 && cc.obstacle > 0.0
+                       ? StopReason::Collision
+                       : classify(cc);
+    trace.message = "cannot stay in the free space: " + describe(cc, t_trial);
+    trace.rhs_evaluations = evaluations;
+    return trace;
+  };
   for (std::uint32_t k = 0; k < samples; ++k) {
     // t_k = k·T_s as the decimal it is (frontend/number_format.h): 2.01, not 2.0100000000000002.
     const double tk = sample_time(k);
@@ -367,10 +611,13 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     // interval: the right-hand side at (t_k, x) with the new controller set is
     // exactly this u, so it is evaluated once.
     Eigen::VectorXd u_k;
+    std::uint32_t piece_k = 0;
     {
       NavEval nav;
       BlendWeights w;
-      u_k = loop.control(x, tk, &nav, &w);
+      double far_gain = 1.0;
+      u_k = loop.control(x, tk, &nav, &w, &far_gain);
+      piece_k = loop.piece(w, far_gain, tk);
       row.phi = nav.phi;
       row.beta = w.beta;
       row.u_norm = u_k.norm();
@@ -406,6 +653,90 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     State dxs(xs.size()), trial(xs.size()), dtrial(xs.size());
     double t = tk;
     loop.derivative(x.data(), u_k, dxs);
+    const std::uint64_t evaluations_before = evaluations;
+    if (check_stiff) {
+      // The previous interval was expensive: is it stability (Note [stiff intervals])?
+      check_stiff = false;
+      Eigen::VectorXd xj = Eigen::Map<const Eigen::VectorXd>(xs.data(), x.size());
+      Eigen::VectorXd fj = Eigen::Map<const Eigen::VectorXd>(dxs.data(), x.size());
+      Eigen::MatrixXd J;
+      Eigen::VectorXd dfdt;
+      stiff_loop.remember(xj, tk, fj, true, piece_k);
+      stiff_loop.start_step();
+      stiff_loop.jacobian(xj, tk, fj, J, dfdt);
+      // Dormand–Prince's mean trial step in that interval (six evaluations a step).
+      const double h_explicit = params.sample_period * 6.0 /
+                                static_cast<double>(std::max<std::uint64_t>(explicit_cost, 6));
+      if (stiff_loop.radius * h_explicit > kStiffEntryRadius) {
+        stiff = true;
+        dt_stiff = params.sample_period;
+      } else {
+        cooldown = kStiffCooldown;
+      }
+    }
+    const bool stiff_interval = stiff;
+    if (stiff) {
+      // Note [stiff intervals]: the same interval with the Rosenbrock method, for as long
+      // as its steps stay in the smooth piece of f they start in.
+      Eigen::VectorXd xr = Eigen::Map<const Eigen::VectorXd>(xs.data(), x.size());
+      Eigen::VectorXd fr = Eigen::Map<const Eigen::VectorXd>(dxs.data(), x.size());
+      Eigen::VectorXd xo;
+      std::uint32_t piece_r = piece_k;
+      bool crossed = false;
+      while (t < t_next) {
+        const double h = std::min(dt_stiff, t_next - t);
+        const bool last = h == t_next - t;
+        loop.infeasible_seen = false;
+        stiff_loop.remember(xr, t, fr, true, piece_r);
+        stiff_loop.start_step();
+        const double err = rodas.step(stiff_loop, xr, fr, t, h, params.abs_tol, params.rel_tol, xo);
+        const double t_end = last ? t_next : t + h;
+        bool free = !loop.infeasible_seen;
+        Eigen::VectorXd fo;
+        if (free && !stiff_loop.left_piece) {
+          // The end point's feasibility and piece; its f is the next step's first stage.
+          stiff_loop.f(xo, t_end, fo);
+          free = end_feasible;
+        }
+        if (stiff_loop.left_piece) {
+          // A kink inside the step: the Jacobian does not describe it, nor does the error
+          // estimate.  Dormand–Prince's error control takes the rest of the interval.
+          ++trace.rejected_steps;
+          crossed = true;
+          break;
+        }
+        bool accepted = true;
+        if (h <= params.min_step) {
+          if (trace.forced_steps >= params.max_forced_steps) return tolerance_unmet(t);
+          ++trace.forced_steps;
+        } else {
+          // The step-size rule of Hairer & Wanner (IV.8) for an order-3 estimate; a
+          // non-finite error halves the step.
+          accepted = err <= 1.0;
+          const double fac =
+              std::isfinite(err) ? std::clamp(std::pow(err, 0.25) / 0.9, 1.0 / 6.0, 5.0) : 2.0;
+          double next = h / fac;
+          if (accepted && stiff_rejected) next = std::min(next, h);
+          stiff_rejected = !accepted;
+          dt_stiff = std::max(next, params.min_step);
+        }
+        if (accepted && free) {
+          std::swap(xr, xo);
+          fr = fo;
+          piece_r = last_piece;
+          t = t_end;
+          continue;
+        }
+        ++trace.rejected_steps;
+        if (!free) {
+          if (h <= params.min_step) return cannot_stay_free(xo, t + h);
+          dt_stiff = std::max(h / 2.0, params.min_step);
+        }
+      }
+      std::copy(xr.data(), xr.data() + xr.size(), xs.begin());
+      std::copy(fr.data(), fr.data() + fr.size(), dxs.begin());
+      if (!crossed && stiff_loop.radius * dt_stiff < kStiffExitRadius) stiff = false;
+    }
     while (t < t_next) {
       const double h = std::min(dt, t_next - t);
       const bool last = h == t_next - t;
@@ -413,18 +744,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       loop.infeasible_seen = false;
       bool accepted = false;
       if (h <= params.min_step) {
-        if (trace.forced_steps >= params.max_forced_steps) {
-          char buf[256];
-          std::snprintf(buf, sizeof buf,
-                        "the integrator cannot meet rtol = %g, atol = %g: %llu steps were "
-                        "forced at the %g s floor by t = %.6g; loosen the tolerances",
-                        params.rel_tol, params.abs_tol,
-                        static_cast<unsigned long long>(trace.forced_steps), params.min_step, t);
-          trace.reason = StopReason::ToleranceUnmet;
-          trace.message = buf;
-          trace.rhs_evaluations = evaluations;
-          return trace;
-        }
+        if (trace.forced_steps >= params.max_forced_steps) return tolerance_unmet(t);
         rk.do_step(loop, xs, dxs, t_trial, trial, dtrial, h);
         t_trial += h;
         accepted = true;
@@ -448,16 +768,16 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       }
       ++trace.rejected_steps;
       if (!free) {
-        if (h <= params.min_step) {
-          const Clearance cc = clearance(nf, body, xt);
-          trace.reason = cc.finite && cc.pair > 0.0 && cc.wall > 0.0 && cc.obstacle > 0.0
-                             ? StopReason::Collision
-                             : classify(cc);
-          trace.message = "cannot stay in the free space: " + describe(cc, t_trial);
-          trace.rhs_evaluations = evaluations;
-          return trace;
-        }
+        if (h <= params.min_step) return cannot_stay_free(xt, t_trial);
         dt = std::max(h / 2.0, params.min_step);
+      }
+    }
+    if (!stiff_interval) {
+      if (cooldown > 0) {
+        --cooldown;
+      } else if (evaluations - evaluations_before > kStiffEntry) {
+        check_stiff = true;
+        explicit_cost = evaluations - evaluations_before;
       }
     }
     x = Eigen::Map<const Eigen::VectorXd>(xs.data(), static_cast<Eigen::Index>(xs.size()));
