@@ -157,14 +157,16 @@ struct NavigationFunction::Work {
         dgamma(2 * robots),
         dlnG(2 * robots),
         close(pairs + 1) {}
-  /// The same sizes, zero-filled, reusing the storage (assign does not reallocate when
-  /// the size is unchanged): an evaluation allocates nothing once a thread has done one.
+  /// The same sizes, reusing the storage: an evaluation allocates nothing once a thread
+  /// has done one.  Not zero-filled: runtime::navigation writes every entry it reads
+  /// (the relation terms start their accumulators themselves), and the fill was 8 % of a
+  /// closed loop's instructions.
   void reset(std::size_t robots, std::size_t pairs, std::size_t relations) {
-    for (auto* v : {&qx, &qy, &beta0}) v->assign(robots, T(0));
-    for (auto* v : {&bh, &dbh, &dx, &dy, &weight, &level_sum, &kappa}) v->assign(pairs + 1, T(0));
-    for (auto* v : {&b, &part}) v->assign(relations + 1, T(0));
-    for (auto* v : {&dgamma, &dlnG}) v->assign(2 * robots, T(0));
-    close.assign(pairs + 1, 0u);
+    for (auto* v : {&qx, &qy, &beta0}) v->resize(robots);
+    for (auto* v : {&bh, &dbh, &dx, &dy, &weight, &level_sum, &kappa}) v->resize(pairs + 1);
+    for (auto* v : {&b, &part}) v->resize(relations + 1);
+    for (auto* v : {&dgamma, &dlnG}) v->resize(2 * robots);
+    close.resize(pairs + 1);
   }
   runtime::NavWork<T> view() {
     return {qx.data(),    qy.data(), beta0.data(),  bh.data(),     dbh.data(),

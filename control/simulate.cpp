@@ -775,7 +775,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
     if (!stiff_interval) {
       if (cooldown > 0) {
         --cooldown;
-      } else if (evaluations - evaluations_before > kStiffEntry) {
+      } else if (params.stiff_switching && evaluations - evaluations_before > kStiffEntry) {
         check_stiff = true;
         explicit_cost = evaluations - evaluations_before;
       }

@@ -56,6 +56,10 @@ struct SimulationParams {
   /// corner of the right-hand side needs a few, tolerances that double
   /// precision cannot meet need one per min_step of simulated time.
   std::uint64_t max_forced_steps = 100000;
+  /// Stiff sampling intervals (where the blend slides in a ramp) with a Rosenbrock method
+  /// instead of Dormand–Prince (Note [stiff intervals] in control/simulate.cpp); false
+  /// keeps Dormand–Prince throughout (the tests' second opinion).
+  bool stiff_switching = true;
   double goal_tolerance = 1e-2;  ///< converged when every ‖x_i − g_i‖ ≤ this
   bool stop_at_convergence = true;
   /// Perturbations (docs/sweep.md, "Noise"), drawn with control/random.h from `seed`, so

@@ -82,6 +82,51 @@ TEST(PaperExample, AllRobotsConvergeWithoutCollision) {
   EXPECT_NEAR(min_clear, tr.min_pair_clearance, 1e-12);
 }
 
+// Note [stiff intervals] in control/simulate.cpp: from this start (sample 4 of
+// `ltlc sweep specs/loizou2004.ltlc --seed 1 --min-separation 0.2`) the trajectory slides
+// for about 5 s inside the ramp of c2-, where Dormand-Prince is held at its stability
+// limit.  The Rosenbrock intervals must give the trajectory of Dormand-Prince alone, both
+// compared with Dormand-Prince alone at a 10^4 times tighter tolerance, and for far fewer
+// right-hand sides.
+TEST(StiffIntervals, AgreeWithTheExplicitIntegratorForFewerEvaluations) {
+  Task task = paper_run().task;
+  const double start[8] = {-0.6523069527402814, -0.8627246323276219, -0.8344728500624171,
+                           0.5648579412711208,  0.7120869113722708,  -0.2542359805657032,
+                           -1.300194159696146,  -0.35573733922150985};
+  for (std::size_t i = 0; i < 4; ++i) {
+    task.robots[i].start_x = start[2 * i];
+    task.robots[i].start_y = start[2 * i + 1];
+  }
+  const ClosedLoopRun switching = simulate(task);
+  task.simulation.stiff_switching = false;
+  const ClosedLoopRun explicit_only = simulate(task);
+  task.simulation.rel_tol *= 1e-4;
+  task.simulation.abs_tol *= 1e-4;
+  const ClosedLoopRun tight = simulate(task);
+  const auto& a = switching.trace;
+  const auto& b = explicit_only.trace;
+  const auto& r = tight.trace;
+  ASSERT_EQ(a.reason, control::StopReason::Converged) << a.message;
+  ASSERT_EQ(b.reason, control::StopReason::Converged) << b.message;
+  ASSERT_EQ(r.reason, control::StopReason::Converged) << r.message;
+  EXPECT_EQ(a.converged_at, r.converged_at);
+  EXPECT_EQ(b.converged_at, r.converged_at);
+  ASSERT_EQ(a.samples.size(), r.samples.size());
+  ASSERT_EQ(b.samples.size(), r.samples.size());
+  double err_a = 0, err_b = 0;
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    err_a = std::max(err_a, (a.samples[k].x - r.samples[k].x).lpNorm<Eigen::Infinity>());
+    err_b = std::max(err_b, (b.samples[k].x - r.samples[k].x).lpNorm<Eigen::Infinity>());
+  }
+  // At rtol 1e-6 Dormand-Prince alone is 7e-3 off the tight run at worst (where the
+  // trajectory crosses the blend's kinks, which error control resolves only to the
+  // tolerance); the Rosenbrock intervals must add nothing of that order.
+  EXPECT_LT(err_b, 0.02);
+  EXPECT_LT(err_a, 1.5 * err_b + 1e-6);
+  EXPECT_LT(3 * a.rhs_evaluations, b.rhs_evaluations)
+      << a.rhs_evaluations << " vs " << b.rhs_evaluations;
+}
+
 TEST(PaperExample, PhiNeverIncreases) {
   const auto& tr = paper_run().run.trace;
   for (std::size_t k = 1; k < tr.samples.size(); ++k)
