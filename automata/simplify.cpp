@@ -361,8 +361,11 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation(const Automato
   struct NodeCap {
     int previous;
     explicit NodeCap(bool backward) {
+      // (BuDDy refuses a cap that is not above the table's current size, with an error
+      // that would abandon the simulation: a table grown past the budget by earlier
+      // work, as in a long batch, must stay usable.)
       const int cap =
-          std::max(bdd_getallocnum(),
+          std::max(bdd_getallocnum() + 1,
                    bdd_getnodenum() + (backward ? kBackwardSignatureNodes : kSignatureNodes));
       previous = bdd_setmaxnodenum(cap);
       if (previous > 0 && previous < cap) bdd_setmaxnodenum(previous);

@@ -7,6 +7,9 @@
 # process must be byte-identical to those from the default table.  The
 # corpus includes a formula that exceeds the edge budget in the middle of
 # BDD work (an exception out of a translation), followed by more formulas.
+# And from a table already larger than the simulations' node budgets (as
+# after a long batch): a node cap at or below the table's size is an error in
+# BuDDy, which once made every backward simulation give up there.
 #   small_bdd_table.sh LTLC SOURCE_DIR WORK_DIR
 set -eu
 ltlc="$1"; src="$2"; work="$3"
@@ -29,12 +32,14 @@ run() {  # run NAME EXPECTED-STATUS ARGS...: stdout and stderr into NAME.hoa, NA
 }
 run default 0 "$ltlc" translate -F "$corpus"
 LTLC_BDD_INITIAL_NODES=131 run small 0 "$ltlc" translate -F "$corpus"
+LTLC_BDD_INITIAL_NODES=262139 run large 0 "$ltlc" translate -F "$corpus"
 run budget-default 2 "$ltlc" translate --max-edges 3000 -F "$budget"
 LTLC_BDD_INITIAL_NODES=131 run budget-small 2 "$ltlc" translate --max-edges 3000 -F "$budget"
 n=$(grep -c '^--END--' "$work/default.hoa")
 [ "$n" -ge 120 ] || { echo "only $n automata from the default table"; exit 1; }
 cmp "$work/default.hoa" "$work/small.hoa" || { echo "automata differ with a 131-node table"; exit 1; }
 cmp "$work/default.err" "$work/small.err" || { echo "diagnostics differ with a 131-node table"; exit 1; }
+cmp "$work/default.hoa" "$work/large.hoa" || { echo "automata differ with a 262139-node table"; exit 1; }
 grep -q 'too-many-states' "$work/budget-default.err" || { echo "the budget formula did not stop"; exit 1; }
 cmp "$work/budget-default.err" "$work/budget-small.err" || { echo "budget diagnostics differ"; exit 1; }
-echo "$n automata identical from a 131-node and the default table"
+echo "$n automata identical from a 131-node, a 262139-node and the default table"
