@@ -222,10 +222,14 @@ constexpr std::size_t kSmallSlack = 16;
 // eventuality is postponed forever.
 class Tableau {
  public:
-  Tableau(std::shared_ptr<PropDict> dict, std::size_t max_states, bool rewrite = true)
+  // Without `named`, states get no names (the containment oracle only asks for
+  // emptiness, and printing every state formula was a twentieth of its work).
+  Tableau(std::shared_ptr<PropDict> dict, std::size_t max_states, bool rewrite = true,
+          bool named = true)
       : dict_(std::move(dict)),
         max_states_(max_states),
         rewrite_(rewrite),
+        named_(named),
         aut_(dict_),
         simplifier_(dict_) {}
 
@@ -233,7 +237,7 @@ class Tableau {
   // and in negation normal form); `original` names the automaton.
   TableauError build(const Formula& original, const Formula* prepared = nullptr) {
     for (const std::string& ap : original.atomic_propositions()) aut_.add_ap(ap);
-    aut_.name = ltl::to_string(original);
+    if (named_) aut_.name = ltl::to_string(original);
     Formula init = prepared   ? *prepared
                    : rewrite_ ? simplifier_.simplify(original)
                               : ltl::to_nnf(original);
@@ -421,7 +425,7 @@ class Tableau {
     state_of_expansion_.emplace(expansion.id(), s);
     expansions_.push_back(expansion);
     formulas_.push_back(f);
-    aut_.state_names.push_back(ltl::to_string(f));
+    if (named_) aut_.state_names.push_back(ltl::to_string(f));
     queue_.push_back(s);
     return s;
   }
@@ -502,6 +506,7 @@ class Tableau {
   std::shared_ptr<PropDict> dict_;
   std::size_t max_states_;
   bool rewrite_;
+  bool named_ = true;
   Automaton aut_;
   Automaton product_{dict_};
   std::deque<std::optional<std::vector<Move>>> moves_;  // deque: stable references
@@ -642,18 +647,115 @@ namespace {
 // for small subformulas; the answer is the emptiness of A(f) x A(!g),
 // both the pruned, unrewritten tableaux (cached per formula).  A tableau
 // over its budget answers "unknown", which the rules read as false.
+//
+// Note [containment cache]: the rewriting variants of one formula ask most
+// questions again, and the formulas of a batch share small subformulas, so
+// the tableaux and the emptiness answers are also kept by an OracleCache that
+// outlives one translation (one per PropDict: the automata's guards are over
+// its variables).  The answers must be those a fresh oracle would give, and a
+// fresh oracle's answers depend on its budget (what it has spent so far in
+// this translation), so the cache replays the spending: a reused tableau
+// costs what building it cost, and it is reused only when building it now
+// would give the same result (a tableau of n states is built by any budget of
+// at least n; a failed one only by the same budget).  Emptiness of a product
+// is the same whenever its operands are, and the budget test before it is
+// made as without the cache.
+class OracleCache {
+ public:
+  struct Entry {
+    std::optional<Automaton> aut;  // pruned; none if the build failed
+    TableauError error = TableauError::None;
+    std::size_t states = 0;  // tableau states built (all of them, or up to the budget)
+    std::size_t budget = 0;  // the budget it was built with
+  };
+  // The process's cache for `dict`, emptied when another dict comes or it has grown past
+  // its bound; null while an oracle of an enclosing translation uses it (the caller then
+  // keeps a cache of its own).
+  static OracleCache* shared(const std::shared_ptr<PropDict>& dict) {
+    // Leaked on purpose, like the formulas' unique table: it holds BDDs, which must not
+    // be released after BuDDy is shut down at exit.
+    static OracleCache* cache = new OracleCache();
+    if (cache->in_use_) return nullptr;
+    // (A build that fits one edge budget may throw TooManyEdges under a smaller one.)
+    if (cache->dict_ != dict || cache->edge_budget_ != detail::edge_budget() ||
+        cache->tableaux_.size() + cache->empty_.size() > kMaxEntries) {
+      cache->tableaux_.clear();
+      cache->empty_.clear();
+      cache->negations_.clear();
+      cache->dict_ = dict;
+      cache->edge_budget_ = detail::edge_budget();
+    }
+    return cache;
+  }
+  // Marks the cache used by one oracle for its lifetime.
+  void acquire() { in_use_ = true; }
+  void release() { in_use_ = false; }
+  Entry* entry(const Formula& f) {
+    auto it = tableaux_.find(f);
+    return it == tableaux_.end() ? nullptr : &it->second;
+  }
+  // (Entries are never replaced while a translation points to them: a translation
+  // looks a formula up here once, then in its own map.)
+  Entry& store(const Formula& f, Entry e) { return tableaux_[f] = std::move(e); }
+  const Formula& negation(const Formula& g) {
+    auto it = negations_.find(g);
+    if (it == negations_.end()) it = negations_.emplace(g, ltl::to_nnf(Formula::Not(g))).first;
+    return it->second;
+  }
+  std::optional<bool> empty(const Formula& f, const Formula& g) const {
+    auto it = empty_.find({f, g});
+    if (it == empty_.end()) return std::nullopt;
+    return it->second;
+  }
+  void set_empty(const Formula& f, const Formula& g, bool e) {
+    empty_.emplace(std::make_pair(f, g), e);
+  }
+
+ private:
+  // Bound on the tableaux and answers kept (each tableau has at most 256 states).
+  static constexpr std::size_t kMaxEntries = 1u << 14;
+  struct PairHash {
+    std::size_t operator()(const std::pair<Formula, Formula>& p) const noexcept {
+      return p.first.id() * 0x9e3779b97f4a7c15ULL ^ p.second.id();
+    }
+  };
+  std::shared_ptr<PropDict> dict_;
+  std::size_t edge_budget_ = 0;
+  bool in_use_ = false;
+  std::unordered_map<Formula, Entry> tableaux_;
+  std::unordered_map<Formula, Formula> negations_;
+  std::unordered_map<std::pair<Formula, Formula>, bool, PairHash> empty_;
+};
+
 class ContainmentOracle {
  public:
-  explicit ContainmentOracle(std::shared_ptr<PropDict> dict) : dict_(std::move(dict)) {}
+  explicit ContainmentOracle(std::shared_ptr<PropDict> dict) : dict_(std::move(dict)) {
+    if (OracleCache* c = OracleCache::shared(dict_)) {
+      shared_ = c;
+      shared_->acquire();
+    } else {
+      own_.emplace();
+      shared_ = &*own_;
+    }
+  }
+  ~ContainmentOracle() {
+    if (!own_) shared_->release();
+  }
+  ContainmentOracle(const ContainmentOracle&) = delete;
+  ContainmentOracle& operator=(const ContainmentOracle&) = delete;
   bool operator()(const Formula& f, const Formula& g) {
     const Automaton* a = automaton(f);
-    const Automaton* ng = a ? automaton(ltl::to_nnf(Formula::Not(g))) : nullptr;
+    const Formula& not_g = shared_->negation(g);
+    const Automaton* ng = a ? automaton(not_g) : nullptr;
     if (!a || !ng || a->num_acc_sets() + ng->num_acc_sets() > kMaxAccSets) return false;
     // The product is built whole: its size is paid from the same budget.
     const std::size_t size = a->num_states() * ng->num_states();
     if (size > kTotalBudget - std::min(spent_, kTotalBudget)) return false;
     spent_ += size;
-    return is_empty(product(*a, *ng));
+    if (std::optional<bool> known = shared_->empty(f, not_g)) return *known;
+    const bool e = is_empty(product(*a, *ng));
+    shared_->set_empty(f, not_g, e);
+    return e;
   }
 
  private:
@@ -667,19 +769,45 @@ class ContainmentOracle {
   static constexpr std::size_t kTotalBudget = 2048;
   const Automaton* automaton(const Formula& f) {
     auto it = cache_.find(f);
-    if (it != cache_.end()) return it->second ? &*it->second : nullptr;
-    std::optional<Automaton> a;
+    if (it != cache_.end()) return it->second;
     if (spent_ >= kTotalBudget) return nullptr;  // not cached: the answer is the budget's
-    Tableau t(dict_, std::min(kBudget, kTotalBudget - spent_), false);
-    const bool built = t.build(f, &f) == TableauError::None;
-    spent_ += std::max<std::size_t>(1, t.automaton().num_states());
-    if (built) a = prune(t.automaton());
-    auto [pos, fresh] = cache_.emplace(f, std::move(a));
-    (void)fresh;
-    return pos->second ? &*pos->second : nullptr;
+    const std::size_t budget = std::min(kBudget, kTotalBudget - spent_);
+    // Note [containment cache]: what building the tableau with this budget would give.
+    // The tableau is explored in the same order whatever the budget, and the build
+    // stops with TooManyStates exactly when it is about to create state `budget` + 1:
+    // a tableau of n states is built by a budget b >= n, and a budget b < n stops
+    // after b states, as does any b <= B for a build that stopped at budget B.
+    const Automaton* a = nullptr;
+    std::size_t charged = 0;
+    OracleCache::Entry* known = shared_->entry(f);
+    if (known && known->error == TableauError::None && known->states <= budget) {
+      a = &*known->aut;
+      charged = known->states;
+    } else if (known &&
+               (known->error == TableauError::None ||
+                (known->error == TableauError::TooManyStates && budget <= known->budget))) {
+      charged = budget;
+    } else if (known && known->error == TableauError::TooManyAccSets && budget == known->budget) {
+      charged = known->states;
+    } else {
+      OracleCache::Entry fresh;
+      Tableau t(dict_, budget, false, false);
+      fresh.error = t.build(f, &f);
+      fresh.states = t.automaton().num_states();
+      fresh.budget = budget;
+      if (fresh.error == TableauError::None) fresh.aut = prune(t.automaton());
+      known = &shared_->store(f, std::move(fresh));
+      a = known->aut ? &*known->aut : nullptr;
+      charged = known->states;
+    }
+    spent_ += std::max<std::size_t>(1, charged);
+    cache_.emplace(f, a);
+    return a;
   }
   std::shared_ptr<PropDict> dict_;
-  std::unordered_map<Formula, std::optional<Automaton>> cache_;
+  OracleCache* shared_ = nullptr;
+  std::optional<OracleCache> own_;
+  std::unordered_map<Formula, const Automaton*> cache_;
   std::size_t spent_ = 0;
 };
 

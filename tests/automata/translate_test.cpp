@@ -9,6 +9,8 @@
 #include "automata/emptiness.h"
 #include "automata/simplify.h"
 #include "frontend/formula_parse.h"
+#include "frontend/formula_print.h"
+#include "random_ltl.h"
 
 namespace ltlc::automata {
 namespace {
@@ -164,6 +166,30 @@ TEST(Translate, MaxStatesGuard) {
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics.items()[0].code, "too-many-states");
   EXPECT_FALSE(r.automaton.has_value());
+}
+
+// The containment oracle keeps its tableaux and answers across the translations that
+// share a PropDict (Note [containment cache] in translate.cpp), replaying what a fresh
+// oracle would spend: every formula must get the automaton it gets alone, whether the
+// cache is empty, partly filled by the formulas before it, or holds every question.
+TEST(Translate, SharedContainmentCacheChangesNoAutomaton) {
+  std::mt19937_64 rng(testing::base_seed(20261218));
+  std::vector<ltl::Formula> fs;
+  for (int i = 0; i < 40; ++i) fs.push_back(testing::random_formula(rng, 20 + i % 16, 4));
+  auto sizes_of = [](const std::shared_ptr<PropDict>& dict, const ltl::Formula& f) {
+    TranslateResult r = translate(f, dict ? dict : std::make_shared<PropDict>(), {});
+    if (!r.ok()) return std::vector<std::size_t>{0};
+    const Automaton& a = *r.automaton;
+    return std::vector<std::size_t>{a.num_states(), a.num_edges(), a.num_acc_sets(),
+                                    a.is_deterministic() ? 1u : 0u};
+  };
+  std::vector<std::vector<std::size_t>> alone;
+  for (const ltl::Formula& f : fs) alone.push_back(sizes_of(nullptr, f));
+  auto shared = std::make_shared<PropDict>();
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < fs.size(); ++i)
+      EXPECT_EQ(sizes_of(shared, fs[i]), alone[i])
+          << "pass " << pass << ": " << ltl::to_string(fs[i]);
 }
 
 }  // namespace
