@@ -163,8 +163,9 @@ def peak_rss_mib(cmd):
 
 
 def startup_interleaved(cmds, runs):
-    """Median wall time (ms) of `runs` processes of each command and its peak
-    resident set (MiB).  With hyperfine on PATH, hyperfine runs them (no shell,
+    """Median wall time (ms) of `runs` processes of each command, its peak
+    resident set (MiB) and its mean CPU time (user + system, ms; from hyperfine
+    only, else None).  With hyperfine on PATH, hyperfine runs them (no shell,
     10 warm-up runs each, all commands in one hyperfine run); otherwise the
     commands take turns from Python (one process of each, then the next round),
     so that the load of a shared machine falls on all alike, and Python's fork
@@ -182,7 +183,8 @@ def startup_interleaved(cmds, runs):
                     results = json.load(fh)["results"]
                 for k, r in zip(keys, results):
                     ok = all(c == 0 for c in r.get("exit_codes", [0]))
-                    out[k] = (r["median"] * 1000.0, peak_rss_mib(cmds[k])) if ok else None
+                    cpu = (r["user"] + r["system"]) * 1000.0 if "user" in r else None
+                    out[k] = (r["median"] * 1000.0, peak_rss_mib(cmds[k]), cpu) if ok else None
                 return out
     walls = {k: [] for k in cmds}
     failed = set()
@@ -195,29 +197,31 @@ def startup_interleaved(cmds, runs):
             walls[k].append((time.perf_counter() - t0) * 1000.0)
             if p.returncode != 0:
                 failed.add(k)
-    return {k: None if k in failed else (statistics.median(walls[k]), peak_rss_mib(cmd))
+    return {k: None if k in failed else (statistics.median(walls[k]), peak_rss_mib(cmd), None)
             for k, cmd in cmds.items()}
 
 
 def batch_ratio(ltlc, path, rounds):
-    """Per-formula wall time (ms) of `ltlc translate` over the formulas of `path`,
-    one process per formula against one `translate -F path` process; the best of
-    `rounds` rounds of each, the two modes taking turns."""
+    """Per-formula wall and CPU time (ms) of `ltlc translate` over the formulas of
+    `path`, one process per formula against one `translate -F path` process; the
+    best of `rounds` rounds of each, the two modes taking turns."""
     with open(path) as fh:
         formulas = [l.strip() for l in fh if l.strip() and not l.lstrip().startswith("#")]
-    single, batch = [], []
+    single, batch, single_cpu, batch_cpu = [], [], [], []
     for _ in range(rounds):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), child_cpu_s()
         for f in formulas:
             subprocess.run([ltlc, "translate", "-f", f], stdout=subprocess.DEVNULL,
                            stderr=subprocess.DEVNULL)
         single.append((time.perf_counter() - t0) * 1000.0)
-        t0 = time.perf_counter()
+        single_cpu.append((child_cpu_s() - c0) * 1000.0)
+        t0, c0 = time.perf_counter(), child_cpu_s()
         subprocess.run([ltlc, "translate", "-F", path], stdout=subprocess.DEVNULL,
                        stderr=subprocess.DEVNULL)
         batch.append((time.perf_counter() - t0) * 1000.0)
+        batch_cpu.append((child_cpu_s() - c0) * 1000.0)
     n = len(formulas)
-    return n, min(single) / n, min(batch) / n
+    return n, min(single) / n, min(batch) / n, min(single_cpu) / n, min(batch_cpu) / n
 
 
 def startup_section(args, tools):
@@ -246,8 +250,12 @@ def startup_section(args, tools):
     out.append("| formula | " + " | ".join("%s ms | MiB" % label[t] for t in st_tools) +
                (" | ltlc / LTL2BA |" if base else " |"))
     out.append("|---|" + "---|---|" * len(st_tools) + ("---|" if base else ""))
+    cpu_rows = []
     for name, f in small:
         m = startup_interleaved({t: cmds[t](f) for t in st_tools}, args.startup_runs)
+        if all(m[t] is not None and m[t][2] is not None for t in st_tools):
+            cpu_rows.append((name, [m[t][2] for t in st_tools],
+                             m["ltlc"][2] / m[base][2] if base else None))
         cells = ["n/a | n/a" if m[t] is None else "%.1f | %s" % (
             m[t][0], "n/a" if m[t][1] is None else "%.1f" % m[t][1]) for t in st_tools]
         if base:
@@ -256,6 +264,17 @@ def startup_section(args, tools):
         out.append("| %s | %s |" % (name if name != "paper" else "the paper's (`%s`)" % f,
                                     " | ".join(cells)))
     out.append("")
+    if cpu_rows:
+        # On a shared machine the wall medians move with the load; CPU time less so.
+        out.append("CPU time (user + system, mean over the same processes), ms:")
+        out.append("")
+        out.append("| formula | " + " | ".join(label[t] for t in st_tools) +
+                   (" | ltlc / LTL2BA |" if base else " |"))
+        out.append("|---|" + "---|" * len(st_tools) + ("---|" if base else ""))
+        for name, cpus, ratio in cpu_rows:
+            out.append("| %s | %s |" % (name, " | ".join("%.2f" % c for c in cpus) +
+                                        (" | %.2f" % ratio if ratio is not None else "")))
+        out.append("")
     spec = os.path.join(os.path.dirname(os.path.abspath(args.formulas)), "..", "specs",
                         "loizou2004.ltlc")
     if os.path.exists(spec):
@@ -264,8 +283,10 @@ def startup_section(args, tools):
                                     args.startup_runs)["compile"]
         if m is not None:
             out.append("`ltlc compile specs/loizou2004.ltlc -o DIR` (the paper's spec: "
-                       "translation, pruning, Δ, five files written): median %.1f ms, "
-                       "peak %.1f MiB over %d processes." % (m[0], m[1] or 0.0, args.startup_runs))
+                       "translation, pruning, Δ, five files written): median %.1f ms%s, "
+                       "peak %.1f MiB over %d processes." % (
+                           m[0], "" if m[2] is None else " (%.1f ms of CPU)" % m[2],
+                           m[1] or 0.0, args.startup_runs))
             out.append("")
     sets = [("random formulas", "random.ltl"), ("Dwyer et al. patterns", "dac.ltl"),
             ("Somenzi-Bloem", "sb.ltl")]
@@ -273,16 +294,18 @@ def startup_section(args, tools):
     for name, file in sets:
         path = os.path.join(args.formulas, file)
         if os.path.exists(path):
-            n, single, batch = batch_ratio(args.ltlc, path, 3)
-            rows.append("| %s | %d | %.2f | %.2f | %.1f |" % (name, n, single, batch,
-                                                             single / batch))
+            n, single, batch, single_cpu, batch_cpu = batch_ratio(args.ltlc, path, 3)
+            rows.append("| %s | %d | %.2f | %.2f | %.1f | %.2f | %.2f | %.1f |" % (
+                name, n, single, batch, single / batch, single_cpu, batch_cpu,
+                single_cpu / batch_cpu))
     if rows:
         out.append("Batch: `ltlc translate -F FILE` against one `ltlc translate -f FORMULA` "
-                   "process per formula (wall time per formula, the best of 3 rounds, the two "
-                   "modes taking turns):")
+                   "process per formula (wall and CPU time per formula, the best of 3 rounds, "
+                   "the two modes taking turns; the processes are started from Python):")
         out.append("")
-        out.append("| formulas | n | one process per formula, ms | `-F FILE`, ms | ratio |")
-        out.append("|---|---|---|---|---|")
+        out.append("| formulas | n | one process per formula, ms | `-F FILE`, ms | ratio "
+                   "| CPU ms, one per formula | CPU ms, `-F` | CPU ratio |")
+        out.append("|---|---|---|---|---|---|---|---|")
         out += rows
         out.append("")
     out.append(STARTUP_END)
