@@ -7,7 +7,6 @@
 #include <deque>
 #include <map>
 #include <stdexcept>
-#include <vector>
 
 namespace ltlc::automata {
 
@@ -73,81 +72,53 @@ void ensure_bdd_initialized() {
 }
 
 // Variables are taken from a process-wide counter so that several
-// dictionaries never share a BDD variable.  The reserved block of state
-// variables is at the top of the order: the block must be above every
+// dictionaries never share a BDD variable.  The counter starts after the
+// reserved block of state variables: the block must be above every
 // proposition, and a proposition may be created before any game is solved
-// (ltlc compile parses the spec first), so the block is created with the
-// first proposition (256 nodes, BuDDy's two literals per variable) and never
-// moves: a state variable's number is its level.
+// (ltlc compile parses the spec first), so the block cannot be allocated on
+// demand.  BuDDy could move variables up later (bdd_setvarorder), but that
+// rewrites every live node whenever the state pool grows and makes variable
+// numbers differ from levels, which nothing else in the library has to
+// consider; the fixed block costs 256 nodes (BuDDy's two literals per
+// variable) once.  The table grows by doubling, so that a process with many
+// propositions extends it a logarithmic number of times.
 //
-// Note [variable regions]: below the block come the propositions, in the
-// order they are created, then the scratch variables (bdd_partition.h), in
-// the order they are created, then spare variables not yet handed out.  The
-// subset construction and the letter partition branch on the letter first
-// and keep one cofactor over scratch variables per letter class; with scratch
-// variables above some proposition the BDDs of a state's edges grow with the
-// number of destination subsets instead (a relation sum_d m_d & x_d over
-// disjoint guards m_d has 2k nodes with the k scratch variables x_d below,
-// 2^k above).  When propositions and scratch variables came from one counter,
-// scratch variables created before a proposition (ltlc run: the compile's
-// translation, then the checker's letters) sat above it, and the checker's
-// subset construction was several times slower than in a process that had
-// created its propositions first.  Both kinds are created on demand: a
-// scratch variable is the first spare (already at the right level), and a
-// proposition created after some scratch variable is the first spare moved up
-// above them (bdd_setvarorder, which moves the one variable past the scratch
-// levels; BDDs keep their identities and functions).  So variable numbers are
-// levels only in the state block; everything else asks BuDDy for levels.
-// Reserving fixed regions instead (the propositions' 1 024 variables before
-// the first scratch variable) made BuDDy create 1 153 variables, and grow and
-// collect its node table, in every process: a sixth of `ltlc translate -f p`.
+// The scratch variables (bdd_partition.h) have their own region below the
+// propositions, for the same reason: the subset construction and the letter
+// partition branch on the letter first and keep one cofactor over scratch
+// variables per letter class; with scratch variables above some proposition
+// the BDDs of a state's edges grow with the number of destination subsets
+// instead (a relation sum_d m_d & x_d over disjoint guards m_d has 2k nodes
+// with the k scratch variables x_d below, 2^k above).  Taken from one
+// counter, scratch variables created before a proposition (ltlc run: the
+// compile's translation, then the checker's letters) sat above it, and the
+// checker's subset construction was several times slower than in a process
+// that had created its propositions first.
 namespace {
-int next_spare = kStateVarBlock;  // variables next_spare .. bdd_varnum()-1 are spare
-int num_props = 0;
-int num_scratch = 0;
+int next_bdd_var = kStateVarBlock;
+int next_low_var = detail::kScratchVarBase;
 
-void ensure_state_block() {
+void ensure_vars(int v) {
   ensure_bdd_initialized();
-  if (bdd_varnum() < kStateVarBlock) bdd_extvarnum(kStateVarBlock - bdd_varnum());
-}
-
-// The first spare variable (at the level below every proposition and scratch
-// variable); the spares grow by a quarter of the variables at a time.
-int take_spare() {
-  ensure_state_block();
-  if (next_spare >= bdd_varnum()) bdd_extvarnum(std::max(8, bdd_varnum() / 4));
-  return next_spare++;
+  if (v >= bdd_varnum()) bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum()));
 }
 
 int allocate_var() {
-  const int v = take_spare();
-  const int level = kStateVarBlock + num_props;
-  if (num_scratch > 0) {
-    // Up past the scratch levels, the rest of the order unchanged.
-    std::vector<int> order;
-    order.reserve(bdd_varnum());
-    for (int l = 0; l < bdd_varnum(); ++l) {
-      const int u = bdd_level2var(l);
-      if (u == v) continue;
-      if (l == level) order.push_back(v);
-      order.push_back(u);
-    }
-    bdd_setvarorder(order.data());
-  }
-  ++num_props;
+  int v = next_bdd_var < detail::kScratchVarBase ? next_bdd_var++ : next_low_var++;
+  ensure_vars(v);
   return v;
 }
 }  // namespace
 
 int detail::allocate_low_var() {
-  const int v = take_spare();
-  ++num_scratch;
+  int v = next_low_var++;
+  ensure_vars(v);
   return v;
 }
 
 int state_block_var(int i) {
   if (i < 0 || i >= kStateVarBlock) throw std::out_of_range("state_block_var: outside the block");
-  ensure_state_block();
+  ensure_vars(kStateVarBlock - 1);
   return i;
 }
 

@@ -53,8 +53,7 @@ inline constexpr int kInitialBddNodes = 2039;
 /// BuDDy variables 0 .. kStateVarBlock-1, the top of the variable order, are
 /// reserved for the state bits of symbolic games (synthesis/gr1.cpp, Note
 /// [state variables]); every proposition's variable comes after them.
-/// The block never moves, so a state variable's number is its level (other
-/// variables' are not: Note [variable regions] in automaton.cpp), and a
+/// BuDDy never reorders here, so a variable's number is its level, and a
 /// relation over state bits and propositions branches on the state first
 /// whichever was created first (docs/synthesis.md, "Game mode").
 inline constexpr int kStateVarBlock = 128;

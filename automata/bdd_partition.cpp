@@ -19,12 +19,13 @@ namespace {
 // only keep proposition literals).  Reusing the pool keeps the number of
 // BuDDy variables bounded however many formulas are translated.  The pool's
 // variables come from their own region of the order, below every proposition
-// (Note [variable regions] in automaton.cpp), so that each BDD over letters and scratch
+// (automata::kScratchVarBase), so that each BDD over letters and scratch
 // variables has the same shape whether the scratch variables or the
 // propositions were created first.
 struct Pool {
   std::vector<int> vars;
-  std::vector<char> is_scratch;  // by BuDDy variable number
+  std::unordered_set<int> overflow;  // pool variables past a proposition (automaton.h)
+  int last = kScratchVarBase - 1;    // the pool is contiguous from kScratchVarBase up to here
 };
 
 Pool& pool() {
@@ -48,8 +49,10 @@ int scratch_var(std::size_t k) {
   Pool& p = pool();
   while (p.vars.size() <= k) {
     const int v = allocate_low_var();
-    if (p.is_scratch.size() <= static_cast<std::size_t>(v)) p.is_scratch.resize(v + 1, 0);
-    p.is_scratch[v] = 1;
+    if (v == p.last + 1 && p.overflow.empty())
+      p.last = v;
+    else
+      p.overflow.insert(v);
     p.vars.push_back(v);
   }
   return p.vars[k];
@@ -57,7 +60,8 @@ int scratch_var(std::size_t k) {
 
 bool is_scratch_var(int v) {
   const Pool& p = pool();
-  return v >= 0 && static_cast<std::size_t>(v) < p.is_scratch.size() && p.is_scratch[v] != 0;
+  if (v < kScratchVarBase) return false;
+  return v <= p.last || p.overflow.count(v) != 0;
 }
 
 std::vector<int> support_vars(const bdd& f) {

@@ -40,12 +40,16 @@ class EdgeBudgetScope {
   std::size_t previous_;
 };
 
-/// Propositions take the levels below the state block in the order they are created,
-/// and the scratch variables (the pool below) the levels below every proposition,
-/// whichever was created first; both are created on demand (Note [variable regions] in
-/// automaton.cpp).  Outside the state block a variable's number is not its level.
-/// A new scratch variable, at the bottom of the order (the pool's only source; defined
-/// in automaton.cpp with the propositions' counter).
+/// Propositions take the BuDDy variables automata::kStateVarBlock .. kScratchVarBase-1 in
+/// the order they are created; the scratch variables (the pool below) start at
+/// kScratchVarBase, below every one of them, whichever was created first (Note [scratch
+/// variables] in bdd_partition.cpp, and automaton.cpp).  A process with more than
+/// kPropositionBlock propositions places the later ones after the scratch variables
+/// created so far: correct, only slower (the order then interleaves).
+inline constexpr int kPropositionBlock = 1024;
+inline constexpr int kScratchVarBase = kStateVarBlock + kPropositionBlock;
+/// The next variable of the region from kScratchVarBase on (the pool's only source, and
+/// the overflow propositions'; defined in automaton.cpp with the proposition counter).
 int allocate_low_var();
 
 /// BDD variable number k of a process-wide pool of auxiliary variables that

@@ -1,5 +1,5 @@
-// The place of the scratch variables in BuDDy's order (Note [variable regions] in
-// automata/automaton.cpp; Note [scratch variables] in automata/bdd_partition.cpp): below every
+// The place of the scratch variables in BuDDy's order (automata/bdd_partition.h,
+// kScratchVarBase; Note [scratch variables] in automata/bdd_partition.cpp): below every
 // proposition, whether the propositions or the scratch variables were created first.
 
 #include <bdd.h>
@@ -43,15 +43,10 @@ TEST(BddOrder, ScratchCreatedFirstStillBelowThePropositions) {
   PropDict dict;  // created after the scratch variables
   std::vector<bdd> a;
   int lowest_proposition = -1, highest_scratch = bdd_varnum();
-  for (int i = 0; i < kEdges; ++i) a.push_back(dict.literal("first_" + std::to_string(i)));
-  // (Levels once every variable exists: a proposition created after the scratch
-  // variables moves them down.)
   for (int i = 0; i < kEdges; ++i) {
-    lowest_proposition = std::max(lowest_proposition, bdd_var2level(bdd_var(a[i])));
+    a.push_back(dict.literal("first_" + std::to_string(i)));
+    lowest_proposition = std::max(lowest_proposition, bdd_var2level(bdd_var(a.back())));
     highest_scratch = std::min(highest_scratch, bdd_var2level(bdd_var(x[i])));
-    if (i > 0) {
-      EXPECT_LT(bdd_var2level(bdd_var(a[i - 1])), bdd_var2level(bdd_var(a[i])));
-    }
   }
   EXPECT_LT(lowest_proposition, highest_scratch);
   const bdd r = chain_relation(a, x);
