@@ -91,49 +91,58 @@ class Isop {
   std::map<std::pair<int, int>, Entry> memo_;
 };
 
-// Conservative syntactic implication x => y (used only to drop redundant
-// conjuncts of successor states; a `false` answer is always safe).
-bool implies(const Formula& x, const Formula& y, int depth = 0) {
+// Conservative syntactic implication x => y (used to drop redundant
+// conjuncts of successor states; a `false` answer is always safe).  With
+// `eventual`, also F b => y and a U b => y for y = F c when b => y: true
+// implications, but ones whose implying side does not carry the implied
+// eventuality's promise, so they may only be used where the language alone
+// matters (Note [dominated moves]), not for dropping conjuncts (Note
+// [dropping implied obligations]).
+bool implies(const Formula& x, const Formula& y, bool eventual, int depth = 0) {
   if (x == y || y.is_true() || x.is_false()) return true;
   if (depth > 8) return false;
   ++depth;
   if (y.is(Op::And)) {
     for (const Formula& c : y.children())
-      if (!implies(x, c, depth)) return false;
+      if (!implies(x, c, eventual, depth)) return false;
     return true;
   }
   if (x.is(Op::Or)) {
     for (const Formula& c : x.children())
-      if (!implies(c, y, depth)) return false;
+      if (!implies(c, y, eventual, depth)) return false;
     return true;
   }
   if (x.is(Op::And))
     for (const Formula& c : x.children())
-      if (implies(c, y, depth)) return true;
+      if (implies(c, y, eventual, depth)) return true;
   if (y.is(Op::Or))
     for (const Formula& c : y.children())
-      if (implies(x, c, depth)) return true;
+      if (implies(x, c, eventual, depth)) return true;
   switch (x.op()) {
     case Op::Always:  // G a => a, G a => G b if a => b
-      if (implies(x[0], y, depth)) return true;
-      if (y.is(Op::Always) && implies(x[0], y[0], depth)) return true;
+      if (implies(x[0], y, eventual, depth)) return true;
+      if (y.is(Op::Always) && implies(x[0], y[0], eventual, depth)) return true;
       break;
     case Op::Release:        // a R b => b
     case Op::StrongRelease:  // a M b => b
-      if (implies(x[1], y, depth)) return true;
+      if (implies(x[1], y, eventual, depth)) return true;
       break;
     case Op::Until:  // a U b => F b
-      if (y.is(Op::Eventually) && implies(x[1], y[0], depth)) return true;
+      if (y.is(Op::Eventually) && implies(x[1], y[0], eventual, depth)) return true;
+      if (eventual && y.is(Op::Eventually) && implies(x[1], y, eventual, depth)) return true;
+      break;
+    case Op::Eventually:  // F b => F c if b => F c
+      if (eventual && y.is(Op::Eventually) && implies(x[0], y, eventual, depth)) return true;
       break;
     default:
       break;
   }
   switch (y.op()) {
     case Op::Eventually:  // b => F b
-      return implies(x, y[0], depth);
+      return implies(x, y[0], eventual, depth);
     case Op::Until:
     case Op::WeakUntil:  // b => a U b, b => a W b
-      return implies(x, y[1], depth);
+      return implies(x, y[1], eventual, depth);
     default:
       return false;
   }
@@ -144,11 +153,12 @@ bool implies(const Formula& x, const Formula& y, int depth = 0) {
 // so their ids (node addresses) cannot be reused while cached.
 class ImpliesCache {
  public:
+  explicit ImpliesCache(bool eventual = false) : eventual_(eventual) {}
   bool operator()(const Formula& x, const Formula& y) {
     auto key = std::make_pair(x, y);
     auto it = memo_.find(key);
     if (it != memo_.end()) return it->second;
-    bool r = implies(x, y);
+    bool r = implies(x, y, eventual_);
     memo_.emplace(std::move(key), r);
     return r;
   }
@@ -159,6 +169,7 @@ class ImpliesCache {
       return p.first.id() * 0x9e3779b97f4a7c15ULL ^ p.second.id();
     }
   };
+  bool eventual_;
   std::unordered_map<std::pair<Formula, Formula>, bool, Hash> memo_;
 };
 
@@ -289,6 +300,18 @@ class Tableau {
       todo.emplace_back(f, c);
       return id;
     };
+    // Note [expansion in context]: the tableau's states are expanded under the letters
+    // the context allows in the product state (the union of the context state's guards):
+    // tr(f) & care is computed with care conjoined at every leaf, so no intermediate BDD
+    // covers letters the context forbids.  Unrestricted, the expansion of a disjunction
+    // of k terms `a_i & S_i` (S_i over the next-state and promise variables of term i)
+    // needs a node per subset of the true a_i with the propositions above the scratch
+    // variables, and has as many letter classes (fam_kr-n n = 6: 2^12 per state, and the
+    // BDD node cap exhausted); the context of fam_kr-n's last conjunct allows one a_i at
+    // a time.  States are then identified by their formula only (Note [canonical
+    // states] needs the unrestricted expansion); the simplification merges the
+    // equivalent ones.
+    in_context_ = true;
     StateId f0 = state_of(prepared);
     if (error_ != TableauError::None) return error_;
     for (StateId c0 : context.initial_states()) {
@@ -306,7 +329,9 @@ class Tableau {
       auto [f, c] = todo.front();
       todo.pop_front();
       const StateId src = index.at({f, c});
-      const std::vector<Move>* out = moves(f);
+      bdd care = bddfalse;
+      for (EdgeId ce : context.out(c)) care |= context.edge(ce).cond;
+      const std::vector<Move>* out = moves_under(f, care);
       if (out == nullptr) return error_;
       for (const Move& m : *out) {
         for (EdgeId ce : context.out(c)) {
@@ -351,28 +376,105 @@ class Tableau {
   // The transitions of formula state `s` (memoised), or nullptr on error.
   const std::vector<Move>* moves(StateId s) {
     if (s < moves_.size() && moves_[s]) return &*moves_[s];
-    bdd e = expansions_[s];
+    std::optional<std::vector<Move>> out = moves_of(expansions_[s]);
+    if (!out) return nullptr;
+    if (moves_.size() <= s) moves_.resize(s + 1);
+    moves_[s] = std::move(*out);
+    return &*moves_[s];
+  }
+
+  // The transitions of formula state `s` on the letters of `care` (Note [expansion in
+  // context]), memoised per (state, care), or nullptr on error.
+  const std::vector<Move>* moves_under(StateId s, const bdd& care) {
+    auto key = std::make_pair(s, care.id());
+    auto it = moves_under_.find(key);
+    if (it != moves_under_.end()) return &it->second.second;
+    care_ = care;
+    bdd e = tr(formulas_[s]);
+    care_ = bddtrue;
+    if (error_ != TableauError::None) return nullptr;
+    std::optional<std::vector<Move>> out = moves_of(e);
+    if (!out) return nullptr;
+    auto [pos, fresh] = moves_under_.emplace(key, std::make_pair(care, std::move(*out)));
+    (void)fresh;
+    return &pos->second.second;
+  }
+
+  // Note [dominated moves]: within one letter class, a cube whose destination formula
+  // implies another cube's destination (`implies` with eventual rules) and which
+  // postpones a superset of its eventualities is dropped: its edge is a little brother
+  // of the other (Somenzi & Bloem, CAV 2000), removed before its destination is built.
+  // The language is kept: every accepted word has a run that, at each step, goes to
+  // obligations true on the rest of the word and postpones only eventualities whose
+  // operand is false now (the run the tableau's completeness argument builds); replacing
+  // a step of it by a dominating one keeps both properties, since the dominating
+  // destination is implied and its postponements are among the step's, so every
+  // eventuality postponed forever would have an operand false forever while true.
+  // fam_kr-n: at `d`, every pending F(d & F a_i) may either be fulfilled (go to F a_i)
+  // or postponed, 2^k moves for k pending ones; only fulfilling all is kept.
+  std::optional<std::vector<Move>> moves_of(const bdd& e) {
     std::vector<Move> out;
     std::map<std::pair<StateId, AccMarks>, std::size_t> out_index;
+    std::vector<std::pair<Formula, AccMarks>> targets;
+    std::vector<std::size_t> kept;
     for (const auto& [guard, cof] : partition_.classes(e)) {
       const Isop::Result& cover = isop_.run(cof, cof);
+      targets.clear();
       for (const bdd& cube : cover.cubes) {
-        auto [d, promised] = resolve_cube(cube);
-        if (error_ != TableauError::None) return nullptr;
-        auto [it, fresh] = out_index.emplace(std::make_pair(d, promised), out.size());
+        auto target = resolve_cube(cube);
+        if (error_ != TableauError::None) return std::nullopt;
+        if (std::find(targets.begin(), targets.end(), target) == targets.end())
+          targets.push_back(std::move(target));
+      }
+      // Survivors: a target dominated by a kept one is dropped, a kept one dominated by
+      // a new one goes (so every dropped target has a kept dominator, directly or
+      // through a chain, and equivalent targets keep the first).
+      kept.clear();
+      for (std::size_t t = 0; t < targets.size(); ++t) {
+        bool dominated = false;
+        for (std::size_t k : kept)
+          if (dominates(targets[k], targets[t], guard)) {
+            dominated = true;
+            break;
+          }
+        if (dominated) continue;
+        std::erase_if(kept,
+                      [&](std::size_t k) { return dominates(targets[t], targets[k], guard); });
+        kept.push_back(t);
+      }
+      std::sort(kept.begin(), kept.end());
+      for (std::size_t t : kept) {
+        StateId d = state_of(targets[t].first);
+        if (error_ != TableauError::None) return std::nullopt;
+        auto [it, fresh] = out_index.emplace(std::make_pair(d, targets[t].second), out.size());
         if (fresh)
-          out.push_back({d, promised, guard});
+          out.push_back({d, targets[t].second, guard});
         else
           out[it->second].guard |= guard;
       }
     }
-    if (moves_.size() <= s) moves_.resize(s + 1);
-    moves_[s] = std::move(out);
-    return &*moves_[s];
+    return out;
   }
 
-  // Destination and postponed eventualities of a cube over scratch variables.
-  std::pair<StateId, AccMarks> resolve_cube(const bdd& cube) {
+  // Whether move `a` dominates move `b` on the letters `guard` (Note [dominated moves]):
+  // b's destination implies a's, and each eventuality a postpones is postponed by b too,
+  // or is some F p with p Boolean, false on every letter of `guard`, that a's
+  // destination implies (so F p holds now while p does not).
+  bool dominates(const std::pair<Formula, AccMarks>& a, const std::pair<Formula, AccMarks>& b,
+                 const bdd& guard) {
+    if (!dominates_(b.first, a.first)) return false;
+    AccMarks extra = a.second & ~b.second;
+    for (unsigned i = 0; extra != 0; ++i, extra >>= 1) {
+      if ((extra & 1) == 0) continue;
+      const Formula& e = promise_formula_[i];
+      if (!e.is(Op::Eventually) || !e[0].is_boolean()) return false;
+      if ((guard & tr(e[0])) != bddfalse || !dominates_(a.first, e)) return false;
+    }
+    return true;
+  }
+
+  // Destination formula and postponed eventualities of a cube over scratch variables.
+  std::pair<Formula, AccMarks> resolve_cube(const bdd& cube) {
     auto memo = cube_memo_.find(cube.id());
     if (memo != cube_memo_.end()) return memo->second.second;
     std::vector<Formula> next;
@@ -392,9 +494,8 @@ class Tableau {
       }
       c = positive ? bdd_high(c) : bdd_low(c);
     }
-    StateId d = state_of(make_conjunction(std::move(next), implied_));
-    auto result = std::make_pair(d, promised);
-    if (error_ == TableauError::None) cube_memo_.emplace(cube.id(), std::make_pair(cube, result));
+    auto result = std::make_pair(make_conjunction(std::move(next), implied_), promised);
+    cube_memo_.emplace(cube.id(), std::make_pair(cube, result));
     return result;
   }
 
@@ -405,12 +506,15 @@ class Tableau {
     // tr(f) have the same edges (same letters, successors and postponed
     // eventualities), so they are one state (as Spot's formula_canonizer).
     check_cancel();  // once per new tableau state
-    bdd expansion = tr(f);
-    if (error_ != TableauError::None) return 0;
-    auto same = state_of_expansion_.find(expansion.id());
-    if (same != state_of_expansion_.end()) {
-      state_index_.emplace(f, same->second);
-      return same->second;
+    bdd expansion = bddtrue;
+    if (!in_context_) {
+      expansion = tr(f);
+      if (error_ != TableauError::None) return 0;
+      auto same = state_of_expansion_.find(expansion.id());
+      if (same != state_of_expansion_.end()) {
+        state_index_.emplace(f, same->second);
+        return same->second;
+      }
     }
     if (formulas_.size() >= max_states_) {
       error_ = TableauError::TooManyStates;
@@ -418,7 +522,7 @@ class Tableau {
     }
     StateId s = aut_.new_state();
     state_index_.emplace(f, s);
-    state_of_expansion_.emplace(expansion.id(), s);
+    if (!in_context_) state_of_expansion_.emplace(expansion.id(), s);
     expansions_.push_back(expansion);
     formulas_.push_back(f);
     aut_.state_names.push_back(ltl::to_string(f));
@@ -437,6 +541,7 @@ class Tableau {
         return bddfalse;
       }
       sc.acc = num_eventualities_++;
+      promise_formula_.push_back(f);
     }
     int v = detail::scratch_var(scratch_.size());
     scratch_of_var_.emplace(v, scratch_.size());
@@ -445,26 +550,28 @@ class Tableau {
     return bdd_ithvar(v);
   }
 
+  // tr(f) & care_ (care_ is true outside moves_under), memoised per care set.
   bdd tr(const Formula& f) {
-    auto it = memo_.find(f);
-    if (it != memo_.end()) return it->second;
+    auto& memo = care_ == bddtrue ? memo_ : care_memo_[care_.id()];
+    auto it = memo.find(f);
+    if (it != memo.end()) return it->second;
     bdd r;
     switch (f.op()) {
       case Op::False:
         r = bddfalse;
         break;
       case Op::True:
-        r = bddtrue;
+        r = care_;
         break;
       case Op::Ap:
-        r = dict_->literal(dict_->intern(f.ap_name()));
+        r = care_ & dict_->literal(dict_->intern(f.ap_name()));
         break;
       case Op::Not:
         if (!f[0].is(Op::Ap)) throw InvalidArgument("translate: formula not in NNF");
-        r = !dict_->literal(dict_->intern(f[0].ap_name()));
+        r = care_ & !dict_->literal(dict_->intern(f[0].ap_name()));
         break;
       case Op::And:
-        r = bddtrue;
+        r = care_;
         for (const Formula& c : f.children()) r &= tr(c);
         break;
       case Op::Or:
@@ -472,10 +579,10 @@ class Tableau {
         for (const Formula& c : f.children()) r |= tr(c);
         break;
       case Op::Next:
-        r = scratch(f[0], false);
+        r = care_ & scratch(f[0], false);
         break;
       case Op::Eventually:
-        r = tr(f[0]) | (scratch(f, false) & scratch(f, true));
+        r = tr(f[0]) | (care_ & scratch(f, false) & scratch(f, true));
         break;
       case Op::Always:
         r = tr(f[0]) & scratch(f, false);
@@ -495,7 +602,8 @@ class Tableau {
       default:
         throw InvalidArgument("translate: formula not in NNF");
     }
-    memo_.emplace(f, r);
+    // (tr may have added to care_memo_: look the memo up again.)
+    (care_ == bddtrue ? memo_ : care_memo_[care_.id()]).emplace(f, r);
     return r;
   }
 
@@ -513,8 +621,17 @@ class Tableau {
   std::vector<Formula> formulas_;
   std::deque<StateId> queue_;
   std::unordered_map<Formula, bdd> memo_;
+  // Note [expansion in context]: the letters the current expansion is restricted to, the
+  // expansions per care set (keyed by the care set's BDD id, kept alive by moves_under_'s
+  // values), and the transitions per (state, care set).
+  bdd care_ = bddtrue;
+  bool in_context_ = false;
+  std::unordered_map<int, std::unordered_map<Formula, bdd>> care_memo_;
+  std::map<std::pair<StateId, int>, std::pair<bdd, std::vector<Move>>> moves_under_;
   detail::LetterPartition partition_;
-  std::unordered_map<int, std::pair<bdd, std::pair<StateId, AccMarks>>> cube_memo_;
+  ImpliesCache dominates_{true};
+  std::vector<Formula> promise_formula_;  // by acceptance set
+  std::unordered_map<int, std::pair<bdd, std::pair<Formula, AccMarks>>> cube_memo_;
   Isop isop_;
   std::unordered_map<Formula, int> next_var_, promise_var_;
   std::map<int, std::size_t> scratch_of_var_;
@@ -717,19 +834,34 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
       composed.reset();  // the tableau of the whole formula may still fit
     }
   }
-  // (The tableau of the whole formula is rarely smaller once it has
-  // explored four times as many states: simplification merges, and the
-  // product already removed what cannot reach acceptance.)
+  // (The tableau of the whole formula is rarely smaller once it has explored more states
+  // than the part-by-part automaton has, plus a slack: the simplification merges, but the
+  // product already removed what cannot reach acceptance.  On the 596 formulas of
+  // bench/formulas/ random, dac, eh, sb, paper and the families but fam_kr-n, no whole
+  // tableau that was kept, or tied, had more than that; with 4 times as many states
+  // fam_kr-n n = 5 spent half of its time on a whole tableau that hit the budget.)
   const std::size_t tableau_budget =
-      composed ? std::min(opt.max_states, 64 + 4 * composed->num_states()) : opt.max_states;
+      composed ? std::min(opt.max_states, 64 + composed->num_states()) : opt.max_states;
   Tableau t(dict, tableau_budget, opt.rewrite);
   std::optional<Automaton> whole;
   TableauError err = TableauError::None;
   try {
+    // Likewise its edges (and letter classes): where the whole tableau was kept or tied,
+    // it had at most 3 times the part-by-part automaton's edges on those formulas;
+    // fam_kr-n n = 7 spent more than half of its time on whole-formula expansions of
+    // thousands of letter classes each (Note [expansion in context]).
+    std::optional<detail::EdgeBudgetScope> edge_cap;
+    if (composed)
+      edge_cap.emplace(std::min(detail::edge_budget(), 4 * composed->num_edges() + 256));
     err = t.build(f, &prepared);
   } catch (const detail::TooManyEdges&) {
     // Beyond the edge budget, as beyond the state budget: the part-by-part
     // automaton, if any, is the answer.
+    if (!composed) throw;
+    err = TableauError::TooManyStates;
+  } catch (const BddError&) {
+    // Beyond the BDD node cap, likewise (the whole formula's expansions are not
+    // restricted by a context, Note [expansion in context]).
     if (!composed) throw;
     err = TableauError::TooManyStates;
   }
