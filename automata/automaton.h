@@ -29,9 +29,10 @@ namespace ltlc::automata {
 
 using StateId = std::uint32_t;
 using EdgeId = std::uint32_t;
-/// Bit i set = the edge belongs to acceptance set i (at most 32 sets).
-using AccMarks = std::uint32_t;
-inline constexpr unsigned kMaxAccSets = 32;
+/// Bit i set = the edge belongs to acceptance set i (at most kMaxAccSets sets: fam_kr-n
+/// n = 8 has 34 eventualities while it is built, 1 set once simplified).
+using AccMarks = std::uint64_t;
+inline constexpr unsigned kMaxAccSets = 64;
 
 /// Role of an atomic proposition (paper Sec. II: P = O ⊎ C ⊎ {G}).
 enum class ApRole : std::uint8_t {
@@ -148,7 +149,7 @@ class Automaton {
   unsigned num_acc_sets() const { return num_acc_sets_; }
   void set_num_acc_sets(unsigned n);
   AccMarks all_acc() const {
-    return num_acc_sets_ >= 32 ? ~AccMarks{0} : ((AccMarks{1} << num_acc_sets_) - 1);
+    return num_acc_sets_ >= kMaxAccSets ? ~AccMarks{0} : ((AccMarks{1} << num_acc_sets_) - 1);
   }
   /// True if all edges leaving each state carry the same marks.
   bool is_state_based() const;

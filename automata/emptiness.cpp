@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <string>
 
 #include "automata/scc.h"
 #include "frontend/diagnostic.h"
@@ -24,7 +25,7 @@ std::size_t strongly_connected_components(const Automaton& aut, std::vector<std:
 Automaton product(const Automaton& a, const Automaton& b) {
   if (a.dict() != b.dict()) throw InvalidArgument("product: automata use different PropDicts");
   if (a.num_acc_sets() + b.num_acc_sets() > kMaxAccSets)
-    throw InvalidArgument("product: more than 32 acceptance sets");
+    throw InvalidArgument("product: more than " + std::to_string(kMaxAccSets) + " acceptance sets");
   Automaton res(a.dict());
   for (std::size_t ap : a.aps()) res.add_ap(ap);
   for (std::size_t ap : b.aps()) res.add_ap(ap);
@@ -65,7 +66,7 @@ Automaton product(const Automaton& a, const Automaton& b) {
         bdd c = e1.cond & e2.cond;
         if (c == bddfalse) continue;
         StateId dst = get(e1.dst, e2.dst);
-        res.new_edge(src, dst, c, e1.acc | (shift >= 32 ? 0 : (e2.acc << shift)));
+        res.new_edge(src, dst, c, e1.acc | (shift >= kMaxAccSets ? 0 : (e2.acc << shift)));
       }
     }
   }

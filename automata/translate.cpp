@@ -347,11 +347,12 @@ class Tableau {
     }
     if (kc + num_eventualities_ > kMaxAccSets) return TableauError::TooManyAccSets;
     prod.set_num_acc_sets(kc + num_eventualities_);
-    const AccMarks all_t =
-        num_eventualities_ >= 32 ? ~AccMarks{0} : ((AccMarks{1} << num_eventualities_) - 1);
+    const AccMarks all_t = num_eventualities_ >= kMaxAccSets
+                               ? ~AccMarks{0}
+                               : ((AccMarks{1} << num_eventualities_) - 1);
     for (const Pending& e : edges)
       prod.new_edge(e.src, e.dst, e.guard,
-                    e.context_marks | (kc >= 32 ? 0 : ((all_t & ~e.promised) << kc)));
+                    e.context_marks | (kc >= kMaxAccSets ? 0 : ((all_t & ~e.promised) << kc)));
     return TableauError::None;
   }
 
@@ -651,7 +652,7 @@ namespace {
 
 // The simplified automaton of one prepared (rewritten, NNF) formula in
 // `context` (Note [tableau in context]), or nullopt beyond `max_states` or
-// 32 acceptance sets.  A result without acceptance sets (a safety
+// kMaxAccSets acceptance sets.  A result without acceptance sets (a safety
 // property) becomes its minimal deterministic automaton when that is no
 // larger: products of deterministic parts stay small.
 std::optional<Automaton> part_in_context(const Formula& part, const Automaton& context,
@@ -712,7 +713,7 @@ int conjunct_rank(const Formula& f) {
 // largest conjunct alone is exponential; fam_gh-r: seven 3-state parts,
 // reduced after each step).  translate() keeps the smaller
 // of this and the tableau of the whole formula.  nullopt when an
-// intermediate product exceeds `max_states` or 32 acceptance sets.
+// intermediate product exceeds `max_states` or kMaxAccSets acceptance sets.
 std::optional<Automaton> translate_conjunction(const Formula& prepared, const Formula& original,
                                                const std::shared_ptr<PropDict>& dict,
                                                std::size_t max_states, bool backward_pruning) {
@@ -996,7 +997,8 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
         return res;
       case TableauError::TooManyAccSets:
         fail(res, TranslateStatus::TooManyAccSets,
-             "'" + text + "' has more than 32 eventualities (U, F, M subformulas)");
+             "'" + text + "' has more than " + std::to_string(kMaxAccSets) +
+                 " eventualities (U, F, M subformulas)");
         return res;
     }
     const bool use_composed = best->composed;

@@ -92,7 +92,7 @@ enum class TranslateStatus : std::uint8_t {
   Ok,
   TooManyStates,    ///< diagnostic code `too-many-states`
   NoDeterministic,  ///< diagnostic code `no-deterministic-automaton`
-  TooManyAccSets,   ///< diagnostic code `too-many-acceptance-sets` (> 32 eventualities)
+  TooManyAccSets,   ///< diagnostic code `too-many-acceptance-sets` (> kMaxAccSets = 64 eventualities)
 };
 const char* to_string(TranslateStatus s);
 
