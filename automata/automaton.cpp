@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <deque>
 #include <map>
+#include <set>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace ltlc::automata {
 
@@ -94,21 +96,71 @@ void ensure_bdd_initialized() {
 // compile's translation, then the checker's letters) sat above it, and the
 // checker's subset construction was several times slower than in a process
 // that had created its propositions first.
+//
+// Note [proposition block]:
+// The block holds detail::kPropositionBlock variables, and a process that translates
+// many formulas one after the other (ltlc translate -F, a test binary) creates more
+// propositions than that over its life, but few at any one time.  So the variables of a
+// dictionary go back to the block when its last copy is destroyed (no automaton refers to
+// it then: each holds its dictionary), and a new proposition takes the lowest free
+// variable above the dictionary's previous one, so that a dictionary's variables still
+// increase in the order of its propositions.  Only more than kPropositionBlock *live*
+// propositions spill past the scratch variables.  BuDDy's nodes and caches stay valid
+// across a reuse: a node names a variable, not a proposition, and a BDD of a dead
+// dictionary is not used with a new one.
 namespace {
 int next_bdd_var = kStateVarBlock;
 int next_low_var = detail::kScratchVarBase;
+// Free variables of the proposition block, and the number of dictionaries holding each
+// allocated proposition variable (copies share them).  Never destroyed: a dictionary in a
+// static object may be destroyed after them at exit.
+std::set<int>& free_prop_vars() {
+  static auto* s = new std::set<int>;
+  return *s;
+}
+std::unordered_map<int, unsigned>& prop_var_holders() {
+  static auto* m = new std::unordered_map<int, unsigned>;
+  return *m;
+}
 
 void ensure_vars(int v) {
   ensure_bdd_initialized();
   if (v >= bdd_varnum()) bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum()));
 }
 
-int allocate_var() {
-  int v = next_bdd_var < detail::kScratchVarBase ? next_bdd_var++ : next_low_var++;
+// A variable above `after` (the dictionary's last one, or -1).
+int allocate_var(int after) {
+  std::set<int>& free = free_prop_vars();
+  int v;
+  if (auto it = free.upper_bound(after); it != free.end()) {
+    v = *it;
+    free.erase(it);
+  } else {
+    v = next_bdd_var < detail::kScratchVarBase ? next_bdd_var++ : next_low_var++;
+  }
   ensure_vars(v);
+  prop_var_holders()[v] = 1;
   return v;
 }
+
+void hold_vars(const std::vector<int>& vars) {
+  for (int v : vars) ++prop_var_holders()[v];
+}
+
+void release_vars(const std::vector<int>& vars) {
+  auto& holders = prop_var_holders();
+  for (int v : vars) {
+    auto it = holders.find(v);
+    if (it == holders.end() || --it->second > 0) continue;
+    holders.erase(it);
+    // Overflow variables (past the scratch region) are not reused: the block is the
+    // region the letter partitions expect propositions in.
+    if (v < detail::kScratchVarBase) free_prop_vars().insert(v);
+  }
+}
 }  // namespace
+
+std::size_t detail::free_proposition_vars() { return free_prop_vars().size(); }
 
 int detail::allocate_low_var() {
   int v = next_low_var++;
@@ -124,6 +176,23 @@ int state_block_var(int i) {
 
 PropDict::PropDict() { ensure_bdd_initialized(); }
 
+PropDict::PropDict(const PropDict& other)
+    : names_(other.names_), roles_(other.roles_), vars_(other.vars_) {
+  hold_vars(vars_);
+}
+
+PropDict& PropDict::operator=(const PropDict& other) {
+  if (this == &other) return *this;
+  hold_vars(other.vars_);
+  release_vars(vars_);
+  names_ = other.names_;
+  roles_ = other.roles_;
+  vars_ = other.vars_;
+  return *this;
+}
+
+PropDict::~PropDict() { release_vars(vars_); }
+
 std::size_t PropDict::intern(std::string_view name, ApRole role) {
   if (auto i = find(name)) {
     if (roles_[*i] == ApRole::Unspecified) roles_[*i] = role;
@@ -131,7 +200,7 @@ std::size_t PropDict::intern(std::string_view name, ApRole role) {
   }
   names_.emplace_back(name);
   roles_.push_back(role);
-  vars_.push_back(allocate_var());
+  vars_.push_back(allocate_var(vars_.empty() ? kStateVarBlock - 1 : vars_.back()));
   return names_.size() - 1;
 }
 

@@ -76,6 +76,12 @@ class BddError : public std::exception {
 class PropDict {
  public:
   PropDict();
+  /// A copy shares the variables (the same propositions); the variables of a dictionary
+  /// return to the proposition block when its last copy is destroyed, and later
+  /// dictionaries reuse them (Note [proposition block] in automaton.cpp).
+  PropDict(const PropDict& other);
+  PropDict& operator=(const PropDict& other);
+  ~PropDict();
   /// Index of `name`, registering it (with `role`) if new.  If the name
   /// exists with role Unspecified and a role is given, the role is set.
   std::size_t intern(std::string_view name, ApRole role = ApRole::Unspecified);

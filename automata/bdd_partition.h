@@ -43,14 +43,18 @@ class EdgeBudgetScope {
 /// Propositions take the BuDDy variables automata::kStateVarBlock .. kScratchVarBase-1 in
 /// the order they are created; the scratch variables (the pool below) start at
 /// kScratchVarBase, below every one of them, whichever was created first (Note [scratch
-/// variables] in bdd_partition.cpp, and automaton.cpp).  A process with more than
-/// kPropositionBlock propositions places the later ones after the scratch variables
-/// created so far: correct, only slower (the order then interleaves).
+/// variables] in bdd_partition.cpp, and automaton.cpp).  The variables of a destroyed
+/// dictionary return to the block (Note [proposition block] in automaton.cpp); a process
+/// with more than kPropositionBlock live propositions places the later ones after the
+/// scratch variables created so far: correct, only slower (the order then interleaves).
 inline constexpr int kPropositionBlock = 1024;
 inline constexpr int kScratchVarBase = kStateVarBlock + kPropositionBlock;
 /// The next variable of the region from kScratchVarBase on (the pool's only source, and
 /// the overflow propositions'; defined in automaton.cpp with the proposition counter).
 int allocate_low_var();
+/// Variables of the proposition block that dead dictionaries returned and no dictionary
+/// holds now (for tests).
+std::size_t free_proposition_vars();
 
 /// BDD variable number k of a process-wide pool of auxiliary variables that
 /// no automaton uses (see Note [scratch variables] in bdd_partition.cpp).
