@@ -73,7 +73,7 @@ Fader::Fader(double eps3) : fader_(eps3) {
   if (!(eps3 > 0.0)) throw InvalidArgument("fading: eps3 must be > 0");
 }
 
-void Fader::set_active(std::uint64_t controllers, double t, const Eigen::VectorXd& u2_star_before) {
+void Fader::set_active(runtime::Bits controllers, double t, const Eigen::VectorXd& u2_star_before) {
   fader_.set_active(controllers, t, u2_star_before);
 }
 

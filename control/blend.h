@@ -61,16 +61,16 @@ class Fader {
   /// Declares the active set `controllers` from time t on. If it differs from the
   /// previous set, t_Tr = t and u⁻ = u2*(t⁻) (the output just before, frozen).
   /// The first call only records the set (no fade from nothing).
-  void set_active(std::uint64_t controllers, double t, const Eigen::VectorXd& u2_star_before);
+  void set_active(runtime::Bits controllers, double t, const Eigen::VectorXd& u2_star_before);
   /// u2*(t) for the current controllers' raw signal u2(t).
   Eigen::VectorXd apply(double t, const Eigen::VectorXd& u2) const;
-  std::uint64_t active() const { return fader_.active(); }
+  runtime::Bits active() const { return fader_.active(); }
   bool fading(double t) const { return fader_.fading(t); }
   double switch_time() const { return fader_.switch_time(); }
   std::uint32_t switch_count() const { return fader_.switch_count(); }
 
  private:
-  runtime::Fader<double, Eigen::VectorXd, std::uint64_t> fader_;
+  runtime::Fader<double, Eigen::VectorXd, runtime::Bits> fader_;
 };
 
 }  // namespace ltlc::control

@@ -48,7 +48,9 @@ LinearController stall_controller(std::string name, std::size_t m, std::uint32_t
 }
 
 std::uint32_t SecondaryBank::add(SecondaryController controller) {
-  if (controllers_.size() >= 64) throw InvalidArgument("at most 64 secondary controllers");
+  if (controllers_.size() >= runtime::kMaxBits)
+    throw InvalidArgument("at most " + std::to_string(runtime::kMaxBits) +
+                          " secondary controllers");
   const auto n = static_cast<Eigen::Index>(2 * robots_);
   if (controller.kind == SecondaryController::Kind::Linear &&
       (controller.linear.A.rows() != n || controller.linear.A.cols() != n ||

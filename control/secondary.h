@@ -15,13 +15,14 @@
 #include <vector>
 
 #include "control/params.h"
+#include "runtime/ltlc_runtime.h"
 
 namespace ltlc::control {
 
-/// Bit c set ⇔ secondary controller c active (at most 64 controllers).
-using ControllerBits = std::uint64_t;
+/// Bit c set ⇔ secondary controller c active (at most runtime::kMaxBits controllers).
+using ControllerBits = runtime::Bits;
 /// Bit o set ⇔ observation o holds.
-using ObservationBits = std::uint64_t;
+using ObservationBits = runtime::Bits;
 
 /// One secondary controller.
 struct SecondaryController {

@@ -252,7 +252,8 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   if (!(params.sample_period > 0.0) || !(params.horizon >= 0.0) || !(params.min_step > 0.0)) {
     throw InvalidArgument("simulate: sample period and step floor must be > 0");
   }
-  if (observers.size() > 64) throw InvalidArgument("simulate: at most 64 observers");
+  if (observers.size() > runtime::kMaxBits)
+    throw InvalidArgument("simulate: at most " + std::to_string(runtime::kMaxBits) + " observers");
   if (!(params.observation_noise >= 0.0) || !(params.disturbance >= 0.0) ||
       !(params.sampling_jitter >= 0.0) || !(params.sampling_jitter < params.sample_period)) {
     throw InvalidArgument(
@@ -341,7 +342,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
       }
     }
     SupervisorOutput sup = supervisor ? supervisor(k, x, obs) : SupervisorOutput{};
-    if (bank.size() < 64 && (sup.controllers >> bank.size()) != 0) {
+    if (bank.size() < runtime::kMaxBits && (sup.controllers >> bank.size()) != 0) {
       throw InvalidArgument("simulate: the supervisor activated controller bits beyond the " +
                             std::to_string(bank.size()) + " controllers of the bank");
     }

@@ -46,7 +46,7 @@ class TaskDelta final : public verify::DeltaOracle {
     if (last_.status != runtime::StepStatus::Ok) return std::nullopt;
     const runtime::Bits v = last_.controllers;
     std::vector<bool> out(task_.delta.controller_names.size());
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = (v >> i) & 1;
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = v.test(i);
     return out;
   }
   std::optional<std::string> next_state(std::string_view, std::span<const bool>,

@@ -52,7 +52,7 @@ std::vector<std::uint8_t> trace_predicates(const Task& task, const ClosedLoopRun
         v = true;
       } else if (c.bit >= 0) {
         const auto bits = c.role == spec::Role::Controller ? s.controllers : s.observations;
-        v = (bits >> c.bit) & 1u;
+        v = bits.test(static_cast<std::size_t>(c.bit));
       } else if (c.observer >= 0) {
         // Not read by Δ, but part of the trace: its observer at the recorded state.
         v = runtime::observer_holds(observers, static_cast<std::size_t>(c.observer), s.x.data(),

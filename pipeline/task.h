@@ -25,11 +25,11 @@ namespace ltlc::pipeline {
 
 /// Δ as the runtime's tables (runtime/ltlc_runtime.h, section 2).
 struct DeltaData {
-  using Row = runtime::DeltaRow<std::uint32_t>;
+  using Row = runtime::DeltaRow<std::uint32_t, runtime::Bits>;
   using Cell = runtime::DeltaCell<std::uint32_t, std::uint32_t>;
-  using Choice = runtime::DeltaChoice<std::uint32_t, std::uint32_t>;
-  using Cube = runtime::DeltaCube<std::uint32_t, std::uint32_t>;
-  using Tables = runtime::DeltaTables<Row, Cell, Choice, Cube, std::uint32_t>;
+  using Choice = runtime::DeltaChoice<std::uint32_t, std::uint32_t, runtime::Bits>;
+  using Cube = runtime::DeltaCube<std::uint32_t, std::uint32_t, runtime::Bits>;
+  using Tables = runtime::DeltaTables<Row, Cell, Choice, Cube, std::uint32_t, runtime::Bits>;
   using DwellSpan = runtime::DwellSpan<std::uint32_t>;
   using Dwell = runtime::DwellTables<DwellSpan, Cube>;
 

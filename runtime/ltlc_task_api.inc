@@ -65,7 +65,7 @@ static_assert(tables_consistent(), "ltlc: inconsistent generated tables");
 
 // ---- Discrete part: Δ (paper Sec. III) ----
 
-inline constexpr ltlc::runtime::DeltaTables<Row, Cell, Choice, Cube, State> kDelta{
+inline constexpr ltlc::runtime::DeltaTables<Row, Cell, Choice, Cube, State, Bits> kDelta{
     kRows.data(),  kNumStates,           kCells.data(),      kChoices.data(), kCubes.data(),
     kInitialStates.data(), kNumInitialStates, kAllControllers, kStickyPolicy};
 /// The minimum dwell (ltlc's docs/synthesis.md, "Minimum dwell"; kDwellSamples 0: none).
@@ -80,7 +80,7 @@ struct StepResult {
   Status status;
 };
 
-constexpr StepResult to_step_result(const ltlc::runtime::StepResult& r) noexcept {
+constexpr StepResult to_step_result(const ltlc::runtime::BasicStepResult<Bits>& r) noexcept {
   return {static_cast<State>(r.next), r.controllers, r.free, r.edge, r.status};
 }
 
@@ -95,8 +95,8 @@ constexpr StepResult step(State current, Bits observations, Bits current_vector)
 /// docs/errata.md E6 "lookahead": the controllers step `r` leaves free take the values
 /// Δ(r.next, observations) gives them (synthesis::apply_lookahead).
 constexpr Bits apply_lookahead(const StepResult& r, Bits observations) noexcept {
-  const ltlc::runtime::StepResult raw{static_cast<std::uint32_t>(r.next), r.controllers, r.free,
-                                      r.edge, r.status};
+  const ltlc::runtime::BasicStepResult<Bits> raw{static_cast<std::uint32_t>(r.next),
+                                                 r.controllers, r.free, r.edge, r.status};
   return ltlc::runtime::apply_lookahead(kDelta, raw, observations);
 }
 
@@ -119,7 +119,7 @@ class Controller {
  public:
   constexpr Controller() noexcept = default;
   constexpr void reset() noexcept {
-    s_ = ltlc::runtime::SupervisorState{};
+    s_ = ltlc::runtime::BasicSupervisorState<Bits>{};
     d_ = ltlc::runtime::DwellState{};
   }
   constexpr StepResult step(Bits observations) noexcept {
@@ -131,7 +131,7 @@ class Controller {
   constexpr bool started() const noexcept { return s_.started; }
 
  private:
-  ltlc::runtime::SupervisorState s_{};
+  ltlc::runtime::BasicSupervisorState<Bits> s_{};
   ltlc::runtime::DwellState d_{};
 };
 static_assert(std::is_trivially_copyable<Controller>::value, "ltlc: Controller");
@@ -261,12 +261,14 @@ constexpr std::array<T, kDimension> fade(T tau, const std::array<T, kDimension>&
 /// controllers* changes, from the u2* applied just before the change.  The first
 /// set_active() only records the set.
 template <class T = Scalar>
-class Fader : public ltlc::runtime::Fader<T, std::array<T, kDimension>> {
+class Fader : public ltlc::runtime::Fader<T, std::array<T, kDimension>, Bits> {
+  using Base = ltlc::runtime::Fader<T, std::array<T, kDimension>, Bits>;
+
  public:
-  constexpr Fader() noexcept : ltlc::runtime::Fader<T, std::array<T, kDimension>>(kEps3) {}
+  constexpr Fader() noexcept : Base(kEps3) {}
   constexpr std::array<T, kDimension> apply(T t, const std::array<T, kDimension>& u2) const noexcept {
     std::array<T, kDimension> out{};
-    ltlc::runtime::Fader<T, std::array<T, kDimension>>::apply(t, u2.data(), out.data(), kDimension);
+    Base::apply(t, u2.data(), out.data(), kDimension);
     return out;
   }
 };
@@ -315,7 +317,8 @@ inline constexpr ltlc::runtime::ObserverProgram kObserverProgram{
 template <class T = Scalar>
 Bits observe(const std::array<T, kDimension>& x, const std::array<T, kNumTimers>& timers) noexcept {
   std::array<ltlc::runtime::Truth, kObserverStackSize> stack{};
-  return ltlc::runtime::observe_bits<T>(kObserverProgram, x.data(), timers.data(), stack.data());
+  return ltlc::runtime::observe_bits<T, Bits>(kObserverProgram, x.data(), timers.data(),
+                                              stack.data());
 }
 
 /// The same for a task whose observers read no timer (kNumTimers == 0); a task with timers

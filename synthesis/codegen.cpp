@@ -147,7 +147,7 @@ DiscreteModel discrete_model(const spec::Spec& spec, const CompiledTask& task) {
     d.rows.rows.push_back(
         {{bits_literal(r.reads, std::max(1u, nobs)), unsigned_literal(r.first_cell)},
          state_label(s)});
-    const std::uint32_t n = std::uint32_t{1} << std::popcount(r.reads);
+    const std::uint32_t n = std::uint32_t{1} << runtime::popcount(r.reads);
     for (std::uint32_t i = 0; i < n; ++i) {
       const DeltaTable::Cell& c = t.cells[r.first_cell + i];
       const ObservationBits o = unpack_bits(i, r.reads);
@@ -595,7 +595,12 @@ void render_provenance(Writer& w, const spec::Spec& spec, const CompiledTask& ta
 void render_discrete(Writer& w, const DiscreteModel& d) {
   const std::size_t nobs = d.observation_names.size(), nctl = d.controller_names.size();
   w.comment("---- Discrete part: the automaton and Δ (paper Sec. III) ----");
-  w.line("using Bits = ltlc::runtime::Bits;");
+  // One 64-bit word while every vector fits (the form of every task up to 64 observations
+  // and 64 controllers), else the runtime's WideBits of as many words as needed.
+  const std::size_t width = std::max(nobs, nctl);
+  const bool wide = width > 64;
+  w.line(wide ? "using Bits = ltlc::runtime::WideBits<" + std::to_string((width + 63) / 64) + ">;"
+              : std::string("using Bits = std::uint64_t;"));
   constants(w, {size("kNumStates", d.num_states, ""),
                 size("kNumObservations", nobs, ""),
                 size("kNumControllers", nctl, ""),
@@ -605,16 +610,16 @@ void render_discrete(Writer& w, const DiscreteModel& d) {
   w.comment("Observation bits (bit i = observation i) with their observers.");
   for (std::size_t i = 0; i < nobs; ++i)
     w.line("inline constexpr Bits kObs_" + cpp_identifier(d.observation_names[i]) + " = " +
-           bits_literal(std::uint64_t{1} << i, static_cast<unsigned>(nobs)) + ";  // " +
+           bits_literal(runtime::Bits{1u} << i, static_cast<unsigned>(nobs)) + ";  // " +
            codegen::comment_text(d.observation_docs[i]));
   w.comment(
       "Controller bits (bit i = controller predicate i); controllers a label leaves free "
       "are off.");
   for (std::size_t i = 0; i < nctl; ++i)
     w.line("inline constexpr Bits kCtl_" + cpp_identifier(d.controller_names[i]) + " = " +
-           bits_literal(std::uint64_t{1} << i, static_cast<unsigned>(nctl)) + ";");
+           bits_literal(runtime::Bits{1u} << i, static_cast<unsigned>(nctl)) + ";");
   w.line("inline constexpr Bits kAllControllers = " +
-         bits_literal(nctl >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << nctl) - 1,
+         bits_literal(runtime::low_bits<runtime::Bits>(nctl),
                       std::max(1u, static_cast<unsigned>(nctl))) +
          ";");
   for (const auto& [name, v] : {std::pair{"kObservationNames", &d.observation_names},
@@ -628,16 +633,20 @@ void render_discrete(Writer& w, const DiscreteModel& d) {
   std::string states = "enum class State : " + d.state_type + " {";
   for (std::size_t s = 0; s < d.num_states; ++s) states += (s ? ", S" : " S") + std::to_string(s);
   w.line(states + " };  // kStateNames gives the automaton's names");
-  w.line("using Row = ltlc::runtime::DeltaRow<" + d.cell_type + ">;");
+  const std::string bits_arg = wide ? ", Bits" : "";
+  w.line("using Row = ltlc::runtime::DeltaRow<" + d.cell_type + bits_arg + ">;");
   w.line("using Cell = ltlc::runtime::DeltaCell<" + d.choice_type + ", " + d.cube_type + ">;");
-  w.line("using Choice = ltlc::runtime::DeltaChoice<" + d.state_type + ", " + d.edge_type + ">;");
-  w.line("using Cube = ltlc::runtime::DeltaCube<" + d.state_type + ", " + d.edge_type + ">;");
+  w.line("using Choice = ltlc::runtime::DeltaChoice<" + d.state_type + ", " + d.edge_type +
+         bits_arg + ">;");
+  w.line("using Cube = ltlc::runtime::DeltaCube<" + d.state_type + ", " + d.edge_type + bits_arg +
+         ">;");
   w.table(d.rows);
   w.table(d.cells);
   w.table(d.choices);
   w.table(d.cubes);
   w.line("using DwellSpan = ltlc::runtime::DwellSpan<" + d.dwell_cube_type + ">;");
-  w.line("using DwellCube = ltlc::runtime::DeltaCube<" + d.state_type + ", " + d.edge_type + ">;");
+  w.line("using DwellCube = ltlc::runtime::DeltaCube<" + d.state_type + ", " + d.edge_type +
+         bits_arg + ">;");
   w.table(d.dwell_cells);
   w.table(d.dwell_cubes);
   w.table(d.initial);
@@ -860,8 +869,25 @@ std::vector<StepCase> selftest_cases(const CompiledTask& task, bool lookahead) {
       for (ObservationBits o = 0; o < (ObservationBits{1} << nobs); ++o) obs.push_back(o);
     } else {
       const ObservationBits reads = t.rows[s].reads;
-      for (std::uint32_t i = 0; i < (std::uint32_t{1} << std::popcount(reads)); ++i)
+      for (std::uint32_t i = 0; i < (std::uint32_t{1} << runtime::popcount(reads)); ++i)
         obs.push_back(unpack_bits(i, reads));
+    }
+    if (nctl > 64) {
+      // Wide tasks (hundreds of controllers, a state per phase): the current vectors of a
+      // state are the all-off one and its own cells' choices, not every choice of the
+      // table, so that the cases grow with the table rather than with its square.
+      std::vector<ControllerBits> own{0u};
+      const DeltaTable::Row& r = t.rows[s];
+      for (std::uint32_t i = 0; i < (std::uint32_t{1} << runtime::popcount(r.reads)); ++i) {
+        const DeltaTable::Cell& c = t.cells[r.first_cell + i];
+        for (std::uint32_t k = 0; k < c.num_choices; ++k)
+          own.push_back(t.choices[c.first_choice + k].controllers);
+      }
+      std::sort(own.begin(), own.end());
+      own.erase(std::unique(own.begin(), own.end()), own.end());
+      for (ObservationBits o : obs)
+        for (ControllerBits v : own) add(s, o, v);
+      continue;
     }
     for (ObservationBits o : obs)
       for (ControllerBits v : vectors) add(s, o, v);
@@ -900,14 +926,20 @@ std::string generate_selftest(const spec::Spec& spec, const CompiledTask& task,
   w.line("  std::uint32_t edge, status;");
   w.line("  g::Bits applied;");
   w.line("};");
+  // Vectors as integers while they fit one word (the header's Bits is then std::uint64_t),
+  // else in the header's WideBits literal form.
+  const unsigned width =
+      static_cast<unsigned>(std::max(nobs, task.table.signature.controllers.size()));
+  auto vec = [&](const runtime::Bits& v) {
+    return width > 64 ? "g::" + bits_literal(v, width) : unsigned_literal(v.w[0]);
+  };
   Table t{"", "Case", "kCases", {}, 9};
   for (const StepCase& c : cases)
-    t.rows.push_back(
-        {{unsigned_literal(c.state), unsigned_literal(c.observations), unsigned_literal(c.current),
-          unsigned_literal(c.expected.next), unsigned_literal(c.expected.controllers),
-          unsigned_literal(c.expected.free), unsigned_literal(c.expected.edge),
-          unsigned_literal(static_cast<unsigned>(c.expected.status)), unsigned_literal(c.applied)},
-         ""});
+    t.rows.push_back({{unsigned_literal(c.state), vec(c.observations), vec(c.current),
+                       unsigned_literal(c.expected.next), vec(c.expected.controllers),
+                       vec(c.expected.free), unsigned_literal(c.expected.edge),
+                       unsigned_literal(static_cast<unsigned>(c.expected.status)), vec(c.applied)},
+                      ""});
   w.table(t);
   w.line("struct Init {");
   w.line("  g::Bits observations;");

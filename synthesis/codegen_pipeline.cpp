@@ -1,5 +1,7 @@
 #include "synthesis/codegen_pipeline.h"
 
+#include <set>
+
 #include "automata/translate.h"
 #include "frontend/diagnostic_codes.h"
 
@@ -42,9 +44,49 @@ std::vector<std::pair<std::string, std::string>> name_states(automata::Automaton
 
 }  // namespace
 
+namespace {
+
+// Δ's vectors hold runtime::kMaxBits observations and as many controllers; the
+// signature_of check would only say so after the translation, which for a task that large
+// is the expensive part (seconds), so the count of the formula's propositions by role is
+// checked first.  The task and the assumptions are what the signature is built from.
+bool within_vector_width(const spec::Spec& spec, const PipelineOptions& options,
+                         Diagnostics& diags) {
+  std::set<std::string> names;
+  for (const std::string& a : spec.task.atomic_propositions()) names.insert(a);
+  for (const spec::AssumptionDecl& a : spec.assumptions)
+    for (const std::string& n : a.formula.atomic_propositions()) names.insert(n);
+  for (const Assumption& a : options.assumptions)
+    for (const std::string& n : a.formula.atomic_propositions()) names.insert(n);
+  std::size_t observations = 0, controllers = 0;
+  for (const std::string& n : names) {
+    const spec::Predicate* p = nullptr;
+    for (const spec::Predicate& q : spec.predicates)
+      if (q.name == n) p = &q;
+    if (p && p->role == spec::Role::Controller)
+      ++controllers;
+    else if (!p || p->role == spec::Role::Observation)
+      ++observations;
+  }
+  for (const auto& [count, what] :
+       {std::pair{observations, "observation"}, std::pair{controllers, "controller"}}) {
+    if (count > runtime::kMaxBits) {
+      diags.error(diag::synthesis_limit, spec.formula_range,
+                  "synthesis supports at most " + std::to_string(runtime::kMaxBits) + " " + what +
+                      " propositions (the width of Δ's vectors), this task has " +
+                      std::to_string(count));
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 PipelineResult compile_task(const spec::Spec& spec, const PipelineOptions& options,
                             Diagnostics& diags) {
   PipelineResult out;
+  if (!within_vector_width(spec, options, diags)) return out;
   auto dict = std::make_shared<automata::PropDict>();
   for (const spec::Predicate& p : spec.predicates) dict->intern(p.name, ap_role(p.role));
   automata::TranslateOptions topt;

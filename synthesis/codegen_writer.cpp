@@ -91,6 +91,19 @@ std::string bits_literal(std::uint64_t v, unsigned width) {
   return s + "u";
 }
 
+std::string bits_literal(const runtime::Bits& v, unsigned width) {
+  if (width <= 64) return bits_literal(v.w[0], width);
+  static const char* kHex = "0123456789abcdef";
+  std::string s = "Bits::from_words(";
+  for (unsigned k = 0; k < (width + 63) / 64 && k < runtime::Bits::kWords; ++k) {
+    if (k) s += ", ";
+    s += "0x";
+    for (int d = 15; d >= 0; --d) s += kHex[(v.w[k] >> (4 * d)) & 15u];
+    s += "u";
+  }
+  return s + ")";
+}
+
 std::string string_literal(std::string_view s) {
   std::string out = "\"";
   for (unsigned char c : s) {

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "runtime/ltlc_runtime.h"
+
 namespace ltlc::synthesis::codegen {
 
 /// One initialiser row of a table: fields in order, and a comment (may be empty).
@@ -56,6 +58,10 @@ std::string number(double v);
 std::string unsigned_literal(std::uint64_t v);
 /// Binary literal of `width` bits: 0b0110u (width ≥ 1).
 std::string bits_literal(std::uint64_t v, unsigned width);
+/// The same for a wide vector: a binary literal up to 64 bits, beyond it
+/// `Bits::from_words(0x…u, …)` with the ⌈width/64⌉ words lowest first (the generated
+/// header's Bits is then runtime::WideBits).
+std::string bits_literal(const runtime::Bits& v, unsigned width);
 /// A string literal with escapes.
 std::string string_literal(std::string_view s);
 /// `s` on one line, safe inside a `//` comment (no newlines or control characters).

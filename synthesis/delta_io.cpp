@@ -15,7 +15,7 @@ Json vector_json(const Signature& sig, ControllerBits v) {
   return a;
 }
 
-Json names_json(const std::vector<std::string>& names, std::uint64_t bits) {
+Json names_json(const std::vector<std::string>& names, const runtime::Bits& bits) {
   Json a = Json::array();
   for (std::size_t i = 0; i < names.size(); ++i)
     if (bits >> i & 1u) a.push_back(names[i]);
@@ -127,7 +127,7 @@ std::string delta_to_json(const NonBlocking& nb, const DeltaTable& t, const Diag
     const DeltaTable::Row& r = t.rows[s];
     st["reads"] = names_json(sig.observation_names, r.reads);
     Json entries = Json::array();
-    std::uint32_t n = std::uint32_t{1} << std::popcount(r.reads);
+    std::uint32_t n = std::uint32_t{1} << runtime::popcount(r.reads);
     for (std::uint32_t i = 0; i < n; ++i) {
       ObservationBits o = unpack_bits(i, r.reads);
       const DeltaTable::Cell& c = t.cells[r.first_cell + i];
@@ -288,7 +288,7 @@ std::string delta_to_markdown(const NonBlocking& nb, const DeltaTable& t,
     out += "| state | observations read | Δ |\n|---|---|---|\n";
     for (StateId s = 0; s < t.num_states(); ++s) {
       const DeltaTable::Row& r = t.rows[s];
-      std::uint32_t n = std::uint32_t{1} << std::popcount(r.reads);
+      std::uint32_t n = std::uint32_t{1} << runtime::popcount(r.reads);
       for (std::uint32_t i = 0; i < n; ++i) {
         ObservationBits o = unpack_bits(i, r.reads);
         out += "| " + md_escape(t.state_names[s]) + " | " +

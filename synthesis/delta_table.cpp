@@ -77,13 +77,13 @@ DeltaTable build_delta(const NonBlocking& nb, const DeltaOptions& options) {
     ObservationBits reads = 0;
     for (EdgeId e : aut.out(s))
       if (allowed[e] || dwell[e]) reads |= detail::support_observations(guards[e], vm);
-    if (static_cast<unsigned>(std::popcount(reads)) > options.max_read_observations)
+    if (static_cast<unsigned>(runtime::popcount(reads)) > options.max_read_observations)
       throw InvalidArgument("build_delta: state " + t.state_names[s] + " reads " +
-                            std::to_string(std::popcount(reads)) +
+                            std::to_string(runtime::popcount(reads)) +
                             " observations; the explicit table allows " +
                             std::to_string(options.max_read_observations));
     t.rows[s] = {reads, static_cast<std::uint32_t>(t.cells.size())};
-    std::uint32_t ncells = std::uint32_t{1} << std::popcount(reads);
+    std::uint32_t ncells = std::uint32_t{1} << runtime::popcount(reads);
     for (std::uint32_t idx = 0; idx < ncells; ++idx) {
       ObservationBits o = unpack_bits(idx, reads);
       detail::enabled_candidates(aut, guards, allowed, t.edge_progress, s, o, vm, cands);
@@ -112,8 +112,8 @@ namespace {
 
 // Δ's tables as the runtime sees them (runtime/ltlc_runtime.h): the stepping
 // code is the one the generated controllers embed.
-runtime::DeltaTables<DeltaTable::Row, DeltaTable::Cell, Choice, EnabledCube, StateId> view(
-    const DeltaTable& t, std::span<const StateId> initial = {}) {
+runtime::DeltaTables<DeltaTable::Row, DeltaTable::Cell, Choice, EnabledCube, StateId, runtime::Bits>
+view(const DeltaTable& t, std::span<const StateId> initial = {}) {
   return {t.rows.data(),
           t.rows.size(),
           t.cells.data(),
@@ -235,7 +235,7 @@ std::optional<std::pair<unsigned, std::string>> non_accepting_cycle(const NonBlo
     work.pop_back();
     auto [s, v] = nodes[u];
     const DeltaTable::Row& r = table.rows[s];
-    std::uint32_t n = std::uint32_t{1} << std::popcount(r.reads);
+    std::uint32_t n = std::uint32_t{1} << runtime::popcount(r.reads);
     for (std::uint32_t k = 0; k < n; ++k) {
       ObservationBits o = unpack_bits(k, r.reads);
       StepResult res = step(table, s, o, v);
@@ -376,7 +376,7 @@ Diagnostics delta_warnings(const automata::Automaton& input, const NonBlocking& 
       StateId s = q.front();
       q.pop_front();
       const DeltaTable::Row& r = table.rows[s];
-      std::uint32_t n = std::uint32_t{1} << std::popcount(r.reads);
+      std::uint32_t n = std::uint32_t{1} << runtime::popcount(r.reads);
       for (std::uint32_t i = 0; i < n; ++i) {
         const DeltaTable::Cell& c = table.cells[r.first_cell + i];
         for (std::uint32_t k = 0; k < c.num_choices; ++k)

@@ -91,9 +91,10 @@ void enabled_candidates(const automata::Automaton& aut, const std::vector<bdd>& 
 
 void best_choices(std::vector<Candidate>& cands) {
   if (cands.empty()) return;
-  int best = 64;
-  for (const Candidate& c : cands) best = std::min(best, std::popcount(c.controllers));
-  std::erase_if(cands, [best](const Candidate& c) { return std::popcount(c.controllers) != best; });
+  unsigned best = runtime::kMaxBits;
+  for (const Candidate& c : cands) best = std::min(best, runtime::popcount(c.controllers));
+  std::erase_if(cands,
+                [best](const Candidate& c) { return runtime::popcount(c.controllers) != best; });
   std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
     if (a.progress != b.progress) return a.progress < b.progress;
     if (a.controllers != b.controllers) return lex_less(a.controllers, b.controllers);

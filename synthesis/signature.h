@@ -11,18 +11,19 @@
 #include <vector>
 
 #include "automata/automaton.h"
+#include "runtime/ltlc_runtime.h"
 
 namespace ltlc::synthesis {
 
 using automata::EdgeId;
 using automata::StateId;
 
-/// Bit i = the i-th observation of a Signature (at most 64: runtime::Bits).
-using ObservationBits = std::uint64_t;
-/// Bit i = the i-th controller of a Signature (at most 64: runtime::Bits).
-using ControllerBits = std::uint64_t;
-inline constexpr unsigned kMaxObservations = 64;
-inline constexpr unsigned kMaxControllers = 64;
+/// Bit i = the i-th observation of a Signature (at most runtime::kMaxBits).
+using ObservationBits = runtime::Bits;
+/// Bit i = the i-th controller of a Signature (at most runtime::kMaxBits).
+using ControllerBits = runtime::Bits;
+inline constexpr unsigned kMaxObservations = runtime::kMaxBits;
+inline constexpr unsigned kMaxControllers = runtime::kMaxBits;
 
 /// The propositions of an automaton split by role, each list in the
 /// automaton's `aps()` order (which is also the bit order of
@@ -42,13 +43,10 @@ struct Signature {
   bdd global_cube = bddtrue;       ///< conjunction of the global literals (for bdd_restrict)
 
   ControllerBits all_controllers() const {
-    return controllers.size() >= kMaxControllers ? ~ControllerBits{0}
-                                                 : ((ControllerBits{1} << controllers.size()) - 1);
+    return runtime::low_bits<ControllerBits>(controllers.size());
   }
   ObservationBits all_observations() const {
-    return observations.size() >= kMaxObservations
-               ? ~ObservationBits{0}
-               : ((ObservationBits{1} << observations.size()) - 1);
+    return runtime::low_bits<ObservationBits>(observations.size());
   }
 };
 
@@ -56,7 +54,8 @@ struct Signature {
 /// treated as observations (the environment's) unless `unspecified_as` says
 /// Controller; the conservative default makes a result never depend on a
 /// proposition nobody declared controllable.  Throws InvalidArgument with more
-/// than 64 observations or controllers, or for `unspecified_as` = Global/Unspecified.
+/// than runtime::kMaxBits observations or controllers, or for `unspecified_as` =
+/// Global/Unspecified.
 Signature signature_of(const automata::Automaton& aut,
                        automata::ApRole unspecified_as = automata::ApRole::Observation);
 
@@ -68,10 +67,10 @@ bdd controller_cube(const Signature& sig, const automata::PropDict& dict, Contro
 /// "o1 & !o2" style rendering of an observation valuation ("true" when there
 /// are no observations); `mask` limits the printed observations.
 std::string observation_to_string(const Signature& sig, ObservationBits o,
-                                  ObservationBits mask = ~ObservationBits{0});
+                                  ObservationBits mask = ~ObservationBits{0u});
 /// The same over the observation names alone (no BDDs needed).
 std::string observation_to_string(const std::vector<std::string>& names, ObservationBits o,
-                                  ObservationBits mask = ~ObservationBits{0});
+                                  ObservationBits mask = ~ObservationBits{0u});
 /// The paper's tuple notation: "{1,1,0}" in controller order.
 std::string controllers_to_string(const Signature& sig, ControllerBits c);
 

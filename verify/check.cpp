@@ -261,8 +261,7 @@ class TemporalChecker final : public PropertyChecker {
   }
 
   void fill_letter(Witness& w, Letter a) const {
-    for (std::size_t i = 0; i < p_.aps.size(); ++i)
-      w.valuation.emplace_back(p_.aps[i], (a >> i) & 1);
+    for (std::size_t i = 0; i < p_.aps.size(); ++i) w.valuation.emplace_back(p_.aps[i], a.test(i));
   }
 
   void violation(const Sample& s, Ltl3Monitor::MacroId before, Letter a,
@@ -316,7 +315,7 @@ class TemporalChecker final : public PropertyChecker {
     auto fill = [&](const std::pair<Ltl3Monitor::Allowed, NearestAssignment>& near) {
       w.nearest = near.first.guard;
       for (std::size_t b : near.second.flips) {
-        bool got = (a >> b) & 1;
+        bool got = a.test(b);
         w.differences.push_back({p_.aps[b], !got, got, role_of(b)});
       }
     };
@@ -449,7 +448,7 @@ class TemporalChecker final : public PropertyChecker {
     word.aps = p_.aps;
     for (std::size_t i = 0; i < n; ++i) {
       ltl::Valuation v(p_.aps.size());
-      for (std::size_t b = 0; b < p_.aps.size(); ++b) v[b] = (letters_[i] >> b) & 1;
+      for (std::size_t b = 0; b < p_.aps.size(); ++b) v[b] = letters_[i].test(b);
       (i < loop ? word.prefix : word.cycle).push_back(std::move(v));
     }
     bool accepted = p_.spec.formula ? ltl::holds(*p_.spec.formula, word)
@@ -557,7 +556,7 @@ Checker::Checker(CheckConfig config, Diagnostics& diags) : config_(std::move(con
       opt.max_states = config_.max_states;
       p->aps = ts.formula->atomic_propositions();
       if (p->aps.size() > kMaxLetterAps) {
-        p->error = "more than 128 propositions";
+        p->error = "more than " + std::to_string(kMaxLetterAps) + " propositions";
       } else {
         // The monitor simulates subsets of the automata on the fly (monitor.h), so it needs
         // no deterministic automaton: a determinisation that multiplies the states (2^n − 1
@@ -601,7 +600,7 @@ Checker::Checker(CheckConfig config, Diagnostics& diags) : config_(std::move(con
       p->pos = ts.automaton.get();
       for (std::size_t ap : p->pos->aps()) p->aps.push_back(p->pos->props().name(ap));
       if (p->aps.size() > kMaxLetterAps)
-        p->error = "more than 128 propositions";
+        p->error = "more than " + std::to_string(kMaxLetterAps) + " propositions";
       else
         p->monitor = std::make_unique<Ltl3Monitor>(*p->pos, nullptr, p->aps);
       if (config_.semantics == Semantics::Ltlf && p->error.empty()) {

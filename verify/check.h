@@ -68,7 +68,7 @@ struct CheckConfig {
 class Checker {
  public:
   /// Translates the formulas.  Problems (a translation that exceeds
-  /// max_states, an automaton over more than 128 propositions) are appended
+  /// max_states, an automaton over more than kMaxLetterAps propositions) are appended
   /// to `diags`; the property is then reported as Error on every trace.
   Checker(CheckConfig config, Diagnostics& diags);
   ~Checker();

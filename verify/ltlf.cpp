@@ -13,7 +13,8 @@ using ltl::Op;
 
 Progressor::Progressor(const Formula& f, std::vector<std::string> aps) : aps_(std::move(aps)) {
   if (aps_.size() > kMaxLetterAps) {
-    throw InvalidArgument("Progressor: more than 128 propositions");
+    throw InvalidArgument("Progressor: more than " + std::to_string(kMaxLetterAps) +
+                          " propositions");
   }
   for (unsigned i = 0; i < aps_.size(); ++i) bit_of_[aps_[i]] = i;
   for (const std::string& p : f.atomic_propositions()) {
@@ -23,9 +24,7 @@ Progressor::Progressor(const Formula& f, std::vector<std::string> aps) : aps_(st
   initial_ = f;
 }
 
-bool Progressor::bit(const Formula& ap, Letter a) const {
-  return (a >> bit_of_.at(ap.ap_name())) & 1;
-}
+bool Progressor::bit(const Formula& ap, Letter a) const { return a.test(bit_of_.at(ap.ap_name())); }
 
 Formula Progressor::progress(const Formula& psi, Letter a) {
   if (have_last_ && a == last_letter_ && psi == last_in_) return last_out_;
@@ -189,7 +188,7 @@ void ProgressionTracker::step(Letter a) {
   const unsigned width = static_cast<unsigned>(p_->aps().size());
   Id next = kUnknown;
   if (dense_) {
-    next = dense_next_[(std::size_t{cur_} << width) | a];
+    next = dense_next_[(std::size_t{cur_} << width) | a.w[0]];
   } else if (auto it = sparse_next_.find({cur_, a}); it != sparse_next_.end()) {
     next = it->second;
   }
@@ -198,7 +197,7 @@ void ProgressionTracker::step(Letter a) {
     Formula f = p_->progress(formulas_[cur_], a);
     next = intern(f);
     if (dense_)
-      dense_next_[(std::size_t{cur_} << width) | a] = next;
+      dense_next_[(std::size_t{cur_} << width) | a.w[0]] = next;
     else
       sparse_next_.emplace(Key{cur_, a}, next);
   }
@@ -238,7 +237,7 @@ bool ltlf_holds(const Formula& f, const std::vector<std::string>& aps,
         auto it = bit.find(g.ap_name());
         if (it == bit.end())
           throw InvalidArgument("ltlf_holds: unknown proposition '" + g.ap_name() + "'");
-        for (std::size_t i = 0; i < n; ++i) v[i] = (trace[i] >> it->second) & 1;
+        for (std::size_t i = 0; i < n; ++i) v[i] = trace[i].test(it->second);
         break;
       }
       case Op::Not:

@@ -3,7 +3,7 @@
 /// Formula progression and finite-trace (LTLf) evaluation.
 ///
 /// Letters are bit masks over a fixed list of propositions (bit i = aps[i]),
-/// so at most 128 propositions.  Progression (Bacchus & Kabanza, "Using
+/// so at most kMaxLetterAps (576) propositions.  Progression (Bacchus & Kabanza, "Using
 /// temporal logics to express search control knowledge for planning", AIJ
 /// 2000) rewrites the obligation ψ on the suffix at position k into the
 /// obligation on the suffix at k+1 after reading letter a_k:
@@ -24,24 +24,28 @@
 #include <vector>
 
 #include "frontend/formula.h"
+#include "runtime/ltlc_runtime.h"
 
 namespace ltlc::verify {
 
-// 128 bits: a task of n controllers and n observations (and its global predicate) has
-// 2n + 1 propositions, and Δ's vectors hold 64 of each kind (runtime::Bits).
-__extension__ typedef unsigned __int128 Letter;
-inline constexpr std::size_t kMaxLetterAps = 128;
+// A task of n controllers and n observations (and its global predicates) has 2n + 1 or more
+// propositions, and Δ's vectors hold runtime::kMaxBits of each kind: twice that and one
+// word for the globals.
+using Letter = runtime::WideBits<2 * runtime::kMaxBits / 64 + 1>;
+inline constexpr std::size_t kMaxLetterAps = 64 * Letter::kWords;
 
-/// A hash of a letter that mixes both halves (letters of long traces differ in high bits).
-constexpr std::size_t letter_hash(Letter a) noexcept {
-  return static_cast<std::size_t>(static_cast<std::uint64_t>(a) * 0xc2b2ae3d27d4eb4fULL ^
-                                  static_cast<std::uint64_t>(a >> 64) * 0x9e3779b97f4a7c15ULL);
+/// A hash of a letter that mixes every word (letters of long traces differ in high bits).
+constexpr std::size_t letter_hash(const Letter& a) noexcept {
+  std::uint64_t h = 0;
+  for (unsigned k = 0; k < Letter::kWords; ++k)
+    h = (h ^ a.w[k]) * 0xc2b2ae3d27d4eb4fULL + 0x9e3779b97f4a7c15ULL;
+  return static_cast<std::size_t>(h ^ (h >> 29));
 }
 
 class Progressor {
  public:
   /// `aps` must contain every proposition of `f` (else InvalidArgument);
-  /// more than 128 propositions throws InvalidArgument.
+  /// more than kMaxLetterAps propositions throws InvalidArgument.
   Progressor(const ltl::Formula& f, std::vector<std::string> aps);
 
   const std::vector<std::string>& aps() const { return aps_; }

@@ -66,7 +66,9 @@ std::vector<bool> live_states(const Automaton& aut) {
 
 Ltl3Monitor::Ltl3Monitor(const Automaton& pos, const Automaton* neg, std::vector<std::string> aps)
     : pos_(&pos), neg_(neg), aps_(std::move(aps)) {
-  if (aps_.size() > kMaxLetterAps) throw InvalidArgument("Ltl3Monitor: more than 128 propositions");
+  if (aps_.size() > kMaxLetterAps)
+    throw InvalidArgument("Ltl3Monitor: more than " + std::to_string(kMaxLetterAps) +
+                          " propositions");
   if (neg_ && neg_->dict() != pos_->dict()) {
     throw InvalidArgument("Ltl3Monitor: the automata of φ and ¬φ must share a PropDict");
   }
@@ -118,7 +120,7 @@ bool Ltl3Monitor::eval(const bdd& guard, Letter a) const {
     int b = static_cast<std::size_t>(v) < bit_of_var_.size()
                 ? bit_of_var_[static_cast<std::size_t>(v)]
                 : -1;
-    bool value = b >= 0 && ((a >> b) & 1);
+    bool value = b >= 0 && a.test(static_cast<std::size_t>(b));
     r = value ? bdd_high(r) : bdd_low(r);
   }
   return r == 1;
@@ -208,8 +210,8 @@ bool Ltl3Monitor::universal(const std::vector<StateId>& from) {
 Ltl3Monitor::MacroId Ltl3Monitor::step(MacroId m, Letter a) {
   if (m == last_from_ && a == last_letter_) return last_to_;
   MacroId to;
-  if (dense_ && macros_[m].dense[a] != std::numeric_limits<MacroId>::max()) {
-    to = macros_[m].dense[a];
+  if (dense_ && macros_[m].dense[a.w[0]] != std::numeric_limits<MacroId>::max()) {
+    to = macros_[m].dense[a.w[0]];
   } else if (auto it = dense_ ? sparse_.end() : sparse_.find({m, a}); it != sparse_.end()) {
     to = it->second;
   } else {
@@ -218,7 +220,7 @@ Ltl3Monitor::MacroId Ltl3Monitor::step(MacroId m, Letter a) {
     if (neg_) q = successors(*neg_, neg_live_, macros_[m].neg, a);
     to = intern(std::move(p), std::move(q));
     if (dense_)
-      macros_[m].dense[a] = to;
+      macros_[m].dense[a.w[0]] = to;
     else {
       if (sparse_.size() > (std::size_t{1} << 22)) sparse_.clear();
       sparse_.emplace(std::make_pair(std::uint64_t{m}, a), to);
@@ -267,7 +269,7 @@ std::optional<NearestAssignment> Ltl3Monitor::nearest_assignment(const bdd& guar
   };
   auto value_of = [&](int v) {
     int b = bit_of(v);
-    return b >= 0 && ((a >> b) & 1);
+    return b >= 0 && a.test(static_cast<std::size_t>(b));
   };
   // Flipping a bit outside `flippable` is impossible (infinite cost).
   auto flip_cost = [&](int v) {

@@ -81,7 +81,7 @@ runtime::Bits bits_of(const py::handle& v, const std::vector<std::string>& names
     } catch (const py::cast_error&) {
       throw out_of_range();
     }
-    if (names.size() < 64 && (b >> names.size()) != 0) throw out_of_range();
+    if (names.size() < runtime::kMaxBits && (b >> names.size()) != 0) throw out_of_range();
     return static_cast<runtime::Bits>(b);
   }
   runtime::Bits bits = 0;

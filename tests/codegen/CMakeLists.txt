@@ -72,10 +72,28 @@ foreach(variant IN LISTS codegen_variants)
   list(APPEND codegen_compile_jobs "${stem}|${ID}|${gen}")
 endforeach()
 
+# A task with more than 64 observations and controllers (the header's Bits is
+# runtime::WideBits): wide_test.cpp in codegen_tests, and the compile matrix with its self
+# test.  Its horizon-long closed loop is compared there, not by the spec template above.
+set(wide_spec ${CMAKE_CURRENT_SOURCE_DIR}/wide/chain128.ltlc)
+set(wide_gen ${CMAKE_CURRENT_BINARY_DIR}/gen/chain128)
+add_custom_command(
+  OUTPUT ${wide_gen}/chain128_controller.h ${wide_gen}/chain128_selftest.cpp
+  COMMAND ltlc codegen ${wide_spec} -o ${wide_gen} --namespace cg_chain128 --selftest
+  DEPENDS ltlc ${wide_spec}
+  COMMENT "ltlc codegen chain128"
+  VERBATIM)
+set_source_files_properties(${wide_gen}/chain128_selftest.cpp PROPERTIES HEADER_FILE_ONLY ON)
+list(APPEND codegen_sources ${CMAKE_CURRENT_SOURCE_DIR}/wide_test.cpp
+     ${wide_gen}/chain128_controller.h ${wide_gen}/chain128_selftest.cpp)
+list(APPEND codegen_compile_jobs "chain128|chain128|${wide_gen}")
+
 ltlc_add_test(codegen_tests SOURCES ${codegen_sources}
   DEPS ltlc::pipeline LABELS unit)
 target_compile_definitions(codegen_tests PRIVATE
-    LTLC_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/codegen")
+    LTLC_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/codegen"
+    LTLC_WIDE_HEADER="${wide_gen}/chain128_controller.h"
+    LTLC_WIDE_SPEC="${wide_spec}")
 
 # The compile matrix: small TUs (one per spec and configuration).
 set(LTLC_CODEGEN_STRICT_FLAGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror

@@ -170,7 +170,7 @@ std::vector<Frame> paper_frames(const PaperRun& p) {
     f.t = s.t;
     f.xy.assign(s.x.data(), s.x.data() + 8);
     f.state = p.task.delta.state_names[static_cast<std::size_t>(s.state)];
-    f.active = std::to_string(s.controllers);
+    f.active = std::to_string(static_cast<std::uint64_t>(s.controllers));
     frames.push_back(f);
   }
   return frames;

@@ -1,5 +1,6 @@
-// A phase chain longer than 32 phases (docs/benchmarks.md, "Phase chains"): 40 controllers
-// and 39 observations, more than the 32 bits Δ's vectors once had.  The closed loop must
+// Phase chains longer than 32 and than 64 phases (docs/benchmarks.md, "Phase chains"): 40
+// controllers and 39 observations, more than the 32 bits Δ's vectors once had, and 96 and 128
+// phases, more than one 64-bit word (runtime::WideBits).  The closed loop must
 // walk through every phase in order, which is read from the trace's own controller and
 // observation columns (not from Δ's state names), and `ltlc check --spec` must pass it.
 #include <gtest/gtest.h>
@@ -43,10 +44,10 @@ std::vector<std::string> split(const std::string& row) {
   return out;
 }
 
-TEST(LongChain, FortyPhasesAreVisitedInOrderAndTheTracePassesCheck) {
-  constexpr int n = 40;
+void walk_chain(const int n) {
   Diagnostics d;
-  auto s = load_spec_text("chain40.ltlc", chain_spec(n), d);
+  const std::string name = "chain" + std::to_string(n);
+  auto s = load_spec_text(name + ".ltlc", chain_spec(n), d);
   ASSERT_TRUE(s) << render_text(d);
   Compiled c = compile(*s, {}, d);
   ASSERT_TRUE(c.task && c.realizable) << render_text(d);
@@ -93,13 +94,49 @@ TEST(LongChain, FortyPhasesAreVisitedInOrderAndTheTracePassesCheck) {
   EXPECT_GT(rows, 100);
 
   CheckOptions o;
-  o.traces = {{"chain40.csv", csv}};
+  o.traces = {{name + ".csv", csv}};
   const CheckReport rep = check(o, &*s, &*c.task);
   EXPECT_EQ(rep.exit_status, 0) << rep.text;
   EXPECT_NE(rep.text.find("delta_conformance     satisfied"), std::string::npos) << rep.text;
   EXPECT_NE(rep.text.find("0 presumably violated, 0 violated, 0 inconclusive, 0 errors"),
             std::string::npos)
       << rep.text;
+}
+
+TEST(LongChain, FortyPhasesAreVisitedInOrderAndTheTracePassesCheck) { walk_chain(40); }
+
+TEST(LongChain, NinetySixPhasesAreVisitedInOrderAndTheTracePassesCheck) { walk_chain(96); }
+
+TEST(LongChain, HundredTwentyEightPhasesAreVisitedInOrderAndTheTracePassesCheck) {
+  walk_chain(128);
+}
+
+// One controller more than Δ's vectors hold: `synthesis-limit`, located at the formula, from
+// the count of its propositions before any translation (the message says so; the task's
+// automaton would have been built first otherwise, and its message names no formula).
+TEST(LongChain, MoreControllersThanTheVectorWidthFailBeforeTranslation) {
+  const int n = static_cast<int>(runtime::kMaxBits) + 1;
+  std::string text = chain_spec(2);
+  const std::size_t at = text.find("simulation\n");
+  std::string extra, any;
+  for (int i = 2; i < n; ++i)
+    extra += "controller c" + std::to_string(i) + "\n  moves E1\n  gain 8\n  x(E1) - x(R1) = 0\n" +
+             "  y(E1) - y(R1) = 0.2\n";
+  for (int i = 0; i < n; ++i) any += (i ? " | c" : "c") + std::to_string(i);
+  text.insert(at, extra);
+  text = text.substr(0, text.find("formula ")) + "formula G g & G(" + any + ")\n";
+  Diagnostics d;
+  auto s = load_spec_text("wide.ltlc", text, d);
+  ASSERT_TRUE(s) << render_text(d);
+  Compiled c = compile(*s, {}, d);
+  EXPECT_FALSE(c.task);
+  const std::string out = render_text(d);
+  EXPECT_NE(out.find("[synthesis-limit]"), std::string::npos) << out;
+  EXPECT_NE(out.find("this task has " + std::to_string(n)), std::string::npos) << out;
+  EXPECT_NE(out.find("the width of Δ's vectors"), std::string::npos) << out;
+  ASSERT_EQ(d.items().size(), 1u) << out;
+  EXPECT_TRUE(d.items()[0].range.valid());
+  EXPECT_EQ(d.items()[0].range.begin, s->formula_range.begin) << out;
 }
 
 }  // namespace

@@ -27,12 +27,72 @@ TEST(RuntimeBits, PackAndUnpackAgreeWithBruteForce) {
     }
     ASSERT_EQ(rt::pack_bits(o, mask), want);
     ASSERT_EQ(rt::popcount(mask), out);
-    ASSERT_EQ(rt::unpack_bits(want, mask), o & mask);
+    ASSERT_EQ(rt::unpack_bits(static_cast<std::uint64_t>(want), mask), o & mask);
     if (mask != 0u) {
       unsigned low = 0;
       while (((mask >> low) & 1u) == 0u) ++low;
       ASSERT_EQ(rt::lowest_bit(mask), low);
     }
+  }
+}
+
+// WideBits<2> against the compiler's 128-bit integers (the same operations modulo 2^128).
+TEST(RuntimeBits, WideBitsAgreeWith128BitIntegers) {
+  using W = rt::WideBits<2>;
+  __extension__ typedef unsigned __int128 U;
+  std::mt19937_64 rng(11);
+  auto wide = [](U v) {
+    return W::from_words(static_cast<std::uint64_t>(v), static_cast<std::uint64_t>(v >> 64));
+  };
+  auto same = [](const W& w, U v) {
+    return w.w[0] == static_cast<std::uint64_t>(v) && w.w[1] == static_cast<std::uint64_t>(v >> 64);
+  };
+  for (int k = 0; k < 20000; ++k) {
+    // Sparse, dense and edge values (carries and borrows across the word boundary).
+    auto draw = [&]() -> U {
+      switch (rng() % 4) {
+        case 0:
+          return (static_cast<U>(rng()) << 64) | rng();
+        case 1:
+          return static_cast<U>(rng() & rng()) << (rng() % 100);
+        case 2:
+          return ~static_cast<U>(0) - (rng() % 3);
+        default:
+          return static_cast<U>(~std::uint64_t{0}) + (rng() % 3);
+      }
+    };
+    const U a = draw(), b = draw();
+    const unsigned n = static_cast<unsigned>(rng() % 140);
+    const W x = wide(a), y = wide(b);
+    ASSERT_TRUE(same(x & y, a & b));
+    ASSERT_TRUE(same(x | y, a | b));
+    ASSERT_TRUE(same(x ^ y, a ^ b));
+    ASSERT_TRUE(same(~x, ~a));
+    ASSERT_TRUE(same(x + y, a + b));
+    ASSERT_TRUE(same(x - y, a - b));
+    ASSERT_TRUE(same(x << n, n < 128 ? a << n : 0));
+    ASSERT_TRUE(same(x >> n, n < 128 ? a >> n : 0));
+    ASSERT_EQ(x == y, a == b);
+    ASSERT_EQ(x < y, a < b);
+    ASSERT_EQ(static_cast<bool>(x), a != 0);
+    ASSERT_EQ(x.test(n), n < 128 && ((a >> n) & 1u) != 0);
+    unsigned ones = 0;
+    for (unsigned i = 0; i < 128; ++i) ones += static_cast<unsigned>((a >> i) & 1u);
+    ASSERT_EQ(rt::popcount(x), ones);
+    if (a != 0) {
+      unsigned low = 0;
+      while (((a >> low) & 1u) == 0) ++low;
+      ASSERT_EQ(rt::lowest_bit(x), low);
+    }
+    // pack/unpack through both words against a bit-by-bit loop (the first 64 selected bits).
+    U want = 0;
+    unsigned out = 0;
+    for (unsigned i = 0; i < 128 && out < 64; ++i) {
+      if (((b >> i) & 1u) == 0) continue;
+      if ((a >> i) & 1u) want |= static_cast<U>(1) << out;
+      ++out;
+    }
+    ASSERT_EQ(rt::pack_bits(x, y), static_cast<std::uint64_t>(want));
   }
 }
 
@@ -167,7 +227,7 @@ const Cell kCells[3] = {{0, 1, 0, 0}, {1, 1, 0, 0}, {2, 1, 0, 0}};
 const Choice kChoices[3] = {{0b011u, 0b100u, 0, 1}, {0b000u, 0b111u, 1, 0}, {0b100u, 0b011u, 1, 2}};
 const Cube kCubes[1] = {{0, 0, 0, 0}};
 const std::uint32_t kInitial[1] = {0};
-const rt::DeltaTables<Row, Cell, Choice, Cube, std::uint32_t> kPaper{
+const rt::DeltaTables<Row, Cell, Choice, Cube, std::uint32_t, rt::Bits> kPaper{
     kRows, 2, kCells, kChoices, kCubes, kInitial, 1, 0b111u, false};
 
 TEST(RuntimeDelta, SupervisorFollowsThePapersTable) {
@@ -187,7 +247,7 @@ TEST(RuntimeDelta, SupervisorFollowsThePapersTable) {
   EXPECT_EQ(rt::step(kPaper, 2u, 0u, 0u).status, rt::StepStatus::InvalidState);
   // No initial state: the paper's S_{0,f} is empty when the first cell has no choice.
   const Cell empty[3] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {2, 1, 0, 0}};
-  const rt::DeltaTables<Row, Cell, Choice, Cube, std::uint32_t> blocked{
+  const rt::DeltaTables<Row, Cell, Choice, Cube, std::uint32_t, rt::Bits> blocked{
       kRows, 2, empty, kChoices, kCubes, kInitial, 1, 0b111u, false};
   rt::SupervisorState u;
   EXPECT_EQ(rt::supervise(blocked, u, 0u, true).status, rt::StepStatus::NoActivatableLabel);

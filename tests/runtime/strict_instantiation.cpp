@@ -4,23 +4,25 @@
 #include "runtime/ltlc_runtime.h"
 
 namespace rt = ltlc::runtime;
+// The generated headers' vector type for tasks of at most 64 observations and controllers.
+using Bits = std::uint64_t;
 
 namespace {
 
 struct Row {
-  rt::Bits reads;
+  Bits reads;
   std::uint8_t first_cell;
 };
 struct Cell {
   std::uint8_t first_choice, num_choices, first_cube, num_cubes;
 };
 struct Choice {
-  rt::Bits controllers, free;
+  Bits controllers, free;
   std::uint8_t next;
   std::uint16_t edge;
 };
 struct Cube {
-  rt::Bits mask, value;
+  Bits mask, value;
   std::uint8_t next;
   std::uint16_t edge;
 };
@@ -33,10 +35,10 @@ constexpr std::array<Choice, 3> kChoices{
 constexpr std::array<Cube, 3> kCubes{
     {{0b1u, 0b1u, 0u, 0u}, {0u, 0u, 1u, 1u}, {0b1u, 0b1u, 1u, 2u}}};
 constexpr std::array<State, 1> kInitial{{State::S0}};
-constexpr rt::DeltaTables<Row, Cell, Choice, Cube, State> kDelta{
+constexpr rt::DeltaTables<Row, Cell, Choice, Cube, State, Bits> kDelta{
     kRows.data(), 2,    kCells.data(), kChoices.data(), kCubes.data(), kInitial.data(), 1,
     0b1u,         false};
-constexpr rt::StepResult kFirst = rt::step(kDelta, 0u, 0u, 0u);
+constexpr rt::BasicStepResult<Bits> kFirst = rt::step(kDelta, 0u, 0u, 0u);
 static_assert(kFirst.status == rt::StepStatus::Ok && kFirst.controllers == 0b1u, "constexpr step");
 static_assert(rt::choose_initial(kDelta, 1u).found, "constexpr choose_initial");
 
@@ -100,9 +102,9 @@ T exercise(rt::NavKind kind, bool rectangle) {
   const std::array<double, 1> gains{{6.0}};
   const rt::SecondaryLaws laws{ranges.data(), terms.data(), offsets.data(), gains.data(), 1};
   rt::secondary_signal<T>(laws, 1u, x.data(), u2.data(), ax.data(), 4);
-  const std::array<rt::Bits, 1> timer_bits{{1u}};
+  const std::array<Bits, 1> timer_bits{{1u}};
   std::array<T, 1> rates{};
-  rt::timer_rates<T, rt::Bits>(timer_bits.data(), 1, 1u, rates.data());
+  rt::timer_rates<T, Bits>(timer_bits.data(), 1, 1u, rates.data());
   const std::array<rt::ObserverTerm, 3> oterms{
       {{1.0, rt::VariableKind::RobotDistance, 0u, 2u, 0.0, 0.0},
        {-1.0, rt::VariableKind::Timer, 0u, 0u, 0.0, 0.0},
@@ -123,7 +125,7 @@ T exercise(rt::NavKind kind, bool rectangle) {
       oterms.data(),  cons.data(),    nodes.data(), observers.data(), 1, 3,
       regions.data(), vertices.data()};
   std::array<rt::Truth, 2> stack{};
-  const rt::Bits o = rt::observe_bits<T>(program, x.data(), rates.data(), stack.data());
+  const Bits o = rt::observe_bits<T, Bits>(program, x.data(), rates.data(), stack.data());
   return v.phi + u[0] + u2[0] + rates[0] + T(static_cast<float>(o)) +
          T(rt::goal_distance_squared(kGoal.data(), x.data(), 2));
 }
@@ -140,3 +142,18 @@ double runtime_strict_double() {
          exercise<double>(rt::NavKind::Printed, false) +
          exercise<double>(rt::NavKind::Pairwise, true);
 }
+
+// WideBits (the vectors of tasks with more than 64 observations or controllers) under the
+// same flags, in constant expressions.
+namespace {
+using W2 = rt::WideBits<2>;
+constexpr W2 kLow100 = rt::low_bits<W2>(100);
+static_assert(rt::popcount(kLow100) == 100u, "WideBits popcount");
+static_assert(rt::lowest_bit(W2(1u) << 70) == 70u, "WideBits shift");
+// Bits 60..99 selected: bit 90 packs to bit 30 (across the word boundary).
+constexpr W2 kMid = kLow100 & ~rt::low_bits<W2>(60);
+static_assert(rt::pack_bits(W2(1u) << 90, kMid) == std::uint64_t{1} << 30, "WideBits pack");
+static_assert(rt::unpack_bits(std::uint64_t{1} << 30, kMid) == (W2(1u) << 90), "WideBits unpack");
+static_assert(W2::from_words(0u, 1u) == (W2(1u) << 64) && (W2(0u) - 1u) == ~W2(0u),
+              "WideBits words and borrow");
+}  // namespace

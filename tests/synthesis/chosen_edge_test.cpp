@@ -74,8 +74,9 @@ TEST(ChosenEdge, ChainIsLinearAndDeltaIsEager) {
       EXPECT_EQ(stay.next, s);
       EXPECT_EQ(go.next, s + 1);
       EXPECT_EQ(go.controllers, 0u);
-      ASSERT_EQ(std::popcount(stay.controllers), 1);
-      EXPECT_EQ(sig.controller_names[std::countr_zero(stay.controllers)], "c" + std::to_string(s));
+      ASSERT_EQ(runtime::popcount(stay.controllers), 1u);
+      EXPECT_EQ(sig.controller_names[runtime::lowest_bit(stay.controllers)],
+                "c" + std::to_string(s));
     }
   }
 }
@@ -125,9 +126,9 @@ std::optional<ltl::Lasso> closed_loop(const CompiledTask& t, const std::vector<O
   auto letter = [&](ObservationBits o, ControllerBits c) {
     ltl::Valuation val(w.aps.size());
     val[0] = true;
-    for (std::size_t k = 0; k < sig.observation_names.size(); ++k) val[1 + k] = (o >> k) & 1;
+    for (std::size_t k = 0; k < sig.observation_names.size(); ++k) val[1 + k] = o.test(k);
     for (std::size_t k = 0; k < sig.controller_names.size(); ++k)
-      val[1 + sig.observation_names.size() + k] = (c >> k) & 1;
+      val[1 + sig.observation_names.size() + k] = c.test(k);
     return val;
   };
   const ObservationBits o0 = u.empty() ? v.front() : u.front();

@@ -345,11 +345,11 @@ TEST(Gr1, DeltaWinsAgainstEveryFairEnvironment) {
           StepResult res = step(t, s, o, v);
           if (!env_legal) continue;  // the environment broke an assumption
           ASSERT_EQ(res.status, StepStatus::Ok) << "iteration " << iter << ": Δ blocks";
-          const std::uint32_t l = letter(o, res.controllers, b.nobs);
+          const std::uint32_t l = letter(o, static_cast<std::uint32_t>(res.controllers), b.nobs);
           ASSERT_TRUE(b.legal(tuple, l)) << "Δ breaks an assumption itself";
           EdgeId oe = nb.original_edge[res.edge];
           ASSERT_TRUE(b.enabled(oe, l));
-          std::size_t to = get(res.next, res.controllers);
+          std::size_t to = get(res.next, static_cast<std::uint32_t>(res.controllers));
           arcs[u].push_back({to, g.r.aut.edge(oe).acc, b.env_marks(tuple, l)});
         }
       }
@@ -430,7 +430,7 @@ TEST(Gr1, DwellKeepsTheVectorOnlyWithoutLosingGround) {
           StepResult n = step(t, s, o, v);
           ASSERT_EQ(d.status, n.status);
           if (d.status != StepStatus::Ok) continue;
-          const std::uint32_t l = letter(o, d.controllers, b.nobs);
+          const std::uint32_t l = letter(o, static_cast<std::uint32_t>(d.controllers), b.nobs);
           ASSERT_TRUE(b.legal(tuple, l));
           ASSERT_TRUE(b.enabled(nb.original_edge[d.edge], l)) << "iteration " << iter;
           ASSERT_EQ(nb.automaton.edge(d.edge).src, s);
@@ -488,19 +488,21 @@ TEST(Gr1, CounterStrategiesAreFairLassosAvoidingAnAcceptanceSet) {
       ASSERT_EQ(t.size(), 1 + g.ms.size());
       bool env_legal = false;
       for (std::uint32_t c = 0; c < (1u << b.nctrl); ++c)
-        env_legal = env_legal || b.legal(t, letter(st.observation, c, b.nobs));
+        env_legal =
+            env_legal || b.legal(t, letter(static_cast<std::uint32_t>(st.observation), c, b.nobs));
       ASSERT_TRUE(env_legal) << "the environment breaks an assumption";
       if (!st.edge) {
         ASSERT_EQ(k + 1, play.size());
         for (std::uint32_t c = 0; c < (1u << b.nctrl); ++c) {
-          std::uint32_t l = letter(st.observation, c, b.nobs);
+          std::uint32_t l = letter(static_cast<std::uint32_t>(st.observation), c, b.nobs);
           if (!b.legal(t, l)) continue;
           for (EdgeId e : g.r.aut.out(st.state)) ASSERT_FALSE(b.enabled(e, l));
         }
         ++blocks;
         continue;
       }
-      const std::uint32_t l = letter(st.observation, st.controllers, b.nobs);
+      const std::uint32_t l = letter(static_cast<std::uint32_t>(st.observation),
+                                     static_cast<std::uint32_t>(st.controllers), b.nobs);
       ASSERT_TRUE(b.legal(t, l));
       ASSERT_EQ(g.r.aut.edge(*st.edge).src, st.state);
       ASSERT_TRUE(b.enabled(*st.edge, l));
@@ -778,7 +780,7 @@ TEST(Gr1, MonitorEdgesAreJoinedPerJusticeCondition) {
   EXPECT_EQ(solve_gr1(task, {}).status, Realizability::MustRefine);
   const DeltaTable t = build_delta(nb);
   for (StateId s = 0; s < t.num_states(); ++s)
-    EXPECT_LE(std::popcount(t.rows[s].reads), 2) << "state " << s;
+    EXPECT_LE(runtime::popcount(t.rows[s].reads), 2u) << "state " << s;
 }
 
 }  // namespace

@@ -71,7 +71,11 @@ TEST(PaperFormula, DeltaTableAndRunOfFig4f) {
   EXPECT_EQ(states[4], states[5]);
   ControllerBits f110 = bits(sig, {"pf1", "pst4"}), f001 = bits(sig, {"pf2"});
   EXPECT_EQ(applied, (std::vector<ControllerBits>{f110, f110, f001, f001, f001, f001}))
-      << applied[0] << applied[1] << applied[2] << applied[3] << applied[4] << applied[5];
+      << [&] {
+           std::string out;
+           for (const ControllerBits& v : applied) out += controllers_to_string(sig, v);
+           return out;
+         }();
   // The □pf2 part applies {0,0,1} for every observation.  (The automaton's
   // third state, "W-formula or □pf2", is never entered under Δ.)
   for (ObservationBits o : {0u, 1u}) EXPECT_EQ(t.best(states[3], o)[0].controllers, f001);

@@ -184,14 +184,17 @@ TEST(RandomProperty, DeltaEntriesAreMinimalAndKeepCurrentVector) {
           EdgeId oe = origin[res.edge];
           ASSERT_EQ(r.aut.edge(oe).src, os);
           ASSERT_EQ(nb.original_state[res.next], r.aut.edge(oe).dst);
-          ASSERT_TRUE(enabled(r, oe, o, res.controllers)) << "Δ entry does not enable its edge";
-          ASSERT_EQ(std::popcount(res.controllers), min_pop) << "more controllers than needed";
+          ASSERT_TRUE(enabled(r, oe, o, static_cast<std::uint32_t>(res.controllers)))
+              << "Δ entry does not enable its edge";
+          ASSERT_EQ(std::popcount(static_cast<std::uint32_t>(res.controllers)), min_pop)
+              << "more controllers than needed";
           if (enables[cur] && std::popcount(cur) == min_pop) {
             ASSERT_EQ(res.controllers, cur) << "l_active rule: the current vector must be kept";
           }
           // Free controllers are jointly free: every assignment keeps the edge enabled.
-          for (std::uint32_t f = res.free;; f = (f - 1) & res.free) {
-            ASSERT_TRUE(enabled(r, oe, o, res.controllers ^ f));
+          for (std::uint32_t f = static_cast<std::uint32_t>(res.free);;
+               f = (f - 1) & static_cast<std::uint32_t>(res.free)) {
+            ASSERT_TRUE(enabled(r, oe, o, static_cast<std::uint32_t>(res.controllers) ^ f));
             if (f == 0) break;
           }
           ASSERT_EQ(res.controllers & res.free, 0u) << "free controllers are applied as off";
@@ -218,7 +221,7 @@ TEST(RandomProperty, StickyKeepsAnyEnablingVector) {
             cur_ok = cur_ok || (nb.kept[r.aut.edge(e).dst] && enabled(r, e, o, cur));
           StepResult res = step(t, s, o, cur);
           ASSERT_EQ(res.status, StepStatus::Ok);
-          ASSERT_TRUE(enabled(r, origin[res.edge], o, res.controllers));
+          ASSERT_TRUE(enabled(r, origin[res.edge], o, static_cast<std::uint32_t>(res.controllers)));
           if (cur_ok) {
             ASSERT_EQ(res.controllers, cur);
           }
@@ -277,7 +280,8 @@ TEST(RandomProperty, GameDeltaGuaranteesAcceptance) {
           StepResult res = step(t, s, o, v);
           ASSERT_EQ(res.status, StepStatus::Ok);
           bool acc = a.num_acc_sets() == 0 || (a.edge(res.edge).acc & 1u);
-          if (!acc) succ[id(s, v)].push_back(id(res.next, res.controllers));
+          if (!acc)
+            succ[id(s, v)].push_back(id(res.next, static_cast<std::uint32_t>(res.controllers)));
         }
     if (a.num_acc_sets() > 0) ++nontrivial;
     // Cycle detection (colouring DFS).
@@ -316,7 +320,8 @@ TEST(RandomProperty, ExplanationsAreConsistent) {
         const ForcingStep& st = play[k];
         if (st.edge) {
           ASSERT_EQ(r.aut.edge(*st.edge).src, st.state);
-          ASSERT_TRUE(enabled(r, *st.edge, st.observation, st.controllers));
+          ASSERT_TRUE(enabled(r, *st.edge, static_cast<std::uint32_t>(st.observation),
+                              static_cast<std::uint32_t>(st.controllers)));
           if (k + 1 < play.size()) {
             ASSERT_EQ(play[k + 1].state, r.aut.edge(*st.edge).dst);
           }
@@ -324,7 +329,7 @@ TEST(RandomProperty, ExplanationsAreConsistent) {
           ASSERT_EQ(k + 1, play.size());
           for (std::uint32_t c = 0; c < nvals(r.ctrl.size()); ++c)
             for (EdgeId e : r.aut.out(st.state)) {
-              ASSERT_FALSE(enabled(r, e, st.observation, c));
+              ASSERT_FALSE(enabled(r, e, static_cast<std::uint32_t>(st.observation), c));
             }
         }
       }
