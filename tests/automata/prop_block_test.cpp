@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <memory>
 #include <random>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -33,9 +34,22 @@ ltl::Formula rename(const ltl::Formula& f, int base) {
   });
 }
 
-// The HOA text without its AP line (the names differ; guards refer to AP indices).
-std::string body(const Automaton& a) {
-  std::string h = to_hoa(a), out;
+// The HOA text without its AP line (guards refer to AP indices), with q<base + i> written
+// back as p<i> in the names of the automaton and of its states.
+std::string body(const Automaton& a, int base = -1) {
+  std::string h = std::regex_replace(to_hoa(a), std::regex("AP:[^\n]*\n"), ""), out;
+  if (base >= 0) {
+    const std::regex q("q([0-9]+)");
+    std::string renamed;
+    auto from = h.cbegin();
+    for (std::sregex_iterator it(h.begin(), h.end(), q), end; it != end; ++it) {
+      renamed.append(from, h.cbegin() + it->position());
+      renamed += "p" + std::to_string(std::stoi((*it)[1]) - base);
+      from = h.cbegin() + it->position() + it->length();
+    }
+    renamed.append(from, h.cend());
+    h = renamed;
+  }
   std::size_t pos = 0;
   while (pos < h.size()) {
     std::size_t end = h.find('\n', pos);
@@ -70,7 +84,7 @@ void translate_many(bool keep_alive) {
     const std::shared_ptr<Automaton> ref = translated(f);
     const std::shared_ptr<Automaton> got = translated(rename(f, kAps * k));
     ASSERT_TRUE(ref && got) << ltl::to_string(f);
-    ASSERT_EQ(body(*got), body(*ref)) << ltl::to_string(f);
+    ASSERT_EQ(body(*got, kAps * k), body(*ref)) << ltl::to_string(f);
     const PropDict& d = got->props();
     for (std::size_t i = 0; i < d.size(); ++i) {
       if (!keep_alive) {

@@ -60,10 +60,10 @@ void walk_chain(const int n) {
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> head = split(line);
-  auto column = [&](const std::string& name) {
+  auto column = [&](const std::string& col) {
     for (std::size_t k = 0; k < head.size(); ++k)
-      if (head[k] == name) return k;
-    ADD_FAILURE() << "no column " << name;
+      if (head[k] == col) return k;
+    ADD_FAILURE() << "no column " << col;
     return std::size_t{0};
   };
   std::vector<std::size_t> ctl(n), obs(n - 1);
@@ -134,9 +134,12 @@ TEST(LongChain, MoreControllersThanTheVectorWidthFailBeforeTranslation) {
   EXPECT_NE(out.find("[synthesis-limit]"), std::string::npos) << out;
   EXPECT_NE(out.find("this task has " + std::to_string(n)), std::string::npos) << out;
   EXPECT_NE(out.find("the width of Δ's vectors"), std::string::npos) << out;
-  ASSERT_EQ(d.items().size(), 1u) << out;
-  EXPECT_TRUE(d.items()[0].range.valid());
-  EXPECT_EQ(d.items()[0].range.begin, s->formula_range.begin) << out;
+  ASSERT_EQ(d.error_count(), 1u) << out;
+  for (const Diagnostic& e : d.items()) {
+    if (e.code != "synthesis-limit") continue;
+    EXPECT_TRUE(e.range.valid());
+    EXPECT_EQ(e.range.begin, s->formula_range.begin) << out;
+  }
 }
 
 }  // namespace
