@@ -27,7 +27,7 @@
 // checker and the generated code compute the same numbers with the same code.
 //
 // Contents (see ltlc's docs/codegen.md, docs/control.md and docs/navigation.md):
-//   1. bits         pack_bits / unpack_bits / popcount
+//   1. bits         WideBits (vectors wider than 64 bits), pack_bits / unpack_bits / popcount
 //   2. Δ            step, apply_lookahead, choose_initial, supervise (with a minimum dwell)
 //                   over explicit tables
 //   3. scalars      sat, switch_ramp, log_add_exp, softplus, saturate
@@ -48,7 +48,7 @@
 
 // Bumped whenever this file changes in a way a generated header can observe: two generated
 // headers embedding different runtimes cannot be used in one translation unit.
-#define LTLC_RUNTIME_VERSION 6
+#define LTLC_RUNTIME_VERSION 7
 
 #include <array>
 #include <cmath>
@@ -60,47 +60,197 @@
 namespace ltlc {
 namespace runtime {
 
-/// Bit i = observation (or controller) i of a task: at most 64 of each kind.
-using Bits = std::uint64_t;
-/// The number of observations (and of controllers) a Bits vector holds.
-inline constexpr unsigned kMaxBits = 64u;
+/// A bit vector of 64·W bits with the operators of an unsigned integer (bitwise, shifts,
+/// + and − modulo 2^{64·W}, comparisons, contextual conversion to bool), so the same code
+/// runs over std::uint64_t and over wider vectors.  Shifts by the width or more give 0.
+template <unsigned W>
+struct WideBits {
+  static_assert(W >= 1u, "WideBits needs at least one word");
+  static constexpr unsigned kWords = W;
+  std::uint64_t w[W];
+
+  constexpr WideBits() noexcept : w{} {}
+  // Implicit, as for an unsigned integer: `Bits v = 0u;`, `(v & 1u) != 0u`.
+  constexpr WideBits(std::uint64_t low) noexcept : w{} { w[0] = low; }  // NOLINT
+  /// The vector of the given words, lowest first (the generated headers' literals).
+  template <class... Words>
+  static constexpr WideBits from_words(Words... words) noexcept {
+    static_assert(sizeof...(Words) <= W, "WideBits::from_words: too many words");
+    const std::uint64_t in[] = {static_cast<std::uint64_t>(words)...};
+    WideBits r;
+    for (std::size_t k = 0; k < sizeof...(Words); ++k) r.w[k] = in[k];
+    return r;
+  }
+
+  /// Bit i (i < 64·W).
+  constexpr bool test(std::size_t i) const noexcept {
+    return i < 64u * W && ((w[i / 64u] >> (i % 64u)) & 1u) != 0u;
+  }
+  constexpr bool any() const noexcept {
+    for (unsigned k = 0; k < W; ++k)
+      if (w[k] != 0u) return true;
+    return false;
+  }
+  /// bool: any bit set; other integers: the low word (as static_cast of an integer).
+  template <class I, typename std::enable_if<std::is_integral<I>::value, int>::type = 0>
+  constexpr explicit operator I() const noexcept {
+    return std::is_same<I, bool>::value ? static_cast<I>(any()) : static_cast<I>(w[0]);
+  }
+
+  friend constexpr WideBits operator&(WideBits a, const WideBits& b) noexcept {
+    for (unsigned k = 0; k < W; ++k) a.w[k] &= b.w[k];
+    return a;
+  }
+  friend constexpr WideBits operator|(WideBits a, const WideBits& b) noexcept {
+    for (unsigned k = 0; k < W; ++k) a.w[k] |= b.w[k];
+    return a;
+  }
+  friend constexpr WideBits operator^(WideBits a, const WideBits& b) noexcept {
+    for (unsigned k = 0; k < W; ++k) a.w[k] ^= b.w[k];
+    return a;
+  }
+  friend constexpr WideBits operator~(WideBits a) noexcept {
+    for (unsigned k = 0; k < W; ++k) a.w[k] = ~a.w[k];
+    return a;
+  }
+  friend constexpr WideBits operator+(WideBits a, const WideBits& b) noexcept {
+    std::uint64_t carry = 0u;
+    for (unsigned k = 0; k < W; ++k) {
+      const std::uint64_t s = a.w[k] + b.w[k];
+      const std::uint64_t c1 = s < a.w[k] ? 1u : 0u;
+      a.w[k] = s + carry;
+      carry = c1 | (a.w[k] < s ? 1u : 0u);
+    }
+    return a;
+  }
+  friend constexpr WideBits operator-(const WideBits& a, const WideBits& b) noexcept {
+    return a + (~b + WideBits(1u));
+  }
+  friend constexpr WideBits operator<<(const WideBits& a, std::size_t n) noexcept {
+    WideBits r;
+    if (n >= 64u * W) return r;
+    const std::size_t words = n / 64u, bits = n % 64u;
+    for (std::size_t k = W; k-- > words;) {
+      r.w[k] = a.w[k - words] << bits;
+      if (bits != 0u && k > words) r.w[k] |= a.w[k - words - 1u] >> (64u - bits);
+    }
+    return r;
+  }
+  friend constexpr WideBits operator>>(const WideBits& a, std::size_t n) noexcept {
+    WideBits r;
+    if (n >= 64u * W) return r;
+    const std::size_t words = n / 64u, bits = n % 64u;
+    for (std::size_t k = 0; k + words < W; ++k) {
+      r.w[k] = a.w[k + words] >> bits;
+      if (bits != 0u && k + words + 1u < W) r.w[k] |= a.w[k + words + 1u] << (64u - bits);
+    }
+    return r;
+  }
+  friend constexpr bool operator==(const WideBits& a, const WideBits& b) noexcept {
+    for (unsigned k = 0; k < W; ++k)
+      if (a.w[k] != b.w[k]) return false;
+    return true;
+  }
+  friend constexpr bool operator!=(const WideBits& a, const WideBits& b) noexcept {
+    return !(a == b);
+  }
+  friend constexpr bool operator<(const WideBits& a, const WideBits& b) noexcept {
+    for (unsigned k = W; k-- > 0u;)
+      if (a.w[k] != b.w[k]) return a.w[k] < b.w[k];
+    return false;
+  }
+  friend constexpr bool operator>(const WideBits& a, const WideBits& b) noexcept { return b < a; }
+  friend constexpr bool operator<=(const WideBits& a, const WideBits& b) noexcept {
+    return !(b < a);
+  }
+  friend constexpr bool operator>=(const WideBits& a, const WideBits& b) noexcept {
+    return !(a < b);
+  }
+  constexpr WideBits& operator&=(const WideBits& b) noexcept { return *this = *this & b; }
+  constexpr WideBits& operator|=(const WideBits& b) noexcept { return *this = *this | b; }
+  constexpr WideBits& operator^=(const WideBits& b) noexcept { return *this = *this ^ b; }
+  constexpr WideBits& operator<<=(std::size_t n) noexcept { return *this = *this << n; }
+  constexpr WideBits& operator>>=(std::size_t n) noexcept { return *this = *this >> n; }
+  constexpr WideBits& operator+=(const WideBits& b) noexcept { return *this = *this + b; }
+  constexpr WideBits& operator-=(const WideBits& b) noexcept { return *this = *this - b; }
+  constexpr WideBits& operator++() noexcept { return *this += WideBits(1u); }
+  constexpr WideBits operator++(int) noexcept {
+    const WideBits old = *this;
+    ++*this;
+    return old;
+  }
+};
+
+/// The width of a bit-vector type (std::uint64_t or WideBits<W>).
+template <class B>
+struct bit_width_of {
+  static constexpr unsigned value = 64u;
+};
+template <unsigned W>
+struct bit_width_of<WideBits<W>> {
+  static constexpr unsigned value = 64u * W;
+};
+
+/// ltlc's own vectors: bit i = observation (or controller) i of a task.  Generated headers
+/// use std::uint64_t when a task has at most 64 of each and WideBits beyond.
+inline constexpr unsigned kMaxBits = 256u;
+using Bits = WideBits<kMaxBits / 64u>;
 
 // ============================================================================================
 // 1. Bits
 
-/// The bits of `o` selected by `mask`, packed into the low bits (x86 pext).
-constexpr Bits pack_bits(Bits o, Bits mask) noexcept {
-  Bits r = 0u;
-  Bits out = 1u;
-  for (Bits m = mask; m != 0u; m &= m - 1u) {
+/// The bits of `o` selected by `mask`, packed into the low bits (x86 pext); at most the
+/// first 64 selected bits count (a state of Δ reads at most 16 observations).
+template <class B>
+constexpr std::uint64_t pack_bits(const B& o, const B& mask) noexcept {
+  std::uint64_t r = 0u;
+  std::uint64_t out = 1u;
+  for (B m = mask; m != 0u && out != 0u; m &= m - 1u) {
     if ((o & m & (~m + 1u)) != 0u) r |= out;
     out <<= 1u;
   }
   return r;
 }
+constexpr std::uint64_t pack_bits(std::uint64_t o, std::uint64_t mask) noexcept {
+  return pack_bits<std::uint64_t>(o, mask);
+}
 
 /// Inverse of pack_bits (x86 pdep).
-constexpr Bits unpack_bits(Bits packed, Bits mask) noexcept {
-  Bits r = 0u;
-  Bits in = 1u;
-  for (Bits m = mask; m != 0u; m &= m - 1u) {
+template <class B>
+constexpr B unpack_bits(std::uint64_t packed, const B& mask) noexcept {
+  B r = 0u;
+  std::uint64_t in = 1u;
+  for (B m = mask; m != 0u && in != 0u; m &= m - 1u) {
     if ((packed & in) != 0u) r |= m & (~m + 1u);
     in <<= 1u;
   }
   return r;
 }
+constexpr std::uint64_t unpack_bits(std::uint64_t packed, std::uint64_t mask) noexcept {
+  return unpack_bits<std::uint64_t>(packed, mask);
+}
 
-constexpr unsigned popcount(Bits v) noexcept {
+template <class B>
+constexpr unsigned popcount(B v) noexcept {
   unsigned n = 0;
   for (; v != 0u; v &= v - 1u) ++n;
   return n;
 }
+constexpr unsigned popcount(std::uint64_t v) noexcept { return popcount<std::uint64_t>(v); }
 
 /// Index of the lowest set bit (v ≠ 0).
-constexpr unsigned lowest_bit(Bits v) noexcept {
+template <class B>
+constexpr unsigned lowest_bit(B v) noexcept {
   unsigned n = 0;
   for (; v != 0u && (v & 1u) == 0u; v >>= 1u) ++n;
   return n;
+}
+constexpr unsigned lowest_bit(std::uint64_t v) noexcept { return lowest_bit<std::uint64_t>(v); }
+
+/// The vector with the low n bits set.
+template <class B>
+constexpr B low_bits(std::size_t n) noexcept {
+  return n >= bit_width_of<B>::value ? ~B(0u) : (B(1u) << n) - 1u;
 }
 
 // ============================================================================================
@@ -120,18 +270,22 @@ enum class StepStatus : std::uint8_t {
   InvalidState,        ///< the current state is not a state of the table
 };
 
-struct StepResult {
+/// Δ's answer over vectors of type B (std::uint64_t or WideBits).
+template <class B>
+struct BasicStepResult {
   std::uint32_t next;  ///< the state after this sample
-  Bits controllers;    ///< the controller vector to apply (free controllers off)
-  Bits free;           ///< controllers the taken label leaves free ("don't care")
+  B controllers;       ///< the controller vector to apply (free controllers off)
+  B free;              ///< controllers the taken label leaves free ("don't care")
   std::uint32_t edge;  ///< edge of the pruned automaton
   StepStatus status;
 };
+using StepResult = BasicStepResult<Bits>;
 
-/// Table elements with the caller's index types (the generated headers use the smallest).
-template <class CellIndex>
+/// Table elements with the caller's index types (the generated headers use the smallest) and
+/// vector type B (generated headers: std::uint64_t up to 64 observations and controllers).
+template <class CellIndex, class B = std::uint64_t>
 struct DeltaRow {
-  Bits reads;  ///< observations this state's guards read
+  B reads;  ///< observations this state's guards read
   CellIndex first_cell;
 };
 template <class ChoiceIndex, class CubeIndex>
@@ -141,22 +295,23 @@ struct DeltaCell {
   CubeIndex first_cube;  ///< sticky policy only
   CubeIndex num_cubes;
 };
-template <class StateIndex, class EdgeIndex>
+template <class StateIndex, class EdgeIndex, class B = std::uint64_t>
 struct DeltaChoice {
-  Bits controllers;  ///< the vector to apply (free controllers off)
-  Bits free;         ///< controllers the label leaves free ("don't care", docs/errata.md E6)
+  B controllers;  ///< the vector to apply (free controllers off)
+  B free;         ///< controllers the label leaves free ("don't care", docs/errata.md E6)
   StateIndex next;
   EdgeIndex edge;
 };
-template <class StateIndex, class EdgeIndex>
+template <class StateIndex, class EdgeIndex, class B = std::uint64_t>
 struct DeltaCube {
-  Bits mask;  ///< any vector V with (V & mask) == value enables the edge
-  Bits value;
+  B mask;  ///< any vector V with (V & mask) == value enables the edge
+  B value;
   StateIndex next;
   EdgeIndex edge;
 };
 
-template <class Row, class Cell, class Choice, class Cube, class InitialState>
+template <class Row, class Cell, class Choice, class Cube, class InitialState,
+          class B = std::uint64_t>
 struct DeltaTables {
   const Row* rows;
   std::size_t num_states;
@@ -165,7 +320,7 @@ struct DeltaTables {
   const Cube* cubes;
   const InitialState* initial_states;  ///< in order: S_{0,f} takes the first that can move
   std::size_t num_initial_states;
-  Bits all_controllers;
+  B all_controllers;
   bool sticky;  ///< keep the current vector while it enables an allowed edge
 };
 
@@ -181,20 +336,25 @@ constexpr auto successor_of(const C& c, long) noexcept
     -> decltype(static_cast<std::uint32_t>(c.successor)) {
   return static_cast<std::uint32_t>(c.successor);
 }
+/// The vector type of a table set (its all_controllers).
+template <class Tables>
+using bits_of = typename std::remove_cv<decltype(Tables::all_controllers)>::type;
 }  // namespace detail
 
 /// One sampling instant: Δ's answer in state `current` under `observations` with the vector
 /// `current_vector` now applied.  On failure `next` is `current` and `controllers` is
 /// `current_vector`.
-template <class Tables>
-constexpr StepResult step(const Tables& t, std::uint32_t current, Bits observations,
-                          Bits current_vector) noexcept {
+template <class Tables, class B = detail::bits_of<Tables>>
+constexpr BasicStepResult<B> step(const Tables& t, std::uint32_t current,
+                                  const detail::bits_of<Tables>& observations,
+                                  const detail::bits_of<Tables>& current_vector) noexcept {
   if (current >= t.num_states) {
     return {current, current_vector, 0u, 0u, StepStatus::InvalidState};
   }
   const auto& row = t.rows[current];
-  const auto& c =
-      t.cells[static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads)];
+  const auto& c = t.cells[static_cast<std::size_t>(row.first_cell) +
+                          pack_bits<detail::bits_of<Tables>>(
+                              observations, static_cast<detail::bits_of<Tables>>(row.reads))];
   if (c.num_choices == 0u) {
     return {current, current_vector, 0u, 0u, StepStatus::NoActivatableLabel};
   }
@@ -203,7 +363,7 @@ constexpr StepResult step(const Tables& t, std::uint32_t current, Bits observati
       const auto& k = t.cubes[static_cast<std::size_t>(c.first_cube) + i];
       if ((current_vector & k.mask) == k.value) {
         return {detail::successor_of(k, 0), current_vector & t.all_controllers,
-                t.all_controllers & ~static_cast<Bits>(k.mask), static_cast<std::uint32_t>(k.edge),
+                t.all_controllers & ~static_cast<B>(k.mask), static_cast<std::uint32_t>(k.edge),
                 StepStatus::Ok};
       }
     }
@@ -216,17 +376,18 @@ constexpr StepResult step(const Tables& t, std::uint32_t current, Bits observati
     }
   }
   const auto& ch = t.choices[pick];
-  return {detail::successor_of(ch, 0), static_cast<Bits>(ch.controllers),
-          static_cast<Bits>(ch.free), static_cast<std::uint32_t>(ch.edge), StepStatus::Ok};
+  return {detail::successor_of(ch, 0), static_cast<B>(ch.controllers), static_cast<B>(ch.free),
+          static_cast<std::uint32_t>(ch.edge), StepStatus::Ok};
 }
 
 /// docs/errata.md E6 "lookahead": the controllers step `r` leaves free take the values
 /// Δ(r.next, observations) gives them, so a don't-care step already applies the next
 /// state's vector.
-template <class Tables>
-constexpr Bits apply_lookahead(const Tables& t, const StepResult& r, Bits observations) noexcept {
+template <class Tables, class B = detail::bits_of<Tables>>
+constexpr B apply_lookahead(const Tables& t, const BasicStepResult<B>& r,
+                            const detail::bits_of<Tables>& observations) noexcept {
   if (r.status != StepStatus::Ok || r.free == 0u) return r.controllers;
-  const StepResult n = step(t, r.next, observations, r.controllers);
+  const BasicStepResult<B> n = step(t, r.next, observations, r.controllers);
   if (n.status != StepStatus::Ok) return r.controllers;
   return (r.controllers & ~r.free) | (n.controllers & r.free);
 }
@@ -239,12 +400,15 @@ struct InitialChoice {
 /// Paper S_{0,f}: the first initial state for which some label can be activated under the
 /// initial observations.
 template <class Tables>
-constexpr InitialChoice choose_initial(const Tables& t, Bits observations) noexcept {
+constexpr InitialChoice choose_initial(const Tables& t,
+                                       const detail::bits_of<Tables>& observations) noexcept {
   for (std::size_t i = 0; i < t.num_initial_states; ++i) {
     const auto s = static_cast<std::uint32_t>(t.initial_states[i]);
     if (s >= t.num_states) continue;
     const auto& row = t.rows[s];
-    if (t.cells[static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads)]
+    if (t.cells[static_cast<std::size_t>(row.first_cell) +
+                pack_bits<detail::bits_of<Tables>>(observations,
+                                                   static_cast<detail::bits_of<Tables>>(row.reads))]
             .num_choices != 0u) {
       return {s, true};
     }
@@ -253,25 +417,28 @@ constexpr InitialChoice choose_initial(const Tables& t, Bits observations) noexc
 }
 
 /// The supervisor of one run: trivially copyable, no allocation.
-struct SupervisorState {
+template <class B>
+struct BasicSupervisorState {
   std::uint32_t state = 0;
-  Bits controllers = 0;  ///< the vector applied since the last sample
+  B controllers = 0u;    ///< the vector applied since the last sample
   bool started = false;  ///< false until the first successful supervise()
 };
+using SupervisorState = BasicSupervisorState<Bits>;
 
 /// One sampling instant of the closed loop (paper Fig. 2): the first call chooses s0 by
 /// S_{0,f}; every call applies Δ with the applied vector as the current one and, with
 /// `lookahead`, the lookahead of apply_lookahead.  Failures leave `s` unchanged.
-template <class Tables>
-constexpr StepResult supervise(const Tables& t, SupervisorState& s, Bits observations,
-                               bool lookahead) noexcept {
+template <class Tables, class B = detail::bits_of<Tables>>
+constexpr BasicStepResult<B> supervise(const Tables& t, BasicSupervisorState<B>& s,
+                                       const detail::bits_of<Tables>& observations,
+                                       bool lookahead) noexcept {
   if (!s.started) {
     const InitialChoice init = choose_initial(t, observations);
     if (!init.found) return {s.state, s.controllers, 0u, 0u, StepStatus::NoActivatableLabel};
     s.state = init.state;
     s.started = true;
   }
-  StepResult r = step(t, s.state, observations, s.controllers);
+  BasicStepResult<B> r = step(t, s.state, observations, s.controllers);
   if (r.status != StepStatus::Ok) return r;
   if (lookahead) r.controllers = apply_lookahead(t, r, observations);
   s.state = r.next;
@@ -302,14 +469,14 @@ struct DwellState {
 };
 
 namespace detail {
-template <class Tables, class Cube>
+template <class Tables, class Cube, class B>
 constexpr bool keep_by_cubes(const Tables& t, const Cube* cubes, std::size_t first, std::size_t num,
-                             Bits current_vector, StepResult& out) noexcept {
+                             const B& current_vector, BasicStepResult<B>& out) noexcept {
   for (std::size_t i = 0; i < num; ++i) {
     const auto& k = cubes[first + i];
     if ((current_vector & k.mask) == k.value) {
       out = {detail::successor_of(k, 0), current_vector & t.all_controllers,
-             t.all_controllers & ~static_cast<Bits>(k.mask), static_cast<std::uint32_t>(k.edge),
+             t.all_controllers & ~static_cast<B>(k.mask), static_cast<std::uint32_t>(k.edge),
              StepStatus::Ok};
       return true;
     }
@@ -322,16 +489,19 @@ constexpr bool keep_by_cubes(const Tables& t, const Cube* cubes, std::size_t fir
 /// (d.held < dw.samples) it is kept if it enables one of Δ's edges or a dwell edge (no
 /// lookahead then: nothing is switched); otherwise step() and, with `lookahead`,
 /// apply_lookahead.  Updates `d`.
-template <class Tables, class Dwell>
-constexpr StepResult step_dwell(const Tables& t, const Dwell& dw, DwellState& d,
-                                std::uint32_t current, Bits observations, Bits current_vector,
-                                bool lookahead) noexcept {
-  StepResult r{current, current_vector, 0u, 0u, StepStatus::InvalidState};
+template <class Tables, class Dwell, class B = detail::bits_of<Tables>>
+constexpr BasicStepResult<B> step_dwell(const Tables& t, const Dwell& dw, DwellState& d,
+                                        std::uint32_t current,
+                                        const detail::bits_of<Tables>& observations,
+                                        const detail::bits_of<Tables>& current_vector,
+                                        bool lookahead) noexcept {
+  BasicStepResult<B> r{current, current_vector, 0u, 0u, StepStatus::InvalidState};
   bool kept = false;
   if (d.held > 0u && d.held < dw.samples && current < t.num_states) {
     const auto& row = t.rows[current];
-    const std::size_t ci =
-        static_cast<std::size_t>(row.first_cell) + pack_bits(observations, row.reads);
+    const std::size_t ci = static_cast<std::size_t>(row.first_cell) +
+                           pack_bits<detail::bits_of<Tables>>(
+                               observations, static_cast<detail::bits_of<Tables>>(row.reads));
     const auto& c = t.cells[ci];
     if (c.num_choices != 0u) {
       kept = detail::keep_by_cubes(t, t.cubes, static_cast<std::size_t>(c.first_cube),
@@ -352,16 +522,17 @@ constexpr StepResult step_dwell(const Tables& t, const Dwell& dw, DwellState& d,
 }
 
 /// supervise() with the minimum dwell of `dw` (step_dwell instead of step).
-template <class Tables, class Dwell>
-constexpr StepResult supervise(const Tables& t, const Dwell& dw, SupervisorState& s, DwellState& d,
-                               Bits observations, bool lookahead) noexcept {
+template <class Tables, class Dwell, class B = detail::bits_of<Tables>>
+constexpr BasicStepResult<B> supervise(const Tables& t, const Dwell& dw, BasicSupervisorState<B>& s,
+                                       DwellState& d, const detail::bits_of<Tables>& observations,
+                                       bool lookahead) noexcept {
   if (!s.started) {
     const InitialChoice init = choose_initial(t, observations);
     if (!init.found) return {s.state, s.controllers, 0u, 0u, StepStatus::NoActivatableLabel};
     s.state = init.state;
     s.started = true;
   }
-  StepResult r = step_dwell(t, dw, d, s.state, observations, s.controllers, lookahead);
+  BasicStepResult<B> r = step_dwell(t, dw, d, s.state, observations, s.controllers, lookahead);
   if (r.status != StepStatus::Ok) return r;
   s.state = r.next;
   s.controllers = r.controllers;
@@ -1334,8 +1505,8 @@ struct SecondaryLaws {
 
 /// u2 = Σ over active controllers of −k(A x + s_B·B) (the signals of simultaneously
 /// active controllers add); u and ax have n entries.
-template <class T>
-constexpr void secondary_signal(const SecondaryLaws& s, Bits active, const T* x, T* u, T* ax,
+template <class T, class B>
+constexpr void secondary_signal(const SecondaryLaws& s, const B& active, const T* x, T* u, T* ax,
                                 std::size_t n) noexcept {
   for (std::size_t d = 0; d < n; ++d) u[d] = T(0);
   for (std::size_t c = 0; c < s.num_controllers; ++c) {
@@ -1632,11 +1803,11 @@ bool observer_holds(const ObserverProgram& p, std::size_t i, const T* x, const T
 }
 
 /// The observation bits at a sampling instant: bit i = observer i holds.
-template <class T>
-Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* stack) noexcept {
-  Bits o = 0u;
-  for (std::size_t i = 0; i < p.num_observers && i < kMaxBits; ++i) {
-    if (observer_holds(p, i, x, timers, stack)) o |= Bits{1} << i;
+template <class T, class B = Bits>
+B observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* stack) noexcept {
+  B o = 0u;
+  for (std::size_t i = 0; i < p.num_observers && i < bit_width_of<B>::value; ++i) {
+    if (observer_holds(p, i, x, timers, stack)) o |= B(1u) << i;
   }
   return o;
 }
@@ -1646,14 +1817,14 @@ Bits observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* 
 
 #endif  // LTLC_RUNTIME_H
 
-#if LTLC_RUNTIME_VERSION != 6
+#if LTLC_RUNTIME_VERSION != 7
 #error "ltlc: generated headers of different ltlc versions in one translation unit"
 #endif
 
 namespace loizou2004 {
 
 inline constexpr int kFormatVersion = 2;  // of this header's API (docs/codegen.md)
-inline constexpr const char* kLtlcVersion = "GOLDEN";
+inline constexpr const char* kLtlcVersion = "0.1.0";
 inline constexpr const char* kSpecSha256 = "8322381efdef0635d25b9fdb6673a4f2bd93e940b7acae05b4064cdca8751142";
 inline constexpr const char* kTaskName = "loizou2004";
 inline constexpr const char* kTaskFormula = "G g & ((pf1 & pst4) W (pd14 & X G pf2))";
@@ -1661,7 +1832,7 @@ inline constexpr bool kLookahead = true;  // docs/errata.md E6
 using Scalar = double;  // default scalar of the continuous part
 
 // ---- Discrete part: the automaton and Δ (paper Sec. III) ----
-using Bits = ltlc::runtime::Bits;
+using Bits = std::uint64_t;
 inline constexpr std::size_t kNumStates = 3;
 inline constexpr std::size_t kNumObservations = 1;
 inline constexpr std::size_t kNumControllers = 3;
@@ -2138,7 +2309,7 @@ static_assert(tables_consistent(), "ltlc: inconsistent generated tables");
 
 // ---- Discrete part: Δ (paper Sec. III) ----
 
-inline constexpr ltlc::runtime::DeltaTables<Row, Cell, Choice, Cube, State> kDelta{
+inline constexpr ltlc::runtime::DeltaTables<Row, Cell, Choice, Cube, State, Bits> kDelta{
     kRows.data(),  kNumStates,           kCells.data(),      kChoices.data(), kCubes.data(),
     kInitialStates.data(), kNumInitialStates, kAllControllers, kStickyPolicy};
 /// The minimum dwell (ltlc's docs/synthesis.md, "Minimum dwell"; kDwellSamples 0: none).
@@ -2153,7 +2324,7 @@ struct StepResult {
   Status status;
 };
 
-constexpr StepResult to_step_result(const ltlc::runtime::StepResult& r) noexcept {
+constexpr StepResult to_step_result(const ltlc::runtime::BasicStepResult<Bits>& r) noexcept {
   return {static_cast<State>(r.next), r.controllers, r.free, r.edge, r.status};
 }
 
@@ -2168,8 +2339,8 @@ constexpr StepResult step(State current, Bits observations, Bits current_vector)
 /// docs/errata.md E6 "lookahead": the controllers step `r` leaves free take the values
 /// Δ(r.next, observations) gives them (synthesis::apply_lookahead).
 constexpr Bits apply_lookahead(const StepResult& r, Bits observations) noexcept {
-  const ltlc::runtime::StepResult raw{static_cast<std::uint32_t>(r.next), r.controllers, r.free,
-                                      r.edge, r.status};
+  const ltlc::runtime::BasicStepResult<Bits> raw{static_cast<std::uint32_t>(r.next),
+                                                 r.controllers, r.free, r.edge, r.status};
   return ltlc::runtime::apply_lookahead(kDelta, raw, observations);
 }
 
@@ -2192,7 +2363,7 @@ class Controller {
  public:
   constexpr Controller() noexcept = default;
   constexpr void reset() noexcept {
-    s_ = ltlc::runtime::SupervisorState{};
+    s_ = ltlc::runtime::BasicSupervisorState<Bits>{};
     d_ = ltlc::runtime::DwellState{};
   }
   constexpr StepResult step(Bits observations) noexcept {
@@ -2204,7 +2375,7 @@ class Controller {
   constexpr bool started() const noexcept { return s_.started; }
 
  private:
-  ltlc::runtime::SupervisorState s_{};
+  ltlc::runtime::BasicSupervisorState<Bits> s_{};
   ltlc::runtime::DwellState d_{};
 };
 static_assert(std::is_trivially_copyable<Controller>::value, "ltlc: Controller");
@@ -2334,12 +2505,14 @@ constexpr std::array<T, kDimension> fade(T tau, const std::array<T, kDimension>&
 /// controllers* changes, from the u2* applied just before the change.  The first
 /// set_active() only records the set.
 template <class T = Scalar>
-class Fader : public ltlc::runtime::Fader<T, std::array<T, kDimension>> {
+class Fader : public ltlc::runtime::Fader<T, std::array<T, kDimension>, Bits> {
+  using Base = ltlc::runtime::Fader<T, std::array<T, kDimension>, Bits>;
+
  public:
-  constexpr Fader() noexcept : ltlc::runtime::Fader<T, std::array<T, kDimension>>(kEps3) {}
+  constexpr Fader() noexcept : Base(kEps3) {}
   constexpr std::array<T, kDimension> apply(T t, const std::array<T, kDimension>& u2) const noexcept {
     std::array<T, kDimension> out{};
-    ltlc::runtime::Fader<T, std::array<T, kDimension>>::apply(t, u2.data(), out.data(), kDimension);
+    Base::apply(t, u2.data(), out.data(), kDimension);
     return out;
   }
 };
@@ -2388,7 +2561,8 @@ inline constexpr ltlc::runtime::ObserverProgram kObserverProgram{
 template <class T = Scalar>
 Bits observe(const std::array<T, kDimension>& x, const std::array<T, kNumTimers>& timers) noexcept {
   std::array<ltlc::runtime::Truth, kObserverStackSize> stack{};
-  return ltlc::runtime::observe_bits<T>(kObserverProgram, x.data(), timers.data(), stack.data());
+  return ltlc::runtime::observe_bits<T, Bits>(kObserverProgram, x.data(), timers.data(),
+                                              stack.data());
 }
 
 /// The same for a task whose observers read no timer (kNumTimers == 0); a task with timers
