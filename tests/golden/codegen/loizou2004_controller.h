@@ -1824,7 +1824,7 @@ B observe_bits(const ObserverProgram& p, const T* x, const T* timers, Truth* sta
 namespace loizou2004 {
 
 inline constexpr int kFormatVersion = 2;  // of this header's API (docs/codegen.md)
-inline constexpr const char* kLtlcVersion = "0.1.0";
+inline constexpr const char* kLtlcVersion = "GOLDEN";
 inline constexpr const char* kSpecSha256 = "8322381efdef0635d25b9fdb6673a4f2bd93e940b7acae05b4064cdca8751142";
 inline constexpr const char* kTaskName = "loizou2004";
 inline constexpr const char* kTaskFormula = "G g & ((pf1 & pst4) W (pd14 & X G pf2))";
