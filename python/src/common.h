@@ -14,6 +14,47 @@
 #include <utility>
 
 #include "frontend/diagnostic.h"
+#include "runtime/ltlc_runtime.h"
+
+// Δ vectors (runtime::WideBits, 64·W bits) are Python ints both ways, as the 64-bit
+// vectors were: bit i is predicate i.  A negative int or one of more than 64·W bits does
+// not convert (a cast_error, which the callers turn into a ValueError).
+namespace pybind11::detail {
+template <unsigned W>
+struct type_caster<ltlc::runtime::WideBits<W>> {
+  PYBIND11_TYPE_CASTER(ltlc::runtime::WideBits<W>, const_name("int"));
+
+  bool load(handle src, bool) {
+    if (!src || !PyLong_Check(src.ptr()) || PyBool_Check(src.ptr())) return false;
+    object v = reinterpret_borrow<object>(src);
+    if (v < int_(0)) return false;
+    const object shift = int_(64);
+    ltlc::runtime::WideBits<W> r;
+    for (unsigned k = 0; k < W; ++k) {
+      r.w[k] = PyLong_AsUnsignedLongLongMask(v.ptr());
+      if (PyErr_Occurred()) throw error_already_set();
+      v = reinterpret_steal<object>(PyNumber_Rshift(v.ptr(), shift.ptr()));
+      if (!v) throw error_already_set();
+    }
+    if (v.cast<bool>()) return false;  // more bits than the vector has
+    value = r;
+    return true;
+  }
+
+  static handle cast(const ltlc::runtime::WideBits<W>& b, return_value_policy, handle) {
+    const object shift = int_(64);
+    object r = int_(0);
+    for (unsigned k = W; k-- > 0;) {
+      r = reinterpret_steal<object>(PyNumber_Lshift(r.ptr(), shift.ptr()));
+      if (!r) throw error_already_set();
+      const object word = reinterpret_steal<object>(PyLong_FromUnsignedLongLong(b.w[k]));
+      r = reinterpret_steal<object>(PyNumber_Or(r.ptr(), word.ptr()));
+      if (!r) throw error_already_set();
+    }
+    return r.release();
+  }
+};
+}  // namespace pybind11::detail
 
 namespace ltlc::python {
 

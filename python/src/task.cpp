@@ -69,20 +69,19 @@ runtime::Bits bits_of(const py::handle& v, const std::vector<std::string>& names
   if (py::isinstance<py::bool_>(v))
     throw py::type_error(std::string(what) + "s: expected an int, a mapping or names, not a bool");
   if (py::isinstance<py::int_>(v)) {
-    // Vectors have up to 64 bits: read them unsigned (a long long would reject bit 63).
+    // A vector as an int (common.h's caster): bit i is names[i].
     const auto out_of_range = [&] {
       return py::value_error(std::string(what) + " bits " + py::str(v).cast<std::string>() +
                              " out of range: " + std::to_string(names.size()) + " " + what + "s");
     };
-    if (v < py::int_(0)) throw out_of_range();
-    unsigned long long b = 0;
+    runtime::Bits b = 0;
     try {
-      b = v.cast<unsigned long long>();
+      b = v.cast<runtime::Bits>();
     } catch (const py::cast_error&) {
       throw out_of_range();
     }
-    if (names.size() < runtime::kMaxBits && (b >> names.size()) != 0) throw out_of_range();
-    return static_cast<runtime::Bits>(b);
+    if (names.size() < runtime::kMaxBits && (b >> names.size()) != 0u) throw out_of_range();
+    return b;
   }
   runtime::Bits bits = 0;
   if (py::isinstance<py::dict>(v) || py::hasattr(v, "items")) {

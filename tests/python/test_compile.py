@@ -114,3 +114,28 @@ def test_save(paper_spec, tmp_path):
     paths = task.save(tmp_path / "out")
     assert sorted(Path(p).name for p in paths) == sorted(task.files())
     assert (tmp_path / "out" / "delta.json").read_text() == task.to_json()
+
+
+def test_vectors_wider_than_64_bits():
+    """A 128-phase chain has 128 controllers: Task.step's vectors are Python ints past bit
+    63, equal to delta.json's entries read as bits, and accepted back as ints."""
+    task = ltlc.compile(ltlc.load_spec(SOURCE_DIR / "tests/codegen/wide/chain128.ltlc"))
+    assert task.realizable and len(task.controllers) > 64
+    high = 0
+    for state in task.delta["states"]:
+        for entry in state["entries"]:
+            choice = entry["choice"]
+            if choice is None:
+                continue
+            r = task.step(state["name"], entry["observations"], 0)
+            bits = sum(1 << i for i, v in enumerate(choice["controllers"]) if v)
+            assert r.ok and r.controllers == bits, (state["name"], entry)
+            obs = sum(1 << task.observations.index(n) for n, v in entry["observations"].items() if v)
+            again = task.step(state["name"], obs, 0)
+            assert again.controllers == bits and again.next == r.next
+            high += bits >= 1 << 64
+    assert high > 0
+    with pytest.raises(ValueError):
+        task.step(task.states[0], 0, 1 << len(task.controllers))
+    with pytest.raises(ValueError):
+        task.step(task.states[0], 0, -1)
