@@ -9,6 +9,19 @@
 
 namespace ltlc::control {
 
+namespace {
+
+// The grid cell of a coordinate offset, clamped to ±2^30: a trial step of the integrator
+// may put a robot arbitrarily far (finite) out, where the unclamped cast would overflow.
+// Clamping only merges far cells into one bucket, and the distance tests stay exact; at
+// 2^30 the cell keys (cx << 32) ^ cy stay within 64 bits.
+std::int64_t grid_cell(double offset, double ds) {
+  constexpr double kMax = 1073741824.0;
+  return static_cast<std::int64_t>(std::clamp(std::floor(offset / ds), -kMax, kMax));
+}
+
+}  // namespace
+
 // Note [pairwise grid]: the Pairwise kind multiplies one saturated term per pair, and a
 // term is exactly 1 once the centre distance reaches d_s (σ(z) = 1 for z ≥ 1). Only pairs
 // closer than d_s matter, so robots are bucketed in square cells of side d_s (keys sorted,
@@ -253,9 +266,8 @@ std::vector<NavigationFunction::Pair> NavigationFunction::close_obstacle_pairs(
   std::vector<std::uint32_t> found;
   for (std::size_t i = 0; i < m; ++i) {
     found = obstacle_everywhere_;
-    const auto cx = static_cast<std::int64_t>(std::floor((x[2 * i] - workspace_.centre.x()) / ds));
-    const auto cy =
-        static_cast<std::int64_t>(std::floor((x[2 * i + 1] - workspace_.centre.y()) / ds));
+    const std::int64_t cx = grid_cell(x[2 * i] - workspace_.centre.x(), ds);
+    const std::int64_t cy = grid_cell(x[2 * i + 1] - workspace_.centre.y(), ds);
     const std::int64_t k = (cx << 32) ^ (cy & 0xffffffffLL);
     for (auto it = std::lower_bound(obstacle_cells_.begin(), obstacle_cells_.end(),
                                     std::pair<std::int64_t, std::uint32_t>{k, 0});
@@ -286,8 +298,8 @@ std::vector<NavigationFunction::Pair> NavigationFunction::close_pairs(
   auto key = [](std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffffLL); };
   std::vector<std::int64_t> cxs(m), cys(m);
   for (std::size_t i = 0; i < m; ++i) {
-    cxs[i] = static_cast<std::int64_t>(std::floor((x[2 * i] - workspace_.centre.x()) / ds));
-    cys[i] = static_cast<std::int64_t>(std::floor((x[2 * i + 1] - workspace_.centre.y()) / ds));
+    cxs[i] = grid_cell(x[2 * i] - workspace_.centre.x(), ds);
+    cys[i] = grid_cell(x[2 * i + 1] - workspace_.centre.y(), ds);
     cells[i] = {key(cxs[i], cys[i]), static_cast<std::uint32_t>(i)};
   }
   std::sort(cells.begin(), cells.end());

@@ -186,6 +186,22 @@ TEST(NavigationFunction, RangeAndGoal) {
   }
 }
 
+// A trial step of the integrator may put robots arbitrarily far out (finite): every form
+// reports such a state infeasible, and the pairwise form's cell grid does not overflow
+// there (the ASan+UBSan build checks the latter).
+TEST(NavigationFunction, FarOutStatesAreInfeasible) {
+  for (const auto& c : all_cases()) {
+    SCOPED_TRACE(c.name);
+    for (double far : {1e12, -1e200, 1e300}) {
+      Eigen::VectorXd x = c.nf.goal();
+      x(0) = far;
+      x(x.size() - 1) = -far;
+      const NavEval e = c.nf.evaluate(x);
+      EXPECT_FALSE(e.feasible);
+    }
+  }
+}
+
 TEST(NavigationFunction, BoundaryAndFeasibility) {
   for (NavKind kind : {NavKind::Normalised, NavKind::Pairwise}) {
     SCOPED_TRACE(to_string(kind));
