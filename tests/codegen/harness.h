@@ -360,6 +360,62 @@ void check_closed_loop_replay(const Loaded& l, double horizon) {
 /// (zero-order hold on the controller set at t_k = k·T_s, corrected fading):
 /// once with the library's φ/β/u2/fading and once with the generated code.
 /// The trajectories must agree to 1e-9.
+/// The generated side's closed loop: the points its law reads (the off-axis points of
+/// unicycles) and the right-hand side of robots, timers and headings under a controller
+/// vector, through the generated navigation, fader, secondary laws, global law and
+/// (v, ω) commands; shared by the per-sample replay and the whole-run comparison.
+template <class A>
+struct GeneratedDynamics {
+  const pipeline::ControlModel& model;
+  typename A::Fader& fg;
+  std::size_t n, nt;
+
+  std::vector<double> points(const std::vector<double>& x) const {
+    std::vector<double> robots(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+    if constexpr (A::kUnicycles > 0) {
+      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
+      robots = A::points(robots, th);
+    }
+    return robots;
+  }
+
+  std::vector<double> rhs(const std::vector<double>& x, double t, std::uint32_t bits) const {
+    const std::vector<double> robots = points(x);
+    const typename A::Nav e = A::navigation(robots, model.nf.params().gamma_ref);
+    const std::vector<double> u2s = A::fader_apply(fg, t, A::secondary(bits, robots));
+    std::vector<double> d = A::global_control(robots, e.phi, e.grad, u2s);
+    const std::vector<double> rates = A::timer_rates(bits);
+    for (std::size_t k = 0; k < nt; ++k) d.push_back(rates[k]);
+    if constexpr (A::kUnicycles > 0) {
+      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
+      const typename A::Commands c = A::commands(d, th);
+      for (std::size_t i = 0; i < n; ++i) d[i] *= c.scale;
+      for (std::size_t j = 0; j < model.sim.unicycles.size(); ++j) {
+        const std::size_t a = 2 * model.sim.unicycles[j].robot;
+        d[a] = c.v[j] * std::cos(th[j]);
+        d[a + 1] = c.v[j] * std::sin(th[j]);
+        d.push_back(c.omega[j]);
+      }
+    }
+    return d;
+  }
+
+  /// One classical RK4 step of length dt from (x, t) under `bits`.
+  void rk4(std::vector<double>& x, double t, double dt, std::uint32_t bits) const {
+    auto axpy = [](const std::vector<double>& a, double h, const std::vector<double>& b) {
+      std::vector<double> c(a.size());
+      for (std::size_t i = 0; i < a.size(); ++i) c[i] = a[i] + h * b[i];
+      return c;
+    };
+    const std::vector<double> g1 = rhs(x, t, bits);
+    const std::vector<double> g2 = rhs(axpy(x, 0.5 * dt, g1), t + 0.5 * dt, bits);
+    const std::vector<double> g3 = rhs(axpy(x, 0.5 * dt, g2), t + 0.5 * dt, bits);
+    const std::vector<double> g4 = rhs(axpy(x, dt, g3), t + dt, bits);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] += dt / 6 * (g1[i] + 2 * g2[i] + 2 * g3[i] + g4[i]);
+  }
+};
+
 template <class A>
 void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) {
   const spec::Spec& s = l.spec;
@@ -411,34 +467,7 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     }
     return d;
   };
-  auto gen_points = [&](const std::vector<double>& x) {
-    std::vector<double> robots(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
-    if constexpr (A::kUnicycles > 0) {
-      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
-      robots = A::points(robots, th);
-    }
-    return robots;
-  };
-  auto gen_rhs = [&](const std::vector<double>& x, double t, std::uint32_t bits) {
-    const std::vector<double> robots = gen_points(x);
-    const typename A::Nav e = A::navigation(robots, model.nf.params().gamma_ref);
-    const std::vector<double> u2s = A::fader_apply(fg, t, A::secondary(bits, robots));
-    std::vector<double> d = A::global_control(robots, e.phi, e.grad, u2s);
-    const std::vector<double> rates = A::timer_rates(bits);
-    for (std::size_t k = 0; k < nt; ++k) d.push_back(rates[k]);
-    if constexpr (A::kUnicycles > 0) {
-      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
-      const typename A::Commands c = A::commands(d, th);
-      for (std::size_t i = 0; i < n; ++i) d[i] *= c.scale;
-      for (std::size_t j = 0; j < nu; ++j) {
-        const std::size_t a = 2 * uni[j].robot;
-        d[a] = c.v[j] * std::cos(th[j]);
-        d[a + 1] = c.v[j] * std::sin(th[j]);
-        d.push_back(c.omega[j]);
-      }
-    }
-    return d;
-  };
+  const GeneratedDynamics<A> gdyn{model, fg, n, nt};
   const std::size_t samples = static_cast<std::size_t>(std::llround(horizon / Ts));
   // ω = u·(−sin θ, cos θ)/ℓ amplifies the last-bit differences of the two φ evaluations
   // by 1/ℓ (50 for ℓ = 0.02), and the heading feeds them back into every later step.
@@ -468,7 +497,7 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
     ASSERT_EQ(og, ol) << "sample " << k;
     const auto old_bits = A::controller_bits(gen);
     const std::vector<double> gbefore =
-        A::fader_apply(fg, t, A::secondary(old_bits, gen_points(xg)));
+        A::fader_apply(fg, t, A::secondary(old_bits, gdyn.points(xg)));
     const typename A::Step gr = A::controller_step(gen, og);
     ASSERT_EQ(gr.controllers, vl) << "sample " << k;
     A::fader_set(fg, gr.controllers, t, gbefore);
@@ -480,18 +509,7 @@ void check_rk4_trajectories(const Loaded& l, double horizon, unsigned substeps) 
       const Eigen::VectorXd k3 = lib_rhs(xl + 0.5 * dt * k2, t0 + 0.5 * dt);
       const Eigen::VectorXd k4 = lib_rhs(xl + dt * k3, t0 + dt);
       xl += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-      auto axpy = [](const std::vector<double>& a, double h, const std::vector<double>& b) {
-        std::vector<double> c(a.size());
-        for (std::size_t i = 0; i < a.size(); ++i) c[i] = a[i] + h * b[i];
-        return c;
-      };
-      const std::uint32_t bits = gr.controllers;
-      const std::vector<double> g1 = gen_rhs(xg, t0, bits);
-      const std::vector<double> g2 = gen_rhs(axpy(xg, 0.5 * dt, g1), t0 + 0.5 * dt, bits);
-      const std::vector<double> g3 = gen_rhs(axpy(xg, 0.5 * dt, g2), t0 + 0.5 * dt, bits);
-      const std::vector<double> g4 = gen_rhs(axpy(xg, dt, g3), t0 + dt, bits);
-      for (std::size_t i = 0; i < xg.size(); ++i)
-        xg[i] += dt / 6 * (g1[i] + 2 * g2[i] + 2 * g3[i] + g4[i]);
+      gdyn.rk4(xg, t0, dt, gr.controllers);
     }
     for (std::size_t i = 0; i < xg.size(); ++i)
       max_diff = std::max(max_diff, std::abs(xg[i] - xl[static_cast<Eigen::Index>(i)]));
@@ -523,44 +541,11 @@ GeneratedRun run_generated(const Loaded& l, std::size_t samples, unsigned subste
   const spec::Spec& s = l.spec;
   pipeline::ControlModel model = pipeline::build_control_model(l.run_task);
   const std::size_t n = s.dimension(), nt = model.bank.timers();
-  const std::size_t nu = model.sim.unicycles.size();
   const double Ts = s.sim.sampling_period, dt = Ts / substeps;
   std::vector<double> xg(model.x0.data(), model.x0.data() + model.x0.size());
   typename A::Controller gen{};
   typename A::Fader fg{};
-  auto points = [&](const std::vector<double>& x) {
-    std::vector<double> robots(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
-    if constexpr (A::kUnicycles > 0) {
-      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
-      robots = A::points(robots, th);
-    }
-    return robots;
-  };
-  auto rhs = [&](const std::vector<double>& x, double t, std::uint32_t bits) {
-    const std::vector<double> robots = points(x);
-    const typename A::Nav e = A::navigation(robots, model.nf.params().gamma_ref);
-    const std::vector<double> u2s = A::fader_apply(fg, t, A::secondary(bits, robots));
-    std::vector<double> d = A::global_control(robots, e.phi, e.grad, u2s);
-    const std::vector<double> rates = A::timer_rates(bits);
-    for (std::size_t k = 0; k < nt; ++k) d.push_back(rates[k]);
-    if constexpr (A::kUnicycles > 0) {
-      std::vector<double> th(x.begin() + static_cast<std::ptrdiff_t>(n + nt), x.end());
-      const typename A::Commands c = A::commands(d, th);
-      for (std::size_t i = 0; i < n; ++i) d[i] *= c.scale;
-      for (std::size_t j = 0; j < nu; ++j) {
-        const std::size_t a = 2 * model.sim.unicycles[j].robot;
-        d[a] = c.v[j] * std::cos(th[j]);
-        d[a + 1] = c.v[j] * std::sin(th[j]);
-        d.push_back(c.omega[j]);
-      }
-    }
-    return d;
-  };
-  auto axpy = [](const std::vector<double>& a, double h, const std::vector<double>& b) {
-    std::vector<double> c(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i) c[i] = a[i] + h * b[i];
-    return c;
-  };
+  const GeneratedDynamics<A> gdyn{model, fg, n, nt};
   GeneratedRun out;
   for (std::size_t k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * Ts;
@@ -569,21 +554,14 @@ GeneratedRun run_generated(const Loaded& l, std::size_t samples, unsigned subste
                                xg.begin() + static_cast<std::ptrdiff_t>(n + nt));
     const std::uint32_t o = A::observe(robots, timers);
     const auto old_bits = A::controller_bits(gen);
-    const std::vector<double> before = A::fader_apply(fg, t, A::secondary(old_bits, points(xg)));
+    const std::vector<double> before =
+        A::fader_apply(fg, t, A::secondary(old_bits, gdyn.points(xg)));
     const typename A::Step r = A::controller_step(gen, o);
     A::fader_set(fg, r.controllers, t, before);
     out.x.push_back(xg);
     out.observations.push_back(o);
     out.controllers.push_back(r.controllers);
-    for (unsigned sub = 0; sub < substeps; ++sub) {
-      const double t0 = t + sub * dt;
-      const std::vector<double> g1 = rhs(xg, t0, r.controllers);
-      const std::vector<double> g2 = rhs(axpy(xg, 0.5 * dt, g1), t0 + 0.5 * dt, r.controllers);
-      const std::vector<double> g3 = rhs(axpy(xg, 0.5 * dt, g2), t0 + 0.5 * dt, r.controllers);
-      const std::vector<double> g4 = rhs(axpy(xg, dt, g3), t0 + dt, r.controllers);
-      for (std::size_t i = 0; i < xg.size(); ++i)
-        xg[i] += dt / 6 * (g1[i] + 2 * g2[i] + 2 * g3[i] + g4[i]);
-    }
+    for (unsigned sub = 0; sub < substeps; ++sub) gdyn.rk4(xg, t + sub * dt, dt, r.controllers);
   }
   return out;
 }
