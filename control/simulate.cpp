@@ -203,12 +203,15 @@ struct ClosedLoop {
 // bounded by its stability region (Dormand–Prince: |hλ| ≲ 3.3), not by the tolerance: it
 // sat at h ≈ 3.5·10⁻⁴ s with every fourth step rejected, 200 evaluations per sampling
 // interval where 6 do elsewhere.  Such intervals are integrated with an L-stable
-// Rosenbrock method (odeint's rosenbrock4, order 4 with an order-3 error estimate, the same
+// Rosenbrock method (RODAS below, order 4 with an order-3 error estimate, the same
 // tolerances), whose Jacobian is taken by forward differences.  An interval that cost
-// Dormand–Prince more than kStiffEntry evaluations starts the Rosenbrock mode; it ends once
-// ‖J‖∞·T_s < kExplicitStable (an explicit step over a whole interval is stable again), and a
-// stretch of Rosenbrock that ended after one interval (the expense was accuracy, not
-// stability) keeps Dormand–Prince for kStiffCooldown intervals.
+// Dormand–Prince more than kStiffEntry evaluations is checked at the next sample: if the
+// Jacobian's |λ|max (power iterations) times Dormand–Prince's mean step in that interval
+// exceeds kStiffEntryRadius, the steps were stability-limited and RODAS takes the following
+// intervals; otherwise the check waits kStiffCooldown intervals.  RODAS hands back once
+// |λ|max times its own step is below kStiffExitRadius (an explicit step of that size is
+// stable again and cheaper).  A RODAS step that crosses a kink of f (StiffLoop::left_piece)
+// is discarded, and Dormand–Prince finishes that interval.
 constexpr std::uint64_t kStiffEntry = 48;
 constexpr double kStiffEntryRadius = 2.0;
 constexpr double kStiffExitRadius = 6.0;
