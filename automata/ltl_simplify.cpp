@@ -234,7 +234,10 @@ struct LtlSimplifier::Impl {
   Impl(std::shared_ptr<PropDict> dict, const LtlSimplifyOptions& opt)
       : dict_(std::move(dict)), opt_(opt) {}
 
-  Formula run(const Formula& f) { return simp(ltl::to_nnf(f)); }
+  Formula run(const Formula& f) {
+    if (!opt_.basics) return simp(ltl::to_nnf(f));
+    return simp(ltl::to_nnf(fold_parity(f)));
+  }
   // Syntactically, else by the containment oracle (small formulas).
   bool implies(const Formula& f, const Formula& g) {
     if (imp(f, g, 0)) return true;
@@ -259,6 +262,99 @@ struct LtlSimplifier::Impl {
     return r;
   }
   bool equivalent(const Formula& f, const Formula& g) { return contained(f, g) && contained(g, f); }
+
+  // ---- parity folding (Note [parity folding]) ----
+
+  // Note [parity folding]: a chain of xor and <-> (and negations of them) is
+  // the parity of its leaves plus one for each <-> and each negation.  The
+  // negation normal form expands every xor into a disjunction of two
+  // conjunctions, doubling its operands each time, after which Boolean
+  // parts that cancel (p1 xor (!p1 xor X p3) = X !p3, (p0 xor !p0) <-> f =
+  // f) are no longer adjacent.  So before it, the Boolean leaves of each
+  // chain are combined by BDD: when their parity is a constant it is folded
+  // into the chain's polarity, and a non-Boolean leaf that occurs twice
+  // cancels.  Chains where neither happens are left as they are.
+  Formula fold_parity(const Formula& f) {
+    if (f.arity() == 0) return f;
+    auto it = parity_memo_.find(f.id());
+    if (it != parity_memo_.end()) return it->second;
+    Formula r;
+    if (f.is(Op::Xor) || f.is(Op::Equiv)) {
+      std::vector<Formula> bools, rest;
+      bool parity = false;
+      collect_parity(f, bools, rest, parity);
+      bdd b = bddfalse;
+      for (const Formula& x : bools) b ^= boolean(x);
+      std::sort(rest.begin(), rest.end(),
+                [](const Formula& x, const Formula& y) { return x.id() < y.id(); });
+      std::vector<Formula> kept;
+      bool cancelled = false;
+      for (std::size_t i = 0; i < rest.size(); ++i) {
+        if (i + 1 < rest.size() && rest[i] == rest[i + 1]) {
+          cancelled = true;
+          ++i;
+          continue;
+        }
+        kept.push_back(rest[i]);
+      }
+      const bool constant = b == bddtrue || b == bddfalse;
+      if (!cancelled && !(constant && !bools.empty())) {
+        std::vector<Formula> cs;
+        for (const Formula& c : f.children()) cs.push_back(fold_parity(c));
+        r = Formula::make(f.op(), std::move(cs));
+      } else {
+        std::vector<Formula> chain;
+        if (constant) {
+          parity ^= b == bddtrue;
+        } else {
+          Formula bp = bools[0];
+          for (std::size_t i = 1; i < bools.size(); ++i) bp = Formula::Xor(bp, bools[i]);
+          chain.push_back(bp);
+        }
+        chain.insert(chain.end(), kept.begin(), kept.end());
+        if (chain.empty()) {
+          r = Formula::constant(parity);
+        } else {
+          Formula x = chain[0];
+          for (std::size_t i = 1; i < chain.size(); ++i) x = Formula::Xor(x, chain[i]);
+          r = parity ? Formula::Not(x) : x;
+        }
+      }
+    } else {
+      std::vector<Formula> cs;
+      for (const Formula& c : f.children()) cs.push_back(fold_parity(c));
+      r = Formula::make(f.op(), std::move(cs));
+    }
+    keep_.push_back(f);
+    parity_memo_.emplace(f.id(), r);
+    return r;
+  }
+
+  // The leaves of the xor/<-> chain `f`: Boolean ones in `bools`, others in
+  // `rest`; `parity` flips once per <-> and per negation.
+  void collect_parity(const Formula& f, std::vector<Formula>& bools, std::vector<Formula>& rest,
+                      bool& parity) {
+    if (f.is(Op::Xor) || f.is(Op::Equiv)) {
+      if (f.is(Op::Equiv)) parity = !parity;
+      collect_parity(f[0], bools, rest, parity);
+      collect_parity(f[1], bools, rest, parity);
+      return;
+    }
+    if (f.is(Op::Not) && (f[0].is(Op::Xor) || f[0].is(Op::Equiv))) {
+      parity = !parity;
+      collect_parity(f[0], bools, rest, parity);
+      return;
+    }
+    Formula g = fold_parity(f);
+    if (g.is_boolean()) {
+      bools.push_back(g);
+    } else if (g.is(Op::Not)) {
+      parity = !parity;
+      rest.push_back(g[0]);
+    } else {
+      rest.push_back(g);
+    }
+  }
 
   // ---- negation normal form of a negation ----
   Formula neg(const Formula& f) {
@@ -552,6 +648,16 @@ struct LtlSimplifier::Impl {
         return F(And({a[0], a[1]}));  // F(a M b) = F(a & b)
       case Op::Next:
         return X(F(a[0]));  // F X a = X F a
+      case Op::And: {
+        // F(f & q) = F f & q for suspendable q (the dual of G(f | q) = G f | q):
+        // q holds at one position iff at every one.
+        if (!opt_.event_univ) break;
+        std::vector<Formula> plain, q;
+        for (const Formula& c : a.children()) (suspendable(c) ? q : plain).push_back(c);
+        if (q.empty() || plain.empty()) break;
+        q.push_back(F(And(std::move(plain))));
+        return And(std::move(q));
+      }
       case Op::Or: {
         // F(f | F g) = F(f | g); F(f | X u) = F(f | u) for purely universal u.
         std::vector<Formula> cs;
@@ -597,7 +703,10 @@ struct LtlSimplifier::Impl {
         if (b.is(Op::Or)) {
           // FG(f | G g) = F(G f | G g).
           std::vector<Formula> plain, globals;
-          for (const Formula& c : b.children()) (c.is(Op::Always) ? globals : plain).push_back(c);
+          // (Likewise FG(f | u) = F(G f | u) for any purely universal u.)
+          for (const Formula& c : b.children())
+            (c.is(Op::Always) || (opt_.event_univ && c.is_universal()) ? globals : plain)
+                .push_back(c);
           if (!globals.empty() && !plain.empty()) {
             globals.push_back(G(Or(std::move(plain))));
             return F(Or(std::move(globals)));
@@ -686,10 +795,12 @@ struct LtlSimplifier::Impl {
         }
         if (b.is(Op::And)) {
           // GF(f & F g) = G(F f & F g); GF(f & G g) = GF f & FG g;
-          // GF(f & q) = G(F f & q) for suspendable q.
+          // GF(f & q) = G(F f & q) for suspendable q, and GF(f & e) = G(F f & e)
+          // for any pure eventuality e (GF(f & X X F g) = G(F f & F g)): e holds
+          // at infinitely many positions iff at all, as F e = e.
           std::vector<Formula> plain, ev, gl, q;
           for (const Formula& c : b.children()) {
-            if (opt_.event_univ && suspendable(c))
+            if (opt_.event_univ && (suspendable(c) || (c.is_eventual() && !c.is(Op::Eventually))))
               q.push_back(c);
             else if (c.is(Op::Eventually))
               ev.push_back(c[0]);
@@ -748,6 +859,8 @@ struct LtlSimplifier::Impl {
     if (opt_.implications) {
       if (implies(a, b)) return b;
       if (implies(neg(a), b)) return F(b);
+      // b => f U b => F b, so f U b = b when F b => b (by containment).
+      if (!b.is_eventual() && contained(F(b), b)) return b;
       if (a.is_eventual() && implies(b, a)) return F(b);
       if (b.is(Op::Until) || b.is(Op::WeakUntil)) {
         if (implies(a, b[0])) return b;  // f U (g U h) = g U h, f U (g W h) = g W h
@@ -846,6 +959,9 @@ struct LtlSimplifier::Impl {
     if (opt_.implications) {
       if (implies(b, a)) return b;
       if (implies(b, neg(a))) return G(b);
+      // G b => f R b => b, so f R b = b when b => G b (by containment:
+      // X(X G p3 M (p2 | p3)) is its own G without being purely universal).
+      if (!b.is_universal() && contained(b, G(b))) return b;
       if (a.is_universal() && implies(a, b)) return G(b);
       if ((b.is(Op::Release) || b.is(Op::StrongRelease)) && implies(b[0], a)) return b;
       if (b.is(Op::Release) && implies(a, b[0])) return R(a, b[1]);
@@ -1120,7 +1236,7 @@ struct LtlSimplifier::Impl {
 
   std::shared_ptr<PropDict> dict_;
   LtlSimplifyOptions opt_;
-  std::unordered_map<std::size_t, Formula> memo_, neg_memo_;
+  std::unordered_map<std::size_t, Formula> memo_, neg_memo_, parity_memo_;
   std::unordered_map<std::size_t, bdd> bdd_memo_;
   std::map<std::pair<std::size_t, std::size_t>, bool> imp_memo_, lcc_memo_;
   int lcc_checks_ = 0;

@@ -60,6 +60,51 @@ TEST(SimplifyLtl, EventualAndUniversalRules) {
   EXPECT_EQ(simp("G(a | G F b)"), nnf("G a | G F b"));
 }
 
+// Note [parity folding] and the rules for F(f & q), GF(f & e), FG(f | u)
+// (docs/automata.md, "Formula rewriting"), derived by hand.
+TEST(SimplifyLtl, ParityAndSuspensionRules) {
+  // a xor (!a xor X b) = true xor X b = X !b; (a xor !a) <-> f = true <-> f = f.
+  EXPECT_EQ(simp("a xor (!a xor X b)"), nnf("X !b"));
+  EXPECT_EQ(simp("(a xor !a) <-> F b"), nnf("F b"));
+  EXPECT_EQ(simp("!((a | !a) xor G b)"), nnf("G b"));
+  EXPECT_EQ(simp("F b xor (c xor F b)"), nnf("c"));
+  // Chains whose Boolean part is not constant stay as the normal form has them.
+  EXPECT_EQ(simp("a xor X b"), nnf("a xor X b"));
+  // F(f & q) = F f & q; here F a & G F a, then G F a => F a.
+  EXPECT_EQ(simp("F(a & G F a)"), nnf("G F a"));
+  EXPECT_EQ(simp("F(a & G F b)"), nnf("F a & G F b"));
+  // GF(f & e) for a pure eventuality e that is not an F: GF(a & X X F b) = G(F a & F b).
+  EXPECT_EQ(simp("G F(a & X X F b)"), nnf("G(F a & F b)"));
+  EXPECT_EQ(simp("G F(X X F !b & (!b | X F c))"), nnf("G F !b"));
+  // FG(f | u) = F(G f | u) for a purely universal u that is not a G.
+  EXPECT_EQ(simp("F G(a | X G b)"), nnf("F(G a | G b)"));
+}
+
+// f R b = b when b => G b (and its dual f U b = b when F b => b): rules
+// that ask the containment oracle (here: emptiness of the product of the unrewritten
+// translations of f and !g, as translate() asks).
+TEST(SimplifyLtl, ContainmentOfInvariantAndEventualOperands) {
+  TranslateOptions raw;
+  raw.determinism = Determinism::Nondeterministic;
+  raw.rewrite = false;
+  auto with_oracle = [&](std::string_view s) {
+    auto dict = std::make_shared<PropDict>();
+    LtlSimplifyOptions o;
+    o.contained = [&](const Formula& a, const Formula& b) {
+      auto ta = translate(a, dict, raw);
+      auto tnb = translate(Formula::Not(b), dict, raw);
+      return ta.ok() && tnb.ok() && is_empty(product(*ta.automaton, *tnb.automaton));
+    };
+    return ltl::to_string(simplify_ltl(ltl::parse_formula_or_throw(s), dict, o));
+  };
+  // X(X G c M (a | c)) holds at one position iff at all: the R disappears.
+  EXPECT_EQ(with_oracle("X F(F d R b) R X((false R X G c) M (a | c))"),
+            nnf("X((a | c) & X((a | c) U G c))"));
+  // Without the oracle, the rule does not apply.
+  EXPECT_EQ(simp("X F(F d R b) R X((false R X G c) M (a | c))"),
+            nnf("X(F(F d R b) R (X((a | c) U G c) & (a | c)))"));
+}
+
 TEST(SimplifyLtl, ImplicationRules) {
   EXPECT_EQ(simp("a & (a | b)"), nnf("a"));
   EXPECT_EQ(simp("G a & F a"), nnf("G a"));
