@@ -27,6 +27,28 @@ Formula Or(std::vector<Formula> v) { return Formula::Or(std::move(v)); }
 
 bool suspendable(const Formula& f) { return f.is_eventual() && f.is_universal(); }
 
+// Note [suspendable operands of binary operators]: a suspendable q holds at
+// one position iff at every one, so in a right operand it can be taken
+// out: f U (g | q) = q | f U g (if q holds, f U (g | q) holds at once),
+// f W (g | q) = q | f W g and f R (g | q) = q | f R g (with q, the right
+// operand holds everywhere; without, it is g); f U (g & q) = q & f U g,
+// f R (g & q) = q & f R g and f M (g & q) = q & f M g (without q, the right
+// operand is false everywhere, and so are these).  The other two are wrong
+// (f M (g | q) needs f at some point; f W (g & q) holds on G f).  In
+// p0 R ((p1 W p0) | F G p4) the tableau no longer carries the R next to
+// F G p4 (7 states instead of 5).  Returns `f` unchanged when `b` (f's
+// right operand) has no suspendable operand of the kind the operator takes.
+Formula lift_suspendable(const Formula& f, Op join) {
+  const Formula& b = f[1];
+  if (!b.is(join)) return f;
+  std::vector<Formula> q, rest;
+  for (const Formula& c : b.children()) (suspendable(c) ? q : rest).push_back(c);
+  if (q.empty() || rest.empty()) return f;
+  Formula inner = Formula::make(join, std::move(rest));
+  q.push_back(Formula::binop(f.op(), f[0], std::move(inner)));
+  return Formula::make(join, std::move(q));
+}
+
 // The operands of an n-ary node, or the formula itself.
 std::vector<Formula> operands(const Formula& f, Op op) {
   if (f.is(op)) return f.children();
@@ -856,6 +878,11 @@ struct LtlSimplifier::Impl {
       }
     }
     if (opt_.event_univ && suspendable(a) && b.is(Op::Next)) return X(U(a, b[0]));
+    if (opt_.event_univ) {
+      // Note [suspendable operands of binary operators].
+      for (Op join : {Op::Or, Op::And})
+        if (Formula l = lift_suspendable(f, join); l != f) return l;
+    }
     if (opt_.implications) {
       if (implies(a, b)) return b;
       if (implies(neg(a), b)) return F(b);
@@ -869,6 +896,10 @@ struct LtlSimplifier::Impl {
       if (b.is(Op::Release) || b.is(Op::StrongRelease)) {
         const Formula& inner = b[1];
         if ((inner.is(Op::Until) || inner.is(Op::WeakUntil)) && implies(a, inner[0])) return b;
+        // f U (g R h) = g R h and f U (g M h) = g M h if f => h: h holds
+        // wherever f does, so h holds until the point where g R h (g M h)
+        // starts, and g R h (g M h) holds from the start.
+        if (implies(a, b[1])) return b;
       }
       if (a.is(Op::Until) || a.is(Op::WeakUntil)) {
         if (implies(a[0], b)) return U(a[1], b);  // (f U g) U h = g U h if f => h
@@ -913,10 +944,16 @@ struct LtlSimplifier::Impl {
         return R(And(std::move(rest)), a);
       }
     }
+    if (opt_.event_univ) {
+      // Note [suspendable operands of binary operators].
+      if (Formula l = lift_suspendable(f, Op::Or); l != f) return l;
+    }
     if (opt_.implications) {
       if (implies(neg(a), b)) return Formula::tt();
       if (implies(a, b)) return b;
       if (b.is(Op::WeakUntil) && implies(a, b[0])) return b;
+      // f W (g R h) = g R h if f => h (as for U; if f holds forever, so does h).
+      if (b.is(Op::Release) && implies(a, b[1])) return b;
       if ((b.is(Op::Until) || b.is(Op::WeakUntil)) && implies(b[0], a)) return W(a, b[1]);
       if (a.is(Op::Until) || a.is(Op::WeakUntil)) {
         if (implies(a[0], b)) return W(a[1], b);
@@ -956,6 +993,11 @@ struct LtlSimplifier::Impl {
       }
     }
     if (opt_.event_univ && suspendable(a) && b.is(Op::Next)) return X(R(a, b[0]));
+    if (opt_.event_univ) {
+      // Note [suspendable operands of binary operators].
+      for (Op join : {Op::Or, Op::And})
+        if (Formula l = lift_suspendable(f, join); l != f) return l;
+    }
     if (opt_.implications) {
       if (implies(b, a)) return b;
       if (implies(b, neg(a))) return G(b);
@@ -965,6 +1007,10 @@ struct LtlSimplifier::Impl {
       if (a.is_universal() && implies(a, b)) return G(b);
       if ((b.is(Op::Release) || b.is(Op::StrongRelease)) && implies(b[0], a)) return b;
       if (b.is(Op::Release) && implies(a, b[0])) return R(a, b[1]);
+      // f R (g U h) = g U h and f R (g W h) = g W h if h => f (the duals of
+      // the rules for f U (g M h) and f U (g R h)): the release comes at the
+      // latest with h.
+      if ((b.is(Op::Until) || b.is(Op::WeakUntil)) && implies(b[1], a)) return b;
       if (a.is(Op::Release) || a.is(Op::StrongRelease)) {
         if (implies(b, a[0])) return R(a[1], b);
         if (implies(a[1], b)) return R(And({a[0], a[1]}), b);
@@ -1007,10 +1053,16 @@ struct LtlSimplifier::Impl {
         return U(Or(std::move(rest)), a);
       }
     }
+    if (opt_.event_univ) {
+      // Note [suspendable operands of binary operators].
+      if (Formula l = lift_suspendable(f, Op::And); l != f) return l;
+    }
     if (opt_.implications) {
       if (implies(b, a)) return b;
       if (implies(b, neg(a))) return Formula::ff();
       if (b.is(Op::StrongRelease) && implies(b[0], a)) return b;
+      // f M (g U h) = g U h if h => f (the dual of f W (g R h) = g R h).
+      if (b.is(Op::Until) && implies(b[1], a)) return b;
       if ((b.is(Op::StrongRelease) || b.is(Op::Release)) && implies(a, b[0])) return M(a, b[1]);
       if (a.is(Op::StrongRelease) || a.is(Op::Release)) {
         if (implies(b, a[0])) return M(a[1], b);

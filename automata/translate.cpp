@@ -131,7 +131,8 @@ bool implies(const Formula& x, const Formula& y, bool eventual, int depth = 0) {
       if (y.is(Op::Eventually) && implies(x[1], y[0], eventual, depth)) return true;
       if (eventual && y.is(Op::Eventually) && implies(x[1], y, eventual, depth)) return true;
       break;
-    case Op::Eventually:  // F b => F c if b => F c
+    case Op::Eventually:  // F b => F c if b => c (fulfilling F b fulfils F c); if b => F c
+      if (y.is(Op::Eventually) && implies(x[0], y[0], eventual, depth)) return true;
       if (eventual && y.is(Op::Eventually) && implies(x[0], y, eventual, depth)) return true;
       break;
     default:

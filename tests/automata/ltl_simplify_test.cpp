@@ -80,6 +80,23 @@ TEST(SimplifyLtl, ParityAndSuspensionRules) {
   EXPECT_EQ(simp("F G(a | X G b)"), nnf("F(G a | G b)"));
 }
 
+// Note [suspendable operands of binary operators] and the implication rules
+// for an R, M, U or W right operand, derived by hand.
+TEST(SimplifyLtl, OperandRules) {
+  EXPECT_EQ(simp("a R (b | G F c)"), nnf("G F c | (a R b)"));
+  EXPECT_EQ(simp("a U (b & G F c)"), nnf("G F c & (a U b)"));
+  EXPECT_EQ(simp("a M (b & F G c)"), nnf("F G c & (a M b)"));
+  EXPECT_EQ(simp("a W (b | F G c)"), nnf("F G c | (a W b)"));
+  // Not for M with |, nor W with &.
+  EXPECT_EQ(simp("a M (b | G F c)"), nnf("a M (b | G F c)"));
+  EXPECT_EQ(simp("a W (b & G F c)"), nnf("a W (b & G F c)"));
+  // f W (g R h) = g R h if f => h, and the others of that family.
+  EXPECT_EQ(simp("(a & b) W (c R a)"), nnf("c R a"));
+  EXPECT_EQ(simp("(a & b) U (c M a)"), nnf("c M a"));
+  EXPECT_EQ(simp("a R (c U (a & b))"), nnf("c U (a & b)"));
+  EXPECT_EQ(simp("a M (c U (a & b))"), nnf("c U (a & b)"));
+}
+
 // f R b = b when b => G b (and its dual f U b = b when F b => b): rules
 // that ask the containment oracle (here: emptiness of the product of the unrewritten
 // translations of f and !g, as translate() asks).
