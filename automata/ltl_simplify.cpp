@@ -1234,6 +1234,27 @@ struct LtlSimplifier::Impl {
           inner.push_back(c.is(Op::Eventually) && !suspendable(c) ? c[0] : c);
         return F(Or(std::move(inner)));
       }
+      // G !a | F(a & e) = !a W (a & e) for pure eventualities e: the first
+      // position where a holds precedes every other, and e, true at a later
+      // one, is true there too, so F(a & e) = !a U (a & e); then
+      // G f | f U g = f W g.  (G(!p0 | X(F(p1 & F p2) | G !p1)), a Dwyer et
+      // al. pattern: 6 states, with the weak until 4.)
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        if (!cs[i].is(Op::Eventually) || !cs[i][0].is(Op::And)) continue;
+        std::vector<Formula> plain;
+        bool any_eventual = false;
+        for (const Formula& c : cs[i][0].children()) {
+          if (c.is_eventual())
+            any_eventual = true;
+          else
+            plain.push_back(c);
+        }
+        if (!any_eventual || plain.empty()) continue;
+        const Formula not_a = neg(And(std::move(plain)));
+        for (std::size_t j = 0; j < cs.size(); ++j)
+          if (j != i && cs[j].is(Op::Always) && cs[j][0] == not_a)
+            return replace2o(cs, i, j, W(not_a, cs[i][0]));
+      }
       // F(u) | q = F(u | q) for a purely universal u and suspendable q.
       for (std::size_t i = 0; i < cs.size(); ++i) {
         if (!cs[i].is(Op::Eventually) || !cs[i][0].is_universal()) continue;

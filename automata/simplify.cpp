@@ -124,6 +124,39 @@ Automaton prune(const Automaton& aut, bool reduce_marks) {
     if (!internal_accepting(e)) e.acc = 0;
   }
   const unsigned n = aut.num_acc_sets();
+  // Note [implied sets in an SCC]: inside one accepting SCC, when every
+  // internal edge carrying set j also carries set i (j ≠ i), a cycle there
+  // that visits j visits i: set i can go on every internal edge of the SCC
+  // without changing which of its cycles accept.  One set at a time, each
+  // against the marks as they are then (two sets implying each other must
+  // not both go).  The marks become more uniform, so the simulations and the
+  // bisimulation compare fewer combinations, and a set present everywhere is
+  // dropped below.  (A Dwyer et al. pattern with four sets, G(p0 -> ((p1 ->
+  // (!p2 U (!p2 & p3 & X(!p2 U p4)))) U (p2 | G(p1 -> (p3 & X F p4))))).)
+  {
+    std::vector<std::vector<EdgeId>> inner(info.count());
+    for (EdgeId id = 0; id < res.num_edges(); ++id)
+      if (internal_accepting(res.edge(id))) inner[comp_of(res.edge(id).src)].push_back(id);
+    for (const std::vector<EdgeId>& ids : inner) {
+      if (ids.empty()) continue;
+      for (unsigned i = 0; i < n; ++i) {
+        const AccMarks bi = AccMarks{1} << i;
+        bool everywhere = true;
+        for (EdgeId id : ids) everywhere = everywhere && (res.edge(id).acc & bi);
+        if (everywhere) continue;
+        for (unsigned j = 0; j < n; ++j) {
+          if (j == i) continue;
+          const AccMarks bj = AccMarks{1} << j;
+          bool implied = true;
+          for (EdgeId id : ids)
+            if ((res.edge(id).acc & bj) && !(res.edge(id).acc & bi)) implied = false;
+          if (!implied) continue;
+          for (EdgeId id : ids) res.edge(id).acc |= bi;
+          break;
+        }
+      }
+    }
+  }
   std::vector<unsigned> kept;
   for (unsigned i = 0; i < n; ++i) {
     bool everywhere = true;

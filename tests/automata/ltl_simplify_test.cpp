@@ -95,6 +95,9 @@ TEST(SimplifyLtl, OperandRules) {
   EXPECT_EQ(simp("(a & b) U (c M a)"), nnf("c M a"));
   EXPECT_EQ(simp("a R (c U (a & b))"), nnf("c U (a & b)"));
   EXPECT_EQ(simp("a M (c U (a & b))"), nnf("c U (a & b)"));
+  // G !a | F(a & e) = !a W (a & e) for a pure eventuality e; not for others.
+  EXPECT_EQ(simp("G !a | F(a & F b)"), nnf("!a W (a & F b)"));
+  EXPECT_EQ(simp("G !a | F(a & b)"), nnf("G !a | F(a & b)"));
 }
 
 // f R b = b when b => G b (and its dual f U b = b when F b => b): rules

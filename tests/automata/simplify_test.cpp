@@ -33,10 +33,10 @@ struct Fixture {
 TEST(Prune, RemovesStatesThatCannotReachAcceptingCycles) {
   Fixture fx;
   Automaton aut = fx.make(4, 1);
-  aut.new_edge(0, 1, fx.a);      // 1: dead end
-  aut.new_edge(0, 2, fx.b);      // 2: rejecting loop only
+  aut.new_edge(0, 1, fx.a);  // 1: dead end
+  aut.new_edge(0, 2, fx.b);  // 2: rejecting loop only
   aut.new_edge(2, 2, bddtrue);
-  aut.new_edge(0, 3, !fx.a);     // 3: accepting loop
+  aut.new_edge(0, 3, !fx.a);  // 3: accepting loop
   aut.new_edge(3, 3, fx.a, 1);
   aut.new_edge(3, 3, !fx.a, 0);
   Automaton p = prune(aut);
@@ -73,6 +73,31 @@ TEST(Prune, DropsUselessAndDuplicateSets) {
   Automaton all = fx.make(1, 2);
   all.new_edge(0, 0, bddtrue, 0b11);
   EXPECT_EQ(prune(all).num_acc_sets(), 0u);
+}
+
+// Note [implied sets in an SCC]: set 0's edges all carry set 1, so set 1
+// can go everywhere in the SCC, and then away.
+TEST(Prune, SetImpliedByAnotherInItsSccGoes) {
+  Fixture fx;
+  Automaton aut = fx.make(1, 2);
+  aut.new_edge(0, 0, fx.a & fx.b, 0b11);
+  aut.new_edge(0, 0, fx.a & !fx.b, 0b10);
+  aut.new_edge(0, 0, !fx.a, 0b00);
+  Automaton p = prune(aut);
+  EXPECT_EQ(p.num_acc_sets(), 1u);
+  // The language: infinitely many a & b (hand-derived from the marks).
+  EXPECT_TRUE(accepts_lasso(p, ltl::Lasso{{"a", "b"}, {}, {{true, true}}}));
+  EXPECT_TRUE(accepts_lasso(p, ltl::Lasso{{"a", "b"}, {}, {{true, true}, {false, false}}}));
+  EXPECT_FALSE(accepts_lasso(p, ltl::Lasso{{"a", "b"}, {}, {{true, false}}}));
+  EXPECT_FALSE(accepts_lasso(p, ltl::Lasso{{"a", "b"}, {}, {{true, false}, {false, true}}}));
+  // Two sets on the same edges imply each other: only one may go.
+  Automaton twins = fx.make(1, 2);
+  twins.new_edge(0, 0, fx.a, 0b11);
+  twins.new_edge(0, 0, !fx.a, 0b00);
+  Automaton q = prune(twins);
+  EXPECT_EQ(q.num_acc_sets(), 1u);
+  EXPECT_TRUE(accepts_lasso(q, ltl::Lasso{{"a"}, {}, {{true}}}));
+  EXPECT_FALSE(accepts_lasso(q, ltl::Lasso{{"a"}, {}, {{false}}}));
 }
 
 TEST(Bisimulation, MergesEquivalentStatesAndKeepsMarks) {
