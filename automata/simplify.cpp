@@ -156,6 +156,47 @@ Automaton prune(const Automaton& aut, bool reduce_marks) {
         }
       }
     }
+    // Note [sets renamed per SCC]: a run that accepts stays in one SCC, and
+    // inside an accepting SCC a set on every internal edge constrains none of
+    // its cycles, nor does a second set on the same edges as a first.  So
+    // each accepting SCC keeps only its other sets, renumbered 0, 1, ... in
+    // their order, and gets every higher set on all its internal edges: its
+    // accepting cycles stay the same (those that visit every set it keeps),
+    // and the sets above the largest number of sets one SCC needs are then on
+    // every internal edge of every accepting SCC, dropped below.  Spot's
+    // acceptance simplification reduces sets in the same spirit; fewer sets
+    // let the simulations merge more states (!((p2 U (X p2 -> G p3)) U
+    // ((G F G p4 M (p0 M p4)) W G p0)): 4 sets and 31 states before, 2 sets
+    // and 26 states after the simulations).
+    const AccMarks all_sets = n >= 64 ? ~AccMarks{0} : (AccMarks{1} << n) - 1;
+    for (const std::vector<EdgeId>& ids : inner) {
+      if (ids.empty()) continue;
+      std::vector<unsigned> needed;
+      for (unsigned i = 0; i < n; ++i) {
+        const AccMarks bi = AccMarks{1} << i;
+        bool everywhere = true;
+        for (EdgeId id : ids) everywhere = everywhere && (res.edge(id).acc & bi);
+        if (everywhere) continue;
+        bool duplicate = false;
+        for (unsigned j : needed) {
+          const AccMarks bj = AccMarks{1} << j;
+          bool same = true;
+          for (EdgeId id : ids)
+            if (((res.edge(id).acc & bi) != 0) != ((res.edge(id).acc & bj) != 0)) same = false;
+          if (same) duplicate = true;
+        }
+        if (!duplicate) needed.push_back(i);
+      }
+      for (EdgeId id : ids) {
+        Edge& e = res.edge(id);
+        const AccMarks low =
+            needed.size() >= 64 ? ~AccMarks{0} : (AccMarks{1} << needed.size()) - 1;
+        AccMarks m = all_sets & ~low;
+        for (std::size_t k = 0; k < needed.size(); ++k)
+          if (e.acc >> needed[k] & 1u) m |= AccMarks{1} << k;
+        e.acc = m;
+      }
+    }
   }
   std::vector<unsigned> kept;
   for (unsigned i = 0; i < n; ++i) {

@@ -100,6 +100,36 @@ TEST(Prune, SetImpliedByAnotherInItsSccGoes) {
   EXPECT_FALSE(accepts_lasso(q, ltl::Lasso{{"a"}, {}, {{false}}}));
 }
 
+// Note [sets renamed per SCC]: each SCC needs one set, a different one:
+// renamed, both use set 0 and set 1 goes.
+TEST(Prune, SetsAreRenamedPerScc) {
+  Fixture fx;
+  Automaton aut = fx.make(3, 2);
+  aut.new_edge(0, 1, fx.a);
+  aut.new_edge(0, 2, !fx.a);
+  // SCC {1}: set 1 everywhere, set 0 on a & b: infinitely many a & b.
+  aut.new_edge(1, 1, fx.a & fx.b, 0b11);
+  aut.new_edge(1, 1, !(fx.a & fx.b), 0b10);
+  // SCC {2}: set 0 everywhere, set 1 on b: infinitely many b.
+  aut.new_edge(2, 2, fx.b, 0b11);
+  aut.new_edge(2, 2, !fx.b, 0b01);
+  Automaton p = prune(aut);
+  EXPECT_EQ(p.num_acc_sets(), 1u);
+  using L = ltl::Lasso;
+  const std::vector<std::string> ab{"a", "b"};
+  // Hand-derived: a first, then infinitely many a & b; or !a first, then
+  // infinitely many b.
+  EXPECT_TRUE(accepts_lasso(p, L{ab, {{true, false}}, {{true, true}, {false, false}}}));
+  EXPECT_FALSE(accepts_lasso(p, L{ab, {{true, false}}, {{false, true}}}));
+  EXPECT_TRUE(accepts_lasso(p, L{ab, {{false, false}}, {{false, true}}}));
+  EXPECT_FALSE(accepts_lasso(p, L{ab, {{false, false}}, {{true, false}}}));
+  for (const L& w :
+       {L{ab, {{true, false}}, {{true, true}, {false, false}}},
+        L{ab, {{true, false}}, {{false, true}}}, L{ab, {{false, false}}, {{false, true}}},
+        L{ab, {{false, false}}, {{true, false}}}, L{ab, {}, {{true, true}}}})
+    EXPECT_EQ(accepts_lasso(p, w), accepts_lasso(aut, w)) << ltl::to_string(w);
+}
+
 TEST(Bisimulation, MergesEquivalentStatesAndKeepsMarks) {
   Fixture fx;
   Automaton aut = fx.make(3, 1);
