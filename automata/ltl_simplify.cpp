@@ -878,6 +878,9 @@ struct LtlSimplifier::Impl {
       }
     }
     if (opt_.event_univ && suspendable(a) && b.is(Op::Next)) return X(U(a, b[0]));
+    // u U g = (u | g) & F g for a purely universal u (the dual of the rule for e R g).
+    if (opt_.event_univ && opt_.split_release && a.is_universal() && !suspendable(a))
+      return And({Or({a, b}), F(b)});
     if (opt_.event_univ) {
       // Note [suspendable operands of binary operators].
       for (Op join : {Op::Or, Op::And})
@@ -993,6 +996,12 @@ struct LtlSimplifier::Impl {
       }
     }
     if (opt_.event_univ && suspendable(a) && b.is(Op::Next)) return X(R(a, b[0]));
+    // e R g = (e & g) | G g for a pure eventuality e: e holds at one position only if at
+    // the first, so either it releases g at once or it never holds (the dual of
+    // e M g = e & g).  One obligation becomes two, which is smaller for some formulas
+    // only: with split_release.
+    if (opt_.event_univ && opt_.split_release && a.is_eventual() && !suspendable(a))
+      return Or({And({a, b}), G(b)});
     if (opt_.event_univ) {
       // Note [suspendable operands of binary operators].
       for (Op join : {Op::Or, Op::And})

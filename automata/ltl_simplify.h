@@ -30,6 +30,10 @@ struct LtlSimplifyOptions {
   /// operands are): one obligation becomes two, which is smaller for some
   /// formulas and larger for others (translate() tries both).
   bool split_weak_until = false;
+  /// Also rewrite e R g = (e & g) | G g for a pure eventuality e and
+  /// u U g = (u | g) & F g for a purely universal u: like split_weak_until,
+  /// two obligations instead of one (translate() tries it as a variant).
+  bool split_release = false;
   /// e1 W e2 = G e1 | e2 for pure eventualities, its dual u1 M u2 = F u1 & u2,
   /// and F f1 | ... | F fn | q1 | ... = F(f1 | ... | fn | q1 | ...) for
   /// suspendable q: smaller on most formulas, not on all.

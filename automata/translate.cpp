@@ -1086,6 +1086,9 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
         LtlSimplifyOptions split = rewriting;
         split.split_weak_until = true;
         add(split, true);
+        LtlSimplifyOptions split_release = split;
+        split_release.split_release = true;
+        add(split_release, true);
         // The rewriting without containment checks, without moving X out
         // of U/W/R/M and without joining eventualities, and the automaton
         // simplification without backward little brothers: each of those

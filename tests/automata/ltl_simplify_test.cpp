@@ -179,6 +179,13 @@ TEST(SimplifyLtl, OptionalRules) {
   EXPECT_EQ(with("a W F b", def), nnf("a W F b"));
   EXPECT_EQ(with("a W F b", split), nnf("G a | F b"));
   EXPECT_EQ(with("a M G b", split), nnf("F a & G b"));
+  // e R g = (e & g) | G g, u U g = (u | g) & F g (hand-derived: e holds at some
+  // position iff at the first; u at the first iff at all).
+  LtlSimplifyOptions release = split;
+  release.split_release = true;
+  EXPECT_EQ(with("F a R (b W c)", release), nnf("(F a & (b W c)) | G(b | c)"));
+  EXPECT_EQ(with("G a U (b M c)", release), nnf("(G a | (b M c)) & F(b & c)"));
+  EXPECT_EQ(with("F a R (b W c)", split), nnf("F a R (b W c)"));
 }
 
 // Every rewriting variant that translate() tries, including the rules
@@ -194,18 +201,20 @@ TEST(SimplifyLtl, VariantsPreserveMeaningOnRandomLassos) {
   for (int i = 0; i < 1500; ++i) {
     Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 14), 3);
     auto dict = std::make_shared<PropDict>();
-    LtlSimplifyOptions plain, split, oracle;
+    LtlSimplifyOptions plain, split, oracle, release;
     plain.lift_next = false;
     plain.join_eventualities = false;
     split.split_weak_until = true;
+    release.split_weak_until = true;
+    release.split_release = true;
     oracle.contained = [&](const Formula& a, const Formula& b) {
       auto ta = translate(a, dict, raw);
       auto tnb = translate(Formula::Not(b), dict, raw);
       return ta.ok() && tnb.ok() && is_empty(product(*ta.automaton, *tnb.automaton));
     };
     const Formula without = simplify_ltl(f, dict);
-    std::vector<Formula> variants = {simplify_ltl(f, dict, plain), simplify_ltl(f, dict, split),
-                                     simplify_ltl(f, dict, oracle)};
+    std::vector<Formula> variants = {simplify_ltl(f, dict, release), simplify_ltl(f, dict, plain),
+                                     simplify_ltl(f, dict, split), simplify_ltl(f, dict, oracle)};
     if (variants.back() != without) ++by_oracle;
     for (const Formula& r : variants) {
       ASSERT_TRUE(r.is_nnf()) << ltl::to_string(f);
