@@ -218,8 +218,7 @@ int run(const SweepCliOptions& o) {
                       "' (known: " + pipeline::falsify_metric_names() + ")");
     } else if (so.starts.mode == pipeline::StartSampling::Mode::Spec && so.vary.empty() &&
                (so.headings.mode == pipeline::HeadingSampling::Mode::Spec ||
-                std::none_of(sp->robots.begin(), sp->robots.end(),
-                             [](const spec::Robot& r) { return r.is_unicycle(); }))) {
+                !sp->has_unicycles())) {
       diags.error(diag::sweep_falsify_metric, {},
                   "--falsify needs a space to search: sampled starts (--starts free or box), "
                   "sampled headings (robots with 'dynamics unicycle') or --vary");

@@ -161,6 +161,10 @@ Point Region::centre() const {
   return {o.x + cx / (3 * a), o.y + cy / (3 * a)};
 }
 
+bool Spec::has_unicycles() const {
+  return std::any_of(robots.begin(), robots.end(), [](const Robot& r) { return r.is_unicycle(); });
+}
+
 const Robot* Spec::find_robot(std::string_view n) const {
   for (const Robot& r : robots) {
     if (r.name == n) return &r;

@@ -417,6 +417,8 @@ struct Spec {
 
   /// Dimension of the stacked state, 2m.
   std::size_t dimension() const { return 2 * robots.size(); }
+  /// Whether some robot has unicycle dynamics (and so a heading).
+  bool has_unicycles() const;
   const Robot* find_robot(std::string_view name) const;
   const Region* find_region(std::string_view name) const;
   std::optional<std::size_t> robot_index(std::string_view name) const;

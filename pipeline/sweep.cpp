@@ -75,8 +75,7 @@ struct StartSampler {
 
   bool samples_headings() const {
     if (h.mode == HeadingSampling::Mode::Spec) return false;
-    return std::any_of(spec.robots.begin(), spec.robots.end(),
-                       [](const spec::Robot& r) { return r.is_unicycle(); });
+    return spec.has_unicycles();
   }
 
   // Robot by robot: draw until the robot is free of the wall, the obstacles and the robots
@@ -345,8 +344,7 @@ std::optional<Sweep> prepare_sweep(const spec::Spec& spec, const Task& base,
   }
   const HeadingSampling& hs = options.headings;
   if (hs.mode == HeadingSampling::Mode::Range) {
-    const bool any_unicycle = std::any_of(spec.robots.begin(), spec.robots.end(),
-                                          [](const spec::Robot& r) { return r.is_unicycle(); });
+    const bool any_unicycle = spec.has_unicycles();
     const std::string range = "[" + format_number(hs.lo) + ", " + format_number(hs.hi) + ")";
     if (!any_unicycle) {
       bad(diag::sweep_bad_option,
