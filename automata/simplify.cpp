@@ -727,8 +727,32 @@ Automaton canonical(const Automaton& aut) {
 // Automata above this size only get the bisimulation quotient.
 constexpr std::size_t kSimulationLimit = 4096;
 
+namespace {
+// Whether `a` and `b` are the same automaton, edge for edge in the same order (what
+// every function of this file computes its result from).
+bool same_automaton(const Automaton& a, const Automaton& b) {
+  if (a.dict() != b.dict() || a.num_states() != b.num_states() || a.num_edges() != b.num_edges() ||
+      a.num_acc_sets() != b.num_acc_sets() || a.initial_states() != b.initial_states() ||
+      a.prefer_state_acc != b.prefer_state_acc || a.aps() != b.aps() || a.name != b.name ||
+      a.state_names != b.state_names)
+    return false;
+  for (EdgeId e = 0; e < a.num_edges(); ++e) {
+    const Edge& x = a.edge(e);
+    const Edge& y = b.edge(e);
+    if (x.src != y.src || x.dst != y.dst || x.acc != y.acc || x.cond != y.cond) return false;
+  }
+  return true;
+}
+}  // namespace
+
 Automaton simplify(const Automaton& aut, bool backward_pruning) {
   Automaton cur = aut;
+  // Note [unchanged simulations]: an automaton that both simulations returned as it was,
+  // if any.  When the next round's bisimulation gives it back again, the simulations
+  // would return it again (they are functions of the automaton), so they are not rerun:
+  // the result is the same, and on fam_kr-n n = 8 (3 078 states, which neither reduces)
+  // the second round of simulations took half of the translation.
+  std::optional<Automaton> unchanged_by_simulations;
   for (int round = 0; round < 16; ++round) {
     check_cancel();
     std::size_t ns = cur.num_states(), ne = cur.num_edges();
@@ -737,8 +761,16 @@ Automaton simplify(const Automaton& aut, bool backward_pruning) {
     // quadratic simulation has to compare (which skips automata over its
     // size and work limits).
     cur = merge_bisimilar(delay_branching(prune(cur)));
-    cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
-    cur = merge_parallel_edges(reduce_backward_simulation(cur, kSimulationLimit, backward_pruning));
+    if (!unchanged_by_simulations || !same_automaton(cur, *unchanged_by_simulations)) {
+      Automaton before = cur;
+      cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
+      cur =
+          merge_parallel_edges(reduce_backward_simulation(cur, kSimulationLimit, backward_pruning));
+      if (same_automaton(cur, before))
+        unchanged_by_simulations = std::move(before);
+      else
+        unchanged_by_simulations.reset();
+    }
     if (cur.num_states() == ns && cur.num_edges() == ne && cur.num_acc_sets() == na) break;
   }
   return canonical(cur);

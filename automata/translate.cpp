@@ -98,51 +98,84 @@ class Isop {
 // eventuality's promise, so they may only be used where the language alone
 // matters (Note [dominated moves]), not for dropping conjuncts (Note
 // [dropping implied obligations]).
-bool implies(const Formula& x, const Formula& y, bool eventual, int depth = 0) {
+//
+// Note [implication memo]: successor conjunctions share their conjuncts, and the
+// dominance test of Note [dominated moves] compares every pair of a state's targets,
+// so the same pairs of conjuncts come up again and again below the top-level pair
+// (fam_kr-n n = 8: most of the product's construction time was spent there).  The
+// result is a function of (x, y, eventual, depth), so the calls one and two levels
+// below the top are memoised, keyed by the formulas' ids and the depth; the caller
+// keeps x and y, and so their subformulas, alive while the memo lives (ImpliesCache).
+struct ImpliesMemoKey {
+  std::size_t x, y;
+  int depth;
+  bool operator==(const ImpliesMemoKey&) const = default;
+};
+struct ImpliesMemoHash {
+  std::size_t operator()(const ImpliesMemoKey& k) const noexcept {
+    return (k.x * 0x9e3779b97f4a7c15ULL ^ k.y) * 31 + static_cast<std::size_t>(k.depth);
+  }
+};
+using ImpliesMemo = std::unordered_map<ImpliesMemoKey, bool, ImpliesMemoHash>;
+
+bool implies_rec(const Formula& x, const Formula& y, bool eventual, int depth, ImpliesMemo* memo);
+
+bool implies(const Formula& x, const Formula& y, bool eventual, int depth = 0,
+             ImpliesMemo* memo = nullptr) {
+  if (memo == nullptr || depth < 1 || depth > 2) return implies_rec(x, y, eventual, depth, memo);
+  const ImpliesMemoKey key{x.id(), y.id(), depth};
+  auto it = memo->find(key);
+  if (it != memo->end()) return it->second;
+  const bool r = implies_rec(x, y, eventual, depth, memo);
+  memo->emplace(key, r);
+  return r;
+}
+
+bool implies_rec(const Formula& x, const Formula& y, bool eventual, int depth, ImpliesMemo* memo) {
   if (x == y || y.is_true() || x.is_false()) return true;
   if (depth > 8) return false;
   ++depth;
   if (y.is(Op::And)) {
     for (const Formula& c : y.children())
-      if (!implies(x, c, eventual, depth)) return false;
+      if (!implies(x, c, eventual, depth, memo)) return false;
     return true;
   }
   if (x.is(Op::Or)) {
     for (const Formula& c : x.children())
-      if (!implies(c, y, eventual, depth)) return false;
+      if (!implies(c, y, eventual, depth, memo)) return false;
     return true;
   }
   if (x.is(Op::And))
     for (const Formula& c : x.children())
-      if (implies(c, y, eventual, depth)) return true;
+      if (implies(c, y, eventual, depth, memo)) return true;
   if (y.is(Op::Or))
     for (const Formula& c : y.children())
-      if (implies(x, c, eventual, depth)) return true;
+      if (implies(x, c, eventual, depth, memo)) return true;
   switch (x.op()) {
     case Op::Always:  // G a => a, G a => G b if a => b
-      if (implies(x[0], y, eventual, depth)) return true;
-      if (y.is(Op::Always) && implies(x[0], y[0], eventual, depth)) return true;
+      if (implies(x[0], y, eventual, depth, memo)) return true;
+      if (y.is(Op::Always) && implies(x[0], y[0], eventual, depth, memo)) return true;
       break;
     case Op::Release:        // a R b => b
     case Op::StrongRelease:  // a M b => b
-      if (implies(x[1], y, eventual, depth)) return true;
+      if (implies(x[1], y, eventual, depth, memo)) return true;
       break;
     case Op::Until:  // a U b => F b
-      if (y.is(Op::Eventually) && implies(x[1], y[0], eventual, depth)) return true;
-      if (eventual && y.is(Op::Eventually) && implies(x[1], y, eventual, depth)) return true;
+      if (y.is(Op::Eventually) && implies(x[1], y[0], eventual, depth, memo)) return true;
+      if (eventual && y.is(Op::Eventually) && implies(x[1], y, eventual, depth, memo)) return true;
       break;
     case Op::Eventually:  // F b => F c if b => F c
-      if (eventual && y.is(Op::Eventually) && implies(x[0], y, eventual, depth)) return true;
+      if (eventual && y.is(Op::Eventually) && implies(x[0], y, eventual, depth, memo)) return true;
       break;
     default:
       break;
   }
   switch (y.op()) {
     case Op::Eventually:  // b => F b
-      return implies(x, y[0], eventual, depth);
+      return implies(x, y[0], eventual, depth, memo);
     case Op::Until:
     case Op::WeakUntil:  // b => a U b, b => a W b
-      return implies(x, y[1], eventual, depth);
+      return implies(x, y[1], eventual, depth, memo);
     default:
       return false;
   }
@@ -158,7 +191,7 @@ class ImpliesCache {
     auto key = std::make_pair(x, y);
     auto it = memo_.find(key);
     if (it != memo_.end()) return it->second;
-    bool r = implies(x, y, eventual_);
+    bool r = implies(x, y, eventual_, 0, &inner_);
     memo_.emplace(std::move(key), r);
     return r;
   }
@@ -171,6 +204,7 @@ class ImpliesCache {
   };
   bool eventual_;
   std::unordered_map<std::pair<Formula, Formula>, bool, Hash> memo_;
+  ImpliesMemo inner_;  // Note [implication memo]: below the pairs of memo_
 };
 
 // Note [dropping implied obligations]: a successor's conjunct implied by
@@ -362,6 +396,9 @@ class Tableau {
 
   Automaton& automaton() { return aut_; }
   Automaton& product() { return product_; }
+  // The most BDD nodes the expansions of the states build() creates may have in all
+  // (Note [expansion budget]); beyond it, build() stops with TooManyStates.
+  void set_expansion_budget(std::size_t nodes) { expansion_budget_ = nodes; }
 
  private:
   struct Scratch {
@@ -515,6 +552,11 @@ class Tableau {
     if (!in_context_) {
       expansion = tr(f);
       if (error_ != TableauError::None) return 0;
+      expansion_nodes_ += static_cast<std::size_t>(bdd_nodecount(expansion));
+      if (expansion_nodes_ > expansion_budget_) {
+        error_ = TableauError::TooManyStates;
+        return 0;
+      }
       auto same = state_of_expansion_.find(expansion.id());
       if (same != state_of_expansion_.end()) {
         state_index_.emplace(f, same->second);
@@ -643,6 +685,8 @@ class Tableau {
   std::map<int, std::size_t> scratch_of_var_;
   std::vector<Scratch> scratch_;
   unsigned num_eventualities_ = 0;
+  std::size_t expansion_nodes_ = 0;
+  std::size_t expansion_budget_ = static_cast<std::size_t>(-1);
   TableauError error_ = TableauError::None;
 };
 
@@ -933,6 +977,11 @@ class ContainmentOracle {
 
 namespace {
 
+// Note [expansion budget] (build_tgba): BDD nodes of the whole formula's expansions, per
+// edge of the part-by-part automaton, and in addition.
+constexpr std::size_t kExpansionNodesPerEdge = 64;
+constexpr std::size_t kExpansionNodesSlack = 4096;
+
 // Formulas up to this size are translated from every rewriting variant,
 // unless the first variant's TGBA has more than kMaxVariantStates states:
 // the variants differ on small automata (on the 500 random formulas of
@@ -963,6 +1012,16 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
       composed.reset();  // the tableau of the whole formula may still fit
     }
   }
+  // Note [expansion budget]: what the whole formula's tableau costs is the size of its
+  // expansions tr(φ) (BDD nodes, summed over the states it creates), and that grows
+  // much faster than its edges where the part-by-part construction wins through its
+  // context: fam_kr-n n = 7 sums 4.6·10⁶ nodes in 1 219 states before the edge budget
+  // stops it, more than half of the translation's time.  On the 740 formulas of
+  // bench/formulas/ but fam_kr-n, every whole tableau that was kept (all of them ties
+  // with the part-by-part automaton) summed at most 23 nodes per edge of the
+  // part-by-part automaton, plus 16 (fam_gh-r), and at most 61 265 in all (fam_gh-q
+  // n = 8, 1 394 states); the budget allows 64 per edge plus 4 096 and then gives up
+  // as beyond the state budget.
   // (The tableau of the whole formula is rarely smaller once it has explored more states
   // than the part-by-part automaton has, plus a slack: the simplification merges, but the
   // product already removed what cannot reach acceptance.  On the 596 formulas of
@@ -982,6 +1041,9 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
     std::optional<detail::EdgeBudgetScope> edge_cap;
     if (composed)
       edge_cap.emplace(std::min(detail::edge_budget(), 4 * composed->num_edges() + 256));
+    // And the size of its expansions (Note [expansion budget]).
+    if (composed)
+      t.set_expansion_budget(kExpansionNodesPerEdge * composed->num_edges() + kExpansionNodesSlack);
     err = t.build(f, &prepared);
   } catch (const detail::TooManyEdges&) {
     // Beyond the edge budget, as beyond the state budget: the part-by-part

@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "automata/degeneralize.h"
 #include "automata/emptiness.h"
 #include "automata/simplify.h"
 #include "frontend/formula_parse.h"
 #include "frontend/formula_print.h"
+#include "frontend/lasso.h"
 #include "random_ltl.h"
 
 namespace ltlc::automata {
@@ -190,6 +193,109 @@ TEST(Translate, SharedContainmentCacheChangesNoAutomaton) {
     for (std::size_t i = 0; i < fs.size(); ++i)
       EXPECT_EQ(sizes_of(shared, fs[i]), alone[i])
           << "pass " << pass << ": " << ltl::to_string(fs[i]);
+}
+
+// fam_kr-n of bench/formulas/fam_kr-n.ltl (Kupferman & Rosenberg's family), as written
+// there.
+std::string kr_formula(int n) {
+  auto ab = [](int i) { return "(a" + std::to_string(i) + " | b" + std::to_string(i) + ")"; };
+  // A conjunction of the items, parenthesised when there are several.
+  auto conj = [](const std::vector<std::string>& items) {
+    if (items.size() == 1) return items[0];
+    std::string r;
+    for (const std::string& i : items) r += (r.empty() ? "(" : " & (") + i + ")";
+    return r;
+  };
+  std::vector<std::string> chain, excl;
+  std::string tries, as, bs;
+  for (int i = 1; i <= n; ++i) {
+    const std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
+    if (i < n) chain.push_back(ab(i) + " -> X" + ab(i + 1));
+    excl.push_back(a + " -> !" + b);
+    tries += (i > 1 ? " | (" : "(") + a + " & F(d & F" + a + ")) | (" + b + " & F(d & F" + b + "))";
+    as += (i > 1 ? " | " : "") + a;
+    bs += " | " + b;
+  }
+  std::string f = "c & X(a1 | b1 | d)";
+  if (n > 1) f += " & G(" + conj(chain) + ")";
+  f += " & G(" + ab(n) + " -> X(c & X(a1 | b1 | d | Gc)))";
+  f += " & (!d U (d & X((a1 | b1) & " + std::string(n, 'X') + "Gc)))";
+  f += " & F(c & X(!c & ((" + tries + ") U c)))";
+  f += " & G((c | d) -> !(" + as + bs + ")) & G(c -> !d) & G(" + conj(excl) + ")";
+  return f;
+}
+
+// A letter of `guard` over `aps` (each proposition true if the rest allows it).
+ltl::Valuation letter_of(const PropDict& dict, const std::vector<std::string>& aps, bdd guard) {
+  ltl::Valuation v(aps.size());
+  for (std::size_t i = 0; i < aps.size(); ++i) {
+    const bdd lit = dict.literal(*dict.find(aps[i]));
+    v[i] = (guard & lit) != bddfalse;
+    guard &= v[i] ? lit : !lit;
+  }
+  return v;
+}
+
+// On fam_kr-n the tableau of the whole formula gives up on the size of its expansions
+// (Note [expansion budget] in translate.cpp) and the part-by-part automaton is the
+// answer.  Its language is checked against the tableau of the whole formula built without
+// any budget and against the lasso evaluator, on the words of accepting runs of both
+// (through random subsets of their edges) and on one-letter mutations of those words.
+TEST(Translate, WholeTableauExpansionBudgetKeepsTheLanguage) {
+  {
+    // The generator writes the bench file's formulas.
+    std::ifstream in(std::string(LTLC_SOURCE_DIR) + "/bench/formulas/fam_kr-n.ltl");
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) EXPECT_EQ(kr_formula(n), line) << n;
+  }
+  std::mt19937_64 rng(testing::base_seed(20261218));
+  for (int n : {1, 2, 3}) {
+    auto dict = std::make_shared<PropDict>();
+    const ltl::Formula f = ltl::parse_formula_or_throw(kr_formula(n));
+    SCOPED_TRACE(ltl::to_string(f));
+    TranslateOptions opt;
+    opt.determinism = Determinism::Nondeterministic;  // (the method names the TGBA's)
+    TranslateResult r = translate(f, dict, opt);
+    ASSERT_TRUE(r.ok());
+    if (n == 3) {
+      EXPECT_EQ(r.method, "tableau of each conjunct, product");
+    }
+    std::optional<Automaton> whole = translate_tableau(f, dict);
+    ASSERT_TRUE(whole.has_value());
+    const std::vector<std::string> aps = f.atomic_propositions();
+    const Automaton* both[2] = {&*r.automaton, &*whole};
+    int accepted = 0, mutated = 0;
+    for (int round = 0; round < 60; ++round) {
+      Automaton a = *both[round % 2];
+      a.retain_edges([&](const Edge&) { return rng() % 8 != 0; });
+      std::optional<AcceptingRun> run = find_accepting_run(a);
+      if (!run) continue;
+      ltl::Lasso w;
+      w.aps = aps;
+      for (EdgeId e : run->prefix) w.prefix.push_back(letter_of(*dict, aps, a.edge(e).cond));
+      for (EdgeId e : run->cycle) w.cycle.push_back(letter_of(*dict, aps, a.edge(e).cond));
+      SCOPED_TRACE("word " + ltl::to_string(w));
+      EXPECT_TRUE(ltl::holds(f, w));
+      EXPECT_TRUE(accepts_lasso(*both[0], w));
+      EXPECT_TRUE(accepts_lasso(*both[1], w));
+      ++accepted;
+      for (int k = 0; k < 8; ++k) {
+        ltl::Lasso m = w;
+        const std::size_t pos = rng() % m.size();
+        ltl::Valuation& l = pos < m.prefix.size() ? m.prefix[pos] : m.cycle[pos - m.prefix.size()];
+        const std::size_t ap = rng() % aps.size();
+        l[ap] = !l[ap];
+        const bool expected = ltl::holds(f, m);
+        SCOPED_TRACE("mutated " + ltl::to_string(m));
+        EXPECT_EQ(accepts_lasso(*both[0], m), expected);
+        EXPECT_EQ(accepts_lasso(*both[1], m), expected);
+        ++mutated;
+      }
+      if (::testing::Test::HasFailure()) return;
+    }
+    EXPECT_GT(accepted, 10);
+    EXPECT_GT(mutated, 80);
+  }
 }
 
 }  // namespace
