@@ -433,6 +433,25 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
       ncls[s] = it->second;
     }
     const std::size_t nk = rep.size();
+    // Note [implication prefilter]: sig(i) => sig(j) fails at once when sig(j) is false at
+    // one satisfying assignment of sig(i) (its variables set true; the others false);
+    // evaluating a BDD at a point is a walk down one path, where bdd_imp builds a BDD
+    // (a false sig(i), with no such assignment, implies everything).
+    // The answer is the same; fam_kr-n n = 8 (3 078 classes that no simulation merges)
+    // spent most of its backward simulation on those nk² implications.
+    std::vector<std::vector<int>> point(nk);
+    for (std::size_t i = 0; i < nk; ++i)
+      for (bdd c = bdd_satone(sig[rep[i]]); c != bddtrue && c != bddfalse;) {
+        const bool positive = bdd_low(c) == bddfalse;
+        if (positive) point[i].push_back(bdd_var(c));
+        c = positive ? bdd_high(c) : bdd_low(c);
+      }
+    for (auto& p : point) std::sort(p.begin(), p.end());
+    auto true_at = [](bdd f, const std::vector<int>& trues) {
+      while (f != bddtrue && f != bddfalse)
+        f = std::binary_search(trues.begin(), trues.end(), bdd_var(f)) ? bdd_high(f) : bdd_low(f);
+      return f == bddtrue;
+    };
     std::vector<std::vector<char>> nabove(nk, std::vector<char>(nk, 0));
     bool relation_changed = nk != k;
     for (std::size_t i = 0; i < nk; ++i)
@@ -440,7 +459,8 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
         if (j == 0) check_cancel();  // nk² implications of signatures per round
         const bool was = above[cls[rep[i]]][cls[rep[j]]] != 0;
         bool now = was && (i == j || sig[rep[i]] == sig[rep[j]] ||
-                           bdd_imp(sig[rep[i]], sig[rep[j]]) == bddtrue);
+                           ((sig[rep[i]] == bddfalse || true_at(sig[rep[j]], point[i])) &&
+                            bdd_imp(sig[rep[i]], sig[rep[j]]) == bddtrue));
         nabove[i][j] = now;
         if (nk == k && now != was) relation_changed = true;
       }

@@ -1,6 +1,7 @@
 #include "automata/translate.h"
 
 #include <algorithm>
+#include <bit>
 #include <deque>
 #include <map>
 #include <unordered_map>
@@ -502,14 +503,19 @@ class Tableau {
   // b's destination implies a's, and each eventuality a postpones is postponed by b too,
   // or is some F p with p Boolean, false on every letter of `guard`, that a's
   // destination implies (so F p holds now while p does not).
+  // (The test on the shape of the extra postponements comes first: it needs neither a
+  // BDD nor the implication cache, and on fam_kr-n it settles most pairs, whose
+  // implication tests and cache entries took a fifth of the translation.)
   bool dominates(const std::pair<Formula, AccMarks>& a, const std::pair<Formula, AccMarks>& b,
                  const bdd& guard) {
-    if (!dominates_(b.first, a.first)) return false;
-    AccMarks extra = a.second & ~b.second;
-    for (unsigned i = 0; extra != 0; ++i, extra >>= 1) {
-      if ((extra & 1) == 0) continue;
-      const Formula& e = promise_formula_[i];
+    const AccMarks extra = a.second & ~b.second;
+    for (AccMarks x = extra; x != 0; x &= x - 1) {
+      const Formula& e = promise_formula_[static_cast<unsigned>(std::countr_zero(x))];
       if (!e.is(Op::Eventually) || !e[0].is_boolean()) return false;
+    }
+    if (!dominates_(b.first, a.first)) return false;
+    for (AccMarks x = extra; x != 0; x &= x - 1) {
+      const Formula& e = promise_formula_[static_cast<unsigned>(std::countr_zero(x))];
       if ((guard & tr(e[0])) != bddfalse || !dominates_(a.first, e)) return false;
     }
     return true;
