@@ -440,8 +440,9 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
     // The answer is the same; fam_kr-n n = 8 (3 078 classes that no simulation merges)
     // spent most of its backward simulation on those nk² implications.
     std::vector<std::vector<int>> point(nk);
+    // (One path to `true`, read off the signature without building it as a cube.)
     for (std::size_t i = 0; i < nk; ++i)
-      for (bdd c = bdd_satone(sig[rep[i]]); c != bddtrue && c != bddfalse;) {
+      for (bdd c = sig[rep[i]]; c != bddtrue && c != bddfalse;) {
         const bool positive = bdd_low(c) == bddfalse;
         if (positive) point[i].push_back(bdd_var(c));
         c = positive ? bdd_high(c) : bdd_low(c);
