@@ -4,12 +4,24 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <tuple>
+
 #include "automata/degeneralize.h"
 #include "automata/determinize.h"
 #include "automata/emptiness.h"
+#include "automata/translate.h"
 #include "frontend/diagnostic.h"
+#include "frontend/formula_print.h"
+#include "random_ltl.h"
 
 namespace ltlc::automata {
+
+// The relation behind reduce_direct_simulation and reduce_backward_simulation
+// (simplify.cpp): sim[s][t] iff t simulates s (backward: s <= t); nullopt over its budget.
+std::optional<std::vector<std::vector<char>>> greatest_simulation(const Automaton& aut,
+                                                                  bool backward);
+
 namespace {
 
 struct Fixture {
@@ -33,10 +45,10 @@ struct Fixture {
 TEST(Prune, RemovesStatesThatCannotReachAcceptingCycles) {
   Fixture fx;
   Automaton aut = fx.make(4, 1);
-  aut.new_edge(0, 1, fx.a);      // 1: dead end
-  aut.new_edge(0, 2, fx.b);      // 2: rejecting loop only
+  aut.new_edge(0, 1, fx.a);  // 1: dead end
+  aut.new_edge(0, 2, fx.b);  // 2: rejecting loop only
   aut.new_edge(2, 2, bddtrue);
-  aut.new_edge(0, 3, !fx.a);     // 3: accepting loop
+  aut.new_edge(0, 3, !fx.a);  // 3: accepting loop
   aut.new_edge(3, 3, fx.a, 1);
   aut.new_edge(3, 3, !fx.a, 0);
   Automaton p = prune(aut);
@@ -212,6 +224,73 @@ TEST(Canonical, IndependentOfInsertionOrder) {
     EXPECT_EQ(cx.edge(e).dst, cy.edge(e).dst);
     EXPECT_EQ(cx.edge(e).cond, cy.edge(e).cond);
   }
+}
+
+// The greatest direct simulation (forward and backward) by signatures, with its shortcuts
+// (Note [implication prefilter] in simplify.cpp), against the textbook fixpoint on pairs
+// of states, letter by letter, on the tableaux of random formulas.
+TEST(Simulation, SignaturesAgreeWithThePairFixpoint) {
+  std::mt19937_64 rng(testing::base_seed(20261218));
+  int compared = 0;
+  for (int i = 0; i < 150; ++i) {
+    auto dict = std::make_shared<PropDict>();
+    const ltl::Formula f = testing::random_formula(rng, 4 + i % 10, 3);
+    std::optional<Automaton> tab = translate_tableau(f, dict);
+    if (!tab || tab->num_states() > 40) continue;
+    const Automaton aut = prune(*tab, false);
+    const std::size_t n = aut.num_states();
+    std::vector<bdd> letters{bddtrue};
+    for (std::size_t ap : aut.aps()) {
+      std::vector<bdd> next;
+      for (const bdd& l : letters) {
+        next.push_back(l & dict->literal(ap));
+        next.push_back(l & !dict->literal(ap));
+      }
+      letters = std::move(next);
+    }
+    std::vector<bool> initial(n, false);
+    for (StateId s : aut.initial_states()) initial[s] = true;
+    for (bool backward : {false, true}) {
+      // Moves of each state: (letter, other end, marks), outgoing or incoming.
+      std::vector<std::vector<std::tuple<std::size_t, StateId, AccMarks>>> moves(n);
+      for (const Edge& e : aut.edges())
+        for (std::size_t l = 0; l < letters.size(); ++l)
+          if ((e.cond & letters[l]) != bddfalse) {
+            if (backward)
+              moves[e.dst].emplace_back(l, e.src, e.acc);
+            else
+              moves[e.src].emplace_back(l, e.dst, e.acc);
+          }
+      std::vector<std::vector<char>> rel(n, std::vector<char>(n, 1));
+      if (backward)
+        for (StateId s = 0; s < n; ++s)
+          for (StateId t = 0; t < n; ++t)
+            if (initial[s] && !initial[t]) rel[s][t] = 0;
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (StateId s = 0; s < n; ++s)
+          for (StateId t = 0; t < n; ++t) {
+            if (!rel[s][t]) continue;
+            const bool matched = std::all_of(moves[s].begin(), moves[s].end(), [&](const auto& m) {
+              return std::any_of(moves[t].begin(), moves[t].end(), [&](const auto& o) {
+                return std::get<0>(o) == std::get<0>(m) &&
+                       (std::get<2>(m) & ~std::get<2>(o)) == 0 &&
+                       rel[std::get<1>(m)][std::get<1>(o)];
+              });
+            });
+            if (!matched) {
+              rel[s][t] = 0;
+              changed = true;
+            }
+          }
+      }
+      auto sim = greatest_simulation(aut, backward);
+      if (!sim) continue;
+      EXPECT_EQ(*sim, rel) << (backward ? "backward: " : "forward: ") << ltl::to_string(f);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 150);
 }
 
 }  // namespace
