@@ -507,6 +507,26 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
       ncls[s] = it->second;
     }
     const std::size_t nk = rep.size();
+    // Note [implication prefilter]: sig(i) => sig(j) fails at once when sig(j) is false at
+    // one satisfying assignment of sig(i) (its variables set true; the others false);
+    // evaluating a BDD at a point is a walk down one path, where bdd_imp builds a BDD
+    // (a false sig(i), with no such assignment, implies everything).
+    // The answer is the same; fam_kr-n n = 8 (3 078 classes that no simulation merges)
+    // spent most of its backward simulation on those nk² implications.
+    std::vector<std::vector<int>> point(nk);
+    // (One path to `true`, read off the signature without building it as a cube.)
+    for (std::size_t i = 0; i < nk; ++i)
+      for (bdd c = sig[rep[i]]; c != bddtrue && c != bddfalse;) {
+        const bool positive = bdd_low(c) == bddfalse;
+        if (positive) point[i].push_back(bdd_var(c));
+        c = positive ? bdd_high(c) : bdd_low(c);
+      }
+    for (auto& p : point) std::sort(p.begin(), p.end());
+    auto true_at = [](bdd f, const std::vector<int>& trues) {
+      while (f != bddtrue && f != bddfalse)
+        f = std::binary_search(trues.begin(), trues.end(), bdd_var(f)) ? bdd_high(f) : bdd_low(f);
+      return f == bddtrue;
+    };
     std::vector<std::vector<char>> nabove(nk, std::vector<char>(nk, 0));
     bool relation_changed = nk != k;
     for (std::size_t i = 0; i < nk; ++i)
@@ -514,7 +534,8 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
         if (j == 0) check_cancel();  // nk² implications of signatures per round
         const bool was = above[cls[rep[i]]][cls[rep[j]]] != 0;
         bool now = was && (i == j || sig[rep[i]] == sig[rep[j]] ||
-                           bdd_imp(sig[rep[i]], sig[rep[j]]) == bddtrue);
+                           ((sig[rep[i]] == bddfalse || true_at(sig[rep[j]], point[i])) &&
+                            bdd_imp(sig[rep[i]], sig[rep[j]]) == bddtrue));
         nabove[i][j] = now;
         if (nk == k && now != was) relation_changed = true;
       }
@@ -801,8 +822,32 @@ Automaton canonical(const Automaton& aut) {
 // Automata above this size only get the bisimulation quotient.
 constexpr std::size_t kSimulationLimit = 4096;
 
+namespace {
+// Whether `a` and `b` are the same automaton, edge for edge in the same order (what
+// every function of this file computes its result from).
+bool same_automaton(const Automaton& a, const Automaton& b) {
+  if (a.dict() != b.dict() || a.num_states() != b.num_states() || a.num_edges() != b.num_edges() ||
+      a.num_acc_sets() != b.num_acc_sets() || a.initial_states() != b.initial_states() ||
+      a.prefer_state_acc != b.prefer_state_acc || a.aps() != b.aps() || a.name != b.name ||
+      a.state_names != b.state_names)
+    return false;
+  for (EdgeId e = 0; e < a.num_edges(); ++e) {
+    const Edge& x = a.edge(e);
+    const Edge& y = b.edge(e);
+    if (x.src != y.src || x.dst != y.dst || x.acc != y.acc || x.cond != y.cond) return false;
+  }
+  return true;
+}
+}  // namespace
+
 Automaton simplify(const Automaton& aut, bool backward_pruning) {
   Automaton cur = aut;
+  // Note [unchanged simulations]: an automaton that both simulations returned as it was,
+  // if any.  When the next round's bisimulation gives it back again, the simulations
+  // would return it again (they are functions of the automaton), so they are not rerun:
+  // the result is the same, and on fam_kr-n n = 8 (3 078 states, which neither reduces)
+  // the second round of simulations took half of the translation.
+  std::optional<Automaton> unchanged_by_simulations;
   for (int round = 0; round < 16; ++round) {
     check_cancel();
     std::size_t ns = cur.num_states(), ne = cur.num_edges();
@@ -811,8 +856,16 @@ Automaton simplify(const Automaton& aut, bool backward_pruning) {
     // quadratic simulation has to compare (which skips automata over its
     // size and work limits).
     cur = merge_bisimilar(delay_branching(prune(cur)));
-    cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
-    cur = merge_parallel_edges(reduce_backward_simulation(cur, kSimulationLimit, backward_pruning));
+    if (!unchanged_by_simulations || !same_automaton(cur, *unchanged_by_simulations)) {
+      Automaton before = cur;
+      cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
+      cur =
+          merge_parallel_edges(reduce_backward_simulation(cur, kSimulationLimit, backward_pruning));
+      if (same_automaton(cur, before))
+        unchanged_by_simulations = std::move(before);
+      else
+        unchanged_by_simulations.reset();
+    }
     if (cur.num_states() == ns && cur.num_edges() == ne && cur.num_acc_sets() == na) break;
   }
   return canonical(cur);
