@@ -97,22 +97,21 @@ std::vector<std::string> hidden_files(const fs::path& dir) {
 }
 
 // A formula whose tableau takes many seconds (kr-n with n = 6).
+// A formula whose automaton is inherently large, so no faster translation can finish it
+// within the test's limit: F p1 & ... & F p14 has 2^14 states and 3^14 edges (the
+// budgets are lifted by the caller), more than ten seconds of work.
 std::string slow_formula() {
-  std::ifstream in(std::string(LTLC_SOURCE_DIR) + "/bench/formulas/fam_kr-n.ltl");
-  std::string line;
-  for (int i = 0; i < 6 && std::getline(in, line);) ++i;
-  if (!line.empty()) return line;
-  // Unreadable benchmark file: a slow formula written out.
-  return "F(a1 & F(a2 & F(a3 & F(a4 & F(a5 & F(a6 & F(a7 & F a8))))))) & "
-         "F(b1 & F(b2 & F(b3 & F(b4 & F(b5 & F(b6 & F(b7 & F b8))))))) & "
-         "F(c1 & F(c2 & F(c3 & F(c4 & F(c5 & F(c6 & F(c7 & F c8)))))))";
+  std::string f;
+  for (int i = 1; i <= 14; ++i) f += (i > 1 ? " & F p" : "F p") + std::to_string(i);
+  return f;
 }
 
 TEST(Timeout, StopsWithDiagnosticExitTwoAndNoOutput) {
   fs::path d = fresh_dir("timeout");
   for (bool after_subcommand : {false, true}) {
-    std::vector<std::string> args{"translate", "-f", slow_formula(),        "--max-states",
-                                  "100000000", "-o", (d / "x.hoa").string()};
+    std::vector<std::string> args{"translate",    "-f",        slow_formula(),
+                                  "--max-states", "100000000", "--max-edges",
+                                  "1000000000",   "-o",        (d / "x.hoa").string()};
     if (after_subcommand) {
       args.insert(args.begin() + 1, {"--timeout", "0.5"});
     } else {
@@ -139,8 +138,8 @@ TEST(Timeout, StopsWithDiagnosticExitTwoAndNoOutput) {
 
 TEST(Interrupt, SigintStopsCleanly) {
   fs::path d = fresh_dir("sigint");
-  Child c = spawn({"translate", "-f", slow_formula(), "--max-states", "100000000", "-o",
-                   (d / "x.hoa").string()},
+  Child c = spawn({"translate", "-f", slow_formula(), "--max-states", "100000000", "--max-edges",
+                   "1000000000", "-o", (d / "x.hoa").string()},
                   d.parent_path() / (d.filename().string() + ".log"));
   ASSERT_GT(c.pid, 0);
   ASSERT_TRUE(wait_until_catching(c.pid, SIGINT));
