@@ -43,17 +43,24 @@ Eigen::VectorXd global_control(const Eigen::VectorXd& grad_phi, const Eigen::Vec
 Eigen::VectorXd global_control(double phi, double goal_distance, const Eigen::VectorXd& grad_phi,
                                const Eigen::VectorXd& u2, const BlendParams& params,
                                BlendWeights* weights, double* sigma) {
+  Eigen::VectorXd u;
+  global_control(phi, goal_distance, grad_phi, u2, params, weights, sigma, u);
+  return u;
+}
+
+void global_control(double phi, double goal_distance, const Eigen::VectorXd& grad_phi,
+                    const Eigen::VectorXd& u2, const BlendParams& params, BlendWeights* weights,
+                    double* sigma, Eigen::VectorXd& u) {
   const BlendWeights w = blend_weights(grad_phi, u2, params);
   if (weights != nullptr) *weights = w;
   const bool global_only = u2.isZero(0.0);
   const double s = runtime::far_field_gain(phi, grad_phi.norm(), goal_distance, global_only,
                                            params.k1, params.far_field_rate, params.far_field_phi);
   if (sigma != nullptr) *sigma = s;
-  Eigen::VectorXd u(grad_phi.size());
+  u.resize(grad_phi.size());
   // k1·σ is k1 itself when σ = 1, so runs the gain never touches are bit for bit unchanged.
   runtime::global_control(grad_phi.data(), u2.data(), static_cast<std::size_t>(u.size()),
                           params.k1 * s, w.beta, u.data());
-  return u;
 }
 
 Eigen::VectorXd fade(double tau, double eps3, const Eigen::VectorXd& u_minus,

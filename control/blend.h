@@ -42,6 +42,10 @@ Eigen::VectorXd global_control(const Eigen::VectorXd& grad_phi, const Eigen::Vec
 Eigen::VectorXd global_control(double phi, double goal_distance, const Eigen::VectorXd& grad_phi,
                                const Eigen::VectorXd& u2, const BlendParams& params,
                                BlendWeights* weights = nullptr, double* sigma = nullptr);
+/// The same into `u` (resized to ∇φ's size; no allocation once it has that size).
+void global_control(double phi, double goal_distance, const Eigen::VectorXd& grad_phi,
+                    const Eigen::VectorXd& u2, const BlendParams& params, BlendWeights* weights,
+                    double* sigma, Eigen::VectorXd& u);
 
 /// Corrected eq. (6): u2*(τ) = (1 − τ/ε3)·u⁻ + (τ/ε3)·u2 for 0 ≤ τ ≤ ε3, u2 afterwards
 /// (weights s_{ε3}(ε3 − τ, 0) and s_{ε3}(τ, 0)).
@@ -64,6 +68,10 @@ class Fader {
   void set_active(runtime::Bits controllers, double t, const Eigen::VectorXd& u2_star_before);
   /// u2*(t) for the current controllers' raw signal u2(t).
   Eigen::VectorXd apply(double t, const Eigen::VectorXd& u2) const;
+  /// The same into `out` (n entries; may alias u2).
+  void apply(double t, const double* u2, double* out, std::size_t n) const {
+    fader_.apply(t, u2, out, n);
+  }
   runtime::Bits active() const { return fader_.active(); }
   bool fading(double t) const { return fader_.fading(t); }
   double switch_time() const { return fader_.switch_time(); }

@@ -341,6 +341,12 @@ NavEval NavigationFunction::evaluate(const Eigen::VectorXd& x) const {
   return out;
 }
 
+double NavigationFunction::evaluate(const double* x, double* grad, bool& feasible) const {
+  const auto v = run<double>(std::span<const double>(x, dimension()), grad, nullptr);
+  feasible = v.feasible;
+  return v.phi;
+}
+
 double NavigationFunction::value(const Eigen::VectorXd& x) const {
   return run<double>(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())), nullptr,
                      nullptr)

@@ -81,6 +81,9 @@ class NavigationFunction {
 
   /// φ, ∇φ and feasibility in one call.
   NavEval evaluate(const Eigen::VectorXd& x) const;
+  /// The same without allocating: φ returned, ∇φ into `grad` (dimension() entries), the
+  /// feasibility into `feasible`; x has dimension() entries.
+  double evaluate(const double* x, double* grad, bool& feasible) const;
   /// φ alone (cheaper: no gradient pass).
   double value(const Eigen::VectorXd& x) const;
   LogTermsT<double> log_terms(const Eigen::VectorXd& x) const;
@@ -140,6 +143,8 @@ template <class T>
 struct NavigationFunction::Work {
   std::vector<T> qx, qy, beta0, bh, dbh, dx, dy, weight, level_sum, kappa, b, part, dgamma, dlnG;
   std::vector<std::uint32_t> close;
+  /// The sizes reset() last gave the arrays (the constructor's count as unknown).
+  std::size_t robots_ = ~std::size_t{0}, pairs_ = 0, relations_ = 0;
   Work() = default;
   Work(std::size_t robots, std::size_t pairs, std::size_t relations)
       : qx(robots),
@@ -162,6 +167,12 @@ struct NavigationFunction::Work {
   /// (the relation terms start their accumulators themselves), and the fill was 8 % of a
   /// closed loop's instructions.
   void reset(std::size_t robots, std::size_t pairs, std::size_t relations) {
+    // The sizes of the previous evaluation are usually the ones asked for (a closed loop
+    // evaluates one function throughout): fifteen resizes were 3 % of its instructions.
+    if (robots == robots_ && pairs == pairs_ && relations == relations_) return;
+    robots_ = robots;
+    pairs_ = pairs;
+    relations_ = relations;
     for (auto* v : {&qx, &qy, &beta0}) v->resize(robots);
     for (auto* v : {&bh, &dbh, &dx, &dy, &weight, &level_sum, &kappa}) v->resize(pairs + 1);
     for (auto* v : {&b, &part}) v->resize(relations + 1);

@@ -91,17 +91,28 @@ void SecondaryBank::on_switch(ControllerBits before, ControllerBits after,
 
 Eigen::VectorXd SecondaryBank::signal(const Eigen::VectorXd& x, ControllerBits active) const {
   const auto n = static_cast<Eigen::Index>(2 * robots_);
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
-  const Eigen::VectorXd xr = x.head(n);
+  Eigen::VectorXd u(n);
   Eigen::VectorXd ax(n);
+  signal(x.data(), active, u.data(), ax.data());
+  return u;
+}
+
+// The closed loop's right-hand side calls this form at every evaluation: the three
+// vectors the other form allocates were a few per cent of a run.
+void SecondaryBank::signal(const double* x, ControllerBits active, double* u_out,
+                           double* ax) const {
+  const auto n = static_cast<Eigen::Index>(2 * robots_);
+  Eigen::Map<Eigen::VectorXd> u(u_out, n);
+  const Eigen::Map<const Eigen::VectorXd> xr(x, n);
+  u.setZero();
   for (std::size_t c = 0; c < controllers_.size(); ++c) {
-    if (((active >> c) & 1U) == 0) continue;
+    if (!active.test(c)) continue;
     const SecondaryController& s = controllers_[c];
     switch (s.kind) {
       case SecondaryController::Kind::Linear:
         runtime::add_linear_law(s.linear.terms.data(), s.linear.terms.size(),
-                                s.linear.offsets.data(), s.linear.offsets.size(), s.linear.gain,
-                                xr.data(), u.data(), ax.data(), static_cast<std::size_t>(n));
+                                s.linear.offsets.data(), s.linear.offsets.size(), s.linear.gain, x,
+                                u_out, ax, static_cast<std::size_t>(n));
         break;
       case SecondaryController::Kind::Hold: {
         const auto r = static_cast<Eigen::Index>(2 * s.robot);
@@ -112,7 +123,13 @@ Eigen::VectorXd SecondaryBank::signal(const Eigen::VectorXd& x, ControllerBits a
         break;
     }
   }
-  return u;
+}
+
+void SecondaryBank::timer_rates(ControllerBits active, double* rates) const {
+  for (std::size_t k = 0; k < timers_; ++k) rates[k] = 0.0;
+  for (std::size_t c = 0; c < controllers_.size(); ++c) {
+    if (controllers_[c].timer && active.test(c)) rates[*controllers_[c].timer] = 1.0;
+  }
 }
 
 Eigen::VectorXd SecondaryBank::timer_rates(ControllerBits active) const {

@@ -33,9 +33,9 @@ struct SecondaryController {
   };
   std::string name;
   Kind kind = Kind::Linear;
-  LinearController linear;       ///< Kind::Linear
-  std::uint32_t robot = 0;       ///< Kind::Hold
-  double gain = 1.0;             ///< Kind::Hold
+  LinearController linear;             ///< Kind::Linear
+  std::uint32_t robot = 0;             ///< Kind::Hold
+  double gain = 1.0;                   ///< Kind::Hold
   std::optional<std::uint32_t> timer;  ///< virtual timer driven while active
 };
 
@@ -70,8 +70,13 @@ class SecondaryBank {
   void on_switch(ControllerBits before, ControllerBits after, const Eigen::VectorXd& x);
   /// u2 for the robot coordinates: Σ over active controllers (size 2m).
   Eigen::VectorXd signal(const Eigen::VectorXd& x, ControllerBits active) const;
+  /// The same into `u` (2m entries) without allocating, from the first 2m entries of `x`;
+  /// `ax` is scratch of 2m entries.  Bit for bit the same as signal().
+  void signal(const double* x, ControllerBits active, double* u, double* ax) const;
   /// ẋ of the timers: 1 for a timer whose controller is active, else 0 (size T).
   Eigen::VectorXd timer_rates(ControllerBits active) const;
+  /// The same into `rates` (T entries) without allocating.
+  void timer_rates(ControllerBits active, double* rates) const;
 
  private:
   std::size_t robots_;

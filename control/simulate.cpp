@@ -92,6 +92,14 @@ Clearance clearance(const NavigationFunction& nf, const std::vector<double>& rad
   return c;
 }
 
+/// The vectors of one right-hand-side evaluation, sized once per run: allocating them
+/// per evaluation (the gradient, the raw and faded u2, u, the law's scratch) was about a
+/// tenth of a closed loop's instructions.
+struct RhsScratch {
+  Eigen::VectorXd moved, grad, raw, u2, u, ax;
+  explicit RhsScratch(Eigen::Index n) : grad(n), raw(n), u2(n), u(n), ax(n) {}
+};
+
 /// The closed-loop right-hand side for a held controller set.
 struct ClosedLoop {
   const NavigationFunction* nf;
@@ -109,21 +117,42 @@ struct ClosedLoop {
   const Eigen::VectorXd* goal = nullptr;                  ///< g, for the far-field gain
   const std::vector<UnicycleRobot>* unicycles = nullptr;  ///< never null
   std::uint32_t* last_piece = nullptr;                    ///< piece() of the latest evaluation
+  RhsScratch* scratch = nullptr;                          ///< never null; shared by the copies
 
-  /// u and the diagnostics at one state.  With unicycles the law reads their off-axis
-  /// points, and u is those points' velocity.
+  /// u into scratch->u and the diagnostics at one state of `size` entries, allocating
+  /// nothing (holonomic robots); returns φ, and the feasibility into `feasible`.  With
+  /// unicycles the law reads their off-axis points, and u is those points' velocity.
+  double control_into(const double* state, std::size_t size, double t, bool& feasible,
+                      BlendWeights* w, double* far_gain) const {
+    RhsScratch& s = *scratch;
+    const double* x = state;
+    if (!unicycles->empty()) {
+      s.moved = control_state(
+          Eigen::Map<const Eigen::VectorXd>(state, static_cast<Eigen::Index>(size)), *unicycles);
+      x = s.moved.data();
+    }
+    const auto n = static_cast<Eigen::Index>(nf->dimension());
+    const double phi = nf->evaluate(x, s.grad.data(), feasible);
+    bank->signal(x, active, s.raw.data(), s.ax.data());
+    fader->apply(t, s.raw.data(), s.u2.data(), static_cast<std::size_t>(n));
+    const double d =
+        blend->far_field_rate > 0 ? (Eigen::Map<const Eigen::VectorXd>(x, n) - *goal).norm() : 0.0;
+    global_control(phi, d, s.grad, s.u2, *blend, w, far_gain, s.u);
+    return phi;
+  }
+
+  /// u and the diagnostics at one state, as new vectors (once per sample).
   Eigen::VectorXd control(const Eigen::VectorXd& state, double t, NavEval* nav_out, BlendWeights* w,
                           double* far_gain = nullptr) const {
-    Eigen::VectorXd moved;
-    if (!unicycles->empty()) moved = control_state(state, *unicycles);
-    const Eigen::VectorXd& x = unicycles->empty() ? state : moved;
-    const auto n = static_cast<Eigen::Index>(nf->dimension());
-    NavEval nav = nf->evaluate(x.head(n));
-    Eigen::VectorXd u2 = fader->apply(t, bank->signal(x, active));
-    const double d = blend->far_field_rate > 0 ? (x.head(n) - *goal).norm() : 0.0;
-    Eigen::VectorXd u = global_control(nav.phi, d, nav.grad, u2, *blend, w, far_gain);
-    if (nav_out != nullptr) *nav_out = std::move(nav);
-    return u;
+    bool feasible = false;
+    const double phi = control_into(state.data(), static_cast<std::size_t>(state.size()), t,
+                                    feasible, w, far_gain);
+    if (nav_out != nullptr) {
+      nav_out->phi = phi;
+      nav_out->feasible = feasible;
+      nav_out->grad = scratch->grad;
+    }
+    return scratch->u;
   }
 
   void operator()(const State& xs, State& dxdt, double t) {
@@ -134,15 +163,14 @@ struct ClosedLoop {
   /// ẋ = f(t, x) for a state of `size` entries.
   void eval(const double* xs, std::size_t size, double* dxdt, double t) {
     ++*evaluations;
-    const Eigen::Map<const Eigen::VectorXd> x(xs, static_cast<Eigen::Index>(size));
-    NavEval nav;
     BlendWeights w;
     double far_gain = 1.0;
-    const Eigen::VectorXd u = control(x, t, &nav, &w, &far_gain);
-    if (!nav.feasible) infeasible_seen = true;
-    if (last_feasible != nullptr) *last_feasible = nav.feasible;
+    bool feasible = false;
+    control_into(xs, size, t, feasible, &w, &far_gain);
+    if (!feasible) infeasible_seen = true;
+    if (last_feasible != nullptr) *last_feasible = feasible;
     if (last_piece != nullptr) *last_piece = piece(w, far_gain, t);
-    derivative(xs, u, dxdt, size);
+    derivative(xs, scratch->u, dxdt, size);
   }
 
   /// Which smooth piece of f a point lies in: for each kink of the blend (the ramps of c1,
@@ -169,7 +197,7 @@ struct ClosedLoop {
     Eigen::Map<Eigen::VectorXd> dx(dxdt, static_cast<Eigen::Index>(size));
     dx.head(n) = u;
     if (disturbance != nullptr) dx.head(n) += *disturbance;
-    if (timers > 0) dx.segment(n, timers) = bank->timer_rates(active);
+    if (timers > 0) bank->timer_rates(active, dxdt + n);
     if (!unicycles->empty()) steer(x, dx);
   }
 
@@ -491,6 +519,7 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
   bool end_feasible = true;
   const Eigen::VectorXd goal = nf.goal();
   std::uint32_t last_piece = 0;
+  RhsScratch scratch(n);
   ClosedLoop loop{&nf,
                   &blend,
                   &bank,
@@ -502,7 +531,8 @@ Trace simulate(const NavigationFunction& nf, const BlendParams& blend, Secondary
                   &end_feasible,
                   &goal,
                   &unicycles,
-                  &last_piece};
+                  &last_piece,
+                  &scratch};
   Eigen::VectorXd x = x0;
   // The state the law reads (off-axis points for unicycles; x itself otherwise).
   auto law_state = [&](const Eigen::VectorXd& s) {
