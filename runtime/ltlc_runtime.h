@@ -1058,8 +1058,30 @@ bool relation_obstacle_rational(const NavModel<Pair>& m, const NavWork<double>& 
   return true;
 }
 
+namespace detail {
+/// |S| and the lowest element of S for the 64 subsets S of six pairs (the grouped form's
+/// classes), built once at compile time rather than per evaluation.
+struct SubsetTables {
+  std::uint8_t size[64];
+  std::uint8_t low[64];
+};
+constexpr SubsetTables make_subset_tables() noexcept {
+  SubsetTables t{};
+  for (std::size_t S = 1; S < 64; ++S) {
+    t.size[S] = static_cast<std::uint8_t>(t.size[S & (S - 1)] + 1);
+    std::uint8_t k = 0;
+    while (((S >> k) & 1u) == 0u) ++k;
+    t.low[S] = k;
+  }
+  return t;
+}
+inline constexpr SubsetTables kSubsetTables = make_subset_tables();
+}  // namespace detail
+
 /// x^e for a whole e ≥ 0 by repeated squaring (the multiplicities of the grouped form).
+/// e = 1 returns x itself, as the loop would (1·x is exact), without the loop.
 inline double power_whole(double x, std::uint32_t e) noexcept {
+  if (e == 1u) return x;
   double r = 1.0;
   while (e != 0u) {
     if ((e & 1u) != 0u) r *= x;
@@ -1110,14 +1132,8 @@ bool relation_obstacle_grouped(const NavModel<Pair>& m, const NavWork<double>& w
     w.kappa[l] = 0.0;
   }
   // |S| and the lowest element of S, per subset S of U (at most 64).
-  std::uint8_t size_of[64], low_of[64];
-  size_of[0] = low_of[0] = 0;
-  for (std::size_t S = 1; S < subsets; ++S) {
-    size_of[S] = static_cast<std::uint8_t>(size_of[S & (S - 1)] + 1);
-    std::uint8_t k = 0;
-    while (((S >> k) & 1u) == 0u) ++k;
-    low_of[S] = k;
-  }
+  const std::uint8_t* const size_of = detail::kSubsetTables.size;
+  const std::uint8_t* const low_of = detail::kSubsetTables.low;
   for (std::size_t S = 0; S < subsets; ++S) {
     const double s = S == 0 ? 0.0 : w.b[(S & (S - 1)) * stride] + w.bh[unsat[low_of[S]]];
     const std::size_t size = size_of[S];
@@ -1138,7 +1154,7 @@ bool relation_obstacle_grouped(const NavModel<Pair>& m, const NavWork<double>& w
     w.level_sum[l] = K;
   }
   // Per class: ρ, g, the product of g^c (kept in [2^−200, 2^200]: g^c ∈ [2^−800, 2^400]),
-  // and with the gradient q, κ_l and part = 1/g + (1 + n_l)q/b.
+  // and with the gradient q, κ_l, part = 1/g + (1 + n_l)q/b and 1/b in place of b.
   constexpr double kLow = 0x1p-200, kHigh = 0x1p200;
   double product = 1.0;
   int exponent = 0;
@@ -1153,7 +1169,8 @@ bool relation_obstacle_grouped(const NavModel<Pair>& m, const NavWork<double>& w
       if (!single) {
         for (int e = 0; e < n; ++e) y *= b;
       }
-      const double inv_d = 1.0 / (y + K);
+      const double d = y + K;
+      const double inv_d = 1.0 / d;
       const double rho = y * inv_d;
       const double g = b + lambda * rho;
       product *= power_whole(g, mult[j]);
@@ -1163,24 +1180,29 @@ bool relation_obstacle_grouped(const NavModel<Pair>& m, const NavWork<double>& w
         exponent += e2;
       }
       if (want_gradient) {
-        const double inv_g = 1.0 / g;
+        // 1/g = d/(b·d + λy) (g·d = b·d + λy): its division does not wait for 1/d, nor
+        // 1/b for either, so the three overlap instead of running one after the other
+        // (docs/navigation.md, "The rational evaluation").  b·d + λy ≤ 7·10^280.
+        const double inv_g = d / (b * d + lambda * y);
+        const double inv_b = 1.0 / b;
         const double q = lambda * rho * (K * inv_d) * inv_g;
         const double nl = single ? 0.0 : nh;
         w.kappa[l] -= nl * q * static_cast<double>(mult[j]);
-        w.part[c] = inv_g + (1.0 + nl) * q / b;
+        w.part[c] = inv_g + (1.0 + nl) * q * inv_b;
+        w.b[c] = inv_b;
       }
     }
   }
   ln_G = std::log(product) + static_cast<double>(exponent) * 0.6931471805599453;
   if (!want_gradient) return true;
-  // Ω_S = Σ_j C(f, j)·ω(S, j) into part[S·stride], then W_p = Σ_{S∋p} Ω_S for p ∈ U.
+  // Ω_S = Σ_j C(f, j)·ω(S, j), then W_p = Σ_{S∋p} Ω_S for p ∈ U (b[c] holds 1/b now).
   for (std::size_t p = 0; p < np; ++p) w.weight[p] = 0.0;
   for (std::size_t S = 1; S < subsets; ++S) {
     const std::size_t size = size_of[S];
     double omega = 0.0;
     for (std::size_t j = 0; j < stride; ++j) {
       const std::size_t c = S * stride + j;
-      omega += static_cast<double>(mult[j]) * (w.part[c] + w.kappa[size + j] / w.b[c]);
+      omega += static_cast<double>(mult[j]) * (w.part[c] + w.kappa[size + j] * w.b[c]);
     }
     for (std::size_t bits = S; bits != 0; bits &= bits - 1) {
       w.weight[unsat[low_of[bits]]] += omega;
