@@ -124,6 +124,80 @@ Automaton prune(const Automaton& aut, bool reduce_marks) {
     if (!internal_accepting(e)) e.acc = 0;
   }
   const unsigned n = aut.num_acc_sets();
+  // Note [implied sets in an SCC]: inside one accepting SCC, when every
+  // internal edge carrying set j also carries set i (j ≠ i), a cycle there
+  // that visits j visits i: set i can go on every internal edge of the SCC
+  // without changing which of its cycles accept.  One set at a time, each
+  // against the marks as they are then (two sets implying each other must
+  // not both go).  The marks become more uniform, so the simulations and the
+  // bisimulation compare fewer combinations, and a set present everywhere is
+  // dropped below.  (A Dwyer et al. pattern with four sets, G(p0 -> ((p1 ->
+  // (!p2 U (!p2 & p3 & X(!p2 U p4)))) U (p2 | G(p1 -> (p3 & X F p4))))).)
+  {
+    std::vector<std::vector<EdgeId>> inner(info.count());
+    for (EdgeId id = 0; id < res.num_edges(); ++id)
+      if (internal_accepting(res.edge(id))) inner[comp_of(res.edge(id).src)].push_back(id);
+    for (const std::vector<EdgeId>& ids : inner) {
+      if (ids.empty()) continue;
+      for (unsigned i = 0; i < n; ++i) {
+        const AccMarks bi = AccMarks{1} << i;
+        bool everywhere = true;
+        for (EdgeId id : ids) everywhere = everywhere && (res.edge(id).acc & bi);
+        if (everywhere) continue;
+        for (unsigned j = 0; j < n; ++j) {
+          if (j == i) continue;
+          const AccMarks bj = AccMarks{1} << j;
+          bool implied = true;
+          for (EdgeId id : ids)
+            if ((res.edge(id).acc & bj) && !(res.edge(id).acc & bi)) implied = false;
+          if (!implied) continue;
+          for (EdgeId id : ids) res.edge(id).acc |= bi;
+          break;
+        }
+      }
+    }
+    // Note [sets renamed per SCC]: a run that accepts stays in one SCC, and
+    // inside an accepting SCC a set on every internal edge constrains none of
+    // its cycles, nor does a second set on the same edges as a first.  So
+    // each accepting SCC keeps only its other sets, renumbered 0, 1, ... in
+    // their order, and gets every higher set on all its internal edges: its
+    // accepting cycles stay the same (those that visit every set it keeps),
+    // and the sets above the largest number of sets one SCC needs are then on
+    // every internal edge of every accepting SCC, dropped below.  Spot's
+    // acceptance simplification reduces sets in the same spirit; fewer sets
+    // let the simulations merge more states (!((p2 U (X p2 -> G p3)) U
+    // ((G F G p4 M (p0 M p4)) W G p0)): 4 sets and 31 states before, 2 sets
+    // and 26 states after the simulations).
+    const AccMarks all_sets = n >= 64 ? ~AccMarks{0} : (AccMarks{1} << n) - 1;
+    for (const std::vector<EdgeId>& ids : inner) {
+      if (ids.empty()) continue;
+      std::vector<unsigned> needed;
+      for (unsigned i = 0; i < n; ++i) {
+        const AccMarks bi = AccMarks{1} << i;
+        bool everywhere = true;
+        for (EdgeId id : ids) everywhere = everywhere && (res.edge(id).acc & bi);
+        if (everywhere) continue;
+        bool duplicate = false;
+        for (unsigned j : needed) {
+          const AccMarks bj = AccMarks{1} << j;
+          bool same = true;
+          for (EdgeId id : ids)
+            if (((res.edge(id).acc & bi) != 0) != ((res.edge(id).acc & bj) != 0)) same = false;
+          if (same) duplicate = true;
+        }
+        if (!duplicate) needed.push_back(i);
+      }
+      for (EdgeId id : ids) {
+        Edge& e = res.edge(id);
+        const AccMarks low =
+            needed.size() >= 64 ? ~AccMarks{0} : (AccMarks{1} << needed.size()) - 1;
+        AccMarks m = all_sets & ~low;
+        for (std::size_t k = 0; k < needed.size(); ++k)
+          if (e.acc >> needed[k] & 1u) m |= AccMarks{1} << k;
+        e.acc = m;
+      }
+    }
+  }
   std::vector<unsigned> kept;
   for (unsigned i = 0; i < n; ++i) {
     bool everywhere = true;
