@@ -78,12 +78,9 @@ void ensure_bdd_initialized() {
 // reserved block of state variables: the block must be above every
 // proposition, and a proposition may be created before any game is solved
 // (ltlc compile parses the spec first), so the block cannot be allocated on
-// demand.  BuDDy could move variables up later (bdd_setvarorder), but that
-// rewrites every live node whenever the state pool grows and makes variable
-// numbers differ from levels, which nothing else in the library has to
-// consider; the fixed block costs 256 nodes (BuDDy's two literals per
-// variable) once.  The table grows by doubling, so that a process with many
-// propositions extends it a logarithmic number of times.
+// demand.  Nothing here reorders BuDDy's variables, so a variable's number is
+// its level everywhere (code walking BDDs compares numbers); the fixed block
+// costs 256 nodes (BuDDy's two literals per variable) once.
 //
 // The scratch variables (bdd_partition.h) have their own region below the
 // propositions, for the same reason: the subset construction and the letter
@@ -98,19 +95,38 @@ void ensure_bdd_initialized() {
 // that had created its propositions first.
 //
 // Note [proposition block]:
-// The block holds detail::kPropositionBlock variables, and a process that translates
-// many formulas one after the other (ltlc translate -F, a test binary) creates more
-// propositions than that over its life, but few at any one time.  So the variables of a
-// dictionary go back to the block when its last copy is destroyed (no automaton refers to
-// it then: each holds its dictionary), and a new proposition takes the lowest free
-// variable above the dictionary's previous one, so that a dictionary's variables still
-// increase in the order of its propositions.  Only more than kPropositionBlock *live*
-// propositions spill past the scratch variables.  BuDDy's nodes and caches stay valid
-// across a reuse: a node names a variable, not a proposition, and a BDD of a dead
-// dictionary is not used with a new one.
+// The block between the state variables and the scratch region starts at
+// detail::kInitialPropositionBlock variables and doubles whenever a proposition
+// finds it full while no scratch variable exists yet (the scratch region then
+// simply starts lower in the order); every process whose propositions come
+// before its first translation (translate -f, compile, a spec's run) keeps all
+// its propositions above the scratch variables however many there are.  A
+// fixed block of 1 024 made BuDDy create 1 153 variables, and collect and
+// double its node table, in every process: half of the instructions of
+// `ltlc translate -f p`.  Growing the block after scratch variables exist
+// would need BuDDy to move variables (bdd_setvarorder), which makes numbers
+// differ from levels, and BuDDy's reordering derives which swaps may skip
+// rewriting nodes from an interaction matrix that it fills root by root in
+// node-table order: a root reached first as the child of another root adds
+// no dependencies for it, so a swap of two variables that one BDD does use
+// can be skipped and that BDD left out of order (the crash of a first
+// attempt at on-demand variables, in bdd_gbc from small tables).
+//
+// A process that translates many formulas one after the other (ltlc translate -F, a
+// test binary) creates more propositions over its life than the block holds, but few
+// at any one time.  So the variables of a dictionary go back to the block when its
+// last copy is destroyed (no automaton refers to it then: each holds its dictionary),
+// and a new proposition takes the lowest free variable above the dictionary's previous
+// one, so that a dictionary's variables still increase in the order of its
+// propositions.  Only more live propositions than the block holds, once scratch
+// variables exist, spill past the scratch variables: correct, only slower (the order
+// then interleaves).  BuDDy's nodes and caches stay valid across a reuse: a node names
+// a variable, not a proposition, and a BDD of a dead dictionary is not used with a new
+// one.
 namespace {
 int next_bdd_var = kStateVarBlock;
-int next_low_var = detail::kScratchVarBase;
+int scratch_base = kStateVarBlock + detail::kInitialPropositionBlock;
+int next_low_var = scratch_base;
 // Free variables of the proposition block, and the number of dictionaries holding each
 // allocated proposition variable (copies share them).  Never destroyed: a dictionary in a
 // static object may be destroyed after them at exit.
@@ -123,9 +139,12 @@ std::unordered_map<int, unsigned>& prop_var_holders() {
   return *m;
 }
 
+// Creates BuDDy's variables up to v, a quarter more at a time so that a process
+// creating many scratch variables extends the table a logarithmic number of times
+// (each extension reallocates BuDDy's per-variable arrays).
 void ensure_vars(int v) {
   ensure_bdd_initialized();
-  if (v >= bdd_varnum()) bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum()));
+  if (v >= bdd_varnum()) bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum() / 4));
 }
 
 // A variable above `after` (the dictionary's last one, or -1).
@@ -136,7 +155,12 @@ int allocate_var(int after) {
     v = *it;
     free.erase(it);
   } else {
-    v = next_bdd_var < detail::kScratchVarBase ? next_bdd_var++ : next_low_var++;
+    if (next_bdd_var >= scratch_base && next_low_var == scratch_base) {
+      // No scratch variable yet: the block doubles and the scratch region moves down.
+      scratch_base = kStateVarBlock + 2 * (scratch_base - kStateVarBlock);
+      next_low_var = scratch_base;
+    }
+    v = next_bdd_var < scratch_base ? next_bdd_var++ : next_low_var++;
   }
   ensure_vars(v);
   prop_var_holders()[v] = 1;
@@ -155,12 +179,14 @@ void release_vars(const std::vector<int>& vars) {
     holders.erase(it);
     // Overflow variables (past the scratch region) are not reused: the block is the
     // region the letter partitions expect propositions in.
-    if (v < detail::kScratchVarBase) free_prop_vars().insert(v);
+    if (v < scratch_base) free_prop_vars().insert(v);
   }
 }
 }  // namespace
 
 std::size_t detail::free_proposition_vars() { return free_prop_vars().size(); }
+
+int detail::scratch_var_base() { return scratch_base; }
 
 int detail::allocate_low_var() {
   int v = next_low_var++;

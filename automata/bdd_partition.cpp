@@ -19,13 +19,13 @@ namespace {
 // only keep proposition literals).  Reusing the pool keeps the number of
 // BuDDy variables bounded however many formulas are translated.  The pool's
 // variables come from their own region of the order, below every proposition
-// (automata::kScratchVarBase), so that each BDD over letters and scratch
+// (scratch_var_base()), so that each BDD over letters and scratch
 // variables has the same shape whether the scratch variables or the
 // propositions were created first.
 struct Pool {
   std::vector<int> vars;
   std::unordered_set<int> overflow;  // pool variables past a proposition (automaton.h)
-  int last = kScratchVarBase - 1;    // the pool is contiguous from kScratchVarBase up to here
+  int first = 0, last = -1;          // the pool is contiguous from first up to here
 };
 
 Pool& pool() {
@@ -49,7 +49,9 @@ int scratch_var(std::size_t k) {
   Pool& p = pool();
   while (p.vars.size() <= k) {
     const int v = allocate_low_var();
-    if (v == p.last + 1 && p.overflow.empty())
+    if (p.vars.empty())
+      p.first = p.last = v;
+    else if (v == p.last + 1 && p.overflow.empty())
       p.last = v;
     else
       p.overflow.insert(v);
@@ -60,8 +62,8 @@ int scratch_var(std::size_t k) {
 
 bool is_scratch_var(int v) {
   const Pool& p = pool();
-  if (v < kScratchVarBase) return false;
-  return v <= p.last || p.overflow.count(v) != 0;
+  if (v >= p.first && v <= p.last) return true;
+  return !p.overflow.empty() && p.overflow.count(v) != 0;
 }
 
 std::vector<int> support_vars(const bdd& f) {

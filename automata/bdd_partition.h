@@ -40,17 +40,20 @@ class EdgeBudgetScope {
   std::size_t previous_;
 };
 
-/// Propositions take the BuDDy variables automata::kStateVarBlock .. kScratchVarBase-1 in
-/// the order they are created; the scratch variables (the pool below) start at
-/// kScratchVarBase, below every one of them, whichever was created first (Note [scratch
-/// variables] in bdd_partition.cpp, and automaton.cpp).  The variables of a destroyed
-/// dictionary return to the block (Note [proposition block] in automaton.cpp); a process
-/// with more than kPropositionBlock live propositions places the later ones after the
-/// scratch variables created so far: correct, only slower (the order then interleaves).
-inline constexpr int kPropositionBlock = 1024;
-inline constexpr int kScratchVarBase = kStateVarBlock + kPropositionBlock;
-/// The next variable of the region from kScratchVarBase on (the pool's only source, and
-/// the overflow propositions'; defined in automaton.cpp with the proposition counter).
+/// Propositions take the BuDDy variables automata::kStateVarBlock .. scratch_var_base()-1
+/// in the order they are created; the scratch variables (the pool below) start at
+/// scratch_var_base(), below every one of them, whichever was created first (Note
+/// [scratch variables] in bdd_partition.cpp, and automaton.cpp).  The block starts at
+/// kInitialPropositionBlock variables and doubles while no scratch variable exists; the
+/// variables of a destroyed dictionary return to it (Note [proposition block] in
+/// automaton.cpp).  A process with more live propositions than the block holds once
+/// scratch variables exist places the later ones after the scratch variables created so
+/// far: correct, only slower (the order then interleaves).
+inline constexpr int kInitialPropositionBlock = 64;
+/// The first variable of the scratch region (fixed once a scratch variable exists).
+int scratch_var_base();
+/// The next variable of the scratch region (the pool's only source, and the overflow
+/// propositions'; defined in automaton.cpp with the proposition counter).
 int allocate_low_var();
 /// Variables of the proposition block that dead dictionaries returned and no dictionary
 /// holds now (for tests).

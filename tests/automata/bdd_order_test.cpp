@@ -1,5 +1,5 @@
 // The place of the scratch variables in BuDDy's order (automata/bdd_partition.h,
-// kScratchVarBase; Note [scratch variables] in automata/bdd_partition.cpp): below every
+// scratch_var_base(); Note [scratch variables] in automata/bdd_partition.cpp): below every
 // proposition, whether the propositions or the scratch variables were created first.
 
 #include <bdd.h>

@@ -1,5 +1,5 @@
 // Many translations in one process (Note [proposition block] in automata/automaton.cpp):
-// more than kPropositionBlock propositions over the process's life, each formula over
+// more propositions than the block holds over the process's life, each formula over
 // propositions of its own.  Every automaton must be the one the same formula gives over
 // p0..p3 (the HOA text, AP names aside), and the variables of dead dictionaries must be
 // reused, so that the propositions stay in their block.
@@ -76,7 +76,7 @@ std::shared_ptr<Automaton> translated(const ltl::Formula& f) {
 
 void translate_many(bool keep_alive) {
   std::mt19937_64 rng(testing::base_seed(1700));
-  const int formulas = 300;  // 1200 propositions: more than the block
+  const int formulas = 300;  // 1200 propositions: more than the block ever holds
   std::vector<std::shared_ptr<Automaton>> alive;
   std::size_t compared = 0;
   for (int k = 0; k < formulas; ++k) {
@@ -88,7 +88,7 @@ void translate_many(bool keep_alive) {
     const PropDict& d = got->props();
     for (std::size_t i = 0; i < d.size(); ++i) {
       if (!keep_alive) {
-        ASSERT_LT(d.var(i), detail::kScratchVarBase) << "formula " << k;
+        ASSERT_LT(d.var(i), detail::scratch_var_base()) << "formula " << k;
       }
       if (i > 0) {
         ASSERT_LT(d.var(i - 1), d.var(i)) << "formula " << k;
