@@ -96,40 +96,46 @@ void ensure_bdd_initialized() {
 //
 // Note [proposition block]:
 // The block between the state variables and the scratch region starts at
-// detail::kInitialPropositionBlock variables and doubles whenever a proposition
-// finds it full while no scratch variable exists yet (the scratch region then
-// simply starts lower in the order); every process whose propositions come
-// before its first translation (translate -f, compile, a spec's run) keeps all
-// its propositions above the scratch variables however many there are.  A
-// fixed block of 1 024 made BuDDy create 1 153 variables, and collect and
-// double its node table, in every process: half of the instructions of
-// `ltlc translate -f p`.  Growing the block after scratch variables exist
-// would need BuDDy to move variables (bdd_setvarorder), which makes numbers
-// differ from levels, and BuDDy's reordering derives which swaps may skip
-// rewriting nodes from an interaction matrix that it fills root by root in
-// node-table order: a root reached first as the child of another root adds
-// no dependencies for it, so a swap of two variables that one BDD does use
-// can be skipped and that BDD left out of order (the crash of a first
-// attempt at on-demand variables, in bdd_gbc from small tables).
+// detail::kInitialPropositionBlock variables.  When a proposition finds it full and no
+// scratch variable has been created below it, the block doubles in place (the scratch
+// region starts lower).  When scratch variables exist below it, a new block twice as
+// large starts after them, with a new scratch region after it, and the scratch pool
+// takes its variables from the new region from the next outermost detail::ScratchScope
+// on (the old scratch variables stay, unused; Note [scratch variables] in
+// bdd_partition.cpp).  So every proposition is above every scratch variable in use,
+// whatever the order of creation, and the relative order of the variables a
+// translation uses is the one a fixed block gives.  A fixed block of 1 024 made BuDDy
+// create 1 153 variables, and collect and double its node table, in every process: half
+// of the instructions of `ltlc translate -f p`.
+//
+// Nothing here reorders BuDDy's variables: numbers stay levels (code walking BDDs
+// compares numbers).  Moving the new variables up with bdd_setvarorder was tried and
+// crashed in bdd_gbc from small tables.  BuDDy's reordering skips rewriting the nodes
+// of two adjacent variables that its interaction matrix says no BDD uses together, and
+// it fills that matrix root by root in node-table order: a referenced node met first as
+// the child of a root processed earlier contributes only what the matrix already holds
+// for its variable, so a BDD over two variables can be recorded as independent of
+// them, and a swap then leaves it out of order.  Its mark phase also keeps the
+// reference counts it added to roots that are children of other roots (a leak), and
+// its dependencies cost the square of the number of variables per root.
 //
 // A process that translates many formulas one after the other (ltlc translate -F, a
-// test binary) creates more propositions over its life than the block holds, but few
-// at any one time.  So the variables of a dictionary go back to the block when its
-// last copy is destroyed (no automaton refers to it then: each holds its dictionary),
-// and a new proposition takes the lowest free variable above the dictionary's previous
-// one, so that a dictionary's variables still increase in the order of its
-// propositions.  Only more live propositions than the block holds, once scratch
-// variables exist, spill past the scratch variables: correct, only slower (the order
-// then interleaves).  BuDDy's nodes and caches stay valid across a reuse: a node names
-// a variable, not a proposition, and a BDD of a dead dictionary is not used with a new
-// one.
+// test binary) creates more propositions over its life than a block holds, but few at
+// any one time.  So the variables of a dictionary go back to the blocks when its last
+// copy is destroyed (no automaton refers to it then: each holds its dictionary), and a
+// new proposition takes the lowest free variable above the dictionary's previous one,
+// so that a dictionary's variables still increase in the order of its propositions.
+// BuDDy's nodes and caches stay valid across a reuse: a node names a variable, not a
+// proposition, and a BDD of a dead dictionary is not used with a new one.
 namespace {
-int next_bdd_var = kStateVarBlock;
-int scratch_base = kStateVarBlock + detail::kInitialPropositionBlock;
-int next_low_var = scratch_base;
-// Free variables of the proposition block, and the number of dictionaries holding each
-// allocated proposition variable (copies share them).  Never destroyed: a dictionary in a
-// static object may be destroyed after them at exit.
+int next_bdd_var = kStateVarBlock;  // the next variable of the current block
+int block_size = detail::kInitialPropositionBlock;
+int block_end = kStateVarBlock + block_size;  // the end of the current block
+int scratch_start = block_end;                // the current scratch region
+int next_low_var = scratch_start;
+// Free variables of the blocks, and the number of dictionaries holding each allocated
+// proposition variable (copies share them).  Never destroyed: a dictionary in a static
+// object may be destroyed after them at exit.
 std::set<int>& free_prop_vars() {
   static auto* s = new std::set<int>;
   return *s;
@@ -155,12 +161,17 @@ int allocate_var(int after) {
     v = *it;
     free.erase(it);
   } else {
-    if (next_bdd_var >= scratch_base && next_low_var == scratch_base) {
-      // No scratch variable yet: the block doubles and the scratch region moves down.
-      scratch_base = kStateVarBlock + 2 * (scratch_base - kStateVarBlock);
-      next_low_var = scratch_base;
+    if (next_bdd_var >= block_end) {
+      block_size *= 2;
+      if (next_low_var > scratch_start) {
+        // Scratch variables below the block: a new block after them.
+        next_bdd_var = next_low_var;
+        detail::retire_scratch_pool();
+      }
+      block_end = next_bdd_var + block_size;
+      scratch_start = next_low_var = block_end;
     }
-    v = next_bdd_var < scratch_base ? next_bdd_var++ : next_low_var++;
+    v = next_bdd_var++;
   }
   ensure_vars(v);
   prop_var_holders()[v] = 1;
@@ -177,16 +188,14 @@ void release_vars(const std::vector<int>& vars) {
     auto it = holders.find(v);
     if (it == holders.end() || --it->second > 0) continue;
     holders.erase(it);
-    // Overflow variables (past the scratch region) are not reused: the block is the
-    // region the letter partitions expect propositions in.
-    if (v < scratch_base) free_prop_vars().insert(v);
+    free_prop_vars().insert(v);
   }
 }
 }  // namespace
 
 std::size_t detail::free_proposition_vars() { return free_prop_vars().size(); }
 
-int detail::scratch_var_base() { return scratch_base; }
+int detail::scratch_var_base() { return scratch_start; }
 
 int detail::allocate_low_var() {
   int v = next_low_var++;

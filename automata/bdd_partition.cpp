@@ -21,11 +21,16 @@ namespace {
 // variables come from their own region of the order, below every proposition
 // (scratch_var_base()), so that each BDD over letters and scratch
 // variables has the same shape whether the scratch variables or the
-// propositions were created first.
+// propositions were created first.  When a proposition block is placed after
+// the pool's variables (Note [proposition block] in automaton.cpp), the pool
+// is renewed from the region below that block on entry to the next outermost
+// ScratchScope: the computations that take scratch variables (the tableau,
+// the simulation, the subset construction) each run inside one.
 struct Pool {
   std::vector<int> vars;
-  std::unordered_set<int> overflow;  // pool variables past a proposition (automaton.h)
-  int first = 0, last = -1;          // the pool is contiguous from first up to here
+  std::vector<char> is_scratch;  // by variable number, every pool variable ever taken
+  bool retired = false;          // vars to be renewed (retire_scratch_pool)
+  int depth = 0;                 // ScratchScope nesting
 };
 
 Pool& pool() {
@@ -45,16 +50,24 @@ EdgeBudgetScope::EdgeBudgetScope(std::size_t max_edges) : previous_(current_edge
 
 EdgeBudgetScope::~EdgeBudgetScope() { current_edge_budget = previous_; }
 
+void retire_scratch_pool() { pool().retired = true; }
+
+ScratchScope::ScratchScope() {
+  Pool& p = pool();
+  if (p.depth++ == 0 && p.retired) {
+    p.vars.clear();
+    p.retired = false;
+  }
+}
+
+ScratchScope::~ScratchScope() { --pool().depth; }
+
 int scratch_var(std::size_t k) {
   Pool& p = pool();
   while (p.vars.size() <= k) {
     const int v = allocate_low_var();
-    if (p.vars.empty())
-      p.first = p.last = v;
-    else if (v == p.last + 1 && p.overflow.empty())
-      p.last = v;
-    else
-      p.overflow.insert(v);
+    if (p.is_scratch.size() <= static_cast<std::size_t>(v)) p.is_scratch.resize(v + 1, 0);
+    p.is_scratch[v] = 1;
     p.vars.push_back(v);
   }
   return p.vars[k];
@@ -62,8 +75,7 @@ int scratch_var(std::size_t k) {
 
 bool is_scratch_var(int v) {
   const Pool& p = pool();
-  if (v >= p.first && v <= p.last) return true;
-  return !p.overflow.empty() && p.overflow.count(v) != 0;
+  return v >= 0 && static_cast<std::size_t>(v) < p.is_scratch.size() && p.is_scratch[v] != 0;
 }
 
 std::vector<int> support_vars(const bdd& f) {

@@ -40,21 +40,31 @@ class EdgeBudgetScope {
   std::size_t previous_;
 };
 
-/// Propositions take the BuDDy variables automata::kStateVarBlock .. scratch_var_base()-1
-/// in the order they are created; the scratch variables (the pool below) start at
-/// scratch_var_base(), below every one of them, whichever was created first (Note
-/// [scratch variables] in bdd_partition.cpp, and automaton.cpp).  The block starts at
-/// kInitialPropositionBlock variables and doubles while no scratch variable exists; the
-/// variables of a destroyed dictionary return to it (Note [proposition block] in
-/// automaton.cpp).  A process with more live propositions than the block holds once
-/// scratch variables exist places the later ones after the scratch variables created so
-/// far: correct, only slower (the order then interleaves).
+/// Propositions take the BuDDy variables of blocks after automata::kStateVarBlock, in
+/// the order they are created; the scratch variables (the pool below) the variables of
+/// a region after the current block, below every proposition, whichever was created
+/// first (Note [proposition block] in automaton.cpp, Note [scratch variables] in
+/// bdd_partition.cpp).  The first block holds kInitialPropositionBlock variables.
 inline constexpr int kInitialPropositionBlock = 64;
-/// The first variable of the scratch region (fixed once a scratch variable exists).
+/// The first variable of the current scratch region.
 int scratch_var_base();
-/// The next variable of the scratch region (the pool's only source, and the overflow
-/// propositions'; defined in automaton.cpp with the proposition counter).
+/// The next variable of the current scratch region (the pool's only source; defined in
+/// automaton.cpp with the propositions' counter).
 int allocate_low_var();
+/// Makes the pool take fresh variables (from the current scratch region) from the next
+/// outermost ScratchScope on: a new proposition block was placed after its variables.
+void retire_scratch_pool();
+
+/// Marks a computation that uses scratch variables (a translation, a simulation, a
+/// subset construction).  The outermost one renews a retired pool on entry: none of
+/// the pool's variables is in use then.
+class ScratchScope {
+ public:
+  ScratchScope();
+  ~ScratchScope();
+  ScratchScope(const ScratchScope&) = delete;
+  ScratchScope& operator=(const ScratchScope&) = delete;
+};
 /// Variables of the proposition block that dead dictionaries returned and no dictionary
 /// holds now (for tests).
 std::size_t free_proposition_vars();

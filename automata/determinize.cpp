@@ -61,6 +61,7 @@ std::optional<Automaton> powerset(const Automaton& aut, std::size_t max_states,
 namespace {
 std::optional<Automaton> powerset_within_budget(const Automaton& aut, std::size_t max_states,
                                                 std::vector<std::vector<StateId>>* subsets) {
+  const detail::ScratchScope scratch_scope;
   Automaton res = same_frame(aut);
   std::map<std::vector<StateId>, StateId> index;
   std::vector<std::vector<StateId>> sets;

@@ -385,6 +385,7 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation(const Automato
 namespace {
 std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(const Automaton& aut,
                                                                              bool backward) {
+  const detail::ScratchScope scratch_scope;
   const std::size_t n = aut.num_states();
   const unsigned nacc = aut.num_acc_sets();
   std::vector<std::vector<std::tuple<bdd, StateId, AccMarks>>> moves(n);

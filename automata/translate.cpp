@@ -1036,6 +1036,7 @@ std::optional<Automaton> translate_tableau(const ltl::Formula& f,
 TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>& dict,
                           const TranslateOptions& opt) {
   if (!dict) throw InvalidArgument("translate: null PropDict");
+  const detail::ScratchScope scratch_scope;
   TranslateResult res;
   const std::string text = ltl::to_string(f);
   // Note [edge budget]: max_states alone does not bound the work: `F p1 & ... & F p200`
