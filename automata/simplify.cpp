@@ -407,6 +407,12 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
       if (!(m >> i & 1u)) r &= acc_var(i);
     return r;
   };
+  // Each move's guard and missing marks, the same in every round.
+  std::vector<std::vector<std::pair<bdd, StateId>>> guarded(n);
+  for (StateId s = 0; s < n; ++s) {
+    guarded[s].reserve(moves[s].size());
+    for (const auto& [g, o, m] : moves[s]) guarded[s].emplace_back(g & missing(m), o);
+  }
   std::vector<std::size_t> cls(n, 0);
   std::size_t k = 1;
   std::vector<std::vector<char>> above(1, std::vector<char>(1, 1));  // above[i][j]: j simulates i
@@ -418,9 +424,9 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
         if (above[c][x]) rel[c] &= class_var(x);
     for (StateId s = 0; s < n; ++s) {
       bdd sg = bddfalse;
-      for (auto& [g, o, m] : moves[s]) {
+      for (const auto& [gm, o] : guarded[s]) {
         check_cancel();  // signatures can be large BDDs (Note [simulation by signatures])
-        sg |= g & missing(m) & rel[cls[o]];
+        sg |= gm & rel[cls[o]];
       }
       if (backward && initial[s]) sg |= init_var;
       sig[s] = sg;
