@@ -109,15 +109,15 @@ void ensure_bdd_initialized() {
 // of the instructions of `ltlc translate -f p`.
 //
 // Nothing here reorders BuDDy's variables: numbers stay levels (code walking BDDs
-// compares numbers).  Moving the new variables up with bdd_setvarorder was tried and
-// crashed in bdd_gbc from small tables.  BuDDy's reordering skips rewriting the nodes
-// of two adjacent variables that its interaction matrix says no BDD uses together, and
-// it fills that matrix root by root in node-table order: a referenced node met first as
-// the child of a root processed earlier contributes only what the matrix already holds
-// for its variable, so a BDD over two variables can be recorded as independent of
-// them, and a swap then leaves it out of order.  Its mark phase also keeps the
-// reference counts it added to roots that are children of other roots (a leak), and
-// its dependencies cost the square of the number of variables per root.
+// compares numbers).  Moving new variables up with bdd_setvarorder was tried and
+// crashed in bdd_gbc from small tables (the cause was not pinned down), and BuDDy 2.4's
+// reordering has hazards for BDDs in use: it skips rewriting the nodes of two adjacent
+// variables that its interaction matrix says no BDD uses together, and it fills that
+// matrix root by root in node-table order, where a referenced node met first as the
+// child of an earlier root contributes only what the matrix already holds for its
+// variable (so a BDD can be recorded as independent of variables it uses); it leaves
+// the reference counts it added to roots that are children of other roots (a leak);
+// and its dependencies cost the square of the number of variables per root.
 //
 // A process that translates many formulas one after the other (ltlc translate -F, a
 // test binary) creates more propositions over its life than a block holds, but few at
