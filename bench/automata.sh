@@ -8,7 +8,10 @@
 #
 #   bench/automata.sh [--ltlc PATH] [--repeat N] [--timeout SECONDS]
 #                     [--tools ltlc,ltlc_ba,spot,ltl2ba,spin,lbt] [--startup-runs N] [--startup-only]
-#                     [--ltlcross] [--cpu]
+#                     [--ltlcross] [--cpu] [--baseline OTHER_LTLC]
+#
+# --baseline adds another ltlc build (e.g. the one before a change) to the
+# start-up table, timed in the same hyperfine runs as the others.
 #
 # --startup-only measures only the start-up, compile and batch tables and
 # rewrites them alone in docs/benchmarks.md.

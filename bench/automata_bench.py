@@ -227,7 +227,8 @@ def batch_ratio(ltlc, path, rounds):
 def startup_section(args, tools):
     """The start-up and batch tables (between their own markers, which
     --startup-only replaces alone)."""
-    label = {"ltlc": "ltlc", "spot": "Spot ltl2tgba", "ltl2ba": "LTL2BA", "spin": "spin"}
+    label = {"ltlc": "ltlc", "spot": "Spot ltl2tgba", "ltl2ba": "LTL2BA", "spin": "spin",
+             "base": "baseline ltlc"}
     out = [STARTUP_BEGIN, ""]
     paper = ""
     paper_file = os.path.join(args.formulas, "paper.ltl")
@@ -238,8 +239,12 @@ def startup_section(args, tools):
     cmds = {"ltlc": lambda f: [args.ltlc, "translate", "-f", f],
             "spot": lambda f: ["ltl2tgba", "-f", f],
             "ltl2ba": lambda f: ["ltl2ba", "-f", ltlc_print(args.ltlc, f, "spin")],
-            "spin": lambda f: ["spin", "-f", ltlc_print(args.ltlc, f, "spin")]}
-    st_tools = [t for t in ("ltlc", "spot", "ltl2ba", "spin") if t in tools]
+            "spin": lambda f: ["spin", "-f", ltlc_print(args.ltlc, f, "spin")],
+            "base": lambda f: [args.baseline, "translate", "-f", f]}
+    # --baseline: another ltlc build in the same hyperfine runs (its ratio to the new one
+    # is then free of the load, which falls on both alike).
+    st_tools = [t for t in ("ltlc", "base", "spot", "ltl2ba", "spin")
+                if t in tools or (t == "base" and args.baseline)]
     out.append("Start-up (measured by `%s`: %d processes per formula and tool, %s; "
                "median wall time, peak resident set):"
                % (args.command, args.startup_runs,
@@ -376,6 +381,8 @@ def main():
     ap.add_argument("--tools", default="ltlc,ltlc_ba,spot,ltl2ba,spin,lbt",
                     help="comma-separated subset of ltlc,ltlc_ba,spot,ltl2ba,spin,lbt")
     ap.add_argument("--startup-runs", type=int, default=20)
+    ap.add_argument("--baseline", default=None,
+                    help="another ltlc executable timed with the others in the start-up table")
     ap.add_argument("--startup-only", action="store_true",
                     help="measure only the start-up and batch tables and replace them alone")
     ap.add_argument("--ltlcross", action="store_true",
