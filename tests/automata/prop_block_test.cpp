@@ -87,9 +87,10 @@ void translate_many(bool keep_alive) {
     ASSERT_EQ(body(*got, kAps * k), body(*ref)) << ltl::to_string(f);
     const PropDict& d = got->props();
     for (std::size_t i = 0; i < d.size(); ++i) {
-      if (!keep_alive) {
-        ASSERT_LT(d.var(i), detail::scratch_var_base()) << "formula " << k;
-      }
+      // Above the scratch region and the pool's variables, also once the propositions
+      // alive outnumber a block (Note [proposition block] in automata/automaton.cpp).
+      ASSERT_LT(d.var(i), detail::scratch_var_base()) << "formula " << k;
+      ASSERT_LT(d.var(i), detail::scratch_var(0)) << "formula " << k;
       if (i > 0) {
         ASSERT_LT(d.var(i - 1), d.var(i)) << "formula " << k;
       }
