@@ -27,6 +27,28 @@ Formula Or(std::vector<Formula> v) { return Formula::Or(std::move(v)); }
 
 bool suspendable(const Formula& f) { return f.is_eventual() && f.is_universal(); }
 
+// Note [suspendable operands of binary operators]: a suspendable q holds at
+// one position iff at every one, so in a right operand it can be taken
+// out: f U (g | q) = q | f U g (if q holds, f U (g | q) holds at once),
+// f W (g | q) = q | f W g and f R (g | q) = q | f R g (with q, the right
+// operand holds everywhere; without, it is g); f U (g & q) = q & f U g,
+// f R (g & q) = q & f R g and f M (g & q) = q & f M g (without q, the right
+// operand is false everywhere, and so are these).  The other two are wrong
+// (f M (g | q) needs f at some point; f W (g & q) holds on G f).  In
+// p0 R ((p1 W p0) | F G p4) the tableau no longer carries the R next to
+// F G p4 (7 states instead of 5).  Returns `f` unchanged when `b` (f's
+// right operand) has no suspendable operand of the kind the operator takes.
+Formula lift_suspendable(const Formula& f, Op join) {
+  const Formula& b = f[1];
+  if (!b.is(join)) return f;
+  std::vector<Formula> q, rest;
+  for (const Formula& c : b.children()) (suspendable(c) ? q : rest).push_back(c);
+  if (q.empty() || rest.empty()) return f;
+  Formula inner = Formula::make(join, std::move(rest));
+  q.push_back(Formula::binop(f.op(), f[0], std::move(inner)));
+  return Formula::make(join, std::move(q));
+}
+
 // The operands of an n-ary node, or the formula itself.
 std::vector<Formula> operands(const Formula& f, Op op) {
   if (f.is(op)) return f.children();
@@ -234,7 +256,10 @@ struct LtlSimplifier::Impl {
   Impl(std::shared_ptr<PropDict> dict, const LtlSimplifyOptions& opt)
       : dict_(std::move(dict)), opt_(opt) {}
 
-  Formula run(const Formula& f) { return simp(ltl::to_nnf(f)); }
+  Formula run(const Formula& f) {
+    if (!opt_.basics) return simp(ltl::to_nnf(f));
+    return simp(ltl::to_nnf(fold_parity(f)));
+  }
   // Syntactically, else by the containment oracle (small formulas).
   bool implies(const Formula& f, const Formula& g) {
     if (imp(f, g, 0)) return true;
@@ -259,6 +284,99 @@ struct LtlSimplifier::Impl {
     return r;
   }
   bool equivalent(const Formula& f, const Formula& g) { return contained(f, g) && contained(g, f); }
+
+  // ---- parity folding (Note [parity folding]) ----
+
+  // Note [parity folding]: a chain of xor and <-> (and negations of them) is
+  // the parity of its leaves plus one for each <-> and each negation.  The
+  // negation normal form expands every xor into a disjunction of two
+  // conjunctions, doubling its operands each time, after which Boolean
+  // parts that cancel (p1 xor (!p1 xor X p3) = X !p3, (p0 xor !p0) <-> f =
+  // f) are no longer adjacent.  So before it, the Boolean leaves of each
+  // chain are combined by BDD: when their parity is a constant it is folded
+  // into the chain's polarity, and a non-Boolean leaf that occurs twice
+  // cancels.  Chains where neither happens are left as they are.
+  Formula fold_parity(const Formula& f) {
+    if (f.arity() == 0) return f;
+    auto it = parity_memo_.find(f.id());
+    if (it != parity_memo_.end()) return it->second;
+    Formula r;
+    if (f.is(Op::Xor) || f.is(Op::Equiv)) {
+      std::vector<Formula> bools, rest;
+      bool parity = false;
+      collect_parity(f, bools, rest, parity);
+      bdd b = bddfalse;
+      for (const Formula& x : bools) b ^= boolean(x);
+      std::sort(rest.begin(), rest.end(),
+                [](const Formula& x, const Formula& y) { return x.id() < y.id(); });
+      std::vector<Formula> kept;
+      bool cancelled = false;
+      for (std::size_t i = 0; i < rest.size(); ++i) {
+        if (i + 1 < rest.size() && rest[i] == rest[i + 1]) {
+          cancelled = true;
+          ++i;
+          continue;
+        }
+        kept.push_back(rest[i]);
+      }
+      const bool constant = b == bddtrue || b == bddfalse;
+      if (!cancelled && !(constant && !bools.empty())) {
+        std::vector<Formula> cs;
+        for (const Formula& c : f.children()) cs.push_back(fold_parity(c));
+        r = Formula::make(f.op(), std::move(cs));
+      } else {
+        std::vector<Formula> chain;
+        if (constant) {
+          parity ^= b == bddtrue;
+        } else {
+          Formula bp = bools[0];
+          for (std::size_t i = 1; i < bools.size(); ++i) bp = Formula::Xor(bp, bools[i]);
+          chain.push_back(bp);
+        }
+        chain.insert(chain.end(), kept.begin(), kept.end());
+        if (chain.empty()) {
+          r = Formula::constant(parity);
+        } else {
+          Formula x = chain[0];
+          for (std::size_t i = 1; i < chain.size(); ++i) x = Formula::Xor(x, chain[i]);
+          r = parity ? Formula::Not(x) : x;
+        }
+      }
+    } else {
+      std::vector<Formula> cs;
+      for (const Formula& c : f.children()) cs.push_back(fold_parity(c));
+      r = Formula::make(f.op(), std::move(cs));
+    }
+    keep_.push_back(f);
+    parity_memo_.emplace(f.id(), r);
+    return r;
+  }
+
+  // The leaves of the xor/<-> chain `f`: Boolean ones in `bools`, others in
+  // `rest`; `parity` flips once per <-> and per negation.
+  void collect_parity(const Formula& f, std::vector<Formula>& bools, std::vector<Formula>& rest,
+                      bool& parity) {
+    if (f.is(Op::Xor) || f.is(Op::Equiv)) {
+      if (f.is(Op::Equiv)) parity = !parity;
+      collect_parity(f[0], bools, rest, parity);
+      collect_parity(f[1], bools, rest, parity);
+      return;
+    }
+    if (f.is(Op::Not) && (f[0].is(Op::Xor) || f[0].is(Op::Equiv))) {
+      parity = !parity;
+      collect_parity(f[0], bools, rest, parity);
+      return;
+    }
+    Formula g = fold_parity(f);
+    if (g.is_boolean()) {
+      bools.push_back(g);
+    } else if (g.is(Op::Not)) {
+      parity = !parity;
+      rest.push_back(g[0]);
+    } else {
+      rest.push_back(g);
+    }
+  }
 
   // ---- negation normal form of a negation ----
   Formula neg(const Formula& f) {
@@ -552,6 +670,16 @@ struct LtlSimplifier::Impl {
         return F(And({a[0], a[1]}));  // F(a M b) = F(a & b)
       case Op::Next:
         return X(F(a[0]));  // F X a = X F a
+      case Op::And: {
+        // F(f & q) = F f & q for suspendable q (the dual of G(f | q) = G f | q):
+        // q holds at one position iff at every one.
+        if (!opt_.event_univ) break;
+        std::vector<Formula> plain, q;
+        for (const Formula& c : a.children()) (suspendable(c) ? q : plain).push_back(c);
+        if (q.empty() || plain.empty()) break;
+        q.push_back(F(And(std::move(plain))));
+        return And(std::move(q));
+      }
       case Op::Or: {
         // F(f | F g) = F(f | g); F(f | X u) = F(f | u) for purely universal u.
         std::vector<Formula> cs;
@@ -597,7 +725,10 @@ struct LtlSimplifier::Impl {
         if (b.is(Op::Or)) {
           // FG(f | G g) = F(G f | G g).
           std::vector<Formula> plain, globals;
-          for (const Formula& c : b.children()) (c.is(Op::Always) ? globals : plain).push_back(c);
+          // (Likewise FG(f | u) = F(G f | u) for any purely universal u.)
+          for (const Formula& c : b.children())
+            (c.is(Op::Always) || (opt_.event_univ && c.is_universal()) ? globals : plain)
+                .push_back(c);
           if (!globals.empty() && !plain.empty()) {
             globals.push_back(G(Or(std::move(plain))));
             return F(Or(std::move(globals)));
@@ -686,10 +817,12 @@ struct LtlSimplifier::Impl {
         }
         if (b.is(Op::And)) {
           // GF(f & F g) = G(F f & F g); GF(f & G g) = GF f & FG g;
-          // GF(f & q) = G(F f & q) for suspendable q.
+          // GF(f & q) = G(F f & q) for suspendable q, and GF(f & e) = G(F f & e)
+          // for any pure eventuality e (GF(f & X X F g) = G(F f & F g)): e holds
+          // at infinitely many positions iff at all, as F e = e.
           std::vector<Formula> plain, ev, gl, q;
           for (const Formula& c : b.children()) {
-            if (opt_.event_univ && suspendable(c))
+            if (opt_.event_univ && (suspendable(c) || (c.is_eventual() && !c.is(Op::Eventually))))
               q.push_back(c);
             else if (c.is(Op::Eventually))
               ev.push_back(c[0]);
@@ -745,9 +878,19 @@ struct LtlSimplifier::Impl {
       }
     }
     if (opt_.event_univ && suspendable(a) && b.is(Op::Next)) return X(U(a, b[0]));
+    // u U g = (u | g) & F g for a purely universal u (the dual of the rule for e R g).
+    if (opt_.event_univ && opt_.split_release && a.is_universal() && !suspendable(a))
+      return And({Or({a, b}), F(b)});
+    if (opt_.event_univ) {
+      // Note [suspendable operands of binary operators].
+      for (Op join : {Op::Or, Op::And})
+        if (Formula l = lift_suspendable(f, join); l != f) return l;
+    }
     if (opt_.implications) {
       if (implies(a, b)) return b;
       if (implies(neg(a), b)) return F(b);
+      // b => f U b => F b, so f U b = b when F b => b (by containment).
+      if (!b.is_eventual() && contained(F(b), b)) return b;
       if (a.is_eventual() && implies(b, a)) return F(b);
       if (b.is(Op::Until) || b.is(Op::WeakUntil)) {
         if (implies(a, b[0])) return b;  // f U (g U h) = g U h, f U (g W h) = g W h
@@ -756,6 +899,10 @@ struct LtlSimplifier::Impl {
       if (b.is(Op::Release) || b.is(Op::StrongRelease)) {
         const Formula& inner = b[1];
         if ((inner.is(Op::Until) || inner.is(Op::WeakUntil)) && implies(a, inner[0])) return b;
+        // f U (g R h) = g R h and f U (g M h) = g M h if f => h: h holds
+        // wherever f does, so h holds until the point where g R h (g M h)
+        // starts, and g R h (g M h) holds from the start.
+        if (implies(a, b[1])) return b;
       }
       if (a.is(Op::Until) || a.is(Op::WeakUntil)) {
         if (implies(a[0], b)) return U(a[1], b);  // (f U g) U h = g U h if f => h
@@ -800,10 +947,16 @@ struct LtlSimplifier::Impl {
         return R(And(std::move(rest)), a);
       }
     }
+    if (opt_.event_univ) {
+      // Note [suspendable operands of binary operators].
+      if (Formula l = lift_suspendable(f, Op::Or); l != f) return l;
+    }
     if (opt_.implications) {
       if (implies(neg(a), b)) return Formula::tt();
       if (implies(a, b)) return b;
       if (b.is(Op::WeakUntil) && implies(a, b[0])) return b;
+      // f W (g R h) = g R h if f => h (as for U; if f holds forever, so does h).
+      if (b.is(Op::Release) && implies(a, b[1])) return b;
       if ((b.is(Op::Until) || b.is(Op::WeakUntil)) && implies(b[0], a)) return W(a, b[1]);
       if (a.is(Op::Until) || a.is(Op::WeakUntil)) {
         if (implies(a[0], b)) return W(a[1], b);
@@ -843,12 +996,30 @@ struct LtlSimplifier::Impl {
       }
     }
     if (opt_.event_univ && suspendable(a) && b.is(Op::Next)) return X(R(a, b[0]));
+    // e R g = (e & g) | G g for a pure eventuality e: e holds at one position only if at
+    // the first, so either it releases g at once or it never holds (the dual of
+    // e M g = e & g).  One obligation becomes two, which is smaller for some formulas
+    // only: with split_release.
+    if (opt_.event_univ && opt_.split_release && a.is_eventual() && !suspendable(a))
+      return Or({And({a, b}), G(b)});
+    if (opt_.event_univ) {
+      // Note [suspendable operands of binary operators].
+      for (Op join : {Op::Or, Op::And})
+        if (Formula l = lift_suspendable(f, join); l != f) return l;
+    }
     if (opt_.implications) {
       if (implies(b, a)) return b;
       if (implies(b, neg(a))) return G(b);
+      // G b => f R b => b, so f R b = b when b => G b (by containment:
+      // X(X G p3 M (p2 | p3)) is its own G without being purely universal).
+      if (!b.is_universal() && contained(b, G(b))) return b;
       if (a.is_universal() && implies(a, b)) return G(b);
       if ((b.is(Op::Release) || b.is(Op::StrongRelease)) && implies(b[0], a)) return b;
       if (b.is(Op::Release) && implies(a, b[0])) return R(a, b[1]);
+      // f R (g U h) = g U h and f R (g W h) = g W h if h => f (the duals of
+      // the rules for f U (g M h) and f U (g R h)): the release comes at the
+      // latest with h.
+      if ((b.is(Op::Until) || b.is(Op::WeakUntil)) && implies(b[1], a)) return b;
       if (a.is(Op::Release) || a.is(Op::StrongRelease)) {
         if (implies(b, a[0])) return R(a[1], b);
         if (implies(a[1], b)) return R(And({a[0], a[1]}), b);
@@ -891,10 +1062,16 @@ struct LtlSimplifier::Impl {
         return U(Or(std::move(rest)), a);
       }
     }
+    if (opt_.event_univ) {
+      // Note [suspendable operands of binary operators].
+      if (Formula l = lift_suspendable(f, Op::And); l != f) return l;
+    }
     if (opt_.implications) {
       if (implies(b, a)) return b;
       if (implies(b, neg(a))) return Formula::ff();
       if (b.is(Op::StrongRelease) && implies(b[0], a)) return b;
+      // f M (g U h) = g U h if h => f (the dual of f W (g R h) = g R h).
+      if (b.is(Op::Until) && implies(b[1], a)) return b;
       if ((b.is(Op::StrongRelease) || b.is(Op::Release)) && implies(a, b[0])) return M(a, b[1]);
       if (a.is(Op::StrongRelease) || a.is(Op::Release)) {
         if (implies(b, a[0])) return M(a[1], b);
@@ -1066,6 +1243,27 @@ struct LtlSimplifier::Impl {
           inner.push_back(c.is(Op::Eventually) && !suspendable(c) ? c[0] : c);
         return F(Or(std::move(inner)));
       }
+      // G !a | F(a & e) = !a W (a & e) for pure eventualities e: the first
+      // position where a holds precedes every other, and e, true at a later
+      // one, is true there too, so F(a & e) = !a U (a & e); then
+      // G f | f U g = f W g.  (G(!p0 | X(F(p1 & F p2) | G !p1)), a Dwyer et
+      // al. pattern: 6 states, with the weak until 4.)
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        if (!cs[i].is(Op::Eventually) || !cs[i][0].is(Op::And)) continue;
+        std::vector<Formula> plain;
+        bool any_eventual = false;
+        for (const Formula& c : cs[i][0].children()) {
+          if (c.is_eventual())
+            any_eventual = true;
+          else
+            plain.push_back(c);
+        }
+        if (!any_eventual || plain.empty()) continue;
+        const Formula not_a = neg(And(std::move(plain)));
+        for (std::size_t j = 0; j < cs.size(); ++j)
+          if (j != i && cs[j].is(Op::Always) && cs[j][0] == not_a)
+            return replace2o(cs, i, j, W(not_a, cs[i][0]));
+      }
       // F(u) | q = F(u | q) for a purely universal u and suspendable q.
       for (std::size_t i = 0; i < cs.size(); ++i) {
         if (!cs[i].is(Op::Eventually) || !cs[i][0].is_universal()) continue;
@@ -1120,7 +1318,7 @@ struct LtlSimplifier::Impl {
 
   std::shared_ptr<PropDict> dict_;
   LtlSimplifyOptions opt_;
-  std::unordered_map<std::size_t, Formula> memo_, neg_memo_;
+  std::unordered_map<std::size_t, Formula> memo_, neg_memo_, parity_memo_;
   std::unordered_map<std::size_t, bdd> bdd_memo_;
   std::map<std::pair<std::size_t, std::size_t>, bool> imp_memo_, lcc_memo_;
   int lcc_checks_ = 0;

@@ -60,6 +60,71 @@ TEST(SimplifyLtl, EventualAndUniversalRules) {
   EXPECT_EQ(simp("G(a | G F b)"), nnf("G a | G F b"));
 }
 
+// Note [parity folding] and the rules for F(f & q), GF(f & e), FG(f | u)
+// (docs/automata.md, "Formula rewriting"), derived by hand.
+TEST(SimplifyLtl, ParityAndSuspensionRules) {
+  // a xor (!a xor X b) = true xor X b = X !b; (a xor !a) <-> f = true <-> f = f.
+  EXPECT_EQ(simp("a xor (!a xor X b)"), nnf("X !b"));
+  EXPECT_EQ(simp("(a xor !a) <-> F b"), nnf("F b"));
+  EXPECT_EQ(simp("!((a | !a) xor G b)"), nnf("G b"));
+  EXPECT_EQ(simp("F b xor (c xor F b)"), nnf("c"));
+  // Chains whose Boolean part is not constant stay as the normal form has them.
+  EXPECT_EQ(simp("a xor X b"), nnf("a xor X b"));
+  // F(f & q) = F f & q; here F a & G F a, then G F a => F a.
+  EXPECT_EQ(simp("F(a & G F a)"), nnf("G F a"));
+  EXPECT_EQ(simp("F(a & G F b)"), nnf("F a & G F b"));
+  // GF(f & e) for a pure eventuality e that is not an F: GF(a & X X F b) = G(F a & F b).
+  EXPECT_EQ(simp("G F(a & X X F b)"), nnf("G(F a & F b)"));
+  EXPECT_EQ(simp("G F(X X F !b & (!b | X F c))"), nnf("G F !b"));
+  // FG(f | u) = F(G f | u) for a purely universal u that is not a G.
+  EXPECT_EQ(simp("F G(a | X G b)"), nnf("F(G a | G b)"));
+}
+
+// Note [suspendable operands of binary operators] and the implication rules
+// for an R, M, U or W right operand, derived by hand.
+TEST(SimplifyLtl, OperandRules) {
+  EXPECT_EQ(simp("a R (b | G F c)"), nnf("G F c | (a R b)"));
+  EXPECT_EQ(simp("a U (b & G F c)"), nnf("G F c & (a U b)"));
+  EXPECT_EQ(simp("a M (b & F G c)"), nnf("F G c & (a M b)"));
+  EXPECT_EQ(simp("a W (b | F G c)"), nnf("F G c | (a W b)"));
+  // Not for M with |, nor W with &.
+  EXPECT_EQ(simp("a M (b | G F c)"), nnf("a M (b | G F c)"));
+  EXPECT_EQ(simp("a W (b & G F c)"), nnf("a W (b & G F c)"));
+  // f W (g R h) = g R h if f => h, and the others of that family.
+  EXPECT_EQ(simp("(a & b) W (c R a)"), nnf("c R a"));
+  EXPECT_EQ(simp("(a & b) U (c M a)"), nnf("c M a"));
+  EXPECT_EQ(simp("a R (c U (a & b))"), nnf("c U (a & b)"));
+  EXPECT_EQ(simp("a M (c U (a & b))"), nnf("c U (a & b)"));
+  // G !a | F(a & e) = !a W (a & e) for a pure eventuality e; not for others.
+  EXPECT_EQ(simp("G !a | F(a & F b)"), nnf("!a W (a & F b)"));
+  EXPECT_EQ(simp("G !a | F(a & b)"), nnf("G !a | F(a & b)"));
+}
+
+// f R b = b when b => G b (and its dual f U b = b when F b => b): rules
+// that ask the containment oracle (here: emptiness of the product of the unrewritten
+// translations of f and !g, as translate() asks).
+TEST(SimplifyLtl, ContainmentOfInvariantAndEventualOperands) {
+  TranslateOptions raw;
+  raw.determinism = Determinism::Nondeterministic;
+  raw.rewrite = false;
+  auto with_oracle = [&](std::string_view s) {
+    auto dict = std::make_shared<PropDict>();
+    LtlSimplifyOptions o;
+    o.contained = [&](const Formula& a, const Formula& b) {
+      auto ta = translate(a, dict, raw);
+      auto tnb = translate(Formula::Not(b), dict, raw);
+      return ta.ok() && tnb.ok() && is_empty(product(*ta.automaton, *tnb.automaton));
+    };
+    return ltl::to_string(simplify_ltl(ltl::parse_formula_or_throw(s), dict, o));
+  };
+  // X(X G c M (a | c)) holds at one position iff at all: the R disappears.
+  EXPECT_EQ(with_oracle("X F(F d R b) R X((false R X G c) M (a | c))"),
+            nnf("X((a | c) & X((a | c) U G c))"));
+  // Without the oracle, the rule does not apply.
+  EXPECT_EQ(simp("X F(F d R b) R X((false R X G c) M (a | c))"),
+            nnf("X(F(F d R b) R (X((a | c) U G c) & (a | c)))"));
+}
+
 TEST(SimplifyLtl, ImplicationRules) {
   EXPECT_EQ(simp("a & (a | b)"), nnf("a"));
   EXPECT_EQ(simp("G a & F a"), nnf("G a"));
@@ -114,6 +179,13 @@ TEST(SimplifyLtl, OptionalRules) {
   EXPECT_EQ(with("a W F b", def), nnf("a W F b"));
   EXPECT_EQ(with("a W F b", split), nnf("G a | F b"));
   EXPECT_EQ(with("a M G b", split), nnf("F a & G b"));
+  // e R g = (e & g) | G g, u U g = (u | g) & F g (hand-derived: e holds at some
+  // position iff at the first; u at the first iff at all).
+  LtlSimplifyOptions release = split;
+  release.split_release = true;
+  EXPECT_EQ(with("F a R (b W c)", release), nnf("(F a & (b W c)) | G(b | c)"));
+  EXPECT_EQ(with("G a U (b M c)", release), nnf("(G a | (b M c)) & F(b & c)"));
+  EXPECT_EQ(with("F a R (b W c)", split), nnf("F a R (b W c)"));
 }
 
 // Every rewriting variant that translate() tries, including the rules
@@ -129,18 +201,20 @@ TEST(SimplifyLtl, VariantsPreserveMeaningOnRandomLassos) {
   for (int i = 0; i < 1500; ++i) {
     Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 14), 3);
     auto dict = std::make_shared<PropDict>();
-    LtlSimplifyOptions plain, split, oracle;
+    LtlSimplifyOptions plain, split, oracle, release;
     plain.lift_next = false;
     plain.join_eventualities = false;
     split.split_weak_until = true;
+    release.split_weak_until = true;
+    release.split_release = true;
     oracle.contained = [&](const Formula& a, const Formula& b) {
       auto ta = translate(a, dict, raw);
       auto tnb = translate(Formula::Not(b), dict, raw);
       return ta.ok() && tnb.ok() && is_empty(product(*ta.automaton, *tnb.automaton));
     };
     const Formula without = simplify_ltl(f, dict);
-    std::vector<Formula> variants = {simplify_ltl(f, dict, plain), simplify_ltl(f, dict, split),
-                                     simplify_ltl(f, dict, oracle)};
+    std::vector<Formula> variants = {simplify_ltl(f, dict, release), simplify_ltl(f, dict, plain),
+                                     simplify_ltl(f, dict, split), simplify_ltl(f, dict, oracle)};
     if (variants.back() != without) ++by_oracle;
     for (const Formula& r : variants) {
       ASSERT_TRUE(r.is_nnf()) << ltl::to_string(f);

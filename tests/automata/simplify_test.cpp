@@ -33,10 +33,10 @@ struct Fixture {
 TEST(Prune, RemovesStatesThatCannotReachAcceptingCycles) {
   Fixture fx;
   Automaton aut = fx.make(4, 1);
-  aut.new_edge(0, 1, fx.a);      // 1: dead end
-  aut.new_edge(0, 2, fx.b);      // 2: rejecting loop only
+  aut.new_edge(0, 1, fx.a);  // 1: dead end
+  aut.new_edge(0, 2, fx.b);  // 2: rejecting loop only
   aut.new_edge(2, 2, bddtrue);
-  aut.new_edge(0, 3, !fx.a);     // 3: accepting loop
+  aut.new_edge(0, 3, !fx.a);  // 3: accepting loop
   aut.new_edge(3, 3, fx.a, 1);
   aut.new_edge(3, 3, !fx.a, 0);
   Automaton p = prune(aut);
@@ -73,6 +73,61 @@ TEST(Prune, DropsUselessAndDuplicateSets) {
   Automaton all = fx.make(1, 2);
   all.new_edge(0, 0, bddtrue, 0b11);
   EXPECT_EQ(prune(all).num_acc_sets(), 0u);
+}
+
+// Note [implied sets in an SCC]: set 0's edges all carry set 1, so set 1
+// can go everywhere in the SCC, and then away.
+TEST(Prune, SetImpliedByAnotherInItsSccGoes) {
+  Fixture fx;
+  Automaton aut = fx.make(1, 2);
+  aut.new_edge(0, 0, fx.a & fx.b, 0b11);
+  aut.new_edge(0, 0, fx.a & !fx.b, 0b10);
+  aut.new_edge(0, 0, !fx.a, 0b00);
+  Automaton p = prune(aut);
+  EXPECT_EQ(p.num_acc_sets(), 1u);
+  // The language: infinitely many a & b (hand-derived from the marks).
+  EXPECT_TRUE(accepts_lasso(p, ltl::Lasso{{"a", "b"}, {}, {{true, true}}}));
+  EXPECT_TRUE(accepts_lasso(p, ltl::Lasso{{"a", "b"}, {}, {{true, true}, {false, false}}}));
+  EXPECT_FALSE(accepts_lasso(p, ltl::Lasso{{"a", "b"}, {}, {{true, false}}}));
+  EXPECT_FALSE(accepts_lasso(p, ltl::Lasso{{"a", "b"}, {}, {{true, false}, {false, true}}}));
+  // Two sets on the same edges imply each other: only one may go.
+  Automaton twins = fx.make(1, 2);
+  twins.new_edge(0, 0, fx.a, 0b11);
+  twins.new_edge(0, 0, !fx.a, 0b00);
+  Automaton q = prune(twins);
+  EXPECT_EQ(q.num_acc_sets(), 1u);
+  EXPECT_TRUE(accepts_lasso(q, ltl::Lasso{{"a"}, {}, {{true}}}));
+  EXPECT_FALSE(accepts_lasso(q, ltl::Lasso{{"a"}, {}, {{false}}}));
+}
+
+// Note [sets renamed per SCC]: each SCC needs one set, a different one:
+// renamed, both use set 0 and set 1 goes.
+TEST(Prune, SetsAreRenamedPerScc) {
+  Fixture fx;
+  Automaton aut = fx.make(3, 2);
+  aut.new_edge(0, 1, fx.a);
+  aut.new_edge(0, 2, !fx.a);
+  // SCC {1}: set 1 everywhere, set 0 on a & b: infinitely many a & b.
+  aut.new_edge(1, 1, fx.a & fx.b, 0b11);
+  aut.new_edge(1, 1, !(fx.a & fx.b), 0b10);
+  // SCC {2}: set 0 everywhere, set 1 on b: infinitely many b.
+  aut.new_edge(2, 2, fx.b, 0b11);
+  aut.new_edge(2, 2, !fx.b, 0b01);
+  Automaton p = prune(aut);
+  EXPECT_EQ(p.num_acc_sets(), 1u);
+  using L = ltl::Lasso;
+  const std::vector<std::string> ab{"a", "b"};
+  // Hand-derived: a first, then infinitely many a & b; or !a first, then
+  // infinitely many b.
+  EXPECT_TRUE(accepts_lasso(p, L{ab, {{true, false}}, {{true, true}, {false, false}}}));
+  EXPECT_FALSE(accepts_lasso(p, L{ab, {{true, false}}, {{false, true}}}));
+  EXPECT_TRUE(accepts_lasso(p, L{ab, {{false, false}}, {{false, true}}}));
+  EXPECT_FALSE(accepts_lasso(p, L{ab, {{false, false}}, {{true, false}}}));
+  for (const L& w :
+       {L{ab, {{true, false}}, {{true, true}, {false, false}}},
+        L{ab, {{true, false}}, {{false, true}}}, L{ab, {{false, false}}, {{false, true}}},
+        L{ab, {{false, false}}, {{true, false}}}, L{ab, {}, {{true, true}}}})
+    EXPECT_EQ(accepts_lasso(p, w), accepts_lasso(aut, w)) << ltl::to_string(w);
 }
 
 TEST(Bisimulation, MergesEquivalentStatesAndKeepsMarks) {
