@@ -78,12 +78,9 @@ void ensure_bdd_initialized() {
 // reserved block of state variables: the block must be above every
 // proposition, and a proposition may be created before any game is solved
 // (ltlc compile parses the spec first), so the block cannot be allocated on
-// demand.  BuDDy could move variables up later (bdd_setvarorder), but that
-// rewrites every live node whenever the state pool grows and makes variable
-// numbers differ from levels, which nothing else in the library has to
-// consider; the fixed block costs 256 nodes (BuDDy's two literals per
-// variable) once.  The table grows by doubling, so that a process with many
-// propositions extends it a logarithmic number of times.
+// demand.  Nothing here reorders BuDDy's variables, so a variable's number is
+// its level everywhere (code walking BDDs compares numbers); the fixed block
+// costs 256 nodes (BuDDy's two literals per variable) once.
 //
 // The scratch variables (bdd_partition.h) have their own region below the
 // propositions, for the same reason: the subset construction and the letter
@@ -98,22 +95,47 @@ void ensure_bdd_initialized() {
 // that had created its propositions first.
 //
 // Note [proposition block]:
-// The block holds detail::kPropositionBlock variables, and a process that translates
-// many formulas one after the other (ltlc translate -F, a test binary) creates more
-// propositions than that over its life, but few at any one time.  So the variables of a
-// dictionary go back to the block when its last copy is destroyed (no automaton refers to
-// it then: each holds its dictionary), and a new proposition takes the lowest free
-// variable above the dictionary's previous one, so that a dictionary's variables still
-// increase in the order of its propositions.  Only more than kPropositionBlock *live*
-// propositions spill past the scratch variables.  BuDDy's nodes and caches stay valid
-// across a reuse: a node names a variable, not a proposition, and a BDD of a dead
-// dictionary is not used with a new one.
+// The block between the state variables and the scratch region starts at
+// detail::kInitialPropositionBlock variables.  When a proposition finds it full and no
+// scratch variable has been created below it, the block doubles in place (the scratch
+// region starts lower).  When scratch variables exist below it, a new block twice as
+// large starts after them, with a new scratch region after it, and the scratch pool
+// takes its variables from the new region from the next outermost detail::ScratchScope
+// on (the old scratch variables stay, unused; Note [scratch variables] in
+// bdd_partition.cpp).  So every proposition is above every scratch variable in use,
+// whatever the order of creation, and the relative order of the variables a
+// translation uses is the one a fixed block gives.  A fixed block of 1 024 made BuDDy
+// create 1 153 variables, and collect and double its node table, in every process: half
+// of the instructions of `ltlc translate -f p`.
+//
+// Nothing here reorders BuDDy's variables: numbers stay levels (code walking BDDs
+// compares numbers).  Moving new variables up with bdd_setvarorder was tried and
+// crashed in bdd_gbc from small tables (the cause was not pinned down), and BuDDy 2.4's
+// reordering has hazards for BDDs in use: it skips rewriting the nodes of two adjacent
+// variables that its interaction matrix says no BDD uses together, and it fills that
+// matrix root by root in node-table order, where a referenced node met first as the
+// child of an earlier root contributes only what the matrix already holds for its
+// variable (so a BDD can be recorded as independent of variables it uses); it leaves
+// the reference counts it added to roots that are children of other roots (a leak);
+// and its dependencies cost the square of the number of variables per root.
+//
+// A process that translates many formulas one after the other (ltlc translate -F, a
+// test binary) creates more propositions over its life than a block holds, but few at
+// any one time.  So the variables of a dictionary go back to the blocks when its last
+// copy is destroyed (no automaton refers to it then: each holds its dictionary), and a
+// new proposition takes the lowest free variable above the dictionary's previous one,
+// so that a dictionary's variables still increase in the order of its propositions.
+// BuDDy's nodes and caches stay valid across a reuse: a node names a variable, not a
+// proposition, and a BDD of a dead dictionary is not used with a new one.
 namespace {
-int next_bdd_var = kStateVarBlock;
-int next_low_var = detail::kScratchVarBase;
-// Free variables of the proposition block, and the number of dictionaries holding each
-// allocated proposition variable (copies share them).  Never destroyed: a dictionary in a
-// static object may be destroyed after them at exit.
+int next_bdd_var = kStateVarBlock;  // the next variable of the current block
+int block_size = detail::kInitialPropositionBlock;
+int block_end = kStateVarBlock + block_size;  // the end of the current block
+int scratch_start = block_end;                // the current scratch region
+int next_low_var = scratch_start;
+// Free variables of the blocks, and the number of dictionaries holding each allocated
+// proposition variable (copies share them).  Never destroyed: a dictionary in a static
+// object may be destroyed after them at exit.
 std::set<int>& free_prop_vars() {
   static auto* s = new std::set<int>;
   return *s;
@@ -123,9 +145,12 @@ std::unordered_map<int, unsigned>& prop_var_holders() {
   return *m;
 }
 
+// Creates BuDDy's variables up to v, a quarter more at a time so that a process
+// creating many scratch variables extends the table a logarithmic number of times
+// (each extension reallocates BuDDy's per-variable arrays).
 void ensure_vars(int v) {
   ensure_bdd_initialized();
-  if (v >= bdd_varnum()) bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum()));
+  if (v >= bdd_varnum()) bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum() / 4));
 }
 
 // A variable above `after` (the dictionary's last one, or -1).
@@ -136,7 +161,17 @@ int allocate_var(int after) {
     v = *it;
     free.erase(it);
   } else {
-    v = next_bdd_var < detail::kScratchVarBase ? next_bdd_var++ : next_low_var++;
+    if (next_bdd_var >= block_end) {
+      block_size *= 2;
+      if (next_low_var > scratch_start) {
+        // Scratch variables below the block: a new block after them.
+        next_bdd_var = next_low_var;
+        detail::retire_scratch_pool();
+      }
+      block_end = next_bdd_var + block_size;
+      scratch_start = next_low_var = block_end;
+    }
+    v = next_bdd_var++;
   }
   ensure_vars(v);
   prop_var_holders()[v] = 1;
@@ -153,14 +188,14 @@ void release_vars(const std::vector<int>& vars) {
     auto it = holders.find(v);
     if (it == holders.end() || --it->second > 0) continue;
     holders.erase(it);
-    // Overflow variables (past the scratch region) are not reused: the block is the
-    // region the letter partitions expect propositions in.
-    if (v < detail::kScratchVarBase) free_prop_vars().insert(v);
+    free_prop_vars().insert(v);
   }
 }
 }  // namespace
 
 std::size_t detail::free_proposition_vars() { return free_prop_vars().size(); }
+
+int detail::scratch_var_base() { return scratch_start; }
 
 int detail::allocate_low_var() {
   int v = next_low_var++;
