@@ -245,9 +245,12 @@ def startup_section(args, tools):
     # is then free of the load, which falls on both alike).
     st_tools = [t for t in ("ltlc", "base", "spot", "ltl2ba", "spin")
                 if t in tools or (t == "base" and args.baseline)]
-    out.append("Start-up (measured by `%s`: %d processes per formula and tool, %s; "
+    # The baseline's path is a local build; the table names it by its role.
+    command = args.command.replace(args.baseline, "BASE_LTLC") if args.baseline else args.command
+    out.append("Start-up (measured by `%s`%s: %d processes per formula and tool, %s; "
                "median wall time, peak resident set):"
-               % (args.command, args.startup_runs,
+               % (command, ", BASE_LTLC being the build before the change" if args.baseline else "",
+                  args.startup_runs,
                   "timed by `hyperfine -N` in one run" if shutil.which("hyperfine")
                   else "the tools taking turns in one run, started from Python"))
     out.append("")
