@@ -1,6 +1,7 @@
 // `ltlc check` end to end: exit codes, reports, JUnit file (runs the binary).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -15,6 +16,13 @@ struct CliRun {
   int status = -1;
   std::string out;
 };
+
+// A directory of this process's own: ctest runs the tests of a fixture as parallel
+// processes, and a shared directory let one test's SetUp rewrite the files another was
+// reading.  Within one process the tests run one after another.
+std::filesystem::path test_dir(const std::string& prefix) {
+  return std::filesystem::path(::testing::TempDir()) / (prefix + "-" + std::to_string(::getpid()));
+}
 
 CliRun run_check(const std::string& args) {
   CliRun r;
@@ -33,7 +41,7 @@ class CheckCli : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!std::filesystem::exists(LTLC_BINARY)) GTEST_SKIP() << "ltlc not built";
-    dir_ = std::filesystem::path(::testing::TempDir()) / "verify_cli";
+    dir_ = test_dir("verify_cli");
     std::filesystem::create_directories(dir_);
     write("ok.csv", "t,a,b\n0,1,0\n1,1,1\n");
     write("bad.csv", "t,a,b\n0,1,0\n1,0,1\n");
@@ -113,7 +121,7 @@ class SimulatedRun : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!std::filesystem::exists(LTLC_BINARY)) GTEST_SKIP() << "ltlc not built";
-    dir_ = std::filesystem::path(::testing::TempDir()) / "verify_sim";
+    dir_ = test_dir("verify_sim");
     spec_ = std::string(LTLC_SOURCE_DIR) + "/specs/loizou2004.ltlc";
     static bool simulated = false;  // one simulation for the whole suite
     if (!simulated) {
