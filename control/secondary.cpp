@@ -64,6 +64,8 @@ std::uint32_t SecondaryBank::add(SecondaryController controller) {
   if (controller.timer && *controller.timer >= timers_) {
     throw InvalidArgument("secondary controller '" + controller.name + "': no such timer");
   }
+  if (controller.timer)
+    timer_drivers_[*controller.timer] |= ControllerBits{1} << controllers_.size();
   controllers_.push_back(std::move(controller));
   hold_point_.emplace_back(Eigen::Vector2d::Zero());
   return static_cast<std::uint32_t>(controllers_.size() - 1);
@@ -77,7 +79,10 @@ std::uint32_t SecondaryBank::add_linear(LinearController linear) {
   return add(std::move(c));
 }
 
-std::uint32_t SecondaryBank::add_timer() { return static_cast<std::uint32_t>(timers_++); }
+std::uint32_t SecondaryBank::add_timer() {
+  timer_drivers_.push_back(ControllerBits{0});
+  return static_cast<std::uint32_t>(timers_++);
+}
 
 void SecondaryBank::on_switch(ControllerBits before, ControllerBits after,
                               const Eigen::VectorXd& x) {
@@ -126,20 +131,12 @@ void SecondaryBank::signal(const double* x, ControllerBits active, double* u_out
 }
 
 void SecondaryBank::timer_rates(ControllerBits active, double* rates) const {
-  for (std::size_t k = 0; k < timers_; ++k) rates[k] = 0.0;
-  for (std::size_t c = 0; c < controllers_.size(); ++c) {
-    if (controllers_[c].timer && active.test(c)) rates[*controllers_[c].timer] = 1.0;
-  }
+  runtime::timer_rates(timer_drivers_.data(), timers_, active, rates);
 }
 
 Eigen::VectorXd SecondaryBank::timer_rates(ControllerBits active) const {
-  // Timer k runs while any controller driving it is active.
-  std::vector<ControllerBits> drivers(timers_, 0);
-  for (std::size_t c = 0; c < controllers_.size(); ++c) {
-    if (controllers_[c].timer) drivers[*controllers_[c].timer] |= ControllerBits{1} << c;
-  }
   Eigen::VectorXd r(static_cast<Eigen::Index>(timers_));
-  runtime::timer_rates(drivers.data(), timers_, active, r.data());
+  timer_rates(active, r.data());
   return r;
 }
 

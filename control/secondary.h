@@ -83,6 +83,8 @@ class SecondaryBank {
   std::size_t timers_ = 0;
   std::vector<SecondaryController> controllers_;
   std::vector<Eigen::Vector2d> hold_point_;
+  /// Per timer, the controllers that drive it (timer k runs while any of them is active).
+  std::vector<ControllerBits> timer_drivers_;
 };
 
 }  // namespace ltlc::control
