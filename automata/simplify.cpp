@@ -1,10 +1,12 @@
 #include "automata/simplify.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <optional>
 #include <tuple>
+#include <unordered_map>
 
 #include "automata/bdd_partition.h"
 #include "automata/emptiness.h"
@@ -424,10 +426,102 @@ constexpr int kBackwardSignatureNodes = 1 << 17;
 namespace {
 std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(const Automaton& aut,
                                                                              bool backward);
+std::optional<std::vector<std::vector<char>>> greatest_simulation_uncached(const Automaton& aut,
+                                                                           bool backward);
+
+// Note [simulation memo]: the greatest simulation is a function of the automaton's
+// states, initial states, edges and marks (not of its names), so while a
+// SimulationMemoScope lives the relations computed are kept, keyed by those (the guards
+// by BDD id, the entry holding the guards so that the ids stay theirs), and an equal
+// automaton gets the kept relation.  translate() holds one per translation: the
+// rewriting variants without and with backward pruning start from the same tableau,
+// and different variants' tableaux often simplify to the same automaton with other
+// state names.  Only automata up to kMemoStates states are kept (the relation is n²
+// bytes), and abandoned computations (Note [signature budget]) are not.
+constexpr std::size_t kMemoStates = 512;
+constexpr std::size_t kMemoEntries = 4096;
 }  // namespace
+
+struct SimulationMemo {
+  struct Hash {
+    std::size_t operator()(const std::vector<std::uint64_t>& k) const noexcept {
+      std::uint64_t h = 0xcbf29ce484222325ULL;
+      for (std::uint64_t x : k) h = (h ^ x) * 0x100000001b3ULL;
+      return static_cast<std::size_t>(h);
+    }
+  };
+  struct Entry {
+    std::vector<bdd> guards;  // keep the ids of the key alive
+    std::vector<std::vector<char>> sim;
+  };
+  std::unordered_map<std::vector<std::uint64_t>, Entry, Hash> entries;
+  std::size_t hits = 0;
+  static SimulationMemo* current;
+};
+SimulationMemo* SimulationMemo::current = nullptr;
+
+namespace {
+std::vector<std::uint64_t> simulation_key(const Automaton& aut, bool backward) {
+  std::vector<std::uint64_t> key;
+  key.reserve(4 + aut.initial_states().size() + 4 * aut.num_edges());
+  key.push_back(backward ? 1 : 0);
+  key.push_back(aut.num_acc_sets());
+  key.push_back(aut.num_states());
+  key.push_back(aut.initial_states().size());
+  for (StateId s : aut.initial_states()) key.push_back(s);
+  for (const Edge& e : aut.edges()) {
+    if (e.cond == bddfalse) continue;  // (greatest_simulation ignores them)
+    key.push_back(e.src);
+    key.push_back(e.dst);
+    key.push_back(e.acc);
+    key.push_back(static_cast<std::uint64_t>(static_cast<std::uint32_t>(e.cond.id())));
+  }
+  return key;
+}
+}  // namespace
+
+SimulationMemoScope::SimulationMemoScope() {
+  if (SimulationMemo::current != nullptr) return;  // an enclosing scope's memo serves
+  memo_ = new SimulationMemo();
+  SimulationMemo::current = memo_;
+}
+
+std::size_t SimulationMemoScope::hits() const {
+  return SimulationMemo::current != nullptr ? SimulationMemo::current->hits : 0;
+}
+
+SimulationMemoScope::~SimulationMemoScope() {
+  if (memo_ == nullptr) return;
+  SimulationMemo::current = nullptr;
+  delete memo_;
+}
 
 std::optional<std::vector<std::vector<char>>> greatest_simulation(const Automaton& aut,
                                                                   bool backward) {
+  SimulationMemo* memo = SimulationMemo::current;
+  std::vector<std::uint64_t> key;
+  if (memo != nullptr && aut.num_states() <= kMemoStates) {
+    key = simulation_key(aut, backward);
+    auto it = memo->entries.find(key);
+    if (it != memo->entries.end()) {
+      ++memo->hits;
+      return it->second.sim;
+    }
+  }
+  auto sim = greatest_simulation_uncached(aut, backward);
+  if (sim && !key.empty() && memo->entries.size() < kMemoEntries) {
+    SimulationMemo::Entry e;
+    for (const Edge& ed : aut.edges())
+      if (ed.cond != bddfalse) e.guards.push_back(ed.cond);
+    e.sim = *sim;
+    memo->entries.emplace(std::move(key), std::move(e));
+  }
+  return sim;
+}
+
+namespace {
+std::optional<std::vector<std::vector<char>>> greatest_simulation_uncached(const Automaton& aut,
+                                                                           bool backward) {
   // One operation on two signatures can exceed any budget by itself, so the budget is a
   // cap on BuDDy's node table for the duration (bdd_setmaxnodenum: the table may not
   // grow beyond it; a tighter cap already set, e.g. translate()'s, stays), restored on
@@ -456,7 +550,6 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation(const Automato
   }
 }
 
-namespace {
 std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(const Automaton& aut,
                                                                              bool backward) {
   const detail::ScratchScope scratch_scope;
@@ -650,7 +743,7 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states)
 // initial state by the first condition), and König's lemma gives one
 // infinite run with all of those prefixes.
 Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_states,
-                                     bool prune_edges) {
+                                     bool prune_edges, bool* pruned) {
   const std::size_t n = aut.num_states();
   if (n <= 1 || n > max_states) return aut;
   const double edges = static_cast<double>(aut.num_edges());
@@ -723,6 +816,9 @@ Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_state
     }
     it = end;
   }
+  // (Without pruning, `dominated` is false and every guard is kept as it is: the
+  // result is the one without prune_edges exactly when nothing was pruned.)
+  if (pruned_any && pruned != nullptr) *pruned = true;
   if (k == n && !pruned_any) return aut;
   for (auto& [x, d, m, g] : kept) res.new_edge(x, d, g, m);
   return merge_parallel_edges(res);
@@ -847,7 +943,7 @@ bool same_automaton(const Automaton& a, const Automaton& b) {
 }
 }  // namespace
 
-Automaton simplify(const Automaton& aut, bool backward_pruning) {
+Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_pruned) {
   Automaton cur = aut;
   // Note [unchanged simulations]: an automaton that both simulations returned as it was,
   // if any.  When the next round's bisimulation gives it back again, the simulations
@@ -866,8 +962,8 @@ Automaton simplify(const Automaton& aut, bool backward_pruning) {
     if (!unchanged_by_simulations || !same_automaton(cur, *unchanged_by_simulations)) {
       Automaton before = cur;
       cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
-      cur =
-          merge_parallel_edges(reduce_backward_simulation(cur, kSimulationLimit, backward_pruning));
+      cur = merge_parallel_edges(
+          reduce_backward_simulation(cur, kSimulationLimit, backward_pruning, backward_pruned));
       if (same_automaton(cur, before))
         unchanged_by_simulations = std::move(before);
       else

@@ -49,9 +49,11 @@ Automaton reduce_direct_simulation(const Automaton& aut, std::size_t max_states 
 /// merged with all their outgoing edges.  With `prune_edges`, an edge
 /// x1 -(a, m1)-> d also loses the letters of an edge x2 -(a, m2)-> d with
 /// x1 <= x2 and m2 ⊇ m1 (backward little brothers).  Same language;
-/// automata with more than `max_states` states are returned unchanged.
+/// automata with more than `max_states` states are returned unchanged.  With
+/// `prune_edges`, `*pruned` (if given) is set to true when the little brothers removed
+/// letters: otherwise the result is the one without `prune_edges`.
 Automaton reduce_backward_simulation(const Automaton& aut, std::size_t max_states = 2048,
-                                     bool prune_edges = true);
+                                     bool prune_edges = true, bool* pruned = nullptr);
 
 /// Merges the two targets of a state's two edges with equal label and marks
 /// when no other edge enters them (Note [delayed branching]).  Same language.
@@ -68,8 +70,32 @@ Automaton canonical(const Automaton& aut);
 /// of states and edges no longer changes, then canonical.  `backward_pruning`
 /// is reduce_backward_simulation's `prune_edges`: it removes edges, which
 /// usually lets later rounds merge more, but not always (translate() tries
-/// both on small formulas).
-Automaton simplify(const Automaton& aut, bool backward_pruning = true);
+/// both on small formulas).  `*backward_pruned` (if given) is set to true as soon as
+/// a backward simulation with `backward_pruning` removes letters; while it is not,
+/// every step has computed what it computes without `backward_pruning`, so a call
+/// that leaves it false returned (or threw) exactly what simplify(aut, false) does.
+Automaton simplify(const Automaton& aut, bool backward_pruning = true,
+                   bool* backward_pruned = nullptr);
+
+/// While an object of this class lives, the greatest simulations behind
+/// reduce_direct_simulation and reduce_backward_simulation are kept and reused for
+/// automata equal to one already reduced (states, initial states, edges and marks;
+/// names aside): the results are the same, computed once (Note [simulation memo] in
+/// simplify.cpp).  Scopes nest (the outermost one's memo serves); single-threaded, like
+/// BuDDy.
+struct SimulationMemo;
+class SimulationMemoScope {
+ public:
+  SimulationMemoScope();
+  ~SimulationMemoScope();
+  SimulationMemoScope(const SimulationMemoScope&) = delete;
+  SimulationMemoScope& operator=(const SimulationMemoScope&) = delete;
+  /// Relations reused so far by the memo that serves (for tests).
+  std::size_t hits() const;
+
+ private:
+  SimulationMemo* memo_ = nullptr;
+};
 
 /// True if every SCC is homogeneous (a "weak" automaton, Dax et al. 2007):
 /// either every internal edge carries all acceptance sets (every cycle

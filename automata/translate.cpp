@@ -713,10 +713,11 @@ namespace {
 // larger: products of deterministic parts stay small.
 std::optional<Automaton> part_in_context(const Formula& part, const Automaton& context,
                                          const std::shared_ptr<PropDict>& dict,
-                                         std::size_t max_states, bool backward_pruning) {
+                                         std::size_t max_states, bool backward_pruning,
+                                         bool* backward_pruned) {
   Tableau t(dict, max_states, false);
   if (t.build_in_context(part, part, context) != TableauError::None) return std::nullopt;
-  Automaton a = simplify(t.product(), backward_pruning);
+  Automaton a = simplify(t.product(), backward_pruning, backward_pruned);
   if (a.num_acc_sets() == 0) {
     // The deterministic automaton is kept only when it is no larger, so the subset
     // construction may stop once it has explored a few times as many subsets as `a` has
@@ -770,9 +771,11 @@ int conjunct_rank(const Formula& f) {
 // reduced after each step).  translate() keeps the smaller
 // of this and the tableau of the whole formula.  nullopt when an
 // intermediate product exceeds `max_states` or kMaxAccSets acceptance sets.
+// `*backward_pruned` as for simplify().
 std::optional<Automaton> translate_conjunction(const Formula& prepared, const Formula& original,
                                                const std::shared_ptr<PropDict>& dict,
-                                               std::size_t max_states, bool backward_pruning) {
+                                               std::size_t max_states, bool backward_pruning,
+                                               bool* backward_pruned) {
   std::vector<Formula> parts = prepared.children();
   std::vector<std::tuple<int, std::size_t, std::size_t, std::size_t>> key;
   for (std::size_t i = 0; i < parts.size(); ++i)
@@ -792,7 +795,7 @@ std::optional<Automaton> translate_conjunction(const Formula& prepared, const Fo
     acc = std::move(top);
   }
   for (const Formula& p : parts) {
-    acc = part_in_context(p, *acc, dict, max_states, backward_pruning);
+    acc = part_in_context(p, *acc, dict, max_states, backward_pruning, backward_pruned);
     if (!acc) return std::nullopt;
   }
   // The formula's proposition order (the product lists the parts' ones).
@@ -1002,6 +1005,9 @@ struct TgbaCandidate {
   std::optional<Automaton> aut;
   TableauError error = TableauError::None;
   bool composed = false;
+  // Whether a backward simulation with pruning removed letters (simplify()'s
+  // `backward_pruned`): while it did not, the candidate is the one without pruning.
+  bool backward_pruned = false;
 };
 
 // The simplified TGBA of `prepared` (a rewritten form of `f`): the smaller
@@ -1014,7 +1020,8 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
   std::optional<Automaton> composed;
   if (opt.simplify && prepared.is(Op::And)) {
     try {
-      composed = translate_conjunction(prepared, f, dict, opt.max_states, backward_pruning);
+      composed = translate_conjunction(prepared, f, dict, opt.max_states, backward_pruning,
+                                       &out.backward_pruned);
     } catch (const detail::TooManyEdges&) {
       composed.reset();  // the tableau of the whole formula may still fit
     }
@@ -1064,7 +1071,8 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
     err = TableauError::TooManyStates;
   }
   if (err == TableauError::None)
-    whole = opt.simplify ? simplify(t.automaton(), backward_pruning) : canonical(t.automaton());
+    whole = opt.simplify ? simplify(t.automaton(), backward_pruning, &out.backward_pruned)
+                         : canonical(t.automaton());
   else if (!composed) {
     out.error = err;
     return out;
@@ -1106,6 +1114,8 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
                           const TranslateOptions& opt) {
   if (!dict) throw InvalidArgument("translate: null PropDict");
   const detail::ScratchScope scratch_scope;
+  // Note [simulation memo] (simplify.cpp): the variants' simplifications share automata.
+  const SimulationMemoScope simulation_memo;
   TranslateResult res;
   const std::string text = ltl::to_string(f);
   // Note [edge budget]: max_states alone does not bound the work: `F p1 & ... & F p200`
@@ -1146,18 +1156,18 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
       rewriting.contained = [&oracle](const Formula& a, const Formula& b) { return oracle(a, b); };
       candidates.push_back({LtlSimplifier(dict, rewriting).simplify(f), true});
       if (f.tree_size() <= kMaxVariantSize) {
-        auto add = [&](const LtlSimplifyOptions& o, bool backward_pruning) {
-          Formula v = LtlSimplifier(dict, o).simplify(f);
+        auto add = [&](const Formula& v, bool backward_pruning) {
           for (const Variant& c : candidates)
             if (c.prepared == v && c.backward_pruning == backward_pruning) return;
           candidates.push_back({v, backward_pruning});
         };
+        auto rewrite = [&](const LtlSimplifyOptions& o) { return LtlSimplifier(dict, o).simplify(f); };
         LtlSimplifyOptions split = rewriting;
         split.split_weak_until = true;
-        add(split, true);
+        add(rewrite(split), true);
         LtlSimplifyOptions split_release = split;
         split_release.split_release = true;
-        add(split_release, true);
+        add(rewrite(split_release), true);
         // The rewriting without containment checks, without moving X out
         // of U/W/R/M and without joining eventualities, and the automaton
         // simplification without backward little brothers: each of those
@@ -1167,17 +1177,30 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
         LtlSimplifyOptions plain;
         plain.lift_next = false;
         plain.join_eventualities = false;
-        add(plain, true);
-        add(plain, false);
+        const Formula plain_form = rewrite(plain);
+        add(plain_form, true);
+        add(plain_form, false);
       }
     } else {
       candidates.push_back({ltl::to_nnf(f), true});
     }
     std::optional<TgbaCandidate> best;
+    // Note [variants without pruning]: a variant without backward pruning whose formula
+    // was already translated with it, by a construction whose backward simulations
+    // pruned nothing, would be built by the same steps with the same results (simplify()'s
+    // `backward_pruned`): an automaton no smaller than one already compared, or the same
+    // error, so it is not built again (the plain rewriting's two variants: on the first
+    // 100 formulas of bench/formulas/random.ltl, 192 candidate constructions instead of
+    // 297).
+    std::vector<std::pair<Formula, bool>> built;  // prepared, backward_pruned (with pruning)
     for (const Variant& v : candidates) {
       if (best && best->error == TableauError::None && best->aut->num_states() > kMaxVariantStates)
         break;
+      if (!v.backward_pruning &&
+          std::find(built.begin(), built.end(), std::make_pair(v.prepared, false)) != built.end())
+        continue;
       TgbaCandidate c = build_tgba(f, v.prepared, dict, opt, v.backward_pruning);
+      if (v.backward_pruning) built.emplace_back(v.prepared, c.backward_pruned);
       if (c.error != TableauError::None) {
         if (!best) best = std::move(c);
         continue;
@@ -1285,7 +1308,10 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
           } else {
             Tableau neg(dict, opt.max_states, opt.rewrite);
             if (neg.build(ltl::Formula::Not(f)) == TableauError::None) {
-              Automaton an = simplify(neg.automaton());
+              // (Only the emptiness of the product matters, which any automaton of
+              // the language gives: pruned, not simplified, which cost 6 % of a batch
+              // of random formulas.)
+              Automaton an = prune(neg.automaton());
               wdba_ok = is_empty(product(*w, an)) &&
                         is_empty(product(tgba, complement_deterministic_weak(*w)));
             } else {

@@ -348,5 +348,84 @@ TEST(Simulation, SignaturesAgreeWithThePairFixpoint) {
   EXPECT_GT(compared, 150);
 }
 
+// Whether two automata are the same, edge for edge in the same order, with the same names.
+bool same_automaton(const Automaton& a, const Automaton& b) {
+  if (a.num_states() != b.num_states() || a.num_edges() != b.num_edges() ||
+      a.num_acc_sets() != b.num_acc_sets() || a.initial_states() != b.initial_states() ||
+      a.state_names != b.state_names)
+    return false;
+  for (EdgeId e = 0; e < a.num_edges(); ++e) {
+    const Edge& x = a.edge(e);
+    const Edge& y = b.edge(e);
+    if (x.src != y.src || x.dst != y.dst || x.acc != y.acc || x.cond != y.cond) return false;
+  }
+  return true;
+}
+
+// simplify()'s `backward_pruned` (what Note [variants without pruning] in translate.cpp
+// relies on): when a backward simulation with pruning removed no letter, the result is
+// the one computed without pruning, here computed separately; and reduce_backward_
+// simulation's `pruned` likewise, on the tableaux of random formulas.
+TEST(Simplify, BackwardPrunedFlagsEveryDifference) {
+  std::mt19937_64 rng(testing::base_seed(20261219));
+  int unpruned = 0, pruned = 0, differ = 0;
+  for (int i = 0; i < 300; ++i) {
+    auto dict = std::make_shared<PropDict>();
+    const ltl::Formula f = testing::random_formula(rng, 5 + i % 14, 3);
+    std::optional<Automaton> tab = translate_tableau(f, dict);
+    if (!tab || tab->num_states() > 60) continue;
+    bool flag = false;
+    const Automaton with = simplify(*tab, true, &flag);
+    const Automaton without = simplify(*tab, false);
+    if (!flag) {
+      EXPECT_TRUE(same_automaton(with, without)) << ltl::to_string(f);
+      ++unpruned;
+    } else {
+      ++pruned;
+      if (!same_automaton(with, without)) ++differ;
+    }
+    bool step_flag = false;
+    const Automaton step = reduce_backward_simulation(*tab, 2048, true, &step_flag);
+    if (!step_flag) {
+      EXPECT_TRUE(same_automaton(step, reduce_backward_simulation(*tab, 2048, false)))
+          << ltl::to_string(f);
+    }
+  }
+  // Both cases occur.
+  EXPECT_GT(unpruned, 50);
+  EXPECT_GT(pruned, 5);
+  EXPECT_GT(differ, 0);
+}
+
+// The simulation memo (Note [simulation memo] in simplify.cpp): within a scope, the
+// simplification of a random formula's tableau, again of the same tableau, and of the
+// tableau without its state names (the memo's key leaves them out) give what the
+// simplification without any memo gives, and the second and third reuse relations.
+TEST(Simplify, SimulationMemoChangesNoResult) {
+  std::mt19937_64 rng(testing::base_seed(20261220));
+  std::size_t compared = 0, hits = 0;
+  for (int i = 0; i < 200; ++i) {
+    auto dict = std::make_shared<PropDict>();
+    const ltl::Formula f = testing::random_formula(rng, 5 + i % 14, 3);
+    std::optional<Automaton> tab = translate_tableau(f, dict);
+    if (!tab || tab->num_states() > 60) continue;
+    Automaton unnamed = *tab;
+    unnamed.state_names.clear();
+    for (bool pruning : {true, false}) {
+      const Automaton fresh = simplify(*tab, pruning);
+      const Automaton fresh_unnamed = simplify(unnamed, pruning);
+      const SimulationMemoScope memo;
+      EXPECT_TRUE(same_automaton(simplify(*tab, pruning), fresh)) << ltl::to_string(f);
+      const std::size_t before = memo.hits();
+      EXPECT_TRUE(same_automaton(simplify(*tab, pruning), fresh)) << ltl::to_string(f);
+      EXPECT_TRUE(same_automaton(simplify(unnamed, pruning), fresh_unnamed)) << ltl::to_string(f);
+      hits += memo.hits() - before;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 200u);
+  EXPECT_GT(hits, 200u);
+}
+
 }  // namespace
 }  // namespace ltlc::automata
