@@ -550,6 +550,10 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_uncached(const
   }
 }
 
+// BuDDy's constant nodes.
+constexpr int kFalseNode = 0;
+constexpr int kTrueNode = 1;
+
 std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(const Automaton& aut,
                                                                              bool backward) {
   const detail::ScratchScope scratch_scope;
@@ -614,18 +618,20 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
     // The answer is the same; fam_kr-n n = 8 (3 078 classes that no simulation merges)
     // spent most of its backward simulation on those nk² implications.
     std::vector<std::vector<int>> point(nk);
-    // (One path to `true`, read off the signature without building it as a cube.)
+    // (One path to `true`, read off the signature without building it as a cube; on
+    // BuDDy's node indices, which the signatures keep alive, without the C++ handles'
+    // reference counting.)
     for (std::size_t i = 0; i < nk; ++i)
-      for (bdd c = sig[rep[i]]; c != bddtrue && c != bddfalse;) {
-        const bool positive = bdd_low(c) == bddfalse;
+      for (int c = sig[rep[i]].id(); c != kTrueNode && c != kFalseNode;) {
+        const bool positive = bdd_low(c) == kFalseNode;
         if (positive) point[i].push_back(bdd_var(c));
         c = positive ? bdd_high(c) : bdd_low(c);
       }
     for (auto& p : point) std::sort(p.begin(), p.end());
-    auto true_at = [](bdd f, const std::vector<int>& trues) {
-      while (f != bddtrue && f != bddfalse)
+    auto true_at = [](int f, const std::vector<int>& trues) {
+      while (f != kTrueNode && f != kFalseNode)
         f = std::binary_search(trues.begin(), trues.end(), bdd_var(f)) ? bdd_high(f) : bdd_low(f);
-      return f == bddtrue;
+      return f == kTrueNode;
     };
     std::vector<std::vector<char>> nabove(nk, std::vector<char>(nk, 0));
     bool relation_changed = nk != k;
@@ -633,8 +639,9 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
       for (std::size_t j = 0; j < nk; ++j) {
         if (j == 0) check_cancel();  // nk² implications of signatures per round
         const bool was = above[cls[rep[i]]][cls[rep[j]]] != 0;
-        bool now = was && (i == j || sig[rep[i]] == sig[rep[j]] ||
-                           ((sig[rep[i]] == bddfalse || true_at(sig[rep[j]], point[i])) &&
+        const int si = sig[rep[i]].id(), sj = sig[rep[j]].id();
+        bool now = was && (i == j || si == sj ||
+                           ((si == kFalseNode || true_at(sj, point[i])) &&
                             bdd_imp(sig[rep[i]], sig[rep[j]]) == bddtrue));
         nabove[i][j] = now;
         if (nk == k && now != was) relation_changed = true;
