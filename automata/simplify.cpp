@@ -436,10 +436,11 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_uncached(const
 // automaton gets the kept relation.  translate() holds one per translation: the
 // rewriting variants without and with backward pruning start from the same tableau,
 // and different variants' tableaux often simplify to the same automaton with other
-// state names.  Only automata up to kMemoStates states are kept (the relation is n²
-// bytes), and abandoned computations (Note [signature budget]) are not.
+// state names.  Only automata up to kMemoStates states are kept, up to kMemoBytes of
+// relations (n² bytes each) and keys in all, and abandoned computations (Note [signature
+// budget]) are not.
 constexpr std::size_t kMemoStates = 512;
-constexpr std::size_t kMemoEntries = 4096;
+constexpr std::size_t kMemoBytes = std::size_t{1} << 26;
 }  // namespace
 
 struct SimulationMemo {
@@ -456,6 +457,7 @@ struct SimulationMemo {
   };
   std::unordered_map<std::vector<std::uint64_t>, Entry, Hash> entries;
   std::size_t hits = 0;
+  std::size_t bytes = 0;  // of the relations and keys kept
   static SimulationMemo* current;
 };
 SimulationMemo* SimulationMemo::current = nullptr;
@@ -509,7 +511,10 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation(const Automato
     }
   }
   auto sim = greatest_simulation_uncached(aut, backward);
-  if (sim && !key.empty() && memo->entries.size() < kMemoEntries) {
+  const std::size_t size =
+      aut.num_states() * aut.num_states() + key.size() * sizeof(std::uint64_t);
+  if (sim && !key.empty() && memo->bytes + size <= kMemoBytes) {
+    memo->bytes += size;
     SimulationMemo::Entry e;
     for (const Edge& ed : aut.edges())
       if (ed.cond != bddfalse) e.guards.push_back(ed.cond);
