@@ -410,8 +410,10 @@ constexpr int kBackwardSignatureNodes = 1 << 17;
 // and the loop stops when neither changes: the relation only shrinks, so
 // this is the greatest fixpoint.  Going backward, initial states add one
 // more variable to their signature (an initial state is only simulated by
-// initial states).  One round costs about (edges + classes²) BDD
-// operations, instead of (edges)² per pair of states.
+// initial states).  One round costs about (edges + related pairs of classes) BDD
+// operations, instead of (edges)² per pair of states: a new class is only
+// compared with the children of the classes its old class was related to, and
+// rounds that split nothing only redo what changed (Note [incremental rounds]).
 //
 // Note [signature budget]: the signatures are BDDs over the letters, the
 // acceptance variables and one variable per class, and with the letters
@@ -589,22 +591,67 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
     guarded[s].reserve(moves[s].size());
     for (const auto& [g, o, m] : moves[s]) guarded[s].emplace_back(g & missing(m), o);
   }
+  // States whose signature reads the class of each state (its predecessors going
+  // forward, its successors going backward), each once.
+  std::vector<std::vector<StateId>> readers(n);
+  for (StateId s = 0; s < n; ++s)
+    for (const auto& [gm, o] : guarded[s]) readers[o].push_back(s);
+  for (auto& r : readers) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
   std::vector<std::size_t> cls(n, 0);
   std::size_t k = 1;
-  std::vector<std::vector<char>> above(1, std::vector<char>(1, 1));  // above[i][j]: j simulates i
+  // up[c]: the classes that simulate class c (c among them), increasing.  Kept as lists:
+  // the relation is sparse once the classes are many (fam_kr-n n = 8: 3 078 classes,
+  // 3 000 to 6 000 pairs), and a matrix made every round cost k² steps.
+  std::vector<std::vector<std::size_t>> up{{0}};
   std::vector<bdd> sig(n);
+  std::vector<bdd> rel;
+  // Note [incremental rounds]: while the partition stays the same, a round only
+  // removes pairs from the relation, and only the classes whose list `up` lost a pair
+  // have a new above(c); only the states with a successor (backward: a predecessor) in
+  // such a class have a new signature, and only the pairs (i, j) whose sig(i) changed
+  // can change: signatures only grow as the relation shrinks (above(c) has fewer
+  // conjuncts), so sig(i) => sig(j) with sig(i) unchanged still holds when sig(j) grew.
+  // Every round computes the same classes and relation as recomputing everything would.
+  bool renumbered = true;         // classes numbered anew: everything is recomputed
+  std::vector<char> row_changed;  // (same partition) classes whose list lost pairs
+  std::vector<char> sig_changed(n, 1);
+  std::vector<char> stale(n, 0);
+  std::vector<std::vector<StateId>> members;  // (same partition) states of each class
+  auto build_rel = [&](std::size_t c) {
+    // Highest class variable first: each conjunction then adds a node on top.
+    bdd r = bddtrue;
+    for (auto x = up[c].rbegin(); x != up[c].rend(); ++x) r = class_var(*x) & r;
+    rel[c] = r;
+  };
   for (std::size_t round = 0; round <= n + 1; ++round) {
-    std::vector<bdd> rel(k, bddtrue);
-    for (std::size_t c = 0; c < k; ++c)
-      for (std::size_t x = 0; x < k; ++x)
-        if (above[c][x]) rel[c] &= class_var(x);
+    if (renumbered) {
+      rel.assign(k, bddtrue);
+      for (std::size_t c = 0; c < k; ++c) build_rel(c);
+      std::fill(stale.begin(), stale.end(), 1);
+    } else {
+      std::fill(stale.begin(), stale.end(), 0);
+      for (std::size_t c = 0; c < k; ++c) {
+        if (!row_changed[c]) continue;
+        build_rel(c);
+        for (StateId m : members[c])
+          for (StateId r : readers[m]) stale[r] = 1;
+      }
+    }
     for (StateId s = 0; s < n; ++s) {
+      if (!stale[s]) {
+        sig_changed[s] = 0;
+        continue;
+      }
       bdd sg = bddfalse;
       for (const auto& [gm, o] : guarded[s]) {
         check_cancel();  // signatures can be large BDDs (Note [simulation by signatures])
         sg |= gm & rel[cls[o]];
       }
       if (backward && initial[s]) sg |= init_var;
+      sig_changed[s] = renumbered || sg != sig[s];
       sig[s] = sg;
     }
     std::map<std::pair<std::size_t, int>, std::size_t> index;
@@ -616,49 +663,83 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
       ncls[s] = it->second;
     }
     const std::size_t nk = rep.size();
+    // Classes whose pairs are recomputed: all of them after a renumbering, otherwise
+    // those whose signature changed (the same for all members of a class).
+    const bool same_partition = nk == k && ncls == cls;
+    std::vector<char> redo(nk, 1);
+    if (same_partition && !renumbered)
+      for (std::size_t i = 0; i < nk; ++i) redo[i] = sig_changed[rep[i]];
     // Note [implication prefilter]: sig(i) => sig(j) fails at once when sig(j) is false at
     // one satisfying assignment of sig(i) (its variables set true; the others false);
     // evaluating a BDD at a point is a walk down one path, where bdd_imp builds a BDD
     // (a false sig(i), with no such assignment, implies everything).
     // The answer is the same; fam_kr-n n = 8 (3 078 classes that no simulation merges)
-    // spent most of its backward simulation on those nk² implications.
+    // spent most of its backward simulation on those implications.
     std::vector<std::vector<int>> point(nk);
     // (One path to `true`, read off the signature without building it as a cube; on
     // BuDDy's node indices, which the signatures keep alive, without the C++ handles'
     // reference counting.)
-    for (std::size_t i = 0; i < nk; ++i)
+    for (std::size_t i = 0; i < nk; ++i) {
+      if (!redo[i]) continue;
       for (int c = sig[rep[i]].id(); c != kTrueNode && c != kFalseNode;) {
         const bool positive = bdd_low(c) == kFalseNode;
         if (positive) point[i].push_back(bdd_var(c));
         c = positive ? bdd_high(c) : bdd_low(c);
       }
-    for (auto& p : point) std::sort(p.begin(), p.end());
+      std::sort(point[i].begin(), point[i].end());
+    }
     auto true_at = [](int f, const std::vector<int>& trues) {
       while (f != kTrueNode && f != kFalseNode)
         f = std::binary_search(trues.begin(), trues.end(), bdd_var(f)) ? bdd_high(f) : bdd_low(f);
       return f == kTrueNode;
     };
-    std::vector<std::vector<char>> nabove(nk, std::vector<char>(nk, 0));
-    bool relation_changed = nk != k;
-    for (std::size_t i = 0; i < nk; ++i)
-      for (std::size_t j = 0; j < nk; ++j) {
-        if (j == 0) check_cancel();  // nk² implications of signatures per round
-        const bool was = above[cls[rep[i]]][cls[rep[j]]] != 0;
-        const int si = sig[rep[i]].id(), sj = sig[rep[j]].id();
-        bool now = was && (i == j || si == sj ||
-                           ((si == kFalseNode || true_at(sj, point[i])) &&
-                            bdd_imp(sig[rep[i]], sig[rep[j]]) == bddtrue));
-        nabove[i][j] = now;
-        if (nk == k && now != was) relation_changed = true;
+    auto implies = [&](std::size_t i, std::size_t j) {
+      return i == j || sig[rep[i]] == sig[rep[j]] ||
+             ((sig[rep[i]] == bddfalse || true_at(sig[rep[j]].id(), point[i])) &&
+              bdd_imp(sig[rep[i]], sig[rep[j]]) == bddtrue);
+    };
+    if (!same_partition) {
+      // New classes i, j are compared when their old classes were related.
+      std::vector<std::vector<std::size_t>> children(k);
+      for (std::size_t i = 0; i < nk; ++i) children[cls[rep[i]]].push_back(i);
+      std::vector<std::vector<std::size_t>> nup(nk);
+      for (std::size_t i = 0; i < nk; ++i) {
+        check_cancel();  // implications of signatures per class
+        for (std::size_t cj : up[cls[rep[i]]])
+          for (std::size_t j : children[cj])
+            if (implies(i, j)) nup[i].push_back(j);
+        std::sort(nup[i].begin(), nup[i].end());
       }
-    cls = std::move(ncls);
-    above = std::move(nabove);
-    k = nk;
+      cls = std::move(ncls);
+      up = std::move(nup);
+      k = nk;
+      renumbered = true;
+      continue;
+    }
+    // The same classes, numbered the same: the classes whose signature changed lose the
+    // pairs that no longer hold.
+    row_changed.assign(k, 0);
+    bool relation_changed = false;
+    for (std::size_t i = 0; i < k; ++i) {
+      if (!redo[i]) continue;
+      check_cancel();  // implications of signatures per changed class
+      const std::size_t before = up[i].size();
+      std::erase_if(up[i], [&](std::size_t j) { return !implies(i, j); });
+      if (up[i].size() != before) row_changed[i] = relation_changed = true;
+    }
     if (!relation_changed) break;
+    if (renumbered) {
+      members.assign(k, {});
+      for (StateId s = 0; s < n; ++s) members[cls[s]].push_back(s);
+    }
+    renumbered = false;
   }
+  std::vector<std::vector<StateId>> of_class(k);
+  for (StateId s = 0; s < n; ++s) of_class[cls[s]].push_back(s);
   std::vector<std::vector<char>> sim(n, std::vector<char>(n, 0));
   for (StateId s = 0; s < n; ++s)
-    for (StateId t = 0; t < n; ++t) sim[s][t] = above[cls[s]][cls[t]];
+    for (std::size_t x : up[cls[s]])
+      for (StateId t : of_class[x]) sim[s][t] = 1;
   return sim;
 }
 

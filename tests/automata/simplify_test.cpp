@@ -281,9 +281,60 @@ TEST(Canonical, IndependentOfInsertionOrder) {
   }
 }
 
+// The greatest direct simulation (forward: rel[s][t] iff t simulates s; backward: s <= t)
+// as the textbook fixpoint on pairs of states, letter by letter.
+std::vector<std::vector<char>> pair_fixpoint(const Automaton& aut, const PropDict& dict,
+                                             bool backward) {
+  const std::size_t n = aut.num_states();
+  std::vector<bdd> letters{bddtrue};
+  for (std::size_t ap : aut.aps()) {
+    std::vector<bdd> next;
+    for (const bdd& l : letters) {
+      next.push_back(l & dict.literal(ap));
+      next.push_back(l & !dict.literal(ap));
+    }
+    letters = std::move(next);
+  }
+  std::vector<bool> initial(n, false);
+  for (StateId s : aut.initial_states()) initial[s] = true;
+  // Moves of each state: (letter, other end, marks), outgoing or incoming.
+  std::vector<std::vector<std::tuple<std::size_t, StateId, AccMarks>>> moves(n);
+  for (const Edge& e : aut.edges())
+    for (std::size_t l = 0; l < letters.size(); ++l)
+      if ((e.cond & letters[l]) != bddfalse) {
+        if (backward)
+          moves[e.dst].emplace_back(l, e.src, e.acc);
+        else
+          moves[e.src].emplace_back(l, e.dst, e.acc);
+      }
+  std::vector<std::vector<char>> rel(n, std::vector<char>(n, 1));
+  if (backward)
+    for (StateId s = 0; s < n; ++s)
+      for (StateId t = 0; t < n; ++t)
+        if (initial[s] && !initial[t]) rel[s][t] = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (StateId s = 0; s < n; ++s)
+      for (StateId t = 0; t < n; ++t) {
+        if (!rel[s][t]) continue;
+        const bool matched = std::all_of(moves[s].begin(), moves[s].end(), [&](const auto& m) {
+          return std::any_of(moves[t].begin(), moves[t].end(), [&](const auto& o) {
+            return std::get<0>(o) == std::get<0>(m) && (std::get<2>(m) & ~std::get<2>(o)) == 0 &&
+                   rel[std::get<1>(m)][std::get<1>(o)];
+          });
+        });
+        if (!matched) {
+          rel[s][t] = 0;
+          changed = true;
+        }
+      }
+  }
+  return rel;
+}
+
 // The greatest direct simulation (forward and backward) by signatures, with its shortcuts
-// (Note [implication prefilter] in simplify.cpp), against the textbook fixpoint on pairs
-// of states, letter by letter, on the tableaux of random formulas.
+// (Note [implication prefilter], Note [incremental rounds] in simplify.cpp), against the
+// textbook fixpoint on pairs, on the tableaux of random formulas.
 TEST(Simulation, SignaturesAgreeWithThePairFixpoint) {
   std::mt19937_64 rng(testing::base_seed(20261218));
   int compared = 0;
@@ -293,55 +344,11 @@ TEST(Simulation, SignaturesAgreeWithThePairFixpoint) {
     std::optional<Automaton> tab = translate_tableau(f, dict);
     if (!tab || tab->num_states() > 40) continue;
     const Automaton aut = prune(*tab, false);
-    const std::size_t n = aut.num_states();
-    std::vector<bdd> letters{bddtrue};
-    for (std::size_t ap : aut.aps()) {
-      std::vector<bdd> next;
-      for (const bdd& l : letters) {
-        next.push_back(l & dict->literal(ap));
-        next.push_back(l & !dict->literal(ap));
-      }
-      letters = std::move(next);
-    }
-    std::vector<bool> initial(n, false);
-    for (StateId s : aut.initial_states()) initial[s] = true;
     for (bool backward : {false, true}) {
-      // Moves of each state: (letter, other end, marks), outgoing or incoming.
-      std::vector<std::vector<std::tuple<std::size_t, StateId, AccMarks>>> moves(n);
-      for (const Edge& e : aut.edges())
-        for (std::size_t l = 0; l < letters.size(); ++l)
-          if ((e.cond & letters[l]) != bddfalse) {
-            if (backward)
-              moves[e.dst].emplace_back(l, e.src, e.acc);
-            else
-              moves[e.src].emplace_back(l, e.dst, e.acc);
-          }
-      std::vector<std::vector<char>> rel(n, std::vector<char>(n, 1));
-      if (backward)
-        for (StateId s = 0; s < n; ++s)
-          for (StateId t = 0; t < n; ++t)
-            if (initial[s] && !initial[t]) rel[s][t] = 0;
-      for (bool changed = true; changed;) {
-        changed = false;
-        for (StateId s = 0; s < n; ++s)
-          for (StateId t = 0; t < n; ++t) {
-            if (!rel[s][t]) continue;
-            const bool matched = std::all_of(moves[s].begin(), moves[s].end(), [&](const auto& m) {
-              return std::any_of(moves[t].begin(), moves[t].end(), [&](const auto& o) {
-                return std::get<0>(o) == std::get<0>(m) &&
-                       (std::get<2>(m) & ~std::get<2>(o)) == 0 &&
-                       rel[std::get<1>(m)][std::get<1>(o)];
-              });
-            });
-            if (!matched) {
-              rel[s][t] = 0;
-              changed = true;
-            }
-          }
-      }
       auto sim = greatest_simulation(aut, backward);
       if (!sim) continue;
-      EXPECT_EQ(*sim, rel) << (backward ? "backward: " : "forward: ") << ltl::to_string(f);
+      EXPECT_EQ(*sim, pair_fixpoint(aut, *dict, backward))
+          << (backward ? "backward: " : "forward: ") << ltl::to_string(f);
       ++compared;
     }
   }
@@ -425,6 +432,58 @@ TEST(Simplify, SimulationMemoChangesNoResult) {
   }
   EXPECT_GT(compared, 200u);
   EXPECT_GT(hits, 200u);
+}
+
+// The same on random automata: sparse edges with random guards and marks over three
+// propositions, whose simulations take many rounds, some splitting classes and some
+// only shrinking the relation between the same classes (Note [incremental rounds]).
+TEST(Simulation, SignaturesAgreeWithThePairFixpointOnRandomAutomata) {
+  std::mt19937_64 rng(testing::base_seed(20261219));
+  int compared = 0, relations_with_pairs = 0;
+  for (int i = 0; i < 200; ++i) {
+    auto dict = std::make_shared<PropDict>();
+    const bdd p[3] = {dict->literal("p"), dict->literal("q"), dict->literal("r")};
+    Automaton aut(dict);
+    for (const char* ap : {"p", "q", "r"}) aut.add_ap(ap);
+    const std::size_t n = 3 + rng() % 28;
+    const unsigned sets = static_cast<unsigned>(rng() % 3);
+    aut.new_states(n);
+    aut.set_num_acc_sets(sets);
+    aut.set_initial(0);
+    if (rng() % 3 == 0) aut.add_initial(static_cast<StateId>(rng() % n));
+    const std::size_t edges = n + rng() % (2 * n);
+    for (std::size_t e = 0; e < edges; ++e) {
+      bdd g = bddtrue;
+      for (const bdd& v : p) switch (rng() % 4) {
+          case 0:
+            g &= v;
+            break;
+          case 1:
+            g &= !v;
+            break;
+          default:
+            break;
+        }
+      if (rng() % 4 == 0) g |= p[rng() % 3];
+      const StateId src = static_cast<StateId>(rng() % n);
+      // Mostly to the next states: long chains need many rounds to be told apart.
+      const StateId dst = static_cast<StateId>(rng() % 3 == 0 ? rng() % n : (src + 1) % n);
+      aut.new_edge(src, dst, g, sets == 0 ? 0 : rng() % (AccMarks{1} << sets));
+    }
+    for (bool backward : {false, true}) {
+      auto sim = greatest_simulation(aut, backward);
+      if (!sim) continue;
+      const auto expected = pair_fixpoint(aut, *dict, backward);
+      EXPECT_EQ(*sim, expected) << (backward ? "backward" : "forward") << ", automaton " << i;
+      ++compared;
+      std::size_t pairs = 0;
+      for (StateId s = 0; s < n; ++s)
+        for (StateId t = 0; t < n; ++t) pairs += s != t && expected[s][t];
+      if (pairs > 0) ++relations_with_pairs;
+    }
+  }
+  EXPECT_EQ(compared, 400);
+  EXPECT_GT(relations_with_pairs, 100);  // not only identities
 }
 
 }  // namespace
