@@ -197,6 +197,8 @@ std::size_t detail::free_proposition_vars() { return free_prop_vars().size(); }
 
 int detail::scratch_var_base() { return scratch_start; }
 
+int detail::proposition_var_end() { return next_bdd_var; }
+
 int detail::allocate_low_var() {
   int v = next_low_var++;
   ensure_vars(v);

@@ -120,6 +120,12 @@ const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
   };
   if (e == bddtrue || e == bddfalse) {
     res.emplace_back(bddtrue, e);
+  } else if (const int top = bdd_var(e); top >= proposition_var_end() && is_scratch_var(top)) {
+    // Below the propositions, every variable is a scratch variable (Note [proposition
+    // block] in automaton.cpp): one class, the node itself, which the recursion below
+    // would rebuild node by node (a bdd_ite and a memo entry per node of the
+    // cofactor: on fam_kr-n the largest part of the letter classes' work).
+    res.emplace_back(bddtrue, e);
   } else {
     int v = bdd_var(e);
     // References into memo_ (a std::map: its elements never move).

@@ -48,6 +48,9 @@ class EdgeBudgetScope {
 inline constexpr int kInitialPropositionBlock = 64;
 /// The first variable of the current scratch region.
 int scratch_var_base();
+/// One more than the highest variable any proposition has had: the variables from it on
+/// are scratch variables (or not yet created).
+int proposition_var_end();
 /// The next variable of the current scratch region (the pool's only source; defined in
 /// automaton.cpp with the propositions' counter).
 int allocate_low_var();
