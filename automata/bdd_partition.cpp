@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "automata/automaton.h"
@@ -124,7 +125,7 @@ const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
     // Below the propositions, every variable is a scratch variable (Note [proposition
     // block] in automaton.cpp): one class, the node itself, which the recursion below
     // would rebuild node by node (a bdd_ite and a memo entry per node of the
-    // cofactor: on fam_kr-n the largest part of the letter classes' work).
+    // cofactor).
     res.emplace_back(bddtrue, e);
   } else {
     int v = bdd_var(e);
@@ -133,8 +134,37 @@ const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
     const std::vector<std::pair<bdd, bdd>>& lo = classes(bdd_low(e));
     if (!is_scratch_var(v)) {
       bdd pos = bdd_ithvar(v), neg = bdd_nithvar(v);
-      for (auto& [g, c] : hi) add(pos & g, c);
-      for (auto& [g, c] : lo) add(neg & g, c);
+      // The classes of each child have pairwise different cofactors, so a class of `lo`
+      // can only join one of `hi`: those are looked up by cofactor (the linear search of
+      // `add` made a node with k classes on each side cost k² comparisons).
+      // (A hash index only for many classes: most nodes have a few.)
+      res.reserve(hi.size() + lo.size());
+      std::unordered_map<int, std::size_t> of_cofactor;
+      const bool indexed = hi.size() > 8;
+      for (auto& [g, c] : hi) {
+        if (indexed) of_cofactor.emplace(c.id(), res.size());
+        res.emplace_back(pos & g, c);
+        check_edge_budget(res.size());  // (as in `add`)
+      }
+      const std::size_t from_hi = res.size();
+      for (auto& [g, c] : lo) {
+        std::size_t same = from_hi;
+        if (indexed) {
+          if (auto hit = of_cofactor.find(c.id()); hit != of_cofactor.end()) same = hit->second;
+        } else {
+          for (std::size_t i = 0; i < from_hi; ++i)
+            if (res[i].second == c) {
+              same = i;
+              break;
+            }
+        }
+        if (same == from_hi) {
+          res.emplace_back(neg & g, c);
+          check_edge_budget(res.size());
+        } else {
+          res[same].first |= neg & g;
+        }
+      }
     } else {
       bdd x = bdd_ithvar(v);
       for (auto& [g1, c1] : hi)
