@@ -81,12 +81,16 @@ if(SuiteSparse_FOUND)
         INTERFACE_LINK_LIBRARIES "${_link}"
         INTERFACE_INCLUDE_DIRECTORIES "${SuiteSparse_INCLUDE_DIR}")
   endif()
+  # METIS, unless the target links forwarders that load it on first use
+  # (LTLC_LAZY_LIBRARIES, cli/lazy_libraries.cpp).
+  set(_ss_metis
+      "$<$<NOT:$<BOOL:$<TARGET_PROPERTY:LTLC_LAZY_LIBRARIES>>>:${SuiteSparse_metis_LIBRARY}>")
   if(NOT TARGET SuiteSparse::LAPACK)
     add_library(SuiteSparse::LAPACK INTERFACE IMPORTED)
     _ss_items(_link SHARED ${LAPACK_LIBRARIES}
                     STATIC "${SuiteSparse_lapack_STATIC}" "${SuiteSparse_blas_STATIC}"
                            "${SuiteSparse_gfortran_STATIC}" "${SuiteSparse_quadmath_STATIC}"
-                           "${SuiteSparse_gomp_STATIC}" "${SuiteSparse_metis_LIBRARY}"
+                           "${SuiteSparse_gomp_STATIC}" "${_ss_metis}"
                            Threads::Threads m)
     set_target_properties(SuiteSparse::LAPACK PROPERTIES INTERFACE_LINK_LIBRARIES "${_link}")
   endif()

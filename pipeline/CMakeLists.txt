@@ -4,4 +4,10 @@ file(GLOB LTLC_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 ltlc_add_library(pipeline
   SOURCES ${LTLC_PIPELINE_SOURCES}
   DEPS ltlc::frontend ltlc::automata ltlc::synthesis ltlc::control ltlc::verify
-  PRIVATE_DEPS nlohmann_json::nlohmann_json NLopt::nlopt)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json
+               # The ltlc executable links forwarders that load NLopt on first use
+               # instead (cli/lazy_libraries.cpp).
+               $<$<NOT:$<BOOL:$<TARGET_PROPERTY:LTLC_LAZY_LIBRARIES>>>:NLopt::nlopt>)
+# nlopt.hpp, for every consumer (the link above depends on the consumer).
+target_include_directories(ltlc_pipeline PRIVATE
+                           $<TARGET_PROPERTY:NLopt::nlopt,INTERFACE_INCLUDE_DIRECTORIES>)

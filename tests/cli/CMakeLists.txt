@@ -1,6 +1,8 @@
 # The `ltlc` binary as a user runs it (exit codes, files, signals); the library
 # behind it is tested in tests/pipeline.
 file(GLOB LTLC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(REMOVE_ITEM LTLC_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/lazy_libraries_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/bdd_prime_test.cpp)
 ltlc_add_test(cli_tests SOURCES ${LTLC_CLI_TESTS} DEPS ltlc::frontend nlohmann_json::nlohmann_json
               LABELS e2e)
 add_dependencies(cli_tests ltlc)
@@ -27,4 +29,20 @@ if(LTLC_MPI)
   if(MPIEXEC_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
     target_compile_definitions(cli_tests PRIVATE LTLC_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   endif()
+endif()
+
+# What the executable links instead of parts of its libraries (cli/CMakeLists.txt,
+# ltlc_startup_objects), in builds that link them: the forwarders that load NLopt
+# and METIS on first use (the executable loads neither at start-up, startup_test.cpp,
+# and CHOLMOD's METIS orderings work through them, linked as in the executable:
+# static SuiteSparse, no libmetis) and BuDDy's prime search (the same primes as
+# BuDDy's own).
+if(TARGET ltlc_startup_objects)
+  target_compile_definitions(cli_tests PRIVATE LTLC_TEST_LAZY_LIBRARIES=1)
+  ltlc_add_test(startup_objects_tests SOURCES lazy_libraries_test.cpp bdd_prime_test.cpp
+                DEPS ltlc_startup_objects SuiteSparse::CHOLMOD)
+  set_target_properties(startup_objects_tests PROPERTIES LTLC_LINK_STATIC ON
+                                                         LTLC_LAZY_LIBRARIES ON)
+  target_compile_definitions(startup_objects_tests PRIVATE
+                             LTLC_BUDDY_SHARED_LIBRARY="${BuDDy_LIBRARY}")
 endif()
