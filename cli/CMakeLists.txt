@@ -5,6 +5,12 @@ list(REMOVE_ITEM LTLC_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mpi_module.cpp
 # The `ltlc` executable: one subcommand per stage, each parsing its options,
 # calling the pipeline library (ltlc::pipeline) and printing or writing.
 add_executable(ltlc ${LTLC_CLI_SOURCES})
+# Start-up time: CLI11 is header-only, and every translation unit that includes
+# it constructs its own copies of CLI11's predefined validators (CLI::ExistingFile,
+# CLI::PositiveNumber, ...) before main, 4.7 k instructions and a few written pages
+# in each of the 16 files here.  One unity translation unit constructs them once.
+set_target_properties(ltlc PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH
+                                      UNITY_BUILD_BATCH_SIZE 0)
 target_include_directories(ltlc PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(ltlc PRIVATE ltlc::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
 ltlc_set_warnings(ltlc)
