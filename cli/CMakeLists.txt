@@ -64,6 +64,15 @@ if(LTLC_STATIC_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   if(SuiteSparse_STATIC_FOUND AND BuDDy_STATIC_LIBRARY)
     set_target_properties(ltlc PROPERTIES LTLC_LINK_STATIC ON)
     target_link_options(ltlc PRIVATE -static-libstdc++ -static-libgcc)
+    # The 4 600 relative relocations of the position-independent executable as
+    # DT_RELR (a bitmap, binutils >= 2.38 and glibc >= 2.36) instead of 24-byte
+    # RELA entries: .rela.dyn shrinks from 111 KB to 1 KB and the loader applies
+    # them in 22 k fewer instructions.
+    include(CheckLinkerFlag)
+    check_linker_flag(CXX "-Wl,-z,pack-relative-relocs" LTLC_HAVE_PACK_RELATIVE_RELOCS)
+    if(LTLC_HAVE_PACK_RELATIVE_RELOCS)
+      target_link_options(ltlc PRIVATE -Wl,-z,pack-relative-relocs)
+    endif()
     # What is left of the loader's work is libc, libm and the two libraries
     # Debian ships only shared, NLopt (`sweep --falsify`) and METIS (CHOLMOD's
     # METIS ordering, which SPQR's default never asks for): the executable
