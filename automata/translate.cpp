@@ -152,10 +152,32 @@ bool implies_rec(const Formula& x, const Formula& y, bool eventual, int depth, I
   if (y.is(Op::Or))
     for (const Formula& c : y.children())
       if (implies(x, c, eventual, depth, memo)) return true;
+  // Note [operand-wise implications]: an operator implies the same operator (or a weaker
+  // one: M => R, U => W) on weaker operands, and G a implies what G of a weaker formula
+  // implies (a' R b, a W b', X b).  The implying side requires, step by step, what the
+  // implied one requires (the same obligations on the operands, and an eventuality only
+  // where the implied one has one with a weaker goal), so dropping the implied conjunct
+  // keeps every obligation and promise (Note [dropping implied obligations]).
+  // `G p2 & (!p3 R p2)` is then one state, `G p2`.
+  const bool operandwise =
+      (x.op() == y.op() || (x.is(Op::StrongRelease) && y.is(Op::Release)) ||
+       (x.is(Op::Until) && y.is(Op::WeakUntil))) &&
+      (x.is(Op::Release) || x.is(Op::StrongRelease) || x.is(Op::Until) ||
+       x.is(Op::WeakUntil));
+  if (operandwise && implies(x[0], y[0], eventual, depth, memo) &&
+      implies(x[1], y[1], eventual, depth, memo))
+    return true;
   switch (x.op()) {
     case Op::Always:  // G a => a, G a => G b if a => b
       if (implies(x[0], y, eventual, depth, memo)) return true;
       if (y.is(Op::Always) && implies(x[0], y[0], eventual, depth, memo)) return true;
+      // G a => c R b if a => b, G a => a W c, G a => X b if G a => b
+      if (y.is(Op::Release) && implies(x[0], y[1], eventual, depth, memo)) return true;
+      if (y.is(Op::WeakUntil) && implies(x[0], y[0], eventual, depth, memo)) return true;
+      if (y.is(Op::Next) && implies(x, y[0], eventual, depth, memo)) return true;
+      break;
+    case Op::Next:  // X a => X b if a => b
+      if (y.is(Op::Next) && implies(x[0], y[0], eventual, depth, memo)) return true;
       break;
     case Op::Release:        // a R b => b
     case Op::StrongRelease:  // a M b => b

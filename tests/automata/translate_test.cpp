@@ -59,6 +59,34 @@ TEST(Translate, KnownTgbaSizes) {
   EXPECT_SIZE("X a", kNd, 3u, 3u, 0u);
 }
 
+// Note [operand-wise implications]: G p0 implies p1 R p0, so the tableau state reached
+// once G p0 is chosen, `G p0 & (p1 R p0)`, is `G p0`.  Hand-derived: F G p0 & (p1 R p0)
+// needs a state where p1 R p0 is pending, one where only F G p0 is (after p0 & p1),
+// and G p0; 4 states before (the fourth was `G p0 & (p1 R p0)`, with G p0's language).
+// The languages are checked against the formula's semantics on random lassos.
+TEST(Translate, OperandwiseImplicationsDropImpliedConjuncts) {
+  EXPECT_SIZE("F G p0 & (p1 R p0)", kNd, 3u, 6u, 1u);
+  EXPECT_SIZE("(p2 U G p0) & (p1 R p0)", kNd, 3u, 6u, 1u);
+  EXPECT_SIZE("F G p0 & X(p1 R p0)", kNd, 4u, 7u, 1u);
+  std::mt19937_64 rng(testing::base_seed(20261219));
+  for (const char* text : {"F G p0 & (p1 R p0)", "(p2 U G p0) & (p1 R p0)", "F G p0 & X(p1 R p0)",
+                           "F(p2 & G p0) & (p1 W p0) & X(p2 M p0)", "(p1 U p0) & G F((p2 U p0))",
+                           "G(p1 | X p0) & F G X(p1 | p0)"}) {
+    SCOPED_TRACE(text);
+    auto dict = std::make_shared<PropDict>();
+    const ltl::Formula f = ltl::parse_formula_or_throw(text);
+    TranslateOptions opt;
+    opt.determinism = Determinism::Nondeterministic;
+    TranslateResult r = translate(f, dict, opt);
+    ASSERT_TRUE(r.ok());
+    for (int i = 0; i < 600; ++i) {
+      ltl::Lasso w =
+          testing::random_lasso(rng, static_cast<int>(f.atomic_propositions().size()));
+      ASSERT_EQ(accepts_lasso(*r.automaton, w), ltl::holds(f, w)) << ltl::to_string(w);
+    }
+  }
+}
+
 TEST(Translate, SafetyIsDeterministicAndMinimal) {
   EXPECT_SIZE("G a", kAuto, 1u, 1u, 0u);
   EXPECT_SIZE("a W b", kAuto, 2u, 3u, 0u);
