@@ -646,13 +646,22 @@ class Tableau {
         if (!f[0].is(Op::Ap)) throw InvalidArgument("translate: formula not in NNF");
         r = care_ & !dict_->literal(dict_->intern(f[0].ap_name()));
         break;
+      // A poll per operand: one state's expansion can take seconds by itself (the
+      // whole tableau of `F p0 & ... & F p29` spends them in its initial state's
+      // conjunction, until the node cap stops it), and Ctrl-C must not wait for it.
       case Op::And:
         r = care_;
-        for (const Formula& c : f.children()) r &= tr(c);
+        for (const Formula& c : f.children()) {
+          check_cancel();
+          r &= tr(c);
+        }
         break;
       case Op::Or:
         r = bddfalse;
-        for (const Formula& c : f.children()) r |= tr(c);
+        for (const Formula& c : f.children()) {
+          check_cancel();
+          r |= tr(c);
+        }
         break;
       case Op::Next:
         r = care_ & scratch(f[0], false);

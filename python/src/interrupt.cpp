@@ -16,12 +16,17 @@ int g_depth = 0;  // nested watches in the main thread share one installed handl
 
 void on_sigint(int sig, siginfo_t* info, void* context) {
   if (!(g_previous.sa_flags & SA_SIGINFO) && g_previous.sa_handler == SIG_IGN) return;
-  g_interrupted.store(true);
+  // Python's handler first, the flag after it: the signal may be delivered to any
+  // thread, and the main thread, once it sees the flag, unwinds and asks Python for
+  // the recorded signal (raise_interrupt).  Set the other way round, it could ask
+  // before the signal was recorded, raise a KeyboardInterrupt of its own, and Python
+  // would then raise a second one for the same signal a little later.
   if (g_previous.sa_flags & SA_SIGINFO) {
     if (g_previous.sa_sigaction) g_previous.sa_sigaction(sig, info, context);
   } else if (g_previous.sa_handler != SIG_DFL && g_previous.sa_handler != SIG_IGN) {
     g_previous.sa_handler(sig);
   }
+  g_interrupted.store(true);
 }
 
 bool in_main_thread() {
