@@ -1018,9 +1018,6 @@ Automaton canonical(const Automaton& aut) {
 // Automata above this size only get the bisimulation quotient.
 constexpr std::size_t kSimulationLimit = 4096;
 
-namespace {
-// Whether `a` and `b` are the same automaton, edge for edge in the same order (what
-// every function of this file computes its result from).
 bool same_automaton(const Automaton& a, const Automaton& b) {
   if (a.dict() != b.dict() || a.num_states() != b.num_states() || a.num_edges() != b.num_edges() ||
       a.num_acc_sets() != b.num_acc_sets() || a.initial_states() != b.initial_states() ||
@@ -1034,7 +1031,6 @@ bool same_automaton(const Automaton& a, const Automaton& b) {
   }
   return true;
 }
-}  // namespace
 
 Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_pruned) {
   Automaton cur = aut;

@@ -97,6 +97,11 @@ class SimulationMemoScope {
   SimulationMemo* memo_ = nullptr;
 };
 
+/// Whether `a` and `b` are the same automaton: the same dictionary, propositions, name,
+/// state names and initial states, and the same edges in the same order (what every
+/// simplification computes its result from, so equal inputs give equal outputs).
+bool same_automaton(const Automaton& a, const Automaton& b);
+
 /// True if every SCC is homogeneous (a "weak" automaton, Dax et al. 2007):
 /// either every internal edge carries all acceptance sets (every cycle
 /// accepts), or the internal edges together miss some set (no cycle accepts).

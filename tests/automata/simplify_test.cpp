@@ -355,20 +355,6 @@ TEST(Simulation, SignaturesAgreeWithThePairFixpoint) {
   EXPECT_GT(compared, 150);
 }
 
-// Whether two automata are the same, edge for edge in the same order, with the same names.
-bool same_automaton(const Automaton& a, const Automaton& b) {
-  if (a.num_states() != b.num_states() || a.num_edges() != b.num_edges() ||
-      a.num_acc_sets() != b.num_acc_sets() || a.initial_states() != b.initial_states() ||
-      a.state_names != b.state_names)
-    return false;
-  for (EdgeId e = 0; e < a.num_edges(); ++e) {
-    const Edge& x = a.edge(e);
-    const Edge& y = b.edge(e);
-    if (x.src != y.src || x.dst != y.dst || x.acc != y.acc || x.cond != y.cond) return false;
-  }
-  return true;
-}
-
 // simplify()'s `backward_pruned` (what Note [variants without pruning] in translate.cpp
 // relies on): when a backward simulation with pruning removed no letter, the result is
 // the one computed without pruning, here computed separately; and reduce_backward_
