@@ -36,6 +36,26 @@ void quiet_gbc(int, bddGbcStat*) {}
 
 }  // namespace
 
+extern "C" {
+extern int* bddrefstack;  // BuDDy's reference stack (kernel.c)
+}
+
+// Note [reference stack]:
+// BuDDy keeps the results of unfinished recursive operations on its reference stack, which
+// the garbage collection marks from, and pushes them with `*(bddrefstacktop++) = f(...)`.
+// C leaves the order of the increment and the call unspecified, and Debian's build of
+// BuDDy 2.4 does the increment first: while the recursive call runs, the slot it will
+// fill is already on the stack, holding whatever the memory held.  A collection inside
+// that call marks from the stale value.  A value left there by an earlier push is a node
+// index that existed (the table never shrinks), so marking it only keeps a node one
+// collection longer; but bdd_setvarnum allocates a new stack each time the variables are
+// extended, and a fresh allocation holds anything (seen: 32 767 in a table of 4 073
+// nodes, and a crash in bdd_gbc).  So the stack is cleared after every extension: 0 is
+// the constant false, which marking skips.  Its size is the one bdd_setvarnum allocates.
+void detail::clear_bdd_reference_stack() {
+  if (bddrefstack != nullptr) std::fill_n(bddrefstack, 2 * bdd_varnum() + 4, 0);
+}
+
 void ensure_bdd_initialized() {
   static bool done = [] {
     if (!bdd_isrunning()) {
@@ -66,11 +86,37 @@ void ensure_bdd_initialized() {
       bdd_setmaxincrease(1 << 22);
       bdd_setvarnum(8);
     }
+    detail::clear_bdd_reference_stack();  // Note [reference stack]
     bdd_error_hook(bdd_error_handler);
     bdd_gbc_hook(quiet_gbc);
     return true;
   }();
   (void)done;
+}
+
+namespace {
+int node_cap_for(std::size_t nodes) {
+  constexpr std::size_t kLargest = std::size_t{1} << 30;
+  return static_cast<int>(
+      std::min(std::max(nodes, static_cast<std::size_t>(bdd_getallocnum()) + 1), kLargest));
+}
+}  // namespace
+
+int detail::set_bdd_node_cap(std::size_t nodes) {
+  ensure_bdd_initialized();
+  return bdd_setmaxnodenum(nodes == 0 ? 0 : node_cap_for(nodes));
+}
+
+detail::BddNodeCapScope::BddNodeCapScope(std::size_t nodes, bool keep_tighter) {
+  ensure_bdd_initialized();
+  const int cap = node_cap_for(nodes);
+  previous_ = bdd_setmaxnodenum(cap);
+  if (keep_tighter && previous_ > 0 && previous_ < cap)
+    set_bdd_node_cap(static_cast<std::size_t>(previous_));
+}
+
+detail::BddNodeCapScope::~BddNodeCapScope() {
+  set_bdd_node_cap(previous_ < 0 ? 0 : static_cast<std::size_t>(previous_));
 }
 
 // Variables are taken from a process-wide counter so that several
@@ -148,9 +194,18 @@ std::unordered_map<int, unsigned>& prop_var_holders() {
 // Creates BuDDy's variables up to v, a quarter more at a time so that a process
 // creating many scratch variables extends the table a logarithmic number of times
 // (each extension reallocates BuDDy's per-variable arrays).
+//
+// The extension runs without a node cap: BuDDy makes two nodes per new variable, and
+// an error there (the hook throws) leaves it half done, with the variable count raised
+// but the constants' level, the operator tables and the pair tables still sized for
+// the old count (bdd_setvarnum), which later operations overrun.
 void ensure_vars(int v) {
   ensure_bdd_initialized();
-  if (v >= bdd_varnum()) bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum() / 4));
+  if (v < bdd_varnum()) return;
+  const int cap = bdd_setmaxnodenum(0);
+  bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum() / 4));
+  detail::clear_bdd_reference_stack();  // Note [reference stack]
+  detail::set_bdd_node_cap(cap < 0 ? 0 : static_cast<std::size_t>(cap));
 }
 
 // A variable above `after` (the dictionary's last one, or -1).

@@ -62,6 +62,33 @@ inline constexpr int kStateVarBlock = 128;
 /// Variable `i` (0 <= i < kStateVarBlock) of the reserved block.
 int state_block_var(int i);
 
+namespace detail {
+/// Caps BuDDy's node table for the life of the scope (bdd_setmaxnodenum), then restores
+/// the cap it found.  Growth beyond the cap ends the operation with a BddError.  The cap
+/// is at least the table's size + 1 (BuDDy refuses a cap at or below its size, with an
+/// error); with keep_tighter, an enclosing cap that is already tighter stays.  The
+/// restored cap is likewise at least the table's size + 1: a variable extension lifts
+/// every cap (ensure_vars in automaton.cpp), so the table may have grown past it.
+class BddNodeCapScope {
+ public:
+  explicit BddNodeCapScope(std::size_t nodes, bool keep_tighter = false);
+  ~BddNodeCapScope();
+  BddNodeCapScope(const BddNodeCapScope&) = delete;
+  BddNodeCapScope& operator=(const BddNodeCapScope&) = delete;
+
+ private:
+  int previous_;
+};
+
+/// Sets BuDDy's node cap to max(nodes, table size + 1) (0: no cap) and returns the
+/// previous cap.
+int set_bdd_node_cap(std::size_t nodes);
+
+/// Zeroes BuDDy's reference stack (Note [reference stack] in automaton.cpp); done after
+/// every change of the number of variables made here.
+void clear_bdd_reference_stack();
+}  // namespace detail
+
 class BddError : public std::exception {
  public:
   explicit BddError(std::string what) : what_(std::move(what)) {}

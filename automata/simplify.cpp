@@ -533,24 +533,13 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_uncached(const
   // cap on BuDDy's node table for the duration (bdd_setmaxnodenum: the table may not
   // grow beyond it; a tighter cap already set, e.g. translate()'s, stays), restored on
   // every exit; BuDDy's error at the cap is a BddError.
-  struct NodeCap {
-    int previous;
-    explicit NodeCap(bool backward) {
-      // (BuDDy refuses a cap that is not above the table's current size, with an error
-      // that would abandon the simulation: a table grown past the budget by earlier
-      // work, as in a long batch, must stay usable.)
-      const int cap =
-          std::max(bdd_getallocnum() + 1,
-                   bdd_getnodenum() + (backward ? kBackwardSignatureNodes : kSignatureNodes));
-      previous = bdd_setmaxnodenum(cap);
-      if (previous > 0 && previous < cap) bdd_setmaxnodenum(previous);
-    }
-    ~NodeCap() { bdd_setmaxnodenum(previous < 0 ? 0 : previous); }
-    NodeCap(const NodeCap&) = delete;
-    NodeCap& operator=(const NodeCap&) = delete;
-  };
   try {
-    NodeCap cap(backward);
+    // (At least the table's current size: a table grown past the budget by earlier
+    // work, as in a long batch, must stay usable.)
+    const detail::BddNodeCapScope cap(
+        static_cast<std::size_t>(bdd_getnodenum()) +
+            (backward ? kBackwardSignatureNodes : kSignatureNodes),
+        /*keep_tighter=*/true);
     return greatest_simulation_within_cap(aut, backward);
   } catch (const BddError&) {
     return std::nullopt;

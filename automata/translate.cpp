@@ -1157,16 +1157,10 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
   detail::EdgeBudgetScope edge_budget_scope(opt.max_edges);
   // And the BDDs themselves: `G p1 | ... | G p200` has a symbolic expansion of 2^200
   // nodes (the propositions come before the next-state variables in the order), so the
-  // node table is capped for the translation (bdd_setmaxnodenum; BuDDy's error becomes
-  // a BddError, reported below).  The cap is lifted afterwards: other users of BuDDy
-  // (the GR(1) solver) size their own work.
-  struct BddNodeCap {
-    int previous;
-    explicit BddNodeCap(std::size_t cap)
-        : previous(bdd_setmaxnodenum(std::max(
-              static_cast<int>(std::min<std::size_t>(cap, 1u << 30)), bdd_getallocnum() + 1))) {}
-    ~BddNodeCap() { bdd_setmaxnodenum(previous < 0 ? 0 : previous); }
-  } node_cap(opt.max_bdd_nodes);
+  // node table is capped for the translation (at least at its current size, and at a
+  // prime: Note [prime node cap]; BuDDy's error becomes a BddError, reported below).  The
+  // cap is lifted afterwards: other users of BuDDy (the GR(1) solver) size their own work.
+  const detail::BddNodeCapScope node_cap(std::max<std::size_t>(opt.max_bdd_nodes, 1));
   try {
     // Propositions are registered in the formula's order before anything
     // else interns them (the rewriting does, for its BDDs): guards print in

@@ -7,8 +7,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 
 #include "automata/automaton.h"
+#include "automata/bdd_partition.h"
+
+extern "C" {
+extern int* bddrefstack;  // BuDDy's reference stack (kernel.c)
+}
 
 namespace {
 
@@ -31,6 +37,36 @@ TEST(BddTable, StartsAtTheDefaultSize) {
   dict.intern("p");
   EXPECT_GE(bdd_varnum(), ltlc::automata::kStateVarBlock + 1);
   EXPECT_LE(bdd_getallocnum(), 4 * ltlc::automata::kInitialBddNodes);
+}
+
+// Note [reference stack] (automata/automaton.cpp): after the variables are extended, no
+// slot of BuDDy's new reference stack may hold a value that is not a node of the table,
+// since a collection inside a recursive operation marks from slots not yet written.  The
+// memory the new stack is likely to get (the block of its size freed last) is filled with
+// 0x7f bytes first, so an uncleared stack would hold 0x7f7f7f7f.
+TEST(BddTable, TheReferenceStackHoldsOnlyNodesAfterAnExtension) {
+  using namespace ltlc::automata;
+  ensure_bdd_initialized();
+  int extensions = 0;
+  for (int v = detail::allocate_low_var(); extensions < 4; v = detail::allocate_low_var()) {
+    const int before = bdd_varnum();
+    if (v + 1 < before) continue;  // the next allocation does not extend
+    const int after = before + std::max(v + 2 - before, before / 4);
+    const std::size_t bytes = sizeof(int) * (2 * static_cast<std::size_t>(after) + 4);
+    static void* volatile seed;
+    seed = std::malloc(bytes);
+    std::memset(seed, 0x7f, bytes);
+    std::free(seed);
+    (void)detail::allocate_low_var();
+    ASSERT_EQ(bdd_varnum(), after);
+    ++extensions;
+    for (int i = 0; i < 2 * after + 4; ++i)
+      ASSERT_TRUE(bddrefstack[i] >= 0 && bddrefstack[i] < bdd_getallocnum())
+          << "slot " << i << " holds " << bddrefstack[i] << " after extending to " << after;
+    // The new variables work as variables.
+    const bdd x = bdd_ithvar(after - 1), y = bdd_ithvar(before);
+    EXPECT_EQ(bdd_nodecount(x & !y), 2);
+  }
 }
 
 }  // namespace
