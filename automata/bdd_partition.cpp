@@ -129,7 +129,7 @@ const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
     res.emplace_back(bddtrue, e);
   } else {
     int v = bdd_var(e);
-    // References into memo_ (a std::map: its elements never move).
+    // References into memo_ (node-based: its elements never move).
     const std::vector<std::pair<bdd, bdd>>& hi = classes(bdd_high(e));
     const std::vector<std::pair<bdd, bdd>>& lo = classes(bdd_low(e));
     if (!is_scratch_var(v)) {

@@ -7,7 +7,7 @@
 
 #include <cstddef>
 #include <exception>
-#include <map>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -91,7 +91,9 @@ class LetterPartition {
   const std::vector<std::pair<bdd, bdd>>& classes(const bdd& e);
 
  private:
-  std::map<int, std::pair<bdd, std::vector<std::pair<bdd, bdd>>>> memo_;
+  // By node id; an unordered_map's elements do not move either (classes() returns
+  // references into it while it inserts), and it was a sixth of classes() as a std::map.
+  std::unordered_map<int, std::pair<bdd, std::vector<std::pair<bdd, bdd>>>> memo_;
 };
 
 }  // namespace ltlc::automata::detail

@@ -65,10 +65,12 @@ class Isop {
       int v = bdd_level2var(level);
       bdd l0 = cof(lower, v, false), l1 = cof(lower, v, true);
       bdd u0 = cof(upper, v, false), u1 = cof(upper, v, true);
-      Result r0 = run(l0 & !u1, u0);
-      Result r1 = run(l1 & !u0, u1);
+      // References into memo_ (a std::map: its elements never move); copying the
+      // sub-results copied every cube of them once more.
+      const Result& r0 = run(l0 & !u1, u0);
+      const Result& r1 = run(l1 & !u0, u1);
       bdd lnew = (l0 & !r0.cover) | (l1 & !r1.cover);
-      Result rs = run(lnew, u0 & u1);
+      const Result& rs = run(lnew, u0 & u1);
       bdd x = bdd_ithvar(v);
       r.cover = (bdd_nithvar(v) & r0.cover) | (x & r1.cover) | rs.cover;
       for (const bdd& c : r0.cubes) r.cubes.push_back(bdd_nithvar(v) & c);
@@ -212,22 +214,28 @@ class ImpliesCache {
  public:
   explicit ImpliesCache(bool eventual = false) : eventual_(eventual) {}
   bool operator()(const Formula& x, const Formula& y) {
-    auto key = std::make_pair(x, y);
+    // Looked up by the ids (a lookup copied both formulas into a key before); the entry
+    // holds the formulas.
+    const auto key = std::make_pair(x.id(), y.id());
     auto it = memo_.find(key);
-    if (it != memo_.end()) return it->second;
+    if (it != memo_.end()) return it->second.result;
     bool r = implies(x, y, eventual_, 0, &inner_);
-    memo_.emplace(std::move(key), r);
+    memo_.emplace(key, Entry{x, y, r});
     return r;
   }
 
  private:
   struct Hash {
-    std::size_t operator()(const std::pair<Formula, Formula>& p) const noexcept {
-      return p.first.id() * 0x9e3779b97f4a7c15ULL ^ p.second.id();
+    std::size_t operator()(const std::pair<std::size_t, std::size_t>& p) const noexcept {
+      return p.first * 0x9e3779b97f4a7c15ULL ^ p.second;
     }
   };
+  struct Entry {
+    Formula x, y;  // keep the keys' ids from being reused
+    bool result;
+  };
   bool eventual_;
-  std::unordered_map<std::pair<Formula, Formula>, bool, Hash> memo_;
+  std::unordered_map<std::pair<std::size_t, std::size_t>, Entry, Hash> memo_;
   ImpliesMemo inner_;  // Note [implication memo]: below the pairs of memo_
 };
 
@@ -649,13 +657,21 @@ class Tableau {
       // A poll per operand: one state's expansion can take seconds by itself (the
       // whole tableau of `F p0 & ... & F p29` spends them in its initial state's
       // conjunction, until the node cap stops it), and Ctrl-C must not wait for it.
-      case Op::And:
-        r = care_;
+      // (Every tr(c) is below care_, so the conjunction starts from the first operand's
+      // instead of from care_: one BDD traversal of care_ less per conjunction.)
+      case Op::And: {
+        bool first = true;
         for (const Formula& c : f.children()) {
           check_cancel();
-          r &= tr(c);
+          if (first)
+            r = tr(c);
+          else
+            r &= tr(c);
+          first = false;
         }
+        if (first) r = care_;
         break;
+      }
       case Op::Or:
         r = bddfalse;
         for (const Formula& c : f.children()) {
