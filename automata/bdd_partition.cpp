@@ -103,10 +103,10 @@ std::vector<int> support_vars(const bdd& f) {
 // children are intersected pairwise, with cofactor ite(x, c1, c0).  Classes
 // with the same cofactor are merged, so the work is bounded by the number of
 // distinct cofactors rather than by the number of letters.
-const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
+const LetterPartition::Classes& LetterPartition::classes(const bdd& e) {
   auto it = memo_.find(e.id());
   if (it != memo_.end()) return it->second.second;
-  std::vector<std::pair<bdd, bdd>> res;
+  Classes res(&arena_);
   auto add = [&res](const bdd& g, const bdd& c) {
     if (g == bddfalse) return;
     auto same = std::find_if(res.begin(), res.end(), [&](const auto& p) { return p.second == c; });
@@ -130,8 +130,8 @@ const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
   } else {
     int v = bdd_var(e);
     // References into memo_ (node-based: its elements never move).
-    const std::vector<std::pair<bdd, bdd>>& hi = classes(bdd_high(e));
-    const std::vector<std::pair<bdd, bdd>>& lo = classes(bdd_low(e));
+    const Classes& hi = classes(bdd_high(e));
+    const Classes& lo = classes(bdd_low(e));
     if (!is_scratch_var(v)) {
       bdd pos = bdd_ithvar(v), neg = bdd_nithvar(v);
       // The classes of each child have pairwise different cofactors, so a class of `lo`

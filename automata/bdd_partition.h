@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <exception>
+#include <memory_resource>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -88,12 +89,18 @@ class LetterPartition {
  public:
   /// Pairs (set of letters, cofactor over scratch variables): the sets are
   /// disjoint, cover all letters, and have pairwise different cofactors.
-  const std::vector<std::pair<bdd, bdd>>& classes(const bdd& e);
+  using Classes = std::pmr::vector<std::pair<bdd, bdd>>;
+  const Classes& classes(const bdd& e);
 
  private:
   // By node id; an unordered_map's elements do not move either (classes() returns
   // references into it while it inserts), and it was a sixth of classes() as a std::map.
-  std::unordered_map<int, std::pair<bdd, std::vector<std::pair<bdd, bdd>>>> memo_;
+  // Note [partition arena]: the memo has an entry and a vector per BDD node it meets
+  // (fam_kr-n n = 8: 372 000 in the last conjunct's tableau), all freed together when the
+  // partition goes, so they come from one monotonic arena (declared first, destroyed last):
+  // an allocation is a pointer bump, and destroying the memo frees nothing one by one.
+  std::pmr::monotonic_buffer_resource arena_;
+  std::pmr::unordered_map<int, std::pair<bdd, Classes>> memo_{&arena_};
 };
 
 }  // namespace ltlc::automata::detail

@@ -123,6 +123,10 @@ using ImpliesMemo = std::unordered_map<ImpliesMemoKey, bool, ImpliesMemoHash>;
 
 bool implies_rec(const Formula& x, const Formula& y, bool eventual, int depth, ImpliesMemo* memo);
 
+// Note [conjunct shortcut] below; off only in the test that compares the two
+// (detail::implies_for_testing).
+thread_local bool use_conjunct_shortcut = true;
+
 bool implies(const Formula& x, const Formula& y, bool eventual, int depth = 0,
              ImpliesMemo* memo = nullptr) {
   if (memo == nullptr || depth < 1 || depth > 2) return implies_rec(x, y, eventual, depth, memo);
@@ -148,9 +152,18 @@ bool implies_rec(const Formula& x, const Formula& y, bool eventual, int depth, I
       if (!implies(c, y, eventual, depth, memo)) return false;
     return true;
   }
-  if (x.is(Op::And))
+  if (x.is(Op::And)) {
+    // Note [conjunct shortcut]: y among x's conjuncts implies y at once, as the loop
+    // below finds after a memo lookup per conjunct before it (the dominance tests of Note
+    // [dominated moves] compare conjunctions that share most of their conjuncts: fam_kr-n
+    // n = 8 spent a tenth of its time in those lookups).  (A scan by identity: the
+    // conjuncts are sorted, but by a structural comparison.)
+    if (use_conjunct_shortcut &&
+        std::find(x.children().begin(), x.children().end(), y) != x.children().end())
+      return true;
     for (const Formula& c : x.children())
       if (implies(c, y, eventual, depth, memo)) return true;
+  }
   if (y.is(Op::Or))
     for (const Formula& c : y.children())
       if (implies(x, c, eventual, depth, memo)) return true;
@@ -743,6 +756,22 @@ class Tableau {
   std::size_t expansion_budget_ = static_cast<std::size_t>(-1);
   TableauError error_ = TableauError::None;
 };
+
+}  // namespace
+
+namespace detail {
+bool implies_for_testing(const ltl::Formula& x, const ltl::Formula& y, bool eventual,
+                         bool conjunct_shortcut) {
+  const bool previous = use_conjunct_shortcut;
+  use_conjunct_shortcut = conjunct_shortcut;
+  ImpliesMemo memo;
+  const bool r = implies(x, y, eventual, 0, &memo);
+  use_conjunct_shortcut = previous;
+  return r;
+}
+}  // namespace detail
+
+namespace {
 
 void fail(TranslateResult& res, TranslateStatus st, std::string message) {
   res.status = st;

@@ -132,4 +132,12 @@ std::optional<Automaton> translate_tableau(const ltl::Formula& f,
                                            const std::shared_ptr<PropDict>& dict,
                                            std::size_t max_states = 100000, bool rewrite = true);
 
+namespace detail {
+/// The translation's conservative syntactic implication x => y (with `eventual`, the rules
+/// of Note [dominated moves] too), with or without Note [conjunct shortcut] (both in
+/// translate.cpp); for the test that compares the two.
+bool implies_for_testing(const ltl::Formula& x, const ltl::Formula& y, bool eventual,
+                         bool conjunct_shortcut);
+}  // namespace detail
+
 }  // namespace ltlc::automata

@@ -46,7 +46,7 @@ bdd random_bdd(std::mt19937_64& rng, const std::vector<bdd>& a, const std::vecto
   return r;
 }
 
-void expect_brute_force(const std::vector<std::pair<bdd, bdd>>& classes, const bdd& e,
+void expect_brute_force(const detail::LetterPartition::Classes& classes, const bdd& e,
                         const std::vector<bdd>& a) {
   bdd all = bddfalse;
   for (std::size_t i = 0; i < classes.size(); ++i) {
