@@ -4,6 +4,7 @@
 #include <bit>
 #include <deque>
 #include <map>
+#include <memory_resource>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -119,7 +120,7 @@ struct ImpliesMemoHash {
     return (k.x * 0x9e3779b97f4a7c15ULL ^ k.y) * 31 + static_cast<std::size_t>(k.depth);
   }
 };
-using ImpliesMemo = std::unordered_map<ImpliesMemoKey, bool, ImpliesMemoHash>;
+using ImpliesMemo = std::pmr::unordered_map<ImpliesMemoKey, bool, ImpliesMemoHash>;
 
 bool implies_rec(const Formula& x, const Formula& y, bool eventual, int depth, ImpliesMemo* memo);
 
@@ -248,8 +249,12 @@ class ImpliesCache {
     bool result;
   };
   bool eventual_;
-  std::unordered_map<std::pair<std::size_t, std::size_t>, Entry, Hash> memo_;
-  ImpliesMemo inner_;  // Note [implication memo]: below the pairs of memo_
+  // Both memos only grow and go together (fam_kr-n n = 8: half a million entries below
+  // the dominance tests' pairs), so their entries come from one monotonic arena, as in
+  // Note [partition arena] (bdd_partition.h); declared first, destroyed last.
+  std::pmr::monotonic_buffer_resource arena_;
+  std::pmr::unordered_map<std::pair<std::size_t, std::size_t>, Entry, Hash> memo_{&arena_};
+  ImpliesMemo inner_{&arena_};  // Note [implication memo]: below the pairs of memo_
 };
 
 // Note [dropping implied obligations]: a successor's conjunct implied by
