@@ -144,8 +144,14 @@ bool implies_rec(const Formula& x, const Formula& y, bool eventual, int depth, I
   if (depth > 8) return false;
   ++depth;
   if (y.is(Op::And)) {
-    for (const Formula& c : y.children())
+    for (const Formula& c : y.children()) {
+      // (Note [conjunct shortcut]: a conjunct c of both implies(x, c) finds below without
+      // its memo lookup, when that call gets past its depth test.)
+      if (use_conjunct_shortcut && depth <= 8 && x.is(Op::And) && !c.is(Op::And) &&
+          std::find(x.children().begin(), x.children().end(), c) != x.children().end())
+        continue;
       if (!implies(x, c, eventual, depth, memo)) return false;
+    }
     return true;
   }
   if (x.is(Op::Or)) {
