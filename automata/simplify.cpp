@@ -1021,7 +1021,15 @@ bool same_automaton(const Automaton& a, const Automaton& b) {
   return true;
 }
 
-Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_pruned) {
+// Note [simulation order]: the quotients and little brothers of one simulation change
+// what the other can merge, so the fixpoint of the rounds depends on which runs first.
+// Direct first is the default (Spot's order); backward first sometimes ends smaller:
+// ((p4 R F(p1 | p3)) R Fp3) M (p0 R F(p0 | XF!Gp4)) has 19 states direct first and 17
+// (Spot's size) backward first.  An automaton that both leave unchanged is a fixpoint of
+// either order, so only the first rounds differ; translate() tries both orders on small
+// formulas (Note [rewriting variants] in translate.cpp).
+Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_pruned,
+                   bool backward_first) {
   Automaton cur = aut;
   // Note [unchanged simulations]: an automaton that both simulations returned as it was,
   // if any.  When the next round's bisimulation gives it back again, the simulations
@@ -1039,9 +1047,18 @@ Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_p
     cur = merge_bisimilar(delay_branching(prune(cur)));
     if (!unchanged_by_simulations || !same_automaton(cur, *unchanged_by_simulations)) {
       Automaton before = cur;
-      cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
-      cur = merge_parallel_edges(
-          reduce_backward_simulation(cur, kSimulationLimit, backward_pruning, backward_pruned));
+      auto direct = [&] { cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit)); };
+      auto backward = [&] {
+        cur = merge_parallel_edges(
+            reduce_backward_simulation(cur, kSimulationLimit, backward_pruning, backward_pruned));
+      };
+      if (backward_first) {
+        backward();
+        direct();
+      } else {
+        direct();
+        backward();
+      }
       if (same_automaton(cur, before))
         unchanged_by_simulations = std::move(before);
       else

@@ -74,8 +74,11 @@ Automaton canonical(const Automaton& aut);
 /// a backward simulation with `backward_pruning` removes letters; while it is not,
 /// every step has computed what it computes without `backward_pruning`, so a call
 /// that leaves it false returned (or threw) exactly what simplify(aut, false) does.
+/// With `backward_first`, each round runs the backward simulation before the direct one
+/// (Note [simulation order] in simplify.cpp): both orders reach an automaton that neither
+/// simulation reduces further, but not always the same one.
 Automaton simplify(const Automaton& aut, bool backward_pruning = true,
-                   bool* backward_pruned = nullptr);
+                   bool* backward_pruned = nullptr, bool backward_first = false);
 
 /// While an object of this class lives, the greatest simulations behind
 /// reduce_direct_simulation and reduce_backward_simulation are kept and reused for

@@ -4,6 +4,7 @@
 #include <bit>
 #include <deque>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -745,10 +746,10 @@ namespace {
 std::optional<Automaton> part_in_context(const Formula& part, const Automaton& context,
                                          const std::shared_ptr<PropDict>& dict,
                                          std::size_t max_states, bool backward_pruning,
-                                         bool* backward_pruned) {
+                                         bool* backward_pruned, bool backward_first) {
   Tableau t(dict, max_states, false);
   if (t.build_in_context(part, part, context) != TableauError::None) return std::nullopt;
-  Automaton a = simplify(t.product(), backward_pruning, backward_pruned);
+  Automaton a = simplify(t.product(), backward_pruning, backward_pruned, backward_first);
   if (a.num_acc_sets() == 0) {
     // The deterministic automaton is kept only when it is no larger, so the subset
     // construction may stop once it has explored a few times as many subsets as `a` has
@@ -802,11 +803,11 @@ int conjunct_rank(const Formula& f) {
 // reduced after each step).  translate() keeps the smaller
 // of this and the tableau of the whole formula.  nullopt when an
 // intermediate product exceeds `max_states` or kMaxAccSets acceptance sets.
-// `*backward_pruned` as for simplify().
+// `*backward_pruned` and `backward_first` as for simplify().
 std::optional<Automaton> translate_conjunction(const Formula& prepared, const Formula& original,
                                                const std::shared_ptr<PropDict>& dict,
                                                std::size_t max_states, bool backward_pruning,
-                                               bool* backward_pruned) {
+                                               bool* backward_pruned, bool backward_first) {
   std::vector<Formula> parts = prepared.children();
   std::vector<std::tuple<int, std::size_t, std::size_t, std::size_t>> key;
   for (std::size_t i = 0; i < parts.size(); ++i)
@@ -826,7 +827,8 @@ std::optional<Automaton> translate_conjunction(const Formula& prepared, const Fo
     acc = std::move(top);
   }
   for (const Formula& p : parts) {
-    acc = part_in_context(p, *acc, dict, max_states, backward_pruning, backward_pruned);
+    acc = part_in_context(p, *acc, dict, max_states, backward_pruning, backward_pruned,
+                          backward_first);
     if (!acc) return std::nullopt;
   }
   // The formula's proposition order (the product lists the parts' ones).
@@ -1046,13 +1048,13 @@ struct TgbaCandidate {
 // part-by-part translation (Note [conjunctions]).
 TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
                          const std::shared_ptr<PropDict>& dict, const TranslateOptions& opt,
-                         bool backward_pruning) {
+                         bool backward_pruning, bool backward_first) {
   TgbaCandidate out;
   std::optional<Automaton> composed;
   if (opt.simplify && prepared.is(Op::And)) {
     try {
       composed = translate_conjunction(prepared, f, dict, opt.max_states, backward_pruning,
-                                       &out.backward_pruned);
+                                       &out.backward_pruned, backward_first);
     } catch (const detail::TooManyEdges&) {
       composed.reset();  // the tableau of the whole formula may still fit
     }
@@ -1102,7 +1104,8 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
     err = TableauError::TooManyStates;
   }
   if (err == TableauError::None)
-    whole = opt.simplify ? simplify(t.automaton(), backward_pruning, &out.backward_pruned)
+    whole = opt.simplify ? simplify(t.automaton(), backward_pruning, &out.backward_pruned,
+                                    backward_first)
                          : canonical(t.automaton());
   else if (!composed) {
     out.error = err;
@@ -1174,17 +1177,21 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     struct Variant {
       Formula prepared;
       bool backward_pruning;
+      bool backward_first = false;
     };
     std::vector<Variant> candidates;
     if (opt.rewrite) {
       LtlSimplifyOptions rewriting;
       rewriting.contained = [&oracle](const Formula& a, const Formula& b) { return oracle(a, b); };
-      candidates.push_back({LtlSimplifier(dict, rewriting).simplify(f), true});
+      const Formula full_form = LtlSimplifier(dict, rewriting).simplify(f);
+      candidates.push_back({full_form, true});
       if (f.tree_size() <= kMaxVariantSize) {
-        auto add = [&](const Formula& v, bool backward_pruning) {
+        auto add = [&](const Formula& v, bool backward_pruning, bool backward_first = false) {
           for (const Variant& c : candidates)
-            if (c.prepared == v && c.backward_pruning == backward_pruning) return;
-          candidates.push_back({v, backward_pruning});
+            if (c.prepared == v && c.backward_pruning == backward_pruning &&
+                c.backward_first == backward_first)
+              return;
+          candidates.push_back({v, backward_pruning, backward_first});
         };
         auto rewrite = [&](const LtlSimplifyOptions& o) { return LtlSimplifier(dict, o).simplify(f); };
         LtlSimplifyOptions split = rewriting;
@@ -1205,6 +1212,12 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
         const Formula plain_form = rewrite(plain);
         add(plain_form, true);
         add(plain_form, false);
+        // And the full rewriting simplified with the backward simulation first in each
+        // round (Note [simulation order] in simplify.cpp): last, so that it only wins
+        // when strictly smaller.  On bench/formulas/random.ltl 8 states fewer (2 823
+        // instead of 2 831) for about 10 % more CPU time; the same order for the other
+        // variants took 2 more states off 2 500 fresh formulas at twice that cost.
+        add(full_form, true, true);
       }
     } else {
       candidates.push_back({ltl::to_nnf(f), true});
@@ -1217,15 +1230,18 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     // error, so it is not built again (the plain rewriting's two variants: on the first
     // 100 formulas of bench/formulas/random.ltl, 192 candidate constructions instead of
     // 297).
-    std::vector<std::pair<Formula, bool>> built;  // prepared, backward_pruned (with pruning)
+    // prepared, simulation order, backward_pruned (with pruning)
+    std::vector<std::tuple<Formula, bool, bool>> built;
     for (const Variant& v : candidates) {
       if (best && best->error == TableauError::None && best->aut->num_states() > kMaxVariantStates)
         break;
       if (!v.backward_pruning &&
-          std::find(built.begin(), built.end(), std::make_pair(v.prepared, false)) != built.end())
+          std::find(built.begin(), built.end(),
+                    std::make_tuple(v.prepared, v.backward_first, false)) != built.end())
         continue;
-      TgbaCandidate c = build_tgba(f, v.prepared, dict, opt, v.backward_pruning);
-      if (v.backward_pruning) built.emplace_back(v.prepared, c.backward_pruned);
+      TgbaCandidate c =
+          build_tgba(f, v.prepared, dict, opt, v.backward_pruning, v.backward_first);
+      if (v.backward_pruning) built.emplace_back(v.prepared, v.backward_first, c.backward_pruned);
       if (c.error != TableauError::None) {
         if (!best) best = std::move(c);
         continue;

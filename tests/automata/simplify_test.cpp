@@ -472,5 +472,86 @@ TEST(Simulation, SignaturesAgreeWithThePairFixpointOnRandomAutomata) {
   EXPECT_GT(relations_with_pairs, 100);  // not only identities
 }
 
+
+// Note [simulation order] (simplify.cpp): the fixpoint of simplify() depends on which
+// simulation runs first in each round.  The automaton (0 sets: every infinite run
+// accepts) is
+//   0: true -> 4, !a&!b -> 2, a&!b -> 1     1: !a&!b -> 3, a&b -> 0
+//   2: b -> 4                              3: !a&!b -> 2, b -> 4
+//   4: !a&!b -> 2, !b -> 4, !b -> 3
+// Direct first: 3 simulates 2 (3 has 2's only edge, b -> 4), so 4 -!a&!b-> 2 is a little
+// brother of 4 -!b-> 3 and goes; then backward: 1 <= 4 (1's only incoming edge,
+// 0 -a&!b-> 1, is matched by 0 -true-> 4), so 1 -!a&!b-> 3 is a backward little brother of
+// 4 -!b-> 3 and goes too.  What is left, 3 = {!a&!b -> 2, b -> 4} and 2 = {b -> 4}, is a
+// fixpoint of both simulations: 5 states.  Backward first: 1 <= 4 as before, so
+// 1 -!a&!b-> 3 goes; 3's only incoming edge is then 4 -!b-> 3, matched by 4's self-loop,
+// so 3 <= 4, and 3 -!a&!b-> 2 is a backward little brother of 4 -!a&!b-> 2 and goes.  Now
+// 2 and 3 both have the single edge b -> 4 and merge: 4 states.
+TEST(Simplify, SimulationOrderDecidesTheFixpoint) {
+  Fixture fx;
+  const bdd a = fx.a, b = fx.b;
+  Automaton aut = fx.make(5, 0);
+  aut.new_edge(0, 4, bddtrue);
+  aut.new_edge(0, 2, (!a) & (!b));
+  aut.new_edge(0, 1, a & (!b));
+  aut.new_edge(1, 3, (!a) & (!b));
+  aut.new_edge(1, 0, a & b);
+  aut.new_edge(2, 4, b);
+  aut.new_edge(3, 2, (!a) & (!b));
+  aut.new_edge(3, 4, b);
+  aut.new_edge(4, 2, (!a) & (!b));
+  aut.new_edge(4, 4, !b);
+  aut.new_edge(4, 3, !b);
+  const Automaton direct_first = simplify(aut);
+  const Automaton backward_first = simplify(aut, true, nullptr, true);
+  EXPECT_EQ(direct_first.num_states(), 5u);
+  EXPECT_EQ(backward_first.num_states(), 4u);
+  // Both keep the language: every lasso with a prefix of at most 2 letters and a cycle
+  // of 1 or 2 letters (420 words).
+  std::vector<ltl::Valuation> letters;
+  for (int i = 0; i < 4; ++i) letters.push_back({(i & 1) != 0, (i & 2) != 0});
+  std::vector<std::vector<ltl::Valuation>> words{{}};
+  for (const auto& x : letters) {
+    words.push_back({x});
+    for (const auto& y : letters) words.push_back({x, y});
+  }
+  int checked = 0;
+  for (const auto& u : words)
+    if (u.size() <= 2)
+      for (const auto& v : words) {
+        if (v.empty()) continue;
+        const ltl::Lasso w{{"a", "b"}, u, v};
+        const bool expected = accepts_lasso(aut, w);
+        EXPECT_EQ(accepts_lasso(direct_first, w), expected) << ltl::to_string(w);
+        EXPECT_EQ(accepts_lasso(backward_first, w), expected) << ltl::to_string(w);
+        ++checked;
+      }
+  EXPECT_EQ(checked, 420);
+}
+
+// The backward-first order on random formulas' tableaux: the result agrees with the
+// evaluator on random lassos, and it is never larger than the bisimulation quotient.
+TEST(Simplify, BackwardFirstAgreesWithTheEvaluator) {
+  std::mt19937_64 rng(testing::base_seed(20261220));
+  int differ = 0, checked = 0;
+  for (int i = 0; i < 300; ++i) {
+    auto dict = std::make_shared<PropDict>();
+    const ltl::Formula f = testing::random_formula(rng, 5 + i % 14, 3);
+    std::optional<Automaton> tab = translate_tableau(f, dict);
+    if (!tab || tab->num_states() > 60) continue;
+    const Automaton bf = simplify(*tab, true, nullptr, true);
+    EXPECT_LE(bf.num_states(), merge_bisimilar(prune(*tab)).num_states()) << ltl::to_string(f);
+    if (!same_automaton(bf, simplify(*tab))) ++differ;
+    for (int k = 0; k < 12; ++k) {
+      const ltl::Lasso w = testing::random_lasso(rng, 3);
+      EXPECT_EQ(accepts_lasso(bf, w), ltl::holds(f, w)) << ltl::to_string(f) << " on "
+                                                        << ltl::to_string(w);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 2000);
+  EXPECT_GT(differ, 0);  // the order matters on some of them
+}
+
 }  // namespace
 }  // namespace ltlc::automata

@@ -87,6 +87,34 @@ TEST(Translate, OperandwiseImplicationsDropImpliedConjuncts) {
   }
 }
 
+// Note [simulation order] (simplify.cpp): the full rewriting is also simplified with the
+// backward simulation first in each round, and that candidate is kept when strictly
+// smaller.  Sizes: Spot 2.12.1's ltl2tgba has 17, 11 and 14 states on these (before this
+// candidate ltlc had 19, 11 and 14; the automata are checked equivalent to Spot's by
+// ltlcross, docs/automata.md); here the languages are checked against the formulas'
+// semantics on random lassos.
+TEST(Translate, BackwardFirstCandidateIsKeptWhenSmaller) {
+  EXPECT_SIZE("((p4 R F(p1 | p3)) R F p3) M (p0 R F(p0 | X F !G p4))", kNd, 17u, 86u, 2u);
+  EXPECT_SIZE("!(F p4 -> G((p4 & G p2) | G(p3 W (!p1 & G F p4))))", kNd, 10u, 32u, 1u);
+  EXPECT_SIZE("(p2 & (p4 U F p3)) W (F(!p1 <-> (X p2 M 1)) U G(p3 <-> F p4))", kNd, 13u, 45u, 1u);
+  std::mt19937_64 rng(testing::base_seed(20261220));
+  for (const char* text : {"((p4 R F(p1 | p3)) R F p3) M (p0 R F(p0 | X F !G p4))",
+                           "!(F p4 -> G((p4 & G p2) | G(p3 W (!p1 & G F p4))))",
+                           "(p2 & (p4 U F p3)) W (F(!p1 <-> (X p2 M 1)) U G(p3 <-> F p4))"}) {
+    SCOPED_TRACE(text);
+    auto dict = std::make_shared<PropDict>();
+    const ltl::Formula f = ltl::parse_formula_or_throw(text);
+    TranslateOptions opt;
+    opt.determinism = Determinism::Nondeterministic;
+    TranslateResult r = translate(f, dict, opt);
+    ASSERT_TRUE(r.ok());
+    for (int i = 0; i < 600; ++i) {
+      ltl::Lasso w = testing::random_lasso(rng, 5);
+      ASSERT_EQ(accepts_lasso(*r.automaton, w), ltl::holds(f, w)) << ltl::to_string(w);
+    }
+  }
+}
+
 TEST(Translate, SafetyIsDeterministicAndMinimal) {
   EXPECT_SIZE("G a", kAuto, 1u, 1u, 0u);
   EXPECT_SIZE("a W b", kAuto, 2u, 3u, 0u);
