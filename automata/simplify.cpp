@@ -1021,6 +1021,134 @@ bool same_automaton(const Automaton& a, const Automaton& b) {
   return true;
 }
 
+namespace {
+// Note [transient states by simulation]: a state s on no cycle has the language of a
+// state t on a cycle when t simulates s (L(s) ⊆ L(t)) and every letter of every edge
+// t -(a, m)-> d' is also on an edge s -(a)-> d with d simulating d' (L(t) ⊆ L(s): the
+// marks of the first step do not decide acceptance).  Then t may be initial instead of
+// s, and an edge x -> s may go to t when x is not reachable from t: such an edge is
+// then taken at most once by any run, which continues from t in the automaton as it
+// was.  This is Spot's merge of trivial SCCs at the end of its simulation
+// (simulation.cc compares signatures without marks, and signatures are modulo the
+// simulation relation), with the reachability condition added so that no new cycle
+// appears; merge_transient_states is the special case of equal edges.
+// X F(G a M b) & (!a R b): the initial state X F(b & G a) & (!a R b) lacks only the edge
+// a & b -> G(a & b) of F(b & G a) & (!a R b), whose other edge under a & b goes to
+// itself, which simulates G(a & b): 4 states instead of 5 (Spot's size).  Only automata
+// of up to kTransientSimulationStates states, whose relation is cheap.
+constexpr std::size_t kTransientSimulationStates = 128;
+
+Automaton merge_transient_states_by_simulation(const Automaton& aut) {
+  const std::size_t n = aut.num_states();
+  if (n <= 1 || n > kTransientSimulationStates) return aut;
+  const SccInfo scc(aut);
+  std::vector<StateId> transient, cyclic;
+  for (StateId s = 0; s < n; ++s) (scc.has_cycle(scc.of(s)) ? cyclic : transient).push_back(s);
+  if (transient.empty() || cyclic.empty()) return aut;
+  // Equivalent states enable the same letters: without such a pair, no relation is
+  // computed.
+  std::vector<bdd> letters(n, bddfalse);
+  for (const Edge& e : aut.edges()) letters[e.src] |= e.cond;
+  bool candidate = false;
+  for (StateId s : transient)
+    for (StateId t : cyclic) candidate = candidate || letters[s] == letters[t];
+  if (!candidate) return aut;
+  // Language inclusions between states: the direct simulation of the automaton, and
+  // that of the automaton with the marks shared by all outgoing edges of a state moved
+  // to its incoming edges (Note [marks on incoming edges]), which has the same state
+  // languages; either proves L(s) ⊆ L(t), so their union is used.
+  auto sim = greatest_simulation(aut, false);
+  if (!sim) return aut;
+  {
+    std::vector<AccMarks> out_marks(n, ~AccMarks{0});
+    std::vector<char> leaves(n, 0);
+    for (const Edge& e : aut.edges()) {
+      out_marks[e.src] &= e.acc;
+      leaves[e.src] = 1;
+    }
+    bool moved = false;
+    Automaton pulled = aut;
+    for (EdgeId i = 0; i < pulled.num_edges(); ++i) {
+      Edge& e = pulled.edge(i);
+      const AccMarks from = leaves[e.src] ? out_marks[e.src] : 0;
+      const AccMarks to = leaves[e.dst] ? out_marks[e.dst] : 0;
+      const AccMarks acc = (e.acc & ~from) | to;
+      moved = moved || acc != e.acc;
+      e.acc = acc;
+    }
+    if (moved)
+      if (const auto sim2 = greatest_simulation(pulled, false))
+        for (StateId s = 0; s < n; ++s)
+          for (StateId t = 0; t < n; ++t) (*sim)[s][t] = (*sim)[s][t] || (*sim2)[s][t];
+  }
+  // reach[t][x]: x is reachable from t (computed on demand).
+  std::vector<std::vector<char>> reach(n);
+  auto reaches = [&](StateId t, StateId x) {
+    if (reach[t].empty()) {
+      reach[t].assign(n, 0);
+      std::vector<StateId> stack{t};
+      reach[t][t] = 1;
+      while (!stack.empty()) {
+        const StateId q = stack.back();
+        stack.pop_back();
+        for (EdgeId e : aut.out(q)) {
+          const StateId d = aut.edge(e).dst;
+          if (!reach[t][d]) {
+            reach[t][d] = 1;
+            stack.push_back(d);
+          }
+        }
+      }
+    }
+    return reach[t][x] != 0;
+  };
+  auto equivalent = [&](StateId s, StateId t) {
+    if (!(*sim)[s][t]) return false;
+    for (EdgeId et : aut.out(t)) {
+      const Edge& e2 = aut.edge(et);
+      if (e2.cond == bddfalse) continue;
+      bdd covered = bddfalse;
+      for (EdgeId es : aut.out(s)) {
+        const Edge& e1 = aut.edge(es);
+        if ((*sim)[e2.dst][e1.dst]) covered |= e1.cond;
+      }
+      if ((e2.cond & !covered) != bddfalse) return false;
+    }
+    return true;
+  };
+  std::vector<StateId> target(n);
+  bool any = false;
+  for (StateId s = 0; s < n; ++s) target[s] = s;
+  for (StateId s : transient)
+    for (StateId t : cyclic)
+      if (letters[s] == letters[t] && equivalent(s, t)) {
+        target[s] = t;
+        any = true;
+        break;
+      }
+  if (!any) return aut;
+  Automaton res = aut;
+  bool changed = false;
+  for (EdgeId i = 0; i < res.num_edges(); ++i) {
+    Edge& e = res.edge(i);
+    const StateId t = target[e.dst];
+    if (t != e.dst && !reaches(t, e.src)) {
+      e.dst = t;
+      changed = true;
+    }
+  }
+  std::vector<StateId> init;
+  for (StateId s : aut.initial_states()) {
+    init.push_back(target[s]);
+    changed = changed || target[s] != s;
+  }
+  if (!changed) return aut;
+  res.set_initial(init.front());
+  for (StateId s : init) res.add_initial(s);
+  return canonicalize(res);
+}
+}  // namespace
+
 // Note [simulation order]: the quotients and little brothers of one simulation change
 // what the other can merge, so the fixpoint of the rounds depends on which runs first.
 // Direct first is the default (Spot's order); backward first sometimes ends smaller:
@@ -1047,7 +1175,10 @@ Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_p
     cur = merge_bisimilar(delay_branching(prune(cur)));
     if (!unchanged_by_simulations || !same_automaton(cur, *unchanged_by_simulations)) {
       Automaton before = cur;
-      auto direct = [&] { cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit)); };
+      auto direct = [&] {
+        cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
+        cur = merge_transient_states_by_simulation(cur);
+      };
       auto backward = [&] {
         cur = merge_parallel_edges(
             reduce_backward_simulation(cur, kSimulationLimit, backward_pruning, backward_pruned));

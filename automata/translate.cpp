@@ -1033,6 +1033,13 @@ constexpr std::size_t kExpansionNodesSlack = 4096;
 // (fam_and-f n = 8: 2.7 s per variant).
 constexpr std::size_t kMaxVariantSize = 60;
 constexpr std::size_t kMaxVariantStates = 128;
+// The candidate simplified backward simulation first (Note [simulation order]) is built
+// for formulas up to this size: on bench/formulas/random.ltl it takes 8 states off
+// (2 823 instead of 2 831) for about 10 % more CPU time, and no formula of the fresh
+// seed sets it made smaller had more nodes, while up to 60 it doubled the time of
+// fam_ccj-alpha n <= 7 (0.29 s to 0.60 s) and slowed fam_gh-r by 60 %.  The same order
+// for the other variants took 2 more states off 2 500 fresh formulas at twice the cost.
+constexpr std::size_t kMaxBackwardFirstSize = 30;
 
 struct TgbaCandidate {
   std::optional<Automaton> aut;
@@ -1213,11 +1220,9 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
         add(plain_form, true);
         add(plain_form, false);
         // And the full rewriting simplified with the backward simulation first in each
-        // round (Note [simulation order] in simplify.cpp): last, so that it only wins
-        // when strictly smaller.  On bench/formulas/random.ltl 8 states fewer (2 823
-        // instead of 2 831) for about 10 % more CPU time; the same order for the other
-        // variants took 2 more states off 2 500 fresh formulas at twice that cost.
-        add(full_form, true, true);
+        // round (Note [simulation order] in simplify.cpp), for formulas up to
+        // kMaxBackwardFirstSize: last, so that it only wins when strictly smaller.
+        if (f.tree_size() <= kMaxBackwardFirstSize) add(full_form, true, true);
       }
     } else {
       candidates.push_back({ltl::to_nnf(f), true});

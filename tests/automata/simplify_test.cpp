@@ -529,8 +529,9 @@ TEST(Simplify, SimulationOrderDecidesTheFixpoint) {
   EXPECT_EQ(checked, 420);
 }
 
-// The backward-first order on random formulas' tableaux: the result agrees with the
-// evaluator on random lassos, and it is never larger than the bisimulation quotient.
+// Both orders on random formulas' tableaux (with the merge of transient states by
+// simulation in each): the results agree with the evaluator on random lassos, and the
+// backward-first one is never larger than the bisimulation quotient.
 TEST(Simplify, BackwardFirstAgreesWithTheEvaluator) {
   std::mt19937_64 rng(testing::base_seed(20261220));
   int differ = 0, checked = 0;
@@ -540,17 +541,69 @@ TEST(Simplify, BackwardFirstAgreesWithTheEvaluator) {
     std::optional<Automaton> tab = translate_tableau(f, dict);
     if (!tab || tab->num_states() > 60) continue;
     const Automaton bf = simplify(*tab, true, nullptr, true);
+    const Automaton df = simplify(*tab);
     EXPECT_LE(bf.num_states(), merge_bisimilar(prune(*tab)).num_states()) << ltl::to_string(f);
-    if (!same_automaton(bf, simplify(*tab))) ++differ;
+    if (!same_automaton(bf, df)) ++differ;
     for (int k = 0; k < 12; ++k) {
       const ltl::Lasso w = testing::random_lasso(rng, 3);
-      EXPECT_EQ(accepts_lasso(bf, w), ltl::holds(f, w)) << ltl::to_string(f) << " on "
-                                                        << ltl::to_string(w);
+      const bool expected = ltl::holds(f, w);
+      EXPECT_EQ(accepts_lasso(bf, w), expected) << ltl::to_string(f) << " on " << ltl::to_string(w);
+      EXPECT_EQ(accepts_lasso(df, w), expected) << ltl::to_string(f) << " on " << ltl::to_string(w);
       ++checked;
     }
   }
   EXPECT_GT(checked, 2000);
   EXPECT_GT(differ, 0);  // the order matters on some of them
+}
+
+
+// Note [transient states by simulation] (simplify.cpp), on the tableau of
+// X F(G a M b) & (!a R b) (1 set):
+//   0 (initial, on no cycle): !a&b -> 1, a&b -> 2
+//   1 = F(b & G a):           a&b -> 3, true -> 1
+//   2 = F(b & G a) & (!a R b): !a&b -> 1, a&b -> 2, a&b -> 4
+//   3 = G a:                  a -> 3 {0}
+//   4 = G(a & b):             a&b -> 4 {0}
+// No two states simulate each other (2 -a&b-> 4 carries no mark, so 2 does not simulate
+// 4), but with the marks of 3 and 4 on their incoming edges 2 simulates 4, and then 0 has
+// 2's language: 2 simulates 0, and 2's edges are covered by 0's (2 -a&b-> 4 by
+// 0 -a&b-> 2).  So 2 becomes initial and 0 goes: 4 states (Spot's ltl2tgba: 4).  The
+// languages are compared on every lasso with a prefix of at most 2 letters and a cycle
+// of 1 or 2.
+TEST(Simplify, TransientStateWithTheLanguageOfACyclicOneGoes) {
+  Fixture fx;
+  const bdd a = fx.a, b = fx.b;
+  Automaton aut = fx.make(5, 1);
+  aut.new_edge(0, 1, (!a) & b);
+  aut.new_edge(0, 2, a & b);
+  aut.new_edge(1, 3, a & b);
+  aut.new_edge(1, 1, bddtrue);
+  aut.new_edge(2, 1, (!a) & b);
+  aut.new_edge(2, 2, a & b);
+  aut.new_edge(2, 4, a & b);
+  aut.new_edge(3, 3, a, 1);
+  aut.new_edge(4, 4, a & b, 1);
+  EXPECT_EQ(reduce_direct_simulation(aut).num_states(), 5u);
+  const Automaton r = simplify(aut);
+  EXPECT_EQ(r.num_states(), 4u);
+  EXPECT_EQ(r.num_edges(), 7u);
+  std::vector<ltl::Valuation> letters;
+  for (int i = 0; i < 4; ++i) letters.push_back({(i & 1) != 0, (i & 2) != 0});
+  std::vector<std::vector<ltl::Valuation>> words{{}};
+  for (const auto& x : letters) {
+    words.push_back({x});
+    for (const auto& y : letters) words.push_back({x, y});
+  }
+  int accepted = 0;
+  for (const auto& u : words)
+    for (const auto& v : words) {
+      if (v.empty()) continue;
+      const ltl::Lasso w{{"a", "b"}, u, v};
+      const bool expected = accepts_lasso(aut, w);
+      EXPECT_EQ(accepts_lasso(r, w), expected) << ltl::to_string(w);
+      accepted += expected;
+    }
+  EXPECT_GT(accepted, 0);
 }
 
 }  // namespace
