@@ -1028,7 +1028,8 @@ namespace {
 // marks of the first step do not decide acceptance).  Then t may be initial instead of
 // s, and an edge x -> s may go to t when x is not reachable from t: such an edge is
 // then taken at most once by any run, which continues from t in the automaton as it
-// was.  This is Spot's merge of trivial SCCs at the end of its simulation
+// was (one transient state at a time, so that two redirections cannot close a cycle
+// together).  This is Spot's merge of trivial SCCs at the end of its simulation
 // (simulation.cc compares signatures without marks, and signatures are modulo the
 // simulation relation), with the reachability condition added so that no new cycle
 // appears; merge_transient_states is the special case of equal edges.
@@ -1053,12 +1054,16 @@ Automaton merge_transient_states_by_simulation(const Automaton& aut) {
   for (StateId s : transient)
     for (StateId t : cyclic) candidate = candidate || letters[s] == letters[t];
   if (!candidate) return aut;
-  // Language inclusions between states: the direct simulation of the automaton, and
-  // that of the automaton with the marks shared by all outgoing edges of a state moved
-  // to its incoming edges (Note [marks on incoming edges]), which has the same state
-  // languages; either proves L(s) ⊆ L(t), so their union is used.
-  auto sim = greatest_simulation(aut, false);
-  if (!sim) return aut;
+  // Language inclusions between states: the direct simulation of the automaton with the
+  // marks shared by all outgoing edges of a state moved to its incoming edges, which has
+  // the same state languages (every visit of a state after the first position enters it
+  // by one edge and leaves it by another, so a run meets a set infinitely often on the
+  // edges into a state iff on the edges out of it; Spot's direct simulation reads
+  // state-based automata so).  An edge into an accepting sink then carries the sink's
+  // marks and matches the sink's own loop.  (The union with the relation of the
+  // automaton as it is merged no more on the seed sets of docs/automata.md, at twice
+  // the cost.)
+  std::optional<std::vector<std::vector<char>>> sim;
   {
     std::vector<AccMarks> out_marks(n, ~AccMarks{0});
     std::vector<char> leaves(n, 0);
@@ -1076,32 +1081,9 @@ Automaton merge_transient_states_by_simulation(const Automaton& aut) {
       moved = moved || acc != e.acc;
       e.acc = acc;
     }
-    if (moved)
-      if (const auto sim2 = greatest_simulation(pulled, false))
-        for (StateId s = 0; s < n; ++s)
-          for (StateId t = 0; t < n; ++t) (*sim)[s][t] = (*sim)[s][t] || (*sim2)[s][t];
+    sim = greatest_simulation(moved ? pulled : aut, false);
+    if (!sim) return aut;
   }
-  // reach[t][x]: x is reachable from t (computed on demand).
-  std::vector<std::vector<char>> reach(n);
-  auto reaches = [&](StateId t, StateId x) {
-    if (reach[t].empty()) {
-      reach[t].assign(n, 0);
-      std::vector<StateId> stack{t};
-      reach[t][t] = 1;
-      while (!stack.empty()) {
-        const StateId q = stack.back();
-        stack.pop_back();
-        for (EdgeId e : aut.out(q)) {
-          const StateId d = aut.edge(e).dst;
-          if (!reach[t][d]) {
-            reach[t][d] = 1;
-            stack.push_back(d);
-          }
-        }
-      }
-    }
-    return reach[t][x] != 0;
-  };
   auto equivalent = [&](StateId s, StateId t) {
     if (!(*sim)[s][t]) return false;
     for (EdgeId et : aut.out(t)) {
@@ -1127,14 +1109,36 @@ Automaton merge_transient_states_by_simulation(const Automaton& aut) {
         break;
       }
   if (!any) return aut;
+  // One transient state at a time, with reachability in the automaton as redirected so
+  // far: each step keeps every state's language (its redirected edges are taken at most
+  // once by any run), so the inclusions above stay true, and no two redirected edges can
+  // close a cycle together.
   Automaton res = aut;
   bool changed = false;
-  for (EdgeId i = 0; i < res.num_edges(); ++i) {
-    Edge& e = res.edge(i);
-    const StateId t = target[e.dst];
-    if (t != e.dst && !reaches(t, e.src)) {
-      e.dst = t;
-      changed = true;
+  std::vector<char> reached(n);
+  for (StateId s : transient) {
+    const StateId t = target[s];
+    if (t == s) continue;
+    std::fill(reached.begin(), reached.end(), 0);
+    std::vector<StateId> stack{t};
+    reached[t] = 1;
+    while (!stack.empty()) {
+      const StateId q = stack.back();
+      stack.pop_back();
+      for (EdgeId e : res.out(q)) {
+        const StateId d = res.edge(e).dst;
+        if (!reached[d]) {
+          reached[d] = 1;
+          stack.push_back(d);
+        }
+      }
+    }
+    for (EdgeId i = 0; i < res.num_edges(); ++i) {
+      Edge& e = res.edge(i);
+      if (e.dst == s && !reached[e.src]) {
+        e.dst = t;
+        changed = true;
+      }
     }
   }
   std::vector<StateId> init;

@@ -1038,7 +1038,8 @@ constexpr std::size_t kMaxVariantStates = 128;
 // (2 823 instead of 2 831) for about 10 % more CPU time, and no formula of the fresh
 // seed sets it made smaller had more nodes, while up to 60 it doubled the time of
 // fam_ccj-alpha n <= 7 (0.29 s to 0.60 s) and slowed fam_gh-r by 60 %.  The same order
-// for the other variants took 2 more states off 2 500 fresh formulas at twice the cost.
+// for the other variants took 2 more states off 2 000 fresh formulas for three times
+// the added CPU time.
 constexpr std::size_t kMaxBackwardFirstSize = 30;
 
 struct TgbaCandidate {
