@@ -1021,7 +1021,147 @@ bool same_automaton(const Automaton& a, const Automaton& b) {
   return true;
 }
 
-Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_pruned) {
+namespace {
+// Note [transient states by simulation]: a state s on no cycle has the language of a
+// state t on a cycle when t simulates s (L(s) ⊆ L(t)) and every letter of every edge
+// t -(a, m)-> d' is also on an edge s -(a)-> d with d simulating d' (L(t) ⊆ L(s): the
+// marks of the first step do not decide acceptance).  Then t may be initial instead of
+// s, and an edge x -> s may go to t when x is not reachable from t: such an edge is
+// then taken at most once by any run, which continues from t in the automaton as it
+// was (one transient state at a time, so that two redirections cannot close a cycle
+// together).  This is Spot's merge of trivial SCCs at the end of its simulation
+// (simulation.cc compares signatures without marks, and signatures are modulo the
+// simulation relation), with the reachability condition added so that no new cycle
+// appears; merge_transient_states is the special case of equal edges.
+// X F(G a M b) & (!a R b): the initial state X F(b & G a) & (!a R b) lacks only the edge
+// a & b -> G(a & b) of F(b & G a) & (!a R b), whose other edge under a & b goes to
+// itself, which simulates G(a & b): 4 states instead of 5 (Spot's size).  Only automata
+// of up to kTransientSimulationStates states, whose relation is cheap.
+constexpr std::size_t kTransientSimulationStates = 128;
+
+Automaton merge_transient_states_by_simulation(const Automaton& aut) {
+  const std::size_t n = aut.num_states();
+  if (n <= 1 || n > kTransientSimulationStates) return aut;
+  const SccInfo scc(aut);
+  std::vector<StateId> transient, cyclic;
+  for (StateId s = 0; s < n; ++s) (scc.has_cycle(scc.of(s)) ? cyclic : transient).push_back(s);
+  if (transient.empty() || cyclic.empty()) return aut;
+  // Equivalent states enable the same letters: without such a pair, no relation is
+  // computed.
+  std::vector<bdd> letters(n, bddfalse);
+  for (const Edge& e : aut.edges()) letters[e.src] |= e.cond;
+  bool candidate = false;
+  for (StateId s : transient)
+    for (StateId t : cyclic) candidate = candidate || letters[s] == letters[t];
+  if (!candidate) return aut;
+  // Language inclusions between states: the direct simulation of the automaton with the
+  // marks shared by all outgoing edges of a state moved to its incoming edges, which has
+  // the same state languages (every visit of a state after the first position enters it
+  // by one edge and leaves it by another, so a run meets a set infinitely often on the
+  // edges into a state iff on the edges out of it; Spot's direct simulation reads
+  // state-based automata so).  An edge into an accepting sink then carries the sink's
+  // marks and matches the sink's own loop.  (The union with the relation of the
+  // automaton as it is merged no more on the seed sets of docs/automata.md, at twice
+  // the cost.)
+  std::optional<std::vector<std::vector<char>>> sim;
+  {
+    std::vector<AccMarks> out_marks(n, ~AccMarks{0});
+    std::vector<char> leaves(n, 0);
+    for (const Edge& e : aut.edges()) {
+      out_marks[e.src] &= e.acc;
+      leaves[e.src] = 1;
+    }
+    bool moved = false;
+    Automaton pulled = aut;
+    for (EdgeId i = 0; i < pulled.num_edges(); ++i) {
+      Edge& e = pulled.edge(i);
+      const AccMarks from = leaves[e.src] ? out_marks[e.src] : 0;
+      const AccMarks to = leaves[e.dst] ? out_marks[e.dst] : 0;
+      const AccMarks acc = (e.acc & ~from) | to;
+      moved = moved || acc != e.acc;
+      e.acc = acc;
+    }
+    sim = greatest_simulation(moved ? pulled : aut, false);
+    if (!sim) return aut;
+  }
+  auto equivalent = [&](StateId s, StateId t) {
+    if (!(*sim)[s][t]) return false;
+    for (EdgeId et : aut.out(t)) {
+      const Edge& e2 = aut.edge(et);
+      if (e2.cond == bddfalse) continue;
+      bdd covered = bddfalse;
+      for (EdgeId es : aut.out(s)) {
+        const Edge& e1 = aut.edge(es);
+        if ((*sim)[e2.dst][e1.dst]) covered |= e1.cond;
+      }
+      if ((e2.cond & !covered) != bddfalse) return false;
+    }
+    return true;
+  };
+  std::vector<StateId> target(n);
+  bool any = false;
+  for (StateId s = 0; s < n; ++s) target[s] = s;
+  for (StateId s : transient)
+    for (StateId t : cyclic)
+      if (letters[s] == letters[t] && equivalent(s, t)) {
+        target[s] = t;
+        any = true;
+        break;
+      }
+  if (!any) return aut;
+  // One transient state at a time, with reachability in the automaton as redirected so
+  // far: each step keeps every state's language (its redirected edges are taken at most
+  // once by any run), so the inclusions above stay true, and no two redirected edges can
+  // close a cycle together.
+  Automaton res = aut;
+  bool changed = false;
+  std::vector<char> reached(n);
+  for (StateId s : transient) {
+    const StateId t = target[s];
+    if (t == s) continue;
+    std::fill(reached.begin(), reached.end(), 0);
+    std::vector<StateId> stack{t};
+    reached[t] = 1;
+    while (!stack.empty()) {
+      const StateId q = stack.back();
+      stack.pop_back();
+      for (EdgeId e : res.out(q)) {
+        const StateId d = res.edge(e).dst;
+        if (!reached[d]) {
+          reached[d] = 1;
+          stack.push_back(d);
+        }
+      }
+    }
+    for (EdgeId i = 0; i < res.num_edges(); ++i) {
+      Edge& e = res.edge(i);
+      if (e.dst == s && !reached[e.src]) {
+        e.dst = t;
+        changed = true;
+      }
+    }
+  }
+  std::vector<StateId> init;
+  for (StateId s : aut.initial_states()) {
+    init.push_back(target[s]);
+    changed = changed || target[s] != s;
+  }
+  if (!changed) return aut;
+  res.set_initial(init.front());
+  for (StateId s : init) res.add_initial(s);
+  return canonicalize(res);
+}
+}  // namespace
+
+// Note [simulation order]: the quotients and little brothers of one simulation change
+// what the other can merge, so the fixpoint of the rounds depends on which runs first.
+// Direct first is the default (Spot's order); backward first sometimes ends smaller:
+// ((p4 R F(p1 | p3)) R Fp3) M (p0 R F(p0 | XF!Gp4)) has 19 states direct first and 17
+// (Spot's size) backward first.  An automaton that both leave unchanged is a fixpoint of
+// either order, so only the first rounds differ; translate() tries both orders on small
+// formulas (Note [rewriting variants] in translate.cpp).
+Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_pruned,
+                   bool backward_first) {
   Automaton cur = aut;
   // Note [unchanged simulations]: an automaton that both simulations returned as it was,
   // if any.  When the next round's bisimulation gives it back again, the simulations
@@ -1039,9 +1179,21 @@ Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_p
     cur = merge_bisimilar(delay_branching(prune(cur)));
     if (!unchanged_by_simulations || !same_automaton(cur, *unchanged_by_simulations)) {
       Automaton before = cur;
-      cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
-      cur = merge_parallel_edges(
-          reduce_backward_simulation(cur, kSimulationLimit, backward_pruning, backward_pruned));
+      auto direct = [&] {
+        cur = merge_transient_states(reduce_direct_simulation(cur, kSimulationLimit));
+        cur = merge_transient_states_by_simulation(cur);
+      };
+      auto backward = [&] {
+        cur = merge_parallel_edges(
+            reduce_backward_simulation(cur, kSimulationLimit, backward_pruning, backward_pruned));
+      };
+      if (backward_first) {
+        backward();
+        direct();
+      } else {
+        direct();
+        backward();
+      }
       if (same_automaton(cur, before))
         unchanged_by_simulations = std::move(before);
       else
