@@ -315,7 +315,7 @@ std::optional<Automaton> minimize_wdba(const Automaton& aut, std::size_t max_sta
       StateId next = static_cast<StateId>(i + 1 < len ? i + 1 : prefix.size());
       word.new_edge(static_cast<StateId>(i), next, letter);
     }
-    accepting[c] = !is_empty(product(word, aut));
+    accepting[c] = !is_empty_product(word, aut);
   }
   // Colours, bottom-up over the SCC DAG (Kahn's order on reversed edges).
   std::vector<std::size_t> pending(ncomp, 0);

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <cstdint>
 #include <string>
+#include <unordered_map>
 
 #include "automata/paths.h"
 #include "automata/scc.h"
@@ -132,8 +134,111 @@ std::optional<AcceptingRun> find_accepting_run(const Automaton& aut) {
 
 bool is_empty(const Automaton& aut) { return !find_accepting_run(aut).has_value(); }
 
+// Note [product emptiness]: the containment oracle of the rewriting and the WDBA
+// equivalence check only ask whether a product is empty (2 034 products for the first
+// 100 formulas of bench/formulas/random.ltl, 8 % of their batch), and most of the
+// oracle's products are not (a containment rarely holds).  So the pairs are explored
+// depth first as they are reached, without building the product, by Couvreur's
+// check (FM'99): a stack of the roots of the SCCs still open, each with the marks of
+// the edges inside it and of the edge into it; an edge back to an open state merges the roots above it, and
+// the search stops as soon as a merged root has every set (for 0 sets: any cycle).
+// The answer is the language's emptiness, so it is the one is_empty(product(a, b))
+// gives (Emptiness.ProductOnTheFlyAgreesWithTheBuiltProduct).
+bool is_empty_product(const Automaton& a, const Automaton& b) {
+  if (a.dict() != b.dict()) throw InvalidArgument("product: automata use different PropDicts");
+  if (a.num_acc_sets() + b.num_acc_sets() > kMaxAccSets)
+    throw InvalidArgument("product: more than " + std::to_string(kMaxAccSets) + " acceptance sets");
+  const unsigned shift = a.num_acc_sets();
+  const unsigned total = a.num_acc_sets() + b.num_acc_sets();
+  const AccMarks all = total >= kMaxAccSets ? ~AccMarks{0} : ((AccMarks{1} << total) - 1);
+  const std::size_t nb = b.num_states();
+  // Pair (x, y) -> its DFS number + 1 (0: not seen), or kDead once its SCC is closed.
+  constexpr std::uint32_t kDead = ~std::uint32_t{0};
+  const std::size_t pairs = a.num_states() * nb;
+  const bool flat = pairs <= (std::size_t{1} << 22);
+  std::vector<std::uint32_t> flat_number(flat ? pairs : 0, 0);
+  std::unordered_map<std::uint64_t, std::uint32_t> hashed_number;
+  auto number = [&](StateId x, StateId y) -> std::uint32_t& {
+    const std::uint64_t key = static_cast<std::uint64_t>(x) * nb + y;
+    return flat ? flat_number[key] : hashed_number[key];
+  };
+  struct Frame {
+    StateId x, y;
+    std::uint32_t ia, ib;  // next pair of edges: a.out(x)[ia], b.out(y)[ib]
+  };
+  struct Root {
+    std::uint32_t dfs;  // DFS number of the root
+    AccMarks marks;     // of the edges inside its SCC
+    AccMarks in;        // of the edge into the root (inside the SCC once it is merged)
+  };
+  std::vector<Frame> frames;
+  std::vector<Root> roots;
+  std::vector<std::pair<StateId, StateId>> live;  // the open states, in DFS order
+  std::uint32_t counter = 0;
+  // Enters (x, y), reached by an edge with `marks` (none for an initial pair).
+  auto enter = [&](StateId x, StateId y, AccMarks marks) {
+    number(x, y) = ++counter;
+    frames.push_back({x, y, 0, 0});
+    roots.push_back({counter, 0, marks});
+    live.emplace_back(x, y);
+  };
+  for (StateId ix : a.initial_states())
+    for (StateId iy : b.initial_states()) {
+      if (number(ix, iy) != 0) continue;
+      enter(ix, iy, 0);
+      while (!frames.empty()) {
+        Frame& f = frames.back();
+        const auto out_a = a.out(f.x);
+        const auto out_b = b.out(f.y);
+        bool moved = false;
+        while (f.ia < out_a.size()) {
+          const Edge& e1 = a.edge(out_a[f.ia]);
+          if (e1.cond == bddfalse || f.ib >= out_b.size()) {
+            ++f.ia;
+            f.ib = 0;
+            continue;
+          }
+          const Edge& e2 = b.edge(out_b[f.ib++]);
+          if ((e1.cond & e2.cond) == bddfalse) continue;
+          const AccMarks m = e1.acc | (shift >= kMaxAccSets ? 0 : (e2.acc << shift));
+          const std::uint32_t n = number(e1.dst, e2.dst);
+          if (n == 0) {
+            enter(e1.dst, e2.dst, m);  // (invalidates f)
+            moved = true;
+            break;
+          }
+          if (n == kDead) continue;
+          // An edge back into an open SCC: everything from its root on is one SCC.
+          AccMarks merged = m;
+          while (roots.back().dfs > n) {
+            merged |= roots.back().marks | roots.back().in;
+            roots.pop_back();
+          }
+          roots.back().marks |= merged;
+          if ((roots.back().marks & all) == all) return false;
+        }
+        if (moved) continue;
+        // (x, y) is done; if it is the root of its SCC, the SCC closes (not accepting).
+        const Frame done = frames.back();
+        frames.pop_back();
+        if (roots.back().dfs == number(done.x, done.y)) {
+          roots.pop_back();
+          while (true) {
+            const auto [lx, ly] = live.back();
+            live.pop_back();
+            std::uint32_t& ln = number(lx, ly);
+            const bool last = lx == done.x && ly == done.y;
+            ln = kDead;
+            if (last) break;
+          }
+        }
+      }
+    }
+  return true;
+}
+
 bool included_given_complement(const Automaton& a, const Automaton& not_b) {
-  return is_empty(product(a, not_b));
+  return is_empty_product(a, not_b);
 }
 
 // ---------------------------------------------------------------------------

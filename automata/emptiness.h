@@ -2,8 +2,8 @@
 /// \file
 /// Products, emptiness checks and word acceptance for TGBAs.
 ///
-/// The emptiness check is SCC-based (Couvreur 1999; Tarjan SCCs through
-/// Boost.Graph): the language of a TGBA with acceptance Inf(0)&...&Inf(n-1)
+/// The emptiness check is SCC-based (Couvreur 1999; Tarjan SCCs,
+/// automata/scc.h): the language of a TGBA with acceptance Inf(0)&...&Inf(n-1)
 /// is non-empty iff some strongly connected component reachable from an
 /// initial state contains, among its internal edges, at least one edge of
 /// every acceptance set (for n = 0: at least one internal edge, i.e. a cycle).
@@ -41,6 +41,12 @@ std::optional<AcceptingRun> find_accepting_run(const Automaton& aut);
 
 /// True iff no infinite word is accepted.
 bool is_empty(const Automaton& aut);
+
+/// is_empty(product(a, b)), decided on the fly (Couvreur's SCC-based check over the
+/// reachable pairs, Note [product emptiness] in emptiness.cpp): the product is
+/// neither stored nor named, and the search stops at the first accepting cycle.
+/// Same preconditions and exceptions as product().
+bool is_empty_product(const Automaton& a, const Automaton& b);
 
 /// The lasso word as a deterministic automaton over `dict` (one state per
 /// position, 0 acceptance sets, every run accepting).  Propositions of the

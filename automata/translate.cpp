@@ -951,12 +951,13 @@ class ContainmentOracle {
     const Formula& not_g = shared_->negation(g);
     const Automaton* ng = a ? automaton(not_g) : nullptr;
     if (!a || !ng || a->num_acc_sets() + ng->num_acc_sets() > kMaxAccSets) return false;
-    // The product is built whole: its size is paid from the same budget.
+    // The product's size is paid from the same budget (the product was once built whole;
+    // its emptiness is now decided on the fly, Note [product emptiness] in emptiness.cpp).
     const std::size_t size = a->num_states() * ng->num_states();
     if (size > kTotalBudget - std::min(spent_, kTotalBudget)) return false;
     spent_ += size;
     if (std::optional<bool> known = shared_->empty(f, not_g)) return *known;
-    const bool e = is_empty(product(*a, *ng));
+    const bool e = is_empty_product(*a, *ng);
     shared_->set_empty(f, not_g, e);
     return e;
   }
@@ -1337,8 +1338,8 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
               // the language gives: pruned, not simplified, which cost 6 % of a batch
               // of random formulas.)
               Automaton an = prune(neg.automaton());
-              wdba_ok = is_empty(product(*w, an)) &&
-                        is_empty(product(tgba, complement_deterministic_weak(*w)));
+              wdba_ok = is_empty_product(*w, an) &&
+                        is_empty_product(tgba, complement_deterministic_weak(*w));
             } else {
               wdba_too_big = true;
             }

@@ -1,5 +1,6 @@
 file(GLOB LTLC_AUTOMATA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-ltlc_add_test(automata_tests SOURCES ${LTLC_AUTOMATA_TESTS} DEPS ltlc::automata ltlc::frontend)
+ltlc_add_test(automata_tests SOURCES ${LTLC_AUTOMATA_TESTS} DEPS ltlc::automata ltlc::frontend
+              Boost::graph)
 
 # Opt-in peer comparison with spin's never claims (ctest label `peer`):
 # configure with -DLTLC_PEER_TESTS=ON; registered only if spin is installed

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "frontend/formula_parse.h"
 #include "frontend/lasso.h"
 
@@ -162,6 +164,48 @@ TEST(Lasso, EvaluatorBasics) {
   auto pos = ltl::evaluate_positions(parse_formula_or_throw("X b"), w);
   EXPECT_EQ(pos, (std::vector<bool>{false, true, false, true}));
   EXPECT_THROW(ltl::holds(parse_formula_or_throw("a"), Lasso{{"a"}, {}, {}}), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace ltlc::automata
+
+namespace ltlc::automata {
+namespace {
+
+// A random TGBA over a and b with `sets` acceptance sets and one or two initial states.
+Automaton random_tgba(const std::shared_ptr<PropDict>& d, std::mt19937& rng, unsigned sets) {
+  Automaton aut(d);
+  aut.add_ap("a");
+  aut.add_ap("b");
+  const bdd a = d->literal(d->intern("a")), b = d->literal(d->intern("b"));
+  const bdd guards[] = {bddtrue, a, !a, b, !b, a & b, a & !b, (!a) | b, bddfalse};
+  const std::size_t n = 1 + rng() % 7;
+  aut.new_states(n);
+  aut.set_initial(static_cast<StateId>(rng() % n));
+  if (rng() % 3 == 0) aut.add_initial(static_cast<StateId>(rng() % n));
+  aut.set_num_acc_sets(sets);
+  const std::size_t m = rng() % (3 * n + 2);
+  for (std::size_t i = 0; i < m; ++i)
+    aut.new_edge(static_cast<StateId>(rng() % n), static_cast<StateId>(rng() % n),
+                 guards[rng() % 9], sets == 0 ? 0 : rng() % (AccMarks{1} << sets));
+  return aut;
+}
+
+// Note [product emptiness]: the on-the-fly check against the emptiness of the built
+// product (the SCC analysis of automata/scc.h), on random pairs; both answers occur.
+TEST(Emptiness, ProductOnTheFlyAgreesWithTheBuiltProduct) {
+  auto d = std::make_shared<PropDict>();
+  std::mt19937 rng(1812);
+  std::size_t empty = 0, nonempty = 0;
+  for (int round = 0; round < 4000; ++round) {
+    const Automaton x = random_tgba(d, rng, rng() % 3);
+    const Automaton y = random_tgba(d, rng, rng() % 3);
+    const bool expected = is_empty(product(x, y));
+    ASSERT_EQ(is_empty_product(x, y), expected) << "round " << round;
+    (expected ? empty : nonempty)++;
+  }
+  EXPECT_GT(empty, 400u);
+  EXPECT_GT(nonempty, 400u);
 }
 
 }  // namespace
