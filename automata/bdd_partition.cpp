@@ -80,13 +80,25 @@ bool is_scratch_var(int v) {
 }
 
 std::vector<int> support_vars(const bdd& f) {
+  // On BuDDy's node numbers, without bdd handles: f keeps every node below it alive, and
+  // nothing here creates nodes.  (With a hash set and a handle per node this was 2 % of a
+  // batch of random formulas, most of it for the subset construction's small cofactors.)
+  // (Seen nodes in a vector while there are few, as for those cofactors.)
   std::vector<int> vars;
-  std::unordered_set<int> seen;
-  std::vector<bdd> stack{f};
+  std::vector<BDD> seen;
+  std::unordered_set<BDD> seen_many;
+  std::vector<BDD> stack{f.id()};
   while (!stack.empty()) {
-    bdd n = stack.back();
+    const BDD n = stack.back();
     stack.pop_back();
-    if (n == bddtrue || n == bddfalse || !seen.insert(n.id()).second) continue;
+    if (n == bddtrue.id() || n == bddfalse.id()) continue;
+    if (seen.size() < 64) {
+      if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      seen.push_back(n);
+      if (seen.size() == 64) seen_many.insert(seen.begin(), seen.end());
+    } else if (!seen_many.insert(n).second) {
+      continue;
+    }
     vars.push_back(bdd_var(n));
     stack.push_back(bdd_low(n));
     stack.push_back(bdd_high(n));
@@ -129,7 +141,7 @@ const std::vector<std::pair<bdd, bdd>>& LetterPartition::classes(const bdd& e) {
     res.emplace_back(bddtrue, e);
   } else {
     int v = bdd_var(e);
-    // References into memo_ (a std::map: its elements never move).
+    // References into memo_ (node-based: its elements never move).
     const std::vector<std::pair<bdd, bdd>>& hi = classes(bdd_high(e));
     const std::vector<std::pair<bdd, bdd>>& lo = classes(bdd_low(e));
     if (!is_scratch_var(v)) {

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <exception>
 #include <map>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -91,7 +92,9 @@ class LetterPartition {
   const std::vector<std::pair<bdd, bdd>>& classes(const bdd& e);
 
  private:
-  std::map<int, std::pair<bdd, std::vector<std::pair<bdd, bdd>>>> memo_;
+  // By node id (the bdd keeps the node alive).  Node-based: classes() returns
+  // references into it, which stay valid as it grows.
+  std::unordered_map<int, std::pair<bdd, std::vector<std::pair<bdd, bdd>>>> memo_;
 };
 
 }  // namespace ltlc::automata::detail

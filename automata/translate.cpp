@@ -65,10 +65,11 @@ class Isop {
       int v = bdd_level2var(level);
       bdd l0 = cof(lower, v, false), l1 = cof(lower, v, true);
       bdd u0 = cof(upper, v, false), u1 = cof(upper, v, true);
-      Result r0 = run(l0 & !u1, u0);
-      Result r1 = run(l1 & !u0, u1);
+      // (References into memo_, which is node-based: they stay valid as it grows.)
+      const Result& r0 = run(l0 & !u1, u0);
+      const Result& r1 = run(l1 & !u0, u1);
       bdd lnew = (l0 & !r0.cover) | (l1 & !r1.cover);
-      Result rs = run(lnew, u0 & u1);
+      const Result& rs = run(lnew, u0 & u1);
       bdd x = bdd_ithvar(v);
       r.cover = (bdd_nithvar(v) & r0.cover) | (x & r1.cover) | rs.cover;
       for (const bdd& c : r0.cubes) r.cubes.push_back(bdd_nithvar(v) & c);
@@ -89,7 +90,13 @@ class Isop {
     bdd lower, upper;  // keep the keys' nodes alive
     Result res;
   };
-  std::map<std::pair<int, int>, Entry> memo_;
+  struct KeyHash {
+    std::size_t operator()(const std::pair<int, int>& k) const noexcept {
+      return static_cast<std::size_t>(static_cast<unsigned>(k.first)) * 0x9e3779b97f4a7c15ULL ^
+             static_cast<unsigned>(k.second);
+    }
+  };
+  std::unordered_map<std::pair<int, int>, Entry, KeyHash> memo_;
 };
 
 // Conservative syntactic implication x => y (used to drop redundant
