@@ -48,6 +48,25 @@ class Isop {
     std::vector<bdd> cubes;
   };
 
+  // Note [shared covers]: a cover is a function of its BDDs alone (BuDDy's variable
+  // numbers are its levels, and nothing reorders them), and the tableaux of a process
+  // expand over the same scratch variables (Note [scratch variables] in
+  // bdd_partition.cpp), so their cofactors recur from one tableau to the next: the
+  // containment oracle's, the variants' and the formulas' of a batch.  So the tableaux
+  // share one memo, emptied when it has grown past kMaxShared entries (only between two
+  // states' expansions, when no reference into it is held).  Every cover is the one a
+  // fresh memo computes (Translate.SharedCoversChangeNoAutomaton compares).
+  static Isop& shared() {
+    // Leaked on purpose, like the formulas' unique table: it holds BDDs, which must not be
+    // released after BuDDy is shut down at exit.
+    static Isop* isop = new Isop();
+    return *isop;
+  }
+  // Empties the memo if it has grown past its bound; no reference from run() may be in use.
+  void bound() {
+    if (memo_.size() > kMaxShared) memo_.clear();
+  }
+
   const Result& run(const bdd& lower, const bdd& upper) {
     auto key = std::make_pair(lower.id(), upper.id());
     auto it = memo_.find(key);
@@ -97,7 +116,11 @@ class Isop {
     }
   };
   std::unordered_map<std::pair<int, int>, Entry, KeyHash> memo_;
+  static constexpr std::size_t kMaxShared = std::size_t{1} << 15;
 };
+
+// Note [shared covers]: off only in tests, to compare with the memo of each tableau.
+bool shared_covers = true;
 
 // Conservative syntactic implication x => y (used to drop redundant
 // conjuncts of successor states; a `false` answer is always safe).  With
@@ -490,8 +513,9 @@ class Tableau {
     std::map<std::pair<StateId, AccMarks>, std::size_t> out_index;
     std::vector<std::pair<Formula, AccMarks>> targets;
     std::vector<std::size_t> kept;
+    isop_->bound();  // (no cover of an earlier call is in use)
     for (const auto& [guard, cof] : partition_.classes(e)) {
-      const Isop::Result& cover = isop_.run(cof, cof);
+      const Isop::Result& cover = isop_->run(cof, cof);
       targets.clear();
       for (const bdd& cube : cover.cubes) {
         auto target = resolve_cube(cube);
@@ -725,7 +749,8 @@ class Tableau {
   ImpliesCache dominates_{true};
   std::vector<Formula> promise_formula_;  // by acceptance set
   std::unordered_map<int, std::pair<bdd, std::pair<Formula, AccMarks>>> cube_memo_;
-  Isop isop_;
+  Isop own_isop_;
+  Isop* isop_ = shared_covers ? &Isop::shared() : &own_isop_;  // Note [shared covers]
   std::unordered_map<Formula, int> next_var_, promise_var_;
   std::map<int, std::size_t> scratch_of_var_;
   std::vector<Scratch> scratch_;
@@ -741,6 +766,8 @@ void fail(TranslateResult& res, TranslateStatus st, std::string message) {
 }
 
 }  // namespace
+
+void detail::set_shared_covers(bool on) { shared_covers = on; }
 
 namespace {
 

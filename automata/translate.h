@@ -132,4 +132,10 @@ std::optional<Automaton> translate_tableau(const ltl::Formula& f,
                                            const std::shared_ptr<PropDict>& dict,
                                            std::size_t max_states = 100000, bool rewrite = true);
 
+namespace detail {
+/// Whether the tableaux share one memo of irredundant covers (Note [shared covers] in
+/// translate.cpp; on by default).  For tests comparing the translations with and without.
+void set_shared_covers(bool on);
+}  // namespace detail
+
 }  // namespace ltlc::automata

@@ -9,6 +9,7 @@
 
 #include "automata/degeneralize.h"
 #include "automata/emptiness.h"
+#include "automata/hoa.h"
 #include "automata/simplify.h"
 #include "frontend/formula_parse.h"
 #include "frontend/formula_print.h"
@@ -221,6 +222,27 @@ TEST(Translate, SharedContainmentCacheChangesNoAutomaton) {
     for (std::size_t i = 0; i < fs.size(); ++i)
       EXPECT_EQ(sizes_of(shared, fs[i]), alone[i])
           << "pass " << pass << ": " << ltl::to_string(fs[i]);
+}
+
+// The tableaux share one memo of irredundant covers (Note [shared covers] in
+// translate.cpp): every formula must get the automaton (HOA text, state names included)
+// that tableaux with a memo of their own give, whether the shared memo is empty or
+// holds the covers of the formulas before it.
+TEST(Translate, SharedCoversChangeNoAutomaton) {
+  std::mt19937_64 rng(testing::base_seed(20261219));
+  std::vector<ltl::Formula> fs;
+  for (int i = 0; i < 60; ++i) fs.push_back(testing::random_formula(rng, 12 + i % 20, 4));
+  auto text_of = [](const ltl::Formula& f) {
+    TranslateResult r = translate(f, std::make_shared<PropDict>(), {});
+    return r.ok() ? to_hoa(*r.automaton) : std::string("error");
+  };
+  detail::set_shared_covers(false);
+  std::vector<std::string> own;
+  for (const ltl::Formula& f : fs) own.push_back(text_of(f));
+  detail::set_shared_covers(true);
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < fs.size(); ++i)
+      EXPECT_EQ(text_of(fs[i]), own[i]) << "pass " << pass << ": " << ltl::to_string(fs[i]);
 }
 
 // fam_kr-n of bench/formulas/fam_kr-n.ltl (Kupferman & Rosenberg's family), as written
