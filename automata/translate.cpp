@@ -121,6 +121,8 @@ class Isop {
 
 // Note [shared covers]: off only in tests, to compare with the memo of each tableau.
 bool shared_covers = true;
+// Note [variant tableaux]: likewise.
+bool shared_variant_tableaux = true;
 
 // Conservative syntactic implication x => y (used to drop redundant
 // conjuncts of successor states; a `false` answer is always safe).  With
@@ -768,6 +770,7 @@ void fail(TranslateResult& res, TranslateStatus st, std::string message) {
 }  // namespace
 
 void detail::set_shared_covers(bool on) { shared_covers = on; }
+void detail::set_shared_variant_tableaux(bool on) { shared_variant_tableaux = on; }
 
 namespace {
 
@@ -1074,15 +1077,82 @@ struct TgbaCandidate {
   // Whether a backward simulation with pruning removed letters (simplify()'s
   // `backward_pruned`): while it did not, the candidate is the one without pruning.
   bool backward_pruned = false;
+  // Not built: no smaller than an earlier candidate (Note [variant tableaux]).
+  bool dominated = false;
+};
+
+// Note [variant tableaux]: where no part-by-part construction competes (`prepared` is
+// not a conjunction), a variant's candidate is simplify() of the whole formula's tableau,
+// and that tableau is a function of `prepared` (the budgets are the translation's).  So
+// the tableaux built so far are kept for the variants after them: the plain rewriting's
+// variant without backward pruning starts from the tableau of the one with it.  And
+// simplify()'s result is a function of its input apart from the state names, which only
+// name (Note [simulation memo] in simplify.cpp): a candidate whose tableau is, but for
+// the names, the one of an earlier candidate with the same pruning has an automaton of
+// the same size, which does not beat the best one so far (a later candidate must be
+// strictly smaller), so it is not simplified; nor is its backward_pruned flag computed
+// again.  On the first 100 formulas of bench/formulas/random.ltl ... (docs/automata.md).
+// (Translate.SharedVariantTableauxChangeNoAutomaton compares with the path without.)
+struct VariantTableaux {
+  struct Built {
+    Formula prepared;
+    Automaton tableau;
+    bool backward_pruning;
+    bool simplified = false;  // an entry with (tableau, backward_pruning) was simplified
+    bool backward_pruned = false;
+  };
+  std::vector<Built> built;
+  // Same states, initial states, edges in the same order and acceptance; not the names.
+  static bool same_but_names(const Automaton& a, const Automaton& b) {
+    if (a.num_states() != b.num_states() || a.num_edges() != b.num_edges() ||
+        a.num_acc_sets() != b.num_acc_sets() || a.initial_states() != b.initial_states() ||
+        a.prefer_state_acc != b.prefer_state_acc || a.aps() != b.aps() || a.name != b.name)
+      return false;
+    for (EdgeId e = 0; e < a.num_edges(); ++e) {
+      const Edge& x = a.edge(e);
+      const Edge& y = b.edge(e);
+      if (x.src != y.src || x.dst != y.dst || x.acc != y.acc || x.cond != y.cond) return false;
+    }
+    return true;
+  }
 };
 
 // The simplified TGBA of `prepared` (a rewritten form of `f`): the smaller
 // of the tableau of the whole formula and, for a conjunction, its
-// part-by-part translation (Note [conjunctions]).
+// part-by-part translation (Note [conjunctions]).  With `variants`, a candidate that
+// cannot beat an earlier one comes back without an automaton and with `dominated` set
+// (Note [variant tableaux]).
 TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
                          const std::shared_ptr<PropDict>& dict, const TranslateOptions& opt,
-                         bool backward_pruning) {
+                         bool backward_pruning, VariantTableaux* variants = nullptr) {
   TgbaCandidate out;
+  if (variants && !(opt.simplify && prepared.is(Op::And))) {
+    const VariantTableaux::Built* same_prepared = nullptr;
+    for (const VariantTableaux::Built& b : variants->built)
+      if (b.prepared == prepared) same_prepared = &b;
+    std::optional<Automaton> fresh;
+    if (!same_prepared) {
+      Tableau t(dict, opt.max_states, opt.rewrite);
+      const TableauError err = t.build(f, &prepared);
+      if (err != TableauError::None) {
+        out.error = err;
+        return out;
+      }
+      fresh = std::move(t.automaton());
+    }
+    const Automaton& tab = same_prepared ? same_prepared->tableau : *fresh;
+    for (const VariantTableaux::Built& b : variants->built)
+      if (b.simplified && b.backward_pruning == backward_pruning &&
+          VariantTableaux::same_but_names(b.tableau, tab)) {
+        out.dominated = true;
+        out.backward_pruned = b.backward_pruned;
+        return out;
+      }
+    out.aut = opt.simplify ? simplify(tab, backward_pruning, &out.backward_pruned) : canonical(tab);
+    Automaton kept = fresh ? std::move(*fresh) : same_prepared->tableau;
+    variants->built.push_back({prepared, std::move(kept), backward_pruning, true, out.backward_pruned});
+    return out;
+  }
   std::optional<Automaton> composed;
   if (opt.simplify && prepared.is(Op::And)) {
     try {
@@ -1253,14 +1323,18 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     // 100 formulas of bench/formulas/random.ltl, 192 candidate constructions instead of
     // 297).
     std::vector<std::pair<Formula, bool>> built;  // prepared, backward_pruned (with pruning)
+    VariantTableaux variant_tableaux;  // Note [variant tableaux]
     for (const Variant& v : candidates) {
       if (best && best->error == TableauError::None && best->aut->num_states() > kMaxVariantStates)
         break;
       if (!v.backward_pruning &&
           std::find(built.begin(), built.end(), std::make_pair(v.prepared, false)) != built.end())
         continue;
-      TgbaCandidate c = build_tgba(f, v.prepared, dict, opt, v.backward_pruning);
+      TgbaCandidate c =
+          build_tgba(f, v.prepared, dict, opt, v.backward_pruning,
+                     shared_variant_tableaux && candidates.size() > 1 ? &variant_tableaux : nullptr);
       if (v.backward_pruning) built.emplace_back(v.prepared, c.backward_pruned);
+      if (c.dominated) continue;
       if (c.error != TableauError::None) {
         if (!best) best = std::move(c);
         continue;

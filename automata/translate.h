@@ -136,6 +136,9 @@ namespace detail {
 /// Whether the tableaux share one memo of irredundant covers (Note [shared covers] in
 /// translate.cpp; on by default).  For tests comparing the translations with and without.
 void set_shared_covers(bool on);
+/// Whether the rewriting variants of one formula share their tableaux (Note [variant
+/// tableaux] in translate.cpp; on by default).  Likewise for tests.
+void set_shared_variant_tableaux(bool on);
 }  // namespace detail
 
 }  // namespace ltlc::automata

@@ -245,6 +245,26 @@ TEST(Translate, SharedCoversChangeNoAutomaton) {
       EXPECT_EQ(text_of(fs[i]), own[i]) << "pass " << pass << ": " << ltl::to_string(fs[i]);
 }
 
+// The rewriting variants of one formula share their tableaux, and a variant whose
+// tableau is an earlier one's but for the names is not simplified (Note [variant
+// tableaux] in translate.cpp): every formula must get the automaton and the method it
+// gets with each variant built in full.  Small formulas, where every variant is tried.
+TEST(Translate, SharedVariantTableauxChangeNoAutomaton) {
+  std::mt19937_64 rng(testing::base_seed(20261220));
+  std::vector<ltl::Formula> fs;
+  for (int i = 0; i < 150; ++i) fs.push_back(testing::random_formula(rng, 8 + i % 18, 3 + i % 3));
+  auto result_of = [](const ltl::Formula& f) {
+    TranslateResult r = translate(f, std::make_shared<PropDict>(), {});
+    return r.ok() ? r.method + "\n" + to_hoa(*r.automaton) : std::string("error");
+  };
+  detail::set_shared_variant_tableaux(false);
+  std::vector<std::string> full;
+  for (const ltl::Formula& f : fs) full.push_back(result_of(f));
+  detail::set_shared_variant_tableaux(true);
+  for (std::size_t i = 0; i < fs.size(); ++i)
+    EXPECT_EQ(result_of(fs[i]), full[i]) << ltl::to_string(fs[i]);
+}
+
 // fam_kr-n of bench/formulas/fam_kr-n.ltl (Kupferman & Rosenberg's family), as written
 // there.
 std::string kr_formula(int n) {
