@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <exception>
 #include <memory_resource>
+#include <map>
 #include <unordered_map>
 #include <utility>
 #include <vector>

@@ -50,6 +50,25 @@ class Isop {
     std::vector<bdd> cubes;
   };
 
+  // Note [shared covers]: a cover is a function of its BDDs alone (BuDDy's variable
+  // numbers are its levels, and nothing reorders them), and the tableaux of a process
+  // expand over the same scratch variables (Note [scratch variables] in
+  // bdd_partition.cpp), so their cofactors recur from one tableau to the next: the
+  // containment oracle's, the variants' and the formulas' of a batch.  So the tableaux
+  // share one memo, emptied when it has grown past kMaxShared entries (only between two
+  // states' expansions, when no reference into it is held).  Every cover is the one a
+  // fresh memo computes (Translate.SharedCoversChangeNoAutomaton compares).
+  static Isop& shared() {
+    // Leaked on purpose, like the formulas' unique table: it holds BDDs, which must not be
+    // released after BuDDy is shut down at exit.
+    static Isop* isop = new Isop();
+    return *isop;
+  }
+  // Empties the memo if it has grown past its bound; no reference from run() may be in use.
+  void bound() {
+    if (memo_.size() > kMaxShared) memo_.clear();
+  }
+
   const Result& run(const bdd& lower, const bdd& upper) {
     auto key = std::make_pair(lower.id(), upper.id());
     auto it = memo_.find(key);
@@ -67,8 +86,8 @@ class Isop {
       int v = bdd_level2var(level);
       bdd l0 = cof(lower, v, false), l1 = cof(lower, v, true);
       bdd u0 = cof(upper, v, false), u1 = cof(upper, v, true);
-      // References into memo_ (a std::map: its elements never move); copying the
-      // sub-results copied every cube of them once more.
+      // (References into memo_, which is node-based: they stay valid as it grows;
+      // copying the sub-results copied every cube of them once more.)
       const Result& r0 = run(l0 & !u1, u0);
       const Result& r1 = run(l1 & !u0, u1);
       bdd lnew = (l0 & !r0.cover) | (l1 & !r1.cover);
@@ -93,8 +112,20 @@ class Isop {
     bdd lower, upper;  // keep the keys' nodes alive
     Result res;
   };
-  std::map<std::pair<int, int>, Entry> memo_;
+  struct KeyHash {
+    std::size_t operator()(const std::pair<int, int>& k) const noexcept {
+      return static_cast<std::size_t>(static_cast<unsigned>(k.first)) * 0x9e3779b97f4a7c15ULL ^
+             static_cast<unsigned>(k.second);
+    }
+  };
+  std::unordered_map<std::pair<int, int>, Entry, KeyHash> memo_;
+  static constexpr std::size_t kMaxShared = std::size_t{1} << 15;
 };
+
+// Note [shared covers]: off only in tests, to compare with the memo of each tableau.
+bool shared_covers = true;
+// Note [variant tableaux]: likewise.
+bool shared_variant_tableaux = true;
 
 // Conservative syntactic implication x => y (used to drop redundant
 // conjuncts of successor states; a `false` answer is always safe).  With
@@ -516,8 +547,9 @@ class Tableau {
     std::map<std::pair<StateId, AccMarks>, std::size_t> out_index;
     std::vector<std::pair<Formula, AccMarks>> targets;
     std::vector<std::size_t> kept;
+    isop_->bound();  // (no cover of an earlier call is in use)
     for (const auto& [guard, cof] : partition_.classes(e)) {
-      const Isop::Result& cover = isop_.run(cof, cof);
+      const Isop::Result& cover = isop_->run(cof, cof);
       targets.clear();
       for (const bdd& cube : cover.cubes) {
         auto target = resolve_cube(cube);
@@ -759,7 +791,8 @@ class Tableau {
   ImpliesCache dominates_{true};
   std::vector<Formula> promise_formula_;  // by acceptance set
   std::unordered_map<int, std::pair<bdd, std::pair<Formula, AccMarks>>> cube_memo_;
-  Isop isop_;
+  Isop own_isop_;
+  Isop* isop_ = shared_covers ? &Isop::shared() : &own_isop_;  // Note [shared covers]
   std::unordered_map<Formula, int> next_var_, promise_var_;
   std::map<int, std::size_t> scratch_of_var_;
   std::vector<Scratch> scratch_;
@@ -791,6 +824,9 @@ void fail(TranslateResult& res, TranslateStatus st, std::string message) {
 }
 
 }  // namespace
+
+void detail::set_shared_covers(bool on) { shared_covers = on; }
+void detail::set_shared_variant_tableaux(bool on) { shared_variant_tableaux = on; }
 
 namespace {
 
@@ -1009,12 +1045,13 @@ class ContainmentOracle {
     const Formula& not_g = shared_->negation(g);
     const Automaton* ng = a ? automaton(not_g) : nullptr;
     if (!a || !ng || a->num_acc_sets() + ng->num_acc_sets() > kMaxAccSets) return false;
-    // The product is built whole: its size is paid from the same budget.
+    // The product's size is paid from the same budget (the product was once built whole;
+    // its emptiness is now decided on the fly, Note [product emptiness] in emptiness.cpp).
     const std::size_t size = a->num_states() * ng->num_states();
     if (size > kTotalBudget - std::min(spent_, kTotalBudget)) return false;
     spent_ += size;
     if (std::optional<bool> known = shared_->empty(f, not_g)) return *known;
-    const bool e = is_empty(product(*a, *ng));
+    const bool e = is_empty_product(*a, *ng);
     shared_->set_empty(f, not_g, e);
     return e;
   }
@@ -1105,15 +1142,87 @@ struct TgbaCandidate {
   // Whether a backward simulation with pruning removed letters (simplify()'s
   // `backward_pruned`): while it did not, the candidate is the one without pruning.
   bool backward_pruned = false;
+  // Not built: no smaller than an earlier candidate (Note [variant tableaux]).
+  bool dominated = false;
+};
+
+// Note [variant tableaux]: where no part-by-part construction competes (`prepared` is
+// not a conjunction), a variant's candidate is simplify() of the whole formula's tableau,
+// and that tableau is a function of `prepared` (the budgets are the translation's).  So
+// the tableaux built so far are kept for the variants after them: the plain rewriting's
+// variant without backward pruning starts from the tableau of the one with it.  And
+// simplify()'s result is a function of its input apart from the state names, which only
+// name (Note [simulation memo] in simplify.cpp): a candidate whose tableau is, but for
+// the names, the one of an earlier candidate with the same pruning and simulation order has an automaton of
+// the same size, which does not beat the best one so far (a later candidate must be
+// strictly smaller), so it is not simplified; nor is its backward_pruned flag computed
+// again.  (On the first 100 formulas of bench/formulas/random.ltl in a batch: 869.1 M
+// instructions before, 842.2 M after.)
+// (Translate.SharedVariantTableauxChangeNoAutomaton compares with the path without.)
+struct VariantTableaux {
+  struct Built {
+    Formula prepared;
+    Automaton tableau;
+    bool backward_pruning;
+    bool backward_first;
+    bool simplified = false;  // an entry with (tableau, backward_pruning, backward_first) was simplified
+    bool backward_pruned = false;
+  };
+  std::vector<Built> built;
+  // Same states, initial states, edges in the same order and acceptance; not the names.
+  static bool same_but_names(const Automaton& a, const Automaton& b) {
+    if (a.num_states() != b.num_states() || a.num_edges() != b.num_edges() ||
+        a.num_acc_sets() != b.num_acc_sets() || a.initial_states() != b.initial_states() ||
+        a.prefer_state_acc != b.prefer_state_acc || a.aps() != b.aps() || a.name != b.name)
+      return false;
+    for (EdgeId e = 0; e < a.num_edges(); ++e) {
+      const Edge& x = a.edge(e);
+      const Edge& y = b.edge(e);
+      if (x.src != y.src || x.dst != y.dst || x.acc != y.acc || x.cond != y.cond) return false;
+    }
+    return true;
+  }
 };
 
 // The simplified TGBA of `prepared` (a rewritten form of `f`): the smaller
 // of the tableau of the whole formula and, for a conjunction, its
-// part-by-part translation (Note [conjunctions]).
+// part-by-part translation (Note [conjunctions]).  With `variants`, a candidate that
+// cannot beat an earlier one comes back without an automaton and with `dominated` set
+// (Note [variant tableaux]).
 TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
                          const std::shared_ptr<PropDict>& dict, const TranslateOptions& opt,
-                         bool backward_pruning, bool backward_first) {
+                         bool backward_pruning, bool backward_first,
+                         VariantTableaux* variants = nullptr) {
   TgbaCandidate out;
+  if (variants && !(opt.simplify && prepared.is(Op::And))) {
+    const VariantTableaux::Built* same_prepared = nullptr;
+    for (const VariantTableaux::Built& b : variants->built)
+      if (b.prepared == prepared) same_prepared = &b;
+    std::optional<Automaton> fresh;
+    if (!same_prepared) {
+      Tableau t(dict, opt.max_states, opt.rewrite);
+      const TableauError err = t.build(f, &prepared);
+      if (err != TableauError::None) {
+        out.error = err;
+        return out;
+      }
+      fresh = std::move(t.automaton());
+    }
+    const Automaton& tab = same_prepared ? same_prepared->tableau : *fresh;
+    for (const VariantTableaux::Built& b : variants->built)
+      if (b.simplified && b.backward_pruning == backward_pruning &&
+          b.backward_first == backward_first && VariantTableaux::same_but_names(b.tableau, tab)) {
+        out.dominated = true;
+        out.backward_pruned = b.backward_pruned;
+        return out;
+      }
+    out.aut = opt.simplify ? simplify(tab, backward_pruning, &out.backward_pruned, backward_first)
+                           : canonical(tab);
+    Automaton kept = fresh ? std::move(*fresh) : same_prepared->tableau;
+    variants->built.push_back(
+        {prepared, std::move(kept), backward_pruning, backward_first, true, out.backward_pruned});
+    return out;
+  }
   std::optional<Automaton> composed;
   if (opt.simplify && prepared.is(Op::And)) {
     try {
@@ -1224,9 +1333,9 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
   detail::EdgeBudgetScope edge_budget_scope(opt.max_edges);
   // And the BDDs themselves: `G p1 | ... | G p200` has a symbolic expansion of 2^200
   // nodes (the propositions come before the next-state variables in the order), so the
-  // node table is capped for the translation (at least at its current size, and at a
-  // prime: Note [prime node cap]; BuDDy's error becomes a BddError, reported below).  The
-  // cap is lifted afterwards: other users of BuDDy (the GR(1) solver) size their own work.
+  // node table is capped for the translation (at least at its current size; BuDDy's
+  // error becomes a BddError, reported below).  The cap is lifted afterwards: other users
+  // of BuDDy (the GR(1) solver) size their own work.
   const detail::BddNodeCapScope node_cap(std::max<std::size_t>(opt.max_bdd_nodes, 1));
   try {
     // Propositions are registered in the formula's order before anything
@@ -1294,6 +1403,7 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     // 297).
     // prepared, simulation order, backward_pruned (with pruning)
     std::vector<std::tuple<Formula, bool, bool>> built;
+    VariantTableaux variant_tableaux;  // Note [variant tableaux]
     for (const Variant& v : candidates) {
       if (best && best->error == TableauError::None && best->aut->num_states() > kMaxVariantStates)
         break;
@@ -1302,8 +1412,10 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
                     std::make_tuple(v.prepared, v.backward_first, false)) != built.end())
         continue;
       TgbaCandidate c =
-          build_tgba(f, v.prepared, dict, opt, v.backward_pruning, v.backward_first);
+          build_tgba(f, v.prepared, dict, opt, v.backward_pruning, v.backward_first,
+                     shared_variant_tableaux && candidates.size() > 1 ? &variant_tableaux : nullptr);
       if (v.backward_pruning) built.emplace_back(v.prepared, v.backward_first, c.backward_pruned);
+      if (c.dominated) continue;
       if (c.error != TableauError::None) {
         if (!best) best = std::move(c);
         continue;
@@ -1415,8 +1527,8 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
               // the language gives: pruned, not simplified, which cost 6 % of a batch
               // of random formulas.)
               Automaton an = prune(neg.automaton());
-              wdba_ok = is_empty(product(*w, an)) &&
-                        is_empty(product(tgba, complement_deterministic_weak(*w)));
+              wdba_ok = is_empty_product(*w, an) &&
+                        is_empty_product(tgba, complement_deterministic_weak(*w));
             } else {
               wdba_too_big = true;
             }

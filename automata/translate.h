@@ -138,6 +138,12 @@ namespace detail {
 /// translate.cpp); for the test that compares the two.
 bool implies_for_testing(const ltl::Formula& x, const ltl::Formula& y, bool eventual,
                          bool conjunct_shortcut);
+/// Whether the tableaux share one memo of irredundant covers (Note [shared covers] in
+/// translate.cpp; on by default).  For tests comparing the translations with and without.
+void set_shared_covers(bool on);
+/// Whether the rewriting variants of one formula share their tableaux (Note [variant
+/// tableaux] in translate.cpp; on by default).  Likewise for tests.
+void set_shared_variant_tableaux(bool on);
 }  // namespace detail
 
 }  // namespace ltlc::automata
