@@ -132,8 +132,13 @@ int run(const SweepCliOptions& o) {
   };
   // Under mpirun every rank runs this command; without --mpi each would run the whole
   // campaign into the same directory, so the launch itself asks for MPI.
+  const bool wants_mpi = o.mpi || launched_as_mpi_ranks();
+  // NLopt and the MPI module are shared libraries, which the statically linked
+  // `ltlc` cannot load: ltlc-shared runs this command instead, from the start.
+  if (((wants_mpi && mpi_available()) || !o.falsify.empty()) && !can_load_shared_libraries())
+    return fail(diag::io_error, exec_shared_executable());
   std::unique_ptr<MpiSession> mpi;
-  if (o.mpi || launched_as_mpi_ranks()) {
+  if (wants_mpi) {
     if (!mpi_available()) {
       return fail(diag::sweep_mpi_unavailable,
                   std::string(o.mpi ? "--mpi was given"

@@ -51,6 +51,12 @@ int run(const TranslateCommandOptions& o) {
 
 }  // namespace
 
+int run_translate_formula(const char* formula) {
+  TranslateCommandOptions o;
+  o.formulas.emplace_back(formula);
+  return run(o);
+}
+
 void add_translate_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<TranslateCommandOptions>();
   CLI::App* sub = app.add_subcommand(

@@ -3,6 +3,7 @@
 #include "cli/interrupt.h"
 
 #include <fcntl.h>
+#include <sys/auxv.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -147,6 +148,41 @@ std::string write_file_set(const std::filesystem::path& dir,
     }
   }
   return {};
+}
+
+namespace {
+
+char** g_argv = nullptr;
+
+}  // namespace
+
+void set_command_line(int, char** argv) { g_argv = argv; }
+
+// A dynamically linked program is started by its interpreter, whose load address
+// the kernel passes as AT_BASE; a static one has none.
+bool can_load_shared_libraries() { return ::getauxval(AT_BASE) != 0; }
+
+std::string exec_shared_executable() {
+#ifndef LTLC_SHARED_EXECUTABLE_RELPATH
+  return "this ltlc cannot load shared libraries, and was built without ltlc-shared";
+#else
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "cannot find the ltlc executable (/proc/self/exe): " + ec.message();
+  std::string tried;
+  // Next to the executable in the build tree, in <libdir>/ltlc once installed.
+  for (const std::filesystem::path& p :
+       {exe.parent_path() / "ltlc-shared", exe.parent_path() / LTLC_SHARED_EXECUTABLE_RELPATH}) {
+    if (!std::filesystem::exists(p, ec)) {
+      tried += (tried.empty() ? "" : ", ") + p.lexically_normal().string();
+      continue;
+    }
+    std::fflush(nullptr);
+    ::execv(p.c_str(), g_argv);
+    return "cannot run " + p.string() + ": " + std::strerror(errno);
+  }
+  return "this command needs ltlc-shared, which was not found (looked for " + tried + ")";
+#endif
 }
 
 void print_diagnostics(const Diagnostics& diags, bool json) {

@@ -46,6 +46,22 @@ std::string write_file_set(const std::filesystem::path& dir,
 /// Renders diagnostics to stderr: JSON if `json`, else text (coloured on a tty).
 void print_diagnostics(const Diagnostics& diags, bool json);
 
+/// The process's command line, kept by main for exec_shared_executable.
+void set_command_line(int argc, char** argv);
+
+/// False in the statically linked `ltlc` (no program interpreter): it cannot load
+/// shared libraries that use thread-local storage, as NLopt and Open MPI do.
+bool can_load_shared_libraries();
+
+/// Replaces the process with `ltlc-shared`, the same program linked with the shared
+/// C library (cli/CMakeLists.txt), given the same command line.  Returns only when
+/// that fails, with the error message.
+std::string exec_shared_executable();
+
+/// `ltlc translate -f formula` with every other option at its default, without
+/// CLI11 (cli/main.cpp says when main takes this path).  Returns the exit status.
+int run_translate_formula(const char* formula);
+
 /// Each subcommand registers itself on the app; `exit_code` receives its result.
 struct Command {
   const char* name;

@@ -6,7 +6,40 @@
 #include "cli/interrupt.h"
 #include "cli/version.h"
 
+namespace {
+
+// `ltlc translate -f FORMULA` and `ltlc translate --formula FORMULA`, one formula
+// and nothing else (a formula that starts with '-' is left to CLI11): the
+// command-line shape of every one-formula translation, which runs without
+// building the command line's parser.  Start-up time: CLI11's `translate`
+// options and the main app (26 options, their strings and validators) were
+// 0.35 M of the 0.79 M instructions of `ltlc translate -f p` and much of the
+// code and heap it touched (docs/benchmarks.md, "Start-up").  The options are
+// the defaults CLI11 would leave, so the output is the same bytes (ctest
+// `TranslateFastPath.*` compares both ways of asking).
+bool is_single_formula_translation(int argc, char** argv) {
+  if (argc != 4) return false;
+  const std::string_view flag(argv[2]);
+  return std::string_view(argv[1]) == "translate" && (flag == "-f" || flag == "--formula") &&
+         argv[3][0] != '\0' && argv[3][0] != '-';
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  ltlc::cli::set_command_line(argc, argv);
+  if (is_single_formula_translation(argc, argv)) {
+    ltlc::cli::install_interrupt_handlers(false);
+    try {
+      return ltlc::cli::run_translate_formula(argv[3]);
+    } catch (const std::bad_alloc&) {
+      std::cerr << "ltlc: error: out of memory\n";
+      return ltlc::cli::kExitError;
+    } catch (const std::exception& e) {
+      std::cerr << "ltlc: internal error: " << e.what() << "\n";
+      return ltlc::cli::kExitError;
+    }
+  }
   CLI::App app{"ltlc: compile multi-robot LTL motion tasks into controllers", "ltlc"};
   app.set_version_flag("--version", std::string("ltlc ") + LTLC_VERSION_STRING);
   app.require_subcommand(1);

@@ -20,4 +20,7 @@ add_custom_command(
 ltlc_add_library(synthesis
   SOURCES ${LTLC_SYNTHESIS_SOURCES} ${LTLC_EMBEDDED_CPP}
   DEPS ltlc::automata ltlc::runtime
-  PRIVATE_DEPS Boost::graph nlohmann_json::nlohmann_json)
+  # Boost.Graph's algorithms are header-only; the compiled library (its GraphViz
+  # and GraphML readers) is not used, and as a shared library it could not be
+  # linked into the static `ltlc` (cli/CMakeLists.txt).
+  PRIVATE_DEPS Boost::headers nlohmann_json::nlohmann_json)

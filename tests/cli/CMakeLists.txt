@@ -6,9 +6,20 @@ list(REMOVE_ITEM LTLC_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/lazy_libraries_test.
 ltlc_add_test(cli_tests SOURCES ${LTLC_CLI_TESTS} DEPS ltlc::frontend nlohmann_json::nlohmann_json
               LABELS e2e)
 add_dependencies(cli_tests ltlc)
+# The fully static `ltlc` and `ltlc-shared`, which runs what needs shared libraries
+# (cli/CMakeLists.txt).
+if(TARGET ltlc_shared)
+  target_compile_definitions(cli_tests PRIVATE
+                             LTLC_TEST_SHARED_BINARY="$<TARGET_FILE:ltlc_shared>")
+  set(LTLC_DYNAMIC_EXECUTABLE ltlc_shared)
+else()
+  set(LTLC_DYNAMIC_EXECUTABLE ltlc)
+endif()
 
 # valgrind memcheck on the end-to-end run of the paper's example (the whole
-# pipeline: compile, simulate, check), in builds without sanitizers.
+# pipeline: compile, simulate, check), in builds without sanitizers; of the
+# dynamically linked executable (the same objects as a static ltlc), since
+# valgrind replaces malloc only through the dynamic loader.
 # --errors-for-leak-kinds: definite and indirect leaks fail, as does any
 # invalid read/write or use of uninitialised memory, except the one read of
 # BuDDy's operation cache described in buddy.supp.
@@ -16,7 +27,8 @@ find_program(LTLC_VALGRIND valgrind)
 if(LTLC_VALGRIND AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_test(NAME valgrind/run_paper
            COMMAND sh -c "rm -rf \"$1\" && exec \"$2\" --quiet --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --track-origins=yes --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/buddy.supp \"$3\" run -q \"$4\" -o \"$1\""
-                   sh ${CMAKE_CURRENT_BINARY_DIR}/valgrind-run ${LTLC_VALGRIND} $<TARGET_FILE:ltlc>
+                   sh ${CMAKE_CURRENT_BINARY_DIR}/valgrind-run ${LTLC_VALGRIND}
+                   $<TARGET_FILE:${LTLC_DYNAMIC_EXECUTABLE}>
                    ${PROJECT_SOURCE_DIR}/specs/loizou2004.ltlc)
   set_tests_properties(valgrind/run_paper PROPERTIES LABELS "e2e;valgrind" TIMEOUT 900)
 endif()

@@ -1,27 +1,113 @@
-// What the dynamic loader maps when `ltlc` starts (docs/benchmarks.md, "Start-up"):
-// in builds that link the forwarders of cli/lazy_libraries.cpp, neither NLopt nor
-// METIS, which the executable loads on first use.  The list is the loader's own
-// (LD_TRACE_LOADED_OBJECTS, what ldd prints), so a DT_NEEDED entry that comes back
-// through a new dependency fails here.
+// What `ltlc` does when it starts (docs/benchmarks.md, "Start-up").
+//
+// In builds that link it fully static, `ltlc` has no program interpreter and no
+// dynamic section, so no shared library is mapped at start-up (read from the ELF
+// program headers), and it is not position-independent (nothing to relocate).
+// `ltlc-shared`, the same program linked with the shared C library, which runs what
+// needs shared libraries, maps neither NLopt nor METIS at start-up: the loader's
+// own list (LD_TRACE_LOADED_OBJECTS, what ldd prints), so a DT_NEEDED entry that
+// comes back through a new dependency fails here.  In builds without either (the
+// sanitizer presets), ltlc itself is checked the latter way when it links the
+// lazy forwarders of cli/lazy_libraries.cpp.
+//
+// `ltlc translate -f FORMULA` runs without CLI11 (cli/main.cpp); the output and
+// exit status must be those of the same command line parsed by CLI11.
+#include <elf.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "tests/support/command.h"
 
 namespace {
+
+#ifdef LTLC_TEST_SHARED_BINARY
+constexpr const char* kDynamicBinary = LTLC_TEST_SHARED_BINARY;
+#else
+constexpr const char* kDynamicBinary = LTLC_BINARY;
+#endif
 
 TEST(Startup, LoadsNeitherNloptNorMetis) {
 #ifndef LTLC_TEST_LAZY_LIBRARIES
   GTEST_SKIP() << "this build's ltlc links NLopt and METIS directly";
 #else
   const ltlc::test::CommandResult r = ltlc::test::run_command(
-      "LD_TRACE_LOADED_OBJECTS=1", std::string(LTLC_BINARY), "ltlc-startup-test");
+      "LD_TRACE_LOADED_OBJECTS=1", std::string(kDynamicBinary), "ltlc-startup-test");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("libc.so"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("libnlopt"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("libmetis"), std::string::npos) << r.out;
 #endif
+}
+
+TEST(Startup, StaticExecutableHasNoInterpreterNorRelocations) {
+#ifndef LTLC_TEST_SHARED_BINARY
+  GTEST_SKIP() << "this build's ltlc is not linked fully static";
+#else
+  std::ifstream in(LTLC_BINARY, std::ios::binary);
+  ASSERT_TRUE(in) << LTLC_BINARY;
+  Elf64_Ehdr eh{};
+  in.read(reinterpret_cast<char*>(&eh), sizeof eh);
+  ASSERT_TRUE(in);
+  ASSERT_EQ(eh.e_ident[EI_CLASS], ELFCLASS64);
+  EXPECT_EQ(eh.e_type, ET_EXEC) << "position-independent (ET_DYN)";
+  ASSERT_EQ(eh.e_phentsize, sizeof(Elf64_Phdr));
+  std::vector<Elf64_Phdr> ph(eh.e_phnum);
+  in.seekg(static_cast<std::streamoff>(eh.e_phoff));
+  in.read(reinterpret_cast<char*>(ph.data()),
+          static_cast<std::streamsize>(ph.size() * sizeof(Elf64_Phdr)));
+  ASSERT_TRUE(in);
+  int loads = 0;
+  for (const Elf64_Phdr& p : ph) {
+    EXPECT_NE(p.p_type, PT_INTERP) << "a program interpreter (dynamic loader)";
+    EXPECT_NE(p.p_type, PT_DYNAMIC) << "a dynamic section";
+    loads += p.p_type == PT_LOAD;
+  }
+  EXPECT_GT(loads, 0);
+#endif
+}
+
+// The sweep commands that load NLopt or the MPI module run in ltlc-shared; the
+// falsification itself is tested by tests/golden/sweep/falsify.run through `ltlc`.
+TEST(Startup, SharedExecutableRunsTheSameProgram) {
+#ifndef LTLC_TEST_SHARED_BINARY
+  GTEST_SKIP() << "this build has no ltlc-shared";
+#else
+  for (const char* args : {"translate -f 'G(a -> F b)'", "--version", "translate --help"}) {
+    const ltlc::test::CommandResult a =
+        ltlc::test::run_command(LTLC_BINARY, args, "ltlc-startup-static");
+    const ltlc::test::CommandResult b =
+        ltlc::test::run_command(LTLC_TEST_SHARED_BINARY, args, "ltlc-startup-shared");
+    EXPECT_EQ(a.status, b.status) << args;
+    EXPECT_EQ(a.out, b.out) << args;
+  }
+#endif
+}
+
+TEST(TranslateFastPath, SameBytesAndStatusAsTheParsedCommandLine) {
+  const std::vector<std::string> formulas = {
+      "p",        "GFa",         "'G g & ((pf1 & pst4) W (pd14 & X G pf2))'",
+      "'p U'",    "'F(a'",       "'a & !a'",
+      "true",     "'  G F  a '", "translate",
+      "'p -> q'", "'X X X p'",   "'G(req -> F grant) & G F !busy'"};
+  for (const std::string& f : formulas) {
+    // -f F and --formula F take the fast path; --formula=F, and F as the positional
+    // argument with a redundant option, go through CLI11.
+    const ltlc::test::CommandResult parsed =
+        ltlc::test::run_command(LTLC_BINARY, "translate --formula=" + f, "ltlc-fast-parsed");
+    const ltlc::test::CommandResult positional = ltlc::test::run_command(
+        LTLC_BINARY, "translate --max-states 100000 " + f, "ltlc-fast-positional");
+    for (const char* flag : {"-f ", "--formula "}) {
+      const ltlc::test::CommandResult fast =
+          ltlc::test::run_command(LTLC_BINARY, "translate " + std::string(flag) + f,
+                                  "ltlc-fast-path");
+      EXPECT_EQ(fast.status, parsed.status) << flag << f;
+      EXPECT_EQ(fast.out, parsed.out) << flag << f;
+      EXPECT_EQ(fast.out, positional.out) << flag << f;
+    }
+  }
 }
 
 }  // namespace
