@@ -1153,10 +1153,10 @@ struct TgbaCandidate {
 // variant without backward pruning starts from the tableau of the one with it.  And
 // simplify()'s result is a function of its input apart from the state names, which only
 // name (Note [simulation memo] in simplify.cpp): a candidate whose tableau is, but for
-// the names, the one of an earlier candidate with the same pruning and simulation order has an automaton of
-// the same size, which does not beat the best one so far (a later candidate must be
-// strictly smaller), so it is not simplified; nor is its backward_pruned flag computed
-// again.  (On the first 100 formulas of bench/formulas/random.ltl in a batch: 869.1 M
+// the names, the one of an earlier candidate with the same pruning and simulation order
+// has an automaton of the same size, which does not beat the best one so far (a later
+// candidate must be strictly smaller), so it is not simplified; nor is its
+// backward_pruned flag computed again.  (On the first 100 formulas of bench/formulas/random.ltl in a batch: 869.1 M
 // instructions before, 842.2 M after.)
 // (Translate.SharedVariantTableauxChangeNoAutomaton compares with the path without.)
 struct VariantTableaux {
