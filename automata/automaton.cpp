@@ -37,7 +37,9 @@ void quiet_gbc(int, bddGbcStat*) {}
 }  // namespace
 
 extern "C" {
-extern int* bddrefstack;  // BuDDy's reference stack (kernel.c)
+extern int* bddrefstack;     // BuDDy's reference stack (kernel.c)
+extern int* bddrefstacktop;  // and its top
+int bdd_noderesize(int rehash);  // BuDDy's table growth (kernel.c; not in bdd.h)
 }
 
 // Note [reference stack]:
@@ -50,8 +52,12 @@ extern int* bddrefstack;  // BuDDy's reference stack (kernel.c)
 // index that existed (the table never shrinks), so marking it only keeps a node one
 // collection longer; but bdd_setvarnum allocates a new stack each time the variables are
 // extended, and a fresh allocation holds anything (seen: 32 767 in a table of 4 073
-// nodes, and a crash in bdd_gbc).  So the stack is cleared after every extension: 0 is
-// the constant false, which marking skips.  Its size is the one bdd_setvarnum allocates.
+// nodes, and a crash in bdd_gbc).  bdd_setvarnum itself pushes that way around the
+// bdd_makenode of each new variable, so a collection there marks from the new stack's
+// first slot before anything is written to it: ensure_vars makes sure the table has a
+// free node for every node the extension makes, so that no collection happens inside
+// it, and the stack is cleared after every extension: 0 is the constant false, which
+// marking skips.  Its size is the one bdd_setvarnum allocates.
 void detail::clear_bdd_reference_stack() {
   if (bddrefstack != nullptr) std::fill_n(bddrefstack, 2 * bdd_varnum() + 4, 0);
 }
@@ -202,8 +208,17 @@ std::unordered_map<int, unsigned>& prop_var_holders() {
 void ensure_vars(int v) {
   ensure_bdd_initialized();
   if (v < bdd_varnum()) return;
+  const int count = std::max(v + 1 - bdd_varnum(), bdd_varnum() / 4);
   const int cap = bdd_setmaxnodenum(0);
-  bdd_extvarnum(std::max(v + 1 - bdd_varnum(), bdd_varnum() / 4));
+  // Two nodes per new variable, all from the free list (Note [reference stack]).
+  const int needed = 2 * count + 2;
+  if (bdd_getallocnum() - bdd_getnodenum() < needed) {
+    bddrefstacktop = bddrefstack;  // no BuDDy operation is running here
+    bdd_gbc();
+    while (bdd_getallocnum() - bdd_getnodenum() < needed)
+      if (bdd_noderesize(1) != 0) break;
+  }
+  bdd_extvarnum(count);
   detail::clear_bdd_reference_stack();  // Note [reference stack]
   detail::set_bdd_node_cap(cap < 0 ? 0 : static_cast<std::size_t>(cap));
 }

@@ -13,7 +13,8 @@
 #include "automata/bdd_partition.h"
 
 extern "C" {
-extern int* bddrefstack;  // BuDDy's reference stack (kernel.c)
+extern int* bddrefstack;     // BuDDy's reference stack (kernel.c)
+extern int* bddrefstacktop;  // and its top
 }
 
 namespace {
@@ -67,6 +68,48 @@ TEST(BddTable, TheReferenceStackHoldsOnlyNodesAfterAnExtension) {
     const bdd x = bdd_ithvar(after - 1), y = bdd_ithvar(before);
     EXPECT_EQ(bdd_nodecount(x & !y), 2);
   }
+}
+
+// The other half of Note [reference stack]: bdd_setvarnum pushes each new variable's node
+// around the bdd_makenode that creates it, so a collection in the first of them marks from
+// the new stack's first slot before it is written.  With the table exactly full when the
+// variables are extended, a collection hook checks that every slot a collection marks
+// from is a node of the table (and repairs a bad slot, so that the test fails instead of
+// crashing).  Each held conjunction of two variables is exactly one new node.
+int bad_slots = 0;
+void check_reference_stack(int pre, bddGbcStat*) {
+  if (!pre) return;
+  for (int* r = bddrefstack; r < bddrefstacktop; ++r)
+    if (*r < 0 || *r >= bdd_getallocnum()) {
+      ++bad_slots;
+      *r = 0;
+    }
+}
+
+TEST(BddTable, NoCollectionMarksAnUnwrittenSlotWhenAFullTableGetsVariables) {
+  using namespace ltlc::automata;
+  ensure_bdd_initialized();
+  bad_slots = 0;
+  const bddgbchandler previous = bdd_gbc_hook(check_reference_stack);
+  std::vector<bdd> held;
+  int v = detail::allocate_low_var();
+  while (v + 1 < bdd_varnum()) v = detail::allocate_low_var();  // the next one extends
+  const int before = bdd_varnum();
+  const int after = before + std::max(v + 2 - before, before / 4);
+  for (int a = 0; a < before && bdd_getallocnum() > bdd_getnodenum(); ++a)
+    for (int b = a + 1; b < before && bdd_getallocnum() > bdd_getnodenum(); ++b)
+      held.push_back(bdd_ithvar(a) & bdd_ithvar(b));
+  ASSERT_EQ(bdd_getallocnum(), bdd_getnodenum()) << "the table is not full";
+  const std::size_t bytes = sizeof(int) * (2 * static_cast<std::size_t>(after) + 4);
+  static void* volatile seed;
+  seed = std::malloc(bytes);
+  std::memset(seed, 0x7f, bytes);
+  std::free(seed);
+  (void)detail::allocate_low_var();
+  bdd_gbc_hook(previous);
+  ASSERT_EQ(bdd_varnum(), after);
+  EXPECT_EQ(bad_slots, 0);
+  for (std::size_t i = 0; i < held.size(); i += 7) EXPECT_EQ(bdd_nodecount(held[i]), 2) << i;
 }
 
 }  // namespace
