@@ -1008,10 +1008,13 @@ Automaton canonical(const Automaton& aut) {
 constexpr std::size_t kSimulationLimit = 4096;
 
 bool same_automaton(const Automaton& a, const Automaton& b) {
+  return a.state_names == b.state_names && same_automaton_but_names(a, b);
+}
+
+bool same_automaton_but_names(const Automaton& a, const Automaton& b) {
   if (a.dict() != b.dict() || a.num_states() != b.num_states() || a.num_edges() != b.num_edges() ||
       a.num_acc_sets() != b.num_acc_sets() || a.initial_states() != b.initial_states() ||
-      a.prefer_state_acc != b.prefer_state_acc || a.aps() != b.aps() || a.name != b.name ||
-      a.state_names != b.state_names)
+      a.prefer_state_acc != b.prefer_state_acc || a.aps() != b.aps() || a.name != b.name)
     return false;
   for (EdgeId e = 0; e < a.num_edges(); ++e) {
     const Edge& x = a.edge(e);

@@ -104,6 +104,9 @@ class SimulationMemoScope {
 /// state names and initial states, and the same edges in the same order (what every
 /// simplification computes its result from, so equal inputs give equal outputs).
 bool same_automaton(const Automaton& a, const Automaton& b);
+/// The same but for the state names (the simplifications never read them: Note
+/// [simulation memo] in simplify.cpp).
+bool same_automaton_but_names(const Automaton& a, const Automaton& b);
 
 /// True if every SCC is homogeneous (a "weak" automaton, Dax et al. 2007):
 /// either every internal edge carries all acceptance sets (every cycle

@@ -1165,23 +1165,10 @@ struct VariantTableaux {
     Automaton tableau;
     bool backward_pruning;
     bool backward_first;
-    bool simplified = false;  // an entry with (tableau, backward_pruning, backward_first) was simplified
+    bool simplified = false;  // (tableau, backward_pruning, backward_first) was simplified
     bool backward_pruned = false;
   };
   std::vector<Built> built;
-  // Same states, initial states, edges in the same order and acceptance; not the names.
-  static bool same_but_names(const Automaton& a, const Automaton& b) {
-    if (a.num_states() != b.num_states() || a.num_edges() != b.num_edges() ||
-        a.num_acc_sets() != b.num_acc_sets() || a.initial_states() != b.initial_states() ||
-        a.prefer_state_acc != b.prefer_state_acc || a.aps() != b.aps() || a.name != b.name)
-      return false;
-    for (EdgeId e = 0; e < a.num_edges(); ++e) {
-      const Edge& x = a.edge(e);
-      const Edge& y = b.edge(e);
-      if (x.src != y.src || x.dst != y.dst || x.acc != y.acc || x.cond != y.cond) return false;
-    }
-    return true;
-  }
 };
 
 // The simplified TGBA of `prepared` (a rewritten form of `f`): the smaller
@@ -1211,7 +1198,7 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
     const Automaton& tab = same_prepared ? same_prepared->tableau : *fresh;
     for (const VariantTableaux::Built& b : variants->built)
       if (b.simplified && b.backward_pruning == backward_pruning &&
-          b.backward_first == backward_first && VariantTableaux::same_but_names(b.tableau, tab)) {
+          b.backward_first == backward_first && same_automaton_but_names(b.tableau, tab)) {
         out.dominated = true;
         out.backward_pruned = b.backward_pruned;
         return out;

@@ -24,6 +24,19 @@ bool is_single_formula_translation(int argc, char** argv) {
          argv[3][0] != '\0' && argv[3][0] != '-';
 }
 
+// What main says of an exception that ends a command (inside a catch block): out of
+// memory is a plain error, anything else a bug to report.
+int report_exception() {
+  try {
+    throw;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "ltlc: error: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "ltlc: internal error: " << e.what() << "\n";
+  }
+  return ltlc::cli::kExitError;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,12 +45,8 @@ int main(int argc, char** argv) {
     ltlc::cli::install_interrupt_handlers(false);
     try {
       return ltlc::cli::run_translate_formula(argv[3]);
-    } catch (const std::bad_alloc&) {
-      std::cerr << "ltlc: error: out of memory\n";
-      return ltlc::cli::kExitError;
-    } catch (const std::exception& e) {
-      std::cerr << "ltlc: internal error: " << e.what() << "\n";
-      return ltlc::cli::kExitError;
+    } catch (...) {
+      return report_exception();
     }
   }
   CLI::App app{"ltlc: compile multi-robot LTL motion tasks into controllers", "ltlc"};
@@ -77,12 +86,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int rc = app.exit(e);
     return rc == 0 ? 0 : ltlc::cli::kExitError;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "ltlc: error: out of memory\n";
-    return ltlc::cli::kExitError;
-  } catch (const std::exception& e) {
-    std::cerr << "ltlc: internal error: " << e.what() << "\n";
-    return ltlc::cli::kExitError;
+  } catch (...) {
+    return report_exception();
   }
   return exit_code;
 }
