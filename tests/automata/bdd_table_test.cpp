@@ -19,6 +19,16 @@ extern int* bddrefstacktop;  // and its top
 
 namespace {
 
+// Fills and frees a block of the size of the reference stack bdd_setvarnum allocates for
+// `vars` variables with 0x7f bytes: the allocation it is likely to get next.
+void seed_next_reference_stack(int vars) {
+  const std::size_t bytes = sizeof(int) * (2 * static_cast<std::size_t>(vars) + 4);
+  static void* volatile seed;
+  seed = std::malloc(bytes);
+  std::memset(seed, 0x7f, bytes);
+  std::free(seed);
+}
+
 TEST(BddTable, StartsAtTheSizeAskedFor) {
   const char* env = std::getenv("LTLC_BDD_INITIAL_NODES");
   if (env == nullptr) GTEST_SKIP() << "LTLC_BDD_INITIAL_NODES is not set";
@@ -53,11 +63,7 @@ TEST(BddTable, TheReferenceStackHoldsOnlyNodesAfterAnExtension) {
     const int before = bdd_varnum();
     if (v + 1 < before) continue;  // the next allocation does not extend
     const int after = before + std::max(v + 2 - before, before / 4);
-    const std::size_t bytes = sizeof(int) * (2 * static_cast<std::size_t>(after) + 4);
-    static void* volatile seed;
-    seed = std::malloc(bytes);
-    std::memset(seed, 0x7f, bytes);
-    std::free(seed);
+    seed_next_reference_stack(after);
     (void)detail::allocate_low_var();
     ASSERT_EQ(bdd_varnum(), after);
     ++extensions;
@@ -100,11 +106,7 @@ TEST(BddTable, NoCollectionMarksAnUnwrittenSlotWhenAFullTableGetsVariables) {
     for (int b = a + 1; b < before && bdd_getallocnum() > bdd_getnodenum(); ++b)
       held.push_back(bdd_ithvar(a) & bdd_ithvar(b));
   ASSERT_EQ(bdd_getallocnum(), bdd_getnodenum()) << "the table is not full";
-  const std::size_t bytes = sizeof(int) * (2 * static_cast<std::size_t>(after) + 4);
-  static void* volatile seed;
-  seed = std::malloc(bytes);
-  std::memset(seed, 0x7f, bytes);
-  std::free(seed);
+  seed_next_reference_stack(after);
   (void)detail::allocate_low_var();
   bdd_gbc_hook(previous);
   ASSERT_EQ(bdd_varnum(), after);

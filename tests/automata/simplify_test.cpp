@@ -472,6 +472,17 @@ TEST(Simulation, SignaturesAgreeWithThePairFixpointOnRandomAutomata) {
   EXPECT_GT(relations_with_pairs, 100);  // not only identities
 }
 
+// The words of at most 2 letters over {a, b} (21), for lassos u v^ω of short automata.
+std::vector<std::vector<ltl::Valuation>> words_over_ab_up_to_2() {
+  std::vector<ltl::Valuation> letters;
+  for (int i = 0; i < 4; ++i) letters.push_back({(i & 1) != 0, (i & 2) != 0});
+  std::vector<std::vector<ltl::Valuation>> words{{}};
+  for (const auto& x : letters) {
+    words.push_back({x});
+    for (const auto& y : letters) words.push_back({x, y});
+  }
+  return words;
+}
 
 // Note [simulation order] (simplify.cpp): the fixpoint of simplify() depends on which
 // simulation runs first in each round.  The automaton (0 sets: every infinite run
@@ -508,13 +519,7 @@ TEST(Simplify, SimulationOrderDecidesTheFixpoint) {
   EXPECT_EQ(backward_first.num_states(), 4u);
   // Both keep the language: every lasso with a prefix of at most 2 letters and a cycle
   // of 1 or 2 letters (420 words).
-  std::vector<ltl::Valuation> letters;
-  for (int i = 0; i < 4; ++i) letters.push_back({(i & 1) != 0, (i & 2) != 0});
-  std::vector<std::vector<ltl::Valuation>> words{{}};
-  for (const auto& x : letters) {
-    words.push_back({x});
-    for (const auto& y : letters) words.push_back({x, y});
-  }
+  const std::vector<std::vector<ltl::Valuation>> words = words_over_ab_up_to_2();
   int checked = 0;
   for (const auto& u : words)
     if (u.size() <= 2)
@@ -587,13 +592,7 @@ TEST(Simplify, TransientStateWithTheLanguageOfACyclicOneGoes) {
   const Automaton r = simplify(aut);
   EXPECT_EQ(r.num_states(), 4u);
   EXPECT_EQ(r.num_edges(), 7u);
-  std::vector<ltl::Valuation> letters;
-  for (int i = 0; i < 4; ++i) letters.push_back({(i & 1) != 0, (i & 2) != 0});
-  std::vector<std::vector<ltl::Valuation>> words{{}};
-  for (const auto& x : letters) {
-    words.push_back({x});
-    for (const auto& y : letters) words.push_back({x, y});
-  }
+  const std::vector<std::vector<ltl::Valuation>> words = words_over_ab_up_to_2();
   int accepted = 0;
   for (const auto& u : words)
     for (const auto& v : words) {
