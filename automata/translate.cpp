@@ -324,6 +324,64 @@ Formula make_conjunction(std::vector<Formula> parts, ImpliesCache& implied) {
 
 enum class TableauError { None, TooManyStates, TooManyAccSets };
 
+// Note [promises per goal]: the tableau has one promise per eventuality e (P(e), an
+// acceptance set), or with `goal_promises` one per *goal*, as Spot's ltl2tgba_fm keys its
+// promises: e = F b and e = a U b postpone the goal of b, e = a M b the goal of a & b,
+// where the goal g of a formula x is a formula with x => F g and g => x at every position
+// (goal_of: through U, F, M and disjunctions, so that `(c U !b) U d`, `F !b` and
+// `c U !b` all promise F !b).  Edges not postponing any eventuality of a goal are in its
+// set.  Sound: an eventuality never fulfilled is postponed at every step from some point,
+// so its goal's set is missed from there.  Complete: the run of the tableau's
+// completeness argument postpones e only where e's goal is false, and so where g is
+// false (g => goal); if g holds infinitely often that run is in g's set infinitely
+// often, and if not, no eventuality with goal g can be pending (true) after the last g,
+// since e => F g.  Sharing a set lets the simulations see that edges fulfilling one goal
+// fulfil every eventuality with that goal: `G!(((a <-> b) M (Xb W 0)) R ((b M Gd) R b))`
+// (the language G F !b) keeps 6 states and 4 sets with promises per eventuality, and has
+// Spot's 1 state with promises per goal.  Neither kind is always smaller, so translate()
+// builds the second as one more variant (Note [rewriting variants]) where some two
+// eventualities share a goal.  The goal, as F g, is also what Note [dominated moves] reads
+// of a promise: a postponement of an eventuality whose goal is a Boolean g false on every
+// letter of a class is forced.
+Formula goal_of(const Formula& x) {
+  switch (x.op()) {
+    case Op::Until:
+      return goal_of(x[1]);
+    case Op::Eventually:
+      return goal_of(x[0]);
+    case Op::StrongRelease:
+      return goal_of(Formula::And({x[0], x[1]}));
+    case Op::Or: {
+      std::vector<Formula> cs;
+      for (const Formula& c : x.children()) cs.push_back(goal_of(c));
+      return Formula::Or(std::move(cs));
+    }
+    default:
+      return x;
+  }
+}
+
+// The promise of an eventuality under Note [promises per goal]: F g for its goal g.
+Formula promise_key(const Formula& e) { return Formula::F(goal_of(e)); }
+
+// Whether two eventualities of the NNF formula `f` have the same promise under Note
+// [promises per goal] (otherwise its tableau is the same with either kind of promise).
+bool shares_goals(const Formula& f) {
+  std::unordered_set<std::size_t> seen;
+  std::unordered_set<Formula> keys;
+  std::vector<const Formula*> stack{&f};
+  while (!stack.empty()) {
+    const Formula* g = stack.back();
+    stack.pop_back();
+    if (!seen.insert(g->id()).second) continue;
+    if ((g->is(Op::Until) || g->is(Op::Eventually) || g->is(Op::StrongRelease)) &&
+        !keys.insert(promise_key(*g)).second)
+      return true;
+    for (const Formula& c : g->children()) stack.push_back(&c);
+  }
+  return false;
+}
+
 // Subsets the Small and Auto modes may spend on a deterministic automaton
 // that is only a preference (Deterministic mode uses max_states).
 constexpr std::size_t kSmallBudget = 4096;
@@ -484,6 +542,9 @@ class Tableau {
 
   Automaton& automaton() { return aut_; }
   Automaton& product() { return product_; }
+  // Note [promises per goal]: one promise (acceptance set) per goal instead of per
+  // eventuality; set before build().
+  void set_goal_promises(bool on) { goal_promises_ = on; }
   // The most BDD nodes the expansions of the states build() creates may have in all
   // (Note [expansion budget]); beyond it, build() stops with TooManyStates.
   void set_expansion_budget(std::size_t nodes) { expansion_budget_ = nodes; }
@@ -535,11 +596,12 @@ class Tableau {
   // postpones a superset of its eventualities is dropped: its edge is a little brother
   // of the other (Somenzi & Bloem, CAV 2000), removed before its destination is built.
   // The language is kept: every accepted word has a run that, at each step, goes to
-  // obligations true on the rest of the word and postpones only eventualities whose
-  // operand is false now (the run the tableau's completeness argument builds); replacing
-  // a step of it by a dominating one keeps both properties, since the dominating
-  // destination is implied and its postponements are among the step's, so every
-  // eventuality postponed forever would have an operand false forever while true.
+  // obligations true on the rest of the word and postpones only eventualities whose goal
+  // (Note [promises per goal]) is false now (the run the tableau's completeness argument
+  // builds); replacing a step of it by a dominating one keeps both properties, since the
+  // dominating destination is implied and its postponements are among the step's or
+  // have a goal false now, so every eventuality postponed forever would have a goal
+  // false forever while true.
   // fam_kr-n: at `d`, every pending F(d & F a_i) may either be fulfilled (go to F a_i)
   // or postponed, 2^k moves for k pending ones; only fulfilling all is kept.
   std::optional<std::vector<Move>> moves_of(const bdd& e) {
@@ -588,9 +650,10 @@ class Tableau {
   }
 
   // Whether move `a` dominates move `b` on the letters `guard` (Note [dominated moves]):
-  // b's destination implies a's, and each eventuality a postpones is postponed by b too,
-  // or is some F p with p Boolean, false on every letter of `guard`, that a's
-  // destination implies (so F p holds now while p does not).
+  // b's destination implies a's, and each promise a makes is made by b too, or is some
+  // F p (the goal of its eventualities, Note [promises per goal]) with p Boolean, false
+  // on every letter of `guard`, that a's destination implies (so F p holds now while p
+  // does not): `c U p` postponed under !p as well as `F p`.
   // (The test on the shape of the extra postponements comes first: it needs neither a
   // BDD nor the implication cache, and on fam_kr-n it settles most pairs, whose
   // implication tests and cache entries took a fifth of the translation.)
@@ -671,7 +734,15 @@ class Tableau {
     return s;
   }
 
-  bdd scratch(const Formula& f, bool promise) {
+  // The promise variable of eventuality `e` (Note [promises per goal]).
+  bdd promise(const Formula& e) {
+    if (!goal_promises_) return scratch(e, true);
+    return scratch(promise_key(e), true, &e);
+  }
+
+  // `first`: the eventuality a new promise is recorded for (Note [dominated moves]), if not
+  // `f` itself.
+  bdd scratch(const Formula& f, bool promise, const Formula* first = nullptr) {
     auto& table = promise ? promise_var_ : next_var_;
     auto it = table.find(f);
     if (it != table.end()) return bdd_ithvar(it->second);
@@ -682,7 +753,7 @@ class Tableau {
         return bddfalse;
       }
       sc.acc = num_eventualities_++;
-      promise_formula_.push_back(f);
+      promise_formula_.push_back(promise_key(first ? *first : f));
     }
     int v = detail::scratch_var(scratch_.size());
     scratch_of_var_.emplace(v, scratch_.size());
@@ -740,13 +811,13 @@ class Tableau {
         r = care_ & scratch(f[0], false);
         break;
       case Op::Eventually:
-        r = tr(f[0]) | (care_ & scratch(f, false) & scratch(f, true));
+        r = tr(f[0]) | (care_ & scratch(f, false) & promise(f));
         break;
       case Op::Always:
         r = tr(f[0]) & scratch(f, false);
         break;
       case Op::Until:
-        r = tr(f[1]) | (tr(f[0]) & scratch(f, false) & scratch(f, true));
+        r = tr(f[1]) | (tr(f[0]) & scratch(f, false) & promise(f));
         break;
       case Op::WeakUntil:
         r = tr(f[1]) | (tr(f[0]) & scratch(f, false));
@@ -755,7 +826,7 @@ class Tableau {
         r = tr(f[1]) & (tr(f[0]) | scratch(f, false));
         break;
       case Op::StrongRelease:
-        r = tr(f[1]) & (tr(f[0]) | (scratch(f, false) & scratch(f, true)));
+        r = tr(f[1]) & (tr(f[0]) | (scratch(f, false) & promise(f)));
         break;
       default:
         throw InvalidArgument("translate: formula not in NNF");
@@ -789,7 +860,7 @@ class Tableau {
   std::map<std::pair<StateId, int>, std::pair<bdd, std::vector<Move>>> moves_under_;
   detail::LetterPartition partition_;
   ImpliesCache dominates_{true};
-  std::vector<Formula> promise_formula_;  // by acceptance set
+  std::vector<Formula> promise_formula_;  // by acceptance set: F of its goal
   std::unordered_map<int, std::pair<bdd, std::pair<Formula, AccMarks>>> cube_memo_;
   Isop own_isop_;
   Isop* isop_ = shared_covers ? &Isop::shared() : &own_isop_;  // Note [shared covers]
@@ -800,6 +871,7 @@ class Tableau {
   std::size_t expansion_nodes_ = 0;
   std::size_t expansion_budget_ = static_cast<std::size_t>(-1);
   TableauError error_ = TableauError::None;
+  bool goal_promises_ = false;
 };
 
 }  // namespace
@@ -838,8 +910,10 @@ namespace {
 std::optional<Automaton> part_in_context(const Formula& part, const Automaton& context,
                                          const std::shared_ptr<PropDict>& dict,
                                          std::size_t max_states, bool backward_pruning,
-                                         bool* backward_pruned, bool backward_first) {
+                                         bool* backward_pruned, bool backward_first,
+                                         bool goal_promises) {
   Tableau t(dict, max_states, false);
+  t.set_goal_promises(goal_promises);
   if (t.build_in_context(part, part, context) != TableauError::None) return std::nullopt;
   Automaton a = simplify(t.product(), backward_pruning, backward_pruned, backward_first);
   if (a.num_acc_sets() == 0) {
@@ -899,7 +973,8 @@ int conjunct_rank(const Formula& f) {
 std::optional<Automaton> translate_conjunction(const Formula& prepared, const Formula& original,
                                                const std::shared_ptr<PropDict>& dict,
                                                std::size_t max_states, bool backward_pruning,
-                                               bool* backward_pruned, bool backward_first) {
+                                               bool* backward_pruned, bool backward_first,
+                                               bool goal_promises) {
   std::vector<Formula> parts = prepared.children();
   std::vector<std::tuple<int, std::size_t, std::size_t, std::size_t>> key;
   for (std::size_t i = 0; i < parts.size(); ++i)
@@ -920,7 +995,7 @@ std::optional<Automaton> translate_conjunction(const Formula& prepared, const Fo
   }
   for (const Formula& p : parts) {
     acc = part_in_context(p, *acc, dict, max_states, backward_pruning, backward_pruned,
-                          backward_first);
+                          backward_first, goal_promises);
     if (!acc) return std::nullopt;
   }
   // The formula's proposition order (the product lists the parts' ones).
@@ -1165,6 +1240,7 @@ struct VariantTableaux {
     Automaton tableau;
     bool backward_pruning;
     bool backward_first;
+    bool goal_promises;
     bool simplified = false;  // (tableau, backward_pruning, backward_first) was simplified
     bool backward_pruned = false;
   };
@@ -1178,16 +1254,17 @@ struct VariantTableaux {
 // (Note [variant tableaux]).
 TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
                          const std::shared_ptr<PropDict>& dict, const TranslateOptions& opt,
-                         bool backward_pruning, bool backward_first,
+                         bool backward_pruning, bool backward_first, bool goal_promises,
                          VariantTableaux* variants = nullptr) {
   TgbaCandidate out;
   if (variants && !(opt.simplify && prepared.is(Op::And))) {
     const VariantTableaux::Built* same_prepared = nullptr;
     for (const VariantTableaux::Built& b : variants->built)
-      if (b.prepared == prepared) same_prepared = &b;
+      if (b.prepared == prepared && b.goal_promises == goal_promises) same_prepared = &b;
     std::optional<Automaton> fresh;
     if (!same_prepared) {
       Tableau t(dict, opt.max_states, opt.rewrite);
+      t.set_goal_promises(goal_promises);
       const TableauError err = t.build(f, &prepared);
       if (err != TableauError::None) {
         out.error = err;
@@ -1207,14 +1284,15 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
                            : canonical(tab);
     Automaton kept = fresh ? std::move(*fresh) : same_prepared->tableau;
     variants->built.push_back(
-        {prepared, std::move(kept), backward_pruning, backward_first, true, out.backward_pruned});
+        {prepared, std::move(kept), backward_pruning, backward_first, goal_promises, true,
+         out.backward_pruned});
     return out;
   }
   std::optional<Automaton> composed;
   if (opt.simplify && prepared.is(Op::And)) {
     try {
       composed = translate_conjunction(prepared, f, dict, opt.max_states, backward_pruning,
-                                       &out.backward_pruned, backward_first);
+                                       &out.backward_pruned, backward_first, goal_promises);
     } catch (const detail::TooManyEdges&) {
       composed.reset();  // the tableau of the whole formula may still fit
     }
@@ -1238,6 +1316,7 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
   const std::size_t tableau_budget =
       composed ? std::min(opt.max_states, 64 + composed->num_states()) : opt.max_states;
   Tableau t(dict, tableau_budget, opt.rewrite);
+  t.set_goal_promises(goal_promises);
   std::optional<Automaton> whole;
   TableauError err = TableauError::None;
   try {
@@ -1338,6 +1417,7 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
       Formula prepared;
       bool backward_pruning;
       bool backward_first = false;
+      bool goal_promises = false;
     };
     std::vector<Variant> candidates;
     if (opt.rewrite) {
@@ -1376,6 +1456,9 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
         // round (Note [simulation order] in simplify.cpp), for formulas up to
         // kMaxBackwardFirstSize: last, so that it only wins when strictly smaller.
         if (f.tree_size() <= kMaxBackwardFirstSize) add(full_form, true, true);
+        // And the full rewriting with one promise per goal (Note [promises per goal]),
+        // when that differs from one per eventuality.
+        if (shares_goals(full_form)) candidates.push_back({full_form, true, false, true});
       }
     } else {
       candidates.push_back({ltl::to_nnf(f), true});
@@ -1389,19 +1472,20 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     // 100 formulas of bench/formulas/random.ltl, 192 candidate constructions instead of
     // 297).
     // prepared, simulation order, backward_pruned (with pruning)
-    std::vector<std::tuple<Formula, bool, bool>> built;
+    std::vector<std::tuple<Formula, bool, bool, bool>> built;
     VariantTableaux variant_tableaux;  // Note [variant tableaux]
     for (const Variant& v : candidates) {
       if (best && best->error == TableauError::None && best->aut->num_states() > kMaxVariantStates)
         break;
       if (!v.backward_pruning &&
           std::find(built.begin(), built.end(),
-                    std::make_tuple(v.prepared, v.backward_first, false)) != built.end())
+                    std::make_tuple(v.prepared, v.backward_first, v.goal_promises, false)) != built.end())
         continue;
       TgbaCandidate c =
-          build_tgba(f, v.prepared, dict, opt, v.backward_pruning, v.backward_first,
+          build_tgba(f, v.prepared, dict, opt, v.backward_pruning, v.backward_first, v.goal_promises,
                      shared_variant_tableaux && candidates.size() > 1 ? &variant_tableaux : nullptr);
-      if (v.backward_pruning) built.emplace_back(v.prepared, v.backward_first, c.backward_pruned);
+      if (v.backward_pruning)
+        built.emplace_back(v.prepared, v.backward_first, v.goal_promises, c.backward_pruned);
       if (c.dominated) continue;
       if (c.error != TableauError::None) {
         if (!best) best = std::move(c);
