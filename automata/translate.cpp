@@ -126,6 +126,9 @@ class Isop {
 bool shared_covers = true;
 // Note [variant tableaux]: likewise.
 bool shared_variant_tableaux = true;
+// Note [promises per goal]: on only in tests, which check the tableaux with promises per
+// goal of every candidate against the evaluator.
+bool goal_promises_everywhere = false;
 
 // Conservative syntactic implication x => y (used to drop redundant
 // conjuncts of successor states; a `false` answer is always safe).  With
@@ -899,6 +902,7 @@ void fail(TranslateResult& res, TranslateStatus st, std::string message) {
 
 void detail::set_shared_covers(bool on) { shared_covers = on; }
 void detail::set_shared_variant_tableaux(bool on) { shared_variant_tableaux = on; }
+void detail::set_goal_promises_everywhere(bool on) { goal_promises_everywhere = on; }
 
 namespace {
 
@@ -1256,6 +1260,7 @@ TgbaCandidate build_tgba(const Formula& f, const Formula& prepared,
                          const std::shared_ptr<PropDict>& dict, const TranslateOptions& opt,
                          bool backward_pruning, bool backward_first, bool goal_promises,
                          VariantTableaux* variants = nullptr) {
+  goal_promises = goal_promises || goal_promises_everywhere;
   TgbaCandidate out;
   if (variants && !(opt.simplify && prepared.is(Op::And))) {
     const VariantTableaux::Built* same_prepared = nullptr;
@@ -1364,6 +1369,7 @@ std::optional<Automaton> translate_tableau(const ltl::Formula& f,
                                            std::size_t max_states, bool rewrite) {
   if (!dict) throw InvalidArgument("translate: null PropDict");
   Tableau t(dict, max_states, rewrite);
+  t.set_goal_promises(goal_promises_everywhere);
   if (t.build(f) != TableauError::None) return std::nullopt;
   return std::move(t.automaton());
 }

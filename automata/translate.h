@@ -144,6 +144,10 @@ void set_shared_covers(bool on);
 /// Whether the rewriting variants of one formula share their tableaux (Note [variant
 /// tableaux] in translate.cpp; on by default).  Likewise for tests.
 void set_shared_variant_tableaux(bool on);
+/// Whether every tableau of translate() and translate_tableau() has one promise per goal
+/// (Note [promises per goal] in translate.cpp; by default only one variant of the
+/// formulas where two eventualities share a goal).  For the tests of those tableaux.
+void set_goal_promises_everywhere(bool on);
 }  // namespace detail
 
 }  // namespace ltlc::automata

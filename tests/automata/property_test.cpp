@@ -172,6 +172,45 @@ TEST(Property, DirectSimulationPreservesLanguage) {
   EXPECT_GT(reduced, 0);
 }
 
+// Note [promises per goal] (translate.cpp): every candidate's tableau with one promise
+// per goal instead of per eventuality, the translation and the raw tableau against the
+// lasso evaluator, and the translation against the automaton of the negation built
+// with promises per eventuality.  Small random formulas over few propositions, where
+// eventualities often share a goal; the count of tableaux with fewer acceptance sets
+// than with promises per eventuality shows that the sample is not vacuous.
+TEST(Property, GoalPromisesAgreeWithEvaluator) {
+  const std::uint64_t seed = testing::base_seed(20261218);
+  std::mt19937_64 rng(seed);
+  int fewer_sets = 0;
+  for (int i = 0; i < kFormulas / 3; ++i) {
+    const int num_aps = 1 + static_cast<int>(rng() % 3);
+    ltl::Formula f = testing::random_formula(rng, 4 + static_cast<int>(rng() % 14), num_aps);
+    SCOPED_TRACE("seed " + std::to_string(seed) + " formula #" + std::to_string(i) + ": " +
+                 ltl::to_string(f));
+    auto dict = std::make_shared<PropDict>();
+    Automaton neg = must_translate(ltl::Formula::Not(f), dict, Determinism::Nondeterministic);
+    auto per_eventuality = translate_tableau(f, dict);
+    detail::set_goal_promises_everywhere(true);
+    Automaton nd = must_translate(f, dict, Determinism::Nondeterministic);
+    auto tab = translate_tableau(f, dict);
+    detail::set_goal_promises_everywhere(false);
+    ASSERT_TRUE(tab.has_value());
+    ASSERT_TRUE(per_eventuality.has_value());
+    if (tab->num_acc_sets() < per_eventuality->num_acc_sets()) ++fewer_sets;
+    EXPECT_TRUE(is_empty(product(nd, neg)));
+    for (int k = 0; k < kWords; ++k) {
+      ltl::Lasso w = testing::random_lasso(rng, num_aps);
+      const bool expected = ltl::holds(f, w);
+      SCOPED_TRACE("word " + ltl::to_string(w) + (expected ? " (holds)" : " (fails)"));
+      EXPECT_EQ(accepts_lasso(nd, w), expected);
+      EXPECT_EQ(accepts_lasso(*tab, w), expected);
+    }
+    if (::testing::Test::HasFailure()) break;
+  }
+  RecordProperty("fewer_sets", fewer_sets);
+  EXPECT_GT(fewer_sets, 0);
+}
+
 // Minimality of the deterministic results, checked independently of the
 // partition refinement: every two states of a minimal deterministic automaton
 // have different languages (checked by products with complements).

@@ -116,6 +116,18 @@ TEST(Translate, BackwardFirstCandidateIsKeptWhenSmaller) {
   }
 }
 
+// Note [promises per goal]: `G(X F !b U (d U !b))` and `G!(((a <-> b) M (Xb W 0)) R ((b M
+// Gd) R b))` (seed 606 of the random sets, 6 states before) both have the language
+// G F !b (whenever b holds, X F !b holds if !b comes again; if b holds forever from
+// some point, `d U !b` never does), whose smallest TGBA is one state with a b self-loop
+// and a !b self-loop in the one acceptance set: 1 state, 2 edges, 1 set (Spot 2.12.1's
+// ltl2tgba too).  With one promise per eventuality, the postponed `X F !b U ...`, `d U
+// !b` and `F !b` have three sets, which no two states agree on: 3 and 6 states.
+TEST(Translate, GoalPromisesShareTheSetsOfOneGoal) {
+  EXPECT_SIZE("G(X F !b U (d U !b))", kNd, 1u, 2u, 1u);
+  EXPECT_SIZE("G!(((a <-> b) M (Xb W 0)) R ((b M Gd) R b))", kNd, 1u, 2u, 1u);
+}
+
 TEST(Translate, SafetyIsDeterministicAndMinimal) {
   EXPECT_SIZE("G a", kAuto, 1u, 1u, 0u);
   EXPECT_SIZE("a W b", kAuto, 2u, 3u, 0u);
