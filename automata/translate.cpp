@@ -339,13 +339,17 @@ enum class TableauError { None, TooManyStates, TooManyAccSets };
 // false (g => goal); if g holds infinitely often that run is in g's set infinitely
 // often, and if not, no eventuality with goal g can be pending (true) after the last g,
 // since e => F g.  Sharing a set lets the simulations see that edges fulfilling one goal
-// fulfil every eventuality with that goal: `G!(((a <-> b) M (Xb W 0)) R ((b M Gd) R b))`
-// (the language G F !b) keeps 6 states and 4 sets with promises per eventuality, and has
-// Spot's 1 state with promises per goal.  Neither kind is always smaller, so translate()
-// builds the second as one more variant (Note [rewriting variants]) where some two
-// eventualities share a goal.  The goal, as F g, is also what Note [dominated moves] reads
-// of a promise: a postponement of an eventuality whose goal is a Boolean g false on every
-// letter of a class is forced.
+// fulfil every eventuality with that goal: `G(F X X c U (b U X c))`, where both U promise
+// F X c, has 6 states and 3 sets with promises per eventuality, and Spot's 5 states and 2
+// sets with promises per goal; on the 5 500 formulas of the seed sets of issue #18, 12
+// states fewer (docs/automata.md, "Promises per goal").  Neither kind is always smaller
+// (`p0 & Xp1 & ((((p4 M p2) R p1) U (Fp0 U Gp4)) M p2)`: 13 states against 14), so
+// translate() builds the second as one more variant (Note [rewriting variants]) where two
+// eventualities share a goal.  The goal, as F g, is also what Note [dominated moves]
+// reads of a promise: a postponement of an eventuality whose goal is a Boolean g false on
+// every letter of a class is forced (`G!(((a <-> b) M (Xb W 0)) R ((b M Gd) R b))`, the
+// language G F !b: 6 states before, 1 with the postponement of `F !d U !b` under b forced
+// as that of `F !b` is).
 Formula goal_of(const Formula& x) {
   switch (x.op()) {
     case Op::Until:

@@ -116,16 +116,48 @@ TEST(Translate, BackwardFirstCandidateIsKeptWhenSmaller) {
   }
 }
 
-// Note [promises per goal]: `G(X F !b U (d U !b))` and `G!(((a <-> b) M (Xb W 0)) R ((b M
-// Gd) R b))` (seed 606 of the random sets, 6 states before) both have the language
-// G F !b (whenever b holds, X F !b holds if !b comes again; if b holds forever from
-// some point, `d U !b` never does), whose smallest TGBA is one state with a b self-loop
-// and a !b self-loop in the one acceptance set: 1 state, 2 edges, 1 set (Spot 2.12.1's
-// ltl2tgba too).  With one promise per eventuality, the postponed `X F !b U ...`, `d U
-// !b` and `F !b` have three sets, which no two states agree on: 3 and 6 states.
+// Note [promises per goal], the goal read by the dominated moves: `G(X F !b U (d U !b))`
+// and `G!(((a <-> b) M (Xb W 0)) R ((b M Gd) R b))` (seed 606 of the random sets) both
+// have the language G F !b (whenever b holds, X F !b holds if !b comes again; if b
+// holds forever from some point, `d U !b` never does), whose smallest TGBA is one state
+// with a b self-loop and a !b self-loop in the one acceptance set: 1 state, 2 edges,
+// 1 set (Spot 2.12.1's ltl2tgba too).  They had 3 and 6 states while postponing `d U !b`
+// under b was not forced, as postponing `F !b` is.  And the variant with promises per
+// goal: `G(F X X c U (b U X c))`, where `(F X X c) U (b U X c)` and `b U X c` promise
+// `F X c`, has Spot's size, 5 states, 13 edges and 2 sets (6 states and 3 sets without
+// the variant).
 TEST(Translate, GoalPromisesShareTheSetsOfOneGoal) {
   EXPECT_SIZE("G(X F !b U (d U !b))", kNd, 1u, 2u, 1u);
   EXPECT_SIZE("G!(((a <-> b) M (Xb W 0)) R ((b M Gd) R b))", kNd, 1u, 2u, 1u);
+  EXPECT_SIZE("G(F X X c U (b U X c))", kNd, 5u, 13u, 2u);
+}
+
+// The acceptance sets of the unsimplified tableau (one per promise variable created):
+// with promises per goal, one per distinct goal (Note [promises per goal]: through U, F,
+// M and disjunctions), otherwise one per eventuality.  Hand-counted: the four
+// eventualities of the first formula all have the goal a; the three of the second have
+// the goals a, b and a | b; `a M b` has the goal a & b, which `F(a & b)` shares.
+TEST(Translate, GoalPromisesOnePerGoalInTheTableau) {
+  struct Case {
+    const char* formula;
+    unsigned per_eventuality, per_goal;
+  };
+  const Case cases[] = {
+      {"G(F a & (b U a) & (c U (d U a)))", 4u, 1u},
+      {"F a & F b & (c U (a | b))", 3u, 3u},
+      {"G((a M b) | F(a & b))", 2u, 1u},
+  };
+  for (const Case& c : cases) {
+    const ltl::Formula f = ltl::parse_formula_or_throw(c.formula);
+    auto dict = std::make_shared<PropDict>();
+    auto plain = translate_tableau(f, dict, 100000, false);
+    detail::set_goal_promises_everywhere(true);
+    auto goals = translate_tableau(f, dict, 100000, false);
+    detail::set_goal_promises_everywhere(false);
+    ASSERT_TRUE(plain && goals) << c.formula;
+    EXPECT_EQ(plain->num_acc_sets(), c.per_eventuality) << c.formula;
+    EXPECT_EQ(goals->num_acc_sets(), c.per_goal) << c.formula;
+  }
 }
 
 TEST(Translate, SafetyIsDeterministicAndMinimal) {
