@@ -1156,6 +1156,104 @@ Automaton merge_transient_states_by_simulation(const Automaton& aut) {
 }
 }  // namespace
 
+namespace {
+// Note [transient states by backward simulation]: the dual of Note [transient states by
+// simulation].  A state s on no cycle whose pasts are those of a state t on a cycle (the
+// same finite words lead to both from an initial state) may give its outgoing edges to t
+// and go, provided t is not reachable from s.  A run of the new automaton takes one of
+// the moved edges at most once (they lead to states that cannot reach t), and its prefix
+// into t leads to s as well in the old automaton, which continues by the same edge: the
+// same word, and the same marks after that prefix.  A run of the old automaton visits s
+// at most once, and its prefix into s leads to t (whose incoming paths never pass
+// through s, which cannot reach t).  Only the finite prefixes matter, so the pasts are
+// compared by the backward simulation of the automaton without its marks, where Spot's
+// cosimulation (simulation.cc, its merge of trivial SCCs) compares signatures without
+// marks after a simulation with them.  The pasts of the other states do not change (the
+// moved edges only replace paths through s by paths through t on the same words), so
+// one relation serves every merge, one transient state at a time with reachability in
+// the automaton as merged so far.  Fa R (d U X X e): the state X e & F a, entered from
+// the same states under the same letters as X e & (F a R (d U X X e)) but with other
+// marks, which are only those of edges between SCCs, joins it (Spot's tableau has the
+// same pair; its cosimulation merges it): 9 states instead of 14, Spot's size.
+Automaton merge_transient_states_by_backward_simulation(const Automaton& aut) {
+  const std::size_t n = aut.num_states();
+  if (n <= 1 || n > kTransientSimulationStates) return aut;
+  const SccInfo scc(aut);
+  std::vector<StateId> transient, cyclic;
+  for (StateId s = 0; s < n; ++s) (scc.has_cycle(scc.of(s)) ? cyclic : transient).push_back(s);
+  if (transient.empty() || cyclic.empty()) return aut;
+  // Equal pasts need the same letters into both states: without such a pair, no relation
+  // is computed.
+  std::vector<bdd> letters(n, bddfalse);
+  for (const Edge& e : aut.edges()) letters[e.dst] |= e.cond;
+  std::vector<char> initial(n, 0);
+  for (StateId s : aut.initial_states()) initial[s] = 1;
+  bool candidate = false;
+  for (StateId s : transient)
+    for (StateId t : cyclic)
+      candidate = candidate || (letters[s] == letters[t] && initial[s] == initial[t]);
+  if (!candidate) return aut;
+  std::optional<std::vector<std::vector<char>>> sim;
+  {
+    Automaton unmarked = aut;
+    for (EdgeId i = 0; i < unmarked.num_edges(); ++i) unmarked.edge(i).acc = 0;
+    unmarked.set_num_acc_sets(0);
+    sim = greatest_simulation(unmarked, true);
+    if (!sim) return aut;
+  }
+  // src[e]: the source of edge e as merged so far.
+  std::vector<StateId> src(aut.num_edges());
+  for (EdgeId i = 0; i < aut.num_edges(); ++i) src[i] = aut.edge(i).src;
+  std::vector<std::vector<EdgeId>> out(n);
+  for (EdgeId i = 0; i < aut.num_edges(); ++i) out[src[i]].push_back(i);
+  std::vector<char> gone(n, 0);
+  std::vector<char> reached(n);
+  bool any = false;
+  for (StateId s : transient) {
+    for (StateId t : cyclic) {
+      if (letters[s] != letters[t] || initial[s] != initial[t] || !(*sim)[s][t] ||
+          !(*sim)[t][s])
+        continue;
+      std::fill(reached.begin(), reached.end(), 0);
+      std::vector<StateId> stack{s};
+      reached[s] = 1;
+      while (!stack.empty() && !reached[t]) {
+        const StateId q = stack.back();
+        stack.pop_back();
+        for (EdgeId e : out[q]) {
+          const StateId d = aut.edge(e).dst;
+          if (!reached[d] && !gone[d]) {
+            reached[d] = 1;
+            stack.push_back(d);
+          }
+        }
+      }
+      if (reached[t]) continue;
+      for (EdgeId e : out[s]) src[e] = t;
+      out[t].insert(out[t].end(), out[s].begin(), out[s].end());
+      out[s].clear();
+      gone[s] = 1;
+      any = true;
+      break;
+    }
+  }
+  if (!any) return aut;
+  std::vector<StateId> identity(n);
+  for (StateId s = 0; s < n; ++s) identity[s] = s;
+  Automaton res = quotient_frame(aut, identity);
+  for (EdgeId i = 0; i < aut.num_edges(); ++i) {
+    const Edge& e = aut.edge(i);
+    if (!gone[e.dst]) res.new_edge(src[i], e.dst, e.cond, e.acc);
+  }
+  std::vector<StateId> init;
+  for (StateId s : aut.initial_states())
+    if (!gone[s]) init.push_back(s);
+  res.set_initial(init.front());
+  for (StateId s : init) res.add_initial(s);
+  return canonicalize(merge_parallel_edges(res));
+}
+}  // namespace
+
 // Note [simulation order]: the quotients and little brothers of one simulation change
 // what the other can merge, so the fixpoint of the rounds depends on which runs first.
 // Direct first is the default (Spot's order); backward first sometimes ends smaller:
@@ -1189,6 +1287,7 @@ Automaton simplify(const Automaton& aut, bool backward_pruning, bool* backward_p
       auto backward = [&] {
         cur = merge_parallel_edges(
             reduce_backward_simulation(cur, kSimulationLimit, backward_pruning, backward_pruned));
+        cur = merge_transient_states_by_backward_simulation(cur);
       };
       if (backward_first) {
         backward();
