@@ -1046,16 +1046,23 @@ Automaton merge_transient_states_by_simulation(const Automaton& aut) {
   const std::size_t n = aut.num_states();
   if (n <= 1 || n > kTransientSimulationStates) return aut;
   const SccInfo scc(aut);
-  std::vector<StateId> transient, cyclic;
-  for (StateId s = 0; s < n; ++s) (scc.has_cycle(scc.of(s)) ? cyclic : transient).push_back(s);
-  if (transient.empty() || cyclic.empty()) return aut;
+  std::vector<StateId> cyclic;
+  for (StateId s = 0; s < n; ++s)
+    if (scc.has_cycle(scc.of(s))) cyclic.push_back(s);
+  if (cyclic.empty()) return aut;
   // Equivalent states enable the same letters: without such a pair, no relation is
   // computed.
   std::vector<bdd> letters(n, bddfalse);
   for (const Edge& e : aut.edges()) letters[e.src] |= e.cond;
+  // A state on a cycle goes only to a state of an SCC with a smaller id (Tarjan's order
+  // is reverse topological), so that no two states go to each other.
+  auto may_go = [&](StateId s, StateId t) {
+    return letters[s] == letters[t] &&
+           (!scc.has_cycle(scc.of(s)) || scc.of(t) < scc.of(s));
+  };
   bool candidate = false;
-  for (StateId s : transient)
-    for (StateId t : cyclic) candidate = candidate || letters[s] == letters[t];
+  for (StateId s = 0; s < n && !candidate; ++s)
+    for (StateId t : cyclic) candidate = candidate || may_go(s, t);
   if (!candidate) return aut;
   // Language inclusions between states: the direct simulation of the automaton with the
   // marks shared by all outgoing edges of a state moved to its incoming edges, which has
@@ -1104,9 +1111,9 @@ Automaton merge_transient_states_by_simulation(const Automaton& aut) {
   std::vector<StateId> target(n);
   bool any = false;
   for (StateId s = 0; s < n; ++s) target[s] = s;
-  for (StateId s : transient)
+  for (StateId s = 0; s < n; ++s)
     for (StateId t : cyclic)
-      if (letters[s] == letters[t] && equivalent(s, t)) {
+      if (may_go(s, t) && equivalent(s, t)) {
         target[s] = t;
         any = true;
         break;
@@ -1119,7 +1126,7 @@ Automaton merge_transient_states_by_simulation(const Automaton& aut) {
   Automaton res = aut;
   bool changed = false;
   std::vector<char> reached(n);
-  for (StateId s : transient) {
+  for (StateId s = 0; s < n; ++s) {
     const StateId t = target[s];
     if (t == s) continue;
     std::fill(reached.begin(), reached.end(), 0);
