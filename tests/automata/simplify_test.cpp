@@ -605,5 +605,72 @@ TEST(Simplify, TransientStateWithTheLanguageOfACyclicOneGoes) {
   EXPECT_GT(accepted, 0);
 }
 
+// Every lasso u v^ω with |u| <= 2 and 1 <= |v| <= 2 over {a, b} (420 words): the same
+// answer from both automata, and some accepted.
+void expect_same_short_lassos(const Automaton& before, const Automaton& after) {
+  const std::vector<std::vector<ltl::Valuation>> words = words_over_ab_up_to_2();
+  int accepted = 0;
+  for (const auto& u : words)
+    for (const auto& v : words) {
+      if (v.empty()) continue;
+      const ltl::Lasso w{{"a", "b"}, u, v};
+      const bool expected = accepts_lasso(before, w);
+      EXPECT_EQ(accepts_lasso(after, w), expected) << ltl::to_string(w);
+      accepted += expected;
+    }
+  EXPECT_GT(accepted, 0);
+}
+
+// Note [transient states by backward simulation] (simplify.cpp), on the shape of the
+// tableau of F a R (d U X X e):
+//   0: b -> 0, a -> 1, a -{0}-> 2     1: b -> 3     2: b -{0}-> 0     3: a -{0}-> 3
+// 1 (on no cycle) and 2 (on the cycle 0 -> 2 -> 0) are entered by the same letters from
+// the same state, so they have the same pasts, but 0 -a-> 1 leaves an SCC and has no
+// mark while 0 -a-> 2 has {0}: the backward simulation with marks does not merge them,
+// and neither does the direct one (b (a & !b)^ω is in L(1) but not in L(2) = b L(0):
+// every path from 0 reads b within its first two letters).  Moving 1's edge b -> 3 to 2 keeps the language (a run takes it
+// at most once: 3 does not reach 2): 3 states.
+TEST(Simplify, TransientStateWithThePastOfACyclicOneGoes) {
+  Fixture fx;
+  const bdd a = fx.a, b = fx.b;
+  Automaton aut = fx.make(4, 1);
+  aut.new_edge(0, 0, b);
+  aut.new_edge(0, 1, a);
+  aut.new_edge(0, 2, a, 1);
+  aut.new_edge(1, 3, b);
+  aut.new_edge(2, 0, b, 1);
+  aut.new_edge(3, 3, a, 1);
+  EXPECT_EQ(reduce_backward_simulation(prune(aut)).num_states(), 4u);
+  EXPECT_EQ(reduce_direct_simulation(prune(aut)).num_states(), 4u);
+  const Automaton r = simplify(aut);
+  EXPECT_EQ(r.num_states(), 3u);
+  expect_same_short_lassos(aut, r);
+}
+
+// Note [transient states by simulation] for a state on a cycle, on the shape of
+// G !e & ((!c U G !e) W (!a & !e)) next to G !e:
+//   0: b -> 1, a & !b -> 3     1: !a & b -{0}-> 1, !a & !b -> 2     2: !a -{0}-> 2
+//   3: a -> 3, !a -{0}-> 3
+// L(1) = L(2) = (!a)^ω, but the edge 1 -> 2 leaves an SCC and has no mark, so 1 does not
+// simulate 2.  2's SCC has the smaller id and 2 does not reach 1: the edges into 1 go to
+// 2 (each taken at most once), 3 states.
+TEST(Simplify, CyclicStateWithTheLanguageOfALowerOneGoes) {
+  Fixture fx;
+  const bdd a = fx.a, b = fx.b;
+  Automaton aut = fx.make(4, 1);
+  aut.new_edge(0, 1, b);
+  aut.new_edge(0, 3, a & (!b));
+  aut.new_edge(1, 1, (!a) & b, 1);
+  aut.new_edge(1, 2, (!a) & (!b));
+  aut.new_edge(2, 2, !a, 1);
+  aut.new_edge(3, 3, a);
+  aut.new_edge(3, 3, !a, 1);
+  EXPECT_EQ(reduce_backward_simulation(prune(aut)).num_states(), 4u);
+  EXPECT_EQ(reduce_direct_simulation(prune(aut)).num_states(), 4u);
+  const Automaton r = simplify(aut);
+  EXPECT_EQ(r.num_states(), 3u);
+  expect_same_short_lassos(aut, r);
+}
+
 }  // namespace
 }  // namespace ltlc::automata

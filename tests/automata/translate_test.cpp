@@ -93,9 +93,12 @@ TEST(Translate, OperandwiseImplicationsDropImpliedConjuncts) {
 // smaller.  Sizes: Spot 2.12.1's ltl2tgba has 17, 11 and 14 states on these (before this
 // candidate ltlc had 19, 11 and 14; the automata are checked equivalent to Spot's by
 // ltlcross, docs/automata.md); here the languages are checked against the formulas'
-// semantics on random lassos.
+// semantics on random lassos.  The first has 15 states (74 edges) since the merges of
+// Note [transient states by backward simulation] and of cyclic states in Note [transient
+// states by simulation] (equivalent to Spot's 17-state automaton: autfilt
+// --equivalent-to).
 TEST(Translate, BackwardFirstCandidateIsKeptWhenSmaller) {
-  EXPECT_SIZE("((p4 R F(p1 | p3)) R F p3) M (p0 R F(p0 | X F !G p4))", kNd, 17u, 86u, 2u);
+  EXPECT_SIZE("((p4 R F(p1 | p3)) R F p3) M (p0 R F(p0 | X F !G p4))", kNd, 15u, 74u, 2u);
   EXPECT_SIZE("!(F p4 -> G((p4 & G p2) | G(p3 W (!p1 & G F p4))))", kNd, 10u, 32u, 1u);
   EXPECT_SIZE("(p2 & (p4 U F p3)) W (F(!p1 <-> (X p2 M 1)) U G(p3 <-> F p4))", kNd, 13u, 45u, 1u);
   std::mt19937_64 rng(testing::base_seed(20261220));
