@@ -1032,7 +1032,14 @@ namespace {
 // s, and an edge x -> s may go to t when x is not reachable from t: such an edge is
 // then taken at most once by any run, which continues from t in the automaton as it
 // was (one transient state at a time, so that two redirections cannot close a cycle
-// together).  This is Spot's merge of trivial SCCs at the end of its simulation
+// together).  Nothing in this needs s to be on no cycle: a state s on a cycle goes to an
+// equivalent t of an SCC with a smaller id (so that no two states go to each other), and
+// its edges from states not reachable from t (those of its own SCC among them, when t
+// does not reach s) go to t.  The simulation misses such pairs when the edge from s
+// towards t leaves s's SCC: its marks are cleared (Note [acceptance-set reduction]), so
+// s does not simulate t: G !e & ((!c U G !e) W (!a & !e)), which goes to G !e when !a or
+// e holds, has the language G !e, and ((c R F e) M (!e -> a)) <-> G(c xor G e) has
+// 11 states instead of 15 (Spot's size).  This is Spot's merge of trivial SCCs at the end of its simulation
 // (simulation.cc compares signatures without marks, and signatures are modulo the
 // simulation relation), with the reachability condition added so that no new cycle
 // appears; merge_transient_states is the special case of equal edges.
@@ -1173,18 +1180,26 @@ namespace {
 // same word, and the same marks after that prefix.  A run of the old automaton visits s
 // at most once, and its prefix into s leads to t (whose incoming paths never pass
 // through s, which cannot reach t).  Only the finite prefixes matter, so the pasts are
-// compared by the backward simulation of the automaton without its marks, where Spot's
-// cosimulation (simulation.cc, its merge of trivial SCCs) compares signatures without
-// marks after a simulation with them.  The pasts of the other states do not change (the
+// compared by the backward simulation of the automaton without its marks (after a cheap
+// filter: the same letters into both, both initial or neither, and the same length of
+// the shortest path from an initial state), where Spot's cosimulation (simulation.cc,
+// its merge of trivial SCCs) compares signatures without marks after a simulation with
+// them.  The pasts of the other states do not change (the
 // moved edges only replace paths through s by paths through t on the same words), so
 // one relation serves every merge, one transient state at a time with reachability in
 // the automaton as merged so far.  Fa R (d U X X e): the state X e & F a, entered from
 // the same states under the same letters as X e & (F a R (d U X X e)) but with other
 // marks, which are only those of edges between SCCs, joins it (Spot's tableau has the
 // same pair; its cosimulation merges it): 9 states instead of 14, Spot's size.
+// Only automata of up to 32 states: the relation without marks is one more backward
+// simulation per round (on bench/formulas/random.ltl, 1.3 % more instructions in all at
+// this bound, 10 % with the bound of the forward merge, 128, for 4 more states off the
+// 5 500 formulas of the seed sets of docs/automata.md).
+constexpr std::size_t kBackwardTransientStates = 32;
+
 Automaton merge_transient_states_by_backward_simulation(const Automaton& aut) {
   const std::size_t n = aut.num_states();
-  if (n <= 1 || n > kTransientSimulationStates) return aut;
+  if (n <= 1 || n > kBackwardTransientStates) return aut;
   const SccInfo scc(aut);
   std::vector<StateId> transient, cyclic;
   for (StateId s = 0; s < n; ++s) (scc.has_cycle(scc.of(s)) ? cyclic : transient).push_back(s);
@@ -1195,10 +1210,32 @@ Automaton merge_transient_states_by_backward_simulation(const Automaton& aut) {
   for (const Edge& e : aut.edges()) letters[e.dst] |= e.cond;
   std::vector<char> initial(n, 0);
   for (StateId s : aut.initial_states()) initial[s] = 1;
+  // ... and the same length of their shortest pasts.
+  std::vector<std::size_t> depth(n, n);
+  {
+    std::deque<StateId> queue;
+    for (StateId s : aut.initial_states()) {
+      depth[s] = 0;
+      queue.push_back(s);
+    }
+    while (!queue.empty()) {
+      const StateId q = queue.front();
+      queue.pop_front();
+      for (EdgeId e : aut.out(q)) {
+        const StateId d = aut.edge(e).dst;
+        if (depth[d] == n && aut.edge(e).cond != bddfalse) {
+          depth[d] = depth[q] + 1;
+          queue.push_back(d);
+        }
+      }
+    }
+  }
+  auto may_share_past = [&](StateId s, StateId t) {
+    return letters[s] == letters[t] && initial[s] == initial[t] && depth[s] == depth[t];
+  };
   bool candidate = false;
   for (StateId s : transient)
-    for (StateId t : cyclic)
-      candidate = candidate || (letters[s] == letters[t] && initial[s] == initial[t]);
+    for (StateId t : cyclic) candidate = candidate || may_share_past(s, t);
   if (!candidate) return aut;
   std::optional<std::vector<std::vector<char>>> sim;
   {
@@ -1218,9 +1255,7 @@ Automaton merge_transient_states_by_backward_simulation(const Automaton& aut) {
   bool any = false;
   for (StateId s : transient) {
     for (StateId t : cyclic) {
-      if (letters[s] != letters[t] || initial[s] != initial[t] || !(*sim)[s][t] ||
-          !(*sim)[t][s])
-        continue;
+      if (!may_share_past(s, t) || !(*sim)[s][t] || !(*sim)[t][s]) continue;
       std::fill(reached.begin(), reached.end(), 0);
       std::vector<StateId> stack{s};
       reached[s] = 1;
