@@ -65,8 +65,9 @@ Automaton delay_branching(const Automaton& aut);
 Automaton canonical(const Automaton& aut);
 
 /// prune, delay_branching, merge_bisimilar, reduce_direct_simulation and
-/// reduce_backward_simulation (within their limits) and
-/// merge_parallel_edges iterated until the number
+/// reduce_backward_simulation (within their limits, each followed by a merge of
+/// transient states: Notes [transient states by simulation] and [transient states by
+/// backward simulation] in simplify.cpp) and merge_parallel_edges iterated until the number
 /// of states and edges no longer changes, then canonical.  `backward_pruning`
 /// is reduce_backward_simulation's `prune_edges`: it removes edges, which
 /// usually lets later rounds merge more, but not always (translate() tries
