@@ -163,6 +163,41 @@ TEST(Translate, GoalPromisesOnePerGoalInTheTableau) {
   }
 }
 
+// The merges of Note [transient states by backward simulation] and of states on a cycle
+// in Note [transient states by simulation] (simplify.cpp) on formulas of the seed sets of
+// docs/automata.md ("Transient states by backward simulation and cyclic states"): Spot
+// 2.12.1's ltl2tgba has the same numbers of states and edges on the first three (9/22,
+// 11/28, 11/28) and 8 states on the fourth; ltlc had 13, 14, 15 and 15 states before.
+// The languages are checked against the formulas' semantics on random lassos.
+TEST(Translate, TransientMergesReachSpotsSizes) {
+  EXPECT_SIZE("F a R (d U X X e)", kNd, 9u, 22u, 1u);
+  EXPECT_SIZE("X(b | (F a R (d U X X e)))", kNd, 11u, 28u, 1u);
+  EXPECT_SIZE("((c R F e) M (!e -> a)) <-> G(c xor G e)", kNd, 11u, 28u, 1u);
+  EXPECT_SIZE("((X G c -> a) M 1) R (G d U (X F a | (0 R b)))", kNd, 8u, 14u, 1u);
+  std::mt19937_64 rng(testing::base_seed(20261218));
+  for (const char* text : {"F a R (d U X X e)", "X(b | (F a R (d U X X e)))",
+                           "((c R F e) M (!e -> a)) <-> G(c xor G e)",
+                           "((X G c -> a) M 1) R (G d U (X F a | (0 R b)))"}) {
+    SCOPED_TRACE(text);
+    auto dict = std::make_shared<PropDict>();
+    const ltl::Formula f = ltl::parse_formula_or_throw(text);
+    TranslateOptions opt;
+    opt.determinism = Determinism::Nondeterministic;
+    TranslateResult r = translate(f, dict, opt);
+    ASSERT_TRUE(r.ok());
+    int accepted = 0;
+    for (int i = 0; i < 600; ++i) {
+      ltl::Lasso w = testing::random_lasso(rng, 5);
+      w.aps = {"a", "b", "c", "d", "e"};
+      const bool holds = ltl::holds(f, w);
+      ASSERT_EQ(accepts_lasso(*r.automaton, w), holds) << ltl::to_string(w);
+      accepted += holds;
+    }
+    EXPECT_GT(accepted, 0);
+    EXPECT_LT(accepted, 600);
+  }
+}
+
 TEST(Translate, SafetyIsDeterministicAndMinimal) {
   EXPECT_SIZE("G a", kAuto, 1u, 1u, 0u);
   EXPECT_SIZE("a W b", kAuto, 2u, 3u, 0u);
