@@ -1039,10 +1039,11 @@ namespace {
 // towards t leaves s's SCC: its marks are cleared (Note [acceptance-set reduction]), so
 // s does not simulate t: G !e & ((!c U G !e) W (!a & !e)), which goes to G !e when !a or
 // e holds, has the language G !e, and ((c R F e) M (!e -> a)) <-> G(c xor G e) has
-// 11 states instead of 15 (Spot's size).  This is Spot's merge of trivial SCCs at the end of its simulation
-// (simulation.cc compares signatures without marks, and signatures are modulo the
-// simulation relation), with the reachability condition added so that no new cycle
-// appears; merge_transient_states is the special case of equal edges.
+// 11 states instead of 15 (Spot's size).  This is Spot's merge of trivial SCCs at the
+// end of its simulation (simulation.cc compares signatures without marks, and
+// signatures are modulo the simulation relation), with the reachability condition added
+// so that no new cycle appears; merge_transient_states is the special case of equal
+// edges.
 // X F(G a M b) & (!a R b): the initial state X F(b & G a) & (!a R b) lacks only the edge
 // a & b -> G(a & b) of F(b & G a) & (!a R b), whose other edge under a & b goes to
 // itself, which simulates G(a & b): 4 states instead of 5 (Spot's size).  Only automata
@@ -1184,10 +1185,10 @@ namespace {
 // filter: the same letters into both, both initial or neither, and the same length of
 // the shortest path from an initial state), where Spot's cosimulation (simulation.cc,
 // its merge of trivial SCCs) compares signatures without marks after a simulation with
-// them.  The pasts of the other states do not change (the
-// moved edges only replace paths through s by paths through t on the same words), so
-// one relation serves every merge, one transient state at a time with reachability in
-// the automaton as merged so far.  Fa R (d U X X e): the state X e & F a, entered from
+// them.  The pasts of the other states do not change (the moved edges only replace paths
+// through s by paths through t on the same words), so one relation serves every merge,
+// one transient state at a time with reachability in the automaton as merged so far; t
+// is named after both.  Fa R (d U X X e): the state X e & F a, entered from
 // the same states under the same letters as X e & (F a R (d U X X e)) but with other
 // marks, which are only those of edges between SCCs, joins it (Spot's tableau has the
 // same pair; its cosimulation merges it): 9 states instead of 14, Spot's size.
@@ -1251,6 +1252,7 @@ Automaton merge_transient_states_by_backward_simulation(const Automaton& aut) {
   std::vector<std::vector<EdgeId>> out(n);
   for (EdgeId i = 0; i < aut.num_edges(); ++i) out[src[i]].push_back(i);
   std::vector<char> gone(n, 0);
+  std::vector<std::vector<StateId>> joined(n);  // the states that gave t their edges
   std::vector<char> reached(n);
   bool any = false;
   for (StateId s : transient) {
@@ -1275,6 +1277,7 @@ Automaton merge_transient_states_by_backward_simulation(const Automaton& aut) {
       out[t].insert(out[t].end(), out[s].begin(), out[s].end());
       out[s].clear();
       gone[s] = 1;
+      joined[t].push_back(s);
       any = true;
       break;
     }
@@ -1283,6 +1286,19 @@ Automaton merge_transient_states_by_backward_simulation(const Automaton& aut) {
   std::vector<StateId> identity(n);
   for (StateId s = 0; s < n; ++s) identity[s] = s;
   Automaton res = quotient_frame(aut, identity);
+  // t now stands for the union of its future and those of the states joined to it (as
+  // the merged states of reduce_backward_simulation).
+  if (!aut.state_names.empty())
+    for (StateId t = 0; t < n; ++t) {
+      if (joined[t].empty()) continue;
+      auto part = [&](StateId q) {
+        const std::string& x = aut.state_names[q];
+        return x.find(' ') != std::string::npos ? "(" + x + ")" : x;
+      };
+      std::string name = part(t);
+      for (StateId q : joined[t]) name += " | " + part(q);
+      res.state_names[t] = name;
+    }
   for (EdgeId i = 0; i < aut.num_edges(); ++i) {
     const Edge& e = aut.edge(i);
     if (!gone[e.dst]) res.new_edge(src[i], e.dst, e.cond, e.acc);
