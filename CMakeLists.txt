@@ -53,6 +53,13 @@ find_package(SuiteSparse REQUIRED COMPONENTS SPQR CHOLMOD)
 
 include(LtlcWarnings)
 
+# Start-up time: each function in a section of its own, so that the link of the
+# static `ltlc` can place what a small translation runs next to each other
+# (cli/hot_text.ld, docs/benchmarks.md, "Start-up: code layout").  The code is the same.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-ffunction-sections)
+endif()
+
 # One library per pipeline stage; each may use only the stages before it
 # (runtime < frontend < automata < synthesis < control < pipeline; verify uses
 # runtime, frontend and automata).  runtime is the header-only law runtime.
