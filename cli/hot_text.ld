@@ -2,7 +2,7 @@
    ltlc translate -f p; ltlc translate -f GFa; ltlc translate -f G g & ((pf1 & pst4) W (pd14 & X G pf2))
    under valgrind's lackey: the input sections they execute, in the order first
    executed.  Regenerate with that script when the code changes; its --check mode
-   (ctest Startup.HotTextHoldsWhatATranslationRuns) says when it is stale. */
+   (ctest startup/hot_text_check) says when it is stale. */
 SECTIONS
 {
   .text.ltlc_hot : ALIGN(0x10000)

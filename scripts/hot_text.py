@@ -20,7 +20,7 @@ when the code changes (it needs valgrind and a build whose map is current):
 
 A stale list still links and runs the same: an entry that matches no section is ignored,
 and a function that is not listed stays in .text, only its page is touched elsewhere.
-ctest `Startup.HotTextHoldsWhatATranslationRuns` runs this script with --check, which
+ctest `startup/hot_text_check` runs this script with --check, which
 fails when less than --min-inside of the code pages that the commands touch lie in the
 hot section, which is what a stale list (or a link that ignored it) looks like.
 
@@ -165,7 +165,7 @@ def write_script(out, order):
    {"; ".join("ltlc " + " ".join(c) for c in COMMANDS)}
    under valgrind's lackey: the input sections they execute, in the order first
    executed.  Regenerate with that script when the code changes; its --check mode
-   (ctest Startup.HotTextHoldsWhatATranslationRuns) says when it is stale. */
+   (ctest startup/hot_text_check) says when it is stale. */
 SECTIONS
 {{
   {HOT_SECTION} : ALIGN(0x10000)

@@ -12,6 +12,20 @@ if(TARGET ltlc_shared)
   target_compile_definitions(cli_tests PRIVATE
                              LTLC_TEST_SHARED_BINARY="$<TARGET_FILE:ltlc_shared>")
   set(LTLC_DYNAMIC_EXECUTABLE ltlc_shared)
+  # Its code layout (cli/hot_text.ld): the functions every translation runs are in the
+  # hot section (startup_test.cpp), and under valgrind, the code pages that
+  # scripts/hot_text.py's translations touch are (that script's --check).
+  if(LTLC_HOT_TEXT)
+    target_compile_definitions(cli_tests PRIVATE LTLC_TEST_HOT_TEXT=1)
+    find_program(LTLC_VALGRIND valgrind)
+    find_program(LTLC_READELF readelf)
+    if(LTLC_VALGRIND AND LTLC_READELF AND Python_Interpreter_FOUND)
+      add_test(NAME startup/hot_text_check
+               COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/hot_text.py --check
+                       --binary $<TARGET_FILE:ltlc>)
+      set_tests_properties(startup/hot_text_check PROPERTIES LABELS "e2e;valgrind" TIMEOUT 600)
+    endif()
+  endif()
 else()
   set(LTLC_DYNAMIC_EXECUTABLE ltlc)
 endif()

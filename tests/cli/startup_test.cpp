@@ -16,7 +16,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tests/support/command.h"
@@ -66,6 +68,80 @@ TEST(Startup, StaticExecutableHasNoInterpreterNorRelocations) {
     loads += p.p_type == PT_LOAD;
   }
   EXPECT_GT(loads, 0);
+#endif
+}
+
+// The code that small translations run is one section before .text (cli/hot_text.ld):
+// the functions every `translate -f` runs lie inside it, and it is a small part of the
+// text.  Read from the ELF symbol table; whether the list still covers what runs is
+// the ctest startup/hot_text_check (scripts/hot_text.py --check, under valgrind).
+struct ElfImage {
+  std::string bytes;
+  const Elf64_Ehdr& header() const { return *reinterpret_cast<const Elf64_Ehdr*>(bytes.data()); }
+  const Elf64_Shdr& section(std::size_t i) const {
+    return *reinterpret_cast<const Elf64_Shdr*>(bytes.data() + header().e_shoff +
+                                                i * sizeof(Elf64_Shdr));
+  }
+  std::string_view section_name(const Elf64_Shdr& s) const {
+    return std::string_view(bytes.data() + section(header().e_shstrndx).sh_offset + s.sh_name);
+  }
+  const Elf64_Shdr* find(std::string_view name) const {
+    for (std::size_t i = 0; i < header().e_shnum; ++i)
+      if (section_name(section(i)) == name) return &section(i);
+    return nullptr;
+  }
+};
+
+TEST(Startup, HotTextHoldsTheFunctionsEveryTranslationRuns) {
+#ifndef LTLC_TEST_HOT_TEXT
+  GTEST_SKIP() << "this build's ltlc is not linked with cli/hot_text.ld";
+#else
+  std::ifstream in(LTLC_BINARY, std::ios::binary);
+  ASSERT_TRUE(in) << LTLC_BINARY;
+  ElfImage elf{std::string(std::istreambuf_iterator<char>(in), {})};
+  ASSERT_GT(elf.bytes.size(), sizeof(Elf64_Ehdr));
+  ASSERT_EQ(elf.header().e_shentsize, sizeof(Elf64_Shdr));
+  const Elf64_Shdr* hot = elf.find(".text.ltlc_hot");
+  const Elf64_Shdr* text = elf.find(".text");
+  const Elf64_Shdr* symtab = elf.find(".symtab");
+  ASSERT_NE(hot, nullptr) << "no section .text.ltlc_hot";
+  ASSERT_NE(text, nullptr);
+  ASSERT_NE(symtab, nullptr) << "stripped";
+  EXPECT_LT(hot->sh_size * 4, text->sh_size) << "the hot section is not a small part";
+  const Elf64_Shdr& strtab = elf.section(symtab->sh_link);
+  // The start, main, the fast path, the parser, the translation, the HOA output,
+  // BuDDy's initialisation and operations, malloc and the stream writes (mangled names:
+  // a function renamed or given another signature fails below as not found).
+  const std::vector<std::string> wanted = {
+      "_start",
+      "__libc_start_main",
+      "main",
+      "_ZN4ltlc3cli21run_translate_formulaEPKc",
+      "_ZN4ltlc3ltl13parse_formulaERKSt10shared_ptrIKNS_10SourceFileEEmmRNS_"
+      "11DiagnosticsERKNS0_12ParseOptionsE",
+      "_ZN4ltlc8automata9translateERKNS_3ltl7FormulaERKSt10shared_ptrINS0_8PropDictEERKNS0_"
+      "16TranslateOptionsE",
+      "_ZN4ltlc8automata6to_hoaB5cxx11ERKNS0_9AutomatonERKNS0_10HoaOptionsE",
+      "bdd_init",
+      "bdd_apply",
+      "malloc",
+      "_ZSt16__ostream_insertIcSt11char_traitsIcEERSt13basic_ostreamIT_T0_ES6_PKS3_l"};
+  std::vector<int> found(wanted.size(), 0);
+  const std::size_t count = symtab->sh_size / sizeof(Elf64_Sym);
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& sym = *reinterpret_cast<const Elf64_Sym*>(elf.bytes.data() + symtab->sh_offset +
+                                                          i * sizeof(Elf64_Sym));
+    if (ELF64_ST_TYPE(sym.st_info) != STT_FUNC || sym.st_value == 0) continue;
+    const std::string_view name(elf.bytes.data() + strtab.sh_offset + sym.st_name);
+    for (std::size_t w = 0; w < wanted.size(); ++w) {
+      if (name != wanted[w]) continue;
+      const bool inside = sym.st_value >= hot->sh_addr && sym.st_value < hot->sh_addr + hot->sh_size;
+      EXPECT_TRUE(inside) << name << " is outside .text.ltlc_hot";
+      found[w] += 1;
+    }
+  }
+  for (std::size_t w = 0; w < wanted.size(); ++w)
+    EXPECT_GT(found[w], 0) << "no function " << wanted[w];
 #endif
 }
 
