@@ -3,6 +3,7 @@
 #include <string_view>
 
 #include "cli/common.h"
+#include "cli/heap_prefault.h"
 #include "cli/interrupt.h"
 #include "cli/version.h"
 
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   ltlc::cli::set_command_line(argc, argv);
   if (is_single_formula_translation(argc, argv)) {
     ltlc::cli::install_interrupt_handlers(false);
+    ltlc::cli::prefault_heap_top();
     try {
       return ltlc::cli::run_translate_formula(argv[3]);
     } catch (...) {
