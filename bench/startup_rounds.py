@@ -3,7 +3,7 @@
 
 Usage: bench/startup_rounds.py [--rounds N] [--ref NAME] NAME=COMMAND ...
 e.g.   bench/startup_rounds.py --rounds 400 --ref ltl2ba true=/bin/true \\
-           ltl2ba='/work/peers/bin/ltl2ba -f p' base='BASE_LTLC translate -f p' \\
+           ltl2ba='ltl2ba -f p' base='BASE_LTLC translate -f p' \\
            new='build/release/cli/ltlc translate -f p'
 
 hyperfine runs all processes of one command before the next, so a change of the load
@@ -17,6 +17,7 @@ the times themselves.
 import argparse
 import os
 import shlex
+import shutil
 import statistics
 import time
 
@@ -45,7 +46,10 @@ def main():
         name, _, command = c.partition("=")
         argv = shlex.split(command)
         if "/" not in argv[0]:
-            raise SystemExit("startup_rounds: give %s with its path" % argv[0])
+            found = shutil.which(argv[0])
+            if found is None:
+                raise SystemExit("startup_rounds: %s is not on PATH" % argv[0])
+            argv[0] = found
         cmds[name] = argv
     names = list(cmds)
     ref = a.ref or names[0]
