@@ -9,6 +9,9 @@
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
+#if __GLIBC_PREREQ(2, 33)  // mallinfo2
+#define LTLC_HEAP_TOP_KNOWN 1
+#endif
 #endif
 
 namespace ltlc::cli {
@@ -21,7 +24,7 @@ struct PageRange {
 };
 
 inline PageRange heap_top_pages() {
-#if defined(__linux__) && defined(__GLIBC__) && __GLIBC_PREREQ(2, 33)
+#ifdef LTLC_HEAP_TOP_KNOWN
   // glibc's main arena grows by sbrk and its top chunk ends at the break; keepcost is
   // the top chunk's size.
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
@@ -42,7 +45,7 @@ inline PageRange heap_top_pages() {
 // pages are written soon (the one-formula translation, cli/main.cpp).  A kernel without
 // MADV_POPULATE_WRITE refuses the call, which changes nothing.
 inline void prefault_heap_top() {
-#if defined(__linux__) && defined(__GLIBC__) && defined(MADV_POPULATE_WRITE)
+#if defined(LTLC_HEAP_TOP_KNOWN) && defined(MADV_POPULATE_WRITE)
   const PageRange r = heap_top_pages();
   if (r.last > r.first)
     (void)madvise(reinterpret_cast<void*>(r.first), r.last - r.first, MADV_POPULATE_WRITE);
