@@ -1,7 +1,8 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/cli/version.h @ONLY)
 file(GLOB LTLC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM LTLC_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mpi_module.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/lazy_libraries.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bdd_prime.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/lazy_libraries.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bdd_prime.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/small_objects.cpp)
 # The `ltlc` executable: one subcommand per stage, each parsing its options,
 # calling the pipeline library (ltlc::pipeline) and printing or writing.  Its
 # objects are a library of their own, which the statically linked `ltlc` and
@@ -124,6 +125,10 @@ if(LTLC_STATIC_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
                      ${CMAKE_CURRENT_SOURCE_DIR}/hot_text.ld)
       endif()
       target_link_libraries(ltlc PRIVATE ltlc_startup_objects)
+      # Small objects from per-thread free lists (cli/small_objects.cpp), in `ltlc` only.
+      add_library(ltlc_small_objects OBJECT small_objects.cpp)
+      ltlc_set_warnings(ltlc_small_objects)
+      target_link_libraries(ltlc PRIVATE ltlc_small_objects)
       add_executable(ltlc_shared)
       set_target_properties(ltlc_shared PROPERTIES OUTPUT_NAME ltlc-shared)
       target_link_libraries(ltlc_shared PRIVATE ltlc_cli)

@@ -2,7 +2,7 @@
 # behind it is tested in tests/pipeline.
 file(GLOB LTLC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM LTLC_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/lazy_libraries_test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/bdd_prime_test.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/bdd_prime_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/small_objects_test.cpp)
 ltlc_add_test(cli_tests SOURCES ${LTLC_CLI_TESTS} DEPS ltlc::frontend nlohmann_json::nlohmann_json
               LABELS e2e)
 add_dependencies(cli_tests ltlc)
@@ -71,4 +71,9 @@ if(TARGET ltlc_startup_objects)
                                                          LTLC_LAZY_LIBRARIES ON)
   target_compile_definitions(startup_objects_tests PRIVATE
                              LTLC_BUDDY_SHARED_LIBRARY="${BuDDy_LIBRARY}")
+endif()
+
+# The static `ltlc`'s operator new and delete (cli/small_objects.cpp), linked as there.
+if(TARGET ltlc_small_objects)
+  ltlc_add_test(small_objects_tests SOURCES small_objects_test.cpp DEPS ltlc_small_objects)
 endif()
