@@ -555,14 +555,6 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
   const detail::ScratchScope scratch_scope;
   const std::size_t n = aut.num_states();
   const unsigned nacc = aut.num_acc_sets();
-  std::vector<std::vector<std::tuple<bdd, StateId, AccMarks>>> moves(n);
-  for (const Edge& e : aut.edges()) {
-    if (e.cond == bddfalse) continue;
-    if (backward)
-      moves[e.dst].emplace_back(e.cond, e.src, e.acc);
-    else
-      moves[e.src].emplace_back(e.cond, e.dst, e.acc);
-  }
   std::vector<bool> initial(n, false);
   for (StateId s : aut.initial_states()) initial[s] = true;
   auto acc_var = [](unsigned i) { return bdd_ithvar(detail::scratch_var(i)); };
@@ -574,11 +566,28 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
       if (!(m >> i & 1u)) r &= acc_var(i);
     return r;
   };
-  // Each move's guard and missing marks, the same in every round.
+  // Each move's guard and missing marks, the same in every round (in the order of the
+  // edges; missing(m) once per set of marks).
   std::vector<std::vector<std::pair<bdd, StateId>>> guarded(n);
-  for (StateId s = 0; s < n; ++s) {
-    guarded[s].reserve(moves[s].size());
-    for (const auto& [g, o, m] : moves[s]) guarded[s].emplace_back(g & missing(m), o);
+  {
+    std::vector<std::size_t> count(n, 0);
+    for (const Edge& e : aut.edges())
+      if (e.cond != bddfalse) ++count[backward ? e.dst : e.src];
+    for (StateId s = 0; s < n; ++s) guarded[s].reserve(count[s]);
+    std::vector<std::pair<AccMarks, bdd>> missing_of;
+    for (const Edge& e : aut.edges()) {
+      if (e.cond == bddfalse) continue;
+      auto it = std::find_if(missing_of.begin(), missing_of.end(),
+                             [&](const auto& mb) { return mb.first == e.acc; });
+      if (it == missing_of.end()) {
+        missing_of.emplace_back(e.acc, missing(e.acc));
+        it = missing_of.end() - 1;
+      }
+      if (backward)
+        guarded[e.dst].emplace_back(e.cond & it->second, e.src);
+      else
+        guarded[e.src].emplace_back(e.cond & it->second, e.dst);
+    }
   }
   // States whose signature reads the class of each state (its predecessors going
   // forward, its successors going backward), each once.
@@ -643,13 +652,29 @@ std::optional<std::vector<std::vector<char>>> greatest_simulation_within_cap(con
       sig_changed[s] = renumbered || sg != sig[s];
       sig[s] = sg;
     }
-    std::map<std::pair<std::size_t, int>, std::size_t> index;
+    // The new classes, numbered in the order of their first state: the (class,
+    // signature, state) triples sorted, each state is numbered by its group's first.
     std::vector<std::size_t> ncls(n);
     std::vector<StateId> rep;
-    for (StateId s = 0; s < n; ++s) {
-      auto [it, fresh] = index.emplace(std::make_pair(cls[s], sig[s].id()), rep.size());
-      if (fresh) rep.push_back(s);
-      ncls[s] = it->second;
+    {
+      std::vector<std::tuple<std::size_t, int, StateId>> pairs(n);
+      for (StateId s = 0; s < n; ++s) pairs[s] = {cls[s], sig[s].id(), s};
+      std::sort(pairs.begin(), pairs.end());
+      std::vector<StateId> first(n);
+      for (std::size_t i = 0; i < n; ++i)
+        first[std::get<2>(pairs[i])] =
+            i > 0 && std::get<0>(pairs[i]) == std::get<0>(pairs[i - 1]) &&
+                    std::get<1>(pairs[i]) == std::get<1>(pairs[i - 1])
+                ? first[std::get<2>(pairs[i - 1])]
+                : std::get<2>(pairs[i]);
+      std::vector<std::size_t> number(n, n);
+      for (StateId s = 0; s < n; ++s) {
+        if (number[first[s]] == n) {
+          number[first[s]] = rep.size();
+          rep.push_back(s);
+        }
+        ncls[s] = number[first[s]];
+      }
     }
     const std::size_t nk = rep.size();
     // Classes whose pairs are recomputed: all of them after a renumbering, otherwise
