@@ -256,6 +256,7 @@ struct LtlSimplifier::Impl {
   Impl(std::shared_ptr<PropDict> dict, const LtlSimplifyOptions& opt)
       : dict_(std::move(dict)), opt_(opt) {}
 
+  bool met_split_rule() const { return met_split_rule_; }
   Formula run(const Formula& f) {
     if (!opt_.basics) return simp(ltl::to_nnf(f));
     return simp(ltl::to_nnf(fold_parity(f)));
@@ -879,8 +880,10 @@ struct LtlSimplifier::Impl {
     }
     if (opt_.event_univ && suspendable(a) && b.is(Op::Next)) return X(U(a, b[0]));
     // u U g = (u | g) & F g for a purely universal u (the dual of the rule for e R g).
-    if (opt_.event_univ && opt_.split_release && a.is_universal() && !suspendable(a))
-      return And({Or({a, b}), F(b)});
+    if (opt_.event_univ && a.is_universal() && !suspendable(a)) {
+      if (opt_.split_release) return And({Or({a, b}), F(b)});
+      met_split_rule_ = true;  // Note [split rules met]
+    }
     if (opt_.event_univ) {
       // Note [suspendable operands of binary operators].
       for (Op join : {Op::Or, Op::And})
@@ -928,6 +931,7 @@ struct LtlSimplifier::Impl {
     if (opt_.event_univ && b.is_eventual() &&
         ((opt_.join_eventualities && a.is_eventual()) || opt_.split_weak_until))
       return Or({G(a), b});
+    if (opt_.event_univ && b.is_eventual()) met_split_rule_ = true;  // Note [split rules met]
     if (opt_.basics) {
       if (a.is(Op::Next) && b.is(Op::Next)) return X(W(a[0], b[0]));
       if (opt_.lift_next && a.is(Op::Next) && b.is_boolean())
@@ -1000,8 +1004,10 @@ struct LtlSimplifier::Impl {
     // the first, so either it releases g at once or it never holds (the dual of
     // e M g = e & g).  One obligation becomes two, which is smaller for some formulas
     // only: with split_release.
-    if (opt_.event_univ && opt_.split_release && a.is_eventual() && !suspendable(a))
-      return Or({And({a, b}), G(b)});
+    if (opt_.event_univ && a.is_eventual() && !suspendable(a)) {
+      if (opt_.split_release) return Or({And({a, b}), G(b)});
+      met_split_rule_ = true;  // Note [split rules met]
+    }
     if (opt_.event_univ) {
       // Note [suspendable operands of binary operators].
       for (Op join : {Op::Or, Op::And})
@@ -1043,6 +1049,7 @@ struct LtlSimplifier::Impl {
     if (opt_.event_univ && b.is_universal() &&
         ((opt_.join_eventualities && a.is_universal()) || opt_.split_weak_until))
       return And({F(a), b});
+    if (opt_.event_univ && b.is_universal()) met_split_rule_ = true;  // Note [split rules met]
     if (opt_.basics) {
       if (a.is(Op::Next) && b.is(Op::Next)) return X(M(a[0], b[0]));
       if (opt_.lift_next && a.is(Op::Next) && b.is_boolean())
@@ -1322,6 +1329,11 @@ struct LtlSimplifier::Impl {
   std::unordered_map<std::size_t, bdd> bdd_memo_;
   std::map<std::pair<std::size_t, std::size_t>, bool> imp_memo_, lcc_memo_;
   int lcc_checks_ = 0;
+  // Note [split rules met]: a rule that split_weak_until or split_release decides was
+  // reached with the option off.  While none is, each rule chose what it would have
+  // chosen with both options on, so the rewriting with them (the same steps, given the
+  // same containment answers) returns the same formula.
+  bool met_split_rule_ = false;
   std::vector<Formula> keep_;  // keeps the memo keys' nodes (and so their ids) alive
   int nesting_ = 0;
 };
@@ -1332,6 +1344,7 @@ LtlSimplifier::LtlSimplifier(std::shared_ptr<PropDict> dict, const LtlSimplifyOp
 }
 LtlSimplifier::~LtlSimplifier() = default;
 Formula LtlSimplifier::simplify(const Formula& f) { return impl_->run(f); }
+bool LtlSimplifier::met_split_rule() const { return impl_->met_split_rule(); }
 bool LtlSimplifier::implies(const Formula& f, const Formula& g) {
   return impl_->implies_syntactically(f, g);
 }

@@ -63,6 +63,11 @@ class LtlSimplifier {
   /// The simplified form of `f` (any formula; the result is in negation
   /// normal form and has the same models).
   ltl::Formula simplify(const ltl::Formula& f);
+  /// Whether a rule that `split_weak_until` or `split_release` decides was reached with
+  /// that option off (Note [split rules met] in ltl_simplify.cpp): while it was not, the
+  /// rewriting with both options on takes the same steps, and with the same containment
+  /// answers returns the same formulas.
+  bool met_split_rule() const;
   /// True only if every model of `f` is a model of `g`, proved by the
   /// syntactic rules (Note [syntactic implication]); both in negation
   /// normal form.  False proves nothing.

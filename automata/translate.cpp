@@ -129,6 +129,8 @@ bool shared_variant_tableaux = true;
 // Note [promises per goal]: on only in tests, which check the tableaux with promises per
 // goal of every candidate against the evaluator.
 bool goal_promises_everywhere = false;
+// Note [split rules met] (translate()): likewise.
+bool split_prediction = true;
 
 // Conservative syntactic implication x => y (used to drop redundant
 // conjuncts of successor states; a `false` answer is always safe).  With
@@ -907,6 +909,7 @@ void fail(TranslateResult& res, TranslateStatus st, std::string message) {
 void detail::set_shared_covers(bool on) { shared_covers = on; }
 void detail::set_shared_variant_tableaux(bool on) { shared_variant_tableaux = on; }
 void detail::set_goal_promises_everywhere(bool on) { goal_promises_everywhere = on; }
+void detail::set_split_prediction(bool on) { split_prediction = on; }
 
 namespace {
 
@@ -1123,6 +1126,13 @@ class ContainmentOracle {
   }
   ContainmentOracle(const ContainmentOracle&) = delete;
   ContainmentOracle& operator=(const ContainmentOracle&) = delete;
+  // Note [split rules met] (translate()): whether the questions asked so far, asked
+  // again twice, get the same answers.  They do when no answer so far was the budget's
+  // and the budget covers two more rounds of their products: every tableau they need
+  // is then kept (cache_), and only the products are paid again.
+  bool can_repeat_twice() const {
+    return !refused_ && spent_ + 2 * products_ <= kTotalBudget;
+  }
   bool operator()(const Formula& f, const Formula& g) {
     const Automaton* a = automaton(f);
     const Formula& not_g = shared_->negation(g);
@@ -1131,8 +1141,12 @@ class ContainmentOracle {
     // The product's size is paid from the same budget (the product was once built whole;
     // its emptiness is now decided on the fly, Note [product emptiness] in emptiness.cpp).
     const std::size_t size = a->num_states() * ng->num_states();
-    if (size > kTotalBudget - std::min(spent_, kTotalBudget)) return false;
+    if (size > kTotalBudget - std::min(spent_, kTotalBudget)) {
+      refused_ = true;
+      return false;
+    }
     spent_ += size;
+    products_ += size;
     if (std::optional<bool> known = shared_->empty(f, not_g)) return *known;
     const bool e = is_empty_product(*a, *ng);
     shared_->set_empty(f, not_g, e);
@@ -1151,7 +1165,10 @@ class ContainmentOracle {
   const Automaton* automaton(const Formula& f) {
     auto it = cache_.find(f);
     if (it != cache_.end()) return it->second;
-    if (spent_ >= kTotalBudget) return nullptr;  // not cached: the answer is the budget's
+    if (spent_ >= kTotalBudget) {
+      refused_ = true;
+      return nullptr;  // not cached: the answer is the budget's
+    }
     const std::size_t budget = std::min(kBudget, kTotalBudget - spent_);
     // Note [containment cache]: what building the tableau with this budget would give.
     // The tableau is explored in the same order whatever the budget, and the build
@@ -1190,6 +1207,8 @@ class ContainmentOracle {
   std::optional<OracleCache> own_;
   std::unordered_map<Formula, const Automaton*> cache_;
   std::size_t spent_ = 0;
+  std::size_t products_ = 0;  // of spent_, the products' sizes
+  bool refused_ = false;      // an answer was the budget's
 };
 
 }  // namespace
@@ -1433,7 +1452,13 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     if (opt.rewrite) {
       LtlSimplifyOptions rewriting;
       rewriting.contained = [&oracle](const Formula& a, const Formula& b) { return oracle(a, b); };
-      const Formula full_form = LtlSimplifier(dict, rewriting).simplify(f);
+      bool met_split_rule = true;
+      const Formula full_form = [&] {
+        LtlSimplifier full(dict, rewriting);
+        Formula r = full.simplify(f);
+        met_split_rule = full.met_split_rule();
+        return r;
+      }();
       candidates.push_back({full_form, true});
       if (f.tree_size() <= kMaxVariantSize) {
         auto add = [&](const Formula& v, bool backward_pruning, bool backward_first = false) {
@@ -1444,12 +1469,22 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
           candidates.push_back({v, backward_pruning, backward_first});
         };
         auto rewrite = [&](const LtlSimplifyOptions& o) { return LtlSimplifier(dict, o).simplify(f); };
-        LtlSimplifyOptions split = rewriting;
-        split.split_weak_until = true;
-        add(rewrite(split), true);
-        LtlSimplifyOptions split_release = split;
-        split_release.split_release = true;
-        add(rewrite(split_release), true);
+        // Note [split rules met] (ltl_simplify.cpp): where the full rewriting met no rule
+        // that the split options decide, and its containment questions would get the
+        // same answers twice more (the two split rewritings ask them again, from this
+        // oracle), both split rewritings are the full one, which is not added again.
+        // (On bench/formulas/random.ltl, 447 of the 500 formulas; the test
+        // Translate.SplitPredictionChangesNoAutomaton compares with the path without.)
+        const bool splits_are_full =
+            split_prediction && !met_split_rule && oracle.can_repeat_twice();
+        if (!splits_are_full) {
+          LtlSimplifyOptions split = rewriting;
+          split.split_weak_until = true;
+          add(rewrite(split), true);
+          LtlSimplifyOptions split_release = split;
+          split_release.split_release = true;
+          add(rewrite(split_release), true);
+        }
         // The rewriting without containment checks, without moving X out
         // of U/W/R/M and without joining eventualities, and the automaton
         // simplification without backward little brothers: each of those

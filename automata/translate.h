@@ -148,6 +148,10 @@ void set_shared_variant_tableaux(bool on);
 /// (Note [promises per goal] in translate.cpp; by default only one variant of the
 /// formulas where two eventualities share a goal).  For the tests of those tableaux.
 void set_goal_promises_everywhere(bool on);
+/// Whether the split rewritings are skipped where the full rewriting shows that they
+/// would return its formula (Note [split rules met] in translate.cpp; on by default).
+/// Likewise.
+void set_split_prediction(bool on);
 }  // namespace detail
 
 }  // namespace ltlc::automata

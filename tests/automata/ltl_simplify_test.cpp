@@ -253,5 +253,43 @@ TEST(SimplifyLtl, SimplifiedTimesNegationIsEmpty) {
   }
 }
 
+// Note [split rules met]: a rewriting that met no rule decided by split_weak_until or
+// split_release returns what the rewritings with them return, checked by running them
+// (without a containment oracle, and with one that decides containment by the emptiness
+// of a product of tableaux, as translate()'s does); and the prediction holds often
+// enough to matter.
+TEST(SimplifyLtl, SplitRulesNotMetMeanSameSplitRewritings) {
+  std::mt19937_64 rng(testing::base_seed(20261221));
+  int predicted = 0, differed = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 20), 3);
+    auto dict = std::make_shared<PropDict>();
+    LtlSimplifyOptions opt;
+    if (i % 2 == 1)
+      opt.contained = [dict](const Formula& a, const Formula& b) {
+        auto ta = translate_tableau(a, dict, 64, false);
+        auto tb = translate_tableau(ltl::to_nnf(Formula::Not(b)), dict, 64, false);
+        return ta && tb && ta->num_acc_sets() + tb->num_acc_sets() <= 32 &&
+               is_empty_product(*ta, *tb);
+      };
+    LtlSimplifier full(dict, opt);
+    const Formula r = full.simplify(f);
+    LtlSimplifyOptions split = opt;
+    split.split_weak_until = true;
+    LtlSimplifyOptions split_release = split;
+    split_release.split_release = true;
+    const Formula rs = LtlSimplifier(dict, split).simplify(f);
+    const Formula rr = LtlSimplifier(dict, split_release).simplify(f);
+    if (!full.met_split_rule()) {
+      ++predicted;
+      EXPECT_EQ(rs, r) << ltl::to_string(f);
+      EXPECT_EQ(rr, r) << ltl::to_string(f);
+    }
+    if (rs != r || rr != r) ++differed;
+  }
+  EXPECT_GT(predicted, 1500);
+  EXPECT_GT(differed, 100);  // the split rules fire on the others
+}
+
 }  // namespace
 }  // namespace ltlc::automata

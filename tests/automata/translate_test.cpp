@@ -375,6 +375,25 @@ TEST(Translate, SharedVariantTableauxChangeNoAutomaton) {
     EXPECT_EQ(result_of(fs[i]), full[i]) << ltl::to_string(fs[i]);
 }
 
+// The split rewritings are not computed where the full one met no rule they decide
+// (Note [split rules met] in translate.cpp): every formula must get the automaton and
+// the method it gets with both computed.  Small formulas, where every variant is tried.
+TEST(Translate, SplitPredictionChangesNoAutomaton) {
+  std::mt19937_64 rng(testing::base_seed(20261222));
+  std::vector<ltl::Formula> fs;
+  for (int i = 0; i < 200; ++i) fs.push_back(testing::random_formula(rng, 8 + i % 18, 3 + i % 3));
+  auto result_of = [](const ltl::Formula& f) {
+    TranslateResult r = translate(f, std::make_shared<PropDict>(), {});
+    return r.ok() ? r.method + "\n" + to_hoa(*r.automaton) : std::string("error");
+  };
+  detail::set_split_prediction(false);
+  std::vector<std::string> full;
+  for (const ltl::Formula& f : fs) full.push_back(result_of(f));
+  detail::set_split_prediction(true);
+  for (std::size_t i = 0; i < fs.size(); ++i)
+    EXPECT_EQ(result_of(fs[i]), full[i]) << ltl::to_string(fs[i]);
+}
+
 // fam_kr-n of bench/formulas/fam_kr-n.ltl (Kupferman & Rosenberg's family), as written
 // there.
 std::string kr_formula(int n) {
