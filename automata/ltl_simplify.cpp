@@ -257,6 +257,7 @@ struct LtlSimplifier::Impl {
       : dict_(std::move(dict)), opt_(opt) {}
 
   bool met_split_rule() const { return met_split_rule_; }
+  bool met_plain_rule() const { return met_plain_rule_; }
   Formula run(const Formula& f) {
     if (!opt_.basics) return simp(ltl::to_nnf(f));
     return simp(ltl::to_nnf(fold_parity(f)));
@@ -281,6 +282,7 @@ struct LtlSimplifier::Impl {
     keep_.push_back(f);
     keep_.push_back(g);
     bool r = opt_.contained(f, g);
+    if (r) met_plain_rule_ = true;  // (without the oracle, false)
     lcc_memo_.emplace(key, r);
     return r;
   }
@@ -861,7 +863,10 @@ struct LtlSimplifier::Impl {
       // g = (X f) R b = b & X(f | g), so X's operand is f | (b & X(...)),
       // i.e. b W f).  Spot applies them by default although they may
       // enlarge the formula.
-      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean()) return Or({b, X(M(b, a[0]))});
+      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean()) {
+        met_plain_rule_ = true;
+        return Or({b, X(M(b, a[0]))});
+      }
       if (b == G(a)) return b;  // f U G f = G f
       if (b.is(Op::Or) && contains(b.children(), G(a))) {
         // f U (g | G f) = f W g
@@ -929,13 +934,17 @@ struct LtlSimplifier::Impl {
     // holds for any f, but keeping f W e as one obligation gives smaller
     // automata: F(p2 & X(p2 W F!p1)) has 4 states, its G-split form 5.)
     if (opt_.event_univ && b.is_eventual() &&
-        ((opt_.join_eventualities && a.is_eventual()) || opt_.split_weak_until))
+        ((opt_.join_eventualities && a.is_eventual()) || opt_.split_weak_until)) {
+      if (opt_.join_eventualities && a.is_eventual()) met_plain_rule_ = true;
       return Or({G(a), b});
+    }
     if (opt_.event_univ && b.is_eventual()) met_split_rule_ = true;  // Note [split rules met]
     if (opt_.basics) {
       if (a.is(Op::Next) && b.is(Op::Next)) return X(W(a[0], b[0]));
-      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean())
+      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean()) {
+        met_plain_rule_ = true;
         return Or({b, X(R(b, a[0]))});  // (X f) W b
+      }
       if (b == G(a)) return b;
       if (b.is(Op::Or) && contains(b.children(), G(a))) {
         std::vector<Formula> rest;
@@ -981,8 +990,10 @@ struct LtlSimplifier::Impl {
     if (opt_.event_univ && b.is_universal()) return b;  // f R u = u
     if (opt_.basics) {
       if (a.is(Op::Next) && b.is(Op::Next)) return X(R(a[0], b[0]));
-      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean())
+      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean()) {
+        met_plain_rule_ = true;
         return And({b, X(W(b, a[0]))});  // (X f) R b
+      }
       if (b == F(a)) return b;           // f R F f = F f
       if (b.is(Op::And) && contains(b.children(), F(a))) {
         // f R (g & F f) = f M g
@@ -1047,13 +1058,17 @@ struct LtlSimplifier::Impl {
     // u1 M u2 = F u1 & u2 for purely universal formulas (dual of the rule
     // for W).
     if (opt_.event_univ && b.is_universal() &&
-        ((opt_.join_eventualities && a.is_universal()) || opt_.split_weak_until))
+        ((opt_.join_eventualities && a.is_universal()) || opt_.split_weak_until)) {
+      if (opt_.join_eventualities && a.is_universal()) met_plain_rule_ = true;
       return And({F(a), b});
+    }
     if (opt_.event_univ && b.is_universal()) met_split_rule_ = true;  // Note [split rules met]
     if (opt_.basics) {
       if (a.is(Op::Next) && b.is(Op::Next)) return X(M(a[0], b[0]));
-      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean())
+      if (opt_.lift_next && a.is(Op::Next) && b.is_boolean()) {
+        met_plain_rule_ = true;
         return And({b, X(U(b, a[0]))});  // (X f) M b
+      }
       if (b == F(a)) return b;
       if (b.is(Op::And) && contains(b.children(), F(a))) {
         std::vector<Formula> rest;
@@ -1245,6 +1260,7 @@ struct LtlSimplifier::Impl {
           all_f_or_q = false;
       }
       if (opt_.join_eventualities && all_f_or_q && any_f && any_q) {
+        met_plain_rule_ = true;
         std::vector<Formula> inner;
         for (const Formula& c : cs)
           inner.push_back(c.is(Op::Eventually) && !suspendable(c) ? c[0] : c);
@@ -1334,6 +1350,11 @@ struct LtlSimplifier::Impl {
   // chosen with both options on, so the rewriting with them (the same steps, given the
   // same containment answers) returns the same formula.
   bool met_split_rule_ = false;
+  // Likewise for the plain rewriting (no containment oracle, lift_next and
+  // join_eventualities off): a rule fired that those options allow, or the oracle
+  // answered true.  While none did, every choice was the one the plain rewriting makes
+  // (its rules are a subset, and without the oracle every containment is false).
+  bool met_plain_rule_ = false;
   std::vector<Formula> keep_;  // keeps the memo keys' nodes (and so their ids) alive
   int nesting_ = 0;
 };
@@ -1345,6 +1366,7 @@ LtlSimplifier::LtlSimplifier(std::shared_ptr<PropDict> dict, const LtlSimplifyOp
 LtlSimplifier::~LtlSimplifier() = default;
 Formula LtlSimplifier::simplify(const Formula& f) { return impl_->run(f); }
 bool LtlSimplifier::met_split_rule() const { return impl_->met_split_rule(); }
+bool LtlSimplifier::met_plain_rule() const { return impl_->met_plain_rule(); }
 bool LtlSimplifier::implies(const Formula& f, const Formula& g) {
   return impl_->implies_syntactically(f, g);
 }

@@ -68,6 +68,11 @@ class LtlSimplifier {
   /// rewriting with both options on takes the same steps, and with the same containment
   /// answers returns the same formulas.
   bool met_split_rule() const;
+  /// Whether a rule fired that the plain options (no `contained`, `lift_next` and
+  /// `join_eventualities` off, the split options as here) would not fire, or the oracle
+  /// answered true: while none did, the rewriting with those options returns the same
+  /// formulas (Note [split rules met] in ltl_simplify.cpp).
+  bool met_plain_rule() const;
   /// True only if every model of `f` is a model of `g`, proved by the
   /// syntactic rules (Note [syntactic implication]); both in negation
   /// normal form.  False proves nothing.

@@ -1452,11 +1452,12 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
     if (opt.rewrite) {
       LtlSimplifyOptions rewriting;
       rewriting.contained = [&oracle](const Formula& a, const Formula& b) { return oracle(a, b); };
-      bool met_split_rule = true;
+      bool met_split_rule = true, met_plain_rule = true;
       const Formula full_form = [&] {
         LtlSimplifier full(dict, rewriting);
         Formula r = full.simplify(f);
         met_split_rule = full.met_split_rule();
+        met_plain_rule = full.met_plain_rule();
         return r;
       }();
       candidates.push_back({full_form, true});
@@ -1494,7 +1495,10 @@ TranslateResult translate(const ltl::Formula& f, const std::shared_ptr<PropDict>
         LtlSimplifyOptions plain;
         plain.lift_next = false;
         plain.join_eventualities = false;
-        const Formula plain_form = rewrite(plain);
+        // (Likewise: where the full rewriting fired no rule that these options turn off
+        // and the oracle never answered true, the plain rewriting is the full one.)
+        const Formula plain_form =
+            split_prediction && !met_plain_rule ? full_form : rewrite(plain);
         add(plain_form, true);
         add(plain_form, false);
         // And the full rewriting simplified with the backward simulation first in each

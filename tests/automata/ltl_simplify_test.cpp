@@ -254,13 +254,14 @@ TEST(SimplifyLtl, SimplifiedTimesNegationIsEmpty) {
 }
 
 // Note [split rules met]: a rewriting that met no rule decided by split_weak_until or
-// split_release returns what the rewritings with them return, checked by running them
-// (without a containment oracle, and with one that decides containment by the emptiness
-// of a product of tableaux, as translate()'s does); and the prediction holds often
-// enough to matter.
+// split_release returns what the rewritings with them return (and one that met no rule
+// of the plain rewriting's options, what the plain rewriting returns), checked by running
+// them (without a containment oracle, and with one that decides containment by the
+// emptiness of a product of tableaux, as translate()'s does); and the predictions hold
+// often enough to matter.
 TEST(SimplifyLtl, SplitRulesNotMetMeanSameSplitRewritings) {
   std::mt19937_64 rng(testing::base_seed(20261221));
-  int predicted = 0, differed = 0;
+  int predicted = 0, differed = 0, plain_predicted = 0, plain_differed = 0;
   for (int i = 0; i < 3000; ++i) {
     Formula f = testing::random_formula(rng, 2 + static_cast<int>(rng() % 20), 3);
     auto dict = std::make_shared<PropDict>();
@@ -286,7 +287,19 @@ TEST(SimplifyLtl, SplitRulesNotMetMeanSameSplitRewritings) {
       EXPECT_EQ(rr, r) << ltl::to_string(f);
     }
     if (rs != r || rr != r) ++differed;
+    // Likewise the plain rewriting of translate() (Note [rewriting variants]).
+    LtlSimplifyOptions plain;
+    plain.lift_next = false;
+    plain.join_eventualities = false;
+    const Formula rp = LtlSimplifier(dict, plain).simplify(f);
+    if (!full.met_plain_rule()) {
+      ++plain_predicted;
+      EXPECT_EQ(rp, r) << ltl::to_string(f);
+    }
+    if (rp != r) ++plain_differed;
   }
+  EXPECT_GT(plain_predicted, 1000);
+  EXPECT_GT(plain_differed, 100);
   EXPECT_GT(predicted, 1500);
   EXPECT_GT(differed, 100);  // the split rules fire on the others
 }
