@@ -129,7 +129,8 @@ bool shared_variant_tableaux = true;
 // Note [promises per goal]: on only in tests, which check the tableaux with promises per
 // goal of every candidate against the evaluator.
 bool goal_promises_everywhere = false;
-// Note [split rules met] (translate()): likewise.
+// Note [split rules met] (ltl_simplify.cpp; its use in translate()): off only in tests,
+// like shared_covers.
 bool split_prediction = true;
 
 // Conservative syntactic implication x => y (used to drop redundant
@@ -1126,10 +1127,10 @@ class ContainmentOracle {
   }
   ContainmentOracle(const ContainmentOracle&) = delete;
   ContainmentOracle& operator=(const ContainmentOracle&) = delete;
-  // Note [split rules met] (translate()): whether the questions asked so far, asked
-  // again twice, get the same answers.  They do when no answer so far was the budget's
-  // and the budget covers two more rounds of their products: every tableau they need
-  // is then kept (cache_), and only the products are paid again.
+  // Note [split rules met] (ltl_simplify.cpp; translate()): whether the questions asked
+  // so far, asked again twice, get the same answers.  They do when no answer so far was
+  // the budget's and the budget covers two more rounds of their products: every tableau
+  // they need is then kept (cache_), and only the products are paid again.
   bool can_repeat_twice() const {
     return !refused_ && spent_ + 2 * products_ <= kTotalBudget;
   }
