@@ -7,9 +7,9 @@
 // glibc's allocator (malloc, free, _int_malloc, _int_free, malloc_consolidate) a fifth
 // of all instructions: its per-thread cache holds 7 blocks per size, and the frees in
 // bulk (an automaton destroyed, a round's vectors) go past it into the arenas.  Here
-// blocks of up to kSmallMax bytes come from per-thread free lists, one per multiple of
-// 16 bytes, refilled from kChunk-byte chunks by a bump pointer (so untouched memory
-// stays untouched) and never given back; a 16-byte header before each block holds its
+// blocks of up to kSmallMax bytes (1 KiB) come from per-thread free lists, one per
+// multiple of 16 bytes, refilled from kChunk-byte chunks by a bump pointer (so untouched
+// memory stays untouched) and never given back; a 16-byte header before each block holds its
 // size class, so that unsized delete finds the list, and keeps the payload at the
 // default new alignment (16).  Larger blocks are malloc's, tagged as such.  Memory
 // freed by one thread goes to that thread's lists.  The order in which blocks are
@@ -40,7 +40,7 @@ namespace {
 
 constexpr std::size_t kHeader = 16;
 constexpr std::size_t kGranule = 16;
-constexpr std::size_t kClasses = 16;
+constexpr std::size_t kClasses = 64;
 constexpr std::size_t kSmallMax = kGranule * kClasses;
 constexpr std::size_t kLargeTag = kClasses;  // the header of a block from malloc
 constexpr std::size_t kChunk = std::size_t{32} << 10;
@@ -57,7 +57,6 @@ struct Lists {
 
 // Zero-initialised and trivially destructible: no initialiser or destructor to run.
 thread_local Lists lists;
-
 
 // malloc with operator new's contract: the new-handler until it succeeds or there is
 // none, then std::bad_alloc.

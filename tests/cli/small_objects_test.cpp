@@ -62,22 +62,23 @@ int churn(std::uint64_t seed, int n, std::size_t max_size) {
 }
 
 TEST(SmallObjects, BlocksKeepTheirContents) {
-  EXPECT_EQ(churn(1, 200000, 300), 0);        // the small classes and past them
-  EXPECT_EQ(churn(2, 20000, 70000), 0);       // mostly malloc's blocks, past a chunk
-  EXPECT_EQ(churn(3, 100000, 17), 0);         // the two smallest classes
+  EXPECT_EQ(churn(1, 200000, 1100), 0);  // the small classes (to 1 KiB) and past them
+  EXPECT_EQ(churn(2, 20000, 70000), 0);  // mostly malloc's blocks, past a chunk
+  EXPECT_EQ(churn(3, 100000, 17), 0);    // the two smallest classes
 }
 
 TEST(SmallObjects, ThreadsFreeEachOthersBlocks) {
   // Blocks allocated by one thread and freed by another go to the freeing thread's
   // lists; both threads then reuse them.
   std::vector<std::string*> made;
-  for (int i = 0; i < 10000; ++i) made.push_back(new std::string(std::to_string(i) + std::string(i % 200, 'x')));
+  for (int i = 0; i < 10000; ++i)
+    made.push_back(new std::string(std::to_string(i) + std::string(i % 200, 'x')));
   std::thread t([&] {
     for (std::string* s : made) delete s;
-    EXPECT_EQ(churn(4, 50000, 256), 0);
+    EXPECT_EQ(churn(4, 50000, 1024), 0);
   });
   t.join();
-  EXPECT_EQ(churn(5, 50000, 256), 0);
+  EXPECT_EQ(churn(5, 50000, 1024), 0);
 }
 
 TEST(SmallObjects, ContainersWork) {
