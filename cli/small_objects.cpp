@@ -18,6 +18,15 @@
 // Only the fully static `ltlc` links this (cli/CMakeLists.txt): `ltlc-shared`, which
 // valgrind's memcheck runs in the tests, keeps the C++ library's operator new, which
 // memcheck replaces, and so do the sanitizer builds, which check what this would hide.
+// Never giving memory back is bounded because `ltlc` runs one command per process: the
+// lists hold at most the process's peak of small blocks (fam_kr-n n = 8: 209 MiB peak
+// against 187 MiB with glibc's allocator), and the threads of a sweep free each other's
+// blocks only when the sweep ends, not in a stream.  A library allocator would serve
+// too, but Debian 12's do not fit a static link: mimalloc ships no static archive, and
+// jemalloc's archive defines realloc next to glibc's malloc.o, which the static libc
+// still pulls in (the link fails with a multiple definition).  The library and the
+// Python module, which other programs load and run for long, keep the C++ library's
+// operator new.
 #include <cstddef>
 #include <cstdlib>
 #include <new>
