@@ -36,6 +36,49 @@ Size size_of(const std::string& text, Determinism d = Determinism::Auto) {
   return {a.num_states(), a.num_edges(), a.num_acc_sets(), a.is_deterministic()};
 }
 
+// The default translation of `text` against the formula's semantics on 600 random
+// lassos over p0, p1, ... (the formula's own number of propositions when num_aps is 0),
+// renamed to `names` when given; *held counts the lassos the formula holds on.
+void expect_agrees_with_evaluator(const char* text, std::mt19937_64& rng, int num_aps = 0,
+                                  const std::vector<std::string>& names = {},
+                                  int* held = nullptr) {
+  SCOPED_TRACE(text);
+  auto dict = std::make_shared<PropDict>();
+  const ltl::Formula f = ltl::parse_formula_or_throw(text);
+  TranslateOptions opt;
+  opt.determinism = Determinism::Nondeterministic;
+  TranslateResult r = translate(f, dict, opt);
+  ASSERT_TRUE(r.ok());
+  if (num_aps == 0) num_aps = static_cast<int>(f.atomic_propositions().size());
+  for (int i = 0; i < 600; ++i) {
+    ltl::Lasso w = testing::random_lasso(rng, num_aps);
+    if (!names.empty()) w.aps = names;
+    const bool holds = ltl::holds(f, w);
+    ASSERT_EQ(accepts_lasso(*r.automaton, w), holds) << ltl::to_string(w);
+    if (held != nullptr) *held += holds;
+  }
+}
+
+// A shortcut behind a test-only switch against the path without it: every one of
+// `count` random formulas (seed `seed`) must get the automaton and the method it gets
+// with the switch off.
+void expect_switch_changes_no_automaton(std::uint64_t seed, int count, void (*set)(bool)) {
+  std::mt19937_64 rng(testing::base_seed(seed));
+  std::vector<ltl::Formula> fs;
+  for (int i = 0; i < count; ++i)
+    fs.push_back(testing::random_formula(rng, 8 + i % 18, 3 + i % 3));
+  auto result_of = [](const ltl::Formula& f) {
+    TranslateResult r = translate(f, std::make_shared<PropDict>(), {});
+    return r.ok() ? r.method + "\n" + to_hoa(*r.automaton) : std::string("error");
+  };
+  set(false);
+  std::vector<std::string> full;
+  for (const ltl::Formula& f : fs) full.push_back(result_of(f));
+  set(true);
+  for (std::size_t i = 0; i < fs.size(); ++i)
+    EXPECT_EQ(result_of(fs[i]), full[i]) << ltl::to_string(fs[i]);
+}
+
 #define EXPECT_SIZE(F, D, S, E, A) \
   do {                             \
     Size z_ = size_of(F, D);       \
@@ -72,20 +115,8 @@ TEST(Translate, OperandwiseImplicationsDropImpliedConjuncts) {
   std::mt19937_64 rng(testing::base_seed(20261219));
   for (const char* text : {"F G p0 & (p1 R p0)", "(p2 U G p0) & (p1 R p0)", "F G p0 & X(p1 R p0)",
                            "F(p2 & G p0) & (p1 W p0) & X(p2 M p0)", "(p1 U p0) & G F((p2 U p0))",
-                           "G(p1 | X p0) & F G X(p1 | p0)"}) {
-    SCOPED_TRACE(text);
-    auto dict = std::make_shared<PropDict>();
-    const ltl::Formula f = ltl::parse_formula_or_throw(text);
-    TranslateOptions opt;
-    opt.determinism = Determinism::Nondeterministic;
-    TranslateResult r = translate(f, dict, opt);
-    ASSERT_TRUE(r.ok());
-    for (int i = 0; i < 600; ++i) {
-      ltl::Lasso w =
-          testing::random_lasso(rng, static_cast<int>(f.atomic_propositions().size()));
-      ASSERT_EQ(accepts_lasso(*r.automaton, w), ltl::holds(f, w)) << ltl::to_string(w);
-    }
-  }
+                           "G(p1 | X p0) & F G X(p1 | p0)"})
+    expect_agrees_with_evaluator(text, rng);
 }
 
 // Note [simulation order] (simplify.cpp): the full rewriting is also simplified with the
@@ -104,19 +135,8 @@ TEST(Translate, BackwardFirstCandidateIsKeptWhenSmaller) {
   std::mt19937_64 rng(testing::base_seed(20261220));
   for (const char* text : {"((p4 R F(p1 | p3)) R F p3) M (p0 R F(p0 | X F !G p4))",
                            "!(F p4 -> G((p4 & G p2) | G(p3 W (!p1 & G F p4))))",
-                           "(p2 & (p4 U F p3)) W (F(!p1 <-> (X p2 M 1)) U G(p3 <-> F p4))"}) {
-    SCOPED_TRACE(text);
-    auto dict = std::make_shared<PropDict>();
-    const ltl::Formula f = ltl::parse_formula_or_throw(text);
-    TranslateOptions opt;
-    opt.determinism = Determinism::Nondeterministic;
-    TranslateResult r = translate(f, dict, opt);
-    ASSERT_TRUE(r.ok());
-    for (int i = 0; i < 600; ++i) {
-      ltl::Lasso w = testing::random_lasso(rng, 5);
-      ASSERT_EQ(accepts_lasso(*r.automaton, w), ltl::holds(f, w)) << ltl::to_string(w);
-    }
-  }
+                           "(p2 & (p4 U F p3)) W (F(!p1 <-> (X p2 M 1)) U G(p3 <-> F p4))"})
+    expect_agrees_with_evaluator(text, rng, 5);
 }
 
 // Note [promises per goal], the goal read by the dominated moves: `G(X F !b U (d U !b))`
@@ -178,23 +198,10 @@ TEST(Translate, TransientMergesReachSpotsSizes) {
   for (const char* text : {"F a R (d U X X e)", "X(b | (F a R (d U X X e)))",
                            "((c R F e) M (!e -> a)) <-> G(c xor G e)",
                            "((X G c -> a) M 1) R (G d U (X F a | (0 R b)))"}) {
-    SCOPED_TRACE(text);
-    auto dict = std::make_shared<PropDict>();
-    const ltl::Formula f = ltl::parse_formula_or_throw(text);
-    TranslateOptions opt;
-    opt.determinism = Determinism::Nondeterministic;
-    TranslateResult r = translate(f, dict, opt);
-    ASSERT_TRUE(r.ok());
-    int accepted = 0;
-    for (int i = 0; i < 600; ++i) {
-      ltl::Lasso w = testing::random_lasso(rng, 5);
-      w.aps = {"a", "b", "c", "d", "e"};
-      const bool holds = ltl::holds(f, w);
-      ASSERT_EQ(accepts_lasso(*r.automaton, w), holds) << ltl::to_string(w);
-      accepted += holds;
-    }
-    EXPECT_GT(accepted, 0);
-    EXPECT_LT(accepted, 600);
+    int held = 0;
+    expect_agrees_with_evaluator(text, rng, 5, {"a", "b", "c", "d", "e"}, &held);
+    EXPECT_GT(held, 0) << text;
+    EXPECT_LT(held, 600) << text;
   }
 }
 
@@ -360,38 +367,14 @@ TEST(Translate, SharedCoversChangeNoAutomaton) {
 // tableaux] in translate.cpp): every formula must get the automaton and the method it
 // gets with each variant built in full.  Small formulas, where every variant is tried.
 TEST(Translate, SharedVariantTableauxChangeNoAutomaton) {
-  std::mt19937_64 rng(testing::base_seed(20261220));
-  std::vector<ltl::Formula> fs;
-  for (int i = 0; i < 150; ++i) fs.push_back(testing::random_formula(rng, 8 + i % 18, 3 + i % 3));
-  auto result_of = [](const ltl::Formula& f) {
-    TranslateResult r = translate(f, std::make_shared<PropDict>(), {});
-    return r.ok() ? r.method + "\n" + to_hoa(*r.automaton) : std::string("error");
-  };
-  detail::set_shared_variant_tableaux(false);
-  std::vector<std::string> full;
-  for (const ltl::Formula& f : fs) full.push_back(result_of(f));
-  detail::set_shared_variant_tableaux(true);
-  for (std::size_t i = 0; i < fs.size(); ++i)
-    EXPECT_EQ(result_of(fs[i]), full[i]) << ltl::to_string(fs[i]);
+  expect_switch_changes_no_automaton(20261220, 150, detail::set_shared_variant_tableaux);
 }
 
 // The split rewritings are not computed where the full one met no rule they decide
 // (Note [split rules met] in translate.cpp): every formula must get the automaton and
 // the method it gets with both computed.  Small formulas, where every variant is tried.
 TEST(Translate, SplitPredictionChangesNoAutomaton) {
-  std::mt19937_64 rng(testing::base_seed(20261222));
-  std::vector<ltl::Formula> fs;
-  for (int i = 0; i < 200; ++i) fs.push_back(testing::random_formula(rng, 8 + i % 18, 3 + i % 3));
-  auto result_of = [](const ltl::Formula& f) {
-    TranslateResult r = translate(f, std::make_shared<PropDict>(), {});
-    return r.ok() ? r.method + "\n" + to_hoa(*r.automaton) : std::string("error");
-  };
-  detail::set_split_prediction(false);
-  std::vector<std::string> full;
-  for (const ltl::Formula& f : fs) full.push_back(result_of(f));
-  detail::set_split_prediction(true);
-  for (std::size_t i = 0; i < fs.size(); ++i)
-    EXPECT_EQ(result_of(fs[i]), full[i]) << ltl::to_string(fs[i]);
+  expect_switch_changes_no_automaton(20261222, 200, detail::set_split_prediction);
 }
 
 // fam_kr-n of bench/formulas/fam_kr-n.ltl (Kupferman & Rosenberg's family), as written
