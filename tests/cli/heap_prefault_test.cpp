@@ -19,6 +19,15 @@ TEST(HeapPrefault, TopChunkIsResidentAfterwards) {
   GTEST_SKIP() << "no glibc heap or no MADV_POPULATE_WRITE here";
 #else
   const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  {
+    // Kernels before 5.14 do not know the advice (EINVAL); prefault_heap_top then does
+    // nothing, by design.
+    void* probe = mmap(nullptr, page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    ASSERT_NE(probe, MAP_FAILED);
+    const int known = madvise(probe, page, MADV_POPULATE_WRITE);
+    munmap(probe, page);
+    if (known != 0) GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE";
+  }
   const auto missing_pages = [page](ltlc::cli::PageRange r) {
     std::vector<unsigned char> resident((r.last - r.first) / page);
     EXPECT_EQ(mincore(reinterpret_cast<void*>(r.first), r.last - r.first, resident.data()), 0);
