@@ -22,9 +22,10 @@
 // lists hold at most the process's peak of small blocks (fam_kr-n n = 8: 209 MiB peak
 // against 187 MiB with glibc's allocator), and the threads of a sweep free each other's
 // blocks only when the sweep ends, not in a stream.  A library allocator would serve
-// too, but Debian 12's do not fit a static link: mimalloc ships no static archive, and
-// jemalloc's archive defines realloc next to glibc's malloc.o, which the static libc
-// still pulls in (the link fails with a multiple definition).  The library and the
+// too, but Debian 12's do not fit this static link as they are: mimalloc ships no static
+// archive, and with jemalloc's archive the link fails with a multiple definition of
+// realloc, because glibc's malloc.o is still pulled in (heap_prefault.h's mallinfo2 is
+// one reference to it; the link was not pursued further).  The library and the
 // Python module, which other programs load and run for long, keep the C++ library's
 // operator new.
 #include <cstddef>
