@@ -561,6 +561,21 @@ TEST(Simplify, BackwardFirstAgreesWithTheEvaluator) {
   EXPECT_GT(differ, 0);  // the order matters on some of them
 }
 
+// Every lasso u v^ω with |u| <= 2 and 1 <= |v| <= 2 over {a, b} (420 words): the same
+// answer from both automata, and some accepted.
+void expect_same_short_lassos(const Automaton& before, const Automaton& after) {
+  const std::vector<std::vector<ltl::Valuation>> words = words_over_ab_up_to_2();
+  int accepted = 0;
+  for (const auto& u : words)
+    for (const auto& v : words) {
+      if (v.empty()) continue;
+      const ltl::Lasso w{{"a", "b"}, u, v};
+      const bool expected = accepts_lasso(before, w);
+      EXPECT_EQ(accepts_lasso(after, w), expected) << ltl::to_string(w);
+      accepted += expected;
+    }
+  EXPECT_GT(accepted, 0);
+}
 
 // Note [transient states by simulation] (simplify.cpp), on the tableau of
 // X F(G a M b) & (!a R b) (1 set):
@@ -592,33 +607,7 @@ TEST(Simplify, TransientStateWithTheLanguageOfACyclicOneGoes) {
   const Automaton r = simplify(aut);
   EXPECT_EQ(r.num_states(), 4u);
   EXPECT_EQ(r.num_edges(), 7u);
-  const std::vector<std::vector<ltl::Valuation>> words = words_over_ab_up_to_2();
-  int accepted = 0;
-  for (const auto& u : words)
-    for (const auto& v : words) {
-      if (v.empty()) continue;
-      const ltl::Lasso w{{"a", "b"}, u, v};
-      const bool expected = accepts_lasso(aut, w);
-      EXPECT_EQ(accepts_lasso(r, w), expected) << ltl::to_string(w);
-      accepted += expected;
-    }
-  EXPECT_GT(accepted, 0);
-}
-
-// Every lasso u v^ω with |u| <= 2 and 1 <= |v| <= 2 over {a, b} (420 words): the same
-// answer from both automata, and some accepted.
-void expect_same_short_lassos(const Automaton& before, const Automaton& after) {
-  const std::vector<std::vector<ltl::Valuation>> words = words_over_ab_up_to_2();
-  int accepted = 0;
-  for (const auto& u : words)
-    for (const auto& v : words) {
-      if (v.empty()) continue;
-      const ltl::Lasso w{{"a", "b"}, u, v};
-      const bool expected = accepts_lasso(before, w);
-      EXPECT_EQ(accepts_lasso(after, w), expected) << ltl::to_string(w);
-      accepted += expected;
-    }
-  EXPECT_GT(accepted, 0);
+  expect_same_short_lassos(aut, r);
 }
 
 // Note [transient states by backward simulation] (simplify.cpp), on the shape of the
